@@ -1,0 +1,102 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "ppfc/path.hpp"
+#include "ppfc/robot_model.hpp"
+
+namespace ppfc {
+
+// Table I of the paper, SI units (pd_dot is 6 mm/s, see the errata).
+struct CostGains {
+  double k_u = 6.0e-2;
+  double k_du = 1.0;
+  double k_qd = 6.0;
+  double k_d = 8.0e4;
+  double k_a = 6.0e3;
+  double k_v = 6.0e4;
+  double pd_dot = 6.0e-3;  // m/s
+};
+
+struct OcpConfig {
+  int horizon = 8;    // h_p
+  double dt = 0.01;   // s
+  CostGains gains;
+};
+
+// What changes from one solve to the next: x0 = (q0, qd0), the previous
+// input u0, the segment Algorithm 1 starts from, and the fixed segment
+// sequence K_hat = {k_1, ..., k_hp} of Algorithm 2's inner problem.
+struct OcpInput {
+  explicit OcpInput(int dof, int horizon);
+  Eigen::VectorXd q0, qd0, u0;
+  int k0 = 0;
+  Eigen::VectorXi k_hat;
+};
+
+// Scratch for evaluating the OCP, sized once for (n, h_p).
+struct OcpWorkspace {
+  OcpWorkspace(int dof, int horizon);
+  Eigen::MatrixXd q, qd;               // n x h_p predicted states (2)
+  std::vector<Kinematics> kin;         // one per stage
+  Eigen::Matrix3Xd djp;                // (19b) product
+  Eigen::MatrixXd grad_q, grad_qd;     // n x h_p stage gradients
+  Eigen::MatrixXd hess_stage;          // 2n x 2n stage Gauss-Newton block
+  Eigen::Matrix3Xd jac_align;          // 3 x n alignment residual Jacobian
+  Eigen::RowVectorXd row_v;            // 1 x 2n velocity residual Jacobian
+};
+
+// The OCP (3)-(14) for one robot and one path; built once, then const.
+class Ocp {
+ public:
+  Ocp(RobotModel model, Path path, OcpConfig config);
+
+  const RobotModel& model() const { return model_; }
+  const Path& path() const { return path_; }
+  const OcpConfig& config() const { return config_; }
+  int dof() const { return model_.dof(); }
+  int horizon() const { return config_.horizon; }
+  int num_variables() const { return dof() * horizon(); }
+  // rows of the constraint matrix: n h_p joint positions, then n h_p velocities
+  int num_constraints() const { return 2 * num_variables(); }
+
+  // (2): predicted q_i, qd_i (columns i-1) for mu = [u_1; ...; u_hp]
+  void predict(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+               OcpWorkspace& ws) const;
+
+  // (14b,c) as lower <= A mu <= upper: A is constant (it depends on dt, h_p
+  // and n only); the bounds depend on x0
+  const Eigen::MatrixXd& constraint_matrix() const { return constraint_matrix_; }
+  void constraint_bounds(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> lower,
+                         Eigen::Ref<Eigen::VectorXd> upper) const;
+
+  // Algorithm 1 along the predicted tool positions for mu: stage i starts
+  // from k_{i-1}, stage 1 from in.k0. Writes in.k_hat.
+  void update_segments(OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                       OcpWorkspace& ws) const;
+
+  // (3) for the fixed sequence in.k_hat
+  double cost(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+              OcpWorkspace& ws) const;
+
+  // (3) and its analytic gradient (16)-(21) with the errata's corrections;
+  // when hessian is non-null, also the Gauss-Newton model of the Hessian
+  // (exact for the quadratic terms)
+  double cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                       OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient,
+                       Eigen::MatrixXd* hessian = nullptr) const;
+
+ private:
+  // stage cost (4) at stage i (1-based) from the predicted state in ws; fills
+  // the stage gradients when with_gradient, and ws.hess_stage when with_hessian
+  double stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gradient,
+                    bool with_hessian) const;
+
+  RobotModel model_;
+  Path path_;
+  OcpConfig config_;
+  Eigen::MatrixXd constraint_matrix_;
+};
+
+}  // namespace ppfc

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian packages only) and builds Release.
+# Idempotent: a second run installs nothing and rebuilds incrementally.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${PPFC_BUILD_DIR:-$root/build}"
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
+  libmujoco-dev libosmesa6-dev
+  libyaml-cpp-dev libcli11-dev libnanoflann-dev
+  libgtest-dev libgmock-dev
+  coinor-libipopt-dev libnlopt-cxx-dev
+  python3 python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release ${PPFC_CMAKE_ARGS:-}
+cmake --build "$build" -j "$(nproc)"

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/support: shared helpers (finite differences, random instances)
+add_library(ppfc_test_support INTERFACE)
+target_include_directories(ppfc_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(ppfc_test_support INTERFACE
+  PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# one executable per tests/test_*.cpp, so that one broken file breaks one target
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ppfc::controller ppfc_test_support GTest::gtest_main
+                                        ppfc_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# tests that compare with reference solvers link them as well
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt REQUIRED)
+
+add_subdirectory(bench)
