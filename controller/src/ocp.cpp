@@ -1,1 +1,277 @@
-// placeholder: being written
+#include "ppfc/ocp.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc {
+
+namespace {
+
+// coefficient of u_j in q_i, from (2): dt^2 (1/2 + (i - j)), j <= i (20)
+double position_coefficient(double dt, int i, int j) { return dt * dt * (0.5 + (i - j)); }
+
+// u_{i-1} for stage i (1-based): the previous input u0 for i = 1
+Eigen::Ref<const Eigen::VectorXd> previous_input(const OcpInput& in,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& mu,
+                                                 int i, int n) {
+  if (i == 1) return in.u0;
+  return mu.segment((i - 2) * n, n);
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+}  // namespace
+
+OcpInput::OcpInput(int dof, int horizon)
+    : q0(Eigen::VectorXd::Zero(dof)),
+      qd0(Eigen::VectorXd::Zero(dof)),
+      u0(Eigen::VectorXd::Zero(dof)),
+      k_hat(Eigen::VectorXi::Zero(horizon)) {}
+
+OcpWorkspace::OcpWorkspace(int dof, int horizon)
+    : q(dof, horizon),
+      qd(dof, horizon),
+      kin(horizon, Kinematics(dof)),
+      djp(3, dof),
+      grad_q(dof, horizon),
+      grad_qd(dof, horizon),
+      hess_stage(2 * dof, 2 * dof),
+      jac_align(3, dof),
+      row_v(2 * dof),
+      jp_e(dof),
+      jp_m(dof),
+      mu_perturbed(dof * horizon) {}
+
+Ocp::Ocp(RobotModel model, Path path, OcpConfig config)
+    : model_(std::move(model)), path_(std::move(path)), config_(config) {
+  const CostGains& g = config_.gains;
+  if (config_.horizon < 1) throw Error("ocp: horizon must be at least 1");
+  if (!(config_.dt > 0.0)) throw Error("ocp: dt must be positive");
+  const double gains[] = {g.k_u, g.k_du, g.k_qd, g.k_d, g.k_a, g.k_v};
+  const char* names[] = {"k_u", "k_du", "k_qd", "k_d", "k_a", "k_v"};
+  for (int i = 0; i < 6; ++i) {
+    if (!(gains[i] >= 0.0) || !std::isfinite(gains[i])) {
+      throw Error(std::string("ocp: gain ") + names[i] + " must be finite and >= 0, found " +
+                  std::to_string(gains[i]));
+    }
+  }
+  if (!(g.k_u > 0.0)) throw Error("ocp: k_u must be positive (it makes the QP strictly convex)");
+
+  // (14b,c): q_i and qd_i are affine in mu; A holds the linear part
+  const int n = dof(), hp = horizon();
+  constraint_matrix_.setZero(num_constraints(), num_variables());
+  for (int i = 1; i <= hp; ++i) {
+    for (int j = 1; j <= i; ++j) {
+      for (int r = 0; r < n; ++r) {
+        constraint_matrix_((i - 1) * n + r, (j - 1) * n + r) = position_coefficient(config_.dt, i, j);
+        constraint_matrix_(n * hp + (i - 1) * n + r, (j - 1) * n + r) = config_.dt;
+      }
+    }
+  }
+}
+
+// (1)-(2)
+void Ocp::predict(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                  OcpWorkspace& ws) const {
+  const int n = dof();
+  const double dt = config_.dt;
+  ws.q.col(0) = in.q0 + in.qd0 * dt + mu.head(n) * (0.5 * dt * dt);
+  ws.qd.col(0) = in.qd0 + mu.head(n) * dt;
+  for (int i = 1; i < horizon(); ++i) {
+    const auto u = mu.segment(i * n, n);
+    ws.q.col(i) = ws.q.col(i - 1) + ws.qd.col(i - 1) * dt + u * (0.5 * dt * dt);
+    ws.qd.col(i) = ws.qd.col(i - 1) + u * dt;
+  }
+}
+
+void Ocp::constraint_bounds(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> lower,
+                            Eigen::Ref<Eigen::VectorXd> upper) const {
+  const int n = dof(), hp = horizon();
+  for (int i = 1; i <= hp; ++i) {
+    // free response of q_i: q0 + i dt qd0
+    const auto rows = Eigen::seqN((i - 1) * n, n);
+    lower(rows) = model_.q_min() - in.q0 - (i * config_.dt) * in.qd0;
+    upper(rows) = model_.q_max() - in.q0 - (i * config_.dt) * in.qd0;
+    const auto vrows = Eigen::seqN(n * hp + (i - 1) * n, n);
+    lower(vrows) = -model_.qd_max() - in.qd0;
+    upper(vrows) = model_.qd_max() - in.qd0;
+  }
+}
+
+void Ocp::update_segments(OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                          OcpWorkspace& ws) const {
+  predict(in, mu, ws);
+  int k = in.k0;
+  for (int i = 0; i < horizon(); ++i) {
+    forward_kinematics(model_, ws.q.col(i), ws.kin[i]);
+    k = path_.closest_segment(ws.kin[i].p, k).k;
+    in.k_hat(i) = k;
+  }
+}
+
+// (4) at stage i (1-based) for the fixed segment k_hat_i
+double Ocp::stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gradient,
+                       bool with_hessian) const {
+  const CostGains& g = config_.gains;
+  const int n = dof();
+  const int k = in.k_hat(i - 1);
+  const Kinematics& kin = ws.kin[i - 1];
+  const auto qd = ws.qd.col(i - 1);
+  const auto Jp = kin.J.topRows<3>();
+  const auto Jr = kin.J.bottomRows<3>();
+
+  // (11)-(12): distance to the plane Pi_k and alignment with n_{d,t} (7)
+  const Eigen::Vector3d s = path_.plane_offset(k, kin.p);
+  const double lambda = path_.segment_coordinate(k, kin.p);
+  const Eigen::Vector3d n_dt = path_.interpolated_normal(k, lambda);
+  const double align = kin.n.dot(n_dt);
+  // (13): speed along e_k
+  const Eigen::Vector3d e = path_.direction(k);
+  const double speed_error = e.dot(Jp * qd) - g.pd_dot;
+
+  double cost = g.k_d * s.squaredNorm() - g.k_a * align * align +
+                g.k_v * speed_error * speed_error + g.k_qd * qd.squaredNorm();
+  if (!with_gradient && !with_hessian) return cost;
+
+  // d n_{d,t}/dq = c_k (r x n_{d,t}) e^T J_p inside the segment, 0 where lambda is clamped
+  const bool inside = lambda > 0.0 && lambda < path_.length(k);
+  const double c_k = inside ? path_.rotation_angle(k) / path_.length(k) : 0.0;
+  const Eigen::Vector3d dndt_dir = c_k * path_.rotation_axis(k).cross(n_dt);
+  const Eigen::Vector3d n_cross_ndt = kin.n.cross(n_dt);
+  position_jacobian_derivative(kin, qd, ws.djp);
+
+  if (with_gradient) {
+    // (18) with w d = (I - E E^T)(p - p_{d,k}) (errata), and (19a,b), (17)
+    auto gq = ws.grad_q.col(i - 1);
+    auto gqd = ws.grad_qd.col(i - 1);
+    gq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * s);
+    gq.noalias() -= (2.0 * g.k_a * align * kin.n.dot(dndt_dir)) * (Jp.transpose() * e);
+    gq.noalias() -= (2.0 * g.k_a * align) * (Jr.transpose() * n_cross_ndt);
+    gq.noalias() += (2.0 * g.k_v * speed_error) * (ws.djp.transpose() * e);
+    gqd.noalias() = (2.0 * g.k_v * speed_error) * (Jp.transpose() * e);
+    gqd += (2.0 * g.k_qd) * qd;
+  }
+
+  if (with_hessian) {
+    // Gauss-Newton: a term k ||r||^2 whose residual has Jacobian G adds 2 k G^T G
+    auto Hqq = ws.hess_stage.topLeftCorner(n, n);
+    // plane distance: G = (I - e e^T - m m^T) J_p, so G^T G = J_p^T J_p - J_p^T e e^T J_p - ...
+    ws.jp_e.noalias() = Jp.transpose() * e;
+    ws.jp_m.noalias() = Jp.transpose() * path_.plane_normal(k);
+    Hqq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * Jp);
+    Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_e * ws.jp_e.transpose());
+    Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_m * ws.jp_m.transpose());
+    // alignment as k_a ||n x n_dt||^2 (errata): G = [n]x dn_dt/dq + [n_dt]x [n]x J_r
+    ws.jac_align.noalias() = kin.n.cross(dndt_dir) * ws.jp_e.transpose();
+    ws.jac_align.noalias() += (skew(n_dt) * skew(kin.n)) * Jr;
+    Hqq.noalias() += (2.0 * g.k_a) * (ws.jac_align.transpose() * ws.jac_align);
+    // joint velocities: 2 k_qd I on the qd block
+    ws.hess_stage.rightCols(n).setZero();
+    ws.hess_stage.bottomLeftCorner(n, n).setZero();
+    ws.hess_stage.bottomRightCorner(n, n).diagonal().setConstant(2.0 * g.k_qd);
+    // speed: r = e^T J_p qd - pd, G = [e^T djp, e^T J_p]
+    ws.row_v.head(n).noalias() = e.transpose() * ws.djp;
+    ws.row_v.tail(n) = ws.jp_e.transpose();
+    ws.hess_stage.noalias() += (2.0 * g.k_v) * (ws.row_v.transpose() * ws.row_v);
+  }
+  return cost;
+}
+
+double Ocp::cost(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                 OcpWorkspace& ws) const {
+  const CostGains& g = config_.gains;
+  const int n = dof();
+  predict(in, mu, ws);
+  double total = 0.0;
+  for (int i = 1; i <= horizon(); ++i) {
+    forward_kinematics(model_, ws.q.col(i - 1), ws.kin[i - 1]);
+    total += stage_cost(in, i, ws, false, false);
+    const auto u = mu.segment((i - 1) * n, n);
+    const Eigen::Ref<const Eigen::VectorXd> u_prev = previous_input(in, mu, i, n);
+    total += g.k_u * u.squaredNorm() + g.k_du * (u - u_prev).squaredNorm();
+  }
+  return total;
+}
+
+double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                          OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient,
+                          Eigen::MatrixXd* hessian) const {
+  const CostGains& g = config_.gains;
+  const int n = dof(), hp = horizon();
+  const double dt = config_.dt;
+  predict(in, mu, ws);
+  gradient.setZero();
+  if (hessian) hessian->setZero();
+
+  double total = 0.0;
+  for (int i = 1; i <= hp; ++i) {
+    forward_kinematics(model_, ws.q.col(i - 1), ws.kin[i - 1]);
+    total += stage_cost(in, i, ws, true, hessian != nullptr);
+
+    // (20)-(21): v^T dq_i/dmu and v^T dqd_i/dmu
+    for (int j = 1; j <= i; ++j) {
+      gradient.segment((j - 1) * n, n) +=
+          position_coefficient(dt, i, j) * ws.grad_q.col(i - 1) + dt * ws.grad_qd.col(i - 1);
+    }
+    if (hessian) {
+      // the same chain rule on both sides: block (j, l) += M_j^T H_i M_l
+      const auto Hqq = ws.hess_stage.topLeftCorner(n, n);
+      const auto Hqv = ws.hess_stage.topRightCorner(n, n);
+      const auto Hvq = ws.hess_stage.bottomLeftCorner(n, n);
+      const auto Hvv = ws.hess_stage.bottomRightCorner(n, n);
+      for (int j = 1; j <= i; ++j) {
+        const double aj = position_coefficient(dt, i, j);
+        for (int l = j; l <= i; ++l) {
+          const double al = position_coefficient(dt, i, l);
+          hessian->block((j - 1) * n, (l - 1) * n, n, n) +=
+              (aj * al) * Hqq + (aj * dt) * Hqv + (dt * al) * Hvq + (dt * dt) * Hvv;
+        }
+      }
+    }
+
+    // l_u (errata: factor 2 on k_du, blocks at u_{i-1} and u_i only)
+    const auto u = mu.segment((i - 1) * n, n);
+    const Eigen::Ref<const Eigen::VectorXd> u_prev = previous_input(in, mu, i, n);
+    total += g.k_u * u.squaredNorm() + g.k_du * (u - u_prev).squaredNorm();
+    gradient.segment((i - 1) * n, n) += 2.0 * g.k_u * u + 2.0 * g.k_du * (u - u_prev);
+    if (i > 1) gradient.segment((i - 2) * n, n) -= 2.0 * g.k_du * (u - u_prev);
+    if (hessian) {
+      hessian->block((i - 1) * n, (i - 1) * n, n, n).diagonal().array() +=
+          2.0 * (g.k_u + g.k_du);
+      if (i > 1) {
+        hessian->block((i - 2) * n, (i - 2) * n, n, n).diagonal().array() += 2.0 * g.k_du;
+        hessian->block((i - 2) * n, (i - 1) * n, n, n).diagonal().array() -= 2.0 * g.k_du;
+      }
+    }
+  }
+
+  if (hessian) {
+    // only blocks with j <= l were accumulated: mirror the upper triangle
+    for (Eigen::Index c = 0; c < hessian->cols(); ++c) {
+      for (Eigen::Index r = c + 1; r < hessian->rows(); ++r) (*hessian)(r, c) = (*hessian)(c, r);
+    }
+  }
+  return total;
+}
+
+double Ocp::cost_gradient_fd(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                             OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient) const {
+  const double f0 = cost(in, mu, ws);
+  ws.mu_perturbed = mu;
+  for (int v = 0; v < num_variables(); ++v) {
+    const double h = 1e-8 * std::max(1.0, std::abs(mu(v)));
+    ws.mu_perturbed(v) = mu(v) + h;
+    gradient(v) = (cost(in, ws.mu_perturbed, ws) - f0) / h;
+    ws.mu_perturbed(v) = mu(v);
+  }
+  return f0;
+}
+
+}  // namespace ppfc

@@ -1,1 +1,142 @@
-// placeholder: being written
+#include "ppfc/path_following_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc {
+
+const char* to_string(StepStatus status) {
+  switch (status) {
+    case StepStatus::ok: return "ok";
+    case StepStatus::fallback: return "fallback";
+    case StepStatus::stopped: return "stopped";
+    case StepStatus::path_complete: return "path_complete";
+  }
+  return "unknown";
+}
+
+StepResult::StepResult(int dof)
+    : qd_command(Eigen::VectorXd::Zero(dof)),
+      qd_ppfc(Eigen::VectorXd::Zero(dof)),
+      qd_ec(Eigen::VectorXd::Zero(dof)),
+      u(Eigen::VectorXd::Zero(dof)) {}
+
+PathFollowingController::PathFollowingController(RobotModel model, Path path,
+                                                 ControllerConfig config,
+                                                 std::unique_ptr<ExternalController> external)
+    : config_(config),
+      ocp_(std::move(model), std::move(path), config.ocp),
+      external_(std::move(external)),
+      solver_(ocp_, config.solver),
+      input_(ocp_.dof(), ocp_.horizon()),
+      kin_(ocp_.dof()),
+      mu_(Eigen::VectorXd::Zero(ocp_.num_variables())),
+      mu_shifted_(Eigen::VectorXd::Zero(ocp_.num_variables())),
+      a_(ocp_.dof()),
+      result_(ocp_.dof()) {
+  if (!external_) throw Error("controller: an external controller is required");
+}
+
+void PathFollowingController::reset() {
+  k0_ = 0;
+  mu_.setZero();
+  result_.qd_ppfc.setZero();
+  result_.u.setZero();
+  solver_.clear_warm_start();
+  external_->reset();
+}
+
+// warm start: the previous mu* one stage later, its last stage repeated
+void PathFollowingController::shift_previous_solution() {
+  const int n = ocp_.dof(), nv = ocp_.num_variables();
+  mu_shifted_.head(nv - n) = mu_.tail(nv - n);
+  mu_shifted_.tail(n) = mu_.tail(n);
+  mu_ = mu_shifted_;
+}
+
+// safety layer: never command more than qd_max, nor a velocity that would
+// leave [q_min, q_max] within one period
+void PathFollowingController::limit_command(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const RobotModel& m = ocp_.model();
+  const double dt = ocp_.config().dt;
+  Eigen::VectorXd& cmd = result_.qd_command;
+  const double ratio = (cmd.cwiseAbs().array() / m.qd_max().array()).maxCoeff();
+  if (ratio > 1.0) {
+    cmd /= ratio;
+    result_.command_limited = true;
+  }
+  for (int j = 0; j < ocp_.dof(); ++j) {
+    const double hi = (m.q_max()(j) - q(j)) / dt, lo = (m.q_min()(j) - q(j)) / dt;
+    const double clipped = std::clamp(cmd(j), std::min(lo, 0.0), std::max(hi, 0.0));
+    if (clipped != cmd(j)) {
+      cmd(j) = clipped;
+      result_.command_limited = true;
+    }
+  }
+}
+
+const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                                const Eigen::Ref<const Eigen::VectorXd>& u_prev,
+                                                const SensorReading& reading) noexcept {
+  const Path& path = ocp_.path();
+  const double dt = ocp_.config().dt;
+  result_.command_limited = false;
+
+  // where the measured tool is: Algorithm 1 from the last k0
+  forward_kinematics(ocp_.model(), q, kin_);
+  result_.location = path.closest_segment(kin_.p, k0_);
+  k0_ = result_.location.k;
+  const bool complete =
+      k0_ == path.last_segment() && result_.location.lambda >= path.length(k0_);
+
+  if (complete) {
+    result_.status = StepStatus::path_complete;
+    result_.u.setZero();
+    result_.qd_ppfc.setZero();
+    result_.solve = SolveStats{};
+  } else {
+    // (a): the OCP (14) from the measured state, warm-started by the shifted mu*
+    input_.q0 = q;
+    input_.qd0 = qd;
+    input_.u0 = u_prev;
+    input_.k0 = k0_;
+    shift_previous_solution();
+    result_.solve = solver_.solve(input_, mu_);
+    result_.status = StepStatus::ok;
+    if (!usable(result_.solve.status)) {
+      // fallback: the shifted previous solution, projected onto the limits
+      mu_ = mu_shifted_;
+      result_.status =
+          solver_.project_feasible(input_, mu_) ? StepStatus::fallback : StepStatus::stopped;
+    }
+
+    if (result_.status == StepStatus::stopped) {
+      mu_.setZero();
+      result_.u.setZero();
+      result_.qd_ppfc.setZero();
+    } else {
+      // (b): integrate u_1 over one period
+      result_.u = mu_.head(ocp_.dof());
+      if (config_.integration == IntegrationBase::measured_velocity) {
+        result_.qd_ppfc = qd + dt * result_.u;
+      } else {
+        result_.qd_ppfc += dt * result_.u;
+      }
+      // (c): remove the motion along n, a = J_p^T n
+      a_.noalias() = kin_.J.topRows<3>().transpose() * kin_.n;
+      const double aa = a_.squaredNorm();
+      if (aa > 1e-12) result_.qd_ppfc -= a_ * (a_.dot(result_.qd_ppfc) / aa);
+    }
+  }
+
+  // (d): the external controller along n
+  result_.axial_speed = external_->joint_velocity(kin_, reading, result_.qd_ec);
+  result_.qd_command = result_.qd_ppfc + result_.qd_ec;
+  limit_command(q);
+  return result_;
+}
+
+}  // namespace ppfc

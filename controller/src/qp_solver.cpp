@@ -1,1 +1,353 @@
-// placeholder: being written
+// Dual active-set method of Goldfarb and Idnani (1983) for
+//
+//   min 0.5 x^T H x + g^T x   s.t.   lower <= A x <= upper.
+//
+// Why this method for the SQP's subproblem:
+// - the QP is small and dense (56 variables, 112 rows, 224 one-sided
+//   inequalities), so dense factorisations beat sparse or first-order solvers;
+// - an active-set method ends on a vertex of its active set: every inequality
+//   holds to rounding on exit, which the caller needs (joint limits to 1e-9),
+//   where an ADMM or interior-point iterate is only feasible to a tolerance;
+// - the dual method starts from the unconstrained minimum -H^{-1} g, so it
+//   needs no feasible starting point (no phase one) and detects infeasibility;
+// - warm start is cheap: re-adding the previous active set costs one
+//   rank-one QR update each, and no drops are needed when it is still right;
+// - each active-set change is O(n^2) (Givens rotations on J = L^{-T} Q and R),
+//   one Cholesky of H per solve is O(n^3 / 3), and all of it works in buffers
+//   sized in the constructor, so solve() never allocates.
+//
+// Conventions. Row i of A is divided by its norm (rows of the application are
+// joint predictions with coefficients from 5e-5 to 1e-2), so "most violated"
+// and the feasibility tolerance compare distances in x. Each row gives two
+// one-sided constraints side * a_i^T x >= side * bound, side = +1 for the lower
+// bound, -1 for the upper one. A row with lower == upper acts as an equality:
+// once one side is active the other one is satisfied to rounding, so at most
+// one side of a row is ever in the active set. A row of zeros is checked once
+// (lower <= 0 <= upper) and otherwise ignored; lower > upper is infeasible.
+
+#include "ppfc/qp_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ppfc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// feasibility tolerance, relative to max(1, |bound|, ||x||) in normalised rows
+constexpr double kFeasibilityTol = 1e-12;
+// a new normal is dependent on the active ones when ||d2|| <= this * ||d||
+constexpr double kDependenceTol = 1e-10;
+
+// plane rotation with [c s; -s c] [a; b] = [h; 0]; returns h
+double givens(double a, double b, double& c, double& s) {
+  if (std::abs(b) > std::abs(a)) {
+    const double t = a / b;
+    const double v = std::sqrt(1.0 + t * t);
+    s = 1.0 / v;
+    c = s * t;
+    return b * v;
+  }
+  const double t = b / a;
+  const double v = std::sqrt(1.0 + t * t);
+  c = 1.0 / v;
+  s = c * t;
+  return a * v;
+}
+
+// columns (x, y) <- (c x + s y, c y - s x)
+void rotate_columns(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y, double c,
+                    double s) {
+  double* px = x.data();
+  double* py = y.data();
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double xi = px[i];
+    const double yi = py[i];
+    px[i] = c * xi + s * yi;
+    py[i] = c * yi - s * xi;
+  }
+}
+
+}  // namespace
+
+const char* to_string(QpStatus status) {
+  switch (status) {
+    case QpStatus::optimal: return "optimal";
+    case QpStatus::infeasible: return "infeasible";
+    case QpStatus::iteration_limit: return "iteration_limit";
+    case QpStatus::not_convex: return "not_convex";
+  }
+  return "unknown";
+}
+
+QpSolver::QpSolver(int n, int m)
+    : n_(n),
+      m_(m),
+      x_(Eigen::VectorXd::Zero(n)),
+      y_(Eigen::VectorXd::Zero(m)),
+      llt_(n),
+      J_(n, n),
+      R_(n, n),
+      normals_(n, m),
+      row_norm_(m),
+      lower_s_(m),
+      upper_s_(m),
+      ax_(m),
+      np_(n),
+      d_(n),
+      z_(n),
+      r_(n),
+      u_(n),
+      grad_(n),
+      row_state_(m),
+      active_row_(n),
+      active_side_(n),
+      warm_row_(n),
+      warm_side_(n) {}
+
+void QpSolver::clear_warm_start() { warm_count_ = 0; }
+
+QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                         const Eigen::Ref<const Eigen::VectorXd>& g,
+                         const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& lower,
+                         const Eigen::Ref<const Eigen::VectorXd>& upper, int max_iterations) {
+  eigen_assert(H.rows() == n_ && H.cols() == n_ && g.size() == n_);
+  eigen_assert(A.rows() == m_ && A.cols() == n_ && lower.size() == m_ && upper.size() == m_);
+  iterations_ = 0;
+  active_count_ = 0;
+  q_ = 0;
+  y_.setZero();
+
+  // H = L L^T, J = L^{-T} (upper triangular: solve column j on its top j + 1 rows)
+  llt_.compute(H);
+  if (llt_.info() != Eigen::Success) return QpStatus::not_convex;
+  J_.setIdentity();
+  for (int j = 0; j < n_; ++j) {
+    llt_.matrixLLT()
+        .topLeftCorner(j + 1, j + 1)
+        .transpose()
+        .triangularView<Eigen::Upper>()
+        .solveInPlace(J_.col(j).head(j + 1));
+  }
+
+  // unconstrained minimum x = -H^{-1} g = -J J^T g
+  d_.noalias() = J_.transpose() * g;
+  x_.noalias() = J_ * d_;
+  x_ = -x_;
+  if (!normalise_rows(A, lower, upper)) return QpStatus::infeasible;
+
+  // previous active set first, in its order, then the most violated constraint
+  int next_warm = 0;
+  bool polished = false;
+  for (;;) {
+    int row = -1;
+    int side = 0;
+    while (next_warm < warm_count_ && row < 0) {
+      const int w = next_warm++;
+      if (row_state_[warm_row_[w]] == 0 && violated(warm_row_[w], warm_side_[w])) {
+        row = warm_row_[w];
+        side = warm_side_[w];
+      }
+    }
+    if (row < 0 && !most_violated(row, side)) {
+      if (polished) break;
+      polish(H, g);
+      polished = true;
+      continue;
+    }
+    const StepResult result = add_constraint(row, side, max_iterations);
+    if (result != StepResult::added) {
+      write_multipliers();
+      return result == StepResult::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;
+    }
+  }
+
+  write_multipliers();
+  warm_count_ = q_;
+  warm_row_.head(q_) = active_row_.head(q_);
+  warm_side_.head(q_) = active_side_.head(q_);
+  return QpStatus::optimal;
+}
+
+// unit normals and scaled bounds; false when a row can never hold
+bool QpSolver::normalise_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                              const Eigen::Ref<const Eigen::VectorXd>& lower,
+                              const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  for (int i = 0; i < m_; ++i) {
+    if (!(lower[i] <= upper[i])) return false;
+    const double norm = A.row(i).norm();
+    row_norm_[i] = norm;
+    if (norm == 0.0) {
+      if (lower[i] > 0.0 || upper[i] < 0.0) return false;
+      row_state_[i] = 2;
+      continue;
+    }
+    row_state_[i] = 0;
+    normals_.col(i) = A.row(i).transpose() / norm;
+    lower_s_[i] = lower[i] / norm;
+    upper_s_[i] = upper[i] / norm;
+  }
+  return true;
+}
+
+// side * (n_i^T x - bound_i) in units of x: negative when violated
+double QpSolver::slack(int row, int side) const {
+  const double ax = normals_.col(row).dot(x_);
+  return side > 0 ? ax - lower_s_[row] : upper_s_[row] - ax;
+}
+
+double QpSolver::tolerance(int row, int side, double x_norm) const {
+  const double bound = side > 0 ? lower_s_[row] : upper_s_[row];
+  return kFeasibilityTol * std::max({1.0, std::abs(bound), x_norm});
+}
+
+bool QpSolver::violated(int row, int side) const {
+  const double s = slack(row, side);
+  return s < 0.0 && -s > tolerance(row, side, x_.lpNorm<Eigen::Infinity>());
+}
+
+// the free row side with the largest violation beyond tolerance
+bool QpSolver::most_violated(int& row, int& side) {
+  ax_.noalias() = normals_.transpose() * x_;
+  const double x_norm = x_.lpNorm<Eigen::Infinity>();
+  double worst = 0.0;
+  row = -1;
+  for (int i = 0; i < m_; ++i) {
+    if (row_state_[i] != 0) continue;
+    const double below = lower_s_[i] - ax_[i];
+    const double above = ax_[i] - upper_s_[i];
+    const int s = below >= above ? 1 : -1;
+    const double violation = std::max(below, above);
+    if (violation > worst && violation > tolerance(i, s, x_norm)) {
+      worst = violation;
+      row = i;
+      side = s;
+    }
+  }
+  return row >= 0;
+}
+
+// one GI major iteration: partial steps (each dropping a constraint) until
+// the full step makes (row, side) active
+QpSolver::StepResult QpSolver::add_constraint(int row, int side, int max_iterations) {
+  double u_new = 0.0;
+  for (;;) {
+    if (iterations_ >= max_iterations) return StepResult::iteration_limit;
+    step_directions(row, side);
+
+    // dual step length: the first active multiplier to reach zero
+    int k = -1;
+    double t_dual = kInf;
+    for (int j = 0; j < q_; ++j) {
+      if (r_[j] > 0.0 && u_[j] / r_[j] < t_dual) {
+        t_dual = u_[j] / r_[j];
+        k = j;
+      }
+    }
+    // primal step length: the one that makes the constraint active
+    const double d2 = d_.tail(n_ - q_).squaredNorm();
+    const bool dependent = d2 <= kDependenceTol * kDependenceTol * d_.squaredNorm();
+    const double t_primal = dependent ? kInf : -slack(row, side) / d2;
+    if (k < 0 && dependent) return StepResult::infeasible;
+
+    // step in x (when z != 0) and in the multipliers (u, u_new) += t (-r, 1)
+    const double t = std::min(t_dual, t_primal);
+    if (!dependent) x_.noalias() += t * z_;
+    u_.head(q_) -= t * r_.head(q_);
+    u_new += t;
+    ++iterations_;
+    if (t_primal <= t_dual) {
+      append_active(row, side, u_new);
+      return StepResult::added;
+    }
+    u_[k] = 0.0;
+    remove_active(k);
+  }
+}
+
+// d = J^T n, primal direction z = J2 d2, dual direction r = R^{-1} d1
+void QpSolver::step_directions(int row, int side) {
+  np_ = static_cast<double>(side) * normals_.col(row);
+  d_.noalias() = J_.transpose() * np_;
+  const int free = n_ - q_;
+  if (free > 0) {
+    z_.noalias() = J_.rightCols(free) * d_.tail(free);
+  } else {
+    z_.setZero();
+  }
+  r_.head(q_) = d_.head(q_);
+  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+}
+
+// add the constraint whose d = J^T n is in d_: rotate d2 onto its first entry
+void QpSolver::append_active(int row, int side, double multiplier) {
+  for (int j = n_ - 1; j > q_; --j) {
+    if (d_[j] == 0.0) continue;
+    double c, s;
+    d_[j - 1] = givens(d_[j - 1], d_[j], c, s);
+    d_[j] = 0.0;
+    rotate_columns(J_.col(j - 1), J_.col(j), c, s);
+  }
+  R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
+  active_row_[q_] = row;
+  active_side_[q_] = side;
+  u_[q_] = multiplier;
+  row_state_[row] = side;
+  ++q_;
+}
+
+// drop active constraint k: delete R's column k, restore the triangle
+void QpSolver::remove_active(int k) {
+  row_state_[active_row_[k]] = 0;
+  for (int j = k; j < q_ - 1; ++j) {
+    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+    active_row_[j] = active_row_[j + 1];
+    active_side_[j] = active_side_[j + 1];
+    u_[j] = u_[j + 1];
+  }
+  for (int j = k; j < q_ - 1; ++j) {
+    double c, s;
+    R_(j, j) = givens(R_(j, j), R_(j + 1, j), c, s);
+    R_(j + 1, j) = 0.0;
+    for (int l = j + 1; l < q_ - 1; ++l) {
+      const double a = R_(j, l);
+      const double b = R_(j + 1, l);
+      R_(j, l) = c * a + s * b;
+      R_(j + 1, l) = c * b - s * a;
+    }
+    rotate_columns(J_.col(j), J_.col(j + 1), c, s);
+  }
+  --q_;
+}
+
+// at the final active set: one Newton step on its null space (removes the
+// drift of the steps), then the multipliers from H x + g = N u, u = R^{-1} J1^T (H x + g)
+void QpSolver::polish(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                      const Eigen::Ref<const Eigen::VectorXd>& g) {
+  const int free = n_ - q_;
+  grad_.noalias() = H * x_;
+  grad_ += g;
+  if (free > 0) {
+    r_.head(free).noalias() = J_.rightCols(free).transpose() * grad_;
+    x_.noalias() -= J_.rightCols(free) * r_.head(free);
+    grad_.noalias() = H * x_;
+    grad_ += g;
+  }
+  u_.head(q_).noalias() = J_.leftCols(q_).transpose() * grad_;
+  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u_.head(q_));
+  u_.head(q_) = u_.head(q_).cwiseMax(0.0);
+}
+
+// y_i = side u / ||a_i||, so that H x + g = A^T y
+void QpSolver::write_multipliers() {
+  y_.setZero();
+  for (int j = 0; j < q_; ++j) {
+    y_[active_row_[j]] = active_side_[j] * u_[j] / row_norm_[active_row_[j]];
+  }
+  active_count_ = q_;
+}
+
+}  // namespace ppfc

@@ -1,1 +1,188 @@
-// placeholder: being written
+#include "ppfc/sqp_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace ppfc {
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+const char* to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::converged: return "converged";
+    case SolveStatus::iteration_limit: return "iteration_limit";
+    case SolveStatus::time_limit: return "time_limit";
+    case SolveStatus::infeasible: return "infeasible";
+    case SolveStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
+    : ocp_(ocp),
+      options_(options),
+      ws_(ocp.dof(), ocp.horizon()),
+      qp_(ocp.num_variables(), ocp.num_constraints()) {
+  const int nv = ocp.num_variables(), nc = ocp.num_constraints();
+  for (Eigen::VectorXd* v : {&grad_, &step_, &trial_, &mu_prev_, &dual_residual_}) v->resize(nv);
+  for (Eigen::VectorXd* v :
+       {&lower_, &upper_, &shifted_lower_, &shifted_upper_, &constraint_values_}) {
+    v->resize(nc);
+  }
+  hessian_.resize(nv, nv);
+  k_prev_.resize(ocp.horizon());
+}
+
+bool SqpSolver::out_of_time() const { return now_s() - start_time_s_ > options_.time_limit_s; }
+
+double SqpSolver::gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                           Eigen::MatrixXd* hessian) {
+  if (options_.gradient == GradientMode::analytic) {
+    return ocp_.cost_gradient(in, mu, ws_, grad_, hessian);
+  }
+  // the Gauss-Newton model still needs the Jacobians; only the gradient is numeric
+  if (hessian) ocp_.cost_gradient(in, mu, ws_, step_, hessian);
+  return ocp_.cost_gradient_fd(in, mu, ws_, grad_);
+}
+
+double SqpSolver::constraint_violation(const OcpInput& in,
+                                       const Eigen::Ref<const Eigen::VectorXd>& mu) {
+  ocp_.constraint_bounds(in, lower_, upper_);
+  constraint_values_.noalias() = ocp_.constraint_matrix() * mu;
+  return std::max({0.0, (lower_ - constraint_values_).maxCoeff(),
+                   (constraint_values_ - upper_).maxCoeff()});
+}
+
+bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+  // min 0.5 ||d||^2 s.t. lower - A mu <= A d <= upper - A mu
+  ocp_.constraint_bounds(in, lower_, upper_);
+  constraint_values_.noalias() = ocp_.constraint_matrix() * mu;
+  shifted_lower_ = lower_ - constraint_values_;
+  shifted_upper_ = upper_ - constraint_values_;
+  hessian_.setIdentity();
+  grad_.setZero();
+  const QpStatus status = qp_.solve(hessian_, grad_, ocp_.constraint_matrix(), shifted_lower_,
+                                    shifted_upper_, options_.max_qp_iterations);
+  qp_.clear_warm_start();
+  if (status != QpStatus::optimal) return false;
+  mu += qp_.x();
+  return true;
+}
+
+double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu) {
+  // stationarity with the last QP's multipliers, primal feasibility, complementarity
+  gradient(in, mu, nullptr);
+  const Eigen::VectorXd& y = qp_.multipliers();
+  dual_residual_ = grad_;
+  dual_residual_.noalias() -= ocp_.constraint_matrix().transpose() * y;
+  const double violation = constraint_violation(in, mu);
+  double complementarity = 0.0;
+  for (Eigen::Index r = 0; r < y.size(); ++r) {
+    const double slack = y(r) > 0.0 ? constraint_values_(r) - lower_(r)
+                                    : upper_(r) - constraint_values_(r);
+    if (y(r) != 0.0) complementarity = std::max(complementarity, std::abs(y(r) * slack));
+  }
+  return std::max({dual_residual_.lpNorm<Eigen::Infinity>(), violation, complementarity});
+}
+
+SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+  const Eigen::MatrixXd& A = ocp_.constraint_matrix();
+  ocp_.constraint_bounds(in, lower_, upper_);
+  bool feasible = constraint_violation(in, mu) <= 1e-12;
+  double f = gradient(in, mu, &hessian_);
+  if (!std::isfinite(f)) return SolveStatus::failed;
+
+  for (int it = 0; it < options_.max_sqp_iterations; ++it) {
+    if (out_of_time()) return SolveStatus::time_limit;
+    ++stats_.sqp_iterations;
+
+    // QP for the step d: min 0.5 d^T H d + g^T d  s.t.  lower - A mu <= A d <= upper - A mu
+    constraint_values_.noalias() = A * mu;
+    shifted_lower_ = lower_ - constraint_values_;
+    shifted_upper_ = upper_ - constraint_values_;
+    const QpStatus qp_status = qp_.solve(hessian_, grad_, A, shifted_lower_, shifted_upper_,
+                                         options_.max_qp_iterations);
+    stats_.qp_iterations += qp_.iterations();
+    if (qp_status == QpStatus::infeasible) return SolveStatus::infeasible;
+    if (qp_status != QpStatus::optimal) return SolveStatus::failed;
+    step_ = qp_.x();
+
+    // converged when the step or the decrease the model predicts is negligible
+    trial_.noalias() = hessian_ * step_;
+    const double predicted = -(grad_.dot(step_) + 0.5 * step_.dot(trial_));
+    const bool small = step_.lpNorm<Eigen::Infinity>() < options_.step_tolerance ||
+                       predicted < options_.decrease_tolerance * (1.0 + std::abs(f));
+    if (small && feasible) return SolveStatus::converged;
+
+    // backtracking line search on J (3); an infeasible start takes the full
+    // step, which the QP made feasible
+    double alpha = 1.0, f_trial = f;
+    const double slope = grad_.dot(step_);
+    int trials = 0;
+    for (; trials < options_.max_line_search_steps; ++trials) {
+      trial_ = mu + alpha * step_;
+      f_trial = ocp_.cost(in, trial_, ws_);
+      if (!feasible || (std::isfinite(f_trial) && f_trial <= f + options_.armijo * alpha * slope)) {
+        break;
+      }
+      alpha *= 0.5;
+    }
+    if (trials == options_.max_line_search_steps) {
+      // no decrease along a descent direction: at the model's resolution
+      return SolveStatus::converged;
+    }
+    if (!std::isfinite(f_trial)) return SolveStatus::failed;
+    mu = trial_;
+    feasible = true;
+    f = gradient(in, mu, &hessian_);
+    if (small) return SolveStatus::converged;
+  }
+  return SolveStatus::iteration_limit;
+}
+
+// Algorithm 2 (with the errata: mu_p <- mu* after each inner solve, and a cap
+// on the outer iterations)
+const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+  start_time_s_ = now_s();
+  stats_ = SolveStats{};
+  SolveStatus status = SolveStatus::iteration_limit;
+  for (int outer = 0; outer < options_.max_outer_iterations; ++outer) {
+    // step 3: K_hat for the current guess; an unchanged K_hat gives the same solution
+    ocp_.update_segments(in, mu, ws_);
+    if (outer > 0 && in.k_hat == k_prev_) {
+      status = SolveStatus::converged;
+      break;
+    }
+    k_prev_ = in.k_hat;
+    ++stats_.outer_iterations;
+
+    // step 4
+    mu_prev_ = mu;
+    status = solve_fixed_segments(in, mu);
+    if (!usable(status) || status == SolveStatus::time_limit) break;
+    // step 5
+    if ((mu - mu_prev_).lpNorm<Eigen::Infinity>() < options_.outer_tolerance) {
+      status = status == SolveStatus::converged ? status : SolveStatus::iteration_limit;
+      break;
+    }
+    if (outer + 1 == options_.max_outer_iterations) status = SolveStatus::iteration_limit;
+  }
+  in.k_hat = k_prev_;
+  stats_.status = status;
+  if (usable(status)) {
+    stats_.cost = ocp_.cost(in, mu, ws_);
+    stats_.kkt_residual = kkt_residual(in, mu);
+  }
+  stats_.solve_time_s = now_s() - start_time_s_;
+  return stats_;
+}
+
+}  // namespace ppfc

@@ -45,6 +45,8 @@ struct OcpWorkspace {
   Eigen::MatrixXd hess_stage;          // 2n x 2n stage Gauss-Newton block
   Eigen::Matrix3Xd jac_align;          // 3 x n alignment residual Jacobian
   Eigen::RowVectorXd row_v;            // 1 x 2n velocity residual Jacobian
+  Eigen::VectorXd jp_e, jp_m;          // J_p^T e_k and J_p^T n_{m,k}
+  Eigen::VectorXd mu_perturbed;        // finite differences
 };
 
 // The OCP (3)-(14) for one robot and one path; built once, then const.
@@ -86,6 +88,11 @@ class Ocp {
   double cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                        OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient,
                        Eigen::MatrixXd* hessian = nullptr) const;
+
+  // forward-difference gradient of (3), n h_p + 1 cost evaluations: what the
+  // analytic gradient saves (Section V reports about 70 % of the solve time)
+  double cost_gradient_fd(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                          OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient) const;
 
  private:
   // stage cost (4) at stage i (1-based) from the predicted state in ws; fills

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace ppfc {
@@ -41,6 +42,33 @@ class QpSolver {
   int iterations_ = 0;
   int active_count_ = 0;
   // implementation workspace follows
+  enum class StepResult { added, infeasible, iteration_limit };
+
+  bool normalise_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                      const Eigen::Ref<const Eigen::VectorXd>& lower,
+                      const Eigen::Ref<const Eigen::VectorXd>& upper);
+  double slack(int row, int side) const;
+  double tolerance(int row, int side, double x_norm) const;
+  bool violated(int row, int side) const;
+  bool most_violated(int& row, int& side);
+  StepResult add_constraint(int row, int side, int max_iterations);
+  void step_directions(int row, int side);
+  void append_active(int row, int side, double multiplier);
+  void remove_active(int k);
+  void polish(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g);
+  void write_multipliers();
+
+  Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L L^T
+  Eigen::MatrixXd J_;                // L^{-T} Q, with L^{-1} N = Q [R; 0]
+  Eigen::MatrixXd R_;                // upper triangular, top-left q_ x q_ in use
+  Eigen::MatrixXd normals_;          // n x m: column i is row i of A over its norm
+  Eigen::VectorXd row_norm_, lower_s_, upper_s_, ax_;  // per row, bounds scaled
+  Eigen::VectorXd np_, d_, z_, r_, u_, grad_;          // per variable / active slot
+  Eigen::VectorXi row_state_;                          // 0 free, +-1 active side, 2 ignored
+  Eigen::VectorXi active_row_, active_side_;           // active set in order of R's columns
+  Eigen::VectorXi warm_row_, warm_side_;               // last optimal active set
+  int q_ = 0;
+  int warm_count_ = 0;
 };
 
 }  // namespace ppfc

@@ -17,6 +17,8 @@ struct LimitOverrides {
   double position_margin = 0.0;
 };
 
+struct Kinematics;
+
 // A serial chain of revolute joints between a base link and a tool frame,
 // read once from a URDF and never changed afterwards (Pinocchio's Model).
 class RobotModel {
@@ -49,6 +51,16 @@ class RobotModel {
   std::vector<Eigen::Vector3d> joint_axes_;
   Eigen::Isometry3d tool_offset_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_min_, q_max_, qd_max_;
+
+  // the same chain with every joint frame turned so that its axis is z,
+  // which is all forward_kinematics reads
+  std::vector<Eigen::Matrix3d> stage_rotations_;
+  std::vector<Eigen::Vector3d> stage_translations_;
+  Eigen::Matrix3d tool_rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d tool_translation_ = Eigen::Vector3d::Zero();
+
+  friend void forward_kinematics(const RobotModel& model,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q, Kinematics& kin);
 };
 
 // Results and scratch of one kinematics evaluation, sized once for a model
@@ -56,12 +68,12 @@ class RobotModel {
 struct Kinematics {
   explicit Kinematics(int dof);
 
-  Eigen::Vector3d p;                         // tool position, base frame
-  Eigen::Matrix3d R;                         // tool orientation, base frame
-  Eigen::Vector3d n;                         // tool axis: R's z column
+  Eigen::Vector3d p;                           // tool position, base frame
+  Eigen::Matrix3d R;                           // tool orientation, base frame
+  Eigen::Vector3d n;                           // tool axis: R's z column
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;  // geometric Jacobian [J_p; J_r]
-  Eigen::Matrix3Xd joint_axes;               // z_j in the base frame
-  Eigen::Matrix3Xd joint_origins;            // o_j in the base frame
+  Eigen::Matrix3Xd joint_axes;                 // z_j in the base frame
+  Eigen::Matrix3Xd joint_origins;              // o_j in the base frame
 };
 
 // p, R, n, J and the joint frames at q.

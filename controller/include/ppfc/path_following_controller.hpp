@@ -1,0 +1,87 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "ppfc/external_controller.hpp"
+#include "ppfc/ocp.hpp"
+#include "ppfc/sqp_solver.hpp"
+
+namespace ppfc {
+
+enum class StepStatus {
+  ok,             // mu* applied (solver converged or hit a cap with an improved, feasible mu)
+  fallback,       // solver failed: the previous solution, shifted and projected onto (14b,c)
+  stopped,        // nothing feasible: the PPFC part commands zero joint velocity
+  path_complete,  // the tool passed the end of the path: only the external controller acts
+};
+const char* to_string(StepStatus status);
+
+// where block (b) integrates u_1 from
+enum class IntegrationBase {
+  measured_velocity,  // qd'_f = qd_0 + dt u_1, the model's qd_1 (1)
+  previous_command,   // qd'_f = previous qd_f + dt u_1, a pure integrator
+};
+
+struct ControllerConfig {
+  OcpConfig ocp;
+  SolverOptions solver;
+  IntegrationBase integration = IntegrationBase::measured_velocity;
+};
+
+struct StepResult {
+  explicit StepResult(int dof);
+  Eigen::VectorXd qd_command;  // sent to the joint velocity interface: qd_f + qd_ec
+  Eigen::VectorXd qd_ppfc;     // (c): projected so that n^T J_p qd_f = 0
+  Eigen::VectorXd qd_ec;       // (d)
+  Eigen::VectorXd u;           // u_fb = u_1 of mu*: the next call's previous input
+  StepStatus status = StepStatus::ok;
+  SolveStats solve;
+  SegmentLocation location;    // Algorithm 1 for the measured tool position
+  double axial_speed = 0.0;    // m/s, from the external controller
+  bool command_limited = false;  // the safety layer scaled or clipped the command
+};
+
+// The overall control scheme of Fig. 4: (a) the PPFC, (b) integration,
+// (c) projection, (d) the external controller. Configuration is fixed at
+// construction; step() runs once per control period, never allocates and
+// never throws.
+class PathFollowingController {
+ public:
+  PathFollowingController(RobotModel model, Path path, ControllerConfig config,
+                          std::unique_ptr<ExternalController> external);
+
+  // start over at the path's first segment
+  void reset();
+
+  // measured q, qd, the previous input u0 (StepResult::u of the last call,
+  // zero on the first) and the latest sensor reading
+  const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& qd,
+                         const Eigen::Ref<const Eigen::VectorXd>& u_prev,
+                         const SensorReading& reading) noexcept;
+
+  const Ocp& ocp() const { return ocp_; }
+  const ControllerConfig& config() const { return config_; }
+  const ExternalController& external() const { return *external_; }
+  const OcpInput& last_input() const { return input_; }
+  // mu* of the last step, stage by stage
+  const Eigen::VectorXd& solution() const { return mu_; }
+  const Kinematics& kinematics() const { return kin_; }
+
+ private:
+  void shift_previous_solution();
+  void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q);
+
+  const ControllerConfig config_;
+  const Ocp ocp_;
+  std::unique_ptr<ExternalController> external_;
+  SqpSolver solver_;
+  OcpInput input_;
+  Kinematics kin_;
+  Eigen::VectorXd mu_, mu_shifted_, a_;
+  StepResult result_;
+  int k0_ = 0;
+};
+
+}  // namespace ppfc

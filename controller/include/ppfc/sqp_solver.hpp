@@ -1,0 +1,98 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ppfc/ocp.hpp"
+#include "ppfc/qp_solver.hpp"
+
+namespace ppfc {
+
+enum class SolveStatus {
+  converged,        // Algorithm 2 and the last SQP met their tolerances
+  iteration_limit,  // a cap on outer or SQP iterations hit; mu is feasible and improved
+  time_limit,       // the time cap hit; mu is feasible and improved
+  infeasible,       // the QP found (14b,c) infeasible from x0; mu is not usable
+  failed,           // numerical failure (non-finite cost, non-convex model); mu is not usable
+};
+const char* to_string(SolveStatus status);
+// true when mu may be applied: it satisfies (14b,c) and the cost went down
+inline bool usable(SolveStatus s) {
+  return s == SolveStatus::converged || s == SolveStatus::iteration_limit ||
+         s == SolveStatus::time_limit;
+}
+
+enum class GradientMode { analytic, finite_difference };
+
+struct SolverOptions {
+  // Algorithm 2
+  int max_outer_iterations = 5;
+  double outer_tolerance = 1e-6;  // ||mu* - mu_p||_inf, rad/s^2
+  // SQP for a fixed segment sequence
+  int max_sqp_iterations = 30;
+  double step_tolerance = 1e-9;      // ||d||_inf, rad/s^2
+  double decrease_tolerance = 1e-13;  // predicted decrease / (1 + |J|)
+  int max_qp_iterations = 400;
+  int max_line_search_steps = 30;
+  double armijo = 1e-4;
+  // wall-clock cap on one solve (Algorithm 2 as a whole)
+  double time_limit_s = 5e-3;
+  GradientMode gradient = GradientMode::analytic;
+};
+
+struct SolveStats {
+  SolveStatus status = SolveStatus::converged;
+  int outer_iterations = 0;
+  int sqp_iterations = 0;
+  int qp_iterations = 0;
+  double cost = 0.0;
+  // ||grad J(mu) - A^T y||_inf at the returned mu, with the last QP's
+  // multipliers y, together with the largest constraint violation and
+  // complementarity product there
+  double kkt_residual = 0.0;
+  double solve_time_s = 0.0;
+};
+
+// Algorithm 2 around an SQP whose QP subproblems (Gauss-Newton model of (3),
+// the exact linear constraints (14b,c)) are solved by QpSolver. Sized once for
+// one Ocp; solve() does not allocate.
+class SqpSolver {
+ public:
+  SqpSolver(const Ocp& ocp, SolverOptions options);
+
+  // Algorithm 2: mu holds the initial guess and receives mu*; in.k_hat
+  // receives the segment sequence of the last inner problem.
+  const SolveStats& solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+
+  // step 4 of Algorithm 2: (14) for the fixed in.k_hat, from mu
+  SolveStatus solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+
+  // the point of (14b,c) nearest to mu (least squares); false if there is none
+  bool project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+
+  // largest violation of (14b,c) by mu for x0 in in (0 when feasible)
+  double constraint_violation(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
+
+  const SolveStats& stats() const { return stats_; }
+  const SolverOptions& options() const { return options_; }
+  const Ocp& ocp() const { return ocp_; }
+  void clear_warm_start() { qp_.clear_warm_start(); }
+
+ private:
+  double gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                  Eigen::MatrixXd* hessian);
+  double kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
+  bool out_of_time() const;
+
+  const Ocp& ocp_;
+  SolverOptions options_;
+  OcpWorkspace ws_;
+  QpSolver qp_;
+  SolveStats stats_;
+  double start_time_s_ = 0.0;
+  Eigen::VectorXd grad_, step_, trial_, mu_prev_, lower_, upper_, shifted_lower_, shifted_upper_,
+      constraint_values_, dual_residual_;
+  Eigen::MatrixXd hessian_;
+  Eigen::VectorXi k_prev_;
+};
+
+}  // namespace ppfc
