@@ -1,0 +1,160 @@
+// The OCP (3)-(14): prediction, constraints, and the analytic gradient
+// (16)-(21) against central finite differences.
+
+#include "ppfc/ocp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "test_support.hpp"
+
+namespace ppfc {
+namespace {
+
+struct Instance {
+  Ocp ocp;
+  OcpInput input;
+  Eigen::VectorXd mu;
+};
+
+// random q within the limits, a curving path near the tool, a random mu
+Instance random_instance(unsigned seed, const OcpConfig& config = {}) {
+  std::mt19937 rng(seed);
+  RobotModel model = test::panda_model();
+  const Eigen::VectorXd q0 = test::random_configuration(model, rng);
+  Kinematics kin(model.dof());
+  forward_kinematics(model, q0, kin);
+  const Eigen::Vector3d start = kin.p + 3e-3 * test::random_unit(rng);
+  Path path = test::random_curved_path(rng, start, 25, 1e-3, 0.2);
+  Ocp ocp(std::move(model), std::move(path), config);
+
+  OcpInput in(ocp.dof(), ocp.horizon());
+  in.q0 = q0;
+  for (int j = 0; j < ocp.dof(); ++j) {
+    in.qd0(j) = test::uniform(rng, -0.5, 0.5);
+    in.u0(j) = test::uniform(rng, -2, 2);
+  }
+  Eigen::VectorXd mu(ocp.num_variables());
+  for (int v = 0; v < mu.size(); ++v) mu(v) = test::uniform(rng, -3, 3);
+  // half the instances take the K_hat Algorithm 1 gives, half a random one
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
+  if (seed % 2 == 0) {
+    ocp.update_segments(in, mu, ws);
+  } else {
+    int k = std::uniform_int_distribution<int>(0, 5)(rng);
+    for (int i = 0; i < ocp.horizon(); ++i) {
+      k = std::min(k + std::uniform_int_distribution<int>(0, 2)(rng), ocp.path().last_segment());
+      in.k_hat(i) = k;
+    }
+  }
+  return {std::move(ocp), std::move(in), std::move(mu)};
+}
+
+Eigen::VectorXd central_difference(const Ocp& ocp, const OcpInput& in, const Eigen::VectorXd& mu,
+                                   double step) {
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());  // the numeric side has its own workspace
+  Eigen::VectorXd g(mu.size()), x = mu;
+  for (int v = 0; v < mu.size(); ++v) {
+    const double h = step * std::max(1.0, std::abs(mu(v)));
+    x(v) = mu(v) + h;
+    const double fp = ocp.cost(in, x, ws);
+    x(v) = mu(v) - h;
+    const double fm = ocp.cost(in, x, ws);
+    x(v) = mu(v);
+    g(v) = (fp - fm) / (2 * h);
+  }
+  return g;
+}
+
+TEST(OcpPrediction, MatchesTheRecursionAndTheConstraintMatrix) {
+  Instance t = random_instance(3);
+  const Ocp& ocp = t.ocp;
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
+  ocp.predict(t.input, t.mu, ws);
+  // (1) step by step
+  Eigen::VectorXd q = t.input.q0, qd = t.input.qd0;
+  const double dt = ocp.config().dt;
+  Eigen::VectorXd lower(ocp.num_constraints()), upper(ocp.num_constraints());
+  ocp.constraint_bounds(t.input, lower, upper);
+  const Eigen::VectorXd Amu = ocp.constraint_matrix() * t.mu;
+  const int n = ocp.dof(), hp = ocp.horizon();
+  for (int i = 0; i < hp; ++i) {
+    const Eigen::VectorXd u = t.mu.segment(i * n, n);
+    q = q + qd * dt + u * dt * dt / 2;
+    qd = qd + u * dt;
+    EXPECT_TRUE(test::near_relative(ws.q.col(i), q, 0, 1e-14));
+    EXPECT_TRUE(test::near_relative(ws.qd.col(i), qd, 0, 1e-14));
+    // lower <= A mu <= upper  <=>  q_min <= q_i <= q_max: A mu - lower = q_i - q_min
+    EXPECT_TRUE(test::near_relative(Amu.segment(i * n, n) - lower.segment(i * n, n),
+                                    q - ocp.model().q_min(), 0, 1e-13));
+    EXPECT_TRUE(test::near_relative(upper.segment(n * hp + i * n, n) - Amu.segment(n * hp + i * n, n),
+                                    ocp.model().qd_max() - qd, 0, 1e-13));
+  }
+}
+
+TEST(OcpGradient, MatchesCentralDifferencesOnRandomInstances) {
+  // 120 seeded instances: random q within the limits, curving paths, random mu
+  double worst = 0.0;
+  for (unsigned seed = 1; seed <= 120; ++seed) {
+    Instance t = random_instance(seed);
+    OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+    Eigen::VectorXd g(t.mu.size());
+    const double f = t.ocp.cost_gradient(t.input, t.mu, ws, g);
+    EXPECT_NEAR(f, t.ocp.cost(t.input, t.mu, ws), 1e-9 * std::abs(f)) << "seed " << seed;
+    const Eigen::VectorXd fd = central_difference(t.ocp, t.input, t.mu, 1e-4);
+    const double scale = fd.lpNorm<Eigen::Infinity>();
+    worst = std::max(worst, (g - fd).lpNorm<Eigen::Infinity>() / scale);
+    // relative error at most 1e-6, entry-wise with a floor of 1e-6 of the largest entry
+    ASSERT_TRUE(test::near_relative(g, fd, 1e-6, 1e-6 * scale, "seed " + std::to_string(seed)));
+  }
+  std::printf("largest gradient error relative to its largest entry: %.3g\n", worst);
+}
+
+TEST(OcpGradient, FiniteDifferenceModeAgrees) {
+  Instance t = random_instance(42);
+  OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+  Eigen::VectorXd g(t.mu.size()), fd(t.mu.size());
+  t.ocp.cost_gradient(t.input, t.mu, ws, g);
+  t.ocp.cost_gradient_fd(t.input, t.mu, ws, fd);
+  EXPECT_TRUE(test::near_relative(g, fd, 1e-3, 1e-3 * g.lpNorm<Eigen::Infinity>()));
+}
+
+TEST(OcpHessian, GaussNewtonModelIsSymmetricPositiveDefinite) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    Instance t = random_instance(seed);
+    OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+    Eigen::VectorXd g(t.mu.size());
+    Eigen::MatrixXd H(t.mu.size(), t.mu.size());
+    t.ocp.cost_gradient(t.input, t.mu, ws, g, &H);
+    EXPECT_TRUE(test::near_relative(H, H.transpose(), 0, 0));
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);
+    // at least the 2 k_u I of the input term
+    EXPECT_GE(eig.eigenvalues().minCoeff(), 2 * t.ocp.config().gains.k_u * (1 - 1e-9))
+        << "seed " << seed;
+  }
+}
+
+TEST(OcpHessian, ExactWhenTheCostIsQuadratic) {
+  // with k_d = k_a = k_v = 0 only the quadratic terms remain, and the model is exact
+  OcpConfig config;
+  config.gains.k_d = config.gains.k_a = config.gains.k_v = 0.0;
+  Instance t = random_instance(9, config);
+  OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+  const int nv = t.ocp.num_variables();
+  Eigen::VectorXd g(nv), gp(nv), gm(nv), x = t.mu;
+  Eigen::MatrixXd H(nv, nv), fd(nv, nv);
+  t.ocp.cost_gradient(t.input, t.mu, ws, g, &H);
+  for (int v = 0; v < nv; ++v) {
+    x(v) += 1e-3;
+    t.ocp.cost_gradient(t.input, x, ws, gp);
+    x(v) -= 2e-3;
+    t.ocp.cost_gradient(t.input, x, ws, gm);
+    x(v) += 1e-3;
+    fd.col(v) = (gp - gm) / 2e-3;
+  }
+  EXPECT_TRUE(test::near_relative(H, fd, 1e-8, 1e-10));
+}
+
+}  // namespace
+}  // namespace ppfc
