@@ -65,8 +65,9 @@ class PathFollowingController {
   const ControllerConfig& config() const { return config_; }
   const ExternalController& external() const { return *external_; }
   const OcpInput& last_input() const { return input_; }
-  // mu* of the last step, stage by stage
+  // mu* of the last step, stage by stage, and the guess it started from
   const Eigen::VectorXd& solution() const { return mu_; }
+  const Eigen::VectorXd& warm_start() const { return mu_shifted_; }
   const Kinematics& kinematics() const { return kin_; }
 
  private:

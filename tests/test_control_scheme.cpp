@@ -1,0 +1,208 @@
+// The control scheme of Fig. 4: projection (c), external controller (d),
+// the layer-height law (22), a kinematic closed loop, and no heap allocation.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "allocation_counter.hpp"
+#include "kinematic_loop.hpp"
+#include "ppfc/external_controller.hpp"
+#include "ppfc/path_following_controller.hpp"
+#include "test_support.hpp"
+
+namespace ppfc {
+namespace {
+
+std::unique_ptr<PathFollowingController> make_controller(const test::CurvedPathCase& c,
+                                                         ControllerConfig config = {}) {
+  return std::make_unique<PathFollowingController>(c.model, c.path, config,
+                                                   std::make_unique<LayerHeightController>());
+}
+
+TEST(LayerHeight, ProportionalLawAndHoldOnInvalidReadings) {
+  LayerHeightController lh({0.8e-3, 4.0, 0.02});
+  // (22): a gap larger than h_d moves the nozzle towards the skin (+n)
+  EXPECT_DOUBLE_EQ(lh.axial_speed({1.3e-3, true}), 4.0 * 0.5e-3);
+  EXPECT_DOUBLE_EQ(lh.axial_speed({0.5e-3, true}), -4.0 * 0.3e-3);
+  EXPECT_DOUBLE_EQ(lh.axial_speed({1.0, true}), 0.02);  // capped
+  // dropouts, out-of-range and non-finite readings hold the height
+  EXPECT_EQ(lh.axial_speed({5e-3, false}), 0.0);
+  EXPECT_EQ(lh.axial_speed({std::nan(""), true}), 0.0);
+  EXPECT_EQ(lh.held_steps(), 2);
+}
+
+TEST(ExternalController, JointVelocityIsAPureTranslationAlongTheToolAxis) {
+  const RobotModel model = test::panda_model();
+  Kinematics kin(model.dof());
+  LayerHeightController lh;
+  std::mt19937 rng(17);
+  Eigen::VectorXd qd(model.dof());
+  int exact = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    forward_kinematics(model, test::random_configuration(model, rng, 0.2), kin);
+    const double gap = test::uniform(rng, 0.0, 3e-3);
+    const double v = lh.axial_speed({gap, true});
+    EXPECT_NEAR(v, 4.0 * (gap - 0.8e-3), 1e-15);
+    // away from singularities the pseudo-inverse is undamped and the properties exact
+    if (!axial_joint_velocity(kin.J, kin.n, v, qd)) continue;
+    ++exact;
+    const Eigen::Vector3d vp = kin.J.topRows<3>() * qd, w = kin.J.bottomRows<3>() * qd;
+    // J_r qd_ec = 0 and J_p qd_ec = n v
+    EXPECT_LE(w.norm(), 1e-10) << "trial " << trial;
+    EXPECT_LE((vp - kin.n * v).norm(), 1e-10) << "trial " << trial;
+  }
+  EXPECT_GE(exact, 250);
+}
+
+TEST(ExternalController, DampedAtASingularity) {
+  // a Jacobian of rank 5: the undamped pseudo-inverse does not exist
+  std::mt19937 rng(3);
+  Eigen::Matrix<double, 6, 5> left;
+  Eigen::Matrix<double, 5, 7> right;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 5; ++c) left(r, c) = test::uniform(rng, -1, 1);
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 7; ++c) right(r, c) = test::uniform(rng, -1, 1);
+  const Eigen::Matrix<double, 6, 7> J = left * right;
+  Eigen::VectorXd qd(7);
+  EXPECT_FALSE(axial_joint_velocity(J, Eigen::Vector3d::UnitZ(), 1e-3, qd));
+  EXPECT_TRUE(qd.allFinite());
+  // bounded by |v| / rho = 1e-3 / 1e-2
+  EXPECT_LE(qd.norm(), 0.1 + 1e-12);
+}
+
+TEST(ControlScheme, ProjectionRemovesMotionAlongTheToolAxis) {
+  const test::CurvedPathCase c = test::curved_path_case();
+  auto controller = make_controller(c);
+  std::mt19937 rng(23);
+  Kinematics kin(c.model.dof());
+  for (int trial = 0; trial < 50; ++trial) {
+    controller->reset();
+    // states around the start: the tool within a few mm of the path
+    Eigen::VectorXd q = c.q_start, qd(7), u(7);
+    for (int j = 0; j < 7; ++j) {
+      q(j) += test::uniform(rng, -0.02, 0.02);
+      qd(j) = test::uniform(rng, -0.1, 0.1);
+      u(j) = test::uniform(rng, -1, 1);
+    }
+    const StepResult& r = controller->step(q, qd, u, {1.5e-3, true});
+    ASSERT_EQ(r.status, StepStatus::ok) << "trial " << trial;
+    forward_kinematics(c.model, q, kin);
+    const Eigen::Vector3d along = kin.J.topRows<3>() * r.qd_ppfc;
+    // n^T J_p qd_f = 0
+    EXPECT_LE(std::abs(kin.n.dot(along)), 1e-10) << "trial " << trial;
+    // and the projection kept the rest of the motion: qd_f is not zero
+    EXPECT_GT(r.qd_ppfc.norm(), 1e-6);
+    // the command is the sum of (c) and (d)
+    if (!r.command_limited) {
+      EXPECT_TRUE(test::near_relative(r.qd_command, r.qd_ppfc + r.qd_ec, 0, 1e-15));
+    }
+  }
+}
+
+// RMS of a recorded signal
+struct Rms {
+  double sum = 0;
+  int count = 0;
+  double max = 0;
+  void add(double x) {
+    sum += x * x;
+    ++count;
+    max = std::max(max, std::abs(x));
+  }
+  double value() const { return std::sqrt(sum / std::max(count, 1)); }
+};
+
+struct LoopErrors {
+  Rms plane, angle, gap;
+  int steps = 0, solver_failures = 0;
+  double expected_duration = 0;
+};
+
+// the kinematic loop over the cylinder, through a 2 mm calibration error
+// mostly along the surface normal; errors after the first second
+LoopErrors run_curved_path(const ControllerConfig& config) {
+  const test::CurvedPathCase c =
+      test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+  auto controller = make_controller(c, config);
+  LoopErrors out;
+  const double speed = config.ocp.gains.pd_dot;
+  out.expected_duration = c.path.total_length() / speed;
+  out.steps = test::run_kinematic_loop(*controller, c, 2000, [&](const test::LoopSample& s) {
+    if (!usable(s.step.solve.status) && s.step.status != StepStatus::path_complete) {
+      ++out.solver_failures;
+    }
+    const Kinematics& kin = s.controller.kinematics();
+    const SegmentLocation& loc = s.step.location;
+    const Path& path = s.controller.ocp().path();
+    if (path.arc_length(loc.k) < 1.0 * speed) return;
+    out.plane.add(path.plane_offset(loc.k, kin.p).norm());
+    const Eigen::Vector3d nd = path.interpolated_normal(loc.k, loc.lambda);
+    out.angle.add(std::acos(std::clamp(kin.n.dot(nd), -1.0, 1.0)));
+    out.gap.add(s.gap_true - 0.8e-3);
+  });
+  std::printf("k_qd %.2f: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, "
+              "gap rms %.4f mm max %.4f mm\n",
+              config.ocp.gains.k_qd, out.steps, out.expected_duration, 1e3 * out.plane.value(),
+              out.angle.value() * 180 / M_PI, 1e3 * out.gap.value(), 1e3 * out.gap.max);
+  return out;
+}
+
+TEST(ControlScheme, KinematicLoopWithTableOneGains) {
+  // Table I's k_qd = 6 penalises the joint velocity that turning the tool over a
+  // 40 mm radius needs, so the tool lags in orientation and slows down: the
+  // errors land at the level of the paper's Table II (0.266 mm, 0.595 deg)
+  const LoopErrors e = run_curved_path({});
+  EXPECT_EQ(e.solver_failures, 0);
+  EXPECT_LT(e.steps, 2000) << "the path was not completed";
+  EXPECT_LT(e.steps * 0.01, 1.5 * e.expected_duration);
+  EXPECT_LT(e.plane.value(), 0.266e-3);
+  EXPECT_LT(e.angle.value(), 0.595 * M_PI / 180);
+  // the layer height converged from the 2 mm calibration error
+  EXPECT_LT(e.gap.value(), 0.05e-3);
+}
+
+TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
+  // with k_qd ten times smaller the same loop follows the path closely and at speed
+  ControllerConfig config;
+  config.ocp.gains.k_qd = 0.6;
+  const LoopErrors e = run_curved_path(config);
+  EXPECT_EQ(e.solver_failures, 0);
+  EXPECT_NEAR(e.steps * 0.01, e.expected_duration, 0.15 * e.expected_duration);
+  EXPECT_LT(e.plane.value(), 0.1e-3);
+  EXPECT_LT(e.angle.value(), 0.2 * M_PI / 180);
+  EXPECT_LT(e.gap.value(), 0.05e-3);
+}
+
+TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
+  const test::CurvedPathCase c = test::curved_path_case(0.04);
+  auto controller = make_controller(c);
+  const double dt = controller->ocp().config().dt;
+  Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(7), u = Eigen::VectorXd::Zero(7);
+  long allocations = 0;
+  int steps = 0;
+  for (; steps < 1000; ++steps) {
+    long during;
+    {
+      test::AllocationCounter counter;
+      const StepResult& r = controller->step(q, qd, u, {1.0e-3, steps % 7 != 0});
+      during = counter.count();
+      u = r.u;
+      qd = r.qd_command;
+    }
+    allocations += during;
+    ASSERT_EQ(during, 0) << "step " << steps << " allocated";
+    q += dt * qd;
+  }
+  EXPECT_EQ(steps, 1000);
+  EXPECT_EQ(allocations, 0);
+  // the counter itself works
+  test::AllocationCounter counter;
+  Eigen::VectorXd* v = new Eigen::VectorXd(100);
+  EXPECT_GE(counter.count(), 1);
+  delete v;
+}
+
+}  // namespace
+}  // namespace ppfc
