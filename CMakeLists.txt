@@ -20,6 +20,7 @@ add_library(ppfc_warnings INTERFACE)
 target_compile_options(ppfc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
 add_subdirectory(controller)
+add_subdirectory(app)
 
 if(PPFC_BUILD_TESTS)
   include(CTest)

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libmujoco-dev libosmesa6-dev
-  libyaml-cpp-dev libcli11-dev libnanoflann-dev
+  libyaml-cpp-dev libcli11-dev libnanoflann-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
   coinor-libipopt-dev libnlopt-cxx-dev
   python3 python3-matplotlib python3-numpy

@@ -21,5 +21,8 @@ endforeach()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED)
+add_subdirectory(reference)
+target_link_libraries(test_solver_reference PRIVATE ppfc_reference)
 
+add_subdirectory(app)
 add_subdirectory(bench)

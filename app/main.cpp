@@ -1,0 +1,2 @@
+// ppfc-sim: being written
+int main() { return 0; }

@@ -1,0 +1,117 @@
+#pragma once
+
+// A testbed scenario: everything one closed-loop run depends on, as read
+// from YAML (scenarios/*.yaml). Units are the ones in the key names (mm, deg,
+// ms, Hz); the simulation converts to SI. Defaults are the paper's set-up.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace ppfc::app {
+
+using Vec3 = std::array<double, 3>;
+
+struct RobotSection {
+  std::string urdf = "../assets/panda/panda_printhead.urdf";  // relative to the scenario file
+  std::string mjcf = "../scenes/panda_printhead.xml";
+  std::string base_link = "panda_link0";
+  std::string tool_link = "panda_tool";
+  // where the arm starts; the approach moves the tool from here to the path
+  std::array<double, 7> initial_q = {0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398};
+  double position_margin_rad = 1e-3;  // inside the joint limits (Franka keeps 1e-3)
+};
+
+enum class SkinSource { generated, mesh };
+
+struct SkinSection {
+  SkinSource source = SkinSource::generated;
+  std::string mesh;       // STL or OBJ (metres unless mesh_scale says otherwise), when source: mesh
+  double mesh_scale = 1.0;
+  // pose of the skin frame in the robot base frame: its z axis is "up", out of the skin
+  Vec3 position_mm = {450.0, 0.0, 150.0};
+  Vec3 orientation_deg = {0.0, 0.0, 0.0};  // roll pitch yaw (x, y, z), applied z y x
+  // generated forearm: an elliptic cylinder along the skin frame's x axis
+  double length_mm = 120.0;
+  double semi_axis_y_mm = 45.0;  // half width
+  double semi_axis_z_mm = 35.0;  // half height
+  int bumps = 6;                 // smooth Gaussian bumps at seeded places
+  double bump_height_mm = 1.5;
+  double bump_width_mm = 8.0;
+  double wound_depth_mm = 1.0;   // a shallow depression at the top centre
+  double wound_radius_mm = 12.0;
+  double resolution_mm = 1.0;    // mesh edge length
+};
+
+struct CalibrationSection {
+  Vec3 translation_mm = {0.3, 0.2, -1.97};  // the paper's ~2 mm, mostly along the normal
+  Vec3 rotation_deg = {0.3, -0.2, 0.1};
+};
+
+enum class Pattern { raster, spiral, figure_eight };
+
+struct PathSection {
+  Pattern pattern = Pattern::raster;
+  double area_mm2 = 800.0;        // covered area (raster: a square of this area)
+  double line_spacing_mm = 2.0;   // raster lines, spiral turns
+  double point_spacing_mm = 0.5;  // between consecutive path points
+  double speed_mm_s = 6.0;        // pdot_d
+  std::array<double, 2> centre_mm = {0.0, 0.0};  // on the skin, from the skin frame's top
+  double approach_clearance_mm = 10.0;  // the tool comes down from this far above point 0
+};
+
+struct ControllerSection {  // Table I
+  int horizon = 8;
+  double dt_ms = 10.0;
+  double k_u = 6.0e-2;
+  double k_du = 1.0;
+  double k_qd = 6.0;
+  double k_d = 8.0e4;
+  double k_a = 6.0e3;
+  double k_v = 6.0e4;
+  int max_outer_iterations = 5;
+  int max_sqp_iterations = 30;
+  double time_limit_ms = 5.0;
+  std::string integration = "measured_velocity";  // or previous_command
+};
+
+struct LayerHeightSection {
+  double target_mm = 0.8;
+  double gain = 4.0;  // k_lh, 1/s
+  double max_speed_mm_s = 20.0;
+};
+
+struct RangefinderSection {
+  Vec3 offset_mm = {0.0, 0.0, 0.0};  // sensor site from the nozzle tip, tool frame
+  double noise_std_mm = 0.005;
+  double resolution_mm = 0.001;
+  double rate_hz = 100.0;
+  double latency_ms = 0.0;
+  double min_range_mm = 0.0;
+  double max_range_mm = 50.0;
+  double dropout_prob = 0.0;
+};
+
+struct SimSection {
+  double timestep_ms = 1.0;   // physics
+  double time_limit_s = 600.0;
+  bool friction = true;       // Gaz et al.'s joint friction in the plant
+  std::array<double, 7> joint_stiffness = {600, 600, 600, 600, 250, 150, 50};  // Nm/rad
+  std::array<double, 7> joint_damping = {50, 50, 50, 50, 30, 25, 15};          // Nm s/rad
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::string source_file;  // absolute path of the YAML it came from ("" for defaults)
+  std::uint64_t seed = 1;
+  RobotSection robot;
+  SkinSection skin;
+  CalibrationSection calibration;
+  PathSection path;
+  ControllerSection controller;
+  LayerHeightSection layer_height;
+  RangefinderSection rangefinder;
+  SimSection sim;
+};
+
+}  // namespace ppfc::app

@@ -1,0 +1,10 @@
+# testbed tests: one executable per tests/app/test_*.cpp, linked to the whole testbed
+file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${app_test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  set(target app_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ppfc::testbed ppfc_test_support GTest::gtest_main
+                                          ppfc_warnings)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endforeach()
