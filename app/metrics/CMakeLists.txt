@@ -1,3 +1,12 @@
-add_library(ppfc_metrics placeholder.cpp)
+# ppfc_metrics: ICP registration against the desired polyline, the run's error
+# metrics (the paper's Table II and more), trace.csv and metrics.json
+add_library(ppfc_metrics
+  polyline_distance.cpp
+  registration.cpp
+  trace.cpp
+  metrics.cpp
+)
 target_include_directories(ppfc_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ppfc_metrics PUBLIC ppfc::controller Eigen3::Eigen PRIVATE ppfc_warnings)
+target_link_libraries(ppfc_metrics
+  PUBLIC ppfc::controller Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE nanoflann::nanoflann ppfc_warnings)

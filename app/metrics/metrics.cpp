@@ -1,0 +1,112 @@
+#include "metrics/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "metrics/registration.hpp"
+
+namespace ppfc::app {
+
+SampleStats sample_stats(std::vector<double> v) {
+  SampleStats s;
+  s.count = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  double sum = 0, sum_sq = 0;
+  for (double x : v) {
+    sum += x;
+    sum_sq += x * x;
+  }
+  s.mean = sum / v.size();
+  s.rms = std::sqrt(sum_sq / v.size());
+  double var = 0;
+  for (double x : v) var += (x - s.mean) * (x - s.mean);
+  s.std = std::sqrt(var / v.size());
+  std::sort(v.begin(), v.end());
+  s.max = v.back();
+  const double pos = 0.99 * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(pos), hi = std::min(lo + 1, v.size() - 1);
+  s.p99 = v[lo] + (pos - lo) * (v[hi] - v[lo]);
+  return s;
+}
+
+void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
+                           double target_height, RunMetrics& out) {
+  std::vector<Eigen::Vector3d> printed;
+  std::vector<double> angles, gaps, solves;
+  out.solver_failures = 0;
+  for (const TraceRow& r : trace) {
+    if (r.solve_us > 0) solves.push_back(r.solve_us * 1e-3);
+    if (r.status.rfind("fallback", 0) == 0 || r.status.rfind("stopped", 0) == 0) {
+      ++out.solver_failures;
+    }
+    if (!r.extruding) continue;
+    printed.push_back(r.p);
+    const Eigen::Vector3d nd = path.interpolated_normal(r.k_hat, r.lambda);
+    angles.push_back(std::acos(std::clamp(r.n.dot(nd), -1.0, 1.0)) * 180.0 / M_PI);
+    if (std::isfinite(r.h_true)) gaps.push_back((r.h_true - target_height) * 1e3);
+  }
+  out.printed_points = static_cast<int>(printed.size());
+
+  // positions: ICP of the printed points onto the desired polyline (Section V)
+  if (printed.size() >= 3) {
+    Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(printed.size()));
+    for (size_t i = 0; i < printed.size(); ++i) p.col(i) = printed[i];
+    const PolylineDistance desired(path.points());
+    const Registration reg = register_printed_path(p, desired);
+    std::vector<double> mm(reg.distances.size());
+    for (size_t i = 0; i < mm.size(); ++i) mm[i] = reg.distances[i] * 1e3;
+    const SampleStats s = sample_stats(mm);
+    out.position_rms_mm = s.rms;
+    out.position_std_mm = s.std;
+    out.position_max_mm = s.max;
+    out.icp_iterations = reg.iterations;
+  }
+  const SampleStats a = sample_stats(angles);
+  out.angle_rms_deg = a.rms;
+  out.angle_std_deg = a.std;
+  out.angle_max_deg = a.max;
+  const SampleStats g = sample_stats(gaps);
+  out.layer_height_rms_error_mm = g.rms;
+  double worst = 0;
+  for (double x : gaps) worst = std::max(worst, std::abs(x));
+  out.layer_height_max_error_mm = worst;
+  const SampleStats t = sample_stats(solves);
+  out.solve_time_mean_ms = t.mean;
+  out.solve_time_std_ms = t.std;
+  out.solve_time_p99_ms = t.p99;
+  out.solve_time_max_ms = t.max;
+}
+
+nlohmann::json to_json(const RunMetrics& m) {
+  return {{"position_rms_mm", m.position_rms_mm},
+          {"position_std_mm", m.position_std_mm},
+          {"position_max_mm", m.position_max_mm},
+          {"angle_rms_deg", m.angle_rms_deg},
+          {"angle_std_deg", m.angle_std_deg},
+          {"angle_max_deg", m.angle_max_deg},
+          {"layer_height_rms_error_mm", m.layer_height_rms_error_mm},
+          {"layer_height_max_error_mm", m.layer_height_max_error_mm},
+          {"solve_time_mean_ms", m.solve_time_mean_ms},
+          {"solve_time_std_ms", m.solve_time_std_ms},
+          {"solve_time_p99_ms", m.solve_time_p99_ms},
+          {"solve_time_max_ms", m.solve_time_max_ms},
+          {"solver_failures", m.solver_failures},
+          {"printed_points", m.printed_points},
+          {"icp_iterations", m.icp_iterations},
+          {"path_completion", m.path_completion},
+          {"sim_duration_s", m.sim_duration_s},
+          {"wall_time_s", m.wall_time_s},
+          {"realtime_factor", m.realtime_factor},
+          {"joint_limit_violations", m.joint_limit_violations},
+          {"velocity_limit_violations", m.velocity_limit_violations},
+          {"acceleration_limit_exceedances", m.acceleration_limit_exceedances},
+          {"nozzle_contacts", m.nozzle_contacts},
+          {"torque_clipping_steps", m.torque_clipping_steps},
+          {"sensor_invalid_readings", m.sensor_invalid_readings},
+          {"outcome", m.outcome},
+          {"seed", m.seed},
+          {"scenario", m.scenario},
+          {"scenario_hash", m.scenario_hash}};
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,95 @@
+#include "metrics/polyline_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nanoflann.hpp>
+#include <vector>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+// nanoflann's view of a 3 x N matrix of points
+struct Cloud {
+  const Eigen::Matrix3Xd* points;
+  size_t kdtree_get_point_count() const { return static_cast<size_t>(points->cols()); }
+  double kdtree_get_pt(size_t i, size_t d) const { return (*points)(d, i); }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using Tree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3>;
+
+}  // namespace
+
+struct PolylineDistance::Index {
+  Cloud cloud;
+  Tree tree;
+  explicit Index(const Eigen::Matrix3Xd* points)
+      : cloud{points}, tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+    tree.buildIndex();
+  }
+};
+
+Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                   const Eigen::Vector3d& p) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 <= 0.0) return a;
+  const double t = std::clamp(ab.dot(p - a) / len2, 0.0, 1.0);
+  return a + t * ab;
+}
+
+PolylineDistance::PolylineDistance(Eigen::Matrix3Xd vertices) : vertices_(std::move(vertices)) {
+  if (vertices_.cols() < 2) throw Error("polyline distance: needs at least 2 vertices");
+  for (Eigen::Index k = 0; k + 1 < vertices_.cols(); ++k) {
+    max_segment_ = std::max(max_segment_, (vertices_.col(k + 1) - vertices_.col(k)).norm());
+  }
+  index_ = std::make_unique<Index>(&vertices_);
+}
+
+PolylineDistance::~PolylineDistance() = default;
+PolylineDistance::PolylineDistance(PolylineDistance&& other) noexcept
+    : vertices_(std::move(other.vertices_)),
+      max_segment_(other.max_segment_),
+      index_(std::make_unique<Index>(&vertices_)) {}
+PolylineDistance& PolylineDistance::operator=(PolylineDistance&& other) noexcept {
+  vertices_ = std::move(other.vertices_);
+  max_segment_ = other.max_segment_;
+  index_ = std::make_unique<Index>(&vertices_);
+  return *this;
+}
+
+PolylinePoint PolylineDistance::closest(const Eigen::Vector3d& p) const {
+  // nearest vertex, then every vertex within r + s/2
+  unsigned nearest = 0;
+  double nearest_d2 = 0.0;
+  index_->tree.knnSearch(p.data(), 1, &nearest, &nearest_d2);
+  const double radius = std::sqrt(nearest_d2) + 0.5 * max_segment_ + 1e-12;
+  std::vector<std::pair<unsigned, double>> candidates;
+  nanoflann::SearchParams params;
+  params.sorted = false;
+  index_->tree.radiusSearch(p.data(), radius * radius, candidates, params);
+
+  PolylinePoint best;
+  best.distance = INFINITY;
+  const Eigen::Index last = vertices_.cols() - 1;
+  auto try_segment = [&](Eigen::Index k) {
+    if (k < 0 || k >= last) return;
+    const Eigen::Vector3d c = closest_on_segment(vertices_.col(k), vertices_.col(k + 1), p);
+    const double d = (c - p).norm();
+    if (d < best.distance) best = {c, static_cast<int>(k), d};
+  };
+  for (const auto& [v, d2] : candidates) {
+    try_segment(static_cast<Eigen::Index>(v) - 1);
+    try_segment(static_cast<Eigen::Index>(v));
+  }
+  return best;
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,47 @@
+#include "metrics/registration.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+
+Registration register_printed_path(const Eigen::Matrix3Xd& printed,
+                                   const PolylineDistance& desired, const IcpOptions& options) {
+  if (printed.cols() < 3) throw Error("registration: needs at least 3 printed points");
+  Registration out;
+  const Eigen::Index n = printed.cols();
+  // x maps printed points into the desired path's frame; dT_r is its inverse
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3Xd moved(3, n), targets(3, n);
+  double previous = INFINITY;
+  for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
+    // correspondences: closest points on the segments
+    double mean_sq = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      moved.col(i) = x * printed.col(i);
+      const PolylinePoint c = desired.closest(moved.col(i));
+      targets.col(i) = c.point;
+      mean_sq += c.distance * c.distance;
+    }
+    mean_sq /= n;
+    if (std::abs(previous - mean_sq) <= options.relative_tolerance * mean_sq || mean_sq < 1e-24) {
+      out.converged = true;
+      break;
+    }
+    previous = mean_sq;
+    // the rigid motion that best takes them onto their correspondences
+    const Eigen::Matrix4d step = Eigen::umeyama(moved, targets, false);
+    x = Eigen::Isometry3d(step) * x;
+  }
+
+  out.desired_to_printed = x.inverse();
+  out.distances.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.distances[i] = desired.closest(x * printed.col(i)).distance;
+  }
+  return out;
+}
+
+}  // namespace ppfc::app

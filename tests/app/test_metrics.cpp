@@ -1,0 +1,144 @@
+// Metrics: exact point-to-polyline distances, ICP registration, and the
+// error metrics of a run against an independent brute-force computation.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <fstream>
+#include <random>
+
+#include "metrics/metrics.hpp"
+#include "metrics/polyline_distance.hpp"
+#include "metrics/registration.hpp"
+#include "metrics/trace.hpp"
+#include "test_support.hpp"
+
+namespace ppfc::app {
+namespace {
+
+Eigen::Matrix3Xd wavy_polyline(int n, double spacing) {
+  Eigen::Matrix3Xd v(3, n);
+  for (int k = 0; k < n; ++k) {
+    const double s = k * spacing;
+    v.col(k) = Eigen::Vector3d(s, 0.004 * std::sin(200 * s), 0.002 * std::cos(150 * s));
+  }
+  return v;
+}
+
+double brute_force_distance(const Eigen::Matrix3Xd& v, const Eigen::Vector3d& p) {
+  double best = INFINITY;
+  for (Eigen::Index k = 0; k + 1 < v.cols(); ++k) {
+    best = std::min(best, (closest_on_segment(v.col(k), v.col(k + 1), p) - p).norm());
+  }
+  return best;
+}
+
+TEST(PolylineDistance, MatchesBruteForceOverAllSegments) {
+  const Eigen::Matrix3Xd v = wavy_polyline(300, 5e-4);
+  const PolylineDistance d(v);
+  std::mt19937 rng(4);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector3d p =
+        v.col(std::uniform_int_distribution<int>(0, 299)(rng)) + 2e-3 * test::random_unit(rng);
+    const PolylinePoint c = d.closest(p);
+    ASSERT_NEAR(c.distance, brute_force_distance(v, p), 1e-15) << "query " << i;
+    ASSERT_NEAR((c.point - p).norm(), c.distance, 1e-15);
+  }
+}
+
+TEST(PolylineDistance, SegmentsNotVertices) {
+  // halfway between two vertices on the line the distance is 0, not half the spacing
+  Eigen::Matrix3Xd v(3, 3);
+  v << 0, 1e-3, 2e-3, 0, 0, 0, 0, 0, 0;
+  const PolylineDistance d(v);
+  EXPECT_NEAR(d.closest(Eigen::Vector3d(0.5e-3, 0, 0)).distance, 0.0, 1e-18);
+  EXPECT_NEAR(d.closest(Eigen::Vector3d(1.5e-3, 1e-4, 0)).distance, 1e-4, 1e-18);
+}
+
+TEST(Registration, RecoversARigidTransform) {
+  const Eigen::Matrix3Xd desired = wavy_polyline(400, 5e-4);
+  const PolylineDistance d(desired);
+  // the printed path: the desired one, moved by 2 mm and 1 deg, sampled between vertices
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d(0.3, 0.5, 0.8).normalized()));
+  T.translation() << 1e-3, -0.5e-3, 1.7e-3;
+  Eigen::Matrix3Xd printed(3, 399);
+  for (int k = 0; k < 399; ++k) printed.col(k) = T * (0.5 * (desired.col(k) + desired.col(k + 1)));
+  const Registration r = register_printed_path(printed, d);
+  EXPECT_TRUE(r.converged);
+  double worst = 0;
+  for (double x : r.distances) worst = std::max(worst, x);
+  EXPECT_LT(worst, 1e-7) << "after " << r.iterations << " iterations";
+  EXPECT_LT((r.desired_to_printed.matrix() - T.matrix()).norm(), 1e-4);
+}
+
+TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
+  // a synthetic trace over a curved path: noisy positions and axes
+  std::mt19937 rng(8);
+  const Path path = test::random_curved_path(rng, Eigen::Vector3d(0.4, 0, 0.2), 120, 5e-4, 0.05);
+  std::vector<TraceRow> trace;
+  for (int k = 0; k < path.segment_count(); ++k) {
+    for (int s = 0; s < 3; ++s) {
+      TraceRow r;
+      r.t = 0.01 * trace.size();
+      r.k_hat = k;
+      r.lambda = path.length(k) * s / 3.0;
+      r.p = path.point(k) + r.lambda * path.direction(k) + 5e-5 * test::random_unit(rng) +
+            Eigen::Vector3d(1e-3, 0, 0);
+      r.n = (path.interpolated_normal(k, r.lambda) + 5e-3 * test::random_unit(rng)).normalized();
+      r.h_true = 0.8e-3 + 2e-5 * test::uniform(rng, -1, 1);
+      r.h_measured = r.h_true;
+      r.extruding = k > 2;
+      r.solve_us = 100 + 50 * test::uniform(rng, 0, 1);
+      r.status = "ok";
+      trace.push_back(r);
+    }
+  }
+  RunMetrics m;
+  compute_error_metrics(trace, path, 0.8e-3, m);
+
+  // write and read back the CSV files, then recompute without the library's helpers
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream t(dir + "/trace.csv");
+    t << trace_header() << "\n";
+    for (const TraceRow& r : trace) write_trace_row(t, r);
+    std::ofstream p(dir + "/path.csv");
+    write_path_csv(p, path.points(), path.normals());
+  }
+  const std::vector<TraceRow> rows = read_trace(dir + "/trace.csv");
+  Eigen::Matrix3Xd points, normals;
+  read_path_csv(dir + "/path.csv", points, normals);
+  ASSERT_EQ(rows.size(), trace.size());
+  const Path reread(points, normals);
+
+  // positions: apply the registration found above, then brute-force segment distances
+  Eigen::Matrix3Xd printed(3, m.printed_points);
+  int i = 0;
+  for (const TraceRow& r : rows)
+    if (r.extruding) printed.col(i++) = r.p;
+  const Registration reg = register_printed_path(printed, PolylineDistance(points));
+  const Eigen::Isometry3d to_desired = reg.desired_to_printed.inverse();
+  double sum_sq = 0, sum_angle_sq = 0, sum_gap_sq = 0;
+  int count = 0;
+  for (const TraceRow& r : rows) {
+    if (!r.extruding) continue;
+    const double d = brute_force_distance(points, to_desired * r.p);
+    sum_sq += d * d;
+    const Eigen::Vector3d nd = reread.interpolated_normal(r.k_hat, r.lambda);
+    const double a = std::atan2(r.n.cross(nd).norm(), r.n.dot(nd)) * 180 / M_PI;
+    sum_angle_sq += a * a;
+    sum_gap_sq += std::pow((r.h_true - 0.8e-3) * 1e3, 2);
+    ++count;
+  }
+  EXPECT_EQ(count, m.printed_points);
+  EXPECT_NEAR(m.position_rms_mm, 1e3 * std::sqrt(sum_sq / count), 1e-9);
+  EXPECT_NEAR(m.angle_rms_deg, std::sqrt(sum_angle_sq / count), 1e-6);
+  EXPECT_NEAR(m.layer_height_rms_error_mm, std::sqrt(sum_gap_sq / count), 1e-12);
+  // the noise put in: about 0.05 mm lateral scatter
+  EXPECT_GT(m.position_rms_mm, 0.01);
+  EXPECT_LT(m.position_rms_mm, 0.06);
+}
+
+}  // namespace
+}  // namespace ppfc::app
