@@ -7,49 +7,15 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "random_instances.hpp"
 #include "test_support.hpp"
 
 namespace ppfc {
 namespace {
 
-struct Instance {
-  Ocp ocp;
-  OcpInput input;
-  Eigen::VectorXd mu;
-};
-
 // random q within the limits, a curving path near the tool, a random mu
-Instance random_instance(unsigned seed, const OcpConfig& config = {}) {
-  std::mt19937 rng(seed);
-  RobotModel model = test::panda_model();
-  const Eigen::VectorXd q0 = test::random_configuration(model, rng);
-  Kinematics kin(model.dof());
-  forward_kinematics(model, q0, kin);
-  const Eigen::Vector3d start = kin.p + 3e-3 * test::random_unit(rng);
-  Path path = test::random_curved_path(rng, start, 25, 1e-3, 0.2);
-  Ocp ocp(std::move(model), std::move(path), config);
-
-  OcpInput in(ocp.dof(), ocp.horizon());
-  in.q0 = q0;
-  for (int j = 0; j < ocp.dof(); ++j) {
-    in.qd0(j) = test::uniform(rng, -0.5, 0.5);
-    in.u0(j) = test::uniform(rng, -2, 2);
-  }
-  Eigen::VectorXd mu(ocp.num_variables());
-  for (int v = 0; v < mu.size(); ++v) mu(v) = test::uniform(rng, -3, 3);
-  // half the instances take the K_hat Algorithm 1 gives, half a random one
-  OcpWorkspace ws(ocp.dof(), ocp.horizon());
-  if (seed % 2 == 0) {
-    ocp.update_segments(in, mu, ws);
-  } else {
-    int k = std::uniform_int_distribution<int>(0, 5)(rng);
-    for (int i = 0; i < ocp.horizon(); ++i) {
-      k = std::min(k + std::uniform_int_distribution<int>(0, 2)(rng), ocp.path().last_segment());
-      in.k_hat(i) = k;
-    }
-  }
-  return {std::move(ocp), std::move(in), std::move(mu)};
-}
+using Instance = test::RandomInstance;
+using test::random_instance;
 
 Eigen::VectorXd central_difference(const Ocp& ocp, const OcpInput& in, const Eigen::VectorXd& mu,
                                    double step) {
