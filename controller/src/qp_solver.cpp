@@ -23,7 +23,14 @@
 // bound, -1 for the upper one. A row with lower == upper acts as an equality:
 // once one side is active the other one is satisfied to rounding, so at most
 // one side of a row is ever in the active set. A row of zeros is checked once
-// (lower <= 0 <= upper) and otherwise ignored; lower > upper is infeasible.
+// (lower <= 0 <= upper) and otherwise ignored; lower > upper, lower = +inf and
+// upper = -inf are infeasible.
+//
+// Warm start: an optimal solve keeps its active set (row, side, in the order
+// of R's columns); the next solve adds those first, each only if it is
+// violated at the current iterate (so each is a plain GI step), then goes on
+// with the most violated constraint. A solve that is not optimal keeps the
+// warm start it had.
 
 #include "ppfc/qp_solver.hpp"
 
@@ -39,10 +46,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // feasibility tolerance, relative to max(1, |bound|, ||x||) in normalised rows
 constexpr double kFeasibilityTol = 1e-12;
 // a new normal is dependent on the active ones when ||d2|| <= this * ||d||
-constexpr double kDependenceTol = 1e-10;
+// (rounding in d grows like sqrt(cond(H)); 1e-10 was seen to be too tight)
+constexpr double kDependenceTol = 1e-8;
+// an entry of the dual direction r below this * max |r| counts as zero
+constexpr double kDualZeroTol = 1e-10;
 
 // plane rotation with [c s; -s c] [a; b] = [h; 0]; returns h
 double givens(double a, double b, double& c, double& s) {
+  if (b == 0.0) {
+    c = 1.0;
+    s = 0.0;
+    return a;
+  }
   if (std::abs(b) > std::abs(a)) {
     const double t = a / b;
     const double v = std::sqrt(1.0 + t * t);
@@ -74,10 +89,14 @@ void rotate_columns(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y
 
 const char* to_string(QpStatus status) {
   switch (status) {
-    case QpStatus::optimal: return "optimal";
-    case QpStatus::infeasible: return "infeasible";
-    case QpStatus::iteration_limit: return "iteration_limit";
-    case QpStatus::not_convex: return "not_convex";
+    case QpStatus::optimal:
+      return "optimal";
+    case QpStatus::infeasible:
+      return "infeasible";
+    case QpStatus::iteration_limit:
+      return "iteration_limit";
+    case QpStatus::not_convex:
+      return "not_convex";
   }
   return "unknown";
 }
@@ -90,8 +109,7 @@ QpSolver::QpSolver(int n, int m)
       llt_(n),
       J_(n, n),
       R_(n, n),
-      normals_(n, m),
-      row_norm_(m),
+      inv_norm_(m),
       lower_s_(m),
       upper_s_(m),
       ax_(m),
@@ -121,44 +139,42 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   q_ = 0;
   y_.setZero();
 
-  // H = L L^T, J = L^{-T} (upper triangular: solve column j on its top j + 1 rows)
+  // H = L L^T, J = L^{-T}
   llt_.compute(H);
   if (llt_.info() != Eigen::Success) return QpStatus::not_convex;
-  J_.setIdentity();
-  for (int j = 0; j < n_; ++j) {
-    llt_.matrixLLT()
-        .topLeftCorner(j + 1, j + 1)
-        .transpose()
-        .triangularView<Eigen::Upper>()
-        .solveInPlace(J_.col(j).head(j + 1));
-  }
+  inverse_transposed_factor();
 
   // unconstrained minimum x = -H^{-1} g = -J J^T g
   d_.noalias() = J_.transpose() * g;
   x_.noalias() = J_ * d_;
   x_ = -x_;
+  // H positive definite to rounding only (x overflows): treat as not convex
+  if (!x_.allFinite()) return QpStatus::not_convex;
   if (!normalise_rows(A, lower, upper)) return QpStatus::infeasible;
 
   // previous active set first, in its order, then the most violated constraint
   int next_warm = 0;
+  int skipped = 0;
   bool polished = false;
   for (;;) {
     int row = -1;
     int side = 0;
     while (next_warm < warm_count_ && row < 0) {
       const int w = next_warm++;
-      if (row_state_[warm_row_[w]] == 0 && violated(warm_row_[w], warm_side_[w])) {
+      if (row_state_[warm_row_[w]] == 0 && violated(A, warm_row_[w], warm_side_[w])) {
         row = warm_row_[w];
         side = warm_side_[w];
       }
     }
-    if (row < 0 && !most_violated(row, side)) {
+    if (row < 0 && !most_violated(A, row, side)) {
       if (polished) break;
-      polish(H, g);
+      polish(H, g, A);
       polished = true;
       continue;
     }
-    const StepResult result = add_constraint(row, side, max_iterations);
+    const StepResult result = add_constraint(A, row, side, max_iterations);
+    // a skip leaves the active constraints exact, so it cannot repeat for long
+    if (result == StepResult::skipped && ++skipped <= m_) continue;
     if (result != StepResult::added) {
       write_multipliers();
       return result == StepResult::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;
@@ -172,30 +188,45 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   return QpStatus::optimal;
 }
 
-// unit normals and scaled bounds; false when a row can never hold
-bool QpSolver::normalise_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                              const Eigen::Ref<const Eigen::VectorXd>& lower,
-                              const Eigen::Ref<const Eigen::VectorXd>& upper) {
+// J = L^{-T}: solve L X = I by blocks of columns, block j0 only on rows
+// j0.. (X is lower triangular), then transpose
+void QpSolver::inverse_transposed_factor() {
+  constexpr int kBlock = 16;
+  J_.setIdentity();
+  for (int j0 = 0; j0 < n_; j0 += kBlock) {
+    const int rows = n_ - j0;
+    llt_.matrixLLT()
+        .bottomRightCorner(rows, rows)
+        .triangularView<Eigen::Lower>()
+        .solveInPlace(J_.block(j0, j0, rows, std::min(kBlock, rows)));
+  }
+  J_.transposeInPlace();
+}
+
+// row norms and scaled bounds; false when a row can never hold
+bool QpSolver::normalise_rows(const MatrixRef& A, const VectorRef& lower, const VectorRef& upper) {
+  ax_.setZero();
+  for (int j = 0; j < n_; ++j) ax_ += A.col(j).cwiseAbs2();
   for (int i = 0; i < m_; ++i) {
-    if (!(lower[i] <= upper[i])) return false;
-    const double norm = A.row(i).norm();
-    row_norm_[i] = norm;
+    if (!(lower[i] <= upper[i]) || lower[i] == kInf || upper[i] == -kInf) return false;
+    const double norm = std::sqrt(ax_[i]);
     if (norm == 0.0) {
       if (lower[i] > 0.0 || upper[i] < 0.0) return false;
       row_state_[i] = 2;
+      inv_norm_[i] = 0.0;
       continue;
     }
     row_state_[i] = 0;
-    normals_.col(i) = A.row(i).transpose() / norm;
+    inv_norm_[i] = 1.0 / norm;
     lower_s_[i] = lower[i] / norm;
     upper_s_[i] = upper[i] / norm;
   }
   return true;
 }
 
-// side * (n_i^T x - bound_i) in units of x: negative when violated
-double QpSolver::slack(int row, int side) const {
-  const double ax = normals_.col(row).dot(x_);
+// side * (a_i^T x - bound_i) / |a_i|, in units of x: negative when violated
+double QpSolver::slack(const MatrixRef& A, int row, int side) const {
+  const double ax = A.row(row).dot(x_) * inv_norm_[row];
   return side > 0 ? ax - lower_s_[row] : upper_s_[row] - ax;
 }
 
@@ -204,21 +235,22 @@ double QpSolver::tolerance(int row, int side, double x_norm) const {
   return kFeasibilityTol * std::max({1.0, std::abs(bound), x_norm});
 }
 
-bool QpSolver::violated(int row, int side) const {
-  const double s = slack(row, side);
+bool QpSolver::violated(const MatrixRef& A, int row, int side) const {
+  const double s = slack(A, row, side);
   return s < 0.0 && -s > tolerance(row, side, x_.lpNorm<Eigen::Infinity>());
 }
 
 // the free row side with the largest violation beyond tolerance
-bool QpSolver::most_violated(int& row, int& side) {
-  ax_.noalias() = normals_.transpose() * x_;
+bool QpSolver::most_violated(const MatrixRef& A, int& row, int& side) {
+  ax_.noalias() = A * x_;
   const double x_norm = x_.lpNorm<Eigen::Infinity>();
   double worst = 0.0;
   row = -1;
   for (int i = 0; i < m_; ++i) {
     if (row_state_[i] != 0) continue;
-    const double below = lower_s_[i] - ax_[i];
-    const double above = ax_[i] - upper_s_[i];
+    const double ax = ax_[i] * inv_norm_[i];
+    const double below = lower_s_[i] - ax;
+    const double above = ax - upper_s_[i];
     const int s = below >= above ? 1 : -1;
     const double violation = std::max(below, above);
     if (violation > worst && violation > tolerance(i, s, x_norm)) {
@@ -232,31 +264,42 @@ bool QpSolver::most_violated(int& row, int& side) {
 
 // one GI major iteration: partial steps (each dropping a constraint) until
 // the full step makes (row, side) active
-QpSolver::StepResult QpSolver::add_constraint(int row, int side, int max_iterations) {
+QpSolver::StepResult QpSolver::add_constraint(const MatrixRef& A, int row, int side,
+                                              int max_iterations) {
   double u_new = 0.0;
-  for (;;) {
+  for (bool first = true;; first = false) {
     if (iterations_ >= max_iterations) return StepResult::iteration_limit;
-    step_directions(row, side);
+    step_directions(A, row, side);
 
-    // dual step length: the first active multiplier to reach zero
+    // dual step length: the first active multiplier to reach zero (entries of
+    // r at rounding level, which a dependent n gives, are taken as zero)
     int k = -1;
     double t_dual = kInf;
+    const double r_min = q_ > 0 ? kDualZeroTol * r_.head(q_).cwiseAbs().maxCoeff() : 0.0;
     for (int j = 0; j < q_; ++j) {
-      if (r_[j] > 0.0 && u_[j] / r_[j] < t_dual) {
+      if (r_[j] > r_min && u_[j] / r_[j] < t_dual) {
         t_dual = u_[j] / r_[j];
         k = j;
       }
     }
-    // primal step length: the one that makes the constraint active
+    // primal step length: the one that makes the constraint active; n^T z
+    // equals |d2|^2 in exact arithmetic, n^T z lands on the constraint in floating point
     const double d2 = d_.tail(n_ - q_).squaredNorm();
-    const bool dependent = d2 <= kDependenceTol * kDependenceTol * d_.squaredNorm();
-    const double t_primal = dependent ? kInf : -slack(row, side) / d2;
-    if (k < 0 && dependent) return StepResult::infeasible;
+    const double nz = np_.dot(z_);
+    const bool dependent = d2 <= kDependenceTol * kDependenceTol * d_.squaredNorm() || nz <= 0.0;
+    const double t_primal = dependent ? kInf : -slack(A, row, side) / nz;
+    if (k < 0 && dependent) {
+      // no step is possible: infeasible, unless the violation was rounding
+      // drift of the active constraints (a parallel row of an equality)
+      if (!first) return StepResult::infeasible;
+      restore_active(A);
+      return violated(A, row, side) ? StepResult::infeasible : StepResult::skipped;
+    }
 
     // step in x (when z != 0) and in the multipliers (u, u_new) += t (-r, 1)
     const double t = std::min(t_dual, t_primal);
     if (!dependent) x_.noalias() += t * z_;
-    u_.head(q_) -= t * r_.head(q_);
+    u_.head(q_) = (u_.head(q_) - t * r_.head(q_)).cwiseMax(0.0);
     u_new += t;
     ++iterations_;
     if (t_primal <= t_dual) {
@@ -269,8 +312,8 @@ QpSolver::StepResult QpSolver::add_constraint(int row, int side, int max_iterati
 }
 
 // d = J^T n, primal direction z = J2 d2, dual direction r = R^{-1} d1
-void QpSolver::step_directions(int row, int side) {
-  np_ = static_cast<double>(side) * normals_.col(row);
+void QpSolver::step_directions(const MatrixRef& A, int row, int side) {
+  np_ = (side * inv_norm_[row]) * A.row(row).transpose();
   d_.noalias() = J_.transpose() * np_;
   const int free = n_ - q_;
   if (free > 0) {
@@ -323,11 +366,20 @@ void QpSolver::remove_active(int k) {
   --q_;
 }
 
-// at the final active set: one Newton step on its null space (removes the
-// drift of the steps), then the multipliers from H x + g = N u, u = R^{-1} J1^T (H x + g)
-void QpSolver::polish(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                      const Eigen::Ref<const Eigen::VectorXd>& g) {
+// put x back on the active constraints (the steps leave rounding drift of the
+// size of the largest iterate): N^T dx = -s, H-smallest dx = J1 R^{-T} (-s)
+void QpSolver::restore_active(const MatrixRef& A) {
+  for (int j = 0; j < q_; ++j) r_[j] = -slack(A, active_row_[j], active_side_[j]);
+  R_.topLeftCorner(q_, q_).transpose().triangularView<Eigen::Lower>().solveInPlace(r_.head(q_));
+  x_.noalias() += J_.leftCols(q_) * r_.head(q_);
+}
+
+// at the final active set: restore it, take one Newton step on its null
+// space, dx = -J2 J2^T (H x + g), and solve H x + g = N u for the
+// multipliers, u = R^{-1} J1^T (H x + g)
+void QpSolver::polish(const MatrixRef& H, const VectorRef& g, const MatrixRef& A) {
   const int free = n_ - q_;
+  restore_active(A);
   grad_.noalias() = H * x_;
   grad_ += g;
   if (free > 0) {
@@ -345,7 +397,7 @@ void QpSolver::polish(const Eigen::Ref<const Eigen::MatrixXd>& H,
 void QpSolver::write_multipliers() {
   y_.setZero();
   for (int j = 0; j < q_; ++j) {
-    y_[active_row_[j]] = active_side_[j] * u_[j] / row_norm_[active_row_[j]];
+    y_[active_row_[j]] = active_side_[j] * u_[j] * inv_norm_[active_row_[j]];
   }
   active_count_ = q_;
 }

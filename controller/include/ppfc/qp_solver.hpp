@@ -42,30 +42,31 @@ class QpSolver {
   int iterations_ = 0;
   int active_count_ = 0;
   // implementation workspace follows
-  enum class StepResult { added, infeasible, iteration_limit };
+  enum class StepResult { added, skipped, infeasible, iteration_limit };
+  using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
+  using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
-  bool normalise_rows(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                      const Eigen::Ref<const Eigen::VectorXd>& lower,
-                      const Eigen::Ref<const Eigen::VectorXd>& upper);
-  double slack(int row, int side) const;
+  void inverse_transposed_factor();
+  bool normalise_rows(const MatrixRef& A, const VectorRef& lower, const VectorRef& upper);
+  double slack(const MatrixRef& A, int row, int side) const;
   double tolerance(int row, int side, double x_norm) const;
-  bool violated(int row, int side) const;
-  bool most_violated(int& row, int& side);
-  StepResult add_constraint(int row, int side, int max_iterations);
-  void step_directions(int row, int side);
+  bool violated(const MatrixRef& A, int row, int side) const;
+  bool most_violated(const MatrixRef& A, int& row, int& side);
+  StepResult add_constraint(const MatrixRef& A, int row, int side, int max_iterations);
+  void step_directions(const MatrixRef& A, int row, int side);
   void append_active(int row, int side, double multiplier);
   void remove_active(int k);
-  void polish(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g);
+  void restore_active(const MatrixRef& A);
+  void polish(const MatrixRef& H, const VectorRef& g, const MatrixRef& A);
   void write_multipliers();
 
-  Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L L^T
-  Eigen::MatrixXd J_;                // L^{-T} Q, with L^{-1} N = Q [R; 0]
-  Eigen::MatrixXd R_;                // upper triangular, top-left q_ x q_ in use
-  Eigen::MatrixXd normals_;          // n x m: column i is row i of A over its norm
-  Eigen::VectorXd row_norm_, lower_s_, upper_s_, ax_;  // per row, bounds scaled
-  Eigen::VectorXd np_, d_, z_, r_, u_, grad_;          // per variable / active slot
-  Eigen::VectorXi row_state_;                          // 0 free, +-1 active side, 2 ignored
-  Eigen::VectorXi active_row_, active_side_;           // active set in order of R's columns
+  Eigen::LLT<Eigen::MatrixXd> llt_;                    // H = L L^T
+  Eigen::MatrixXd J_;                                  // L^{-T} Q, with L^{-1} N = Q [R; 0]
+  Eigen::MatrixXd R_;                                  // upper triangular, top-left q_ x q_ in use
+  Eigen::VectorXd inv_norm_, lower_s_, upper_s_, ax_;  // per row: 1 / |a_i|, bounds / |a_i|
+  Eigen::VectorXd np_, d_, z_, r_, u_, grad_;          // per variable or active slot
+  Eigen::VectorXi row_state_;                          // 0 free, +-1 side active, 2 zero row
+  Eigen::VectorXi active_row_, active_side_;           // active set, in R's column order
   Eigen::VectorXi warm_row_, warm_side_;               // last optimal active set
   int q_ = 0;
   int warm_count_ = 0;
