@@ -20,6 +20,7 @@ const char* to_string(SolveStatus status) {
     case SolveStatus::converged: return "converged";
     case SolveStatus::iteration_limit: return "iteration_limit";
     case SolveStatus::time_limit: return "time_limit";
+    case SolveStatus::stalled: return "stalled";
     case SolveStatus::infeasible: return "infeasible";
     case SolveStatus::failed: return "failed";
   }
@@ -94,6 +95,16 @@ double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen:
 }
 
 SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+  start_time_s_ = now_s();
+  stats_ = SolveStats{};
+  const SolveStatus status = sqp(in, mu);
+  stats_.status = status;
+  if (usable(status)) stats_.cost = ocp_.cost(in, mu, ws_);
+  stats_.solve_time_s = now_s() - start_time_s_;
+  return status;
+}
+
+SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   const Eigen::MatrixXd& A = ocp_.constraint_matrix();
   ocp_.constraint_bounds(in, lower_, upper_);
   bool feasible = constraint_violation(in, mu) <= 1e-12;
@@ -115,7 +126,9 @@ SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen
     if (qp_status != QpStatus::optimal) return SolveStatus::failed;
     step_ = qp_.x();
 
-    // converged when the step or the decrease the model predicts is negligible
+    // converged when, from a feasible point, the step or the decrease the
+    // model predicts is negligible (from an infeasible one the step restores
+    // feasibility and may well increase the cost)
     trial_.noalias() = hessian_ * step_;
     const double predicted = -(grad_.dot(step_) + 0.5 * step_.dot(trial_));
     const bool small = step_.lpNorm<Eigen::Infinity>() < options_.step_tolerance ||
@@ -136,14 +149,13 @@ SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen
       alpha *= 0.5;
     }
     if (trials == options_.max_line_search_steps) {
-      // no decrease along a descent direction: at the model's resolution
-      return SolveStatus::converged;
+      // no decrease along a descent direction: a kink of J, where (7) clamps lambda
+      return SolveStatus::stalled;
     }
     if (!std::isfinite(f_trial)) return SolveStatus::failed;
     mu = trial_;
     feasible = true;
     f = gradient(in, mu, &hessian_);
-    if (small) return SolveStatus::converged;
   }
   return SolveStatus::iteration_limit;
 }
@@ -166,7 +178,7 @@ const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu)
 
     // step 4
     mu_prev_ = mu;
-    status = solve_fixed_segments(in, mu);
+    status = sqp(in, mu);
     if (!usable(status) || status == SolveStatus::time_limit) break;
     // step 5
     if ((mu - mu_prev_).lpNorm<Eigen::Infinity>() < options_.outer_tolerance) {

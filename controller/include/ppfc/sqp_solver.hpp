@@ -11,6 +11,7 @@ enum class SolveStatus {
   converged,        // Algorithm 2 and the last SQP met their tolerances
   iteration_limit,  // a cap on outer or SQP iterations hit; mu is feasible and improved
   time_limit,       // the time cap hit; mu is feasible and improved
+  stalled,          // no decrease along the QP step (a kink of (7)); mu is feasible
   infeasible,       // the QP found (14b,c) infeasible from x0; mu is not usable
   failed,           // numerical failure (non-finite cost, non-convex model); mu is not usable
 };
@@ -18,7 +19,7 @@ const char* to_string(SolveStatus status);
 // true when mu may be applied: it satisfies (14b,c) and the cost went down
 inline bool usable(SolveStatus s) {
   return s == SolveStatus::converged || s == SolveStatus::iteration_limit ||
-         s == SolveStatus::time_limit;
+         s == SolveStatus::time_limit || s == SolveStatus::stalled;
 }
 
 enum class GradientMode { analytic, finite_difference };
@@ -63,7 +64,8 @@ class SqpSolver {
   // receives the segment sequence of the last inner problem.
   const SolveStats& solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
 
-  // step 4 of Algorithm 2: (14) for the fixed in.k_hat, from mu
+  // step 4 of Algorithm 2 on its own: (14) for the fixed in.k_hat, from mu,
+  // with its own clock and stats
   SolveStatus solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
 
   // the point of (14b,c) nearest to mu (least squares); false if there is none
@@ -78,6 +80,7 @@ class SqpSolver {
   void clear_warm_start() { qp_.clear_warm_start(); }
 
  private:
+  SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
   double gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                   Eigen::MatrixXd* hessian);
   double kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
