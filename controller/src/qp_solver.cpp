@@ -139,15 +139,15 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   q_ = 0;
   y_.setZero();
 
-  // H = L L^T, J = L^{-T}
+  // H = L L^T; J = L^{-T} is formed only when a constraint is first added,
+  // since often none is (the unconstrained step already satisfies them all)
   llt_.compute(H);
   if (llt_.info() != Eigen::Success) return QpStatus::not_convex;
-  inverse_transposed_factor();
+  factor_ready_ = false;
 
-  // unconstrained minimum x = -H^{-1} g = -J J^T g
-  d_.noalias() = J_.transpose() * g;
-  x_.noalias() = J_ * d_;
-  x_ = -x_;
+  // unconstrained minimum x = -H^{-1} g
+  x_ = -g;
+  llt_.solveInPlace(x_);
   // H positive definite to rounding only (x overflows): treat as not convex
   if (!x_.allFinite()) return QpStatus::not_convex;
   if (!normalise_rows(A, lower, upper)) return QpStatus::infeasible;
@@ -313,6 +313,10 @@ QpSolver::StepResult QpSolver::add_constraint(const MatrixRef& A, int row, int s
 
 // d = J^T n, primal direction z = J2 d2, dual direction r = R^{-1} d1
 void QpSolver::step_directions(const MatrixRef& A, int row, int side) {
+  if (!factor_ready_) {
+    inverse_transposed_factor();
+    factor_ready_ = true;
+  }
   np_ = (side * inv_norm_[row]) * A.row(row).transpose();
   d_.noalias() = J_.transpose() * np_;
   const int free = n_ - q_;
@@ -378,6 +382,14 @@ void QpSolver::restore_active(const MatrixRef& A) {
 // space, dx = -J2 J2^T (H x + g), and solve H x + g = N u for the
 // multipliers, u = R^{-1} J1^T (H x + g)
 void QpSolver::polish(const MatrixRef& H, const VectorRef& g, const MatrixRef& A) {
+  if (q_ == 0) {
+    // no active constraint: one step of iterative refinement, dx = -H^{-1} (H x + g)
+    grad_.noalias() = H * x_;
+    grad_ += g;
+    llt_.solveInPlace(grad_);
+    x_ -= grad_;
+    return;
+  }
   const int free = n_ - q_;
   restore_active(A);
   grad_.noalias() = H * x_;

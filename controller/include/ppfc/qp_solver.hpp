@@ -37,6 +37,7 @@ class QpSolver {
   void clear_warm_start();
 
  private:
+  bool factor_ready_ = false;  // J = L^{-T} formed for this solve
   int n_, m_;
   Eigen::VectorXd x_, y_;
   int iterations_ = 0;
