@@ -10,11 +10,12 @@ add_subdirectory(scenario)
 add_subdirectory(surface)
 add_subdirectory(sim)
 add_subdirectory(metrics)
+add_subdirectory(run)
 
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run)
 
 add_executable(ppfc-sim main.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)

@@ -1,3 +1,13 @@
-add_library(ppfc_scenario placeholder.cpp)
+# ppfc_scenario: the scenario schema, its YAML loader, checks and dump
+add_library(ppfc_scenario
+  checks.cpp
+  scenario_dump.cpp
+  scenario_loader.cpp
+  schema.cpp
+  schema_keys.cpp
+  text_scan.cpp
+  values.cpp)
 target_include_directories(ppfc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ppfc_scenario PUBLIC ppfc::controller Eigen3::Eigen PRIVATE ppfc_warnings)
+target_link_libraries(ppfc_scenario
+  PUBLIC ppfc::controller
+  PRIVATE yaml-cpp ppfc_warnings)

@@ -33,8 +33,10 @@ struct SkinSection {
   Vec3 orientation_deg = {0.0, 0.0, 0.0};  // roll pitch yaw (x, y, z), applied z y x
   // generated forearm: an elliptic cylinder along the skin frame's x axis
   double length_mm = 120.0;
-  double semi_axis_y_mm = 45.0;  // half width
-  double semi_axis_z_mm = 35.0;  // half height
+  // half width and half height: an adult mid-forearm, curved enough that the
+  // normals over the 800 mm^2 raster vary by more than 30 deg (the paper's)
+  double semi_axis_y_mm = 35.0;  // half width
+  double semi_axis_z_mm = 30.0;  // half height
   int bumps = 6;                 // smooth Gaussian bumps at seeded places
   double bump_height_mm = 1.5;
   double bump_width_mm = 8.0;

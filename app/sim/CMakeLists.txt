@@ -1,3 +1,29 @@
-add_library(ppfc_sim placeholder.cpp)
+# ppfc_sim: the MuJoCo plant (scene loading with a runtime skin, the Panda's
+# physics with Gaz et al.'s friction) and the robot's own joint velocity loop.
+
+# Debian's mujoco config lists /usr/include/libqhull_r/, which libmujoco-dev
+# does not install; CMake refuses non-existent include directories, so keep
+# only the ones that exist.
+get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(mujoco_existing_includes "")
+foreach(dir IN LISTS mujoco_includes)
+  if(EXISTS "${dir}")
+    list(APPEND mujoco_existing_includes "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
+
+add_library(ppfc_sim
+  mujoco_handles.cpp
+  scene.cpp
+  skin_tiles.cpp
+  friction.cpp
+  plant.cpp
+  joint_controller.cpp
+)
+add_library(ppfc::sim ALIAS ppfc_sim)
 target_include_directories(ppfc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ppfc_sim PUBLIC ppfc::controller Eigen3::Eigen PRIVATE ppfc_warnings)
+target_link_libraries(ppfc_sim
+  PUBLIC mujoco::mujoco ppfc::controller Eigen3::Eigen
+  PRIVATE ppfc_warnings)

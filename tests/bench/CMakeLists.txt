@@ -8,3 +8,11 @@ target_compile_definitions(ppfc-bench-kinematics PRIVATE PPFC_SOURCE_DIR="${PROJ
 # QpSolver::solve on application-like QPs (n = 56, m = 112), cold vs warm start
 add_executable(ppfc-bench-qp bench_qp.cpp)
 target_link_libraries(ppfc-bench-qp PRIVATE ppfc::controller ppfc_warnings)
+
+# ppfc-bench: our solver vs IPOPT, SLSQP and finite-difference gradients on
+# instances recorded from a closed loop
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_executable(ppfc-bench ppfc_bench.cpp)
+target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc_reference ppfc_test_support
+                                         CLI11::CLI11 nlohmann_json::nlohmann_json ppfc_warnings)

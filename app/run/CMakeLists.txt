@@ -1,0 +1,13 @@
+# ppfc_run: one closed-loop run of a scenario (the testbed's main loop),
+# the rangefinder model and the approach IK
+add_library(ppfc_run
+  rangefinder.cpp
+  ik.cpp
+  progress.cpp
+  world.cpp
+  runner.cpp
+)
+target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ppfc_run
+  PUBLIC ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc::controller
+  PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

@@ -1,0 +1,264 @@
+#include "run/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "ppfc/error.hpp"
+#include "ppfc/path_following_controller.hpp"
+#include "run/progress.hpp"
+#include "run/random.hpp"
+#include "run/rangefinder.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "sim/joint_controller.hpp"
+#include "sim/plant.hpp"
+#include "sim/scene.hpp"
+#include "surface/mesh_io.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+// qddot limits of panda-facts.md, for counting exceedances
+const double kAccelerationLimits[7] = {15, 7.5, 10, 12.5, 15, 20, 20};
+constexpr double kNozzleRadius = 0.2e-3;  // a contact is the tip closer to the skin than this
+constexpr double kSettleTolerance = 0.05e-3;  // |h_m - h_d| that ends the approach
+constexpr int kSettleSteps = 20;              // control periods it must hold
+constexpr double kApproachTimeout = 10.0;     // s
+
+ControllerConfig controller_config(const Scenario& s, double speed) {
+  ControllerConfig c;
+  const ControllerSection& k = s.controller;
+  c.ocp.horizon = k.horizon;
+  c.ocp.dt = k.dt_ms * 1e-3;
+  c.ocp.gains = {k.k_u, k.k_du, k.k_qd, k.k_d, k.k_a, k.k_v, speed};
+  c.solver.max_outer_iterations = k.max_outer_iterations;
+  c.solver.max_sqp_iterations = k.max_sqp_iterations;
+  c.solver.time_limit_s = k.time_limit_ms * 1e-3;
+  c.integration = k.integration == "previous_command" ? IntegrationBase::previous_command
+                                                      : IntegrationBase::measured_velocity;
+  return c;
+}
+
+std::unique_ptr<PathFollowingController> make_controller(const World& w, double speed) {
+  const LayerHeightSection& lh = w.scenario.layer_height;
+  return std::make_unique<PathFollowingController>(
+      w.model, w.path, controller_config(w.scenario, speed),
+      std::make_unique<LayerHeightController>(LayerHeightGains{
+          lh.target_mm * 1e-3, lh.gain, lh.max_speed_mm_s * 1e-3}));
+}
+
+// true gap along the tool axis from the nozzle tip, NaN without a hit
+double true_gap(const SurfaceQuery& truth, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+  const std::optional<SurfaceHit> hit = truth.ray(p, n, 1.0);
+  return hit ? hit->distance : std::nan("");
+}
+
+// arc length reached along the path, 0 to 1
+double completion(const Path& path, const SegmentLocation& loc) {
+  const double along = path.arc_length(loc.k) + std::clamp(loc.lambda, 0.0, path.length(loc.k));
+  return std::clamp(along / path.total_length(), 0.0, 1.0);
+}
+
+void write_text(const std::string& file, const std::string& text) {
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw Error("cannot write " + tmp);
+    out << text;
+    if (!out) throw Error("writing " + tmp + " failed");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace
+
+int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
+
+RunResult run_world(const World& w, const RunOptions& options) {
+  const Scenario& s = w.scenario;
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  // the plant: the true skin in the scene, the rangefinder where the scenario puts it
+  const Eigen::Vector3d sensor_offset(s.rangefinder.offset_mm[0] * 1e-3,
+                                      s.rangefinder.offset_mm[1] * 1e-3,
+                                      s.rangefinder.offset_mm[2] * 1e-3);
+  Plant plant(load_scene(s.robot.mjcf, to_binary_stl(w.true_skin), Eigen::Isometry3d::Identity(),
+                         sensor_offset));
+  plant.set_friction_enabled(s.sim.friction);
+  plant.reset(w.q_start);
+  Eigen::VectorXd stiffness(7), damping(7);
+  for (int j = 0; j < 7; ++j) {
+    stiffness(j) = s.sim.joint_stiffness[j];
+    damping(j) = s.sim.joint_damping[j];
+  }
+  JointController joints(joint_controller_config(plant, stiffness, damping));
+  joints.reset(plant.q(), plant.bias_forces());
+
+  // the controllers: the approach holds over point 0, printing moves at pdot_d
+  auto approach = make_controller(w, 0.0);
+  auto print = make_controller(w, s.path.speed_mm_s * 1e-3);
+  PathFollowingController* active = approach.get();
+  RangefinderModel sensor(s.rangefinder, derive_seed(s.seed, 2));
+
+  const double dt_control = s.controller.dt_ms * 1e-3;
+  const int substeps = static_cast<int>(std::lround(dt_control / plant.timestep()));
+  const double target = s.layer_height.target_mm * 1e-3;
+  const RobotModel& model = w.model;
+
+  // outputs
+  RunResult result;
+  RunMetrics& m = result.metrics;
+  m.seed = s.seed;
+  m.scenario = s.name;
+  m.scenario_hash = scenario_hash(s);
+  std::unique_ptr<std::ofstream> trace_file;
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    trace_file = std::make_unique<std::ofstream>(options.out_dir + "/trace.csv");
+    *trace_file << trace_header() << "\n";
+  }
+  std::vector<TraceRow> trace;
+
+  Kinematics kin(7);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(7), qd_prev = Eigen::VectorXd::Zero(7);
+  int settled = 0, contact_steps = 0;
+  bool printing = false, in_contact = false;
+  double best_completion = 0.0, print_start = 0.0;
+  Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
+
+  m.outcome = "time_limit";
+  for (long step = 0;; ++step) {
+    const double t = plant.time();
+    if (t > s.sim.time_limit_s) break;
+    if (!plant.healthy()) {
+      m.outcome = "diverged";
+      break;
+    }
+
+    // the sensor at the control instant, then the controller
+    const Eigen::VectorXd q = plant.q(), qd = plant.qd();
+    forward_kinematics(model, q, kin);
+    sensor.observe(t, plant.range());
+    const SensorReading& reading = sensor.reading();
+    const StepResult& r = active->step(q, qd, u, reading);
+    u = r.u;
+
+    const double gap = true_gap(*w.truth, kin.p, kin.n);
+    TraceRow row;
+    row.t = t;
+    row.q = q;
+    row.qd = qd;
+    row.p = kin.p;
+    row.n = kin.n;
+    row.k_hat = r.location.k;
+    row.lambda = r.location.lambda;
+    row.h_measured = reading.valid ? reading.value : std::nan("");
+    row.h_true = gap;
+    row.extruding = printing && r.status != StepStatus::path_complete;
+    row.solve_us = r.status == StepStatus::path_complete ? 0.0 : r.solve.solve_time_s * 1e6;
+    row.status = to_string(r.status);
+    if (r.command_limited) row.status += "|command_limited";
+    if (!reading.valid) row.status += "|sensor_invalid";
+    if (trace_file) write_trace_row(*trace_file, row);
+    if (options.keep_trace) result.trace.push_back(row);
+    trace.push_back(row);
+    if (row.extruding && std::isfinite(gap)) {
+      result.deposit.push_back({t, kin.p + gap * kin.n, gap});
+    }
+
+    // acceleration limits, at the control rate
+    if (step > 0) {
+      for (int j = 0; j < 7; ++j) {
+        if (std::abs(qd(j) - qd_prev(j)) / dt_control > kAccelerationLimits[j]) {
+          ++m.acceleration_limit_exceedances;
+        }
+      }
+    }
+    qd_prev = qd;
+
+    // phases: approach until the gap has settled, then print to the end
+    if (!printing) {
+      settled = reading.valid && std::abs(reading.value - target) < kSettleTolerance ? settled + 1
+                                                                                      : 0;
+      if (settled >= kSettleSteps) {
+        printing = true;
+        print_start = t;
+        active = print.get();
+        u.setZero();
+      } else if (t > kApproachTimeout) {
+        m.outcome = "approach_failed";
+        break;
+      }
+    } else {
+      best_completion = std::max(best_completion, completion(w.path, r.location));
+      if (r.status == StepStatus::path_complete) {
+        best_completion = 1.0;
+        m.outcome = "completed";
+        break;
+      }
+      if (r.status == StepStatus::stopped) {
+        m.outcome = "controller_stopped";
+        break;
+      }
+    }
+    progress.update(printing ? best_completion : 0.0);
+
+    // physics until the next control instant
+    joints.set_velocity_command(r.qd_command);
+    for (int i = 0; i < substeps; ++i) {
+      step_robot(plant, joints);
+      // limits of the true robot (not the margin the controller keeps)
+      const auto qn = plant.q(), qdn = plant.qd();
+      for (int j = 0; j < 7; ++j) {
+        if (qn(j) < plant.q_min()(j) || qn(j) > plant.q_max()(j)) ++m.joint_limit_violations;
+        if (std::abs(qdn(j)) > plant.velocity_limits()(j)) ++m.velocity_limit_violations;
+      }
+      // nozzle contact: the tip within its radius of the skin, or inside it
+      if (std::isfinite(gap) && gap < 5e-3) {
+        const Eigen::Vector3d tip = plant.tool_pose().translation();
+        const SurfaceHit c = w.truth->closest(tip);
+        const bool touching = c.distance < kNozzleRadius || c.normal.dot(tip - c.point) < 0;
+        if (touching && !in_contact) ++m.nozzle_contacts;
+        contact_steps += touching;
+        in_contact = touching;
+      } else {
+        in_contact = false;
+      }
+    }
+  }
+  progress.finish();
+  (void)print_start;
+  (void)contact_steps;
+
+  // metrics
+  compute_error_metrics(trace, w.path, target, m);
+  m.path_completion = best_completion;
+  m.sim_duration_s = plant.time();
+  m.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
+  m.torque_clipping_steps = static_cast<int>(joints.clip_counts().torque);
+  m.sensor_invalid_readings = sensor.invalid_samples();
+
+  if (!options.out_dir.empty()) {
+    const std::string& dir = options.out_dir;
+    trace_file.reset();
+    std::ostringstream path_csv, deposit_csv;
+    write_path_csv(path_csv, w.path.points(), w.path.normals());
+    write_text(dir + "/path.csv", path_csv.str());
+    deposit_csv << "t,x,y,z,gap\n" << std::setprecision(17);
+    for (const DepositPoint& d : result.deposit) {
+      deposit_csv << d.t << ',' << d.point.x() << ',' << d.point.y() << ',' << d.point.z() << ','
+                  << d.gap << '\n';
+    }
+    write_text(dir + "/deposit.csv", deposit_csv.str());
+    write_text(dir + "/scenario.yaml", to_yaml(s));
+    write_text(dir + "/metrics.json", to_json(m).dump(2) + "\n");
+  }
+  return result;
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,80 @@
+#include "run/world.hpp"
+
+#include <cmath>
+
+#include "ppfc/error.hpp"
+#include "run/ik.hpp"
+#include "run/random.hpp"
+#include "surface/skin.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+[[noreturn]] void fail(const Scenario& s, const std::string& what) {
+  throw Error(s.source_file + ": " + what);
+}
+
+
+// the true skin's point under the path centre, seen from above
+Eigen::Vector3d point_under_centre(const Scenario& s, const SurfaceQuery& truth,
+                                   const Eigen::Isometry3d& skin_frame) {
+  const std::optional<SurfaceHit> hit =
+      surface_below(truth, skin_frame, Eigen::Vector2d(s.path.centre_mm[0], s.path.centre_mm[1]));
+  if (!hit) fail(s, "path.centre_mm: no skin under the path centre");
+  return hit->point;
+}
+
+}  // namespace
+
+World build_world(const Scenario& s) {
+  LimitOverrides limits;
+  limits.position_margin = s.robot.position_margin_rad;
+  RobotModel model =
+      RobotModel::from_urdf_file(s.robot.urdf, s.robot.base_link, s.robot.tool_link, limits);
+  if (model.dof() != 7) fail(s, "robot: expected a 7-joint chain, found " +
+                                    std::to_string(model.dof()));
+
+  // the true skin in the robot base frame, and what the camera saw of it
+  const Eigen::Isometry3d skin_frame = skin_pose(s.skin);
+  TriangleMesh true_skin = skin_mesh(s.skin, derive_seed(s.seed, 1)).transformed(skin_frame);
+  validate_mesh(true_skin, s.skin.source == SkinSource::mesh ? s.skin.mesh : "generated skin");
+  auto truth = std::make_unique<SurfaceQuery>(true_skin);
+  const Eigen::Isometry3d error =
+      calibration_error(s.calibration, point_under_centre(s, *truth, skin_frame));
+  const SurfaceQuery perceived(true_skin.transformed(error));
+
+  // the print path on the perceived skin
+  PlannedPath plan = plan_path(s.path, perceived, error * skin_frame);
+  Path path(plan.points, plan.normals);
+
+  // the start: the tool over point 0 at the clearance, its axis along n_d,0
+  Eigen::VectorXd seed(7);
+  for (int j = 0; j < 7; ++j) seed(j) = s.robot.initial_q[j];
+  const Eigen::Vector3d start =
+      path.point(0) - s.path.approach_clearance_mm * 1e-3 * path.normal(0);
+  const IkResult ik = solve_tool_ik(model, start, path.normal(0), seed);
+  if (!ik.converged) {
+    fail(s, "the arm cannot reach the approach pose above path point 0 (" +
+                std::to_string(ik.position_error * 1e3) + " mm, " +
+                std::to_string(ik.axis_error * 180 / M_PI) + " deg off)");
+  }
+  // and every point of the path, followed from there (a tenth of them suffice
+  // at sub-millimetre spacing)
+  Eigen::VectorXd q = ik.q;
+  const int stride = std::max(1, path.size() / 100);
+  for (int k = 0; k < path.size(); k += stride) {
+    const IkResult r = solve_tool_ik(model, path.point(k), path.normal(k), q);
+    if (!r.converged) {
+      fail(s, "the arm cannot reach path point " + std::to_string(k) + " at (" +
+                  std::to_string(path.point(k).x() * 1e3) + ", " +
+                  std::to_string(path.point(k).y() * 1e3) + ", " +
+                  std::to_string(path.point(k).z() * 1e3) + ") mm within its joint limits");
+    }
+    q = r.q;
+  }
+  return {s, std::move(model), std::move(true_skin), std::move(truth), error, std::move(plan),
+          std::move(path), ik.q};
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,36 @@
+#pragma once
+
+// Everything a run of a scenario is set up from, built once before the
+// simulation starts: the robot model, the true and the perceived skin, the
+// print path planned on the perceived one, and the start configuration.
+// Building it is also what `ppfc-sim validate` checks.
+
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "ppfc/path.hpp"
+#include "ppfc/robot_model.hpp"
+#include "scenario/scenario.hpp"
+#include "surface/mesh.hpp"
+#include "surface/path_planner.hpp"
+#include "surface/surface_query.hpp"
+
+namespace ppfc::app {
+
+struct World {
+  Scenario scenario;
+  RobotModel model;
+  TriangleMesh true_skin;                // robot base frame
+  std::unique_ptr<SurfaceQuery> truth;   // what physics and the rangefinder see
+  Eigen::Isometry3d calibration_error;   // perceived = calibration_error * true
+  PlannedPath plan;                      // on the perceived skin
+  Path path;                             // P_d, N_d for the controller
+  Eigen::VectorXd q_start;               // the tool above point 0 at the clearance
+};
+
+// Throws ppfc::Error (naming the scenario file) when the skin, the path or
+// the start cannot be built: a path that leaves the mesh, a point the arm
+// cannot reach.
+World build_world(const Scenario& scenario);
+
+}  // namespace ppfc::app

@@ -1,0 +1,283 @@
+#include "scenario/scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenario/checks.hpp"
+#include "scenario/schema.hpp"
+#include "scenario/text_scan.hpp"
+#include "scenario/values.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+std::string location(const SourceMark& m) {
+  if (m.line <= 0) return m.file;
+  return m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(SourceMark where, std::string key, std::string detail)
+    : ppfc::Error(location(where) + ": " + (key.empty() ? "" : "key '" + key + "': ") + detail),
+      where_(std::move(where)),
+      key_(std::move(key)),
+      detail_(std::move(detail)) {}
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace detail;
+
+// a scenario being read, and where each key was set
+struct Reader {
+  Scenario scenario;
+  Origins origins;
+  int order = 0;
+
+  void set(const Key& key, const YAML::Node& value, const Site& site) {
+    key.read(value, site, scenario);
+    origins[key.path] = {site.mark, ++order};
+  }
+};
+
+std::string leaf(const std::string& path) { return path.substr(path.find('.') + 1); }
+
+// the keys a map at prefix may hold ("" is the top level)
+std::vector<std::string> keys_under(const std::string& prefix) {
+  std::vector<std::string> out;
+  if (prefix.empty()) {
+    for (const Key& k : schema()) {
+      if (k.path.find('.') == std::string::npos) out.push_back(k.path);
+    }
+    for (const std::string& s : section_names()) out.push_back(s);
+    return out;
+  }
+  for (const Key& k : schema()) {
+    if (k.path.rfind(prefix + ".", 0) == 0) out.push_back(leaf(k.path));
+  }
+  return out;
+}
+
+// names the key, and suggests the closest known one
+[[noreturn]] void unknown_key(const SourceMark& mark, const std::string& prefix,
+                              const std::string& name) {
+  const std::string full = prefix.empty() ? name : prefix + "." + name;
+  const std::vector<std::string> known = keys_under(prefix);
+  std::string hint = closest(name, known);
+  // the right key in the wrong section
+  for (const Key& k : schema()) {
+    if (hint.empty() && k.path.find('.') != std::string::npos && leaf(k.path) == name) hint = k.path;
+  }
+  if (!hint.empty()) fail(mark, full, "unknown key, did you mean '" + hint + "'?");
+  fail(mark, full, "unknown key, expected one of " + join(known, ", "));
+}
+
+// the entries of one map: each key a plain name, given once, and known
+void read_map(Reader& r, const YAML::Node& map, const std::string& prefix, const Site& site) {
+  std::map<std::string, SourceMark> seen;
+  for (const auto& entry : map) {
+    const YAML::Node key_node = entry.first;
+    const YAML::Node value = entry.second;
+    const SourceMark key_mark = mark_of(key_node, site.mark);
+    const Site key_site{key_mark, prefix, site.base_dir};
+    check_untagged(key_node, key_site);
+    if (!key_node.IsScalar()) {
+      fail(key_mark, prefix, "expected a key name, found " + describe(key_node));
+    }
+    const std::string& name = key_node.Scalar();
+    const std::string full = prefix.empty() ? name : prefix + "." + name;
+    if (const auto first = seen.find(name); first != seen.end()) {
+      fail(key_mark, full,
+           "expected each key once, found it again (first at line " +
+               std::to_string(first->second.line) + ", column " +
+               std::to_string(first->second.column) + ")");
+    }
+    seen[name] = key_mark;
+
+    const Site value_site{mark_of(value, key_mark), full, site.base_dir};
+    if (prefix.empty() && is_section(name)) {
+      if (value.IsNull()) continue;  // a section with every key commented out
+      check_untagged(value, value_site);
+      if (!value.IsMap()) {
+        fail(value_site.mark, full,
+             "expected a map of " + name + " settings, found " + describe(value));
+      }
+      read_map(r, value, name, value_site);
+    } else if (const Key* key = find_key(full)) {
+      r.set(*key, value, value_site);
+    } else {
+      unknown_key(key_mark, prefix, name);
+    }
+  }
+}
+
+// one YAML document from checked text; an empty text is a null node
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  scan_text(text, file);
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
+                                           : SourceMark{file, e.mark.line + 1, e.mark.column + 1};
+    fail(at, "", "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    fail({file, 0, 0}, "", std::string("invalid YAML: ") + e.what());
+  }
+  if (docs.size() > 1) {
+    fail(mark_of(docs[1], {file, 0, 0}), "",
+         "expected one YAML document, found " + std::to_string(docs.size()));
+  }
+  return docs.empty() ? YAML::Node() : docs[0];
+}
+
+// an output-safe name from a file's stem
+std::string default_name(const std::string& source_file) {
+  std::string name = fs::path(source_file).stem().string();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  }
+  while (!name.empty() && (name[0] == '.' || name[0] == '-')) name.erase(0, 1);
+  if (name.size() > 64) name.resize(64);
+  return name.empty() ? "unnamed" : name;
+}
+
+// sets key_path (a key or a whole section) from a YAML value; errors name
+// the origin, without positions inside the value
+void apply_value(Reader& r, const std::string& key_path, const std::string& yaml_value,
+                 const SourceMark& origin, const std::string& base_dir) {
+  try {
+    YAML::Node value;
+    try {
+      value = parse_yaml(yaml_value, origin.file);
+    } catch (const ScenarioError& e) {
+      fail(origin, key_path, "expected a YAML value, found " + quote(yaml_value) + " (" +
+                                 e.detail() + ")");
+    }
+    const Site site{origin, key_path, base_dir};
+    if (is_section(key_path)) {
+      check_untagged(value, site);
+      if (!value.IsMap()) {
+        fail(origin, key_path,
+             "expected a map of " + key_path + " settings, found " + describe(value));
+      }
+      read_map(r, value, key_path, site);
+    } else if (const Key* key = find_key(key_path)) {
+      r.set(*key, value, site);
+    } else {
+      std::vector<std::string> known = section_names();
+      for (const Key& k : schema()) known.push_back(k.path);
+      const std::string hint = closest(key_path, known);
+      if (!hint.empty()) fail(origin, key_path, "unknown key, did you mean '" + hint + "'?");
+      unknown_key(origin, "", key_path);
+    }
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(origin, e.key().empty() ? key_path : e.key(), e.detail());
+  }
+}
+
+void apply_assignment(Reader& r, const std::string& assignment, const SourceMark& origin,
+                      const std::string& base_dir) {
+  const std::size_t eq = assignment.find('=');
+  std::string key = assignment.substr(0, eq);
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  while (!key.empty() && key.front() == ' ') key.erase(0, 1);
+  if (eq == std::string::npos || key.empty()) {
+    fail(origin, "", "expected key.path=value, found " + quote(assignment));
+  }
+  apply_value(r, key, assignment.substr(eq + 1), origin, base_dir);
+}
+
+// the whole load: file, default name and paths, overrides, checks
+Scenario load_text(const std::string& text, const std::string& display,
+                   const std::string& source_file, const std::string& base_dir,
+                   const std::vector<std::string>& overrides) {
+  Reader r;
+  const YAML::Node root = parse_yaml(text, display);
+  const SourceMark top{display, 1, 1};
+  if (root.IsNull()) {
+    fail(top, "", "expected a map of scenario sections, found an empty document");
+  }
+  check_untagged(root, Site{top, "", base_dir});
+  if (!root.IsMap()) {
+    fail(mark_of(root, top), "",
+         "expected a map of scenario sections at the top level, found " + describe(root));
+  }
+  read_map(r, root, "", Site{top, "", base_dir});
+
+  // defaults: the name from the file, relative paths from its folder
+  if (!r.origins.count("name")) r.scenario.name = default_name(source_file);
+  for (const Key& k : schema()) {
+    if (!k.file || r.origins.count(k.path)) continue;
+    std::string& path = *k.file(r.scenario);
+    if (!path.empty() && fs::path(path).is_relative()) {
+      path = (fs::path(base_dir) / path).lexically_normal().string();
+    }
+  }
+  r.scenario.source_file = source_file;
+
+  const std::string cwd = fs::current_path().string();
+  for (const std::string& o : overrides) apply_assignment(r, o, {"--set", 0, 0}, cwd);
+  check_scenario(r.scenario, r.origins, {display, 0, 0});
+  return r.scenario;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  const SourceMark where{file, 0, 0};
+  std::error_code ec;
+  if (!fs::exists(file, ec)) fail(where, "", "expected a scenario file, found no such file");
+  if (!fs::is_regular_file(file, ec)) {
+    fail(where, "", std::string("expected a scenario file, found ") +
+                        (fs::is_directory(file, ec) ? "a directory" : "no regular file"));
+  }
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec || size > kMaxScenarioBytes) {
+    fail(where, "",
+         "expected a scenario of at most 1 MiB, found " + std::to_string(size) + " bytes");
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf())) {
+    // rdbuf of an empty file sets failbit: that is an empty document, not an error
+    if (!in.is_open()) fail(where, "", "expected a readable scenario file, found no permission");
+  }
+  const fs::path absolute = fs::absolute(file).lexically_normal();
+  return load_text(text.str(), file, absolute.string(), absolute.parent_path().string(),
+                   overrides);
+}
+
+Scenario load_scenario_string(const std::string& yaml, const std::string& source_name,
+                              const std::vector<std::string>& overrides) {
+  const std::string display = source_name.empty() ? "<string>" : source_name;
+  const fs::path absolute = fs::absolute(display).lexically_normal();
+  return load_text(yaml, display, absolute.string(), absolute.parent_path().string(), overrides);
+}
+
+void apply_override(Scenario& scenario, const std::string& key_path,
+                    const std::string& yaml_value, const std::string& origin,
+                    const std::string& base_dir) {
+  Reader r{scenario, {}, 0};
+  apply_value(r, key_path, yaml_value, {origin, 0, 0},
+              base_dir.empty() ? fs::current_path().string() : base_dir);
+  scenario = std::move(r.scenario);
+}
+
+void apply_override_string(Scenario& scenario, const std::string& assignment,
+                           const std::string& origin) {
+  Reader r{scenario, {}, 0};
+  apply_assignment(r, assignment, {origin, 0, 0}, fs::current_path().string());
+  scenario = std::move(r.scenario);
+}
+
+void validate_scenario(const Scenario& scenario, const std::string& origin) {
+  check_scenario(scenario, {}, {origin, 0, 0});
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,83 @@
+#pragma once
+
+// Loading, overriding, validating and writing scenarios (scenarios/*.yaml).
+// Every key is optional; its default is the one in scenario.hpp. Anything
+// malformed throws one ScenarioError naming the file, line, column, key,
+// what was expected and what was found:
+//   nominal.yaml:12:12: key 'path.pattern': expected one of raster, spiral,
+//   figure_eight, found 'hexagon'
+
+#include <string>
+#include <vector>
+
+#include "ppfc/error.hpp"
+#include "scenario/scenario.hpp"
+
+namespace ppfc::app {
+
+// where a value came from: a file (or "--set"), with a 1-based line and
+// column when known (0 when not)
+struct SourceMark {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+class ScenarioError : public ppfc::Error {
+ public:
+  // key may be empty (a syntax error names no key)
+  ScenarioError(SourceMark where, std::string key, std::string detail);
+
+  const std::string& file() const { return where_.file; }
+  int line() const { return where_.line; }
+  int column() const { return where_.column; }
+  const std::string& key() const { return key_; }
+  const std::string& detail() const { return detail_; }  // the message without the location
+
+ private:
+  SourceMark where_;
+  std::string key_;
+  std::string detail_;
+};
+
+// reads a scenario file and applies `key.path=value` overrides (the values
+// are YAML: `path.pattern=spiral`, `calibration.translation_mm=[1,0,-2]`);
+// relative file names resolve against the file's folder, name defaults to
+// the file's stem
+Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+// the same from text; source_name is used in messages, as source_file, for
+// the default name (its stem) and for relative paths (its folder)
+Scenario load_scenario_string(const std::string& yaml, const std::string& source_name,
+                              const std::vector<std::string>& overrides = {});
+
+// sets one key (or a whole section, given a YAML map) from a YAML value,
+// checking its type and range; origin names the source in messages ("--set",
+// "sweep.yaml:12:5"); relative paths resolve against base_dir (default: the
+// working directory). Call validate_scenario once all overrides are applied.
+void apply_override(Scenario& scenario, const std::string& key_path, const std::string& yaml_value,
+                    const std::string& origin, const std::string& base_dir = "");
+
+// applies a `key.path=value` string, as given to --set
+void apply_override_string(Scenario& scenario, const std::string& assignment,
+                           const std::string& origin = "--set");
+
+// the checks that involve more than one key (spacings, ranges, time steps)
+// and the files a scenario names; errors name origin as their source
+void validate_scenario(const Scenario& scenario, const std::string& origin);
+
+// the resolved scenario, every key in schema order; load_scenario_string
+// reads it back to the same settings
+std::string to_yaml(const Scenario& scenario);
+
+// 16 hex digits, FNV-1a 64 of to_yaml() without source_file and with paths
+// relative to the scenario's folder: the same tree elsewhere hashes equally
+std::string scenario_hash(const Scenario& scenario);
+
+// every schema key equal (source_file is not compared)
+bool same_settings(const Scenario& a, const Scenario& b);
+
+// one line per key: path, type, range, unit, default, description
+std::string describe_schema();
+
+}  // namespace ppfc::app

@@ -1,0 +1,195 @@
+// The table of scenario keys. Adding a key to scenario.hpp means adding one
+// line here; parsing, overrides, the dump and the help listing follow.
+
+#include "scenario/schema.hpp"
+
+#include <algorithm>
+
+namespace ppfc::app::detail {
+
+namespace {
+
+using S = Scenario;
+
+std::vector<Key> make_schema() {
+  using RS = RobotSection;
+  using SK = SkinSection;
+  using CS = CalibrationSection;
+  using PS = PathSection;
+  using CT = ControllerSection;
+  using LH = LayerHeightSection;
+  using RF = RangefinderSection;
+  using SM = SimSection;
+  const IntBound at_least_one{1, 1000000};
+  return {
+      // top level
+      text("name", field(&S::name), TextRule::name, "run name (default: the file's stem)"),
+      seed_key("seed", field(&S::seed), "seed of every random choice (bumps, noise, dropouts)"),
+
+      // robot
+      file_name("robot.urdf", field(&S::robot, &RS::urdf), "URDF of the arm with the print head"),
+      file_name("robot.mjcf", field(&S::robot, &RS::mjcf), "MuJoCo scene of the arm"),
+      text("robot.base_link", field(&S::robot, &RS::base_link), TextRule::identifier,
+           "base link of the kinematic chain"),
+      text("robot.tool_link", field(&S::robot, &RS::tool_link), TextRule::identifier,
+           "nozzle tip link"),
+      reals("robot.initial_q", field(&S::robot, &RS::initial_q), any_number(), "rad",
+            "joint angles at the start"),
+      real("robot.position_margin_rad", field(&S::robot, &RS::position_margin_rad),
+           within(0.0, 0.5), "rad", "margin inside the joint limits"),
+
+      // skin
+      choice("skin.source", field(&S::skin, &SK::source),
+             {{"generated", SkinSource::generated}, {"mesh", SkinSource::mesh}},
+             "generated forearm or a mesh file"),
+      file_name("skin.mesh", field(&S::skin, &SK::mesh), "STL or OBJ, when skin.source is mesh"),
+      real("skin.mesh_scale", field(&S::skin, &SK::mesh_scale), positive(), "m/unit",
+           "mesh units to metres"),
+      reals("skin.position_mm", field(&S::skin, &SK::position_mm), any_number(), "mm",
+            "skin frame origin in the robot base frame"),
+      reals("skin.orientation_deg", field(&S::skin, &SK::orientation_deg), within(-360, 360),
+            "deg", "skin frame roll, pitch, yaw (applied z y x)"),
+      real("skin.length_mm", field(&S::skin, &SK::length_mm), positive(), "mm",
+           "forearm length along the skin x axis"),
+      real("skin.semi_axis_y_mm", field(&S::skin, &SK::semi_axis_y_mm), positive(), "mm",
+           "forearm half width"),
+      real("skin.semi_axis_z_mm", field(&S::skin, &SK::semi_axis_z_mm), positive(), "mm",
+           "forearm half height"),
+      integer("skin.bumps", field(&S::skin, &SK::bumps), IntBound{0, 10000},
+              "number of Gaussian bumps at seeded places"),
+      real("skin.bump_height_mm", field(&S::skin, &SK::bump_height_mm), non_negative(), "mm",
+           "bump height"),
+      real("skin.bump_width_mm", field(&S::skin, &SK::bump_width_mm), positive(), "mm",
+           "bump width (standard deviation)"),
+      real("skin.wound_depth_mm", field(&S::skin, &SK::wound_depth_mm), non_negative(), "mm",
+           "depth of the depression at the top centre"),
+      real("skin.wound_radius_mm", field(&S::skin, &SK::wound_radius_mm), non_negative(), "mm",
+           "radius of the depression"),
+      real("skin.resolution_mm", field(&S::skin, &SK::resolution_mm), positive(), "mm",
+           "mesh edge length"),
+
+      // calibration error between camera and robot
+      reals("calibration.translation_mm", field(&S::calibration, &CS::translation_mm),
+            any_number(), "mm", "registration translation error"),
+      reals("calibration.rotation_deg", field(&S::calibration, &CS::rotation_deg),
+            within(-180, 180), "deg", "registration rotation error (roll, pitch, yaw)"),
+
+      // path on the skin
+      choice("path.pattern", field(&S::path, &PS::pattern),
+             {{"raster", Pattern::raster},
+              {"spiral", Pattern::spiral},
+              {"figure_eight", Pattern::figure_eight}},
+             "shape of the printed path"),
+      real("path.area_mm2", field(&S::path, &PS::area_mm2), positive(), "mm^2",
+           "covered area (raster: a square of this area)"),
+      real("path.line_spacing_mm", field(&S::path, &PS::line_spacing_mm), positive(), "mm",
+           "distance between raster lines or spiral turns"),
+      real("path.point_spacing_mm", field(&S::path, &PS::point_spacing_mm), positive(), "mm",
+           "distance between consecutive path points"),
+      real("path.speed_mm_s", field(&S::path, &PS::speed_mm_s), positive(), "mm/s",
+           "desired path speed pdot_d"),
+      reals("path.centre_mm", field(&S::path, &PS::centre_mm), any_number(), "mm",
+            "pattern centre on the skin, from the top of the skin frame"),
+      real("path.approach_clearance_mm", field(&S::path, &PS::approach_clearance_mm),
+           non_negative(), "mm", "the tool comes down from this far above point 0"),
+
+      // controller (Table I)
+      integer("controller.horizon", field(&S::controller, &CT::horizon), IntBound{1, 1000},
+              "prediction horizon h_p"),
+      real("controller.dt_ms", field(&S::controller, &CT::dt_ms), positive(), "ms",
+           "control period"),
+      real("controller.k_u", field(&S::controller, &CT::k_u), positive(), "",
+           "weight of the joint accelerations"),
+      real("controller.k_du", field(&S::controller, &CT::k_du), non_negative(), "",
+           "weight of the acceleration changes"),
+      real("controller.k_qd", field(&S::controller, &CT::k_qd), non_negative(), "",
+           "weight of the joint velocities"),
+      real("controller.k_d", field(&S::controller, &CT::k_d), non_negative(), "",
+           "weight of the distance to the path"),
+      real("controller.k_a", field(&S::controller, &CT::k_a), non_negative(), "",
+           "weight of the normal alignment"),
+      real("controller.k_v", field(&S::controller, &CT::k_v), non_negative(), "",
+           "weight of the path speed error"),
+      integer("controller.max_outer_iterations", field(&S::controller, &CT::max_outer_iterations),
+              at_least_one, "outer iterations of Algorithm 2"),
+      integer("controller.max_sqp_iterations", field(&S::controller, &CT::max_sqp_iterations),
+              at_least_one, "SQP iterations per solve"),
+      real("controller.time_limit_ms", field(&S::controller, &CT::time_limit_ms), positive(), "ms",
+           "solver time limit per control step"),
+      text_choice("controller.integration", field(&S::controller, &CT::integration),
+                  {"measured_velocity", "previous_command"},
+                  "velocity the acceleration is integrated from"),
+
+      // layer height controller (22)
+      real("layer_height.target_mm", field(&S::layer_height, &LH::target_mm), positive(), "mm",
+           "desired nozzle-to-skin gap h_d"),
+      real("layer_height.gain", field(&S::layer_height, &LH::gain), non_negative(), "1/s",
+           "gain k_lh"),
+      real("layer_height.max_speed_mm_s", field(&S::layer_height, &LH::max_speed_mm_s),
+           positive(), "mm/s", "limit of the correction speed"),
+
+      // rangefinder on the print head
+      reals("rangefinder.offset_mm", field(&S::rangefinder, &RF::offset_mm), any_number(), "mm",
+            "sensor site from the nozzle tip, tool frame"),
+      real("rangefinder.noise_std_mm", field(&S::rangefinder, &RF::noise_std_mm), non_negative(),
+           "mm", "standard deviation of the noise"),
+      real("rangefinder.resolution_mm", field(&S::rangefinder, &RF::resolution_mm),
+           non_negative(), "mm", "quantisation step (0: none)"),
+      real("rangefinder.rate_hz", field(&S::rangefinder, &RF::rate_hz), positive(), "Hz",
+           "sample rate"),
+      real("rangefinder.latency_ms", field(&S::rangefinder, &RF::latency_ms), non_negative(), "ms",
+           "delay of each sample"),
+      real("rangefinder.min_range_mm", field(&S::rangefinder, &RF::min_range_mm), non_negative(),
+           "mm", "shortest measurable distance"),
+      real("rangefinder.max_range_mm", field(&S::rangefinder, &RF::max_range_mm), positive(),
+           "mm", "longest measurable distance"),
+      real("rangefinder.dropout_prob", field(&S::rangefinder, &RF::dropout_prob), probability(),
+           "", "probability that a sample is lost"),
+
+      // physics
+      real("sim.timestep_ms", field(&S::sim, &SM::timestep_ms), positive(), "ms",
+           "physics time step"),
+      real("sim.time_limit_s", field(&S::sim, &SM::time_limit_s), positive(), "s",
+           "the run stops after this long"),
+      flag("sim.friction", field(&S::sim, &SM::friction), "joint friction in the plant"),
+      reals("sim.joint_stiffness", field(&S::sim, &SM::joint_stiffness), non_negative(),
+            "Nm/rad", "joint stiffness of the plant"),
+      reals("sim.joint_damping", field(&S::sim, &SM::joint_damping), non_negative(), "Nm s/rad",
+            "joint damping of the plant"),
+  };
+}
+
+}  // namespace
+
+const std::vector<Key>& schema() {
+  static const std::vector<Key> keys = make_schema();
+  return keys;
+}
+
+const Key* find_key(const std::string& path) {
+  for (const Key& k : schema()) {
+    if (k.path == path) return &k;
+  }
+  return nullptr;
+}
+
+const std::vector<std::string>& section_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const Key& k : schema()) {
+      const std::size_t dot = k.path.find('.');
+      if (dot == std::string::npos) continue;
+      const std::string section = k.path.substr(0, dot);
+      if (std::find(out.begin(), out.end(), section) == out.end()) out.push_back(section);
+    }
+    return out;
+  }();
+  return names;
+}
+
+bool is_section(const std::string& name) {
+  const auto& names = section_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace ppfc::app::detail

@@ -1,0 +1,148 @@
+// The key makers of the schema: how each value type is read, written and
+// compared.
+
+#include <cctype>
+#include <filesystem>
+
+#include "scenario/schema.hpp"
+
+namespace ppfc::app::detail {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+template <class T>
+std::function<bool(const Scenario&, const Scenario&)> equal_by(Field<T> f) {
+  return [f](const Scenario& a, const Scenario& b) { return f.get(a) == f.get(b); };
+}
+
+Key make_key(std::string path, std::string type, std::string range, std::string unit,
+             std::string doc) {
+  Key k;
+  k.path = std::move(path);
+  k.type = std::move(type);
+  k.range = std::move(range);
+  k.unit = std::move(unit);
+  k.doc = std::move(doc);
+  return k;
+}
+
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+}
+
+// names end up in output folder names: no separators, no leading dot
+bool valid_name(const std::string& s) {
+  if (s.empty() || s.size() > 64 || s[0] == '.' || s[0] == '-') return false;
+  for (char c : s) {
+    if (!is_name_char(c)) return false;
+  }
+  return true;
+}
+
+bool valid_identifier(const std::string& s) {
+  if (s.empty() || s.size() > 128) return false;
+  for (char c : s) {
+    if (static_cast<unsigned char>(c) <= 0x20 || c == 0x7f) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Key real(std::string path, Field<double> f, Bound bound, std::string unit, std::string doc) {
+  Key k = make_key(std::move(path), "number", bound.range, std::move(unit), std::move(doc));
+  k.read = [f, bound](const YAML::Node& node, const Site& site, Scenario& s) {
+    f.ref(s) = read_number(node, site, bound);
+  };
+  k.write = [f](const Scenario& s) { return format_number(f.get(s)); };
+  k.equal = equal_by(f);
+  return k;
+}
+
+Key integer(std::string path, Field<int> f, IntBound bound, std::string doc) {
+  const std::string range =
+      "[" + std::to_string(bound.lo) + ", " + std::to_string(bound.hi) + "]";
+  Key k = make_key(std::move(path), "integer", range, "", std::move(doc));
+  k.read = [f, bound](const YAML::Node& node, const Site& site, Scenario& s) {
+    f.ref(s) = static_cast<int>(read_integer(node, site, bound));
+  };
+  k.write = [f](const Scenario& s) { return std::to_string(f.get(s)); };
+  k.equal = equal_by(f);
+  return k;
+}
+
+Key seed_key(std::string path, Field<std::uint64_t> f, std::string doc) {
+  Key k = make_key(std::move(path), "integer", "[0, 2^64 - 1]", "", std::move(doc));
+  k.read = [f](const YAML::Node& node, const Site& site, Scenario& s) {
+    f.ref(s) = read_unsigned64(node, site);
+  };
+  k.write = [f](const Scenario& s) { return std::to_string(f.get(s)); };
+  k.equal = equal_by(f);
+  return k;
+}
+
+Key flag(std::string path, Field<bool> f, std::string doc) {
+  Key k = make_key(std::move(path), "bool", "true | false", "", std::move(doc));
+  k.read = [f](const YAML::Node& node, const Site& site, Scenario& s) {
+    f.ref(s) = read_bool(node, site);
+  };
+  k.write = [f](const Scenario& s) { return std::string(f.get(s) ? "true" : "false"); };
+  k.equal = equal_by(f);
+  return k;
+}
+
+Key text(std::string path, Field<std::string> f, TextRule rule, std::string doc) {
+  const bool is_name = rule == TextRule::name;
+  Key k = make_key(std::move(path), "string", is_name ? "[A-Za-z0-9_.-]+" : "no spaces", "",
+                   std::move(doc));
+  k.read = [f, is_name](const YAML::Node& node, const Site& site, Scenario& s) {
+    const std::string v = read_string(node, site);
+    if (is_name && !valid_name(v)) {
+      fail(site.mark, site.key,
+           "expected a name of letters, digits, '_', '-' and '.' (at most 64, not starting "
+           "with '.' or '-'), found " + describe(node));
+    }
+    if (!is_name && !valid_identifier(v)) {
+      fail(site.mark, site.key, "expected a name without spaces, found " + describe(node));
+    }
+    f.ref(s) = v;
+  };
+  k.write = [f](const Scenario& s) { return quote(f.get(s)); };
+  k.equal = equal_by(f);
+  return k;
+}
+
+Key file_name(std::string path, Field<std::string> f, std::string doc) {
+  Key k = make_key(std::move(path), "file", "relative to the scenario's folder", "",
+                   std::move(doc));
+  k.read = [f](const YAML::Node& node, const Site& site, Scenario& s) {
+    const std::string v = read_string(node, site);
+    if (v.size() > 4096) fail(site.mark, site.key, "expected a file name, found " + describe(node));
+    // stored resolved, so that the scenario means the same from anywhere
+    if (v.empty()) {
+      f.ref(s).clear();
+      return;
+    }
+    const fs::path base = site.base_dir.empty() ? fs::current_path() : fs::path(site.base_dir);
+    f.ref(s) = (fs::path(v).is_absolute() ? fs::path(v) : base / v).lexically_normal().string();
+  };
+  k.write = [f](const Scenario& s) { return quote(f.get(s)); };
+  k.equal = equal_by(f);
+  k.file = [f](Scenario& s) { return &f.ref(s); };
+  return k;
+}
+
+Key text_choice(std::string path, Field<std::string> f, std::vector<std::string> names,
+                std::string doc) {
+  Key k = make_key(std::move(path), "enum", join(names, " | "), "", std::move(doc));
+  k.read = [f, names](const YAML::Node& node, const Site& site, Scenario& s) {
+    f.ref(s) = read_choice(node, site, names);
+  };
+  k.write = [f](const Scenario& s) { return f.get(s); };
+  k.equal = equal_by(f);
+  return k;
+}
+
+}  // namespace ppfc::app::detail

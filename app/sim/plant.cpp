@@ -1,0 +1,155 @@
+#include "sim/plant.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "ppfc/error.hpp"
+#include "sim/scene.hpp"
+
+namespace ppfc::app {
+namespace {
+
+std::string joint_name(const mjModel* m, int j) {
+  const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+  return name ? name : "#" + std::to_string(j);
+}
+
+// every dof a hinge joint, driven by motor j in joint order
+void check_structure(const mjModel* m) {
+  if (m->nq != m->nv || m->njnt != m->nv || m->nu != m->nv) {
+    throw Error("plant model needs one hinge joint and one motor per dof (nq " +
+                std::to_string(m->nq) + ", nv " + std::to_string(m->nv) + ", njnt " +
+                std::to_string(m->njnt) + ", nu " + std::to_string(m->nu) + ")");
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_HINGE || m->jnt_qposadr[j] != j || m->jnt_dofadr[j] != j) {
+      throw Error("plant model: joint '" + joint_name(m, j) + "' is not hinge number " +
+                  std::to_string(j));
+    }
+    const bool motor = m->actuator_trntype[j] == mjTRN_JOINT && m->actuator_trnid[2 * j] == j &&
+                       m->actuator_gear[6 * j] == 1.0 && m->actuator_ctrllimited[j] &&
+                       m->actuator_biastype[j] == mjBIAS_NONE &&
+                       m->actuator_dyntype[j] == mjDYN_NONE;
+    if (!motor) {
+      throw Error("plant model: actuator " + std::to_string(j) +
+                  " is not a limited motor (gear 1) on joint '" + joint_name(m, j) + "'");
+    }
+  }
+}
+
+int find(const mjModel* m, mjtObj type, const char* name, const char* what) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw Error(std::string("plant model has no ") + what + " '" + name + "'");
+  return id;
+}
+
+}  // namespace
+
+Plant::Plant(ModelPtr model, GazFriction friction)
+    : model_(std::move(model)), friction_(std::move(friction)) {
+  if (!model_) throw Error("plant needs a model");
+  const mjModel* m = model_.get();
+  check_structure(m);
+  dof_ = m->nv;
+  if (friction_.a.size() != dof_ || friction_.alpha.size() != dof_ ||
+      friction_.phi.size() != dof_) {
+    throw Error("plant: friction parameters for " + std::to_string(friction_.a.size()) +
+                " joints, model has " + std::to_string(dof_));
+  }
+  tool_site_ = find(m, mjOBJ_SITE, kToolSite, "site");
+  const int sensor = find(m, mjOBJ_SENSOR, kRangefinderSensor, "sensor");
+  if (m->sensor_type[sensor] != mjSENS_RANGEFINDER)
+    throw Error("plant: sensor 'range' is not a rangefinder");
+  range_adr_ = m->sensor_adr[sensor];
+  rangefinder_site_ = m->sensor_objid[sensor];
+  tau_f_ = Eigen::VectorXd::Zero(dof_);
+  read_limits();
+  model_->opt.disableflags |= mjDSBL_SENSOR;  // range() evaluates them on demand
+  data_ = make_data(m);
+  reset(Eigen::VectorXd::Zero(dof_));
+}
+
+void Plant::read_limits() {
+  const mjModel* m = model_.get();
+  q_min_.resize(dof_);
+  q_max_.resize(dof_);
+  torque_limits_.resize(dof_);
+  for (int j = 0; j < dof_; ++j) {
+    const bool limited = m->jnt_limited[j];
+    q_min_(j) = limited ? m->jnt_range[2 * j] : -mjMAXVAL;
+    q_max_(j) = limited ? m->jnt_range[2 * j + 1] : mjMAXVAL;
+    torque_limits_(j) = std::min(-m->actuator_ctrlrange[2 * j], m->actuator_ctrlrange[2 * j + 1]);
+  }
+  // limits MJCF has no field for
+  const int qd = mj_name2id(m, mjOBJ_NUMERIC, "joint_velocity_limit");
+  if (qd >= 0 && m->numeric_size[qd] == dof_) {
+    velocity_limits_ =
+        Eigen::Map<const Eigen::VectorXd>(m->numeric_data + m->numeric_adr[qd], dof_);
+  }
+  const int rate = mj_name2id(m, mjOBJ_NUMERIC, "torque_rate_limit");
+  if (rate >= 0 && m->numeric_size[rate] >= 1) {
+    torque_rate_limit_ = m->numeric_data[m->numeric_adr[rate]];
+  }
+}
+
+void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  reset(q, Eigen::VectorXd::Zero(dof_));
+}
+
+void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  if (q.size() != dof_ || qd.size() != dof_) {
+    throw Error("plant reset with " + std::to_string(q.size()) + " positions and " +
+                std::to_string(qd.size()) + " velocities, model has " + std::to_string(dof_));
+  }
+  mj_resetData(model_.get(), data_.get());
+  Eigen::Map<Eigen::VectorXd>(data_->qpos, dof_) = q;
+  Eigen::Map<Eigen::VectorXd>(data_->qvel, dof_) = qd;
+  mj_forward(model_.get(), data_.get());
+  range_current_ = false;
+}
+
+void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  mjData* d = data_.get();
+  Eigen::Map<Eigen::VectorXd>(d->ctrl, dof_) = tau;
+  Eigen::Map<Eigen::VectorXd> applied(d->qfrc_applied, dof_);
+  if (friction_enabled_) {
+    friction_torque(friction_, qd(), tau_f_);
+    applied = -tau_f_;
+  } else {
+    applied.setZero();
+  }
+  // finish this step (actuation, acceleration, integration), then compute
+  // positions, velocities, sensors and bias forces of the new state
+  mj_step2(model_.get(), d);
+  mj_step1(model_.get(), d);
+  range_current_ = false;
+}
+
+double Plant::range() {
+  if (!range_current_) {
+    // MuJoCo's position-stage sensors on the kinematics of mj_step1
+    model_->opt.disableflags &= ~mjDSBL_SENSOR;
+    mj_sensorPos(model_.get(), data_.get());
+    model_->opt.disableflags |= mjDSBL_SENSOR;
+    range_current_ = true;
+  }
+  return data_->sensordata[range_adr_];
+}
+
+bool Plant::healthy() const {
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL}) {
+    if (data_->warning[w].number > 0) return false;
+  }
+  return true;
+}
+
+Eigen::Isometry3d Plant::site_pose(int site) const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * site);
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site);
+  return pose;
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,92 @@
+#pragma once
+
+// The simulated Panda: MuJoCo's rigid-body dynamics of the scene at 1 kHz,
+// driven by joint torques, with Gaz et al.'s joint friction applied through
+// qfrc_applied. Between steps the data holds the state's positions,
+// velocities and bias forces (mj_step1 is done), so the joint controller
+// reads the bias forces of the state it acts on.
+//
+// MuJoCo's sensor stage is switched off for the physics steps: a rangefinder
+// ray costs about 1 ms on a 30k-face skin mesh, far too much at 1 kHz.
+// range() runs MuJoCo's own position-stage sensors on demand instead, once
+// per state, at whatever rate the app samples the sensor.
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sim/friction.hpp"
+#include "sim/mujoco_handles.hpp"
+
+namespace ppfc::app {
+
+class Plant {
+ public:
+  // The model must have one hinge joint per degree of freedom, each driven
+  // by a motor (gear 1, limited ctrlrange) in joint order, the site "nozzle"
+  // and the rangefinder sensor "range". Throws ppfc::Error otherwise.
+  explicit Plant(ModelPtr model, GazFriction friction = panda_friction());
+
+  int dof() const { return dof_; }
+
+  // qpos = q, qvel = qd (or 0), time = 0, then mj_forward
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& q);
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& q,
+             const Eigen::Ref<const Eigen::VectorXd>& qd);
+  // one physics step with motor torques tau (clamped by MuJoCo to the
+  // ctrlrange) and, when enabled, the friction torque -tau_f(qd)
+  void step(const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+  void set_friction_enabled(bool enabled) { friction_enabled_ = enabled; }
+  bool friction_enabled() const { return friction_enabled_; }
+  const GazFriction& friction() const { return friction_; }
+
+  Eigen::Map<const Eigen::VectorXd> q() const { return {data_->qpos, dof_}; }
+  Eigen::Map<const Eigen::VectorXd> qd() const { return {data_->qvel, dof_}; }
+  // gravity and Coriolis/centrifugal torques (qfrc_bias) at the current state
+  Eigen::Map<const Eigen::VectorXd> bias_forces() const { return {data_->qfrc_bias, dof_}; }
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+
+  // nozzle tip (the URDF's tool frame) and rangefinder site in the world
+  Eigen::Isometry3d tool_pose() const { return site_pose(tool_site_); }
+  Eigen::Isometry3d rangefinder_pose() const { return site_pose(rangefinder_site_); }
+  // the rangefinder's sensordata: distance along its site's +z to the
+  // nearest geom not on the site's body, -1 without a hit; evaluated by
+  // MuJoCo (mj_sensorPos) on the first call after a step or reset
+  double range();
+
+  // from the model: joint ranges, the motors' ctrlrange, and the custom
+  // numerics joint_velocity_limit and torque_rate_limit (empty / 0 if absent)
+  const Eigen::VectorXd& q_min() const { return q_min_; }
+  const Eigen::VectorXd& q_max() const { return q_max_; }
+  const Eigen::VectorXd& torque_limits() const { return torque_limits_; }
+  const Eigen::VectorXd& velocity_limits() const { return velocity_limits_; }
+  double torque_rate_limit() const { return torque_rate_limit_; }
+
+  // false once MuJoCo reported a bad qpos/qvel/qacc (it then resets the data)
+  bool healthy() const;
+
+  // for the renderer and tests; change the state through reset() only
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  mjData* data() { return data_.get(); }
+
+ private:
+  Eigen::Isometry3d site_pose(int site) const;
+  void read_limits();
+
+  ModelPtr model_;
+  DataPtr data_;
+  int dof_ = 0;
+  int tool_site_ = -1, rangefinder_site_ = -1, range_adr_ = -1;
+  GazFriction friction_;
+  bool friction_enabled_ = true;
+  Eigen::VectorXd tau_f_;  // scratch
+  Eigen::VectorXd q_min_, q_max_, torque_limits_, velocity_limits_;
+  double torque_rate_limit_ = 0.0;
+  bool range_current_ = false;
+};
+
+}  // namespace ppfc::app

@@ -1,0 +1,124 @@
+#include "sim/scene.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+namespace {
+
+std::string read_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error("cannot read MJCF file '" + file + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// numbers with round-trip precision
+std::string numbers(std::initializer_list<double> values) {
+  std::string out;
+  char buffer[32];
+  for (double v : values) {
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    if (!out.empty()) out += ' ';
+    out += buffer;
+  }
+  return out;
+}
+
+int site_id(const mjModel& model, const char* name) {
+  const int id = mj_name2id(&model, mjOBJ_SITE, name);
+  if (id < 0) throw Error(std::string("MJCF model has no site '") + name + "'");
+  return id;
+}
+
+}  // namespace
+
+std::string skin_tile_file(int i) { return "ppfc_skin_" + std::to_string(i) + ".stl"; }
+
+std::string add_skin_to_mjcf(const std::string& mjcf, const Eigen::Isometry3d& skin_pose, int tiles,
+                             const std::string& source_name) {
+  const std::string close = "</worldbody>";
+  const std::size_t end = mjcf.rfind(close);
+  if (end == std::string::npos) {
+    throw Error("MJCF '" + source_name + "' has no </worldbody> to add the skin to");
+  }
+  const Eigen::Vector3d p = skin_pose.translation();
+  const Eigen::Quaterniond q(skin_pose.rotation());
+  // a static body (no joint, welded to the world) with one geom per tile
+  std::string body = "<body name=\"" + std::string(kSkinName) + "\" pos=\"" +
+                     numbers({p.x(), p.y(), p.z()}) + "\" quat=\"" +
+                     numbers({q.w(), q.x(), q.y(), q.z()}) + "\">";
+  std::string asset = "<asset>";
+  for (int i = 0; i < tiles; ++i) {
+    const std::string name = std::string(kSkinName) + "_" + std::to_string(i);
+    body += "<geom name=\"" + name + "\" type=\"mesh\" mesh=\"" + name +
+            "\" group=\"0\" contype=\"0\" conaffinity=\"0\" rgba=\"0.88 0.68 0.56 1\"/>";
+    asset += "<mesh name=\"" + name + "\" file=\"" + skin_tile_file(i) + "\"/>";
+  }
+  body += "</body>";
+  asset += "</asset>";
+  std::string out = mjcf;
+  out.insert(end + close.size(), asset);
+  out.insert(end, body);
+  return out;
+}
+
+void place_rangefinder(mjModel& model, const Eigen::Vector3d& offset) {
+  const int nozzle = site_id(model, kToolSite);
+  const int sensor = site_id(model, kRangefinderSite);
+  if (model.site_bodyid[nozzle] != model.site_bodyid[sensor]) {
+    throw Error("MJCF sites 'nozzle' and 'rangefinder' must be on the same body");
+  }
+  // pose of the nozzle in its body, then the offset in the nozzle frame
+  const Eigen::Map<const Eigen::Vector3d> nozzle_pos(model.site_pos + 3 * nozzle);
+  const double* nq = model.site_quat + 4 * nozzle;
+  const Eigen::Quaterniond nozzle_quat(nq[0], nq[1], nq[2], nq[3]);
+  const Eigen::Vector3d target = nozzle_pos + nozzle_quat * offset;
+
+  Eigen::Map<Eigen::Vector3d> sensor_pos(model.site_pos + 3 * sensor);
+  const Eigen::Vector3d shift = target - sensor_pos;
+  sensor_pos = target;
+  for (int k = 0; k < 4; ++k) model.site_quat[4 * sensor + k] = nq[k];
+  model.site_sameframe[sensor] = 0;  // no longer the body frame
+
+  // the housing keeps its place relative to the sensor
+  const int housing = mj_name2id(&model, mjOBJ_GEOM, kSensorHousingGeom);
+  if (housing >= 0 && model.geom_bodyid[housing] == model.site_bodyid[sensor]) {
+    Eigen::Map<Eigen::Vector3d>(model.geom_pos + 3 * housing) += shift;
+    model.geom_sameframe[housing] = 0;
+  }
+}
+
+ModelPtr load_scene(const std::string& mjcf_file, const std::string& skin_stl_bytes,
+                    const Eigen::Isometry3d& skin_pose, const Eigen::Vector3d& rangefinder_offset,
+                    int skin_tile_faces) {
+  ModelPtr model;
+  if (skin_stl_bytes.empty()) {
+    model = load_model(mjcf_file);
+  } else {
+    // the tiles in a VFS, next to the edited MJCF text
+    const std::vector<std::string> tiles = split_stl_into_tiles(skin_stl_bytes, skin_tile_faces);
+    const int count = static_cast<int>(tiles.size());
+    const std::string xml = add_skin_to_mjcf(read_file(mjcf_file), skin_pose, count, mjcf_file);
+    VfsPtr vfs = make_vfs();
+    for (int i = 0; i < count; ++i) add_vfs_file(*vfs, skin_tile_file(i), tiles[i]);
+    try {
+      model = load_model_from_string(xml, mjcf_file, vfs.get());
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      if (what.find("mesh volume is too small") != std::string::npos) {
+        throw Error(what + " (MuJoCo 2.2 cannot load an exactly planar skin mesh)");
+      }
+      throw;
+    }
+  }
+  place_rangefinder(*model, rangefinder_offset);
+  return model;
+}
+
+}  // namespace ppfc::app

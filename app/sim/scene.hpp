@@ -1,0 +1,54 @@
+#pragma once
+
+// The print scene: the hand-written Panda MJCF plus a skin mesh known only at
+// run time, and the rangefinder moved to the scenario's offset.
+//
+// MuJoCo 2.2 has no mjSpec API to edit a model before compiling it, so the
+// MJCF text is edited instead: a skin body and its mesh assets are spliced in
+// at </worldbody> (on its line, so MuJoCo's line numbers still match the
+// file), and the text and the STL bytes are served from a virtual file
+// system. MuJoCo resolves VFS names by their last path component, so the
+// mesh files "ppfc_skin_<i>.stl" are found wherever the MJCF's directory is.
+// The skin is split into tiles (sim/skin_tiles.hpp) to keep rays cheap.
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "sim/mujoco_handles.hpp"
+#include "sim/skin_tiles.hpp"
+
+namespace ppfc::app {
+
+// names the scene is built around
+inline constexpr const char* kSkinName = "skin";    // body; geoms and meshes skin_<i>
+inline constexpr const char* kToolSite = "nozzle";  // the URDF's tool frame
+inline constexpr const char* kRangefinderSite = "rangefinder";
+inline constexpr const char* kRangefinderSensor = "range";
+inline constexpr const char* kSensorHousingGeom = "sensor_housing";
+
+// the VFS file of skin tile i
+std::string skin_tile_file(int i);
+
+// mjcf text with a static skin body at skin_pose (world frame) holding one
+// geom per tile, the mesh skin_tile_file(i): skin coloured, in geom group 0,
+// colliding with nothing (contype = conaffinity = 0) yet seen by rays and the
+// renderer. Throws ppfc::Error naming source_name without a </worldbody>.
+std::string add_skin_to_mjcf(const std::string& mjcf, const Eigen::Isometry3d& skin_pose, int tiles,
+                             const std::string& source_name);
+
+// Loads mjcf_file with the binary STL skin_stl_bytes (vertices in the skin
+// frame, metres) as the skin at skin_pose (none when empty), in tiles of
+// about skin_tile_faces faces, and puts the rangefinder site at
+// rangefinder_offset from the nozzle tip, in the tool frame, measuring along
+// the tool axis. MuJoCo 2.2 rejects an exactly planar mesh ("mesh volume is
+// too small") and STL files of more than 200000 faces (per tile here).
+ModelPtr load_scene(const std::string& mjcf_file, const std::string& skin_stl_bytes,
+                    const Eigen::Isometry3d& skin_pose, const Eigen::Vector3d& rangefinder_offset,
+                    int skin_tile_faces = kSkinTileFaces);
+
+// Moves the rangefinder site (and its housing geom, if any) to offset from
+// the nozzle site in the nozzle frame, with the nozzle's orientation. Both
+// sites must be on one body; throws ppfc::Error otherwise.
+void place_rangefinder(mjModel& model, const Eigen::Vector3d& offset);
+
+}  // namespace ppfc::app

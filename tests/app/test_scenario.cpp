@@ -1,0 +1,685 @@
+// The scenario loader: defaults, the shipped files, one exact message per
+// malformed input, --set overrides, the YAML round trip, the hash and
+// relative paths. Files live in a temporary tree that mirrors the repository
+// (scenarios/, assets/panda/, scenes/).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_loader.hpp"
+#include "test_support.hpp"
+
+namespace ppfc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_file(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// a tree with the robot files where the defaults look for them
+fs::path make_tree(const std::string& name) {
+  const fs::path root =
+      fs::temp_directory_path() / ("ppfc_scn_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  write_file(root / "assets/panda/panda_printhead.urdf", "<robot name='x'/>\n");
+  write_file(root / "scenes/panda_printhead.xml", "<mujoco/>\n");
+  fs::create_directories(root / "scenarios");
+  return root;
+}
+
+class ScenarioTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { root_ = new fs::path(make_tree("a")); }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
+
+  static fs::path root() { return *root_; }
+  // the name a string load uses in messages
+  static std::string src() { return (root() / "scenarios" / "case.yaml").string(); }
+
+  static Scenario load(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+    return load_scenario_string(yaml, src(), overrides);
+  }
+
+  // the message of the ScenarioError loading yaml throws
+  static std::string error_of(const std::string& yaml,
+                              const std::vector<std::string>& overrides = {}) {
+    try {
+      load(yaml, overrides);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+
+  // the defaults as a load from scenarios/ resolves them
+  static Scenario resolved_defaults(const std::string& name) {
+    Scenario s;
+    s.name = name;
+    s.robot.urdf = (root() / "assets/panda/panda_printhead.urdf").string();
+    s.robot.mjcf = (root() / "scenes/panda_printhead.xml").string();
+    return s;
+  }
+
+  static fs::path* root_;
+};
+
+fs::path* ScenarioTest::root_ = nullptr;
+
+// ---------------------------------------------------------------- defaults
+
+TEST_F(ScenarioTest, DefaultsEqualTheStructs) {
+  const Scenario s = load("seed: 1\n");
+  EXPECT_TRUE(same_settings(s, resolved_defaults("case")));
+  EXPECT_EQ(s.name, "case");
+  EXPECT_EQ(s.source_file, src());
+  const Scenario d;
+  EXPECT_EQ(s.path.area_mm2, d.path.area_mm2);
+  EXPECT_EQ(s.controller.horizon, d.controller.horizon);
+  EXPECT_EQ(s.sim.joint_damping, d.sim.joint_damping);
+  EXPECT_EQ(s.skin.mesh, "");
+}
+
+TEST_F(ScenarioTest, EmptySectionsAndEmptyMapKeepDefaults) {
+  EXPECT_TRUE(same_settings(load("{}\n"), resolved_defaults("case")));
+  EXPECT_TRUE(same_settings(load("path:\nsim:\n  # nothing yet\n"), resolved_defaults("case")));
+}
+
+TEST_F(ScenarioTest, SchemaListsEveryKey) {
+  const std::string help = describe_schema();
+  for (const char* key : {"name", "seed", "robot.urdf", "skin.resolution_mm", "path.pattern",
+                          "controller.integration", "layer_height.gain",
+                          "rangefinder.dropout_prob", "sim.joint_damping"}) {
+    EXPECT_NE(help.find(std::string("  ") + key + " ("), std::string::npos) << key;
+  }
+  EXPECT_NE(help.find("path.pattern (enum, raster | spiral | figure_eight), default raster"),
+            std::string::npos);
+}
+
+// ---------------------------------------------------------- shipped files
+
+TEST(ShippedScenarios, NominalNamesTheDefaults) {
+  const std::string dir = std::string(PPFC_SOURCE_DIR) + "/scenarios/";
+  const Scenario s = load_scenario(dir + "nominal.yaml");
+  Scenario expected;
+  expected.name = "nominal";
+  expected.robot.urdf = std::string(PPFC_SOURCE_DIR) + "/assets/panda/panda_printhead.urdf";
+  expected.robot.mjcf = std::string(PPFC_SOURCE_DIR) + "/scenes/panda_printhead.xml";
+  EXPECT_TRUE(same_settings(s, expected)) << to_yaml(s);
+  EXPECT_EQ(s.source_file, fs::path(dir + "nominal.yaml").lexically_normal().string());
+}
+
+TEST(ShippedScenarios, AllLoad) {
+  const std::string dir = std::string(PPFC_SOURCE_DIR) + "/scenarios/";
+  EXPECT_EQ(load_scenario(dir + "spiral.yaml").path.pattern, Pattern::spiral);
+  EXPECT_EQ(load_scenario(dir + "figure_eight.yaml").path.pattern, Pattern::figure_eight);
+  const Scenario s = load_scenario(dir + "short.yaml");
+  EXPECT_EQ(s.name, "short");
+  EXPECT_EQ(s.path.area_mm2, 60.0);
+}
+
+// ---------------------------------------------------------- syntax and text
+
+TEST_F(ScenarioTest, YamlSyntaxErrorHasLineAndColumn) {
+  EXPECT_EQ(error_of("path:\n  pattern: raster\n  area_mm2: [1, 2\n"),
+            src() + ":4:1: invalid YAML: end of sequence flow not found");
+  EXPECT_EQ(error_of("name: x\npath: a: b\n"), src() + ":2:8: invalid YAML: illegal map value");
+  EXPECT_EQ(error_of("seed: 1\nname: \"abc"), src() + ":2:11: invalid YAML: illegal EOF in scalar");
+  EXPECT_EQ(error_of("seed: 1\n  name: x\n"), src() + ":2:7: invalid YAML: illegal map value");
+  EXPECT_EQ(error_of("seed: [1, 2]]\n"), src() + ":1:13: invalid YAML: illegal flow end");
+  EXPECT_EQ(error_of("seed: *nowhere\n"),
+            src() + ":1:7: invalid YAML: the referenced anchor is not defined");
+}
+
+TEST_F(ScenarioTest, TabIndentation) {
+  EXPECT_EQ(error_of("path:\n\tpattern: raster\n"),
+            src() + ":2:1: tab used for indentation: expected spaces, found a tab");
+  EXPECT_EQ(error_of("path:\n  pattern: raster\n  \tarea_mm2: 5\n"),
+            src() + ":3:3: tab used for indentation: expected spaces, found a tab");
+  // a tab after the indentation separates, which is fine
+  EXPECT_EQ(load("path:\n  pattern:\tspiral\n").path.pattern, Pattern::spiral);
+}
+
+TEST_F(ScenarioTest, EmptyOrNotAMap) {
+  const std::string empty = ":1:1: expected a map of scenario sections, found an empty document";
+  EXPECT_EQ(error_of(""), src() + empty);
+  EXPECT_EQ(error_of("# only a comment\n\n"), src() + empty);
+  EXPECT_EQ(error_of("- path\n- sim\n"),
+            src() + ":1:1: expected a map of scenario sections at the top level, found a list of 2 "
+                    "items");
+  EXPECT_EQ(error_of("hello\n"),
+            src() + ":1:1: expected a map of scenario sections at the top level, found 'hello'");
+  EXPECT_EQ(error_of("seed: 1\n---\nseed: 2\n"),
+            src() + ":3:1: expected one YAML document, found 2");
+}
+
+TEST_F(ScenarioTest, BinaryGarbage) {
+  EXPECT_EQ(error_of(std::string("\x7f" "ELF\x02\x01\x01\x00", 8)),
+            src() + ":1:1: expected text, found the control character 0x7f (a binary file?)");
+  EXPECT_EQ(error_of("seed: 1\nname: \xff\xfe\n"),
+            src() + ":2:7: expected UTF-8 text, found the byte 0xff (a binary file?)");
+  EXPECT_EQ(error_of(std::string("seed: 1\0", 8)),
+            src() + ":1:8: expected text, found the control character 0x00 (a binary file?)");
+}
+
+TEST_F(ScenarioTest, DeepNestingIsRefusedBeforeParsing) {
+  EXPECT_EQ(error_of(std::string(100000, '[')),
+            src() + ":1:33: expected at most 32 nested lists or maps, found more (nesting too "
+                    "deep)");
+  EXPECT_EQ(error_of("seed: " + std::string(100000, '{')),
+            src() + ":1:39: expected at most 32 nested lists or maps, found more (nesting too "
+                    "deep)");
+  std::string dashes;
+  for (int i = 0; i < 100000; ++i) dashes += "- ";
+  EXPECT_EQ(error_of(dashes + "x\n"),
+            src() + ":1:1: expected at most 32 nested list items on one line, found more (nesting "
+                    "too deep)");
+  std::string indented = "a:\n";
+  for (int i = 1; i < 300; ++i) indented += std::string(i, ' ') + "a:\n";
+  EXPECT_EQ(error_of(indented), src() + ":130:129: expected at most 128 columns of indentation, "
+                                        "found more (nesting too deep)");
+  // brackets inside quotes and comments do not count
+  const std::string brackets(40, '[');
+  const Scenario s = load("skin:\n  mesh: '" + brackets + "x' # " + std::string(40, '{') + "\n");
+  EXPECT_EQ(fs::path(s.skin.mesh).filename().string(), brackets + "x");
+}
+
+TEST_F(ScenarioTest, TagsAreRefused) {
+  EXPECT_EQ(error_of("name: x\nskin:\n  mesh: !include other.yaml\n"),
+            src() + ":3:9: key 'skin.mesh': expected a value without a tag, found the tag "
+                    "'!include' (scenario files include and run nothing)");
+  EXPECT_EQ(error_of("seed: !!python/object:os.system 1\n"),
+            src() + ":1:7: key 'seed': expected a value without a tag, found the tag "
+                    "'!!python/object:os.system' (scenario files include and run nothing)");
+}
+
+// ---------------------------------------------------------------- keys
+
+TEST_F(ScenarioTest, DuplicateKeys) {
+  EXPECT_EQ(error_of("path:\n  area_mm2: 800\n  line_spacing_mm: 2\n  area_mm2: 900\n"),
+            src() + ":4:3: key 'path.area_mm2': expected each key once, found it again (first at "
+                    "line 2, column 3)");
+  EXPECT_EQ(error_of("path: {}\nseed: 2\npath:\n  area_mm2: 9\n"),
+            src() + ":3:1: key 'path': expected each key once, found it again (first at line 1, "
+                    "column 1)");
+  EXPECT_EQ(error_of("path: {area_mm2: 1, area_mm2: 2}\n"),
+            src() + ":1:21: key 'path.area_mm2': expected each key once, found it again (first at "
+                    "line 1, column 8)");
+}
+
+TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
+  EXPECT_EQ(error_of("path:\n  line_spcing_mm: 2\n"),
+            src() + ":2:3: key 'path.line_spcing_mm': unknown key, did you mean 'line_spacing_mm'?");
+  EXPECT_EQ(error_of("pth:\n  pattern: raster\n"),
+            src() + ":1:1: key 'pth': unknown key, did you mean 'path'?");
+  EXPECT_EQ(error_of("path:\n  horizon: 8\n"),
+            src() + ":2:3: key 'path.horizon': unknown key, did you mean 'controller.horizon'?");
+  EXPECT_EQ(error_of("sim:\n  colour: red\n"),
+            src() + ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
+                    "time_limit_s, friction, joint_stiffness, joint_damping");
+  EXPECT_EQ(error_of("output_dir: /tmp/x\n"),
+            src() + ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
+                    "calibration, path, controller, layer_height, rangefinder, sim");
+  EXPECT_EQ(error_of("? [a, b]\n: 1\n"),
+            src() + ":1:3: expected a key name, found a list of 2 items");
+}
+
+// ------------------------------------------------------------ value types
+
+TEST_F(ScenarioTest, WrongTypes) {
+  EXPECT_EQ(error_of("path:\n  area_mm2: big\n"),
+            src() + ":2:13: key 'path.area_mm2': expected a positive number, found 'big'");
+  EXPECT_EQ(error_of("path:\n  area_mm2: \"800\"\n"),
+            src() + ":2:13: key 'path.area_mm2': expected a positive number, found the string "
+                    "'800'");
+  EXPECT_EQ(error_of("path:\n  area_mm2: [800]\n"),
+            src() + ":2:13: key 'path.area_mm2': expected a positive number, found a list of 1 "
+                    "item");
+  EXPECT_EQ(error_of("path:\n  area_mm2:\n"),
+            src() + ":2:3: key 'path.area_mm2': expected a positive number, found nothing");
+  EXPECT_EQ(error_of("calibration:\n  translation_mm: {x: 1}\n"),
+            src() + ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
+                    "a map");
+  EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, x, 3]\n"),
+            src() + ":2:23: key 'calibration.translation_mm[1]': expected a number, found 'x'");
+  EXPECT_EQ(error_of("path: 5\n"),
+            src() + ":1:7: key 'path': expected a map of path settings, found '5'");
+  EXPECT_EQ(error_of("sim:\n  friction: yes\n"),
+            src() + ":2:13: key 'sim.friction': expected true or false, found 'yes'");
+  EXPECT_EQ(error_of("controller:\n  horizon: 8.5\n"),
+            src() + ":2:12: key 'controller.horizon': expected an integer in [1, 1000], found "
+                    "'8.5'");
+  EXPECT_EQ(error_of("seed: -1\n"),
+            src() + ":1:7: key 'seed': expected an integer in [0, 2^64 - 1], found '-1'");
+  EXPECT_EQ(error_of("seed: 18446744073709551616\n"),
+            src() + ":1:7: key 'seed': expected an integer in [0, 2^64 - 1], found "
+                    "18446744073709551616");
+  EXPECT_EQ(error_of("name: ../../etc\n"),
+            src() + ":1:7: key 'name': expected a name of letters, digits, '_', '-' and '.' (at "
+                    "most 64, not starting with '.' or '-'), found '../../etc'");
+  EXPECT_EQ(error_of("robot:\n  tool_link: \"panda tool\"\n"),
+            src() + ":2:14: key 'robot.tool_link': expected a name without spaces, found the "
+                    "string 'panda tool'");
+}
+
+TEST_F(ScenarioTest, NonFiniteNumbers) {
+  EXPECT_EQ(error_of("path:\n  speed_mm_s: .nan\n"),
+            src() + ":2:15: key 'path.speed_mm_s': expected a finite number, found .nan");
+  EXPECT_EQ(error_of("path:\n  speed_mm_s: .inf\n"),
+            src() + ":2:15: key 'path.speed_mm_s': expected a finite number, found .inf");
+  EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, -.Inf, 0]\n"),
+            src() + ":2:23: key 'calibration.translation_mm[1]': expected a finite number, found "
+                    "-.Inf");
+  EXPECT_EQ(error_of("path:\n  speed_mm_s: 1e999\n"),
+            src() + ":2:15: key 'path.speed_mm_s': expected a finite number, found 1e999");
+}
+
+TEST_F(ScenarioTest, RangesOfSingleKeys) {
+  EXPECT_EQ(error_of("path:\n  line_spacing_mm: 0\n"),
+            src() + ":2:20: key 'path.line_spacing_mm': expected a positive number, found 0");
+  EXPECT_EQ(error_of("sim:\n  timestep_ms: -1\n"),
+            src() + ":2:16: key 'sim.timestep_ms': expected a positive number, found -1");
+  EXPECT_EQ(error_of("rangefinder:\n  rate_hz: 0\n"),
+            src() + ":2:12: key 'rangefinder.rate_hz': expected a positive number, found 0");
+  EXPECT_EQ(error_of("rangefinder:\n  dropout_prob: 1.5\n"),
+            src() + ":2:17: key 'rangefinder.dropout_prob': expected a probability in [0, 1], "
+                    "found 1.5");
+  EXPECT_EQ(error_of("rangefinder:\n  dropout_prob: -0.1\n"),
+            src() + ":2:17: key 'rangefinder.dropout_prob': expected a probability in [0, 1], "
+                    "found -0.1");
+  EXPECT_EQ(error_of("controller:\n  horizon: 0\n"),
+            src() + ":2:12: key 'controller.horizon': expected an integer in [1, 1000], found 0");
+  EXPECT_EQ(error_of("controller:\n  k_d: -1\n"),
+            src() + ":2:8: key 'controller.k_d': expected a number >= 0, found -1");
+  EXPECT_EQ(error_of("controller:\n  k_u: 0\n"),
+            src() + ":2:8: key 'controller.k_u': expected a positive number, found 0");
+  EXPECT_EQ(error_of("sim:\n  joint_damping: [50, 50, 50, -50, 30, 25, 15]\n"),
+            src() + ":2:31: key 'sim.joint_damping[3]': expected a number >= 0, found -50");
+}
+
+TEST_F(ScenarioTest, VectorLengths) {
+  EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, 2]\n"),
+            src() + ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
+                    "a list of 2 items");
+  EXPECT_EQ(error_of("robot:\n  initial_q: [0, 0, 0, 0, 0, 0, 0, 0]\n"),
+            src() + ":2:14: key 'robot.initial_q': expected a list of 7 numbers, found a list of 8 "
+                    "items");
+  EXPECT_EQ(error_of("path:\n  centre_mm: 3\n"),
+            src() + ":2:14: key 'path.centre_mm': expected a list of 2 numbers, found '3'");
+}
+
+TEST_F(ScenarioTest, UnknownEnumValues) {
+  EXPECT_EQ(error_of("path:\n  pattern: hexagon\n"),
+            src() + ":2:12: key 'path.pattern': expected one of raster, spiral, figure_eight, "
+                    "found 'hexagon'");
+  EXPECT_EQ(error_of("path:\n  pattern: sprial\n"),
+            src() + ":2:12: key 'path.pattern': expected one of raster, spiral, figure_eight, "
+                    "found 'sprial' (did you mean 'spiral'?)");
+  EXPECT_EQ(error_of("controller:\n  integration: measured\n"),
+            src() + ":2:16: key 'controller.integration': expected one of measured_velocity, "
+                    "previous_command, found 'measured'");
+}
+
+// ------------------------------------------------------------ cross checks
+
+TEST_F(ScenarioTest, CrossFieldChecks) {
+  EXPECT_EQ(error_of("path:\n  point_spacing_mm: 3\n"),
+            src() + ":2:21: key 'path.point_spacing_mm': expected less than path.line_spacing_mm "
+                    "(2) for a raster, found 3");
+  // the key set last is the one blamed
+  EXPECT_EQ(error_of("path:\n  point_spacing_mm: 1\n  line_spacing_mm: 0.5\n"),
+            src() + ":3:20: key 'path.line_spacing_mm': expected greater than "
+                    "path.point_spacing_mm (1) for a raster, found 0.5");
+  EXPECT_EQ(error_of("rangefinder:\n  min_range_mm: 60\n"),
+            src() + ":2:17: key 'rangefinder.min_range_mm': expected less than "
+                    "rangefinder.max_range_mm (50), found 60");
+  EXPECT_EQ(error_of("controller:\n  dt_ms: 10.5\n"),
+            src() + ":2:10: key 'controller.dt_ms': expected a multiple of sim.timestep_ms (1), "
+                    "found 10.5");
+  EXPECT_EQ(error_of("sim:\n  timestep_ms: 3\n"),
+            src() + ":2:16: key 'sim.timestep_ms': expected a divisor of controller.dt_ms (10), "
+                    "found 3");
+  EXPECT_EQ(error_of("controller:\n  time_limit_ms: 20\n"),
+            src() + ":2:18: key 'controller.time_limit_ms': expected at most controller.dt_ms "
+                    "(10) (a solve must end within a control period), found 20");
+  EXPECT_EQ(error_of("rangefinder:\n  rate_hz: 2000\n"),
+            src() + ":2:12: key 'rangefinder.rate_hz': expected at most 1000, one sample per "
+                    "sim.timestep_ms (1 ms), found 2000");
+  EXPECT_EQ(error_of("layer_height:\n  target_mm: 60\n"),
+            src() + ":2:14: key 'layer_height.target_mm': expected less than "
+                    "rangefinder.max_range_mm (50) (the rangefinder must see the target gap), found "
+                    "60");
+  const std::string arm = "skin: {length_mm: 120, semi_axis_y_mm: 45, semi_axis_z_mm: 35}\n";
+  EXPECT_EQ(error_of(arm + "path:\n  area_mm2: 20000\n"),
+            src() + ":3:13: key 'path.area_mm2': expected the raster (141.4 x 141.4 mm around "
+                    "path.centre_mm) to fit on the skin's top (120 x 90 mm), found 20000");
+  EXPECT_EQ(error_of(arm + "path:\n  pattern: figure_eight\n  centre_mm: [45, 0]\n"),
+            src() + ":4:14: key 'path.centre_mm': expected the figure eight (40 x 20 mm around "
+                    "path.centre_mm) to fit on the skin's top (120 x 90 mm), found [45, 0]");
+  EXPECT_EQ(error_of(arm + "skin:\n  resolution_mm: 0.001\n"),
+            src() + ":2:1: key 'skin': expected each key once, found it again (first at line 1, "
+                    "column 1)");
+  EXPECT_EQ(error_of("skin:\n  resolution_mm: 0.001\n  length_mm: 120\n  semi_axis_y_mm: 45\n"
+                     "  semi_axis_z_mm: 35\n"),
+            src() + ":2:18: key 'skin.resolution_mm': expected at most 2e+07 mesh vertices, not "
+                    "about 3.028e+10, found 0.001");
+  // a sensor off the nozzle measures something else: no range check against the gap
+  EXPECT_EQ(load("layer_height:\n  target_mm: 45\nrangefinder:\n  offset_mm: [0, 0, -10]\n")
+                .layer_height.target_mm,
+            45.0);
+}
+
+// ------------------------------------------------------------------ files
+
+TEST_F(ScenarioTest, MeshFiles) {
+  EXPECT_EQ(error_of("skin:\n  source: mesh\n"),
+            src() + ":2:11: key 'skin.mesh': expected a mesh file (STL or OBJ) since skin.source "
+                    "is mesh, found nothing");
+  const std::string missing = (root() / "scenarios/nowhere.stl").string();
+  EXPECT_EQ(error_of("skin:\n  source: mesh\n  mesh: nowhere.stl\n"),
+            src() + ":3:9: key 'skin.mesh': expected an existing mesh file, found \"" + missing +
+                "\" (no such file)");
+  EXPECT_EQ(error_of("skin:\n  source: mesh\n  mesh: arm.ply\n"),
+            src() + ":3:9: key 'skin.mesh': expected an STL or OBJ file, found \"" +
+                (root() / "scenarios/arm.ply").string() + "\"");
+  write_file(root() / "meshes/arm.stl", "solid arm\nendsolid arm\n");
+  const Scenario s = load("skin:\n  source: mesh\n  mesh: ../meshes/arm.stl\n");
+  EXPECT_EQ(s.skin.mesh, (root() / "meshes/arm.stl").string());
+  // a mesh named while the skin is generated is ignored, not checked
+  EXPECT_EQ(load("skin:\n  mesh: nowhere.stl\n").skin.source, SkinSource::generated);
+}
+
+TEST_F(ScenarioTest, RobotFiles) {
+  EXPECT_EQ(error_of("robot:\n  urdf: missing.urdf\n"),
+            src() + ":2:9: key 'robot.urdf': expected an existing URDF file, found \"" +
+                (root() / "scenarios/missing.urdf").string() + "\" (no such file)");
+  EXPECT_EQ(error_of("robot:\n  mjcf: ../scenes\n"),
+            src() + ":2:9: key 'robot.mjcf': expected an existing MJCF file, found \"" +
+                (root() / "scenes").string() + "\" (not a regular file)");
+  // the defaults, from a folder without the robot files next to it
+  const fs::path lonely = root() / "elsewhere/deeper/case.yaml";
+  try {
+    load_scenario_string("seed: 1\n", lonely.string());
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              lonely.string() + ": key 'robot.urdf': expected an existing URDF file, found \"" +
+                  (root() / "elsewhere/assets/panda/panda_printhead.urdf").string() +
+                  "\" (no such file), the default, relative to the scenario's folder");
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.key(), "robot.urdf");
+  }
+}
+
+TEST_F(ScenarioTest, ScenarioFileItself) {
+  const std::string missing = (root() / "scenarios/none.yaml").string();
+  try {
+    load_scenario(missing);
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": expected a scenario file, found no such file");
+  }
+  try {
+    load_scenario((root() / "scenarios").string());
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (root() / "scenarios").string() + ": expected a scenario file, found a directory");
+  }
+  const fs::path empty = root() / "scenarios/empty.yaml";
+  write_file(empty, "");
+  EXPECT_THROW(load_scenario(empty.string()), ScenarioError);
+}
+
+TEST_F(ScenarioTest, ErrorCarriesItsParts) {
+  try {
+    load("path:\n  pattern: hexagon\n");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), src());
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.column(), 12);
+    EXPECT_EQ(e.key(), "path.pattern");
+    EXPECT_EQ(e.detail(), "expected one of raster, spiral, figure_eight, found 'hexagon'");
+    const ppfc::Error& base = e;  // one error type at the edges
+    EXPECT_NE(std::string(base.what()).find("hexagon"), std::string::npos);
+  }
+}
+
+// --------------------------------------------------------------- overrides
+
+TEST_F(ScenarioTest, OverridesScalarsVectorsEnums) {
+  const Scenario s = load("path:\n  pattern: raster\n  speed_mm_s: 5\n",
+                          {"seed=7", "path.pattern=spiral", "calibration.translation_mm=[1,0,-2]",
+                           "path.speed_mm_s=4.5", "sim.friction=false", "name=probe-1"});
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.path.pattern, Pattern::spiral);
+  EXPECT_EQ(s.calibration.translation_mm, (Vec3{1.0, 0.0, -2.0}));
+  EXPECT_EQ(s.path.speed_mm_s, 4.5);
+  EXPECT_FALSE(s.sim.friction);
+  EXPECT_EQ(s.name, "probe-1");
+  // a whole section at once, and the last assignment wins
+  const Scenario t = load("seed: 1\n", {"path={pattern: figure_eight, area_mm2: 500}", "seed=3",
+                                        "seed=4"});
+  EXPECT_EQ(t.path.pattern, Pattern::figure_eight);
+  EXPECT_EQ(t.path.area_mm2, 500.0);
+  EXPECT_EQ(t.seed, 4u);
+}
+
+TEST_F(ScenarioTest, OverrideErrors) {
+  EXPECT_EQ(error_of("seed: 1\n", {"rangefinder.dropout_prob=1.5"}),
+            "--set: key 'rangefinder.dropout_prob': expected a probability in [0, 1], found 1.5");
+  EXPECT_EQ(error_of("seed: 1\n", {"path.patern=spiral"}),
+            "--set: key 'path.patern': unknown key, did you mean 'path.pattern'?");
+  EXPECT_EQ(error_of("seed: 1\n", {"path.pattern=hexagon"}),
+            "--set: key 'path.pattern': expected one of raster, spiral, figure_eight, found "
+            "'hexagon'");
+  EXPECT_EQ(error_of("seed: 1\n", {"calibration.translation_mm=[1,0]"}),
+            "--set: key 'calibration.translation_mm': expected a list of 3 numbers, found a list "
+            "of 2 items");
+  EXPECT_EQ(error_of("seed: 1\n", {"calibration.translation_mm=[1,0,x]"}),
+            "--set: key 'calibration.translation_mm[2]': expected a number, found 'x'");
+  EXPECT_EQ(error_of("seed: 1\n", {"calibration.translation_mm=[1,0"}),
+            "--set: key 'calibration.translation_mm': expected a YAML value, found \"[1,0\" "
+            "(invalid YAML: end of sequence flow not found)");
+  EXPECT_EQ(error_of("seed: 1\n", {"seed"}), "--set: expected key.path=value, found \"seed\"");
+  EXPECT_EQ(error_of("seed: 1\n", {"seed="}),
+            "--set: key 'seed': expected an integer in [0, 2^64 - 1], found nothing");
+  EXPECT_EQ(error_of("seed: 1\n", {"path={pattern: spiral, colour: red}"}),
+            "--set: key 'path.colour': unknown key, expected one of pattern, area_mm2, "
+            "line_spacing_mm, point_spacing_mm, speed_mm_s, centre_mm, approach_clearance_mm");
+  // a cross-field error caused by --set names --set
+  EXPECT_EQ(error_of("path:\n  point_spacing_mm: 0.5\n", {"path.line_spacing_mm=0.4"}),
+            "--set: key 'path.line_spacing_mm': expected greater than path.point_spacing_mm (0.5) "
+            "for a raster, found 0.4");
+}
+
+TEST_F(ScenarioTest, ApplyOverrideForSweeps) {
+  Scenario s = load("seed: 1\n");
+  apply_override(s, "path.pattern", "spiral", "sweep.yaml:4:7");
+  apply_override(s, "controller", "{horizon: 12, k_d: 1.0e5}", "sweep.yaml:5:7");
+  apply_override_string(s, "rangefinder.noise_std_mm=0.01");
+  validate_scenario(s, "sweep.yaml");
+  EXPECT_EQ(s.path.pattern, Pattern::spiral);
+  EXPECT_EQ(s.controller.horizon, 12);
+  EXPECT_EQ(s.controller.k_d, 1.0e5);
+  EXPECT_EQ(s.rangefinder.noise_std_mm, 0.01);
+  try {
+    apply_override(s, "path.area_mm2", "-3", "sweep.yaml:6:7");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "sweep.yaml:6:7: key 'path.area_mm2': expected a positive number, found -3");
+  }
+  apply_override(s, "path.point_spacing_mm", "5", "sweep.yaml:7:7");
+  try {
+    validate_scenario(s, "sweep.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "sweep.yaml: key 'path.point_spacing_mm': expected less than path.line_spacing_mm "
+              "(2) for a spiral, found 5");
+  }
+}
+
+// ----------------------------------------------------- round trip and hash
+
+TEST_F(ScenarioTest, RoundTripKeepsEverySetting) {
+  write_file(root() / "meshes/arm.obj", "v 0 0 0\n");
+  // a value off the default in every section, awkward numbers included
+  const Scenario a = load(
+      "name: trip\nseed: 18446744073709551615\n"
+      "robot: {base_link: \"base\\\"q\", initial_q: [0.1, -0.2, 0.3, -2, 0, 1.5, 0.7]}\n"
+      "skin: {source: mesh, mesh: ../meshes/arm.obj, mesh_scale: 0.001, bumps: 0}\n"
+      "calibration: {translation_mm: [0.1, 0.2, 0.30000000000000004], rotation_deg: [0, 0, "
+      "1e-9]}\n"
+      "path: {pattern: figure_eight, area_mm2: 433.3, speed_mm_s: 0.1}\n"
+      "controller: {horizon: 5, k_a: 1.5e-300, integration: previous_command}\n"
+      "layer_height: {target_mm: 1.25, gain: 0}\n"
+      "rangefinder: {dropout_prob: 0.125, offset_mm: [1, 2, 3]}\n"
+      "sim: {timestep_ms: 0.5, friction: false, joint_damping: [1, 2, 3, 4, 5, 6, 7.5]}\n");
+  const std::string yaml = to_yaml(a);
+  const Scenario b = load_scenario_string(yaml, src());
+  EXPECT_TRUE(same_settings(a, b)) << yaml;
+  EXPECT_EQ(to_yaml(b), yaml);
+  EXPECT_EQ(b.calibration.translation_mm[2], 0.30000000000000004);
+  EXPECT_EQ(b.robot.base_link, "base\"q");
+  EXPECT_EQ(b.seed, 18446744073709551615ull);
+
+  const Scenario d = load("seed: 1\n");
+  EXPECT_TRUE(same_settings(load_scenario_string(to_yaml(d), src()), d));
+  EXPECT_FALSE(same_settings(a, d));
+}
+
+TEST_F(ScenarioTest, DumpIsInSchemaOrder) {
+  const std::string yaml = to_yaml(load("seed: 1\n"));
+  EXPECT_EQ(yaml.find("# resolved from " + src() + "\nname: \"case\"\nseed: 1\nrobot:\n  urdf: "),
+            0u)
+      << yaml;
+  EXPECT_LT(yaml.find("  area_mm2: 800\n"), yaml.find("  line_spacing_mm: 2\n"));
+  EXPECT_LT(yaml.find("\nrangefinder:\n"), yaml.find("\nsim:\n"));
+  EXPECT_NE(yaml.find("  joint_stiffness: [600, 600, 600, 600, 250, 150, 50]\n"),
+            std::string::npos);
+}
+
+TEST_F(ScenarioTest, HashIsStableAndSensitive) {
+  const std::string text = "path:\n  pattern: spiral\n";
+  const std::string h = scenario_hash(load(text));
+  EXPECT_EQ(h.size(), 16u);
+  EXPECT_EQ(h.find_first_not_of("0123456789abcdef"), std::string::npos);
+  EXPECT_EQ(scenario_hash(load(text)), h);
+  // the same content written differently
+  EXPECT_EQ(scenario_hash(load("# a comment\npath: {pattern: spiral, area_mm2: 800.0}\n")), h);
+  // one key changed
+  EXPECT_NE(scenario_hash(load("path:\n  pattern: spiral\n", {"seed=2"})), h);
+  EXPECT_NE(scenario_hash(load("path:\n  pattern: spiral\n", {"path.area_mm2=800.5"})), h);
+
+  // the same tree in another folder hashes equally
+  const fs::path other = make_tree("b");
+  write_file(root() / "scenarios/same.yaml", text);
+  write_file(other / "scenarios/same.yaml", text);
+  const Scenario x = load_scenario((root() / "scenarios/same.yaml").string());
+  const Scenario y = load_scenario((other / "scenarios/same.yaml").string());
+  EXPECT_NE(x.robot.urdf, y.robot.urdf);
+  EXPECT_EQ(scenario_hash(x), scenario_hash(y));
+  fs::remove_all(other);
+}
+
+// ------------------------------------------------------------------ paths
+
+TEST_F(ScenarioTest, RelativePathsResolveAgainstTheScenarioFolder) {
+  write_file(root() / "robots/arm.urdf", "<robot name='y'/>\n");
+  write_file(root() / "scenarios/sub/rel.yaml", "robot:\n  urdf: ../../robots/arm.urdf\n"
+                                               "  mjcf: ../../scenes/panda_printhead.xml\n");
+  const Scenario s = load_scenario((root() / "scenarios/sub/rel.yaml").string());
+  EXPECT_EQ(s.robot.urdf, (root() / "robots/arm.urdf").string());
+  EXPECT_EQ(s.robot.mjcf, (root() / "scenes/panda_printhead.xml").string());
+  EXPECT_TRUE(fs::path(s.source_file).is_absolute());
+  EXPECT_EQ(s.name, "rel");
+
+  // absolute paths stay as they are
+  const std::string absolute = (root() / "robots/arm.urdf").string();
+  EXPECT_EQ(load("robot:\n  urdf: " + absolute + "\n").robot.urdf, absolute);
+
+  // --set paths are relative to the working directory
+  const fs::path cwd = fs::current_path();
+  fs::current_path(root() / "robots");
+  const Scenario t = load("seed: 1\n", {"robot.urdf=arm.urdf"});
+  fs::current_path(cwd);
+  EXPECT_EQ(t.robot.urdf, (root() / "robots/arm.urdf").string());
+}
+
+TEST_F(ScenarioTest, DefaultNameIsASafeStem) {
+  write_file(root() / "scenarios/my run (2).yaml", "seed: 1\n");
+  EXPECT_EQ(load_scenario((root() / "scenarios/my run (2).yaml").string()).name, "my_run__2_");
+}
+
+// ---------------------------------------------------------------- garbage
+
+// loading either works or throws ScenarioError; nothing else escapes
+void expect_no_crash(const std::string& text, const std::string& name) {
+  try {
+    load_scenario_string(text, name);
+  } catch (const ScenarioError&) {
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a ScenarioError: " << e.what();
+  }
+}
+
+TEST_F(ScenarioTest, GarbageNeverCrashes) {
+  const unsigned seed = 20240611;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  std::ifstream in(std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml");
+  const std::string nominal((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(nominal.empty());
+  const std::string alphabet = " \t\n:-[]{},#'\"&*!|>?%@`.0123456789aez\\";
+  for (int i = 0; i < 3000; ++i) {
+    std::string text = nominal;
+    const int edits = 1 + static_cast<int>(rng() % 8);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % text.size();
+      switch (rng() % 4) {
+        case 0:
+          text[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          text[at] = static_cast<char>(rng() % 256);
+          break;
+        case 2:
+          text.erase(at, rng() % 20);
+          break;
+        default:
+          text.insert(at, std::string(1 + rng() % 5, alphabet[rng() % alphabet.size()]));
+      }
+      if (text.empty()) text = "x";
+    }
+    expect_no_crash(text, src());
+  }
+  for (int i = 0; i < 500; ++i) {
+    std::string text(rng() % 200, ' ');
+    for (char& c : text) c = static_cast<char>(rng() % 256);
+    expect_no_crash(text, src());
+  }
+  // structures yaml-cpp might recurse into or expand
+  expect_no_crash("a: &a [*a]\n", src());
+  expect_no_crash("path: &p {pattern: spiral}\nsim: *p\n", src());
+  expect_no_crash(std::string(1 << 20, 'a'), src());
+  expect_no_crash(std::string((1 << 20) + 1, 'a'), src());
+  expect_no_crash("name: \"" + std::string(100000, '\\') + "\"\n", src());
+  expect_no_crash(std::string(50000, '\n') + "seed: 1\n", src());
+}
+
+}  // namespace
+}  // namespace ppfc::app
