@@ -38,9 +38,13 @@ IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p,
     const Eigen::MatrixXd pinv = task.transpose() * JJt.ldlt().solve(
                                                         Eigen::Matrix<double, 6, 6>::Identity());
     Eigen::VectorXd step = pinv * error;
-    // the redundancy pulls towards the seed
-    const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(dof, dof) - pinv * task;
-    step += 0.1 * null * (q_seed - out.q);
+    // far from the target the redundancy pulls towards the seed; close to it
+    // the pull stops, so the last iterations are plain Gauss-Newton steps and
+    // converge quadratically instead of trading task error for posture
+    if (out.position_error > 1e-4 || out.axis_error > 1e-4) {
+      const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(dof, dof) - pinv * task;
+      step += 0.1 * null * (q_seed - out.q);
+    }
     // at most 0.2 rad per iteration, inside the limits
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > 0.2) step *= 0.2 / largest;

@@ -154,7 +154,27 @@ class Scanner {
       }
     } else if ((c == ']' || c == '}') && flow_depth_ > 0) {
       --flow_depth_;
+    } else if (c == ',' && flow_depth_ == 0 && after_space && opens_a_node(i)) {
+      // yaml-cpp 0.7 never returns on a node that starts with ',' outside
+      // [ ] or { } (it allocates until memory runs out), so refuse it here
+      fail_here("expected a value, found ',' outside a [ ] list or { } map");
     }
+  }
+
+  // whether text_[i] is where a node starts: first on its line, or right
+  // after an indicator ("- ", "? ", ": ") or an anchor or tag
+  bool opens_a_node(std::size_t i) const {
+    std::size_t k = i;
+    while (k > 0 && (text_[k - 1] == ' ' || text_[k - 1] == '\t')) --k;
+    if (k == 0 || text_[k - 1] == '\n' || text_[k - 1] == '\r') return true;
+    const char before = text_[k - 1];
+    if (before == '-' || before == '?' || before == ':') return true;
+    std::size_t start = k;  // the previous token
+    while (start > 0 && text_[start - 1] != ' ' && text_[start - 1] != '\t' &&
+           text_[start - 1] != '\n') {
+      --start;
+    }
+    return text_[start] == '&' || text_[start] == '!';
   }
 
   // "- - - x" nests lists on one line; count the indicators

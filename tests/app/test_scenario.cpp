@@ -672,6 +672,13 @@ TEST_F(ScenarioTest, GarbageNeverCrashes) {
     for (char& c : text) c = static_cast<char>(rng() % 256);
     expect_no_crash(text, src());
   }
+  // a node opening with ',' outside [ ] or { }: yaml-cpp 0.7 allocates until
+  // memory runs out on these (found by this test's mutations)
+  for (const char* text : {",", ", x", "# c\n, x\n", "- a\n,", "&x ,", "!t ,", "a:\n  b: 1\n,\n"}) {
+    expect_no_crash(text, src());
+  }
+  // ... while a ',' in a comment or a flow list is fine
+  EXPECT_EQ(load("seed: 3\n# , x\ncalibration: {translation_mm: [1, 2, 3]}\n").seed, 3u);
   // structures yaml-cpp might recurse into or expand
   expect_no_crash("a: &a [*a]\n", src());
   expect_no_crash("path: &p {pattern: spiral}\nsim: *p\n", src());
