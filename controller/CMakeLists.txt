@@ -7,6 +7,7 @@ add_library(ppfc_controller
   src/sqp_solver.cpp
   src/external_controller.cpp
   src/path_following_controller.cpp
+  src/approach_controller.cpp
 )
 add_library(ppfc::controller ALIAS ppfc_controller)
 target_include_directories(ppfc_controller PUBLIC

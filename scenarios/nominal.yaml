@@ -83,5 +83,5 @@ sim:
   timestep_ms: 1.0
   time_limit_s: 600.0
   friction: true
-  joint_stiffness: [600, 600, 600, 600, 250, 150, 50]  # Nm/rad
-  joint_damping: [50, 50, 50, 50, 30, 25, 15]  # Nm s/rad
+  joint_bandwidth_hz: 10.0  # the robot's joint velocity tracking loop
+  joint_damping_ratio: 1.0

@@ -29,8 +29,13 @@ SampleStats sample_stats(std::vector<double> v) {
   return s;
 }
 
+Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height) {
+  return path.points() - target_height * path.normals();
+}
+
 void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
-                           double target_height, RunMetrics& out) {
+                           double target_height, RunMetrics& out,
+                           const Eigen::Matrix3Xd* achievable) {
   std::vector<Eigen::Vector3d> printed;
   std::vector<double> angles, gaps, solves;
   out.solver_failures = 0;
@@ -47,19 +52,37 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   }
   out.printed_points = static_cast<int>(printed.size());
 
-  // positions: ICP of the printed points onto the desired polyline (Section V)
+  // positions: ICP of the printed points onto the desired tool path (Section V)
+  const PolylineDistance desired(desired_tool_path(path, target_height));
+  const auto in_mm = [](const std::vector<double>& metres) {
+    std::vector<double> mm(metres.size());
+    for (size_t i = 0; i < mm.size(); ++i) mm[i] = metres[i] * 1e3;
+    return sample_stats(mm);
+  };
   if (printed.size() >= 3) {
     Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(printed.size()));
     for (size_t i = 0; i < printed.size(); ++i) p.col(i) = printed[i];
-    const PolylineDistance desired(path.points());
     const Registration reg = register_printed_path(p, desired);
-    std::vector<double> mm(reg.distances.size());
-    for (size_t i = 0; i < mm.size(); ++i) mm[i] = reg.distances[i] * 1e3;
-    const SampleStats s = sample_stats(mm);
+    const SampleStats s = in_mm(reg.distances);
     out.position_rms_mm = s.rms;
     out.position_std_mm = s.std;
     out.position_max_mm = s.max;
     out.icp_iterations = reg.iterations;
+
+    if (achievable != nullptr) {
+      const PolylineDistance reachable(*achievable);
+      std::vector<double> off(printed.size());
+      for (size_t i = 0; i < printed.size(); ++i) off[i] = reachable.closest(printed[i]).distance;
+      const SampleStats t = in_mm(off);
+      out.tracking_rms_mm = t.rms;
+      out.tracking_std_mm = t.std;
+      out.tracking_max_mm = t.max;
+    }
+  }
+  if (achievable != nullptr && achievable->cols() >= 3) {
+    const SampleStats f = in_mm(register_printed_path(*achievable, desired).distances);
+    out.position_floor_rms_mm = f.rms;
+    out.position_floor_max_mm = f.max;
   }
   const SampleStats a = sample_stats(angles);
   out.angle_rms_deg = a.rms;
@@ -81,6 +104,11 @@ nlohmann::json to_json(const RunMetrics& m) {
   return {{"position_rms_mm", m.position_rms_mm},
           {"position_std_mm", m.position_std_mm},
           {"position_max_mm", m.position_max_mm},
+          {"position_floor_rms_mm", m.position_floor_rms_mm},
+          {"position_floor_max_mm", m.position_floor_max_mm},
+          {"tracking_rms_mm", m.tracking_rms_mm},
+          {"tracking_std_mm", m.tracking_std_mm},
+          {"tracking_max_mm", m.tracking_max_mm},
           {"angle_rms_deg", m.angle_rms_deg},
           {"angle_std_deg", m.angle_std_deg},
           {"angle_max_deg", m.angle_max_deg},

@@ -18,8 +18,19 @@ SampleStats sample_stats(std::vector<double> values);
 
 // The metrics of one run (metrics.json). Errors in mm and deg, times in ms and s.
 struct RunMetrics {
-  // Table II: printed tool positions (while extruding) registered by ICP onto P_d
+  // Table II: printed tool positions (while extruding) registered by ICP onto
+  // the desired tool path, P_d offset by h_d along -N_d (where the nozzle
+  // should be); distances to the polyline's segments
   double position_rms_mm = 0, position_std_mm = 0, position_max_mm = 0;
+  // The part of that error no controller can remove: the perceived path
+  // carried along N_d onto the true skin and lifted by h_d (what a perfect
+  // PPFC with a perfect layer-height controller prints), registered the same
+  // way. A calibration error along the normal of a curved skin bends the
+  // printed path non-rigidly, so this is not zero.
+  double position_floor_rms_mm = 0, position_floor_max_mm = 0;
+  // the controller's own tracking error: printed tool positions to that
+  // achievable path, without registration
+  double tracking_rms_mm = 0, tracking_std_mm = 0, tracking_max_mm = 0;
   // tool axis vs the interpolated desired normal (7), while extruding
   double angle_rms_deg = 0, angle_std_deg = 0, angle_max_deg = 0;
   // true gap minus h_d, while extruding
@@ -41,10 +52,17 @@ struct RunMetrics {
   std::string scenario, scenario_hash;
 };
 
+// P_d - h N_d: where the nozzle tip should be along the path
+Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height);
+
 // The error metrics from a trace and the desired path: everything in
 // RunMetrics that the trace determines (the runner fills in the rest).
+// achievable (the tool path a perfect controller prints, one point per path
+// point, see RunMetrics) gives the floor and tracking metrics; without it
+// they stay 0.
 void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
-                           double target_height, RunMetrics& out);
+                           double target_height, RunMetrics& out,
+                           const Eigen::Matrix3Xd* achievable = nullptr);
 
 nlohmann::json to_json(const RunMetrics& m);
 

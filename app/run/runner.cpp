@@ -7,6 +7,7 @@
 #include <iomanip>
 
 #include "ppfc/error.hpp"
+#include "ppfc/approach_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "run/progress.hpp"
 #include "run/random.hpp"
@@ -27,6 +28,8 @@ constexpr double kNozzleRadius = 0.2e-3;  // a contact is the tip closer to the 
 constexpr double kSettleTolerance = 0.05e-3;  // |h_m - h_d| that ends the approach
 constexpr int kSettleSteps = 20;              // control periods it must hold
 constexpr double kApproachTimeout = 10.0;     // s
+constexpr double kApproachLateralTolerance = 0.02e-3;  // m off the line over point 0
+constexpr double kApproachAxisTolerance = 0.1 * M_PI / 180;
 
 ControllerConfig controller_config(const Scenario& s, double speed) {
   ControllerConfig c;
@@ -42,12 +45,10 @@ ControllerConfig controller_config(const Scenario& s, double speed) {
   return c;
 }
 
-std::unique_ptr<PathFollowingController> make_controller(const World& w, double speed) {
-  const LayerHeightSection& lh = w.scenario.layer_height;
-  return std::make_unique<PathFollowingController>(
-      w.model, w.path, controller_config(w.scenario, speed),
-      std::make_unique<LayerHeightController>(LayerHeightGains{
-          lh.target_mm * 1e-3, lh.gain, lh.max_speed_mm_s * 1e-3}));
+std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s) {
+  const LayerHeightSection& lh = s.layer_height;
+  return std::make_unique<LayerHeightController>(
+      LayerHeightGains{lh.target_mm * 1e-3, lh.gain, lh.max_speed_mm_s * 1e-3});
 }
 
 // true gap along the tool axis from the nozzle tip, NaN without a hit
@@ -89,18 +90,18 @@ RunResult run_world(const World& w, const RunOptions& options) {
                          sensor_offset));
   plant.set_friction_enabled(s.sim.friction);
   plant.reset(w.q_start);
-  Eigen::VectorXd stiffness(7), damping(7);
-  for (int j = 0; j < 7; ++j) {
-    stiffness(j) = s.sim.joint_stiffness[j];
-    damping(j) = s.sim.joint_damping[j];
-  }
-  JointController joints(joint_controller_config(plant, stiffness, damping));
+  JointController joints(joint_controller_config(plant, s.sim.joint_bandwidth_hz,
+                                                 s.sim.joint_damping_ratio,
+                                                 s.controller.dt_ms * 1e-3));
   joints.reset(plant.q(), plant.bias_forces());
 
-  // the controllers: the approach holds over point 0, printing moves at pdot_d
-  auto approach = make_controller(w, 0.0);
-  auto print = make_controller(w, s.path.speed_mm_s * 1e-3);
-  PathFollowingController* active = approach.get();
+  // the controllers: the approach comes down the line over point 0, then
+  // the PPFC prints at pdot_d
+  ApproachController approach(w.model, w.path.point(0), w.path.normal(0),
+                              layer_height_controller(s));
+  PathFollowingController print(w.model, w.path,
+                                controller_config(s, s.path.speed_mm_s * 1e-3),
+                                layer_height_controller(s));
   RangefinderModel sensor(s.rangefinder, derive_seed(s.seed, 2));
 
   const double dt_control = s.controller.dt_ms * 1e-3;
@@ -125,7 +126,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   Kinematics kin(7);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(7), qd_prev = Eigen::VectorXd::Zero(7);
   int settled = 0, contact_steps = 0;
-  bool printing = false, in_contact = false;
+  bool printing = false, in_contact = false, approach_aligned = false;
   double best_completion = 0.0, print_start = 0.0;
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
 
@@ -143,9 +144,6 @@ RunResult run_world(const World& w, const RunOptions& options) {
     forward_kinematics(model, q, kin);
     sensor.observe(t, plant.range());
     const SensorReading& reading = sensor.reading();
-    const StepResult& r = active->step(q, qd, u, reading);
-    u = r.u;
-
     const double gap = true_gap(*w.truth, kin.p, kin.n);
     TraceRow row;
     row.t = t;
@@ -153,14 +151,32 @@ RunResult run_world(const World& w, const RunOptions& options) {
     row.qd = qd;
     row.p = kin.p;
     row.n = kin.n;
-    row.k_hat = r.location.k;
-    row.lambda = r.location.lambda;
     row.h_measured = reading.valid ? reading.value : std::nan("");
     row.h_true = gap;
-    row.extruding = printing && r.status != StepStatus::path_complete;
-    row.solve_us = r.status == StepStatus::path_complete ? 0.0 : r.solve.solve_time_s * 1e6;
-    row.status = to_string(r.status);
-    if (r.command_limited) row.status += "|command_limited";
+    const Eigen::VectorXd* command = nullptr;
+    StepStatus status = StepStatus::ok;
+    SegmentLocation location{0, 0.0};
+    if (!printing) {
+      const ApproachResult& a = approach.step(q, reading);
+      command = &a.qd_command;
+      row.lambda = w.path.segment_coordinate(0, kin.p);
+      row.status = "approach";
+      if (a.command_limited) row.status += "|command_limited";
+      approach_aligned = a.lateral_error < kApproachLateralTolerance &&
+                         a.axis_error < kApproachAxisTolerance;
+    } else {
+      const StepResult& r = print.step(q, qd, u, reading);
+      u = r.u;
+      command = &r.qd_command;
+      status = r.status;
+      location = r.location;
+      row.k_hat = r.location.k;
+      row.lambda = r.location.lambda;
+      row.extruding = r.status != StepStatus::path_complete;
+      row.solve_us = r.status == StepStatus::path_complete ? 0.0 : r.solve.solve_time_s * 1e6;
+      row.status = to_string(r.status);
+      if (r.command_limited) row.status += "|command_limited";
+    }
     if (!reading.valid) row.status += "|sensor_invalid";
     if (trace_file) write_trace_row(*trace_file, row);
     if (options.keep_trace) result.trace.push_back(row);
@@ -181,25 +197,25 @@ RunResult run_world(const World& w, const RunOptions& options) {
 
     // phases: approach until the gap has settled, then print to the end
     if (!printing) {
-      settled = reading.valid && std::abs(reading.value - target) < kSettleTolerance ? settled + 1
-                                                                                      : 0;
+      const bool still = reading.valid && std::abs(reading.value - target) < kSettleTolerance &&
+                         approach_aligned;
+      settled = still ? settled + 1 : 0;
       if (settled >= kSettleSteps) {
         printing = true;
         print_start = t;
-        active = print.get();
         u.setZero();
       } else if (t > kApproachTimeout) {
         m.outcome = "approach_failed";
         break;
       }
     } else {
-      best_completion = std::max(best_completion, completion(w.path, r.location));
-      if (r.status == StepStatus::path_complete) {
+      best_completion = std::max(best_completion, completion(w.path, location));
+      if (status == StepStatus::path_complete) {
         best_completion = 1.0;
         m.outcome = "completed";
         break;
       }
-      if (r.status == StepStatus::stopped) {
+      if (status == StepStatus::stopped) {
         m.outcome = "controller_stopped";
         break;
       }
@@ -207,7 +223,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
     progress.update(printing ? best_completion : 0.0);
 
     // physics until the next control instant
-    joints.set_velocity_command(r.qd_command);
+    joints.set_velocity_command(*command);
     for (int i = 0; i < substeps; ++i) {
       step_robot(plant, joints);
       // limits of the true robot (not the margin the controller keeps)
@@ -234,7 +250,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   (void)contact_steps;
 
   // metrics
-  compute_error_metrics(trace, w.path, target, m);
+  compute_error_metrics(trace, w.path, target, m, &w.achievable_tool_path);
   m.path_completion = best_completion;
   m.sim_duration_s = plant.time();
   m.wall_time_s =
@@ -255,6 +271,13 @@ RunResult run_world(const World& w, const RunOptions& options) {
                   << d.gap << '\n';
     }
     write_text(dir + "/deposit.csv", deposit_csv.str());
+    std::ostringstream achievable_csv;
+    achievable_csv << "x,y,z\n" << std::setprecision(17);
+    for (Eigen::Index k = 0; k < w.achievable_tool_path.cols(); ++k) {
+      const auto c = w.achievable_tool_path.col(k);
+      achievable_csv << c.x() << ',' << c.y() << ',' << c.z() << '\n';
+    }
+    write_text(dir + "/achievable_path.csv", achievable_csv.str());
     write_text(dir + "/scenario.yaml", to_yaml(s));
     write_text(dir + "/metrics.json", to_json(m).dump(2) + "\n");
   }

@@ -73,8 +73,22 @@ World build_world(const Scenario& s) {
     }
     q = r.q;
   }
-  return {s, std::move(model), std::move(true_skin), std::move(truth), error, std::move(plan),
-          std::move(path), ik.q};
+  // the tool path a perfect controller prints through this calibration error
+  const double target = s.layer_height.target_mm * 1e-3;
+  Eigen::Matrix3Xd achievable(3, path.size());
+  for (int k = 0; k < path.size(); ++k) {
+    constexpr double kLookBack = 0.05;  // m: the true skin may lie above the perceived one
+    const std::optional<SurfaceHit> hit =
+        truth->ray(path.point(k) - kLookBack * path.normal(k), path.normal(k), 2 * kLookBack);
+    if (!hit) {
+      fail(s, "path point " + std::to_string(k) +
+                  ": the true skin is not under it along its normal (the calibration error "
+                  "moves the path off the skin)");
+    }
+    achievable.col(k) = hit->point - target * path.normal(k);
+  }
+  return {s,           std::move(model), std::move(true_skin), std::move(truth), error,
+          std::move(plan), std::move(path), std::move(achievable), ik.q};
 }
 
 }  // namespace ppfc::app

@@ -25,6 +25,9 @@ struct World {
   Eigen::Isometry3d calibration_error;   // perceived = calibration_error * true
   PlannedPath plan;                      // on the perceived skin
   Path path;                             // P_d, N_d for the controller
+  // what a perfect controller prints: each p_d,k carried along n_d,k onto
+  // the true skin and lifted by h_d (metrics.hpp)
+  Eigen::Matrix3Xd achievable_tool_path;
   Eigen::VectorXd q_start;               // the tool above point 0 at the clearance
 };
 

@@ -109,6 +109,16 @@ void check_time_steps(const Blame& blame, const Scenario& s) {
                                       ", the period of rangefinder.rate_hz (" +
                                       num(s.rangefinder.rate_hz) + " Hz)");
   }
+  // the joint loop is explicit at the physics step: w dt (zeta + 1) <= 0.8 keeps it stable
+  const double loop = 2 * M_PI * s.sim.joint_bandwidth_hz * s.sim.timestep_ms * 1e-3 *
+                      (s.sim.joint_damping_ratio + 1);
+  if (loop > 0.8) {
+    const double max_hz = 0.8 / (2 * M_PI * s.sim.timestep_ms * 1e-3 * (s.sim.joint_damping_ratio + 1));
+    blame.fail(blame.pick({"sim.joint_bandwidth_hz", "sim.timestep_ms", "sim.joint_damping_ratio"}),
+               "a joint loop the physics step can run stably: sim.joint_bandwidth_hz at most " +
+                   num(max_hz) + " with this time step and damping ratio, found " +
+                   num(s.sim.joint_bandwidth_hz));
+  }
   const double steps = s.sim.time_limit_s * 1000.0 / s.sim.timestep_ms;
   if (steps > kMaxPhysicsSteps) {
     blame.fail(blame.pick({"sim.timestep_ms", "sim.time_limit_s"}),

@@ -98,8 +98,10 @@ struct SimSection {
   double timestep_ms = 1.0;   // physics
   double time_limit_s = 600.0;
   bool friction = true;       // Gaz et al.'s joint friction in the plant
-  std::array<double, 7> joint_stiffness = {600, 600, 600, 600, 250, 150, 50};  // Nm/rad
-  std::array<double, 7> joint_damping = {50, 50, 50, 50, 30, 25, 15};          // Nm s/rad
+  // the robot's joint velocity interface: a computed-torque loop whose error
+  // dynamics have this bandwidth and damping ratio (sim/joint_controller.hpp)
+  double joint_bandwidth_hz = 10.0;
+  double joint_damping_ratio = 1.0;
 };
 
 struct Scenario {

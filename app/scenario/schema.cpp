@@ -152,10 +152,10 @@ std::vector<Key> make_schema() {
       real("sim.time_limit_s", field(&S::sim, &SM::time_limit_s), positive(), "s",
            "the run stops after this long"),
       flag("sim.friction", field(&S::sim, &SM::friction), "joint friction in the plant"),
-      reals("sim.joint_stiffness", field(&S::sim, &SM::joint_stiffness), non_negative(),
-            "Nm/rad", "joint stiffness of the plant"),
-      reals("sim.joint_damping", field(&S::sim, &SM::joint_damping), non_negative(), "Nm s/rad",
-            "joint damping of the plant"),
+      real("sim.joint_bandwidth_hz", field(&S::sim, &SM::joint_bandwidth_hz), positive(), "Hz",
+           "bandwidth of the robot's joint velocity tracking loop"),
+      real("sim.joint_damping_ratio", field(&S::sim, &SM::joint_damping_ratio), positive(), "",
+           "damping ratio of that loop"),
   };
 }
 

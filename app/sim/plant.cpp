@@ -63,6 +63,7 @@ Plant::Plant(ModelPtr model, GazFriction friction)
   range_adr_ = m->sensor_adr[sensor];
   rangefinder_site_ = m->sensor_objid[sensor];
   tau_f_ = Eigen::VectorXd::Zero(dof_);
+  mass_ = Eigen::MatrixXd::Zero(dof_, dof_);
   read_limits();
   model_->opt.disableflags |= mjDSBL_SENSOR;  // range() evaluates them on demand
   data_ = make_data(m);
@@ -106,7 +107,13 @@ void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
   Eigen::Map<Eigen::VectorXd>(data_->qpos, dof_) = q;
   Eigen::Map<Eigen::VectorXd>(data_->qvel, dof_) = qd;
   mj_forward(model_.get(), data_.get());
+  update_mass_matrix();
   range_current_ = false;
+}
+
+void Plant::update_mass_matrix() {
+  // mj_fullM writes row-major; M is symmetric, so the column-major matrix is the same
+  mj_fullM(model_.get(), mass_.data(), data_->qM);
 }
 
 void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
@@ -123,6 +130,7 @@ void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   // positions, velocities, sensors and bias forces of the new state
   mj_step2(model_.get(), d);
   mj_step1(model_.get(), d);
+  update_mass_matrix();
   range_current_ = false;
 }
 

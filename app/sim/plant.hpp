@@ -46,6 +46,8 @@ class Plant {
   Eigen::Map<const Eigen::VectorXd> qd() const { return {data_->qvel, dof_}; }
   // gravity and Coriolis/centrifugal torques (qfrc_bias) at the current state
   Eigen::Map<const Eigen::VectorXd> bias_forces() const { return {data_->qfrc_bias, dof_}; }
+  // the joint-space inertia M(q) at the current state, armature included
+  const Eigen::MatrixXd& mass_matrix() const { return mass_; }
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
 
@@ -84,6 +86,8 @@ class Plant {
   GazFriction friction_;
   bool friction_enabled_ = true;
   Eigen::VectorXd tau_f_;  // scratch
+  Eigen::MatrixXd mass_;   // from qM after each mj_step1 / mj_forward
+  void update_mass_matrix();
   Eigen::VectorXd q_min_, q_max_, torque_limits_, velocity_limits_;
   double torque_rate_limit_ = 0.0;
   bool range_current_ = false;

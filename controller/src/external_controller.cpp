@@ -10,8 +10,8 @@
 
 namespace ppfc {
 
-bool axial_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
-                          const Eigen::Vector3d& n, double v, Eigen::Ref<Eigen::VectorXd> qd,
+bool twist_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
+                          const Eigen::Matrix<double, 6, 1>& twist, Eigen::Ref<Eigen::VectorXd> qd,
                           double singular_threshold, double max_damping) {
   // damped least squares with damping only near a singularity (Nakamura & Hanafusa)
   Eigen::Matrix<double, 6, 6> JJt;
@@ -25,11 +25,17 @@ bool axial_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen:
     rho2 = (1.0 - ratio * ratio) * max_damping * max_damping;
   }
   JJt.diagonal().array() += rho2;
-  Eigen::Matrix<double, 6, 1> twist;
-  twist << n * v, Eigen::Vector3d::Zero();
   const Eigen::Matrix<double, 6, 1> w = JJt.ldlt().solve(twist);
   qd.noalias() = J.transpose() * w;
   return rho2 == 0.0;
+}
+
+bool axial_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
+                          const Eigen::Vector3d& n, double v, Eigen::Ref<Eigen::VectorXd> qd,
+                          double singular_threshold, double max_damping) {
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << n * v, Eigen::Vector3d::Zero();
+  return twist_joint_velocity(J, twist, qd, singular_threshold, max_damping);
 }
 
 double ExternalController::joint_velocity(const Kinematics& kin, const SensorReading& reading,

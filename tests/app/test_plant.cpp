@@ -18,6 +18,7 @@
 
 #include "ppfc/error.hpp"
 #include "ppfc/robot_model.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/friction.hpp"
 #include "sim/joint_controller.hpp"
 #include "sim/mujoco_handles.hpp"
@@ -363,8 +364,9 @@ TEST_F(PlantTest, GazFrictionOpposesMotion) {
 // ---- the joint velocity interface ----
 
 JointController make_controller(const Plant& plant) {
-  return JointController(
-      joint_controller_config(plant, tuned_joint_stiffness(), tuned_joint_damping()));
+  const Scenario defaults;
+  return JointController(joint_controller_config(plant, defaults.sim.joint_bandwidth_hz,
+                                                 defaults.sim.joint_damping_ratio, 0.01));
 }
 
 TEST_F(PlantTest, GravityCompensationHoldsRandomPoses) {
@@ -392,7 +394,7 @@ TEST_F(PlantTest, TracksSinusoidalVelocityCommand) {
   const VectorXd q0 = test::panda_ready_pose();
   plant.reset(q0);
   controller.reset(q0, plant.bias_forces());
-  // 0.1 rad/s sinusoids, held for 10 ms as the PPFC sends them
+  // 0.1 rad/s sinusoids, sent every 10 ms as the PPFC sends them
   const double amplitude = 0.1, duration = 4.0, settle = 0.2;
   VectorXd qd_cmd(7);
   double sum_sq = 0, worst = 0;
@@ -409,7 +411,8 @@ TEST_F(PlantTest, TracksSinusoidalVelocityCommand) {
     max_tau_ratio = std::max(
         max_tau_ratio,
         (controller.torque().cwiseAbs().array() / plant.torque_limits().array()).maxCoeff());
-    if (plant.time() >= settle) {
+    // a command is reached at the end of its period
+    if (plant.time() >= settle && (k + 1) % 10 == 0) {
       const VectorXd e = plant.qd() - qd_cmd;
       sum_sq += e.squaredNorm();
       worst = std::max(worst, e.cwiseAbs().maxCoeff());
@@ -421,7 +424,7 @@ TEST_F(PlantTest, TracksSinusoidalVelocityCommand) {
       "velocity tracking: RMS %.3g rad/s, max %.3g rad/s, max |tau|/limit %.3f, "
       "clips %ld torque %ld rate\n",
       rms, worst, max_tau_ratio, controller.clip_counts().torque, controller.clip_counts().rate);
-  EXPECT_LT(rms, 2.5e-3);  // measured 1.6e-3
+  EXPECT_LT(rms, 2.5e-3);  // measured 1.32e-3
   EXPECT_LE(max_tau_ratio, 1.0);
   EXPECT_EQ(controller.clip_counts().torque, 0);
   EXPECT_TRUE(plant.healthy());
@@ -429,27 +432,45 @@ TEST_F(PlantTest, TracksSinusoidalVelocityCommand) {
 
 TEST_F(PlantTest, ControllerClipsTorqueAndRate) {
   JointControllerConfig c;
-  c.stiffness = VectorXd::Constant(2, 1000);
-  c.damping = VectorXd::Zero(2);
+  c.bandwidth = 2 * M_PI * 10;
+  c.damping_ratio = 1.0;
   c.torque_limit = (VectorXd(2) << 87, 12).finished();
   c.torque_rate_limit = 1000;
   c.dt = 1e-3;
+  c.command_period = 1e-2;
   JointController controller(c);
-  controller.reset(VectorXd::Zero(2), VectorXd::Zero(2));
+  const VectorXd zero = VectorXd::Zero(2);
+  const Eigen::MatrixXd mass = Eigen::Vector2d(2.0, 0.5).asDiagonal();
+  controller.reset(zero, zero);
   const VectorXd far = VectorXd::Constant(2, -1.0);  // 1 rad from the reference
-  VectorXd tau = controller.update(far, VectorXd::Zero(2), VectorXd::Zero(2));
+  VectorXd tau = controller.update(far, zero, zero, mass);
   EXPECT_DOUBLE_EQ(tau(0), 1.0);  // 1000 Nm/s * 1 ms
   EXPECT_EQ(controller.clip_counts().rate, 2);
-  for (int k = 0; k < 100; ++k) tau = controller.update(far, VectorXd::Zero(2), VectorXd::Zero(2));
+  for (int k = 0; k < 100; ++k) tau = controller.update(far, zero, zero, mass);
   EXPECT_DOUBLE_EQ(tau(0), 87.0);
   EXPECT_DOUBLE_EQ(tau(1), 12.0);
   EXPECT_GT(controller.clip_counts().torque, 0);
-  // q_ref integrates the command at the physics rate
-  controller.reset(VectorXd::Zero(2), VectorXd::Zero(2));
+
+  // inside the limits: tau = M (qdd_ref + 2 zeta w (qd_ref - qd) + w^2 (q_ref - q)) + bias
+  controller.reset(zero, zero);
+  const VectorXd q(Eigen::Vector2d(1e-4, -2e-4)), qd(Eigen::Vector2d(1e-3, 0)),
+      bias(Eigen::Vector2d(0.1, 0.2));
+  const double w = c.bandwidth;
+  tau = controller.update(q, qd, bias, mass);
+  EXPECT_NEAR(tau(0), 2.0 * (-2 * w * 1e-3 - w * w * 1e-4) + 0.1, 1e-12);
+  EXPECT_NEAR(tau(1), 0.5 * (w * w * 2e-4) + 0.2, 1e-12);
+
+  // a command ramps in over one command period at constant acceleration,
+  // and q_ref integrates the ramp exactly
+  controller.reset(zero, zero);
   controller.set_velocity_command(VectorXd::Constant(2, 0.5));
-  for (int k = 0; k < 10; ++k)
-    controller.update(VectorXd::Zero(2), VectorXd::Zero(2), VectorXd::Zero(2));
-  EXPECT_NEAR(controller.q_ref()(0), 0.005, 1e-15);
+  for (int k = 0; k < 5; ++k) controller.update(zero, zero, zero, mass);
+  EXPECT_NEAR(controller.qd_ref()(0), 0.25, 1e-15);
+  for (int k = 0; k < 5; ++k) controller.update(zero, zero, zero, mass);
+  EXPECT_NEAR(controller.qd_ref()(0), 0.5, 1e-15);
+  EXPECT_NEAR(controller.q_ref()(0), 0.5 * 50.0 * 0.01 * 0.01, 1e-15);  // a t^2 / 2
+  for (int k = 0; k < 10; ++k) controller.update(zero, zero, zero, mass);
+  EXPECT_NEAR(controller.q_ref()(0), 0.0025 + 0.005, 1e-15);
 }
 
 // ---- the rangefinder and the skin ----

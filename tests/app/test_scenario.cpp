@@ -87,7 +87,7 @@ TEST_F(ScenarioTest, DefaultsEqualTheStructs) {
   const Scenario d;
   EXPECT_EQ(s.path.area_mm2, d.path.area_mm2);
   EXPECT_EQ(s.controller.horizon, d.controller.horizon);
-  EXPECT_EQ(s.sim.joint_damping, d.sim.joint_damping);
+  EXPECT_EQ(s.sim.joint_bandwidth_hz, d.sim.joint_bandwidth_hz);
   EXPECT_EQ(s.skin.mesh, "");
 }
 
@@ -100,7 +100,7 @@ TEST_F(ScenarioTest, SchemaListsEveryKey) {
   const std::string help = describe_schema();
   for (const char* key : {"name", "seed", "robot.urdf", "skin.resolution_mm", "path.pattern",
                           "controller.integration", "layer_height.gain",
-                          "rangefinder.dropout_prob", "sim.joint_damping"}) {
+                          "rangefinder.dropout_prob", "sim.joint_damping_ratio"}) {
     EXPECT_NE(help.find(std::string("  ") + key + " ("), std::string::npos) << key;
   }
   EXPECT_NE(help.find("path.pattern (enum, raster | spiral | figure_eight), default raster"),
@@ -227,7 +227,7 @@ TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
             src() + ":2:3: key 'path.horizon': unknown key, did you mean 'controller.horizon'?");
   EXPECT_EQ(error_of("sim:\n  colour: red\n"),
             src() + ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
-                    "time_limit_s, friction, joint_stiffness, joint_damping");
+                    "time_limit_s, friction, joint_bandwidth_hz, joint_damping_ratio");
   EXPECT_EQ(error_of("output_dir: /tmp/x\n"),
             src() + ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
                     "calibration, path, controller, layer_height, rangefinder, sim");
@@ -304,8 +304,13 @@ TEST_F(ScenarioTest, RangesOfSingleKeys) {
             src() + ":2:8: key 'controller.k_d': expected a number >= 0, found -1");
   EXPECT_EQ(error_of("controller:\n  k_u: 0\n"),
             src() + ":2:8: key 'controller.k_u': expected a positive number, found 0");
-  EXPECT_EQ(error_of("sim:\n  joint_damping: [50, 50, 50, -50, 30, 25, 15]\n"),
-            src() + ":2:31: key 'sim.joint_damping[3]': expected a number >= 0, found -50");
+  EXPECT_EQ(error_of("skin:\n  orientation_deg: [0, 0, 400]\n"),
+            src() + ":2:26: key 'skin.orientation_deg[2]': expected a number in [-360, 360], "
+                    "found 400");
+  EXPECT_EQ(error_of("sim:\n  joint_bandwidth_hz: 200\n"),
+            src() + ":2:23: key 'sim.joint_bandwidth_hz': expected a joint loop the physics step "
+                    "can run stably: sim.joint_bandwidth_hz at most 63.662 with this time step and "
+                    "damping ratio, found 200");
 }
 
 TEST_F(ScenarioTest, VectorLengths) {
@@ -548,7 +553,7 @@ TEST_F(ScenarioTest, RoundTripKeepsEverySetting) {
       "controller: {horizon: 5, k_a: 1.5e-300, integration: previous_command}\n"
       "layer_height: {target_mm: 1.25, gain: 0}\n"
       "rangefinder: {dropout_prob: 0.125, offset_mm: [1, 2, 3]}\n"
-      "sim: {timestep_ms: 0.5, friction: false, joint_damping: [1, 2, 3, 4, 5, 6, 7.5]}\n");
+      "sim: {timestep_ms: 0.5, friction: false, joint_bandwidth_hz: 7.5}\n");
   const std::string yaml = to_yaml(a);
   const Scenario b = load_scenario_string(yaml, src());
   EXPECT_TRUE(same_settings(a, b)) << yaml;
@@ -569,7 +574,7 @@ TEST_F(ScenarioTest, DumpIsInSchemaOrder) {
       << yaml;
   EXPECT_LT(yaml.find("  area_mm2: 800\n"), yaml.find("  line_spacing_mm: 2\n"));
   EXPECT_LT(yaml.find("\nrangefinder:\n"), yaml.find("\nsim:\n"));
-  EXPECT_NE(yaml.find("  joint_stiffness: [600, 600, 600, 600, 250, 150, 50]\n"),
+  EXPECT_NE(yaml.find("  initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]\n"),
             std::string::npos);
 }
 

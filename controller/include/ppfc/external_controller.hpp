@@ -13,6 +13,14 @@ struct SensorReading {
   bool valid = false;  // false on a dropout, an out-of-range or a non-finite reading
 };
 
+// Joint velocities whose tool twist J qd is the given one (linear; angular),
+// by the pseudo-inverse J^T (J J^T + rho^2 I)^-1 with a damping rho that is
+// zero unless J is close to singular (then the twist holds only
+// approximately). Returns false when damping was needed.
+bool twist_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& J,
+                          const Eigen::Matrix<double, 6, 1>& twist, Eigen::Ref<Eigen::VectorXd> qd,
+                          double singular_threshold = 1e-3, double max_damping = 1e-2);
+
 // Joint velocities whose tool twist is a pure translation v along n:
 // J qd = [n v; 0], by the pseudo-inverse J^T (J J^T + rho^2 I)^-1, with a
 // damping rho that is zero unless J is close to singular (then J_r qd = 0 and
