@@ -59,6 +59,7 @@ controller:
   max_outer_iterations: 5
   max_sqp_iterations: 30
   time_limit_ms: 5.0
+  enforce_time_limit: false  # true cuts solves by the wall clock, as on the robot
   integration: measured_velocity
 
 # the layer-height controller, eq. (22)

@@ -119,6 +119,7 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"solve_time_p99_ms", m.solve_time_p99_ms},
           {"solve_time_max_ms", m.solve_time_max_ms},
           {"solver_failures", m.solver_failures},
+          {"solve_overruns", m.solve_overruns},
           {"printed_points", m.printed_points},
           {"icp_iterations", m.icp_iterations},
           {"path_completion", m.path_completion},

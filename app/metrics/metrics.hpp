@@ -38,6 +38,7 @@ struct RunMetrics {
   double solve_time_mean_ms = 0, solve_time_std_ms = 0, solve_time_p99_ms = 0,
          solve_time_max_ms = 0;
   int solver_failures = 0;       // steps that fell back or stopped
+  int solve_overruns = 0;        // solves slower than controller.time_limit_ms
   int printed_points = 0;        // trace rows while extruding
   int icp_iterations = 0;
   double path_completion = 0;    // 0 to 1, arc length reached over the path's

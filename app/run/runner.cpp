@@ -39,7 +39,8 @@ ControllerConfig controller_config(const Scenario& s, double speed) {
   c.ocp.gains = {k.k_u, k.k_du, k.k_qd, k.k_d, k.k_a, k.k_v, speed};
   c.solver.max_outer_iterations = k.max_outer_iterations;
   c.solver.max_sqp_iterations = k.max_sqp_iterations;
-  c.solver.time_limit_s = k.time_limit_ms * 1e-3;
+  // without enforcement the iteration caps alone bound a solve (reproducible)
+  c.solver.time_limit_s = k.enforce_time_limit ? k.time_limit_ms * 1e-3 : 3600.0;
   c.integration = k.integration == "previous_command" ? IntegrationBase::previous_command
                                                       : IntegrationBase::measured_velocity;
   return c;
@@ -258,6 +259,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
   m.torque_clipping_steps = static_cast<int>(joints.clip_counts().torque);
   m.sensor_invalid_readings = sensor.invalid_samples();
+  for (const TraceRow& r : trace) m.solve_overruns += r.solve_us > s.controller.time_limit_ms * 1e3;
 
   if (!options.out_dir.empty()) {
     const std::string& dir = options.out_dir;

@@ -116,8 +116,7 @@ void check_time_steps(const Blame& blame, const Scenario& s) {
     const double max_hz = 0.8 / (2 * M_PI * s.sim.timestep_ms * 1e-3 * (s.sim.joint_damping_ratio + 1));
     blame.fail(blame.pick({"sim.joint_bandwidth_hz", "sim.timestep_ms", "sim.joint_damping_ratio"}),
                "a joint loop the physics step can run stably: sim.joint_bandwidth_hz at most " +
-                   num(max_hz) + " with this time step and damping ratio, found " +
-                   num(s.sim.joint_bandwidth_hz));
+                   num(max_hz) + " with this time step and damping ratio");
   }
   const double steps = s.sim.time_limit_s * 1000.0 / s.sim.timestep_ms;
   if (steps > kMaxPhysicsSteps) {

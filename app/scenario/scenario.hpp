@@ -74,6 +74,11 @@ struct ControllerSection {  // Table I
   int max_outer_iterations = 5;
   int max_sqp_iterations = 30;
   double time_limit_ms = 5.0;
+  // Cut a solve at time_limit_ms as on the robot. Off in the testbed by
+  // default: a wall-clock cut depends on the machine's load, and a scenario
+  // with its seed must always give the same metrics. The iteration caps
+  // bound the work either way; solves slower than time_limit_ms are counted.
+  bool enforce_time_limit = false;
   std::string integration = "measured_velocity";  // or previous_command
 };
 

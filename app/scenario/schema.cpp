@@ -116,6 +116,8 @@ std::vector<Key> make_schema() {
               at_least_one, "SQP iterations per solve"),
       real("controller.time_limit_ms", field(&S::controller, &CT::time_limit_ms), positive(), "ms",
            "solver time limit per control step"),
+      flag("controller.enforce_time_limit", field(&S::controller, &CT::enforce_time_limit),
+           "cut solves at time_limit_ms (wall clock: results then depend on the machine)"),
       text_choice("controller.integration", field(&S::controller, &CT::integration),
                   {"measured_velocity", "previous_command"},
                   "velocity the acceleration is integrated from"),

@@ -83,7 +83,9 @@ TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
       r.t = 0.01 * trace.size();
       r.k_hat = k;
       r.lambda = path.length(k) * s / 3.0;
-      r.p = path.point(k) + r.lambda * path.direction(k) + 5e-5 * test::random_unit(rng) +
+      // the nozzle h_d above the path, scattered, and shifted 1 mm (what ICP removes)
+      r.p = path.point(k) + r.lambda * path.direction(k) -
+            0.8e-3 * path.interpolated_normal(k, r.lambda) + 5e-5 * test::random_unit(rng) +
             Eigen::Vector3d(1e-3, 0, 0);
       r.n = (path.interpolated_normal(k, r.lambda) + 5e-3 * test::random_unit(rng)).normalized();
       r.h_true = 0.8e-3 + 2e-5 * test::uniform(rng, -1, 1);
@@ -117,13 +119,15 @@ TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
   int i = 0;
   for (const TraceRow& r : rows)
     if (r.extruding) printed.col(i++) = r.p;
-  const Registration reg = register_printed_path(printed, PolylineDistance(points));
+  // onto the desired tool path, h_d above P_d along -N_d
+  const Eigen::Matrix3Xd tool_path = points - 0.8e-3 * normals;
+  const Registration reg = register_printed_path(printed, PolylineDistance(tool_path));
   const Eigen::Isometry3d to_desired = reg.desired_to_printed.inverse();
   double sum_sq = 0, sum_angle_sq = 0, sum_gap_sq = 0;
   int count = 0;
   for (const TraceRow& r : rows) {
     if (!r.extruding) continue;
-    const double d = brute_force_distance(points, to_desired * r.p);
+    const double d = brute_force_distance(tool_path, to_desired * r.p);
     sum_sq += d * d;
     const Eigen::Vector3d nd = reread.interpolated_normal(r.k_hat, r.lambda);
     const double a = std::atan2(r.n.cross(nd).norm(), r.n.dot(nd)) * 180 / M_PI;

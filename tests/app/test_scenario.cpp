@@ -305,11 +305,11 @@ TEST_F(ScenarioTest, RangesOfSingleKeys) {
   EXPECT_EQ(error_of("controller:\n  k_u: 0\n"),
             src() + ":2:8: key 'controller.k_u': expected a positive number, found 0");
   EXPECT_EQ(error_of("skin:\n  orientation_deg: [0, 0, 400]\n"),
-            src() + ":2:26: key 'skin.orientation_deg[2]': expected a number in [-360, 360], "
+            src() + ":2:27: key 'skin.orientation_deg[2]': expected a number in [-360, 360], "
                     "found 400");
   EXPECT_EQ(error_of("sim:\n  joint_bandwidth_hz: 200\n"),
             src() + ":2:23: key 'sim.joint_bandwidth_hz': expected a joint loop the physics step "
-                    "can run stably: sim.joint_bandwidth_hz at most 63.662 with this time step and "
+                    "can run stably: sim.joint_bandwidth_hz at most 63.66 with this time step and "
                     "damping ratio, found 200");
 }
 

@@ -16,3 +16,7 @@ find_package(nlohmann_json REQUIRED)
 add_executable(ppfc-bench ppfc_bench.cpp)
 target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc_reference ppfc_test_support
                                          CLI11::CLI11 nlohmann_json::nlohmann_json ppfc_warnings)
+
+# SurfaceQuery::ray / closest and plan_path on the generated skin
+add_executable(ppfc-bench-surface bench_surface.cpp)
+target_link_libraries(ppfc-bench-surface PRIVATE ppfc_surface ppfc_warnings)
