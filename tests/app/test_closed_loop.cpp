@@ -1,0 +1,197 @@
+// The testbed in closed loop: the short CI scenario (scenarios/short.yaml)
+// through MuJoCo, the approach, the PPFC and the layer-height controller;
+// its metrics against the scenario's promises, against a second run with the
+// same seed, and against an independent reading of the CSV files it wrote.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run/runner.hpp"
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace ppfc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("ppfc_closed_loop_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+// a CSV file as columns by header name, parsed here without the testbed's reader
+struct Csv {
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<double>> numbers;
+  std::vector<std::string> last_column;  // kept as text (trace.csv's status)
+};
+
+Csv read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  Csv csv;
+  std::string line;
+  EXPECT_TRUE(std::getline(in, line)) << file;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) csv.header.push_back(name);
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (size_t c = 0; c < csv.header.size() && std::getline(cells, cell, ','); ++c) {
+      if (c + 1 == csv.header.size()) csv.last_column.push_back(cell);
+      csv.numbers[csv.header[c]].push_back(cell == "nan" ? std::nan("") : std::atof(cell.c_str()));
+    }
+  }
+  return csv;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+class ClosedLoop : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fresh_dir("short"));
+    const Scenario s = load_scenario(kShort);
+    const World w = build_world(s);
+    result_ = new RunResult(run_world(w, {dir_->string(), true, false}));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete dir_;
+  }
+  static fs::path* dir_;
+  static RunResult* result_;
+};
+fs::path* ClosedLoop::dir_ = nullptr;
+RunResult* ClosedLoop::result_ = nullptr;
+
+TEST_F(ClosedLoop, ShortScenarioPrintsTheWholePathSafely) {
+  const RunMetrics& m = result_->metrics;
+  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_DOUBLE_EQ(m.path_completion, 1.0);
+  EXPECT_EQ(m.joint_limit_violations, 0);
+  EXPECT_EQ(m.velocity_limit_violations, 0);
+  EXPECT_EQ(m.nozzle_contacts, 0);
+  EXPECT_EQ(m.solver_failures, 0);
+  EXPECT_GT(m.printed_points, 1000);
+  // measured on this scenario: layer height 0.0041 mm rms, angle 0.237 deg,
+  // tracking 0.255 mm rms; the bounds leave room for other compilers
+  EXPECT_LT(m.layer_height_rms_error_mm, 0.02);
+  EXPECT_LT(m.layer_height_max_error_mm, 0.1);
+  EXPECT_LT(m.angle_rms_deg, 0.4);
+  EXPECT_LT(m.tracking_rms_mm, 0.4);
+  // the calibration floor is a property of the scenario, not of the run
+  EXPECT_GT(m.position_floor_rms_mm, 0.05);
+  EXPECT_GE(m.position_rms_mm, 0.5 * m.position_floor_rms_mm);
+  for (const char* file : {"metrics.json", "trace.csv", "path.csv", "achievable_path.csv",
+                           "deposit.csv", "scenario.yaml"}) {
+    EXPECT_TRUE(fs::exists(*dir_ / file)) << file;
+  }
+}
+
+TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
+  const nlohmann::json metrics = read_json(*dir_ / "metrics.json");
+  const Csv trace = read_csv(*dir_ / "trace.csv");
+  const Csv path = read_csv(*dir_ / "path.csv");
+  ASSERT_EQ(trace.header.size(), 28u);
+  EXPECT_EQ(trace.header.front(), "t");
+  EXPECT_EQ(trace.header.back(), "status");
+
+  // the interpolated desired normal (7) by Rodrigues' formula, from path.csv
+  const auto& px = path.numbers.at("x");
+  const int points = static_cast<int>(px.size());
+  auto point = [&](int k) {
+    return Eigen::Vector3d(px[k], path.numbers.at("y")[k], path.numbers.at("z")[k]);
+  };
+  auto normal = [&](int k) {
+    return Eigen::Vector3d(path.numbers.at("nx")[k], path.numbers.at("ny")[k],
+                           path.numbers.at("nz")[k]);
+  };
+  auto desired_normal = [&](int k, double lambda) {
+    const Eigen::Vector3d a = normal(k), b = normal(k + 1);
+    const double length = (point(k + 1) - point(k)).norm();
+    const Eigen::Vector3d axis = a.cross(b);
+    if (axis.norm() < 1e-12) return a;
+    const double theta = std::atan2(axis.norm(), a.dot(b));
+    const double phi = theta * std::clamp(lambda, 0.0, length) / length;
+    const Eigen::Vector3d r = axis.normalized();
+    return Eigen::Vector3d(a * std::cos(phi) + r.cross(a) * std::sin(phi) +
+                           r * r.dot(a) * (1 - std::cos(phi)));
+  };
+
+  double angle_sq = 0, gap_sq = 0, gap_max = 0;
+  int printed = 0, last_k = 0;
+  const auto& t = trace.numbers.at("t");
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (trace.numbers.at("extruding")[i] != 1.0) continue;
+    ++printed;
+    const int k = static_cast<int>(trace.numbers.at("k_hat")[i]);
+    ASSERT_GE(k, last_k) << "Algorithm 1 never goes back";
+    last_k = k;
+    ASSERT_LT(k + 1, points);
+    const Eigen::Vector3d n(trace.numbers.at("nx")[i], trace.numbers.at("ny")[i],
+                            trace.numbers.at("nz")[i]);
+    const Eigen::Vector3d nd = desired_normal(k, trace.numbers.at("lambda")[i]);
+    const double a = std::atan2(n.cross(nd).norm(), n.dot(nd)) * 180 / M_PI;
+    angle_sq += a * a;
+    const double gap_error = (trace.numbers.at("h_true")[i] - 0.8e-3) * 1e3;
+    gap_sq += gap_error * gap_error;
+    gap_max = std::max(gap_max, std::abs(gap_error));
+  }
+  ASSERT_GT(printed, 0);
+  EXPECT_EQ(metrics.at("printed_points").get<int>(), printed);
+  // the CSV's 17 significant digits against the in-memory computation
+  EXPECT_NEAR(metrics.at("angle_rms_deg").get<double>(), std::sqrt(angle_sq / printed), 1e-6);
+  EXPECT_NEAR(metrics.at("layer_height_rms_error_mm").get<double>(), std::sqrt(gap_sq / printed),
+              1e-9);
+  EXPECT_NEAR(metrics.at("layer_height_max_error_mm").get<double>(), gap_max, 1e-9);
+  EXPECT_EQ(last_k, points - 2);  // the path was completed
+  EXPECT_EQ(metrics.at("scenario").get<std::string>(), "short");
+  EXPECT_EQ(metrics.at("seed").get<std::uint64_t>(), 1u);
+
+  // deposit.csv: bead points on the true skin, the gap as traced
+  const Csv deposit = read_csv(*dir_ / "deposit.csv");
+  EXPECT_EQ(static_cast<int>(deposit.numbers.at("t").size()), printed);
+}
+
+TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
+  const Scenario s = load_scenario(kShort);
+  const RunResult again = run_world(build_world(s), {"", true, false});
+  const RunMetrics &a = result_->metrics, &b = again.metrics;
+  // everything but the clock
+  EXPECT_EQ(a.position_rms_mm, b.position_rms_mm);
+  EXPECT_EQ(a.tracking_rms_mm, b.tracking_rms_mm);
+  EXPECT_EQ(a.angle_rms_deg, b.angle_rms_deg);
+  EXPECT_EQ(a.layer_height_rms_error_mm, b.layer_height_rms_error_mm);
+  EXPECT_EQ(a.printed_points, b.printed_points);
+  EXPECT_EQ(a.sim_duration_s, b.sim_duration_s);
+  EXPECT_EQ(a.scenario_hash, b.scenario_hash);
+  ASSERT_EQ(result_->deposit.size(), again.deposit.size());
+  for (size_t i = 0; i < again.deposit.size(); ++i) {
+    ASSERT_EQ(result_->deposit[i].point, again.deposit[i].point) << "deposit " << i;
+  }
+
+  // another seed is another skin (and sensor noise): other numbers
+  const Scenario other = load_scenario(kShort, {"seed=2"});
+  const RunResult c = run_world(build_world(other), {"", true, false});
+  EXPECT_EQ(c.metrics.outcome, "completed");
+  EXPECT_NE(c.metrics.position_floor_rms_mm, a.position_floor_rms_mm);
+  EXPECT_NE(c.metrics.layer_height_rms_error_mm, a.layer_height_rms_error_mm);
+}
+
+}  // namespace
+}  // namespace ppfc::app
