@@ -61,9 +61,15 @@ struct Timing {
 
 // Algorithm 2 on every instance in recorded order (so the QP's warm start
 // sees the sequence the controller saw); the fastest of `repeat` passes
-Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, GradientMode mode,
-                 int repeat, std::vector<double>* costs) {
-  SolverOptions options;
+// iterations of one solve, to see where the time of the slow ones goes
+struct Effort {
+  int outer = 0, sqp = 0, qp = 0;
+  SolveStatus status = SolveStatus::converged;
+};
+
+Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, SolverOptions options,
+                 GradientMode mode, int repeat, std::vector<double>* costs,
+                 std::vector<Effort>* effort = nullptr) {
   options.gradient = mode;
   SqpSolver solver(ocp, options);
   Timing t;
@@ -77,6 +83,10 @@ Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, Gradien
       mu = instances[i].warm_start;
       const SolveStats& st = solver.solve(in, mu);
       t.us[i] = std::min(t.us[i], 1e6 * st.solve_time_s);
+      if (effort && r == 0) {
+        effort->resize(instances.size());
+        (*effort)[i] = {st.outer_iterations, st.sqp_iterations, st.qp_iterations, st.status};
+      }
       if (costs && r == 0) {
         // the cost with the recorded k_hat, the problem the references solve
         in.k_hat = instances[i].k_hat;
@@ -167,6 +177,14 @@ int main(int argc, char** argv) {
   app.add_option("--dump", dump_file, "write the instances, one JSON object per line");
   app.add_option("--repeat", repeat, "passes over the instances for our solver (fastest kept)")
       ->check(CLI::PositiveNumber);
+  SolverOptions options;  // the controller's defaults unless changed here
+  app.add_option("--step-tolerance", options.step_tolerance, "SQP step tolerance, rad/s^2")
+      ->capture_default_str();
+  app.add_option("--decrease-tolerance", options.decrease_tolerance,
+                 "SQP predicted-decrease tolerance, relative to 1 + |J|")
+      ->capture_default_str();
+  app.add_option("--max-sqp-iterations", options.max_sqp_iterations, "SQP iterations per solve")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -180,8 +198,11 @@ int main(int argc, char** argv) {
 
     std::vector<double> ours_cost, ipopt_cost, slsqp_cost;
     int ipopt_failures = 0, slsqp_failures = 0;
-    const Timing ours = time_ours(ocp, instances, GradientMode::analytic, repeat, &ours_cost);
-    const Timing fd = time_ours(ocp, instances, GradientMode::finite_difference, repeat, nullptr);
+    std::vector<Effort> effort;
+    const Timing ours =
+        time_ours(ocp, instances, options, GradientMode::analytic, repeat, &ours_cost, &effort);
+    const Timing fd =
+        time_ours(ocp, instances, options, GradientMode::finite_difference, repeat, nullptr);
     const Timing ipopt = time_reference(
         instances,
         [&](const OcpInput& in, const Eigen::VectorXd& mu0) {
@@ -218,6 +239,32 @@ int main(int argc, char** argv) {
                 100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
     std::printf("largest relative cost gap, ours vs the best of the three: %.3g\n", max_gap);
     std::printf("reference failures: IPOPT %d, SLSQP %d\n", ipopt_failures, slsqp_failures);
+
+    // where the time goes: iterations of the slowest 1 % against the rest
+    const double p99 = ours.percentile(0.99);
+    auto effort_line = [&](const char* name, bool slow) {
+      double n = 0, outer = 0, sqp = 0, qp = 0, us = 0;
+      for (size_t i = 0; i < instances.size(); ++i) {
+        if ((ours.us[i] >= p99) != slow) continue;
+        ++n;
+        outer += effort[i].outer;
+        sqp += effort[i].sqp;
+        qp += effort[i].qp;
+        us += ours.us[i];
+      }
+      if (n == 0) return;
+      std::printf("%-28s %4.0f solves: %5.2f outer, %5.1f SQP, %6.1f QP iterations, %6.1f us "
+                  "per SQP iteration\n",
+                  name, n, outer / n, sqp / n, qp / n, us / std::max(sqp, 1.0));
+    };
+    effort_line("ours, slowest 1 %", true);
+    for (size_t i = 0; i < instances.size(); ++i) {
+      if (ours.us[i] >= p99) {
+        std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", i, ours.us[i],
+                    to_string(effort[i].status), effort[i].outer, effort[i].sqp);
+      }
+    }
+    effort_line("ours, the other 99 %", false);
 
     if (!json_file.empty()) {
       json summary = {{"instances", instances.size()}, {"horizon", ocp.horizon()},

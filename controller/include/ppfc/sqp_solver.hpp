@@ -30,8 +30,10 @@ struct SolverOptions {
   double outer_tolerance = 1e-6;  // ||mu* - mu_p||_inf, rad/s^2
   // SQP for a fixed segment sequence
   int max_sqp_iterations = 30;
-  double step_tolerance = 1e-9;      // ||d||_inf, rad/s^2
-  double decrease_tolerance = 1e-13;  // predicted decrease / (1 + |J|)
+  // loose enough that Gauss-Newton's linear tail is cut short, tight enough
+  // that the cost is within 1e-6 of IPOPT's (ppfc-bench, test_solver_reference)
+  double step_tolerance = 1e-7;       // ||d||_inf, rad/s^2
+  double decrease_tolerance = 1e-11;  // predicted decrease / (1 + |J|)
   int max_qp_iterations = 400;
   int max_line_search_steps = 30;
   double armijo = 1e-4;
