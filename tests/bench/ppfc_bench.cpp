@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
         us += ours.us[i];
       }
       if (n == 0) return;
-      std::printf("%-28s %4.0f solves: %5.2f outer, %5.1f SQP, %6.1f QP iterations, %6.1f us "
+      std::printf("%-28s %4.0f solves: %5.2f outer, %5.1f SQP iterations, %6.1f QP active-set steps, %6.1f us "
                   "per SQP iteration\n",
                   name, n, outer / n, sqp / n, qp / n, us / std::max(sqp, 1.0));
     };
