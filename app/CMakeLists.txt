@@ -5,17 +5,19 @@ find_package(mujoco REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(scenario)
 add_subdirectory(surface)
 add_subdirectory(sim)
 add_subdirectory(metrics)
 add_subdirectory(run)
+add_subdirectory(sweep)
 
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep)
 
 add_executable(ppfc-sim main.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)

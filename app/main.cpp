@@ -3,6 +3,9 @@
 //   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet]
 //   ppfc-sim validate SCENARIO [--set ...]
 //   ppfc-sim keys
+//   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
+//                  [--resume] [--keep-runs] [--quiet]
+//   ppfc-sim merge DIR... --out DIR
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
 
@@ -15,6 +18,7 @@
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
+#include "sweep/sweep.hpp"
 
 namespace {
 
@@ -45,6 +49,31 @@ int validate_command(const std::string& file, const std::vector<std::string>& se
   return 0;
 }
 
+struct SweepArgs {
+  std::string file, out, shard = "0/1";
+  int trials = 0, jobs = 0;
+  std::uint64_t seed = 0;
+  bool resume = false, keep_runs = false;
+};
+
+int sweep_command(const SweepArgs& a, bool quiet, CLI::App& cmd) {
+  const SweepSpec spec = load_sweep(a.file);
+  SweepOptions o;
+  o.out_dir = a.out;
+  if (cmd.count("--trials")) o.trials = a.trials;
+  if (cmd.count("--seed")) o.seed = a.seed;
+  o.jobs = a.jobs;
+  std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+  o.resume = a.resume;
+  o.keep_runs = a.keep_runs;
+  o.quiet = quiet;
+  const SweepOutcome r = run_sweep(spec, o);
+  std::printf("%s: %d trials run, %d already done, %d failed in %s/trials.csv, %.1f s\n",
+              spec.name.c_str(), r.trials_run, r.trials_skipped, r.failures, a.out.c_str(),
+              r.wall_time_s);
+  return r.failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,11 +96,38 @@ int main(int argc, char** argv) {
 
   CLI::App* keys = app.add_subcommand("keys", "list every scenario key with its type and unit");
 
+  SweepArgs sweep_args;
+  CLI::App* sweep = app.add_subcommand("sweep", "Monte-Carlo trials over scenario keys");
+  sweep->add_option("sweep", sweep_args.file, "sweep YAML (scenarios/sweeps/)")->required();
+  sweep->add_option("--out", sweep_args.out, "output folder")->required();
+  sweep->add_option("--trials", sweep_args.trials, "number of trials (default: the file's)")
+      ->check(CLI::PositiveNumber);
+  sweep->add_option("--jobs", sweep_args.jobs, "parallel trials (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_option("--seed", sweep_args.seed, "sweep seed (default: the file's)");
+  sweep->add_option("--shard", sweep_args.shard, "run only trials t with t % N == I")
+      ->capture_default_str();
+  sweep->add_flag("--resume", sweep_args.resume, "continue the sweep already in --out");
+  sweep->add_flag("--keep-runs", sweep_args.keep_runs, "keep each trial's run folder");
+  sweep->add_flag("--quiet", quiet, "no progress on stderr");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("merge", "merge sweep shard folders");
+  merge->add_option("dirs", merge_dirs, "shard folders")->required();
+  merge->add_option("--out", merge_out, "merged folder")->required();
+
   CLI11_PARSE(app, argc, argv);
   install_mujoco_error_handler();
   try {
     if (*run) return run_command(scenario_file, sets, out_dir, quiet);
     if (*validate) return validate_command(scenario_file, sets);
+    if (*sweep) return sweep_command(sweep_args, quiet, *sweep);
+    if (*merge) {
+      merge_sweeps(merge_dirs, merge_out);
+      std::printf("merged %zu folders into %s\n", merge_dirs.size(), merge_out.c_str());
+      return 0;
+    }
     if (*keys) {
       std::cout << describe_schema();
       return 0;

@@ -167,6 +167,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
                          a.axis_error < kApproachAxisTolerance;
     } else {
       const StepResult& r = print.step(q, qd, u, reading);
+      if (options.on_print_step) options.on_print_step(print, r);
       u = r.u;
       command = &r.qd_command;
       status = r.status;

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "metrics/metrics.hpp"
 #include "metrics/trace.hpp"
+#include "ppfc/path_following_controller.hpp"
 #include "run/world.hpp"
 
 namespace ppfc::app {
@@ -13,6 +15,9 @@ struct RunOptions {
   std::string out_dir;  // empty: write nothing
   bool quiet = false;   // no progress on stderr
   bool keep_trace = false;
+  // called after every printing step, e.g. to record the OCP instances
+  // (ppfc-bench replays those of the nominal run)
+  std::function<void(const PathFollowingController&, const StepResult&)> on_print_step;
 };
 
 struct DepositPoint {

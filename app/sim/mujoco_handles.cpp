@@ -1,6 +1,7 @@
 #include "sim/mujoco_handles.hpp"
 
 #include <atomic>
+#include <mutex>
 #include <cstring>
 #include <iostream>
 
@@ -23,7 +24,12 @@ void log_mujoco_warning(const char* msg) {
 // compile errors come back in a buffer, trimmed of the trailing newline
 ModelPtr load_checked(const std::string& name, const mjVFS* vfs) {
   char error[1024] = "";
+  // MuJoCo 2.2's XML loader keeps the last model in a global (mj_saveLastXML):
+  // one load at a time, for the sweep's threads
+  static std::mutex loading;
+  std::unique_lock<std::mutex> guard(loading);
   ModelPtr model(mj_loadXML(name.c_str(), vfs, error, sizeof error));
+  guard.unlock();
   if (!model) {
     std::string msg = error;
     while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();

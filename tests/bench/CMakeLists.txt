@@ -14,7 +14,7 @@ target_link_libraries(ppfc-bench-qp PRIVATE ppfc::controller ppfc_warnings)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_executable(ppfc-bench ppfc_bench.cpp)
-target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc_reference ppfc_test_support
+target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc::testbed ppfc_reference ppfc_test_support
                                          CLI11::CLI11 nlohmann_json::nlohmann_json ppfc_warnings)
 
 # SurfaceQuery::ray / closest and plan_path on the generated skin

@@ -1,9 +1,10 @@
 // ppfc-bench: replays OCP instances recorded from a closed-loop run of the
-// controller along a curved path and times, on the same instances, our
-// solver (Algorithm 2 + SQP), IPOPT, NLopt's SLSQP and our solver with
-// finite-difference gradients.
+// controller (by default the testbed's nominal scenario, MuJoCo plant and
+// all; --kinematic for the unit tests' kinematic loop along a curved path)
+// and times, on the same instances, our solver (Algorithm 2 + SQP), IPOPT,
+// NLopt's SLSQP and our solver with finite-difference gradients.
 //
-//   ppfc-bench [--json FILE] [--dump FILE] [--repeat R]
+//   ppfc-bench [--scenario FILE | --kinematic] [--json FILE] [--dump FILE] [--repeat R]
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -13,6 +14,10 @@
 #include <vector>
 
 #include "kinematic_loop.hpp"
+#include "run/runner.hpp"
+#include "sim/mujoco_handles.hpp"
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "reference_solvers.hpp"
 
@@ -28,6 +33,25 @@ struct Instance {
   Eigen::VectorXd mu;          // what the controller applied
   Eigen::VectorXi k_hat;       // the final segment sequence
 };
+
+// the OCPs the controller solved while printing a testbed scenario
+std::vector<Instance> record_scenario(const std::string& file, std::unique_ptr<Ocp>& ocp) {
+  const app::World world = app::build_world(app::load_scenario(file));
+  std::vector<Instance> out;
+  app::RunOptions options;
+  options.quiet = true;
+  options.on_print_step = [&](const PathFollowingController& controller, const StepResult& r) {
+    if (r.status != StepStatus::ok) return;
+    if (!ocp) ocp = std::make_unique<Ocp>(controller.ocp());
+    out.push_back({controller.last_input(), controller.warm_start(), controller.solution(),
+                   controller.last_input().k_hat});
+  };
+  const app::RunResult run = app::run_world(world, options);
+  std::fprintf(stderr, "%s: %s, %zu instances\n", file.c_str(), run.metrics.outcome.c_str(),
+               out.size());
+  if (!ocp) throw std::runtime_error(file + ": the run solved no OCP");
+  return out;
+}
 
 std::vector<Instance> record_closed_loop(const test::CurvedPathCase& c) {
   PathFollowingController controller(c.model, c.path, {},
@@ -185,14 +209,28 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-sqp-iterations", options.max_sqp_iterations, "SQP iterations per solve")
       ->capture_default_str();
+  std::string scenario = std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml";
+  bool kinematic = false;
+  app.add_option("--scenario", scenario, "record the instances from this testbed run")
+      ->capture_default_str();
+  app.add_flag("--kinematic", kinematic,
+               "record them from the kinematic loop of the unit tests instead (a curved path)");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    // a closed loop along a curved path through a 2 mm calibration error
-    const test::CurvedPathCase c =
-        test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
-    const std::vector<Instance> instances = record_closed_loop(c);
-    const Ocp ocp(c.model, c.path, {});
+    app::install_mujoco_error_handler();
+    std::unique_ptr<Ocp> recorded;
+    std::vector<Instance> instances;
+    if (kinematic) {
+      // a closed loop along a curved path through a 2 mm calibration error
+      const test::CurvedPathCase c =
+          test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+      instances = record_closed_loop(c);
+      recorded = std::make_unique<Ocp>(c.model, c.path, OcpConfig{});
+    } else {
+      instances = record_scenario(scenario, recorded);
+    }
+    const Ocp& ocp = *recorded;
     std::fprintf(stderr, "recorded %zu instances (h_p = %d, n = %d)\n", instances.size(),
                  ocp.horizon(), ocp.dof());
 

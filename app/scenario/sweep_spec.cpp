@@ -1,0 +1,289 @@
+#include "scenario/sweep_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "run/random.hpp"
+#include "scenario/text_scan.hpp"
+#include "scenario/values.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace detail;
+
+constexpr int kMaxTrials = 1000000;
+constexpr int kDryRunTrials = 8;
+
+YAML::Node parse(const std::string& text, const std::string& file) {
+  scan_text(text, file);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
+                                           : SourceMark{file, e.mark.line + 1, e.mark.column + 1};
+    fail(at, "", "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    fail({file, 0, 0}, "", std::string("invalid YAML: ") + e.what());
+  }
+}
+
+// a value as YAML text, in flow style ("[1, 2, 3]", "{a: 1}")
+std::string to_text(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);
+  out.SetMapFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
+// the entries of a map, each key a plain name given once
+std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, const Site& site,
+                                                        const std::vector<std::string>& allowed) {
+  check_untagged(map, site);
+  if (!map.IsMap()) fail(site.mark, site.key, "expected a map, found " + describe(map));
+  std::vector<std::pair<std::string, YAML::Node>> out;
+  std::map<std::string, SourceMark> seen;
+  for (const auto& entry : map) {
+    const SourceMark at = mark_of(entry.first, site.mark);
+    if (!entry.first.IsScalar()) fail(at, site.key, "expected a key name, found " + describe(entry.first));
+    const std::string name = entry.first.Scalar();
+    const std::string full = site.key.empty() ? name : site.key + "." + name;
+    if (const auto first = seen.find(name); first != seen.end()) {
+      fail(at, full, "expected each key once, found it again (first at line " +
+                         std::to_string(first->second.line) + ")");
+    }
+    seen[name] = at;
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      const std::string hint = closest(name, allowed);
+      fail(at, full, hint.empty() ? "unknown key, expected one of " + join(allowed, ", ")
+                                  : "unknown key, did you mean '" + hint + "'?");
+    }
+    out.emplace_back(name, entry.second);
+  }
+  return out;
+}
+
+SweepParameter read_parameter(const std::string& key, const YAML::Node& node, const Site& site) {
+  SweepParameter p;
+  p.key = key;
+  p.mark = site.mark;
+  const auto fields =
+      entries(node, site, {"distribution", "min", "max", "mean", "std", "values"});
+  std::map<std::string, YAML::Node> f(fields.begin(), fields.end());
+  const auto field_site = [&](const std::string& name) {
+    return Site{mark_of(f[name], site.mark), site.key + "." + name, site.base_dir};
+  };
+  if (!f.count("distribution")) {
+    fail(site.mark, site.key, "expected a 'distribution' (uniform, normal, integer, choice, ball)");
+  }
+  const std::string kind = read_choice(f["distribution"], field_site("distribution"),
+                                       {"uniform", "normal", "integer", "choice", "ball"});
+  const auto need = [&](const std::vector<std::string>& names) {
+    for (const auto& [name, value] : f) {
+      if (name == "distribution") continue;
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        fail(mark_of(value, site.mark), site.key + "." + name,
+             "not a field of a " + kind + " distribution (" + join(names, ", ") + ")");
+      }
+    }
+  };
+  const auto number = [&](const std::string& name, const Bound& bound) {
+    if (!f.count(name)) fail(site.mark, site.key, "a " + kind + " distribution needs '" + name + "'");
+    return read_number(f[name], field_site(name), bound);
+  };
+  if (kind == "uniform" || kind == "integer") {
+    need({"min", "max"});
+    p.kind = kind == "uniform" ? SweepParameter::Kind::uniform : SweepParameter::Kind::integer;
+    p.min = number("min", any_number());
+    p.max = number("max", any_number());
+    if (p.max < p.min) fail(field_site("max").mark, site.key + ".max", "expected at least min");
+    if (p.kind == SweepParameter::Kind::integer &&
+        (p.min != std::floor(p.min) || p.max != std::floor(p.max))) {
+      fail(site.mark, site.key, "an integer distribution needs whole min and max");
+    }
+  } else if (kind == "normal") {
+    need({"mean", "std"});
+    p.kind = SweepParameter::Kind::normal;
+    p.mean = number("mean", any_number());
+    p.std = number("std", non_negative());
+  } else if (kind == "ball") {
+    need({"min", "max"});
+    p.kind = SweepParameter::Kind::ball;
+    p.max = number("max", non_negative());
+    p.min = f.count("min") ? number("min", non_negative()) : 0.0;
+    if (p.max < p.min) fail(field_site("max").mark, site.key + ".max", "expected at least min");
+  } else {
+    need({"values"});
+    p.kind = SweepParameter::Kind::choice;
+    if (!f.count("values")) fail(site.mark, site.key, "a choice distribution needs 'values'");
+    const Site values_site = field_site("values");
+    check_untagged(f["values"], values_site);
+    if (!f["values"].IsSequence() || f["values"].size() == 0) {
+      fail(values_site.mark, values_site.key,
+           "expected a non-empty list of values, found " + describe(f["values"]));
+    }
+    for (const YAML::Node& v : f["values"]) p.values.push_back(to_text(v));
+  }
+  return p;
+}
+
+bool is_ball(const SweepParameter& p) { return p.kind == SweepParameter::Kind::ball; }
+
+}  // namespace
+
+std::vector<std::string> parameter_columns(const SweepSpec& spec) {
+  std::vector<std::string> out;
+  for (const SweepParameter& p : spec.parameters) {
+    if (is_ball(p)) {
+      for (int i = 0; i < 3; ++i) out.push_back(p.key + "[" + std::to_string(i) + "]");
+    } else {
+      out.push_back(p.key);
+    }
+  }
+  return out;
+}
+
+TrialDraw draw_trial(const SweepSpec& spec, int trial) {
+  TrialDraw d;
+  d.trial = trial;
+  d.seed = derive_seed(spec.seed, static_cast<std::uint64_t>(trial));
+  d.assignments = spec.set;
+  Random random(d.seed);
+  for (const SweepParameter& p : spec.parameters) {
+    std::string value;
+    switch (p.kind) {
+      case SweepParameter::Kind::uniform: {
+        const double x = random.uniform(p.min, p.max);
+        value = format_number(x);
+        d.cells.push_back(value);
+        break;
+      }
+      case SweepParameter::Kind::normal: {
+        const double x = p.mean + p.std * random.normal();
+        value = format_number(x);
+        d.cells.push_back(value);
+        break;
+      }
+      case SweepParameter::Kind::integer: {
+        const double span = p.max - p.min + 1.0;
+        const double x = std::min(p.max, p.min + std::floor(random.uniform() * span));
+        value = format_number(x);
+        d.cells.push_back(value);
+        break;
+      }
+      case SweepParameter::Kind::choice: {
+        const std::size_t i = std::min(p.values.size() - 1,
+                                       static_cast<std::size_t>(random.uniform() * p.values.size()));
+        value = p.values[i];
+        d.cells.push_back(value);
+        break;
+      }
+      case SweepParameter::Kind::ball: {
+        // a uniform direction (normalised Gaussian) and a uniform length
+        double v[3];
+        double norm = 0.0;
+        do {
+          norm = 0.0;
+          for (double& c : v) {
+            c = random.normal();
+            norm += c * c;
+          }
+        } while (norm < 1e-24);
+        const double length = random.uniform(p.min, p.max) / std::sqrt(norm);
+        std::vector<double> x(3);
+        for (int i = 0; i < 3; ++i) {
+          x[i] = v[i] * length;
+          d.cells.push_back(format_number(x[i]));
+        }
+        value = format_numbers(x);
+        break;
+      }
+    }
+    d.assignments.push_back(p.key + "=" + value);
+  }
+  d.columns = parameter_columns(spec);
+  return d;
+}
+
+Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
+  Scenario s = load_scenario(spec.base);
+  const std::string where = spec.file;
+  for (std::size_t i = 0; i < draw.assignments.size(); ++i) {
+    // name the line of the parameter (or of set) in the sweep file
+    std::string origin = where;
+    const std::size_t fixed = spec.set.size();
+    if (i >= fixed) {
+      const SourceMark& m = spec.parameters[i - fixed].mark;
+      origin = m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
+    }
+    apply_override_string(s, draw.assignments[i], origin + " (trial " + std::to_string(draw.trial) + ")");
+  }
+  validate_scenario(s, where + " (trial " + std::to_string(draw.trial) + ")");
+  return s;
+}
+
+SweepSpec load_sweep(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError({file, 0, 0}, "", "cannot read the sweep file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().size() > kMaxScenarioBytes) {
+    throw ScenarioError({file, 0, 0}, "", "expected a sweep file of at most 1 MiB");
+  }
+  SweepSpec spec;
+  spec.file = fs::absolute(file).lexically_normal().string();
+  spec.name = fs::path(file).stem().string();
+  const std::string dir = fs::path(spec.file).parent_path().string();
+  const YAML::Node root = parse(text.str(), file);
+  const Site top{{file, 1, 1}, "", dir};
+  if (!root.IsMap()) fail(top.mark, "", "expected a map with base, seed, trials, set, parameters, found " + describe(root));
+
+  bool has_base = false;
+  for (const auto& [name, value] :
+       entries(root, top, {"name", "base", "seed", "trials", "set", "parameters"})) {
+    const Site site{mark_of(value, top.mark), name, dir};
+    if (name == "name") {
+      spec.name = read_string(value, site);
+    } else if (name == "base") {
+      const fs::path base = fs::path(read_string(value, site));
+      const fs::path resolved = base.is_absolute() ? base : fs::path(dir) / base;
+      if (!fs::is_regular_file(resolved)) {
+        fail(site.mark, name, "expected an existing scenario file, found " +
+                                  quote(resolved.lexically_normal().string()));
+      }
+      spec.base = resolved.lexically_normal().string();
+      has_base = true;
+    } else if (name == "seed") {
+      spec.seed = read_unsigned64(value, site);
+    } else if (name == "trials") {
+      spec.trials = static_cast<int>(read_integer(value, site, {1, kMaxTrials}));
+    } else if (name == "set") {
+      if (value.IsNull()) continue;
+      for (const auto& [key, v] : entries(value, site, {})) {
+        check_untagged(v, {mark_of(v, site.mark), key, dir});
+        spec.set.push_back(key + "=" + to_text(v));
+      }
+    } else if (name == "parameters") {
+      if (value.IsNull()) continue;
+      for (const auto& [key, v] : entries(value, site, {})) {
+        spec.parameters.push_back(read_parameter(key, v, {mark_of(v, site.mark), "parameters." + key, dir}));
+      }
+    }
+  }
+  if (!has_base) fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
+
+  // the base itself, then a dry run of the first draws: errors name the sweep file
+  load_scenario(spec.base);
+  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t) trial_scenario(spec, draw_trial(spec, t));
+  return spec;
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,77 @@
+#pragma once
+
+// A Monte-Carlo sweep (scenarios/sweeps/*.yaml): a base scenario, fixed
+// overrides, and a distribution for any scenario key. Trial i draws its
+// values from a generator seeded by the sweep seed and i alone, so any split
+// into shards or jobs gives the same trials.
+//
+//   name: calibration
+//   base: ../nominal.yaml          # relative to this file
+//   seed: 7
+//   trials: 200
+//   set:                           # applied to every trial
+//     path.area_mm2: 100
+//   parameters:
+//     calibration.translation_mm: {distribution: ball, max: 3.0}
+//     calibration.rotation_deg: {distribution: ball, max: 2.0}
+//     rangefinder.noise_std_mm: {distribution: uniform, min: 0.0, max: 0.02}
+//     seed: {distribution: integer, min: 1, max: 1000000}
+//
+// Distributions: uniform {min, max}; normal {mean, std}; integer {min, max}
+// (inclusive); choice {values: [...]} (YAML values); ball {max[, min]}: a
+// 3-vector in a uniformly random direction whose length is uniform in
+// [min, max] (min defaults to 0). Malformed files throw ScenarioError naming
+// file, line, column and key.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace ppfc::app {
+
+struct SweepParameter {
+  enum class Kind { uniform, normal, integer, choice, ball };
+  std::string key;  // scenario key path
+  Kind kind = Kind::uniform;
+  double min = 0.0, max = 0.0;    // uniform, integer, ball (length)
+  double mean = 0.0, std = 0.0;   // normal
+  std::vector<std::string> values;  // choice: YAML texts
+  SourceMark mark;                  // where it was defined
+};
+
+struct SweepSpec {
+  std::string file;      // absolute path of the sweep file
+  std::string name;
+  std::string base;      // absolute path of the base scenario
+  std::uint64_t seed = 1;
+  int trials = 100;
+  std::vector<std::string> set;  // "key=value" applied to every trial
+  std::vector<SweepParameter> parameters;
+};
+
+// one trial's draw: its seed, the overrides, and the numbers for trials.csv
+struct TrialDraw {
+  int trial = 0;
+  std::uint64_t seed = 0;                 // the seed of the draw (sweep seed, trial)
+  std::vector<std::string> assignments;   // "key=value", after SweepSpec::set
+  std::vector<std::string> columns;       // "calibration.translation_mm[0]", ...
+  std::vector<std::string> cells;         // their values as text
+};
+
+// Reads and checks a sweep file; a dry run applies the draws of the first
+// trials to the base scenario, so a value the key does not take is refused
+// here, naming the sweep file's line.
+SweepSpec load_sweep(const std::string& file);
+
+TrialDraw draw_trial(const SweepSpec& spec, int trial);
+
+// the trial's scenario: the base with the fixed overrides and the draw
+Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw);
+
+// the parameter columns of trials.csv, in order
+std::vector<std::string> parameter_columns(const SweepSpec& spec);
+
+}  // namespace ppfc::app

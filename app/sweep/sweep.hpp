@@ -1,0 +1,55 @@
+#pragma once
+
+// Monte-Carlo sweeps: the trials of a SweepSpec run on all cores, one row per
+// trial in trials.csv (appended and flushed as each finishes, in trial
+// order), summary.json over the finished rows, and merging of shard folders.
+//
+// A folder holds one sweep: a lock file refuses a second process writing into
+// it, and --resume continues a folder after a crash without redoing the
+// trials whose rows are complete (a half-written last row is dropped).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/sweep_spec.hpp"
+
+namespace ppfc::app {
+
+struct SweepOptions {
+  std::string out_dir;
+  std::optional<int> trials;           // overrides the file's
+  std::optional<std::uint64_t> seed;   // overrides the file's
+  int jobs = 0;                        // 0: all cores
+  int shard_index = 0, shard_count = 1;  // this process runs trials t with t % count == index
+  bool resume = false;
+  bool keep_runs = false;              // each trial's run folder under runs/
+  bool quiet = false;
+};
+
+struct SweepOutcome {
+  int trials_run = 0;      // by this call
+  int trials_skipped = 0;  // already in trials.csv (resume)
+  int failures = 0;        // rows whose outcome is not "completed", in the whole file
+  double wall_time_s = 0;
+};
+
+// the columns trials.csv has after the parameters: every metric of a run
+std::vector<std::string> metric_columns();
+// metric columns that depend on the machine's clock (ignored when comparing runs)
+bool is_timing_column(const std::string& column);
+
+SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& options);
+
+// merges shard folders into out_dir (trials.csv sorted by trial, summary.json);
+// throws ppfc::Error when the shards' headers differ or a trial appears twice
+// with different results
+void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir);
+
+// summary.json of a trials.csv: mean, std, p5, p50, p95, max of each metric
+void write_summary(const std::string& trials_csv, const std::string& summary_json);
+
+// "I/N" as given to --shard; throws ppfc::Error naming the text otherwise
+std::pair<int, int> parse_shard(const std::string& text);
+
+}  // namespace ppfc::app

@@ -1,0 +1,13 @@
+# Calibration errors up to 3 mm and 2 deg in any direction, over a shorter
+# raster on the nominal forearm (the paper's set-up otherwise). Each trial
+# draws a translation and a rotation, uniform in direction and in length.
+#   ppfc-sim sweep scenarios/sweeps/calibration.yaml --out runs/sweep
+name: calibration
+base: ../nominal.yaml
+seed: 2026
+trials: 200
+set:
+  path.area_mm2: 100
+parameters:
+  calibration.translation_mm: {distribution: ball, max: 3.0}
+  calibration.rotation_deg: {distribution: ball, max: 2.0}
