@@ -13,11 +13,13 @@ add_subdirectory(sim)
 add_subdirectory(metrics)
 add_subdirectory(run)
 add_subdirectory(sweep)
+add_subdirectory(check)
 
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check)
 
 add_executable(ppfc-sim main.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)
+target_compile_definitions(ppfc-sim PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

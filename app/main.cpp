@@ -6,6 +6,7 @@
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
 //                  [--resume] [--keep-runs] [--quiet]
 //   ppfc-sim merge DIR... --out DIR
+//   ppfc-sim check [BASELINES] [--junit FILE] [--set ...] [--jobs J] [--rewrite]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
 
@@ -18,6 +19,7 @@
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
+#include "check/check.hpp"
 #include "sweep/sweep.hpp"
 
 namespace {
@@ -117,12 +119,36 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", merge_dirs, "shard folders")->required();
   merge->add_option("--out", merge_out, "merged folder")->required();
 
+  std::string baselines = std::string(PPFC_SOURCE_DIR) + "/scenarios/regression/baselines.yaml";
+  std::string junit;
+  std::vector<std::string> check_sets;
+  int check_jobs = 0;
+  bool rewrite = false;
+  CLI::App* check = app.add_subcommand("check", "the regression gate on the error metrics");
+  check->add_option("baselines", baselines, "baselines file")->capture_default_str();
+  check->add_option("--junit", junit, "write JUnit XML for CI dashboards");
+  check->add_option("--set", check_sets, "override a key in every scenario (experiments)");
+  check->add_option("--jobs", check_jobs, "parallel scenarios (default: all cores)");
+  check->add_flag("--rewrite", rewrite,
+                  "replace the baselines with this run's values (scripts/rebaseline.sh)");
+
   CLI11_PARSE(app, argc, argv);
   install_mujoco_error_handler();
   try {
     if (*run) return run_command(scenario_file, sets, out_dir, quiet);
     if (*validate) return validate_command(scenario_file, sets);
     if (*sweep) return sweep_command(sweep_args, quiet, *sweep);
+    if (*check) {
+      const CheckResult r = run_check(baselines, check_sets, check_jobs);
+      std::cout << check_table(r);
+      if (!junit.empty()) write_junit(r, junit);
+      if (rewrite) {
+        rewrite_baselines(baselines, r);
+        std::printf("rewrote %s\n", baselines.c_str());
+        return 0;
+      }
+      return r.passed ? 0 : 1;
+    }
     if (*merge) {
       merge_sweeps(merge_dirs, merge_out);
       std::printf("merged %zu folders into %s\n", merge_dirs.size(), merge_out.c_str());

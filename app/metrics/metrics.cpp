@@ -68,6 +68,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
     out.position_std_mm = s.std;
     out.position_max_mm = s.max;
     out.icp_iterations = reg.iterations;
+    out.registration = reg.desired_to_printed.matrix();
 
     if (achievable != nullptr) {
       const PolylineDistance reachable(*achievable);

@@ -49,6 +49,9 @@ struct RunMetrics {
   int torque_clipping_steps = 0;
   int sensor_invalid_readings = 0;
   std::string outcome = "completed";  // or why the run stopped
+  // the ICP transform of the position metrics: desired tool path -> printed
+  // (not in metrics.json; the runner writes it to registration.json)
+  Eigen::Matrix4d registration = Eigen::Matrix4d::Identity();
   std::uint64_t seed = 0;
   std::string scenario, scenario_hash;
 };

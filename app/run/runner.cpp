@@ -282,6 +282,16 @@ RunResult run_world(const World& w, const RunOptions& options) {
     }
     write_text(dir + "/achievable_path.csv", achievable_csv.str());
     write_text(dir + "/scenario.yaml", to_yaml(s));
+    nlohmann::json registration = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) {
+      registration.push_back({m.registration(r, 0), m.registration(r, 1), m.registration(r, 2),
+                              m.registration(r, 3)});
+    }
+    write_text(dir + "/registration.json",
+               nlohmann::json{{"desired_to_printed", registration},
+                              {"target_height_m", target}}
+                       .dump(2) +
+                   "\n");
     write_text(dir + "/metrics.json", to_json(m).dump(2) + "\n");
   }
   return result;

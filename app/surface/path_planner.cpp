@@ -169,6 +169,22 @@ PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
     throw Error(s.str());
   }
 
+  // consecutive normals turn by little on a skin sampled this finely; a jump
+  // means the projection fell through the mesh (a hole or a fold under the path)
+  constexpr double kMaxTurnDeg = 45.0;
+  for (int k = 1; k < n; ++k) {
+    const Eigen::Vector3d a = hits[k - 1].normal, b = hits[k].normal;
+    const double turn = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+    if (turn > kMaxTurnDeg) {
+      std::ostringstream s;
+      s.precision(4);
+      s << "path point " << k << ": the skin normal turns by " << turn
+        << " deg from the previous point (more than " << kMaxTurnDeg
+        << "): the mesh has a hole, a fold or an overhang under the path";
+      throw Error(s.str());
+    }
+  }
+
   PlannedPath out;
   out.points.resize(3, n);
   out.normals.resize(3, n);

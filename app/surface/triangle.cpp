@@ -53,11 +53,15 @@ bool ray_triangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eige
   if (std::abs(det) <= 1e-14 * e1.norm() * e2.norm()) return false;
   const double inv = 1.0 / det;
   const Eigen::Vector3d s = o - a;
+  // a ray through an edge shared by two triangles must hit one of them: the
+  // barycentric tests allow a rounding's worth of slack, so it hits both
+  // rather than neither (and falls through to a surface behind)
+  constexpr double slack = 1e-10;
   u = inv * s.dot(h);
-  if (u < 0.0 || u > 1.0) return false;
+  if (u < -slack || u > 1.0 + slack) return false;
   const Eigen::Vector3d q = s.cross(e1);
   v = inv * d.dot(q);
-  if (v < 0.0 || u + v > 1.0) return false;
+  if (v < -slack || u + v > 1.0 + slack) return false;
   t = inv * e2.dot(q);
   return t >= 0.0 && t <= t_max;
 }

@@ -637,3 +637,38 @@ TEST(PathPlanner, MaxAngleBetweenVectors) {
 
 }  // namespace
 }  // namespace ppfc::app
+
+namespace ppfc::app {
+namespace {
+
+// A ray exactly through the edge two triangles share hits the surface: the
+// exact barycentric tests missed both for some rays, so the path planner's
+// projection fell through the forearm to its far side (seen in a sweep).
+TEST(SurfaceQuery, RaysThroughASharedEdgeHitTheSurface) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto random_vector = [&](double scale) -> Eigen::Vector3d {
+    return Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * scale;
+  };
+  for (int trial = 0; trial < 20000; ++trial) {
+    // two skin-sized triangles around a shared edge a-c, half a metre from the origin
+    const Eigen::Vector3d offset(0.45, 0.0, 0.18);
+    const Eigen::Vector3d a = offset + random_vector(1e-3), c = offset + random_vector(1e-3);
+    const Eigen::Vector3d side = (c - a).cross(Eigen::Vector3d::UnitZ()).normalized() * 5e-4;
+    const Eigen::Vector3d b = 0.5 * (a + c) + side + random_vector(1e-4),
+                          d = 0.5 * (a + c) - side + random_vector(1e-4);
+    const double s = std::uniform_real_distribution<double>(0.01, 0.99)(rng);
+    const Eigen::Vector3d on_edge = a + s * (c - a);
+    const Eigen::Vector3d dir = (Eigen::Vector3d(0, 0, -1) + random_vector(0.3)).normalized();
+    const Eigen::Vector3d origin = on_edge - 0.01 * dir;
+    double t = 0, u = 0, v = 0, t2 = 0, u2 = 0, v2 = 0;
+    const bool first = ray_triangle(origin, dir, a, b, c, 1.0, t, u, v);
+    const bool second = ray_triangle(origin, dir, a, c, d, 1.0, t2, u2, v2);
+    ASSERT_TRUE(first || second) << "trial " << trial << " fell through the edge: u " << u << " v " << v
+                                 << " t " << t << ", u " << u2 << " v " << v2 << " t " << t2;
+    EXPECT_NEAR(first ? t : t2, 0.01, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace ppfc::app

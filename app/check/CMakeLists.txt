@@ -1,0 +1,6 @@
+# ppfc_check: the regression gate over scenarios/regression/
+add_library(ppfc_check check.cpp)
+target_include_directories(ppfc_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ppfc_check
+  PUBLIC ppfc_run ppfc_scenario
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads ppfc_warnings)

@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""Plots of one ppfc-sim run folder, written into it as PNGs.
+
+    scripts/plot_run.py RUN_DIR
+
+- path_plan.png, path_3d.png: the desired tool path (P_d lifted by h_d) and
+  the printed tool path registered onto it (the paper's Fig. 6);
+- angle_error.png: tool axis against the desired normal along the path
+  (Fig. 7);
+- layer_height.png: measured and true gap over time, with h_d;
+- solve_time.png: histogram of the OCP solve times.
+
+Needs only Debian's python3-numpy and python3-matplotlib.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_csv(path):
+    """Columns of a CSV with a header, numbers as float arrays, text kept."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = [line.rstrip("\n").split(",") for line in f if line.strip()]
+    cols = {}
+    for i, name in enumerate(header):
+        values = [r[i] if i < len(r) else "" for r in rows]
+        try:
+            cols[name] = np.array([float(v) if v not in ("", "nan") else np.nan for v in values])
+        except ValueError:
+            cols[name] = np.array(values)
+    return cols
+
+
+def rotation_angle_deg(a, b):
+    cross = np.linalg.norm(np.cross(a, b), axis=1)
+    return np.degrees(np.arctan2(cross, np.sum(a * b, axis=1)))
+
+
+def slerp_normals(normals, points, k, lam):
+    """(7): n_d,k turned towards n_d,k+1 by the fraction lambda / dp_k."""
+    a, b = normals[k], normals[k + 1]
+    length = np.linalg.norm(points[k + 1] - points[k], axis=1)
+    axis = np.cross(a, b)
+    s = np.linalg.norm(axis, axis=1)
+    theta = np.arctan2(s, np.sum(a * b, axis=1))
+    r = np.where(s[:, None] > 1e-12, axis / np.maximum(s, 1e-300)[:, None], 0.0)
+    phi = theta * np.clip(lam, 0, length) / length
+    c, si = np.cos(phi)[:, None], np.sin(phi)[:, None]
+    return a * c + np.cross(r, a) * si + r * np.sum(r * a, axis=1)[:, None] * (1 - c)
+
+
+def main(run_dir):
+    trace = read_csv(os.path.join(run_dir, "trace.csv"))
+    path = read_csv(os.path.join(run_dir, "path.csv"))
+    with open(os.path.join(run_dir, "metrics.json")) as f:
+        metrics = json.load(f)
+    with open(os.path.join(run_dir, "registration.json")) as f:
+        reg = json.load(f)
+    T = np.array(reg["desired_to_printed"])
+    h = reg["target_height_m"]
+
+    points = np.stack([path["x"], path["y"], path["z"]], 1)
+    normals = np.stack([path["nx"], path["ny"], path["nz"]], 1)
+    desired = points - h * normals
+    ex = trace["extruding"] == 1
+    p = np.stack([trace["px"], trace["py"], trace["pz"]], 1)
+    n = np.stack([trace["nx"], trace["ny"], trace["nz"]], 1)
+    # the printed path in the desired path's frame (inverse of the ICP transform)
+    R, t = T[:3, :3], T[:3, 3]
+    printed = (p[ex] - t) @ R
+    title = "%s: position rms %.3f mm (floor %.3f), tracking rms %.3f mm" % (
+        metrics["scenario"], metrics["position_rms_mm"], metrics["position_floor_rms_mm"],
+        metrics["tracking_rms_mm"])
+
+    # plan view in a frame whose z is the mean normal
+    z = -normals.mean(axis=0)
+    z /= np.linalg.norm(z)
+    x = np.cross([0.0, 1.0, 0.0], z)
+    if np.linalg.norm(x) < 1e-6:
+        x = np.cross([1.0, 0.0, 0.0], z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    plan = lambda q: np.stack([(q - desired[0]) @ x, (q - desired[0]) @ y], 1) * 1e3  # noqa: E731
+    fig, ax = plt.subplots(figsize=(8, 7))
+    d2, p2 = plan(desired), plan(printed)
+    ax.plot(d2[:, 0], d2[:, 1], "-", color="0.3", lw=1.0, label="desired tool path (registered frame)")
+    ax.plot(p2[:, 0], p2[:, 1], "-", color="tab:red", lw=0.8, alpha=0.8, label="printed tool path")
+    ax.set_aspect("equal")
+    ax.set_xlabel("mm")
+    ax.set_ylabel("mm")
+    ax.set_title(title, fontsize=9)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "path_plan.png"), dpi=150)
+    plt.close(fig)
+
+    fig = plt.figure(figsize=(8, 7))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(*(desired.T * 1e3), color="0.3", lw=1.0, label="desired")
+    ax.plot(*(printed.T * 1e3), color="tab:red", lw=0.8, label="printed (registered)")
+    ax.set_xlabel("x mm")
+    ax.set_ylabel("y mm")
+    ax.set_zlabel("z mm")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "path_3d.png"), dpi=150)
+    plt.close(fig)
+
+    # angle between the tool axis and (7) along the path
+    k = trace["k_hat"][ex].astype(int)
+    lam = trace["lambda"][ex]
+    nd = slerp_normals(normals, points, k, lam)
+    angle = rotation_angle_deg(n[ex], nd)
+    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(seg)])
+    s = (arc[k] + np.clip(lam, 0, seg[k])) * 1e3
+    fig, ax = plt.subplots(figsize=(10, 4))
+    ax.plot(s, angle, lw=0.8)
+    ax.set_xlabel("arc length along the path, mm")
+    ax.set_ylabel("angle between n and n_d,t, deg")
+    ax.set_title("%s: angle rms %.3f deg, max %.3f deg" % (
+        metrics["scenario"], metrics["angle_rms_deg"], metrics["angle_max_deg"]), fontsize=9)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "angle_error.png"), dpi=150)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(10, 4))
+    t = trace["t"]
+    ax.plot(t, trace["h_measured"] * 1e3, ".", ms=1.5, color="tab:blue", label="measured h_m")
+    ax.plot(t, trace["h_true"] * 1e3, "-", lw=0.8, color="tab:orange", label="true gap")
+    ax.axhline(h * 1e3, color="k", lw=0.8, ls="--", label="h_d")
+    if ex.any():
+        ax.axvspan(t[ex][0], t[ex][-1], color="0.9", zorder=0, label="extruding")
+    ax.set_ylim(0, max(3 * h * 1e3, 1.0))
+    ax.set_xlabel("t, s")
+    ax.set_ylabel("gap, mm")
+    ax.set_title("%s: layer height rms error %.4f mm, max %.4f mm" % (
+        metrics["scenario"], metrics["layer_height_rms_error_mm"],
+        metrics["layer_height_max_error_mm"]), fontsize=9)
+    ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "layer_height.png"), dpi=150)
+    plt.close(fig)
+
+    solve = trace["solve_us"][trace["solve_us"] > 0] * 1e-3
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.hist(solve, bins=80, color="tab:green")
+    ax.set_yscale("log")
+    ax.set_xlabel("OCP solve time, ms")
+    ax.set_ylabel("control steps")
+    ax.set_title("mean %.3f ms, p99 %.3f ms, max %.3f ms (%d solves)" % (
+        metrics["solve_time_mean_ms"], metrics["solve_time_p99_ms"],
+        metrics["solve_time_max_ms"], len(solve)), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "solve_time.png"), dpi=150)
+    plt.close(fig)
+    print("plots in %s: path_plan.png path_3d.png angle_error.png layer_height.png solve_time.png"
+          % run_dir)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_run.py RUN_DIR")
+    main(sys.argv[1])
