@@ -26,3 +26,9 @@ target_link_libraries(test_solver_reference PRIVATE ppfc_reference)
 
 add_subdirectory(app)
 add_subdirectory(bench)
+
+# the regression gate on the error metrics (issue 4): ppfc-sim check against
+# scenarios/regression/baselines.yaml, with JUnit XML for CI dashboards
+add_test(NAME regression_gate
+         COMMAND ppfc-sim check ${PROJECT_SOURCE_DIR}/scenarios/regression/baselines.yaml
+                 --junit ${CMAKE_BINARY_DIR}/regression_gate.xml)

@@ -155,9 +155,9 @@ double default_tolerance(const std::string& metric, double value) {
       metric == "solver_failures") {
     return 0.0;
   }
+  if (metric == "path_completion") return 1e-3;  // the whole path, give or take a point
   double floor = 0.005;  // mm
   if (metric.find("_deg") != std::string::npos) floor = 0.01;
-  if (metric == "path_completion") floor = 1e-3;
   if (metric == "sim_duration_s") floor = 0.2;
   return std::max(floor, 0.05 * std::abs(value));
 }

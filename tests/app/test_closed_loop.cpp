@@ -67,7 +67,7 @@ class ClosedLoop : public ::testing::Test {
     dir_ = new fs::path(fresh_dir("short"));
     const Scenario s = load_scenario(kShort);
     const World w = build_world(s);
-    result_ = new RunResult(run_world(w, {dir_->string(), true, false}));
+    result_ = new RunResult(run_world(w, {dir_->string(), true, false, {}}));
   }
   static void TearDownTestSuite() {
     delete result_;
@@ -170,7 +170,7 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
 
 TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
   const Scenario s = load_scenario(kShort);
-  const RunResult again = run_world(build_world(s), {"", true, false});
+  const RunResult again = run_world(build_world(s), {"", true, false, {}});
   const RunMetrics &a = result_->metrics, &b = again.metrics;
   // everything but the clock
   EXPECT_EQ(a.position_rms_mm, b.position_rms_mm);
@@ -187,7 +187,7 @@ TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
 
   // another seed is another skin (and sensor noise): other numbers
   const Scenario other = load_scenario(kShort, {"seed=2"});
-  const RunResult c = run_world(build_world(other), {"", true, false});
+  const RunResult c = run_world(build_world(other), {"", true, false, {}});
   EXPECT_EQ(c.metrics.outcome, "completed");
   EXPECT_NE(c.metrics.position_floor_rms_mm, a.position_floor_rms_mm);
   EXPECT_NE(c.metrics.layer_height_rms_error_mm, a.layer_height_rms_error_mm);
