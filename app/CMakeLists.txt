@@ -14,11 +14,12 @@ add_subdirectory(metrics)
 add_subdirectory(run)
 add_subdirectory(sweep)
 add_subdirectory(check)
+add_subdirectory(render)
 
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render)
 
 add_executable(ppfc-sim main.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)

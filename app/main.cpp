@@ -6,6 +6,8 @@
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
 //                  [--resume] [--keep-runs] [--quiet]
 //   ppfc-sim merge DIR... --out DIR
+//   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
+//                   [--frames N]
 //   ppfc-sim check [BASELINES] [--junit FILE] [--set ...] [--jobs J] [--rewrite]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
@@ -20,6 +22,7 @@
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
 #include "check/check.hpp"
+#include "render/render.hpp"
 #include "sweep/sweep.hpp"
 
 namespace {
@@ -30,7 +33,7 @@ int run_command(const std::string& file, const std::vector<std::string>& sets,
                 const std::string& out, bool quiet) {
   const Scenario scenario = load_scenario(file, sets);
   const World world = build_world(scenario);
-  const RunResult result = run_world(world, {out, quiet, false});
+  const RunResult result = run_world(world, {out, quiet, false, {}});
   const RunMetrics& m = result.metrics;
   std::printf("%s: %s, path %.1f %%, position rms %.4f mm, angle rms %.4f deg, layer height rms "
               "%.4f mm (max %.4f), solve %.3f ms mean / %.3f p99, %.1fx real time\n",
@@ -91,6 +94,20 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder")->required();
   run->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
   run->add_flag("--quiet", quiet, "no progress on stderr");
+  bool render_after = false;
+  run->add_flag("--render", render_after, "render the finished run (both cameras)");
+
+  std::string render_dir;
+  RenderOptions render_options;
+  CLI::App* render = app.add_subcommand("render", "off-screen pictures of a finished run");
+  render->add_option("run_dir", render_dir, "a ppfc-sim run folder")->required();
+  render->add_option("--out", render_options.out, "PNG file (one camera)");
+  render->add_option("--camera", render_options.camera, "closeup, wide or all")
+      ->capture_default_str();
+  render->add_option("--width", render_options.width, "pixels")->capture_default_str();
+  render->add_option("--height", render_options.height, "pixels")->capture_default_str();
+  render->add_option("--frames", render_options.frames, "also a frame sequence in RUN_DIR/frames/")
+      ->check(CLI::NonNegativeNumber);
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", scenario_file, "scenario YAML")->required();
@@ -135,7 +152,19 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   install_mujoco_error_handler();
   try {
-    if (*run) return run_command(scenario_file, sets, out_dir, quiet);
+    if (*run) {
+      const int code = run_command(scenario_file, sets, out_dir, quiet);
+      if (render_after) {
+        for (const std::string& f : render_run(out_dir, {})) std::printf("rendered %s\n", f.c_str());
+      }
+      return code;
+    }
+    if (*render) {
+      for (const std::string& f : render_run(render_dir, render_options)) {
+        std::printf("rendered %s\n", f.c_str());
+      }
+      return 0;
+    }
     if (*validate) return validate_command(scenario_file, sets);
     if (*sweep) return sweep_command(sweep_args, quiet, *sweep);
     if (*check) {

@@ -1,0 +1,33 @@
+#pragma once
+
+// Off-screen pictures of a finished run with MuJoCo's own renderer on an
+// OSMesa context (no display, no GPU): the arm in its final pose, the true
+// skin, the deposited bead (capsules along deposit.csv, coloured by the
+// layer-height error, with a legend) and the desired path as a thin line.
+//
+// Cameras: "closeup" looks down at the print area, "wide" shows the arm and
+// the forearm; "all" renders both. A frame sequence replays the run with the
+// bead growing, for a video (ffmpeg -i frame_%05d.png ...).
+
+#include <string>
+#include <vector>
+
+namespace ppfc::app {
+
+struct RenderOptions {
+  std::string camera = "all";  // closeup, wide or all
+  int width = 1600, height = 1200;
+  std::string out;             // PNG file (one camera) or "" for RUN_DIR/render_<camera>.png
+  int frames = 0;              // > 0: also a sequence of this many frames in RUN_DIR/frames/
+};
+
+// the camera names render_run accepts
+const std::vector<std::string>& camera_names();
+
+// Renders run_dir (a ppfc-sim run folder: scenario.yaml, trace.csv,
+// deposit.csv, path.csv); returns the files written. Throws ppfc::Error
+// naming the file for a folder that is not a finished run, an unknown camera
+// or an OSMesa failure.
+std::vector<std::string> render_run(const std::string& run_dir, const RenderOptions& options);
+
+}  // namespace ppfc::app
