@@ -11,6 +11,20 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(PPFC_BUILD_TESTS "Build the unit tests and benchmarks" ON)
+option(PPFC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PPFC_FUZZ "Build the libFuzzer targets (clang only; implies the sanitizers)" OFF)
+
+if(PPFC_SANITIZE OR PPFC_FUZZ)
+  # the whole build, so that our code and its inline templates are checked alike
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PPFC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PPFC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -21,6 +35,10 @@ target_compile_options(ppfc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 
 add_subdirectory(controller)
 add_subdirectory(app)
+
+if(PPFC_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(PPFC_BUILD_TESTS)
   include(CTest)

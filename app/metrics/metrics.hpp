@@ -39,6 +39,7 @@ struct RunMetrics {
          solve_time_max_ms = 0;
   int solver_failures = 0;       // steps that fell back or stopped
   int solve_overruns = 0;        // solves slower than controller.time_limit_ms
+  int solves_not_converged = 0;  // cut by an iteration or time cap, stalled or failed
   int printed_points = 0;        // trace rows while extruding
   int icp_iterations = 0;
   double path_completion = 0;    // 0 to 1, arc length reached over the path's
@@ -47,7 +48,8 @@ struct RunMetrics {
   int acceleration_limit_exceedances = 0;
   int nozzle_contacts = 0;
   int torque_clipping_steps = 0;
-  int sensor_invalid_readings = 0;
+  int sensor_invalid_readings = 0;  // samples dropped, out of range or without a hit
+  int sensor_nan_readings = 0;      // samples that arrived as NaN flagged valid
   std::string outcome = "completed";  // or why the run stopped
   // the ICP transform of the position metrics: desired tool path -> printed
   // (not in metrics.json; the runner writes it to registration.json)

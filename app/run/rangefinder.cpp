@@ -29,6 +29,13 @@ void RangefinderModel::observe(double t, double true_range) {
       r.value = (measured + config_.offset_mm[2]) * 1e-3;
       r.valid = std::isfinite(r.value);
     }
+    // a faulty driver: NaN, yet flagged valid (drawn only when enabled, so
+    // that scenarios without it keep their random sequence)
+    if (config_.nan_prob > 0 && random_.bernoulli(config_.nan_prob)) {
+      r.value = std::nan("");
+      r.valid = true;
+      ++nan_samples_;
+    }
     if (!r.valid) ++invalid_samples_;
     pending_.push_back({next_sample_time_ + config_.latency_ms * 1e-3, r});
     next_sample_time_ += period;

@@ -26,6 +26,7 @@ class RangefinderModel {
   const SensorReading& reading() const { return delivered_; }
 
   int invalid_samples() const { return invalid_samples_; }
+  int nan_samples() const { return nan_samples_; }
   int samples() const { return samples_; }
 
  private:
@@ -38,7 +39,7 @@ class RangefinderModel {
   double next_sample_time_ = 0.0;
   std::deque<Sample> pending_;  // taken, not delivered yet
   SensorReading delivered_;
-  int invalid_samples_ = 0, samples_ = 0;
+  int invalid_samples_ = 0, nan_samples_ = 0, samples_ = 0;
 };
 
 }  // namespace ppfc::app

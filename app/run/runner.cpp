@@ -152,7 +152,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
     row.qd = qd;
     row.p = kin.p;
     row.n = kin.n;
-    row.h_measured = reading.valid ? reading.value : std::nan("");
+    row.h_measured = reading.valid ? reading.value : std::nan("");  // NaN from a faulty sensor too
     row.h_true = gap;
     const Eigen::VectorXd* command = nullptr;
     StepStatus status = StepStatus::ok;
@@ -177,9 +177,15 @@ RunResult run_world(const World& w, const RunOptions& options) {
       row.extruding = r.status != StepStatus::path_complete;
       row.solve_us = r.status == StepStatus::path_complete ? 0.0 : r.solve.solve_time_s * 1e6;
       row.status = to_string(r.status);
+      // a solve cut short by a cap, stalled at a kink or failed is an event
+      if (r.status != StepStatus::path_complete && r.solve.status != SolveStatus::converged) {
+        row.status += std::string("|") + to_string(r.solve.status);
+        ++m.solves_not_converged;
+      }
       if (r.command_limited) row.status += "|command_limited";
     }
     if (!reading.valid) row.status += "|sensor_invalid";
+    if (reading.valid && !std::isfinite(reading.value)) row.status += "|sensor_nan";
     if (trace_file) write_trace_row(*trace_file, row);
     if (options.keep_trace) result.trace.push_back(row);
     trace.push_back(row);
@@ -199,9 +205,13 @@ RunResult run_world(const World& w, const RunOptions& options) {
 
     // phases: approach until the gap has settled, then print to the end
     if (!printing) {
-      const bool still = reading.valid && std::abs(reading.value - target) < kSettleTolerance &&
-                         approach_aligned;
-      settled = still ? settled + 1 : 0;
+      // settled after kSettleSteps valid readings near h_d with the tool on
+      // the line; a lost or NaN sample neither counts nor resets the count
+      const bool usable = reading.valid && std::isfinite(reading.value);
+      if (usable) {
+        const bool still = std::abs(reading.value - target) < kSettleTolerance && approach_aligned;
+        settled = still ? settled + 1 : 0;
+      }
       if (settled >= kSettleSteps) {
         printing = true;
         print_start = t;
@@ -260,6 +270,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
   m.torque_clipping_steps = static_cast<int>(joints.clip_counts().torque);
   m.sensor_invalid_readings = sensor.invalid_samples();
+  m.sensor_nan_readings = sensor.nan_samples();
   for (const TraceRow& r : trace) m.solve_overruns += r.solve_us > s.controller.time_limit_ms * 1e3;
 
   if (!options.out_dir.empty()) {

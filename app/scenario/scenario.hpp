@@ -97,6 +97,7 @@ struct RangefinderSection {
   double min_range_mm = 0.0;
   double max_range_mm = 50.0;
   double dropout_prob = 0.0;
+  double nan_prob = 0.0;  // a sample arrives as NaN, flagged valid (a faulty driver)
 };
 
 struct SimSection {

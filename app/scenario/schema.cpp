@@ -147,6 +147,8 @@ std::vector<Key> make_schema() {
            "mm", "longest measurable distance"),
       real("rangefinder.dropout_prob", field(&S::rangefinder, &RF::dropout_prob), probability(),
            "", "probability that a sample is lost"),
+      real("rangefinder.nan_prob", field(&S::rangefinder, &RF::nan_prob), probability(), "",
+           "probability that a sample arrives as NaN flagged valid (a faulty driver)"),
 
       // physics
       real("sim.timestep_ms", field(&S::sim, &SM::timestep_ms), positive(), "ms",

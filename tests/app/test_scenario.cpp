@@ -679,7 +679,9 @@ TEST_F(ScenarioTest, GarbageNeverCrashes) {
   }
   // a node opening with ',' outside [ ] or { }: yaml-cpp 0.7 allocates until
   // memory runs out on these (found by this test's mutations)
-  for (const char* text : {",", ", x", "# c\n, x\n", "- a\n,", "&x ,", "!t ,", "a:\n  b: 1\n,\n"}) {
+  // ("!," and "&a," were found by the libFuzzer target, scripts/fuzz.sh)
+  for (const char* text : {",", ", x", "# c\n, x\n", "- a\n,", "&x ,", "!t ,", "a:\n  b: 1\n,\n",
+                           "!,", "&a,", "a: !t,", "#\n \"\" ,\" a\n", "&a !,", "!\t,"}) {
     expect_no_crash(text, src());
   }
   // ... while a ',' in a comment or a flow list is fine

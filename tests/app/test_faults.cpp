@@ -1,0 +1,110 @@
+// Faults during a run (scenarios/faults/): the run keeps control where it
+// can, records every event in metrics.json and trace.csv, and otherwise
+// stops cleanly with its metrics written and a non-zero exit code.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ppfc/error.hpp"
+#include "run/runner.hpp"
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace ppfc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FaultRun {
+  RunMetrics metrics;
+  std::string trace;  // trace.csv
+  int exit = 0;
+};
+
+FaultRun run_fault(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("ppfc_fault_" + name);
+  fs::remove_all(dir);
+  const Scenario s =
+      load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml");
+  FaultRun r;
+  r.metrics = run_world(build_world(s), {dir.string(), true, false, {}}).metrics;
+  r.exit = exit_code(r.metrics);
+  std::ifstream in(dir / "trace.csv");
+  std::ostringstream text;
+  text << in.rdbuf();
+  r.trace = text.str();
+  EXPECT_TRUE(fs::exists(dir / "metrics.json")) << name;
+  return r;
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Faults, DropoutsHoldTheLayerHeightAndTheRunCompletes) {
+  const FaultRun r = run_fault("dropouts");
+  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.exit, 0);
+  // 30 % of the 100 Hz samples (measured 576 of about 1900)
+  EXPECT_GT(r.metrics.sensor_invalid_readings, 400);
+  EXPECT_GT(count(r.trace, "|sensor_invalid"), 400);
+  EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.1);
+  EXPECT_EQ(r.metrics.nozzle_contacts, 0);
+}
+
+TEST(Faults, NanReadingsAreRefusedAndCounted) {
+  const FaultRun r = run_fault("nan_sensor");
+  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_GT(r.metrics.sensor_nan_readings, 250);  // measured 382
+  EXPECT_GT(count(r.trace, "|sensor_nan"), 250);
+  EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.1);
+}
+
+TEST(Faults, ASensorThatSeesNothingStopsTheApproachCleanly) {
+  const FaultRun r = run_fault("out_of_range");
+  EXPECT_EQ(r.metrics.outcome, "approach_failed");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_EQ(r.metrics.printed_points, 0);
+  EXPECT_EQ(r.metrics.nozzle_contacts, 0);
+  EXPECT_GT(r.metrics.sensor_invalid_readings, 900);  // every sample of the 10 s approach
+}
+
+TEST(Faults, ASolverCappedAtOneIterationKeepsControl) {
+  const FaultRun r = run_fault("solver_cap");
+  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.joint_limit_violations, 0);
+  EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
+  EXPECT_LT(r.metrics.tracking_rms_mm, 0.5);
+  EXPECT_GT(r.metrics.solves_not_converged, 1000);
+  EXPECT_GT(count(r.trace, "|iteration_limit"), 1000);
+}
+
+TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
+  const FaultRun r = run_fault("time_limit");
+  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.joint_limit_violations, 0);
+  EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
+  EXPECT_EQ(r.metrics.nozzle_contacts, 0);
+  EXPECT_GT(count(r.trace, "|time_limit"), 100);
+}
+
+TEST(Faults, AnUnreachableForearmIsRefusedBeforeTheRun) {
+  const Scenario s =
+      load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/faults/unreachable.yaml");
+  try {
+    build_world(s);
+    ADD_FAILURE() << "an unreachable path was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the arm cannot reach the approach pose"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ppfc::app
