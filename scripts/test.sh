@@ -1,8 +1,28 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds Release, runs ctest.
+# The whole test suite: installs what is missing, builds Release and runs
+# ctest (unit tests, closed loops, the regression gate, kill-and-resume);
+# then the unit tests and the closed-loop tests again in an AddressSanitizer +
+# UndefinedBehaviorSanitizer build (build-asan/), and the scenario loader's
+# fuzzer for a bounded time (build-fuzz/). PPFC_QUICK=1 skips the last two.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PPFC_BUILD_DIR:-$root/build}"
 "$root/scripts/setup.sh"
-cd "$build"
-ctest --output-on-failure -j "$(nproc)" --timeout 1500
+(cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1500)
+[ "${PPFC_QUICK:-0}" = 1 ] && exit 0
+
+echo "test: sanitizer build (build-asan)" >&2
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPPFC_SANITIZE=ON > /dev/null
+cmake --build "$root/build-asan" -j "$(nproc)" > "$root/build-asan.log" 2>&1 || {
+  tail -40 "$root/build-asan.log" >&2; exit 1; }
+# the benchmarks' reference solvers (IPOPT's Fortran runtime) are not ours to sanitize
+(cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --output-on-failure -j "$(nproc)" --timeout 1500 -E "SolverReference|regression_gate")
+
+echo "test: fuzzing the scenario loader for ${PPFC_FUZZ_SECONDS:-60} s (build-fuzz)" >&2
+"$root/scripts/fuzz.sh" "${PPFC_FUZZ_SECONDS:-60}"
+if compgen -G "$root/build-fuzz/findings/*" > /dev/null; then
+  echo "test: the fuzzer found inputs that crash or hang the loader:" >&2
+  ls "$root/build-fuzz/findings" >&2
+  exit 1
+fi

@@ -32,3 +32,9 @@ add_subdirectory(bench)
 add_test(NAME regression_gate
          COMMAND ppfc-sim check ${PROJECT_SOURCE_DIR}/scenarios/regression/baselines.yaml
                  --junit ${CMAKE_BINARY_DIR}/regression_gate.xml)
+
+# batch safety (issue 5): SIGKILL in the middle of a sweep, then --resume
+add_test(NAME sweep_kill_and_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_resume.sh $<TARGET_FILE:ppfc-sim>
+                 ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
+                 ${CMAKE_BINARY_DIR}/kill_resume 6)

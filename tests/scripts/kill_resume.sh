@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# A sweep killed with SIGKILL in the middle of a trial and rerun with --resume
+# ends with exactly the trials.csv of an uninterrupted run (timing columns
+# aside): no lost, duplicated or half-written rows. A second process on the
+# same folder is refused while the first runs.
+#   tests/scripts/kill_resume.sh PPFC_SIM SWEEP.yaml WORK_DIR [TRIALS]
+set -euo pipefail
+sim="$1"; sweep="$2"; work="$3"; trials="${4:-6}"
+rm -rf "$work"; mkdir -p "$work"
+
+"$sim" sweep "$sweep" --out "$work/whole" --trials "$trials" --jobs 2 --quiet
+
+# start, wait for two finished rows, refuse a second writer, then kill -9
+"$sim" sweep "$sweep" --out "$work/killed" --trials "$trials" --jobs 2 --quiet &
+pid=$!
+for _ in $(seq 1 600); do
+  rows=$(($(wc -l < "$work/killed/trials.csv" 2>/dev/null || echo 1) - 1))
+  [ "$rows" -ge 2 ] && break
+  sleep 0.1
+done
+if "$sim" sweep "$sweep" --out "$work/killed" --trials "$trials" --resume --quiet 2> "$work/second.err"; then
+  echo "FAIL: a second writer was let into $work/killed" >&2; kill -9 $pid; exit 1
+fi
+grep -q "is in use by another ppfc-sim" "$work/second.err" || {
+  echo "FAIL: the second writer got: $(cat "$work/second.err")" >&2; kill -9 $pid; exit 1; }
+kill -9 $pid
+wait $pid 2>/dev/null || true
+before=$(($(wc -l < "$work/killed/trials.csv") - 1))
+# a half-written row, as a kill in the middle of a write leaves it
+printf '%s' "$before,12345,0.1" >> "$work/killed/trials.csv"
+
+"$sim" sweep "$sweep" --out "$work/killed" --trials "$trials" --jobs 2 --resume --quiet
+
+/usr/bin/python3 - "$work/whole/trials.csv" "$work/killed/trials.csv" "$before" <<'PY'
+import csv, sys
+timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith("solve_time_")
+a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
+cols = [c for c in a[0] if not timing(c)]
+same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in cols)
+trials = [r["trial"] for r in b]
+print("killed after %s complete rows, resumed: %d rows (uninterrupted %d), trials %s, %s"
+      % (sys.argv[3], len(b), len(a), ",".join(trials), "identical" if same else "DIFFERENT"))
+sys.exit(0 if same and len(set(trials)) == len(trials) else 1)
+PY
