@@ -98,8 +98,10 @@ RunResult run_world(const World& w, const RunOptions& options) {
 
   // the controllers: the approach comes down the line over point 0, then
   // the PPFC prints at pdot_d
+  ApproachGains approach_gains;
+  approach_gains.dt = s.controller.dt_ms * 1e-3;
   ApproachController approach(w.model, w.path.point(0), w.path.normal(0),
-                              layer_height_controller(s));
+                              layer_height_controller(s), approach_gains);
   PathFollowingController print(w.model, w.path,
                                 controller_config(s, s.path.speed_mm_s * 1e-3),
                                 layer_height_controller(s));

@@ -1,5 +1,6 @@
 #include "ppfc/approach_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -26,7 +27,7 @@ ApproachController::ApproachController(RobotModel model, const Eigen::Vector3d& 
   }
   if (!external_) throw Error("approach: an external controller is required");
   if (!(gains.k_p >= 0 && gains.k_r >= 0 && gains.max_linear_speed > 0 &&
-        gains.velocity_fraction > 0 && gains.velocity_fraction <= 1)) {
+        gains.velocity_fraction > 0 && gains.velocity_fraction <= 1 && gains.dt > 0)) {
     throw Error("approach: gains must be >= 0, max_linear_speed > 0 and velocity_fraction in "
                 "(0, 1], found velocity_fraction " + std::to_string(gains.velocity_fraction));
   }
@@ -64,6 +65,16 @@ const ApproachResult& ApproachController::step(const Eigen::Ref<const Eigen::Vec
     result_.qd_command.setZero();
   } else {
     result_.qd_command *= scale;
+  }
+  for (int j = 0; j < model_.dof(); ++j) {
+    const double hi = (model_.q_max()(j) - q(j)) / gains_.dt;
+    const double lo = (model_.q_min()(j) - q(j)) / gains_.dt;
+    const double clipped =
+        std::clamp(result_.qd_command(j), std::min(lo, 0.0), std::max(hi, 0.0));
+    if (clipped != result_.qd_command(j)) {
+      result_.qd_command(j) = clipped;
+      result_.command_limited = true;
+    }
   }
   return result_;
 }

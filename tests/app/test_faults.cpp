@@ -93,6 +93,16 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
   EXPECT_GT(count(r.trace, "|time_limit"), 100);
 }
 
+TEST(Faults, AJointAtItsLimitIsHeldThereAndNeverPassesIt) {
+  const FaultRun r = run_fault("joint_limit");
+  EXPECT_EQ(r.metrics.outcome, "completed");
+  // the true robot's limit: no physics step beyond it (the approach once let
+  // joint 7 pass it by 0.3 mrad before it clipped its command)
+  EXPECT_EQ(r.metrics.joint_limit_violations, 0);
+  EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
+  EXPECT_GT(count(r.trace, "|command_limited"), 100);
+}
+
 TEST(Faults, AnUnreachableForearmIsRefusedBeforeTheRun) {
   const Scenario s =
       load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/faults/unreachable.yaml");
