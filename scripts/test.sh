@@ -17,6 +17,7 @@ cmake --build "$root/build-asan" -j "$(nproc)" > "$root/build-asan.log" 2>&1 || 
   tail -40 "$root/build-asan.log" >&2; exit 1; }
 # the benchmarks' reference solvers (IPOPT's Fortran runtime) are not ours to sanitize
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   ctest --output-on-failure -j "$(nproc)" --timeout 1500 -E "SolverReference|regression_gate")
 
 echo "test: fuzzing the scenario loader for ${PPFC_FUZZ_SECONDS:-60} s (build-fuzz)" >&2

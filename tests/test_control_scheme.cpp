@@ -178,6 +178,7 @@ TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
 }
 
 TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
+  if (!test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
   const test::CurvedPathCase c = test::curved_path_case(0.04);
   auto controller = make_controller(c);
   const double dt = controller->ocp().config().dt;
@@ -266,7 +267,9 @@ TEST(Approach, ComesDownTheLineOverTheFirstPointToTheLayerHeight) {
   EXPECT_NEAR(c.scene.range(kin.p, kin.n).value(), 0.8e-3, 1e-6);
   EXPECT_LE(worst_ratio, gains.velocity_fraction + 1e-12);
   EXPECT_LT(worst_axial_leak, 1e-10);
-  EXPECT_EQ(allocations, 0);
+  if (test::kAllocationCounting) {
+    EXPECT_EQ(allocations, 0);
+  }
 }
 
 TEST(Approach, RefusesANonUnitNormal) {

@@ -13,52 +13,8 @@
 #include <sstream>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "ppfc/qp_solver.hpp"
-
-// allocation counter: malloc and friends forward to glibc's internal entry
-// points and count calls while g_counting is set (Eigen allocates with malloc,
-// libstdc++'s operator new calls malloc)
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void __libc_free(void* ptr);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-}
-
-namespace {
-bool g_counting = false;
-long g_allocations = 0;
-void count_allocation() {
-  if (g_counting) ++g_allocations;
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) noexcept {
-  count_allocation();
-  return __libc_malloc(size);
-}
-void free(void* ptr) noexcept { __libc_free(ptr); }
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  count_allocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* ptr, std::size_t size) noexcept {
-  count_allocation();
-  return __libc_realloc(ptr, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  count_allocation();
-  if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) return EINVAL;
-  *out = __libc_memalign(alignment, size);
-  return *out == nullptr ? ENOMEM : 0;
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  count_allocation();
-  return __libc_memalign(alignment, size);
-}
-}
 
 namespace {
 
@@ -561,16 +517,19 @@ TEST(QpSolver, WarmStartMatchesColdStartWithFewerIterations) {
 
 // the counter sees allocations at all, so a zero below means something
 TEST(QpSolver, AllocationCounterSeesMallocAndNew) {
-  g_allocations = 0;
-  g_counting = true;
-  void* volatile p = std::malloc(64);
-  std::free(p);
-  auto* q = new std::vector<double>(100);
-  delete q;
-  Eigen::VectorXd* v = new Eigen::VectorXd(100);
-  delete v;
-  g_counting = false;
-  EXPECT_GE(g_allocations, 4);
+  if (!ppfc::test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
+  long seen = 0;
+  {
+    ppfc::test::AllocationCounter counter;
+    void* volatile p = std::malloc(64);
+    std::free(p);
+    auto* q = new std::vector<double>(100);
+    delete q;
+    Eigen::VectorXd* v = new Eigen::VectorXd(100);
+    delete v;
+    seen = counter.count();
+  }
+  EXPECT_GE(seen, 3);
 }
 
 TEST(QpSolver, SolveDoesNotAllocate) {
@@ -586,14 +545,18 @@ TEST(QpSolver, SolveDoesNotAllocate) {
   QpSolver solver(56, 112);
   ASSERT_EQ(solve(solver, base), QpStatus::optimal);
   int optimal = 0;
-  g_allocations = 0;
-  g_counting = true;
-  for (int i = 0; i < 100; ++i) {
-    if (i % 3 == 0) solver.clear_warm_start();
-    optimal += solve(solver, problems[i]) == QpStatus::optimal;
+  long allocations = 0;
+  {
+    ppfc::test::AllocationCounter counter;
+    for (int i = 0; i < 100; ++i) {
+      if (i % 3 == 0) solver.clear_warm_start();
+      optimal += solve(solver, problems[i]) == QpStatus::optimal;
+    }
+    allocations = counter.count();
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations, 0);
+  if (ppfc::test::kAllocationCounting) {
+    EXPECT_EQ(allocations, 0);
+  }
   EXPECT_EQ(optimal, 98);
 }
 

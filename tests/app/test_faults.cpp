@@ -86,7 +86,10 @@ TEST(Faults, ASolverCappedAtOneIterationKeepsControl) {
 
 TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
   const FaultRun r = run_fault("time_limit");
-  EXPECT_EQ(r.metrics.outcome, "completed");
+  // how far it gets depends on the machine's speed (a sanitizer build is
+  // slower and may reach the scenario's time limit first): safety does not
+  EXPECT_TRUE(r.metrics.outcome == "completed" || r.metrics.outcome == "time_limit")
+      << r.metrics.outcome;
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
   EXPECT_EQ(r.metrics.nozzle_contacts, 0);

@@ -7,6 +7,19 @@
 #include <cstddef>
 #include <cstdlib>
 
+// AddressSanitizer brings its own malloc: there the counter is off, and the
+// tests that need it skip (the regular build runs them)
+#if defined(__SANITIZE_ADDRESS__)
+#define PPFC_ALLOCATION_COUNTING 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PPFC_ALLOCATION_COUNTING 0
+#endif
+#endif
+#ifndef PPFC_ALLOCATION_COUNTING
+#define PPFC_ALLOCATION_COUNTING 1
+#endif
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -17,6 +30,7 @@ void __libc_free(void*);
 
 namespace ppfc::test {
 
+inline constexpr bool kAllocationCounting = PPFC_ALLOCATION_COUNTING;
 inline thread_local bool counting_allocations = false;
 inline thread_local long allocation_count = 0;
 
@@ -37,6 +51,7 @@ inline void note_allocation() {
 
 }  // namespace ppfc::test
 
+#if PPFC_ALLOCATION_COUNTING
 extern "C" {
 void* malloc(std::size_t size) noexcept {
   ppfc::test::note_allocation();
@@ -65,3 +80,4 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
 }
 void free(void* p) noexcept { __libc_free(p); }
 }
+#endif  // PPFC_ALLOCATION_COUNTING
