@@ -8,6 +8,7 @@
 
 #include "ppfc/error.hpp"
 #include "ppfc/approach_controller.hpp"
+#include "metrics/polyline_distance.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "run/progress.hpp"
 #include "run/random.hpp"
@@ -28,6 +29,7 @@ constexpr double kNozzleRadius = 0.2e-3;  // a contact is the tip closer to the 
 constexpr double kSettleTolerance = 0.05e-3;  // |h_m - h_d| that ends the approach
 constexpr int kSettleSteps = 20;              // control periods it must hold
 constexpr double kApproachTimeout = 10.0;     // s
+constexpr int kLostSteps = 50;                // control periods beyond max_path_deviation_mm
 constexpr double kApproachLateralTolerance = 0.02e-3;  // m off the line over point 0
 constexpr double kApproachAxisTolerance = 0.1 * M_PI / 180;
 
@@ -132,6 +134,8 @@ RunResult run_world(const World& w, const RunOptions& options) {
   bool printing = false, in_contact = false, approach_aligned = false;
   double best_completion = 0.0, print_start = 0.0;
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
+  const PolylineDistance achievable(w.achievable_tool_path);
+  int lost_steps = 0;
 
   m.outcome = "time_limit";
   for (long step = 0;; ++step) {
@@ -227,6 +231,13 @@ RunResult run_world(const World& w, const RunOptions& options) {
       if (status == StepStatus::path_complete) {
         best_completion = 1.0;
         m.outcome = "completed";
+        break;
+      }
+      // a controller that lost the path is stopped, not left to wander
+      const bool far = achievable.closest(kin.p).distance > s.sim.max_path_deviation_mm * 1e-3;
+      lost_steps = far ? lost_steps + 1 : 0;
+      if (lost_steps >= kLostSteps) {
+        m.outcome = "lost_path";
         break;
       }
       if (status == StepStatus::stopped) {

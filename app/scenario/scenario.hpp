@@ -103,6 +103,9 @@ struct RangefinderSection {
 struct SimSection {
   double timestep_ms = 1.0;   // physics
   double time_limit_s = 600.0;
+  // the run stops as lost_path when the tool stays farther than this from
+  // the path it should print for 0.5 s (a controller that lost the path)
+  double max_path_deviation_mm = 5.0;
   bool friction = true;       // Gaz et al.'s joint friction in the plant
   // the robot's joint velocity interface: a computed-torque loop whose error
   // dynamics have this bandwidth and damping ratio (sim/joint_controller.hpp)

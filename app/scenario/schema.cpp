@@ -155,6 +155,8 @@ std::vector<Key> make_schema() {
            "physics time step"),
       real("sim.time_limit_s", field(&S::sim, &SM::time_limit_s), positive(), "s",
            "the run stops after this long"),
+      real("sim.max_path_deviation_mm", field(&S::sim, &SM::max_path_deviation_mm), positive(),
+           "mm", "stop as lost_path after 0.5 s this far from the path"),
       flag("sim.friction", field(&S::sim, &SM::friction), "joint friction in the plant"),
       real("sim.joint_bandwidth_hz", field(&S::sim, &SM::joint_bandwidth_hz), positive(), "Hz",
            "bandwidth of the robot's joint velocity tracking loop"),

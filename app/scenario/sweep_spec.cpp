@@ -243,7 +243,9 @@ SweepSpec load_sweep(const std::string& file) {
   spec.name = fs::path(file).stem().string();
   const std::string dir = fs::path(spec.file).parent_path().string();
   const YAML::Node root = parse(text.str(), file);
-  const Site top{{file, 1, 1}, "", dir};
+  Site top;
+  top.mark = SourceMark{file, 1, 1};
+  top.base_dir = dir;
   if (!root.IsMap()) fail(top.mark, "", "expected a map with base, seed, trials, set, parameters, found " + describe(root));
 
   bool has_base = false;

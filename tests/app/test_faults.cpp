@@ -106,6 +106,15 @@ TEST(Faults, AJointAtItsLimitIsHeldThereAndNeverPassesIt) {
   EXPECT_GT(count(r.trace, "|command_limited"), 100);
 }
 
+TEST(Faults, ARunThatLosesThePathIsStopped) {
+  const FaultRun r = run_fault("lost_path");
+  EXPECT_EQ(r.metrics.outcome, "lost_path");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_GT(r.metrics.path_completion, 0.0);
+  EXPECT_LT(r.metrics.path_completion, 1.0);
+  EXPECT_GT(r.metrics.tracking_max_mm, 0.05);
+}
+
 TEST(Faults, AnUnreachableForearmIsRefusedBeforeTheRun) {
   const Scenario s =
       load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/faults/unreachable.yaml");

@@ -227,7 +227,8 @@ TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
             src() + ":2:3: key 'path.horizon': unknown key, did you mean 'controller.horizon'?");
   EXPECT_EQ(error_of("sim:\n  colour: red\n"),
             src() + ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
-                    "time_limit_s, friction, joint_bandwidth_hz, joint_damping_ratio");
+                    "time_limit_s, max_path_deviation_mm, friction, joint_bandwidth_hz, "
+                    "joint_damping_ratio");
   EXPECT_EQ(error_of("output_dir: /tmp/x\n"),
             src() + ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
                     "calibration, path, controller, layer_height, rangefinder, sim");
