@@ -5,6 +5,7 @@ add_library(ppfc_run
   ik.cpp
   progress.cpp
   world.cpp
+  folder_lock.cpp
   runner.cpp
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

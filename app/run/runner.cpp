@@ -10,6 +10,7 @@
 #include "ppfc/approach_controller.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "ppfc/path_following_controller.hpp"
+#include "run/folder_lock.hpp"
 #include "run/progress.hpp"
 #include "run/random.hpp"
 #include "run/rangefinder.hpp"
@@ -121,8 +122,9 @@ RunResult run_world(const World& w, const RunOptions& options) {
   m.scenario = s.name;
   m.scenario_hash = scenario_hash(s);
   std::unique_ptr<std::ofstream> trace_file;
+  std::unique_ptr<FolderLock> lock;  // one writer per folder
   if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
+    lock = std::make_unique<FolderLock>(options.out_dir);
     trace_file = std::make_unique<std::ofstream>(options.out_dir + "/trace.csv");
     *trace_file << trace_header() << "\n";
   }

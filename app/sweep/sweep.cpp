@@ -1,9 +1,5 @@
 #include "sweep/sweep.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -19,6 +15,7 @@
 
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
+#include "run/folder_lock.hpp"
 #include "run/progress.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
@@ -32,7 +29,6 @@ using nlohmann::json;
 
 const char* const kTrials = "trials.csv";
 const char* const kSummary = "summary.json";
-const char* const kLock = ".ppfc-sweep.lock";
 
 // ---------------------------------------------------------------- CSV
 
@@ -132,35 +128,6 @@ void write_atomically(const fs::path& file, const std::string& text) {
   }
   fs::rename(tmp, file);
 }
-
-// ---------------------------------------------------------------- lock
-
-class FolderLock {
- public:
-  explicit FolderLock(const fs::path& dir) {
-    const fs::path file = dir / kLock;
-    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT, 0644);
-    if (fd_ < 0) throw Error("cannot create " + file.string());
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      char pid[32] = "";
-      const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
-      ::close(fd_);
-      throw Error(dir.string() + " is in use by another ppfc-sim (pid " +
-                  std::string(pid, n > 0 ? static_cast<size_t>(n) : 0) +
-                  "); wait for it or choose another --out");
-    }
-    const std::string me = std::to_string(::getpid());
-    if (::ftruncate(fd_, 0) == 0) {
-      [[maybe_unused]] const ssize_t written = ::pwrite(fd_, me.data(), me.size(), 0);
-    }
-  }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
 
 // ---------------------------------------------------------------- metrics
 
@@ -276,7 +243,7 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   }
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
-  FolderLock lock(dir);
+  FolderLock lock(dir.string());
 
   std::vector<std::string> header = {"trial", "seed"};
   for (const std::string& c : parameter_columns(spec)) header.push_back(c);
@@ -423,7 +390,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   }
   const fs::path dir(out_dir);
   fs::create_directories(dir);
-  FolderLock lock(dir);
+  FolderLock lock(dir.string());
   std::string text = csv_row(header) + "\n";
   for (const auto& [trial, row] : rows) text += csv_row(row) + "\n";
   write_atomically(dir / kTrials, text);

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "ppfc/error.hpp"
+#include "run/folder_lock.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -191,6 +193,20 @@ TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
   EXPECT_EQ(c.metrics.outcome, "completed");
   EXPECT_NE(c.metrics.position_floor_rms_mm, a.position_floor_rms_mm);
   EXPECT_NE(c.metrics.layer_height_rms_error_mm, a.layer_height_rms_error_mm);
+}
+
+TEST(RunFolder, ASecondWriterIsRefused) {
+  const fs::path dir = fresh_dir("locked");
+  const FolderLock first(dir.string());  // another ppfc-sim holds the folder
+  const Scenario s = load_scenario(kShort);
+  try {
+    run_world(build_world(s), {dir.string(), true, false, {}});
+    ADD_FAILURE() << "a second writer was let in";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is in use by another ppfc-sim"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "trace.csv"));
 }
 
 }  // namespace

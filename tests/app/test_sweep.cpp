@@ -199,7 +199,7 @@ TEST(Sweep, ASecondWriterIsRefused) {
   const fs::path out = dir / "out";
   fs::create_directories(out);
   // another process's lock, as ppfc-sim takes it
-  const int fd = ::open((out / ".ppfc-sweep.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  const int fd = ::open((out / ".ppfc.lock").c_str(), O_RDWR | O_CREAT, 0644);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
   SweepOptions o;
