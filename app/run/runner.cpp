@@ -132,9 +132,9 @@ RunResult run_world(const World& w, const RunOptions& options) {
 
   Kinematics kin(7);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(7), qd_prev = Eigen::VectorXd::Zero(7);
-  int settled = 0, contact_steps = 0;
+  int settled = 0;
   bool printing = false, in_contact = false, approach_aligned = false;
-  double best_completion = 0.0, print_start = 0.0;
+  double best_completion = 0.0;
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
   const PolylineDistance achievable(w.achievable_tool_path);
   int lost_steps = 0;
@@ -222,7 +222,6 @@ RunResult run_world(const World& w, const RunOptions& options) {
       }
       if (settled >= kSettleSteps) {
         printing = true;
-        print_start = t;
         u.setZero();
       } else if (t > kApproachTimeout) {
         m.outcome = "approach_failed";
@@ -265,7 +264,6 @@ RunResult run_world(const World& w, const RunOptions& options) {
         const SurfaceHit c = w.truth->closest(tip);
         const bool touching = c.distance < kNozzleRadius || c.normal.dot(tip - c.point) < 0;
         if (touching && !in_contact) ++m.nozzle_contacts;
-        contact_steps += touching;
         in_contact = touching;
       } else {
         in_contact = false;
@@ -273,8 +271,6 @@ RunResult run_world(const World& w, const RunOptions& options) {
     }
   }
   progress.finish();
-  (void)print_start;
-  (void)contact_steps;
 
   // metrics
   compute_error_metrics(trace, w.path, target, m, &w.achievable_tool_path);

@@ -323,7 +323,6 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
       // the trial could not run: its row says why, its metrics stay empty
       RunMetrics empty;
       empty.outcome = std::string("error: ") + e.what();
-      const json j = to_json(empty);
       for (const std::string& column : metric_columns()) {
         cells.push_back(column == "outcome" ? empty.outcome : "");
       }

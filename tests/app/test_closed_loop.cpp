@@ -4,6 +4,7 @@
 // same seed, and against an independent reading of the CSV files it wrote.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -27,8 +28,11 @@ namespace fs = std::filesystem;
 
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
 
+// one folder per process: ctest runs each test case as its own process, and
+// each runs the suite's set-up
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("ppfc_closed_loop_" + name);
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       ("ppfc_closed_loop_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
