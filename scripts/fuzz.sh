@@ -16,7 +16,10 @@ cmake --build "$build" --target fuzz_scenario -j "$(nproc)" > "$build.build.log"
   tail -30 "$build.build.log" >&2; exit 1; }
 mkdir -p "$build/corpus" "$build/findings"
 find "$root/scenarios" -name '*.yaml' -exec cp {} "$build/corpus/" \;
-# bounded: time, input size, memory per input, time per input
-"$build/tests/fuzz/fuzz_scenario" "$build/corpus" -max_total_time="$seconds" -max_len=8192 \
+# bounded: time, input size, memory per input, time per input.
+# a fixed seed: the same inputs in the same order on every run (CI), up to
+# where the time limit cuts; PPFC_FUZZ_SEED=0 lets libFuzzer choose
+"$build/tests/fuzz/fuzz_scenario" "$build/corpus" -seed="${PPFC_FUZZ_SEED:-1}" \
+  -max_total_time="$seconds" -max_len=8192 \
   -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$build/findings/" -print_final_stats=1 \
   2>&1 | tail -25

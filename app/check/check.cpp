@@ -18,6 +18,7 @@
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "scenario/parse_budget.hpp"
 #include "scenario/text_scan.hpp"
 #include "scenario/values.hpp"
 
@@ -47,7 +48,10 @@ std::vector<Entry> read_baselines(const std::string& file) {
   scan_text(text.str(), file);
   YAML::Node root;
   try {
+    const ParseBudget budget;
     root = YAML::Load(text.str());
+  } catch (const std::bad_alloc&) {
+    fail({file, 0, 0}, "", "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text");
   } catch (const YAML::ParserException& e) {
     fail({file, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
   }

@@ -7,7 +7,8 @@ add_library(ppfc_scenario
   schema_keys.cpp
   text_scan.cpp
   values.cpp
-  sweep_spec.cpp)
+  sweep_spec.cpp
+  parse_budget.cpp)
 target_include_directories(ppfc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_scenario
   PUBLIC ppfc::controller

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scenario/checks.hpp"
+#include "scenario/parse_budget.hpp"
 #include "scenario/schema.hpp"
 #include "scenario/text_scan.hpp"
 #include "scenario/values.hpp"
@@ -121,7 +122,12 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   scan_text(text, file);
   std::vector<YAML::Node> docs;
   try {
+    const ParseBudget budget;
     docs = YAML::LoadAll(text);
+  } catch (const std::bad_alloc&) {
+    fail({file, 0, 0}, "",
+         "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text; check its structure "
+         "(quotes, '?' and ',' outside [ ] or { })");
   } catch (const YAML::ParserException& e) {
     const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
                                            : SourceMark{file, e.mark.line + 1, e.mark.column + 1};

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "run/random.hpp"
+#include "scenario/parse_budget.hpp"
 #include "scenario/text_scan.hpp"
 #include "scenario/values.hpp"
 
@@ -25,7 +26,10 @@ constexpr int kDryRunTrials = 8;
 YAML::Node parse(const std::string& text, const std::string& file) {
   scan_text(text, file);
   try {
+    const ParseBudget budget;
     return YAML::Load(text);
+  } catch (const std::bad_alloc&) {
+    fail({file, 0, 0}, "", "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text");
   } catch (const YAML::ParserException& e) {
     const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
                                            : SourceMark{file, e.mark.line + 1, e.mark.column + 1};

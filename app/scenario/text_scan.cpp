@@ -154,33 +154,15 @@ class Scanner {
       }
     } else if ((c == ']' || c == '}') && flow_depth_ > 0) {
       --flow_depth_;
-    } else if (c == ',' && flow_depth_ == 0 &&
-               (after_space || previous_ == '"' || previous_ == '\'' || opens_a_node(i))) {
-      // Outside [ ] or { } a ',' that does not continue a plain scalar is a
-      // flow-entry token, on which yaml-cpp 0.7 may never return (it
-      // allocates until memory runs out: found by scripts/fuzz.sh), so it is
-      // refused here. A ',' inside quotes or right after a non-space
-      // character of a plain value ("a,b") is text as usual.
+    } else if (c == ',' && flow_depth_ == 0) {
+      // Outside [ ] or { } yaml-cpp 0.7 may take a ',' for a flow entry and
+      // never return (it allocates until memory runs out: scripts/fuzz.sh
+      // found it after a tag, an anchor, a quoted scalar, at the start of a
+      // line...). No scenario value needs an unquoted ',' there, so every
+      // one is refused; inside quotes, comments and [ ] or { } it is text.
       fail_here("expected a value, found ',' outside a [ ] list or { } map (quote the text if "
                 "the ',' belongs to it)");
     }
-  }
-
-  // whether text_[i] is where a node starts: first on its line, right after
-  // an indicator ("- ", "? ", ": "), or after an anchor or tag ("&a,", "! ,";
-  // anchors and tags end at a flow indicator)
-  bool opens_a_node(std::size_t i) const {
-    std::size_t k = i;
-    while (k > 0 && (text_[k - 1] == ' ' || text_[k - 1] == '\t')) --k;
-    if (k == 0 || text_[k - 1] == '\n' || text_[k - 1] == '\r') return true;
-    const char before = text_[k - 1];
-    if (k != i && (before == '-' || before == '?' || before == ':')) return true;
-    std::size_t start = k;  // the previous token
-    while (start > 0 && text_[start - 1] != ' ' && text_[start - 1] != '\t' &&
-           text_[start - 1] != '\n') {
-      --start;
-    }
-    return text_[start] == '&' || text_[start] == '!';
   }
 
   // "- - - x" nests lists on one line; count the indicators

@@ -680,9 +680,14 @@ TEST_F(ScenarioTest, GarbageNeverCrashes) {
   }
   // a node opening with ',' outside [ ] or { }: yaml-cpp 0.7 allocates until
   // memory runs out on these (found by this test's mutations)
-  // ("!," and "&a," were found by the libFuzzer target, scripts/fuzz.sh)
+  // ("!,", the quoted-scalar cases and the last come from the libFuzzer target,
+  // scripts/fuzz.sh; the last has no comma: the loader's allocation budget,
+  // parse_budget.hpp, refuses it)
   for (const char* text : {",", ", x", "# c\n, x\n", "- a\n,", "&x ,", "!t ,", "a:\n  b: 1\n,\n",
-                           "!,", "&a,", "a: !t,", "#\n \"\" ,\" a\n", "&a !,", "!\t,"}) {
+                           "!,", "&a,", "a: !t,", "#\n \"\" ,\" a\n",
+                           "&a !,", "!\t,", "a: b, c\n",
+                           "''''&'''''rm, s are relat'''''''''",
+                           "'''0\n 'hor\n?\n?\n?\nO\"5t"}) {
     expect_no_crash(text, src());
   }
   // ... while a ',' in a comment or a flow list is fine
