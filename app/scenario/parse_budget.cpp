@@ -25,28 +25,25 @@ ParseBudget::~ParseBudget() { armed = false; }
 
 namespace {
 
-void* allocate(std::size_t size) {
+// counts size against an armed budget; throws std::bad_alloc past it
+void charge(std::size_t size) {
   using namespace ppfc::app::detail;
-  if (armed) {
-    if (size > left) {
-      armed = false;  // the handlers that unwind may allocate
-      throw std::bad_alloc();
-    }
-    left -= size;
+  if (!armed) return;
+  if (size > left) {
+    armed = false;  // the handlers that unwind may allocate
+    throw std::bad_alloc();
   }
+  left -= size;
+}
+
+void* allocate(std::size_t size) {
+  charge(size);
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
 
 void* allocate_aligned(std::size_t size, std::align_val_t alignment) {
-  using namespace ppfc::app::detail;
-  if (armed) {
-    if (size > left) {
-      armed = false;
-      throw std::bad_alloc();
-    }
-    left -= size;
-  }
+  charge(size);
   const std::size_t a = std::max(static_cast<std::size_t>(alignment), sizeof(void*));
   void* p = nullptr;
   if (posix_memalign(&p, a, size ? size : 1) != 0) throw std::bad_alloc();
