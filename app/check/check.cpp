@@ -15,11 +15,10 @@
 
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
+#include "run/atomic_write.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
-#include "scenario/parse_budget.hpp"
-#include "scenario/text_scan.hpp"
 #include "scenario/values.hpp"
 
 namespace ppfc::app {
@@ -45,16 +44,7 @@ std::vector<Entry> read_baselines(const std::string& file) {
   if (!in) throw ScenarioError({file, 0, 0}, "", "cannot read the baselines file");
   std::ostringstream text;
   text << in.rdbuf();
-  scan_text(text.str(), file);
-  YAML::Node root;
-  try {
-    const ParseBudget budget;
-    root = YAML::Load(text.str());
-  } catch (const std::bad_alloc&) {
-    fail({file, 0, 0}, "", "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text");
-  } catch (const YAML::ParserException& e) {
-    fail({file, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml_document(text.str(), file);
   const SourceMark top{file, 1, 1};
   if (!root.IsMap() || !root["scenarios"] || !root["scenarios"].IsMap()) {
     fail(top, "scenarios", "expected a map 'scenarios:' of name -> {file, metrics}");
@@ -237,13 +227,7 @@ void write_junit(const CheckResult& result, const std::string& file) {
     x << "</testcase>\n";
   }
   x << "</testsuite>\n";
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw Error("cannot write " + tmp);
-    out << x.str();
-  }
-  fs::rename(tmp, file);
+  write_file_atomically(file, x.str());
 }
 
 void rewrite_baselines(const std::string& baselines_file, const CheckResult& result) {
@@ -267,13 +251,7 @@ void rewrite_baselines(const std::string& baselines_file, const CheckResult& res
         << ", tolerance: " << format_number(default_tolerance(x.metric, value)) << "}\n";
     }
   }
-  const std::string tmp = baselines_file + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw Error("cannot write " + tmp);
-    out << y.str();
-  }
-  fs::rename(tmp, baselines_file);
+  write_file_atomically(baselines_file, y.str());
 }
 
 }  // namespace ppfc::app

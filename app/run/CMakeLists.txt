@@ -6,6 +6,7 @@ add_library(ppfc_run
   progress.cpp
   world.cpp
   folder_lock.cpp
+  atomic_write.cpp
   runner.cpp
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -10,6 +10,7 @@
 #include "ppfc/approach_controller.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "ppfc/path_following_controller.hpp"
+#include "run/atomic_write.hpp"
 #include "run/folder_lock.hpp"
 #include "run/progress.hpp"
 #include "run/random.hpp"
@@ -65,17 +66,6 @@ double true_gap(const SurfaceQuery& truth, const Eigen::Vector3d& p, const Eigen
 double completion(const Path& path, const SegmentLocation& loc) {
   const double along = path.arc_length(loc.k) + std::clamp(loc.lambda, 0.0, path.length(loc.k));
   return std::clamp(along / path.total_length(), 0.0, 1.0);
-}
-
-void write_text(const std::string& file, const std::string& text) {
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw Error("cannot write " + tmp);
-    out << text;
-    if (!out) throw Error("writing " + tmp + " failed");
-  }
-  std::filesystem::rename(tmp, file);
 }
 
 }  // namespace
@@ -289,32 +279,32 @@ RunResult run_world(const World& w, const RunOptions& options) {
     trace_file.reset();
     std::ostringstream path_csv, deposit_csv;
     write_path_csv(path_csv, w.path.points(), w.path.normals());
-    write_text(dir + "/path.csv", path_csv.str());
+    write_file_atomically(dir + "/path.csv", path_csv.str());
     deposit_csv << "t,x,y,z,gap\n" << std::setprecision(17);
     for (const DepositPoint& d : result.deposit) {
       deposit_csv << d.t << ',' << d.point.x() << ',' << d.point.y() << ',' << d.point.z() << ','
                   << d.gap << '\n';
     }
-    write_text(dir + "/deposit.csv", deposit_csv.str());
+    write_file_atomically(dir + "/deposit.csv", deposit_csv.str());
     std::ostringstream achievable_csv;
     achievable_csv << "x,y,z\n" << std::setprecision(17);
     for (Eigen::Index k = 0; k < w.achievable_tool_path.cols(); ++k) {
       const auto c = w.achievable_tool_path.col(k);
       achievable_csv << c.x() << ',' << c.y() << ',' << c.z() << '\n';
     }
-    write_text(dir + "/achievable_path.csv", achievable_csv.str());
-    write_text(dir + "/scenario.yaml", to_yaml(s));
+    write_file_atomically(dir + "/achievable_path.csv", achievable_csv.str());
+    write_file_atomically(dir + "/scenario.yaml", to_yaml(s));
     nlohmann::json registration = nlohmann::json::array();
     for (int r = 0; r < 4; ++r) {
       registration.push_back({m.registration(r, 0), m.registration(r, 1), m.registration(r, 2),
                               m.registration(r, 3)});
     }
-    write_text(dir + "/registration.json",
+    write_file_atomically(dir + "/registration.json",
                nlohmann::json{{"desired_to_printed", registration},
                               {"target_height_m", target}}
                        .dump(2) +
                    "\n");
-    write_text(dir + "/metrics.json", to_json(m).dump(2) + "\n");
+    write_file_atomically(dir + "/metrics.json", to_json(m).dump(2) + "\n");
   }
   return result;
 }

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "scenario/checks.hpp"
-#include "scenario/parse_budget.hpp"
 #include "scenario/schema.hpp"
 #include "scenario/text_scan.hpp"
 #include "scenario/values.hpp"
@@ -117,31 +116,6 @@ void read_map(Reader& r, const YAML::Node& map, const std::string& prefix, const
   }
 }
 
-// one YAML document from checked text; an empty text is a null node
-YAML::Node parse_yaml(const std::string& text, const std::string& file) {
-  scan_text(text, file);
-  std::vector<YAML::Node> docs;
-  try {
-    const ParseBudget budget;
-    docs = YAML::LoadAll(text);
-  } catch (const std::bad_alloc&) {
-    fail({file, 0, 0}, "",
-         "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text; check its structure "
-         "(quotes, '?' and ',' outside [ ] or { })");
-  } catch (const YAML::ParserException& e) {
-    const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
-                                           : SourceMark{file, e.mark.line + 1, e.mark.column + 1};
-    fail(at, "", "invalid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    fail({file, 0, 0}, "", std::string("invalid YAML: ") + e.what());
-  }
-  if (docs.size() > 1) {
-    fail(mark_of(docs[1], {file, 0, 0}), "",
-         "expected one YAML document, found " + std::to_string(docs.size()));
-  }
-  return docs.empty() ? YAML::Node() : docs[0];
-}
-
 // an output-safe name from a file's stem
 std::string default_name(const std::string& source_file) {
   std::string name = fs::path(source_file).stem().string();
@@ -160,7 +134,7 @@ void apply_value(Reader& r, const std::string& key_path, const std::string& yaml
   try {
     YAML::Node value;
     try {
-      value = parse_yaml(yaml_value, origin.file);
+      value = parse_yaml_document(yaml_value, origin.file);
     } catch (const ScenarioError& e) {
       fail(origin, key_path, "expected a YAML value, found " + quote(yaml_value) + " (" +
                                  e.detail() + ")");
@@ -204,7 +178,7 @@ Scenario load_text(const std::string& text, const std::string& display,
                    const std::string& source_file, const std::string& base_dir,
                    const std::vector<std::string>& overrides) {
   Reader r;
-  const YAML::Node root = parse_yaml(text, display);
+  const YAML::Node root = parse_yaml_document(text, display);
   const SourceMark top{display, 1, 1};
   if (root.IsNull()) {
     fail(top, "", "expected a map of scenario sections, found an empty document");

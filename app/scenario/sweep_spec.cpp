@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "run/random.hpp"
-#include "scenario/parse_budget.hpp"
 #include "scenario/text_scan.hpp"
 #include "scenario/values.hpp"
 
@@ -22,22 +21,6 @@ using namespace detail;
 
 constexpr int kMaxTrials = 1000000;
 constexpr int kDryRunTrials = 8;
-
-YAML::Node parse(const std::string& text, const std::string& file) {
-  scan_text(text, file);
-  try {
-    const ParseBudget budget;
-    return YAML::Load(text);
-  } catch (const std::bad_alloc&) {
-    fail({file, 0, 0}, "", "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text");
-  } catch (const YAML::ParserException& e) {
-    const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
-                                           : SourceMark{file, e.mark.line + 1, e.mark.column + 1};
-    fail(at, "", "invalid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    fail({file, 0, 0}, "", std::string("invalid YAML: ") + e.what());
-  }
-}
 
 // a value as YAML text, in flow style ("[1, 2, 3]", "{a: 1}")
 std::string to_text(const YAML::Node& node) {
@@ -246,7 +229,7 @@ SweepSpec load_sweep(const std::string& file) {
   spec.file = fs::absolute(file).lexically_normal().string();
   spec.name = fs::path(file).stem().string();
   const std::string dir = fs::path(spec.file).parent_path().string();
-  const YAML::Node root = parse(text.str(), file);
+  const YAML::Node root = parse_yaml_document(text.str(), file);
   Site top;
   top.mark = SourceMark{file, 1, 1};
   top.base_dir = dir;

@@ -1,5 +1,8 @@
 #include "scenario/values.hpp"
 
+#include "scenario/parse_budget.hpp"
+#include "scenario/text_scan.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -289,5 +292,30 @@ std::string closest(const std::string& name, const std::vector<std::string>& can
   }
   return best;
 }
+
+YAML::Node parse_yaml_document(const std::string& text, const std::string& file) {
+  scan_text(text, file);
+  std::vector<YAML::Node> docs;
+  try {
+    const ParseBudget budget;
+    docs = YAML::LoadAll(text);
+  } catch (const std::bad_alloc&) {
+    fail({file, 0, 0}, "",
+         "invalid YAML: the parser (yaml-cpp 0.7) ran away on this text; check its structure "
+         "(quotes, '?' and ',' outside [ ] or { })");
+  } catch (const YAML::ParserException& e) {
+    const SourceMark at = e.mark.is_null() ? SourceMark{file, 0, 0}
+                                           : SourceMark{file, e.mark.line + 1, e.mark.column + 1};
+    fail(at, "", "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    fail({file, 0, 0}, "", std::string("invalid YAML: ") + e.what());
+  }
+  if (docs.size() > 1) {
+    fail(mark_of(docs[1], {file, 0, 0}), "",
+         "expected one YAML document, found " + std::to_string(docs.size()));
+  }
+  return docs.empty() ? YAML::Node() : docs[0];
+}
+
 
 }  // namespace ppfc::app::detail

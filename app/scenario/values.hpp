@@ -23,6 +23,11 @@ struct Site {
 
 [[noreturn]] void fail(const SourceMark& mark, const std::string& key, const std::string& detail);
 
+// One YAML document from text after scan_text, parsed under a ParseBudget;
+// an empty text is a null node. Syntax errors, a runaway parser and a second
+// document throw ScenarioError naming file (with line and column if known).
+YAML::Node parse_yaml_document(const std::string& text, const std::string& file);
+
 // the node's 1-based position in `file`, or `fallback` when it has none
 SourceMark mark_of(const YAML::Node& node, const SourceMark& fallback);
 

@@ -15,6 +15,7 @@
 
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
+#include "run/atomic_write.hpp"
 #include "run/folder_lock.hpp"
 #include "run/progress.hpp"
 #include "run/runner.hpp"
@@ -117,17 +118,6 @@ TrialsFile read_trials(const fs::path& file) {
   return t;
 }
 
-void write_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw Error("writing " + tmp.string() + " failed");
-  }
-  fs::rename(tmp, file);
-}
 
 // ---------------------------------------------------------------- metrics
 
@@ -230,7 +220,7 @@ void write_summary(const std::string& trials_csv, const std::string& summary_jso
                         {"failures", failures},
                         {"completed", static_cast<int>(t.rows.size()) - failures},
                         {"metrics", metrics}};
-  write_atomically(summary_json, summary.dump(2) + "\n");
+  write_file_atomically(summary_json, summary.dump(2) + "\n");
 }
 
 SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
@@ -278,9 +268,9 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
     // drop a half-written last row
     fs::resize_file(trials_file, existing.complete_bytes);
   } else {
-    write_atomically(trials_file, csv_row(header) + "\n");
+    write_file_atomically(trials_file.string(), csv_row(header) + "\n");
   }
-  write_atomically(identity_file, identity.dump(2) + "\n");
+  write_file_atomically(identity_file.string(), identity.dump(2) + "\n");
 
   std::vector<int> pending;
   for (int t = o.shard_index; t < spec.trials; t += o.shard_count) {
@@ -392,7 +382,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   FolderLock lock(dir.string());
   std::string text = csv_row(header) + "\n";
   for (const auto& [trial, row] : rows) text += csv_row(row) + "\n";
-  write_atomically(dir / kTrials, text);
+  write_file_atomically((dir / kTrials).string(), text);
   write_summary((dir / kTrials).string(), (dir / kSummary).string());
 }
 
