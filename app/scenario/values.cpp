@@ -297,7 +297,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
   scan_text(text, file);
   std::vector<YAML::Node> docs;
   try {
-    const ParseBudget budget;
+    const ParseBudget budget(parse_budget_bytes(text.size()));
     docs = YAML::LoadAll(text);
   } catch (const std::bad_alloc&) {
     fail({file, 0, 0}, "",

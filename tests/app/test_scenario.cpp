@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scenario/scenario_loader.hpp"
+#include "scenario/values.hpp"
 #include "test_support.hpp"
 
 namespace ppfc::app {
@@ -687,10 +688,19 @@ TEST_F(ScenarioTest, GarbageNeverCrashes) {
                            "!,", "&a,", "a: !t,", "#\n \"\" ,\" a\n",
                            "&a !,", "!\t,", "a: b, c\n",
                            "''''&'''''rm, s are relat'''''''''",
-                           "'''0\n 'hor\n?\n?\n?\nO\"5t"}) {
+                           "'''0\n 'hor\n?\n?\n?\nO\"5t",
+                           "''''c\n? ? 1\n'''/&''\n", "''''c\n? ? 1\n'''/&\n'''/&''''''"}) {
     expect_no_crash(text, src());
   }
-  // ... while a ',' in a comment or a flow list is fine
+  // ... while a ',' in a comment or a flow list is fine, and so is the
+  // densest valid YAML found (~600 bytes allocated per byte of text) at a
+  // size the budget's fixed part alone would not cover
+  {
+    std::string dense = "{";
+    for (int i = 0; i < 50000; ++i) dense += "a,";
+    dense += "a}\n";
+    EXPECT_TRUE(detail::parse_yaml_document(dense, "dense.yaml").IsMap());
+  }
   EXPECT_EQ(load("seed: 3\n# , x\ncalibration: {translation_mm: [1, 2, 3]}\n").seed, 3u);
   // structures yaml-cpp might recurse into or expand
   expect_no_crash("a: &a [*a]\n", src());
