@@ -153,8 +153,17 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
       return SolveStatus::stalled;
     }
     if (!std::isfinite(f_trial)) return SolveStatus::failed;
+    // a backtracked step that barely lowers J: the iterate sits at a kink of
+    // (7), a stage's lambda pinned where it is clamped (in ppfc-bench's
+    // stalls always within 1e-7 m of a segment's start), and the model's
+    // one-sided slope promises a decrease the cost does not give. Before this
+    // test the halvings went on to alpha ~ 1e-9 and 30 iterations for a
+    // relative gain below 1e-8: the slowest 1 % of solves.
+    const bool stall = feasible && alpha < 1.0 &&
+                       f - f_trial < options_.stall_tolerance * (1.0 + std::abs(f));
     mu = trial_;
     feasible = true;
+    if (stall) return SolveStatus::stalled;
     f = gradient(in, mu, &hessian_);
   }
   return SolveStatus::iteration_limit;

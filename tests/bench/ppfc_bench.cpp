@@ -209,6 +209,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-sqp-iterations", options.max_sqp_iterations, "SQP iterations per solve")
       ->capture_default_str();
+  app.add_option("--stall-tolerance", options.stall_tolerance,
+                 "a backtracked SQP step decreasing J by less than this, relative to 1 + |J|, "
+                 "ends the SQP")
+      ->capture_default_str();
   std::string scenario = std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml";
   bool kinematic = false;
   app.add_option("--scenario", scenario, "record the instances from this testbed run")
@@ -259,6 +263,7 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < instances.size(); ++i) {
       const double best = std::min({ours_cost[i], ipopt_cost[i], slsqp_cost[i]});
       max_gap = std::max(max_gap, (ours_cost[i] - best) / std::max(std::abs(best), 1e-12));
+      if (std::getenv("GAPDBG") && (ours_cost[i] - best) / std::abs(best) > 1e-7) std::printf("GAP %zu ours %.10e ipopt %.10e slsqp %.10e status %s\n", i, ours_cost[i], ipopt_cost[i], slsqp_cost[i], to_string(effort[i].status));
     }
 
     std::printf("%zu instances, h_p = %d, n = %d, one core\n", instances.size(), ocp.horizon(),

@@ -36,6 +36,9 @@ struct SolverOptions {
   double decrease_tolerance = 1e-11;  // predicted decrease / (1 + |J|)
   int max_qp_iterations = 400;
   int max_line_search_steps = 30;
+  // a backtracked step whose decrease of J is below this, relative to
+  // 1 + |J|, ends the SQP as stalled (a kink of (7), sqp_solver.cpp)
+  double stall_tolerance = 1e-9;
   double armijo = 1e-4;
   // wall-clock cap on one solve (Algorithm 2 as a whole)
   double time_limit_s = 5e-3;
