@@ -260,10 +260,16 @@ int main(int argc, char** argv) {
 
     // how far our cost is above the best of the three
     double max_gap = 0.0;
+    size_t worst = 0;
+    int above_target = 0;  // instances with a gap above 1e-6
     for (size_t i = 0; i < instances.size(); ++i) {
       const double best = std::min({ours_cost[i], ipopt_cost[i], slsqp_cost[i]});
-      max_gap = std::max(max_gap, (ours_cost[i] - best) / std::max(std::abs(best), 1e-12));
-      if (std::getenv("GAPDBG") && (ours_cost[i] - best) / std::abs(best) > 1e-7) std::printf("GAP %zu ours %.10e ipopt %.10e slsqp %.10e status %s\n", i, ours_cost[i], ipopt_cost[i], slsqp_cost[i], to_string(effort[i].status));
+      const double gap = (ours_cost[i] - best) / std::max(std::abs(best), 1e-12);
+      if (gap > 1e-6) ++above_target;
+      if (gap > max_gap) {
+        max_gap = gap;
+        worst = i;
+      }
     }
 
     std::printf("%zu instances, h_p = %d, n = %d, one core\n", instances.size(), ocp.horizon(),
@@ -281,6 +287,12 @@ int main(int argc, char** argv) {
     std::printf("analytic vs finite-difference gradient: median %.0f %% less time\n",
                 100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
     std::printf("largest relative cost gap, ours vs the best of the three: %.3g\n", max_gap);
+    if (max_gap > 0.0) {
+      std::printf("  at instance %zu (%s after %d outer, %d SQP iterations): ours %.10g, IPOPT "
+                  "%.10g, SLSQP %.10g; %d instances above 1e-6\n",
+                  worst, to_string(effort[worst].status), effort[worst].outer, effort[worst].sqp,
+                  ours_cost[worst], ipopt_cost[worst], slsqp_cost[worst], above_target);
+    }
     std::printf("reference failures: IPOPT %d, SLSQP %d\n", ipopt_failures, slsqp_failures);
 
     // where the time goes: iterations of the slowest 1 % against the rest
