@@ -177,6 +177,35 @@ TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
   EXPECT_LT(e.gap.value(), 0.05e-3);
 }
 
+// the most SQP iterations (over all outer iterations of Algorithm 2) any one
+// solve of the Table I kinematic loop takes
+int most_sqp_iterations(const SolverOptions& solver) {
+  const test::CurvedPathCase c =
+      test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+  ControllerConfig config;
+  config.solver = solver;
+  auto controller = make_controller(c, config);
+  int most = 0;
+  test::run_kinematic_loop(*controller, c, 2000, [&](const test::LoopSample& s) {
+    most = std::max(most, s.step.solve.sqp_iterations);
+  });
+  return most;
+}
+
+TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
+  // where a stage's lambda sits at a clamp of (7), the line search used to
+  // halve its step for 30 iterations; the stall test ends the inner SQP and
+  // Algorithm 2 moves on (ppfc-bench: 38 -> 18 SQP iterations in the slowest solve)
+  const int with_stall = most_sqp_iterations({});
+  SolverOptions no_stall;
+  no_stall.stall_tolerance = 0.0;
+  const int without = most_sqp_iterations(no_stall);
+  std::printf("most SQP iterations in one solve: %d with the stall test, %d without\n",
+              with_stall, without);
+  EXPECT_LE(with_stall, 25);
+  EXPECT_GT(without, 30);
+}
+
 TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
   if (!test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
   const test::CurvedPathCase c = test::curved_path_case(0.04);
