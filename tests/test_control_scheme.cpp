@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "allocation_counter.hpp"
 #include "kinematic_loop.hpp"
@@ -16,8 +17,12 @@
 namespace ppfc {
 namespace {
 
+// without the solver's wall-clock cap: iterations, not the machine's speed,
+// decide what these tests see (under the sanitizers the 5 ms cap cut solves
+// short)
 std::unique_ptr<PathFollowingController> make_controller(const test::CurvedPathCase& c,
                                                          ControllerConfig config = {}) {
+  config.solver.time_limit_s = std::numeric_limits<double>::infinity();
   return std::make_unique<PathFollowingController>(c.model, c.path, config,
                                                    std::make_unique<LayerHeightController>());
 }
