@@ -127,11 +127,10 @@ struct LoopErrors {
   double expected_duration = 0;
 };
 
-// the kinematic loop over the cylinder, through a 2 mm calibration error
-// mostly along the surface normal; errors after the first second
+// the kinematic loop over the cylinder through the calibration error; errors
+// after the first second
 LoopErrors run_curved_path(const ControllerConfig& config) {
-  const test::CurvedPathCase c =
-      test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+  const test::CurvedPathCase c = test::calibrated_curved_path_case();
   auto controller = make_controller(c, config);
   LoopErrors out;
   const double speed = config.ocp.gains.pd_dot;
@@ -185,8 +184,7 @@ TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
 // the most SQP iterations (over all outer iterations of Algorithm 2) any one
 // solve of the Table I kinematic loop takes
 int most_sqp_iterations(const SolverOptions& solver) {
-  const test::CurvedPathCase c =
-      test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+  const test::CurvedPathCase c = test::calibrated_curved_path_case();
   ControllerConfig config;
   config.solver = solver;
   auto controller = make_controller(c, config);

@@ -227,8 +227,7 @@ int main(int argc, char** argv) {
     std::vector<Instance> instances;
     if (kinematic) {
       // a closed loop along a curved path through a 2 mm calibration error
-      const test::CurvedPathCase c =
-          test::curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+      const test::CurvedPathCase c = test::calibrated_curved_path_case();
       instances = record_closed_loop(c);
       recorded = std::make_unique<Ocp>(c.model, c.path, OcpConfig{});
     } else {

@@ -76,6 +76,12 @@ inline CurvedPathCase curved_path_case(double arc = 0.024, double spacing = 5e-4
   return {std::move(model), Path(p, n), scene, q};
 }
 
+// curved_path_case's path seen through a 2 mm calibration error, mostly along
+// the surface normal: the loop of the control-scheme tests and ppfc-bench --kinematic
+inline CurvedPathCase calibrated_curved_path_case() {
+  return curved_path_case(0.024, 5e-4, 0.8e-3, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3));
+}
+
 struct LoopSample {
   const StepResult& step;
   const PathFollowingController& controller;
