@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ppfc::app {
 
@@ -51,6 +53,16 @@ struct CalibrationSection {
 };
 
 enum class Pattern { raster, spiral, figure_eight };
+
+// the patterns' names in scenarios: the schema reads and writes these, and
+// messages use them (pattern_name in surface/patterns.hpp)
+inline const std::vector<std::pair<std::string, Pattern>>& pattern_names() {
+  static const std::vector<std::pair<std::string, Pattern>> names = {
+      {"raster", Pattern::raster},
+      {"spiral", Pattern::spiral},
+      {"figure_eight", Pattern::figure_eight}};
+  return names;
+}
 
 struct PathSection {
   Pattern pattern = Pattern::raster;

@@ -75,10 +75,7 @@ std::vector<Key> make_schema() {
             within(-180, 180), "deg", "registration rotation error (roll, pitch, yaw)"),
 
       // path on the skin
-      choice("path.pattern", field(&S::path, &PS::pattern),
-             {{"raster", Pattern::raster},
-              {"spiral", Pattern::spiral},
-              {"figure_eight", Pattern::figure_eight}},
+      choice("path.pattern", field(&S::path, &PS::pattern), pattern_names(),
              "shape of the printed path"),
       real("path.area_mm2", field(&S::path, &PS::area_mm2), positive(), "mm^2",
            "covered area (raster: a square of this area)"),

@@ -24,13 +24,8 @@ double spiral_length(double c, double phi) {
 }  // namespace
 
 std::string pattern_name(Pattern pattern) {
-  switch (pattern) {
-    case Pattern::raster:
-      return "raster";
-    case Pattern::spiral:
-      return "spiral";
-    case Pattern::figure_eight:
-      return "figure_eight";
+  for (const auto& [name, value] : pattern_names()) {
+    if (value == pattern) return name;
   }
   return "unknown";
 }
