@@ -14,7 +14,9 @@ rm -rf "$work"; mkdir -p "$work"
 "$sim" sweep "$sweep" --out "$work/killed" --trials "$trials" --jobs 2 --quiet &
 pid=$!
 for _ in $(seq 1 600); do
-  rows=$(($(wc -l < "$work/killed/trials.csv" 2>/dev/null || echo 1) - 1))
+  # (the folder's trials.csv appears with the first finished trial)
+  rows=0
+  [ -f "$work/killed/trials.csv" ] && rows=$(($(wc -l < "$work/killed/trials.csv") - 1))
   [ "$rows" -ge 2 ] && break
   sleep 0.1
 done
