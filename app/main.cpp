@@ -35,12 +35,16 @@ int run_command(const std::string& file, const std::vector<std::string>& sets,
   const World world = build_world(scenario);
   const RunResult result = run_world(world, {out, quiet, false, {}});
   const RunMetrics& m = result.metrics;
-  std::printf("%s: %s, path %.1f %%, position rms %.4f mm, angle rms %.4f deg, layer height rms "
-              "%.4f mm (max %.4f), solve %.3f ms mean / %.3f p99, %.1fx real time\n",
+  std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), tracking rms %.4f mm (max %.4f), "
+              "position rms %.4f mm (floor %.4f), angle rms %.4f deg, layer height rms %.4f mm "
+              "(max %.4f), speed along the path p50 %.2f / max %.2f mm/s, backtrack %.3f mm, "
+              "solve %.3f ms mean / %.3f p99, %.1fx real time\n",
               scenario.name.c_str(), m.outcome.c_str(), 100 * m.path_completion,
-              m.position_rms_mm, m.angle_rms_deg, m.layer_height_rms_error_mm,
-              m.layer_height_max_error_mm, m.solve_time_mean_ms, m.solve_time_p99_ms,
-              m.realtime_factor);
+              100 * m.path_coverage, m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm,
+              m.position_floor_rms_mm, m.angle_rms_deg, m.layer_height_rms_error_mm,
+              m.layer_height_max_error_mm, m.speed_along_path_p50_mm_s,
+              m.speed_along_path_max_mm_s, m.backtrack_mm, m.solve_time_mean_ms,
+              m.solve_time_p99_ms, m.realtime_factor);
   std::printf("results in %s\n", out.c_str());
   return exit_code(m);
 }

@@ -6,8 +6,9 @@
     written normalised to 17 digits so that the chain matches the URDF
     (assets/panda/panda_printhead.urdf) to machine precision;
   - inertials: Gaz et al. (2019), in each link's frame;
-  - joint ranges and actuator torque ranges: the limits table; velocity limits
-    and the torque rate limit, which MJCF has no field for, are custom numerics;
+  - joint ranges and actuator torque ranges: the limits table; velocity,
+    acceleration, jerk and torque rate limits, which MJCF has no field for, are
+    custom numerics;
   - the tool frame is the site "nozzle": 0.12 m along the flange z, z axis
     pointing from the nozzle to the surface, as panda_tool in the URDF.
   Joint friction is not modelled by MuJoCo (no frictionloss): the plant
@@ -39,6 +40,8 @@
   <custom>
     <!-- limits that MJCF has no field for (panda-facts.md) -->
     <numeric name="joint_velocity_limit" data="2.1750 2.1750 2.1750 2.1750 2.6100 2.6100 2.6100"/>
+    <numeric name="joint_acceleration_limit" data="15 7.5 10 12.5 15 20 20"/>
+    <numeric name="joint_jerk_limit" data="7500 3750 5000 6250 7500 10000 10000"/>
     <numeric name="torque_rate_limit" data="1000"/>
   </custom>
 

@@ -223,7 +223,7 @@ TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
       test::AllocationCounter counter;
       const StepResult& r = controller->step(q, qd, u, {1.0e-3, steps % 7 != 0});
       during = counter.count();
-      u = r.u;
+      u = r.next_u0;
       qd = r.qd_command;
     }
     allocations += during;

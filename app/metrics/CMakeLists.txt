@@ -3,6 +3,7 @@
 add_library(ppfc_metrics
   polyline_distance.cpp
   registration.cpp
+  path_progress.cpp
   trace.cpp
   metrics.cpp
 )

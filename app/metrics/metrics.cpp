@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "metrics/path_progress.hpp"
 #include "metrics/registration.hpp"
 
 namespace ppfc::app {
@@ -22,10 +23,18 @@ SampleStats sample_stats(std::vector<double> v) {
   for (double x : v) var += (x - s.mean) * (x - s.mean);
   s.std = std::sqrt(var / v.size());
   std::sort(v.begin(), v.end());
+  s.min = v.front();
   s.max = v.back();
-  const double pos = 0.99 * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(pos), hi = std::min(lo + 1, v.size() - 1);
-  s.p99 = v[lo] + (pos - lo) * (v[hi] - v[lo]);
+  // linear interpolation between the closest ranks
+  const auto percentile = [&](double q) {
+    const double pos = q * (v.size() - 1);
+    const size_t lo = static_cast<size_t>(pos), hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+  };
+  s.p5 = percentile(0.05);
+  s.p50 = percentile(0.5);
+  s.p95 = percentile(0.95);
+  s.p99 = percentile(0.99);
   return s;
 }
 
@@ -37,7 +46,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height, RunMetrics& out,
                            const Eigen::Matrix3Xd* achievable) {
   std::vector<Eigen::Vector3d> printed;
-  std::vector<double> angles, gaps, solves;
+  std::vector<double> printed_t, angles, gaps, solves;
   out.solver_failures = 0;
   for (const TraceRow& r : trace) {
     if (r.solve_us > 0) solves.push_back(r.solve_us * 1e-3);
@@ -46,6 +55,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
     }
     if (!r.extruding) continue;
     printed.push_back(r.p);
+    printed_t.push_back(r.t);
     const Eigen::Vector3d nd = path.interpolated_normal(r.k_hat, r.lambda);
     angles.push_back(std::acos(std::clamp(r.n.dot(nd), -1.0, 1.0)) * 180.0 / M_PI);
     if (std::isfinite(r.h_true)) gaps.push_back((r.h_true - target_height) * 1e3);
@@ -78,6 +88,19 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
       out.tracking_rms_mm = t.rms;
       out.tracking_std_mm = t.std;
       out.tracking_max_mm = t.max;
+
+      const PathProgress progress = path_progress(printed_t, p, *achievable);
+      std::vector<double> speed(progress.speed.size());
+      for (size_t i = 0; i < speed.size(); ++i) speed[i] = progress.speed[i] * 1e3;
+      const SampleStats v = sample_stats(speed);
+      out.speed_along_path_p5_mm_s = v.p5;
+      out.speed_along_path_p50_mm_s = v.p50;
+      out.speed_along_path_p95_mm_s = v.p95;
+      out.speed_along_path_max_mm_s = v.max;
+      out.speed_along_path_min_mm_s = v.min;
+      out.backtrack_mm = progress.backtrack * 1e3;
+      out.path_coverage = progress.coverage;
+      out.path_completion = progress.completion;
     }
   }
   if (achievable != nullptr && achievable->cols() >= 3) {
@@ -110,6 +133,13 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"tracking_rms_mm", m.tracking_rms_mm},
           {"tracking_std_mm", m.tracking_std_mm},
           {"tracking_max_mm", m.tracking_max_mm},
+          {"speed_along_path_p5_mm_s", m.speed_along_path_p5_mm_s},
+          {"speed_along_path_p50_mm_s", m.speed_along_path_p50_mm_s},
+          {"speed_along_path_p95_mm_s", m.speed_along_path_p95_mm_s},
+          {"speed_along_path_max_mm_s", m.speed_along_path_max_mm_s},
+          {"speed_along_path_min_mm_s", m.speed_along_path_min_mm_s},
+          {"backtrack_mm", m.backtrack_mm},
+          {"path_coverage", m.path_coverage},
           {"angle_rms_deg", m.angle_rms_deg},
           {"angle_std_deg", m.angle_std_deg},
           {"angle_max_deg", m.angle_max_deg},
@@ -131,6 +161,7 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"joint_limit_violations", m.joint_limit_violations},
           {"velocity_limit_violations", m.velocity_limit_violations},
           {"acceleration_limit_exceedances", m.acceleration_limit_exceedances},
+          {"command_rate_limited_samples", m.command_rate_limited_samples},
           {"nozzle_contacts", m.nozzle_contacts},
           {"torque_clipping_steps", m.torque_clipping_steps},
           {"sensor_nan_readings", m.sensor_nan_readings},

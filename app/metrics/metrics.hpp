@@ -12,7 +12,8 @@ namespace ppfc::app {
 // mean, standard deviation, RMS, percentiles of a sample
 struct SampleStats {
   int count = 0;
-  double mean = 0.0, std = 0.0, rms = 0.0, p99 = 0.0, max = 0.0;
+  double mean = 0.0, std = 0.0, rms = 0.0, min = 0.0, p5 = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0,
+         max = 0.0;
 };
 SampleStats sample_stats(std::vector<double> values);
 
@@ -31,6 +32,14 @@ struct RunMetrics {
   // the controller's own tracking error: printed tool positions to that
   // achievable path, without registration
   double tracking_rms_mm = 0, tracking_std_mm = 0, tracking_max_mm = 0;
+  // along that path while extruding (metrics/path_progress.hpp): speed
+  // percentiles, the distance travelled backwards, and the fraction of the
+  // path with a printed tool position within 0.5 mm
+  double speed_along_path_p5_mm_s = 0, speed_along_path_p50_mm_s = 0,
+         speed_along_path_p95_mm_s = 0, speed_along_path_max_mm_s = 0,
+         speed_along_path_min_mm_s = 0;
+  double backtrack_mm = 0;
+  double path_coverage = 0;
   // tool axis vs the interpolated desired normal (7), while extruding
   double angle_rms_deg = 0, angle_std_deg = 0, angle_max_deg = 0;
   // true gap minus h_d, while extruding
@@ -42,10 +51,13 @@ struct RunMetrics {
   int solves_not_converged = 0;  // cut by an iteration or time cap, stalled or failed
   int printed_points = 0;        // trace rows while extruding
   int icp_iterations = 0;
-  double path_completion = 0;    // 0 to 1, arc length reached over the path's
+  // 0 to 1: the printed part of the path (as path_coverage) from its start
+  // up to the farthest point the tool reached; a skipped part never counts
+  double path_completion = 0;
   double sim_duration_s = 0, wall_time_s = 0, realtime_factor = 0;
   int joint_limit_violations = 0, velocity_limit_violations = 0;
   int acceleration_limit_exceedances = 0;
+  long command_rate_limited_samples = 0;  // joint-samples the interface's limiter changed
   int nozzle_contacts = 0;
   int torque_clipping_steps = 0;
   int sensor_invalid_readings = 0;  // samples dropped, out of range or without a hit

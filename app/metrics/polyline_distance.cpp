@@ -65,6 +65,13 @@ PolylineDistance& PolylineDistance::operator=(PolylineDistance&& other) noexcept
   return *this;
 }
 
+double PolylineDistance::nearest_vertex(const Eigen::Vector3d& p) const {
+  unsigned nearest = 0;
+  double nearest_d2 = 0.0;
+  index_->tree.knnSearch(p.data(), 1, &nearest, &nearest_d2);
+  return std::sqrt(nearest_d2);
+}
+
 PolylinePoint PolylineDistance::closest(const Eigen::Vector3d& p) const {
   // nearest vertex, then every vertex within r + s/2
   unsigned nearest = 0;

@@ -23,6 +23,8 @@ class PolylineDistance {
   PolylineDistance& operator=(PolylineDistance&&) noexcept;
 
   PolylinePoint closest(const Eigen::Vector3d& p) const;
+  // distance from p to the nearest vertex
+  double nearest_vertex(const Eigen::Vector3d& p) const;
   const Eigen::Matrix3Xd& vertices() const { return vertices_; }
 
  private:

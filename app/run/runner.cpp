@@ -16,6 +16,7 @@
 #include "run/random.hpp"
 #include "run/rangefinder.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "sim/command_stream.hpp"
 #include "sim/joint_controller.hpp"
 #include "sim/plant.hpp"
 #include "sim/scene.hpp"
@@ -25,13 +26,10 @@ namespace ppfc::app {
 
 namespace {
 
-// qddot limits of panda-facts.md, for counting exceedances
-const double kAccelerationLimits[7] = {15, 7.5, 10, 12.5, 15, 20, 20};
 constexpr double kNozzleRadius = 0.2e-3;  // a contact is the tip closer to the skin than this
 constexpr double kSettleTolerance = 0.05e-3;  // |h_m - h_d| that ends the approach
 constexpr int kSettleSteps = 20;              // control periods it must hold
 constexpr double kApproachTimeout = 10.0;     // s
-constexpr int kLostSteps = 50;                // control periods beyond max_path_deviation_mm
 constexpr double kApproachLateralTolerance = 0.02e-3;  // m off the line over point 0
 constexpr double kApproachAxisTolerance = 0.1 * M_PI / 180;
 
@@ -45,8 +43,8 @@ ControllerConfig controller_config(const Scenario& s, double speed) {
   c.solver.max_sqp_iterations = k.max_sqp_iterations;
   // without enforcement the iteration caps alone bound a solve (reproducible)
   c.solver.time_limit_s = k.enforce_time_limit ? k.time_limit_ms * 1e-3 : 3600.0;
-  c.integration = k.integration == "previous_command" ? IntegrationBase::previous_command
-                                                      : IntegrationBase::measured_velocity;
+  c.integration = k.integration;
+  c.previous_input = k.previous_input;
   return c;
 }
 
@@ -68,6 +66,46 @@ double completion(const Path& path, const SegmentLocation& loc) {
   return std::clamp(along / path.total_length(), 0.0, 1.0);
 }
 
+// The robot behind its joint velocity interface: MuJoCo's Panda with its
+// joint loop, or joints that follow the interface's samples exactly
+class Robot {
+ public:
+  Robot(Plant& plant, const Scenario& s)
+      : plant_(plant),
+        kinematic_(s.sim.plant == PlantKind::kinematic),
+        joints_(joint_controller_config(plant, s.sim.joint_bandwidth_hz, s.sim.joint_damping_ratio,
+                                        s.controller.dt_ms * 1e-3, s.sim.command_latency_ms * 1e-3,
+                                        s.sim.friction_compensation)),
+        stream_(plant.dof(), joints_.config().stream) {
+    joints_.reset(plant.q(), plant.bias_forces());
+  }
+  void command(const Eigen::VectorXd& qd) {
+    if (kinematic_) {
+      stream_.set_command(qd);
+    } else {
+      joints_.set_velocity_command(qd);
+    }
+  }
+  // one physics step
+  void step() {
+    if (kinematic_) {
+      step_kinematic(plant_, stream_);
+    } else {
+      step_robot(plant_, joints_);
+    }
+  }
+  long torque_clips() const { return joints_.clip_counts().torque; }
+  long rate_limited_samples() const {
+    return kinematic_ ? stream_.limited_samples() : joints_.stream().limited_samples();
+  }
+
+ private:
+  Plant& plant_;
+  const bool kinematic_;
+  JointController joints_;
+  CommandStream stream_;  // the kinematic robot's
+};
+
 }  // namespace
 
 int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
@@ -84,10 +122,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
                          sensor_offset));
   plant.set_friction_enabled(s.sim.friction);
   plant.reset(w.q_start);
-  JointController joints(joint_controller_config(plant, s.sim.joint_bandwidth_hz,
-                                                 s.sim.joint_damping_ratio,
-                                                 s.controller.dt_ms * 1e-3));
-  joints.reset(plant.q(), plant.bias_forces());
+  Robot robot(plant, s);
 
   // the controllers: the approach comes down the line over point 0, then
   // the PPFC prints at pdot_d
@@ -120,13 +155,17 @@ RunResult run_world(const World& w, const RunOptions& options) {
   }
   std::vector<TraceRow> trace;
 
-  Kinematics kin(7);
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(7), qd_prev = Eigen::VectorXd::Zero(7);
+  const int dof = plant.dof();
+  Kinematics kin(dof);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(dof), qd_prev = Eigen::VectorXd::Zero(dof);
   int settled = 0;
   bool printing = false, in_contact = false, approach_aligned = false;
   double best_completion = 0.0;
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
   const PolylineDistance achievable(w.achievable_tool_path);
+  // control periods beyond sim.max_path_deviation_mm that end the run
+  const int lost_steps_limit =
+      1 + static_cast<int>(std::floor(s.sim.max_path_deviation_s / dt_control + 1e-9));
   int lost_steps = 0;
 
   m.outcome = "time_limit";
@@ -166,7 +205,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
     } else {
       const StepResult& r = print.step(q, qd, u, reading);
       if (options.on_print_step) options.on_print_step(print, r);
-      u = r.u;
+      u = r.next_u0;
       command = &r.qd_command;
       status = r.status;
       location = r.location;
@@ -193,8 +232,8 @@ RunResult run_world(const World& w, const RunOptions& options) {
 
     // acceleration limits, at the control rate
     if (step > 0) {
-      for (int j = 0; j < 7; ++j) {
-        if (std::abs(qd(j) - qd_prev(j)) / dt_control > kAccelerationLimits[j]) {
+      for (int j = 0; j < dof; ++j) {
+        if (std::abs(qd(j) - qd_prev(j)) / dt_control > plant.acceleration_limits()(j)) {
           ++m.acceleration_limit_exceedances;
         }
       }
@@ -219,15 +258,15 @@ RunResult run_world(const World& w, const RunOptions& options) {
       }
     } else {
       best_completion = std::max(best_completion, completion(w.path, location));
+      // a controller that lost the path is stopped, not left to wander, and
+      // a run that lost it for a while did not print it
+      const bool far = achievable.closest(kin.p).distance > s.sim.max_path_deviation_mm * 1e-3;
+      lost_steps = far ? lost_steps + 1 : 0;
       if (status == StepStatus::path_complete) {
-        best_completion = 1.0;
         m.outcome = "completed";
         break;
       }
-      // a controller that lost the path is stopped, not left to wander
-      const bool far = achievable.closest(kin.p).distance > s.sim.max_path_deviation_mm * 1e-3;
-      lost_steps = far ? lost_steps + 1 : 0;
-      if (lost_steps >= kLostSteps) {
+      if (lost_steps >= lost_steps_limit) {
         m.outcome = "lost_path";
         break;
       }
@@ -239,12 +278,12 @@ RunResult run_world(const World& w, const RunOptions& options) {
     progress.update(printing ? best_completion : 0.0);
 
     // physics until the next control instant
-    joints.set_velocity_command(*command);
+    robot.command(*command);
     for (int i = 0; i < substeps; ++i) {
-      step_robot(plant, joints);
+      robot.step();
       // limits of the true robot (not the margin the controller keeps)
       const auto qn = plant.q(), qdn = plant.qd();
-      for (int j = 0; j < 7; ++j) {
+      for (int j = 0; j < dof; ++j) {
         if (qn(j) < plant.q_min()(j) || qn(j) > plant.q_max()(j)) ++m.joint_limit_violations;
         if (std::abs(qdn(j)) > plant.velocity_limits()(j)) ++m.velocity_limit_violations;
       }
@@ -264,12 +303,12 @@ RunResult run_world(const World& w, const RunOptions& options) {
 
   // metrics
   compute_error_metrics(trace, w.path, target, m, &w.achievable_tool_path);
-  m.path_completion = best_completion;
   m.sim_duration_s = plant.time();
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
-  m.torque_clipping_steps = static_cast<int>(joints.clip_counts().torque);
+  m.torque_clipping_steps = static_cast<int>(robot.torque_clips());
+  m.command_rate_limited_samples = robot.rate_limited_samples();
   m.sensor_invalid_readings = sensor.invalid_samples();
   m.sensor_nan_readings = sensor.nan_samples();
   for (const TraceRow& r : trace) m.solve_overruns += r.solve_us > s.controller.time_limit_ms * 1e3;

@@ -8,6 +8,7 @@
 
 #include "scenario/schema.hpp"
 #include "scenario/values.hpp"
+#include "sim/joint_loop.hpp"
 
 namespace ppfc::app::detail {
 
@@ -109,14 +110,14 @@ void check_time_steps(const Blame& blame, const Scenario& s) {
                                       ", the period of rangefinder.rate_hz (" +
                                       num(s.rangefinder.rate_hz) + " Hz)");
   }
-  // the joint loop is explicit at the physics step: w dt (zeta + 1) <= 0.8 keeps it stable
-  const double loop = 2 * M_PI * s.sim.joint_bandwidth_hz * s.sim.timestep_ms * 1e-3 *
-                      (s.sim.joint_damping_ratio + 1);
-  if (loop > 0.8) {
-    const double max_hz = 0.8 / (2 * M_PI * s.sim.timestep_ms * 1e-3 * (s.sim.joint_damping_ratio + 1));
+  // the robot's joint loop runs at the physics step (sim/joint_loop.hpp)
+  const double max_hz = max_joint_bandwidth_hz(s.sim.joint_damping_ratio, s.sim.timestep_ms * 1e-3);
+  if (s.sim.joint_bandwidth_hz > max_hz) {
     blame.fail(blame.pick({"sim.joint_bandwidth_hz", "sim.timestep_ms", "sim.joint_damping_ratio"}),
                "a joint loop the physics step can run stably: sim.joint_bandwidth_hz at most " +
-                   num(max_hz) + " with this time step and damping ratio");
+                   num(max_hz) + " Hz at sim.timestep_ms " + num(s.sim.timestep_ms) +
+                   " and sim.joint_damping_ratio " + num(s.sim.joint_damping_ratio) +
+                   " (the loop samples its error once per physics step)");
   }
   const double steps = s.sim.time_limit_s * 1000.0 / s.sim.timestep_ms;
   if (steps > kMaxPhysicsSteps) {

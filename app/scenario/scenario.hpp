@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "ppfc/path_following_controller.hpp"
+
 namespace ppfc::app {
 
 using Vec3 = std::array<double, 3>;
@@ -91,7 +93,10 @@ struct ControllerSection {  // Table I
   // with its seed must always give the same metrics. The iteration caps
   // bound the work either way; solves slower than time_limit_ms are counted.
   bool enforce_time_limit = false;
-  std::string integration = "measured_velocity";  // or previous_command
+  // the choices the paper leaves open (README, "The closed loop"): what (b)
+  // integrates from, and the u_0 of the next OCP
+  IntegrationBase integration = IntegrationBase::measured_velocity;
+  PreviousInput previous_input = PreviousInput::applied;
 };
 
 struct LayerHeightSection {
@@ -112,17 +117,28 @@ struct RangefinderSection {
   double nan_prob = 0.0;  // a sample arrives as NaN, flagged valid (a faulty driver)
 };
 
+enum class PlantKind {
+  mujoco,     // MuJoCo's rigid-body Panda behind the joint velocity interface
+  kinematic,  // joints that follow the interface's samples exactly (model (1) as the plant)
+};
+
 struct SimSection {
-  double timestep_ms = 1.0;   // physics
+  double timestep_ms = 1.0;   // physics, and the joint velocity interface's sample period
   double time_limit_s = 600.0;
   // the run stops as lost_path when the tool stays farther than this from
-  // the path it should print for 0.5 s (a controller that lost the path)
-  double max_path_deviation_mm = 5.0;
+  // the path it should print for longer than max_path_deviation_s
+  double max_path_deviation_mm = 2.0;
+  double max_path_deviation_s = 0.2;
+  PlantKind plant = PlantKind::mujoco;
   bool friction = true;       // Gaz et al.'s joint friction in the plant
-  // the robot's joint velocity interface: a computed-torque loop whose error
-  // dynamics have this bandwidth and damping ratio (sim/joint_controller.hpp)
+  // the robot's joint velocity interface (sim/joint_controller.hpp): a
+  // computed-torque loop whose error dynamics have this bandwidth and
+  // damping ratio, compensating this fraction of the joint friction, fed by
+  // 1 kHz samples that reach it this long after they were sent
   double joint_bandwidth_hz = 10.0;
   double joint_damping_ratio = 1.0;
+  double friction_compensation = 0.8;
+  double command_latency_ms = 0.0;
 };
 
 struct Scenario {

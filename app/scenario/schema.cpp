@@ -115,9 +115,16 @@ std::vector<Key> make_schema() {
            "solver time limit per control step"),
       flag("controller.enforce_time_limit", field(&S::controller, &CT::enforce_time_limit),
            "cut solves at time_limit_ms (wall clock: results then depend on the machine)"),
-      text_choice("controller.integration", field(&S::controller, &CT::integration),
-                  {"measured_velocity", "previous_command"},
-                  "velocity the acceleration is integrated from"),
+      choice("controller.integration", field(&S::controller, &CT::integration),
+             {{"measured_velocity", IntegrationBase::measured_velocity},
+              {"previous_command", IntegrationBase::previous_command}},
+             "velocity (b) integrates the acceleration from"),
+      choice("controller.previous_input", field(&S::controller, &CT::previous_input),
+             {{"applied", PreviousInput::applied},
+              {"optimizer", PreviousInput::optimizer},
+              {"commanded", PreviousInput::commanded}},
+             "u_0 of the next OCP: the acceleration (b)-(c) applied, the optimiser's u_1, or "
+             "the whole command's"),
 
       // layer height controller (22)
       real("layer_height.target_mm", field(&S::layer_height, &LH::target_mm), positive(), "mm",
@@ -153,12 +160,21 @@ std::vector<Key> make_schema() {
       real("sim.time_limit_s", field(&S::sim, &SM::time_limit_s), positive(), "s",
            "the run stops after this long"),
       real("sim.max_path_deviation_mm", field(&S::sim, &SM::max_path_deviation_mm), positive(),
-           "mm", "stop as lost_path after 0.5 s this far from the path"),
+           "mm", "stop as lost_path when this far from the path for max_path_deviation_s"),
+      real("sim.max_path_deviation_s", field(&S::sim, &SM::max_path_deviation_s), non_negative(),
+           "s", "how long the tool may stay beyond max_path_deviation_mm"),
+      choice("sim.plant", field(&S::sim, &SM::plant),
+             {{"mujoco", PlantKind::mujoco}, {"kinematic", PlantKind::kinematic}},
+             "MuJoCo's Panda, or joints that follow the commands exactly"),
       flag("sim.friction", field(&S::sim, &SM::friction), "joint friction in the plant"),
       real("sim.joint_bandwidth_hz", field(&S::sim, &SM::joint_bandwidth_hz), positive(), "Hz",
            "bandwidth of the robot's joint velocity tracking loop"),
       real("sim.joint_damping_ratio", field(&S::sim, &SM::joint_damping_ratio), positive(), "",
            "damping ratio of that loop"),
+      real("sim.friction_compensation", field(&S::sim, &SM::friction_compensation),
+           probability(), "", "fraction of the joint friction the robot's loop compensates"),
+      real("sim.command_latency_ms", field(&S::sim, &SM::command_latency_ms), within(0.0, 5.0),
+           "ms", "delay from a command sample's sending to the robot acting on it"),
   };
 }
 

@@ -71,9 +71,6 @@ Key seed_key(std::string path, Field<std::uint64_t> f, std::string doc);
 Key flag(std::string path, Field<bool> f, std::string doc);
 Key text(std::string path, Field<std::string> f, TextRule rule, std::string doc);
 Key file_name(std::string path, Field<std::string> f, std::string doc);
-// an enum stored as text (controller.integration)
-Key text_choice(std::string path, Field<std::string> f, std::vector<std::string> names,
-                std::string doc);
 
 template <std::size_t N>
 Key reals(std::string path, Field<std::array<double, N>> f, Bound bound, std::string unit,

@@ -134,15 +134,4 @@ Key file_name(std::string path, Field<std::string> f, std::string doc) {
   return k;
 }
 
-Key text_choice(std::string path, Field<std::string> f, std::vector<std::string> names,
-                std::string doc) {
-  Key k = make_key(std::move(path), "enum", join(names, " | "), "", std::move(doc));
-  k.read = [f, names](const YAML::Node& node, const Site& site, Scenario& s) {
-    f.ref(s) = read_choice(node, site, names);
-  };
-  k.write = [f](const Scenario& s) { return f.get(s); };
-  k.equal = equal_by(f);
-  return k;
-}
-
 }  // namespace ppfc::app::detail

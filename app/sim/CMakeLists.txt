@@ -20,6 +20,7 @@ add_library(ppfc_sim
   skin_tiles.cpp
   friction.cpp
   plant.cpp
+  command_stream.cpp
   joint_controller.cpp
 )
 add_library(ppfc::sim ALIAS ppfc_sim)

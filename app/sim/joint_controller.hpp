@@ -1,83 +1,103 @@
 #pragma once
 
-// The robot's own joint velocity interface. Franka's tracks a commanded joint
-// velocity with an internal torque loop at 1 kHz; here that loop is a
-// computed-torque controller on the plant's own dynamics (M(q) and the bias
-// forces from MuJoCo), which makes every joint's error dynamics the same
-// second-order system whatever the arm's pose:
+// The robot's joint velocity interface, as a Panda's: the controller's
+// command every 10 ms becomes a 1 kHz stream of samples (interpolated, rate
+// limited as libfranka does, delayed by the link's latency; see
+// sim/command_stream.hpp), and the robot's own 1 kHz loop tracks it. Franka's
+// velocity interface integrates the samples it receives into a desired
+// joint position and tracks both with its internal joint controller; here
+// that controller is a computed-torque loop on the plant's own dynamics
+// (M(q) and the bias forces from MuJoCo, which the robot knows), with the
+// joint friction compensated by the robot's friction model:
 //
-//   tau = M(q) (qdd_ref + 2 zeta w (qd_ref - qd) + w^2 (q_ref - q)) + c(q, qd) + g(q),
+//   tau = M(q) (qdd_d + 2 zeta w (qd_d - qd) + w^2 (q_d - q)) + c(q, qd) + g(q)
+//         + f_c tau_fric(qd),
 //
-// clipped in rate and magnitude to the Panda's torque limits. The velocity
-// command of each control period is reached by a ramp over that period
-// (qdd_ref constant), which is what the PPFC's model (1) assumes: a constant
-// joint acceleration u from the state it measured. q_ref integrates qd_ref.
-// The plant's joint friction is not compensated; the feedback rejects it.
+// clipped to the Panda's torque limits. qd_d is the received sample, q_d its
+// exact integral (the samples ramp linearly), qdd_d its slope. Every joint's
+// error then has the same second-order dynamics, bandwidth w and damping
+// ratio zeta, whatever the pose; what the feed-forward leaves out (the part
+// 1 - f_c of the friction, the torque limits) is rejected at that bandwidth.
+// The delay from a controller command to the robot's motion is the latency
+// plus nothing else while the model is exact.
+//
+// libfranka's 1000 Nm/s torque rate limit applies to torques a user sends
+// through the torque interface; this interface is not one, and its own loop
+// is not limited in rate (a rate limit there makes a loop faster than about
+// 20 Hz oscillate).
 
 #include <Eigen/Core>
+
+#include "sim/command_stream.hpp"
+#include "sim/friction.hpp"
 
 namespace ppfc::app {
 
 class Plant;
 
 struct JointControllerConfig {
+  CommandStreamConfig stream;
   double bandwidth = 2 * 3.141592653589793 * 10.0;  // w, rad/s
   double damping_ratio = 1.0;                       // zeta
   Eigen::VectorXd torque_limit;                     // Nm
-  double torque_rate_limit = 1000.0;                // Nm/s
-  double dt = 1e-3;                                 // s, the physics step
-  double command_period = 1e-2;                     // s, over which a new command ramps in
+  // the robot's model of its joint friction: Gaz et al.'s law plus viscous
+  // damping (Nm s/rad), of which the fraction f_c is compensated
+  GazFriction friction;
+  Eigen::VectorXd viscous;
+  double friction_compensation = 0.0;
 };
 
-// the plant's limits and time step with the given loop
+// the plant's time step, limits and friction, with the given loop and link
 JointControllerConfig joint_controller_config(const Plant& plant, double bandwidth_hz,
-                                              double damping_ratio, double command_period);
+                                              double damping_ratio, double command_period,
+                                              double latency = 0.0,
+                                              double friction_compensation = 0.0);
 
 // joint-steps in which a limit cut the torque
 struct ClipCounts {
   long torque = 0;  // |tau| limit
-  long rate = 0;    // |dtau/dt| limit
 };
 
 class JointController {
  public:
   explicit JointController(JointControllerConfig config);
 
-  int dof() const { return static_cast<int>(torque_limit_size()); }
+  int dof() const { return static_cast<int>(config_.torque_limit.size()); }
   const JointControllerConfig& config() const { return config_; }
 
-  // q_ref = q, zero velocity, previous torque tau (e.g. the bias forces, so
-  // that holding still needs no torque jump); clears the clip counts
+  // q_d = q, everything at rest, previous torque tau; clears the counts
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q,
              const Eigen::Ref<const Eigen::VectorXd>& tau);
-  // the next joint velocity command: qd_ref ramps from where it is to it
-  // over one command period, then holds it
+  // the controller's next joint velocity command
   void set_velocity_command(const Eigen::Ref<const Eigen::VectorXd>& qd_cmd);
 
   // one physics step at the measured state, with the plant's mass matrix and
-  // bias forces there; afterwards the reference moves on by dt
+  // bias forces there: takes the next sample of the stream, returns the torque
   const Eigen::VectorXd& update(const Eigen::Ref<const Eigen::VectorXd>& q,
                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
                                 const Eigen::Ref<const Eigen::VectorXd>& bias,
                                 const Eigen::Ref<const Eigen::MatrixXd>& mass);
 
   const Eigen::VectorXd& torque() const { return tau_; }
-  const Eigen::VectorXd& q_ref() const { return q_ref_; }
-  const Eigen::VectorXd& qd_ref() const { return qd_ref_; }
-  const Eigen::VectorXd& velocity_command() const { return qd_cmd_; }
+  const Eigen::VectorXd& q_ref() const { return q_ref_; }    // q_d now
+  const Eigen::VectorXd& qd_ref() const { return qd_ref_; }  // qd_d now
+  const Eigen::VectorXd& velocity_command() const { return stream_.command(); }
+  const CommandStream& stream() const { return stream_; }
   const ClipCounts& clip_counts() const { return clips_; }
 
  private:
-  Eigen::Index torque_limit_size() const { return config_.torque_limit.size(); }
-
   JointControllerConfig config_;
-  Eigen::VectorXd q_ref_, qd_ref_, qd_cmd_, qdd_ref_, tau_, accel_, wanted_;
-  int ramp_steps_left_ = 0;
+  CommandStream stream_;
+  Eigen::VectorXd q_ref_, qd_ref_, tau_, accel_, wanted_, tau_f_;
   ClipCounts clips_;
 };
 
 // one 1 kHz step of the robot: the controller's torque at the plant's state,
 // then the plant's physics step
 void step_robot(Plant& plant, JointController& controller);
+
+// one 1 kHz step of a robot that follows the stream exactly (a kinematic
+// plant: no dynamics, no tracking error, the latency and the limiter kept)
+void step_kinematic(Plant& plant, CommandStream& stream);
 
 }  // namespace ppfc::app

@@ -82,11 +82,16 @@ void Plant::read_limits() {
     torque_limits_(j) = std::min(-m->actuator_ctrlrange[2 * j], m->actuator_ctrlrange[2 * j + 1]);
   }
   // limits MJCF has no field for
-  const int qd = mj_name2id(m, mjOBJ_NUMERIC, "joint_velocity_limit");
-  if (qd >= 0 && m->numeric_size[qd] == dof_) {
-    velocity_limits_ =
-        Eigen::Map<const Eigen::VectorXd>(m->numeric_data + m->numeric_adr[qd], dof_);
-  }
+  const auto per_joint = [&](const char* name) {
+    const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+    if (id < 0 || m->numeric_size[id] != dof_) return Eigen::VectorXd();
+    return Eigen::VectorXd(
+        Eigen::Map<const Eigen::VectorXd>(m->numeric_data + m->numeric_adr[id], dof_));
+  };
+  velocity_limits_ = per_joint("joint_velocity_limit");
+  acceleration_limits_ = per_joint("joint_acceleration_limit");
+  jerk_limits_ = per_joint("joint_jerk_limit");
+  viscous_damping_ = Eigen::Map<const Eigen::VectorXd>(m->dof_damping, dof_);
   const int rate = mj_name2id(m, mjOBJ_NUMERIC, "torque_rate_limit");
   if (rate >= 0 && m->numeric_size[rate] >= 1) {
     torque_rate_limit_ = m->numeric_data[m->numeric_adr[rate]];
@@ -106,6 +111,16 @@ void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
   mj_resetData(model_.get(), data_.get());
   Eigen::Map<Eigen::VectorXd>(data_->qpos, dof_) = q;
   Eigen::Map<Eigen::VectorXd>(data_->qvel, dof_) = qd;
+  mj_forward(model_.get(), data_.get());
+  update_mass_matrix();
+  range_current_ = false;
+}
+
+void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& qd, double time) {
+  Eigen::Map<Eigen::VectorXd>(data_->qpos, dof_) = q;
+  Eigen::Map<Eigen::VectorXd>(data_->qvel, dof_) = qd;
+  data_->time = time;
   mj_forward(model_.get(), data_.get());
   update_mass_matrix();
   range_current_ = false;

@@ -34,6 +34,9 @@ class Plant {
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q);
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q,
              const Eigen::Ref<const Eigen::VectorXd>& qd);
+  // qpos, qvel and time set directly (a kinematic plant), then mj_forward
+  void set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const Eigen::Ref<const Eigen::VectorXd>& qd, double time);
   // one physics step with motor torques tau (clamped by MuJoCo to the
   // ctrlrange) and, when enabled, the friction torque -tau_f(qd)
   void step(const Eigen::Ref<const Eigen::VectorXd>& tau);
@@ -60,17 +63,21 @@ class Plant {
   double range();
 
   // from the model: joint ranges, the motors' ctrlrange, and the custom
-  // numerics joint_velocity_limit and torque_rate_limit (empty / 0 if absent)
+  // numerics joint_velocity_limit, joint_acceleration_limit, joint_jerk_limit
+  // and torque_rate_limit (empty / 0 if absent), and the joints' viscous damping
   const Eigen::VectorXd& q_min() const { return q_min_; }
   const Eigen::VectorXd& q_max() const { return q_max_; }
   const Eigen::VectorXd& torque_limits() const { return torque_limits_; }
   const Eigen::VectorXd& velocity_limits() const { return velocity_limits_; }
+  const Eigen::VectorXd& acceleration_limits() const { return acceleration_limits_; }
+  const Eigen::VectorXd& jerk_limits() const { return jerk_limits_; }
+  const Eigen::VectorXd& viscous_damping() const { return viscous_damping_; }  // Nm s/rad
   double torque_rate_limit() const { return torque_rate_limit_; }
 
   // false once MuJoCo reported a bad qpos/qvel/qacc (it then resets the data)
   bool healthy() const;
 
-  // for the renderer and tests; change the state through reset() only
+  // for the renderer and tests; change the state through reset() or set_state() only
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   mjData* data() { return data_.get(); }
@@ -88,7 +95,8 @@ class Plant {
   Eigen::VectorXd tau_f_;  // scratch
   Eigen::MatrixXd mass_;   // from qM after each mj_step1 / mj_forward
   void update_mass_matrix();
-  Eigen::VectorXd q_min_, q_max_, torque_limits_, velocity_limits_;
+  Eigen::VectorXd q_min_, q_max_, torque_limits_, velocity_limits_, acceleration_limits_,
+      jerk_limits_, viscous_damping_;
   double torque_rate_limit_ = 0.0;
   bool range_current_ = false;
 };

@@ -17,11 +17,21 @@ const char* to_string(StepStatus status) {
   return "unknown";
 }
 
+const char* to_string(PreviousInput input) {
+  switch (input) {
+    case PreviousInput::applied: return "applied";
+    case PreviousInput::optimizer: return "optimizer";
+    case PreviousInput::commanded: return "commanded";
+  }
+  return "unknown";
+}
+
 StepResult::StepResult(int dof)
     : qd_command(Eigen::VectorXd::Zero(dof)),
       qd_ppfc(Eigen::VectorXd::Zero(dof)),
       qd_ec(Eigen::VectorXd::Zero(dof)),
-      u(Eigen::VectorXd::Zero(dof)) {}
+      u(Eigen::VectorXd::Zero(dof)),
+      next_u0(Eigen::VectorXd::Zero(dof)) {}
 
 PathFollowingController::PathFollowingController(RobotModel model, Path path,
                                                  ControllerConfig config,
@@ -35,6 +45,7 @@ PathFollowingController::PathFollowingController(RobotModel model, Path path,
       mu_(Eigen::VectorXd::Zero(ocp_.num_variables())),
       mu_shifted_(Eigen::VectorXd::Zero(ocp_.num_variables())),
       a_(ocp_.dof()),
+      base_(Eigen::VectorXd::Zero(ocp_.dof())),
       result_(ocp_.dof()) {
   if (!external_) throw Error("controller: an external controller is required");
 }
@@ -44,6 +55,7 @@ void PathFollowingController::reset() {
   mu_.setZero();
   result_.qd_ppfc.setZero();
   result_.u.setZero();
+  result_.next_u0.setZero();
   solver_.clear_warm_start();
   external_->reset();
 }
@@ -77,6 +89,22 @@ void PathFollowingController::limit_command(const Eigen::Ref<const Eigen::Vector
   }
 }
 
+// the u_0 of the next OCP; base_ holds the velocity (b) integrated from
+void PathFollowingController::set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd) noexcept {
+  const double dt = ocp_.config().dt;
+  switch (config_.previous_input) {
+    case PreviousInput::applied:
+      result_.next_u0 = (result_.qd_ppfc - base_) / dt;
+      break;
+    case PreviousInput::optimizer:
+      result_.next_u0 = result_.u;
+      break;
+    case PreviousInput::commanded:
+      result_.next_u0 = (result_.qd_command - qd) / dt;
+      break;
+  }
+}
+
 const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
                                                 const Eigen::Ref<const Eigen::VectorXd>& u_prev,
@@ -96,6 +124,7 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
     result_.status = StepStatus::path_complete;
     result_.u.setZero();
     result_.qd_ppfc.setZero();
+    base_.setZero();
     result_.solve = SolveStats{};
   } else {
     // (a): the OCP (14) from the measured state, warm-started by the shifted mu*
@@ -117,14 +146,16 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
       mu_.setZero();
       result_.u.setZero();
       result_.qd_ppfc.setZero();
+      base_.setZero();
     } else {
       // (b): integrate u_1 over one period
       result_.u = mu_.head(ocp_.dof());
       if (config_.integration == IntegrationBase::measured_velocity) {
-        result_.qd_ppfc = qd + dt * result_.u;
+        base_ = qd;
       } else {
-        result_.qd_ppfc += dt * result_.u;
+        base_ = result_.qd_ppfc;
       }
+      result_.qd_ppfc = base_ + dt * result_.u;
       // (c): remove the motion along n, a = J_p^T n
       a_.noalias() = kin_.J.topRows<3>().transpose() * kin_.n;
       const double aa = a_.squaredNorm();
@@ -136,6 +167,7 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
   result_.axial_speed = external_->joint_velocity(kin_, reading, result_.qd_ec);
   result_.qd_command = result_.qd_ppfc + result_.qd_ec;
   limit_command(q);
+  set_next_u0(qd);
   return result_;
 }
 

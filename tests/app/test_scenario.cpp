@@ -228,8 +228,9 @@ TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
             src() + ":2:3: key 'path.horizon': unknown key, did you mean 'controller.horizon'?");
   EXPECT_EQ(error_of("sim:\n  colour: red\n"),
             src() + ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
-                    "time_limit_s, max_path_deviation_mm, friction, joint_bandwidth_hz, "
-                    "joint_damping_ratio");
+                    "time_limit_s, max_path_deviation_mm, max_path_deviation_s, plant, friction, "
+                    "joint_bandwidth_hz, joint_damping_ratio, friction_compensation, "
+                    "command_latency_ms");
   EXPECT_EQ(error_of("output_dir: /tmp/x\n"),
             src() + ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
                     "calibration, path, controller, layer_height, rangefinder, sim");
@@ -311,8 +312,16 @@ TEST_F(ScenarioTest, RangesOfSingleKeys) {
                     "found 400");
   EXPECT_EQ(error_of("sim:\n  joint_bandwidth_hz: 200\n"),
             src() + ":2:23: key 'sim.joint_bandwidth_hz': expected a joint loop the physics step "
-                    "can run stably: sim.joint_bandwidth_hz at most 63.66 with this time step and "
-                    "damping ratio, found 200");
+                    "can run stably: sim.joint_bandwidth_hz at most 105.5 Hz at sim.timestep_ms 1 "
+                    "and sim.joint_damping_ratio 1 (the loop samples its error once per physics "
+                    "step), found 200");
+  EXPECT_EQ(error_of("sim:\n  command_latency_ms: 6\n"),
+            src() + ":2:23: key 'sim.command_latency_ms': expected a number in [0, 5], found 6");
+  EXPECT_EQ(error_of("sim:\n  plant: ideal\n"),
+            src() + ":2:10: key 'sim.plant': expected one of mujoco, kinematic, found 'ideal'");
+  EXPECT_EQ(error_of("controller:\n  previous_input: raw\n"),
+            src() + ":2:19: key 'controller.previous_input': expected one of applied, optimizer, "
+                    "commanded, found 'raw'");
 }
 
 TEST_F(ScenarioTest, VectorLengths) {

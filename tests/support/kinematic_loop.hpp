@@ -109,7 +109,7 @@ inline int run_kinematic_loop(PathFollowingController& controller, const CurvedP
     const StepResult& r = controller.step(q, qd, u, reading);
     if (observe) observe({r, controller, q, qd, gap.value_or(std::nan(""))});
     if (r.status == StepStatus::path_complete) break;
-    u = r.u;
+    u = r.next_u0;
     qd = r.qd_command;
     q += dt * qd;
   }

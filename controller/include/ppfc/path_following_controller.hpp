@@ -23,10 +23,20 @@ enum class IntegrationBase {
   previous_command,   // qd'_f = previous qd_f + dt u_1, a pure integrator
 };
 
+// the previous input u_0 that the next OCP's k_du term (4) compares u_1 with;
+// the paper calls it the previous input and leaves open which one
+enum class PreviousInput {
+  applied,    // the acceleration (b) and (c) applied: (qd_f - base) / dt, base as integrated from
+  optimizer,  // u_1 of mu*, as the OCP returned it (before (c) removed the motion along n)
+  commanded,  // the whole command's acceleration from the measured state, (d) included
+};
+const char* to_string(PreviousInput input);
+
 struct ControllerConfig {
   OcpConfig ocp;
   SolverOptions solver;
   IntegrationBase integration = IntegrationBase::measured_velocity;
+  PreviousInput previous_input = PreviousInput::applied;
 };
 
 struct StepResult {
@@ -34,7 +44,8 @@ struct StepResult {
   Eigen::VectorXd qd_command;  // sent to the joint velocity interface: qd_f + qd_ec
   Eigen::VectorXd qd_ppfc;     // (c): projected so that n^T J_p qd_f = 0
   Eigen::VectorXd qd_ec;       // (d)
-  Eigen::VectorXd u;           // u_fb = u_1 of mu*: the next call's previous input
+  Eigen::VectorXd u;           // u_fb = u_1 of mu*
+  Eigen::VectorXd next_u0;     // the next call's u_prev, as ControllerConfig::previous_input says
   StepStatus status = StepStatus::ok;
   SolveStats solve;
   SegmentLocation location;    // Algorithm 1 for the measured tool position
@@ -54,8 +65,8 @@ class PathFollowingController {
   // start over at the path's first segment
   void reset();
 
-  // measured q, qd, the previous input u0 (StepResult::u of the last call,
-  // zero on the first) and the latest sensor reading
+  // measured q, qd, the previous input u0 (StepResult::next_u0 of the last
+  // call, zero on the first) and the latest sensor reading
   const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                          const Eigen::Ref<const Eigen::VectorXd>& u_prev,
@@ -73,6 +84,7 @@ class PathFollowingController {
  private:
   void shift_previous_solution();
   void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q);
+  void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd) noexcept;
 
   const ControllerConfig config_;
   const Ocp ocp_;
@@ -80,7 +92,7 @@ class PathFollowingController {
   SqpSolver solver_;
   OcpInput input_;
   Kinematics kin_;
-  Eigen::VectorXd mu_, mu_shifted_, a_;
+  Eigen::VectorXd mu_, mu_shifted_, a_, base_;
   StepResult result_;
   int k0_ = 0;
 };

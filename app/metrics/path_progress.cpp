@@ -1,0 +1,91 @@
+#include "metrics/path_progress.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "metrics/polyline_distance.hpp"
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+// cumulative arc length at each vertex
+std::vector<double> vertex_arcs(const Eigen::Matrix3Xd& path) {
+  std::vector<double> s(static_cast<size_t>(path.cols()), 0.0);
+  for (Eigen::Index k = 1; k < path.cols(); ++k) {
+    s[k] = s[k - 1] + (path.col(k) - path.col(k - 1)).norm();
+  }
+  return s;
+}
+
+// the arc length of p's closest point among the segments that overlap
+// [around - window, around + window]
+double arc_near(const Eigen::Matrix3Xd& path, const std::vector<double>& s,
+                const Eigen::Vector3d& p, double around, double window) {
+  const auto first = std::lower_bound(s.begin(), s.end(), around - window);
+  const auto last = std::upper_bound(s.begin(), s.end(), around + window);
+  const Eigen::Index k0 = std::max<Eigen::Index>(0, (first - s.begin()) - 1);
+  const Eigen::Index k1 = std::min<Eigen::Index>(path.cols() - 1, last - s.begin());
+  double best_d = INFINITY, best_s = around;
+  for (Eigen::Index k = k0; k < k1; ++k) {
+    const Eigen::Vector3d c = closest_on_segment(path.col(k), path.col(k + 1), p);
+    const double d = (c - p).norm();
+    if (d < best_d) {
+      best_d = d;
+      best_s = s[k] + (c - path.col(k)).norm();
+    }
+  }
+  return best_s;
+}
+
+}  // namespace
+
+PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd& printed,
+                           const Eigen::Matrix3Xd& path, const PathProgressOptions& options) {
+  if (path.cols() < 2) throw Error("path progress: the path needs at least 2 points");
+  if (static_cast<Eigen::Index>(t.size()) != printed.cols()) {
+    throw Error("path progress: one time per printed point");
+  }
+  PathProgress out;
+  const std::vector<double> s = vertex_arcs(path);
+  const double length = s.back();
+  if (printed.cols() == 0 || !(length > 0)) return out;
+
+  // places along the path, each near the previous one
+  out.arc.resize(t.size());
+  double around = 0.0;
+  for (Eigen::Index i = 0; i < printed.cols(); ++i) {
+    around = arc_near(path, s, printed.col(i), around, options.window);
+    out.arc[i] = around;
+  }
+  for (size_t i = 1; i < out.arc.size(); ++i) {
+    const double ds = out.arc[i] - out.arc[i - 1];
+    if (t[i] > t[i - 1]) out.speed.push_back(ds / (t[i] - t[i - 1]));
+    out.backtrack += std::max(0.0, -ds);
+  }
+
+  // coverage: the path in short pieces, each printed when a point is near its middle
+  const double reached = *std::max_element(out.arc.begin(), out.arc.end());
+  if (printed.cols() >= 2) {
+    const PolylineDistance points(printed);
+    double covered = 0.0, covered_before_reached = 0.0;
+    for (Eigen::Index k = 0; k + 1 < path.cols(); ++k) {
+      const double segment = s[k + 1] - s[k];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(segment / options.coverage_step)));
+      const double piece = segment / pieces;
+      for (int j = 0; j < pieces; ++j) {
+        const double f = (j + 0.5) / pieces;
+        const Eigen::Vector3d c = path.col(k) + f * (path.col(k + 1) - path.col(k));
+        if (points.nearest_vertex(c) > options.coverage_radius) continue;
+        covered += piece;
+        if (s[k] + f * segment <= reached) covered_before_reached += piece;
+      }
+    }
+    out.coverage = covered / length;
+    out.completion = covered_before_reached / length;
+  }
+  return out;
+}
+
+}  // namespace ppfc::app

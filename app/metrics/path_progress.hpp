@@ -1,0 +1,37 @@
+#pragma once
+
+// How the printed tool positions move along the path they should print (the
+// achievable tool path, see RunMetrics): speed along it, travel backwards,
+// and how much of it has a printed point nearby. These are measured from the
+// printed points themselves, not from Algorithm 1's segment index, which
+// never goes back and can run ahead of a tool that surges.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace ppfc::app {
+
+struct PathProgressOptions {
+  // a point's place along the path is its closest point within this arc
+  // length of the previous point's (so that a lobe or a raster line nearby
+  // is not mistaken for it)
+  double window = 3e-3;            // m
+  double coverage_radius = 0.5e-3;  // m: a part of the path is printed with a point this close
+  double coverage_step = 0.05e-3;   // m: the path is sampled this finely for coverage
+};
+
+struct PathProgress {
+  std::vector<double> arc;    // m along the path, one per printed point
+  std::vector<double> speed;  // m/s along the path between consecutive printed points
+  double backtrack = 0.0;     // m travelled backwards along the path in all
+  double coverage = 0.0;      // fraction of the path's length printed
+  // fraction of the path's length printed from its start up to the farthest
+  // point reached: what was skipped does not count
+  double completion = 0.0;
+};
+
+// t (s) and printed (3 x N) in time order, path (3 x M, M >= 2)
+PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd& printed,
+                           const Eigen::Matrix3Xd& path, const PathProgressOptions& options = {});
+
+}  // namespace ppfc::app
