@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -94,12 +95,21 @@ TEST_F(ClosedLoop, ShortScenarioPrintsTheWholePathSafely) {
   EXPECT_EQ(m.nozzle_contacts, 0);
   EXPECT_EQ(m.solver_failures, 0);
   EXPECT_GT(m.printed_points, 1000);
-  // measured on this scenario: layer height 0.0041 mm rms, angle 0.237 deg,
-  // tracking 0.255 mm rms; the bounds leave room for other compilers
+  // the print quality the paper's controller reaches here (measured: layer
+  // height 0.0050 mm rms, 0.020 max; angle 0.296 deg rms; tracking 0.241 mm
+  // rms, 0.682 max; speed along the path 5.9 mm/s at most, never backwards;
+  // coverage 0.9965). Tracking rms is the paper's own floor on these
+  // turns: a kinematic plant gives as much (docs/closed-loop.md)
   EXPECT_LT(m.layer_height_rms_error_mm, 0.02);
   EXPECT_LT(m.layer_height_max_error_mm, 0.1);
-  EXPECT_LT(m.angle_rms_deg, 0.4);
-  EXPECT_LT(m.tracking_rms_mm, 0.4);
+  EXPECT_LT(m.angle_rms_deg, 0.6);  // Table II: 0.595 deg on the real robot
+  EXPECT_LT(m.tracking_rms_mm, 0.3);
+  EXPECT_LT(m.tracking_max_mm, 1.0);
+  EXPECT_LE(m.speed_along_path_max_mm_s, 2 * 6.0);
+  EXPECT_GE(m.speed_along_path_min_mm_s, 0.0);
+  EXPECT_LE(m.backtrack_mm, 1.0);
+  EXPECT_GE(m.path_coverage, 0.99);
+  EXPECT_GE(m.path_completion, 0.99);
   // the calibration floor is a property of the scenario, not of the run
   EXPECT_GT(m.position_floor_rms_mm, 0.05);
   EXPECT_GE(m.position_rms_mm, 0.5 * m.position_floor_rms_mm);
@@ -168,6 +178,55 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   EXPECT_EQ(last_k, points - 2);  // the path was completed
   EXPECT_EQ(metrics.at("scenario").get<std::string>(), "short");
   EXPECT_EQ(metrics.at("seed").get<std::uint64_t>(), 1u);
+
+  // along the achievable path: each printed point's place is its nearest
+  // point on the whole polyline (no window: the short raster's lines are
+  // 2 mm apart and the tool stays within 1 mm), coverage by brute force
+  const Csv ach = read_csv(*dir_ / "achievable_path.csv");
+  std::vector<Eigen::Vector3d> a;
+  for (size_t k = 0; k < ach.numbers.at("x").size(); ++k) {
+    a.emplace_back(ach.numbers.at("x")[k], ach.numbers.at("y")[k], ach.numbers.at("z")[k]);
+  }
+  std::vector<double> a_arc(a.size(), 0.0);
+  for (size_t k = 1; k < a.size(); ++k) a_arc[k] = a_arc[k - 1] + (a[k] - a[k - 1]).norm();
+  std::vector<Eigen::Vector3d> printed_p;
+  std::vector<double> printed_t;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (trace.numbers.at("extruding")[i] != 1.0) continue;
+    printed_p.emplace_back(trace.numbers.at("px")[i], trace.numbers.at("py")[i],
+                           trace.numbers.at("pz")[i]);
+    printed_t.push_back(t[i]);
+  }
+  const auto place = [&](const Eigen::Vector3d& p) {
+    double best = INFINITY, arc = 0;
+    for (size_t k = 0; k + 1 < a.size(); ++k) {
+      const Eigen::Vector3d ab = a[k + 1] - a[k];
+      const double f = std::clamp(ab.dot(p - a[k]) / ab.squaredNorm(), 0.0, 1.0);
+      const double d = (a[k] + f * ab - p).norm();
+      if (d < best) best = d, arc = a_arc[k] + f * ab.norm();
+    }
+    return arc;
+  };
+  double back = 0, fastest = -INFINITY, prev = place(printed_p[0]);
+  for (size_t i = 1; i < printed_p.size(); ++i) {
+    const double now = place(printed_p[i]);
+    back += std::max(0.0, prev - now);
+    fastest = std::max(fastest, (now - prev) / (printed_t[i] - printed_t[i - 1]));
+    prev = now;
+  }
+  double covered = 0;
+  for (size_t k = 0; k + 1 < a.size(); ++k) {
+    const int pieces = 100;
+    for (int j = 0; j < pieces; ++j) {
+      const Eigen::Vector3d c = a[k] + (j + 0.5) / pieces * (a[k + 1] - a[k]);
+      double nearest = INFINITY;
+      for (const Eigen::Vector3d& p : printed_p) nearest = std::min(nearest, (p - c).norm());
+      if (nearest <= 0.5e-3) covered += (a[k + 1] - a[k]).norm() / pieces;
+    }
+  }
+  EXPECT_NEAR(metrics.at("backtrack_mm").get<double>(), back * 1e3, 1e-6);
+  EXPECT_NEAR(metrics.at("speed_along_path_max_mm_s").get<double>(), fastest * 1e3, 1e-3);
+  EXPECT_NEAR(metrics.at("path_coverage").get<double>(), covered / a_arc.back(), 2e-3);
 
   // deposit.csv: bead points on the true skin, the gap as traced
   const Csv deposit = read_csv(*dir_ / "deposit.csv");

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include <filesystem>
 #include <fstream>
@@ -124,6 +129,49 @@ TEST(Faults, ARunThatLosesThePathIsStopped) {
   EXPECT_GT(r.metrics.path_completion, 0.0);
   EXPECT_LT(r.metrics.path_completion, 1.0);
   EXPECT_GT(r.metrics.tracking_max_mm, 0.05);
+}
+
+TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {
+  // a figure eight once left its path by 15.8 mm and still ended "completed"
+  const FaultRun r = run_fault("unstable");
+  EXPECT_EQ(r.metrics.outcome, "lost_path");
+  EXPECT_EQ(r.exit, 1);
+  EXPECT_LT(r.metrics.path_completion, 0.2);
+  EXPECT_GT(r.metrics.tracking_max_mm, 2.0);
+  // stopped 0.2 s after the tool went beyond 2 mm: the last 21 printing rows
+  // are beyond it, by the trace's own positions against achievable_path.csv
+  const fs::path dir = fs::path(::testing::TempDir()) / "ppfc_fault_unstable";
+  std::ifstream path_in(dir / "achievable_path.csv");
+  std::string line;
+  std::getline(path_in, line);
+  std::vector<Eigen::Vector3d> path;
+  for (double x, y, z; std::getline(path_in, line) &&
+                       std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &y, &z) == 3;) {
+    path.emplace_back(x, y, z);
+  }
+  ASSERT_GT(path.size(), 10u);
+  const auto distance = [&](const Eigen::Vector3d& p) {
+    double best = INFINITY;
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      const Eigen::Vector3d ab = path[k + 1] - path[k];
+      const double f = std::clamp(ab.dot(p - path[k]) / ab.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (path[k] + f * ab - p).norm());
+    }
+    return best;
+  };
+  std::istringstream trace(r.trace);
+  std::getline(trace, line);
+  std::vector<double> far;  // per printing row: distance beyond 2 mm
+  while (std::getline(trace, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (cells.size() < 28 || cells[25] != "1") continue;  // extruding
+    far.push_back(distance({std::stod(cells[15]), std::stod(cells[16]), std::stod(cells[17])}));
+  }
+  ASSERT_GT(far.size(), 21u);
+  for (size_t i = far.size() - 21; i < far.size(); ++i) EXPECT_GT(far[i], 2e-3) << "row " << i;
+  EXPECT_LE(far[far.size() - 22], 2e-3);
 }
 
 TEST(Faults, AnUnreachableForearmIsRefusedBeforeTheRun) {

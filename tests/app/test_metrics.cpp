@@ -8,6 +8,7 @@
 #include <random>
 
 #include "metrics/metrics.hpp"
+#include "metrics/path_progress.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/registration.hpp"
 #include "metrics/trace.hpp"
@@ -53,6 +54,73 @@ TEST(PolylineDistance, SegmentsNotVertices) {
   const PolylineDistance d(v);
   EXPECT_NEAR(d.closest(Eigen::Vector3d(0.5e-3, 0, 0)).distance, 0.0, 1e-18);
   EXPECT_NEAR(d.closest(Eigen::Vector3d(1.5e-3, 1e-4, 0)).distance, 1e-4, 1e-18);
+}
+
+// an L: 20 mm along x, then 20 mm along y, vertices every 0.5 mm
+Eigen::Matrix3Xd l_path() {
+  Eigen::Matrix3Xd v(3, 81);
+  for (int k = 0; k <= 40; ++k) v.col(k) = Eigen::Vector3d(0.5e-3 * k, 0, 0);
+  for (int k = 1; k <= 40; ++k) v.col(40 + k) = Eigen::Vector3d(0.02, 0.5e-3 * k, 0);
+  return v;
+}
+
+TEST(PathProgress, SpeedBacktrackCoverageAndCompletionOfAKnownPrint) {
+  const Eigen::Matrix3Xd path = l_path();
+  // a print at 6 mm/s every 10 ms, 0.1 mm beside the path, that goes back
+  // 1 mm at s = 10 mm, skips s = 25..30 mm at 60 mm/s and stops at s = 35 mm
+  std::vector<double> t, s;
+  double at = 0;
+  for (; at < 10e-3; at += 0.06e-3) s.push_back(at);
+  for (; at > 9e-3; at -= 0.06e-3) s.push_back(at);
+  for (; at < 25e-3; at += 0.06e-3) s.push_back(at);
+  for (; at < 30e-3; at += 0.6e-3) s.push_back(at);
+  for (; at <= 35e-3 + 1e-12; at += 0.06e-3) s.push_back(at);
+  Eigen::Matrix3Xd printed(3, static_cast<Eigen::Index>(s.size()));
+  for (size_t i = 0; i < s.size(); ++i) {
+    t.push_back(0.01 * i);
+    const Eigen::Vector3d p = s[i] <= 0.02 ? Eigen::Vector3d(s[i], -1e-4, 0)
+                                           : Eigen::Vector3d(0.02 + 1e-4, s[i] - 0.02, 0);
+    printed.col(static_cast<Eigen::Index>(i)) = p;
+  }
+  const PathProgress r = path_progress(t, printed, path);
+  ASSERT_EQ(r.arc.size(), s.size());
+  // the place along the path: s, but for the corner, where the point beside
+  // the path projects onto the corner vertex
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (std::abs(s[i] - 0.02) > 0.2e-3) ASSERT_NEAR(r.arc[i], s[i], 1e-12) << i;
+  }
+  const auto [lo, hi] = std::minmax_element(r.speed.begin(), r.speed.end());
+  EXPECT_NEAR(*lo, -6e-3, 1e-9);
+  EXPECT_NEAR(*hi, 60e-3, 1e-9);
+  double back = 0;
+  for (size_t i = 1; i < s.size(); ++i) back += std::max(0.0, s[i - 1] - s[i]);
+  EXPECT_GT(back, 1e-3);
+  EXPECT_NEAR(r.backtrack, back, 1e-12);
+  // 25.x to 30 mm has points every 0.6 mm: pieces farther than 0.5 mm from all
+  // of them are the middle 0.6 - 2 sqrt(0.5^2 - 0.1^2) < 0 mm: none; so only
+  // the last 5 mm (35 to 40) are not printed
+  EXPECT_NEAR(r.coverage, 35.5 / 40, 0.01);
+  EXPECT_NEAR(r.completion, 35.0 / 40, 0.01);
+}
+
+TEST(PathProgress, APartSkippedIsNotClaimed) {
+  const Eigen::Matrix3Xd path = l_path();
+  // along x to 10 mm, then a jump to the corner and on along y to 10 mm:
+  // the tool reached 30 mm of the path's 40 but skipped x = 10..20 mm
+  std::vector<double> t;
+  Eigen::Matrix3Xd printed(3, 400);
+  for (int i = 0; i < 400; ++i) {
+    t.push_back(0.01 * i);
+    printed.col(i) = i < 200 ? Eigen::Vector3d(0.05e-3 * i, 0, 0)
+                             : Eigen::Vector3d(0.02, 0.05e-3 * (i - 200), 0);
+  }
+  const PathProgress r = path_progress(t, printed, path);
+  EXPECT_NEAR(*std::max_element(r.arc.begin(), r.arc.end()), 29.95e-3, 1e-9);
+  // printed within 0.5 mm: x 0..10.45, 19.5..20 and y 0..10.45 mm; up to
+  // where the tool got, the last 0.5 mm of those do not count
+  EXPECT_NEAR(r.coverage, 21.4 / 40, 0.002);
+  EXPECT_NEAR(r.completion, 20.9 / 40, 0.002);
+  EXPECT_GT(*std::max_element(r.speed.begin(), r.speed.end()), 0.1);  // the jump
 }
 
 TEST(Registration, RecoversARigidTransform) {
