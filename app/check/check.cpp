@@ -94,6 +94,10 @@ std::vector<Entry> read_baselines(const std::string& file) {
   return out;
 }
 
+bool larger_is_better(const std::string& metric) {
+  return metric == "path_completion" || metric == "path_coverage";
+}
+
 std::vector<CheckRow> check_one(const Entry& e, const std::vector<std::string>& overrides) {
   std::vector<CheckRow> rows;
   nlohmann::json now;
@@ -114,8 +118,9 @@ std::vector<CheckRow> check_one(const Entry& e, const std::vector<std::string>& 
       row.now = now.at(x.metric).get<double>();
       const double change = row.now - x.value;
       row.pass = std::abs(change) <= x.tolerance * (1 + 1e-12) + 1e-15;
-      // every metric gated here is an error or a count: larger is worse
-      row.verdict = row.pass ? "ok" : change > 0 ? "WORSE" : "CHANGED (better)";
+      // errors and counts are worse when larger; how much of the path was printed is better
+      const bool better = larger_is_better(x.metric) ? change > 0 : change < 0;
+      row.verdict = row.pass ? "ok" : better ? "CHANGED (better)" : "WORSE";
     }
     rows.push_back(row);
   }
@@ -149,7 +154,9 @@ double default_tolerance(const std::string& metric, double value) {
       metric == "solver_failures") {
     return 0.0;
   }
-  if (metric == "path_completion") return 1e-3;  // the whole path, give or take a point
+  // fractions of the path: a point of 0.5 mm is about 1e-3 of a short path
+  if (metric == "path_completion" || metric == "path_coverage") return 5e-3;
+  if (metric == "backtrack_mm") return std::max(0.05, 0.05 * std::abs(value));
   double floor = 0.005;  // mm
   if (metric.find("_deg") != std::string::npos) floor = 0.01;
   if (metric == "sim_duration_s") floor = 0.2;

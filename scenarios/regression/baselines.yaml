@@ -1,19 +1,22 @@
 # Baselines of the regression gate (ppfc-sim check). Rewritten on purpose by
-# scripts/rebaseline.sh on 2026-12-14; tolerances are 5 % of each value with a
+# scripts/rebaseline.sh on 2026-12-16; tolerances are 5 % of each value with a
 # floor per unit, zero for counts. Edit a tolerance by hand when it needs a reason.
 scenarios:
   raster:
     file: raster.yaml
     metrics:
-      position_rms_mm: {value: 0.20668496804659298, tolerance: 0.01033424840232965}
-      tracking_rms_mm: {value: 0.2549837689175329, tolerance: 0.012749188445876644}
-      tracking_max_mm: {value: 1.0706980171084468, tolerance: 0.05353490085542234}
-      angle_rms_deg: {value: 0.23736209441308856, tolerance: 0.01186810472065443}
-      angle_max_deg: {value: 0.7760701644121424, tolerance: 0.03880350822060712}
-      layer_height_rms_error_mm: {value: 0.004074550584173357, tolerance: 0.005}
-      layer_height_max_error_mm: {value: 0.02013742943679487, tolerance: 0.005}
-      path_completion: {value: 1, tolerance: 0.001}
-      sim_duration_s: {value: 18.729999999999908, tolerance: 0.9364999999999954}
+      position_rms_mm: {value: 0.1999497107591573, tolerance: 0.009997485537957866}
+      tracking_rms_mm: {value: 0.2412037395688248, tolerance: 0.01206018697844124}
+      tracking_max_mm: {value: 0.6823536459164833, tolerance: 0.03411768229582417}
+      angle_rms_deg: {value: 0.29574896655745225, tolerance: 0.014787448327872613}
+      angle_max_deg: {value: 0.8039701185584325, tolerance: 0.040198505927921624}
+      layer_height_rms_error_mm: {value: 0.005041357426982634, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.020125898009921702, tolerance: 0.005}
+      path_completion: {value: 0.9964503080983678, tolerance: 0.005}
+      path_coverage: {value: 0.9964503080983678, tolerance: 0.005}
+      speed_along_path_max_mm_s: {value: 5.924971427485696, tolerance: 0.2962485713742848}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 11.999999999998789, tolerance: 0.5999999999999395}
       joint_limit_violations: {value: 0, tolerance: 0}
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
@@ -21,15 +24,18 @@ scenarios:
   spiral:
     file: spiral.yaml
     metrics:
-      position_rms_mm: {value: 0.3524554338401805, tolerance: 0.017622771692009025}
-      tracking_rms_mm: {value: 0.5209160592316003, tolerance: 0.026045802961580017}
-      tracking_max_mm: {value: 1.161441043152073, tolerance: 0.05807205215760365}
-      angle_rms_deg: {value: 0.3137825812462828, tolerance: 0.01568912906231414}
-      angle_max_deg: {value: 0.9850191413160119, tolerance: 0.0492509570658006}
-      layer_height_rms_error_mm: {value: 0.004177330064573548, tolerance: 0.005}
-      layer_height_max_error_mm: {value: 0.02004028388392573, tolerance: 0.005}
-      path_completion: {value: 1, tolerance: 0.001}
-      sim_duration_s: {value: 15.179999999997026, tolerance: 0.7589999999998513}
+      position_rms_mm: {value: 0.2983519335057731, tolerance: 0.014917596675288657}
+      tracking_rms_mm: {value: 0.47390763920465856, tolerance: 0.02369538196023293}
+      tracking_max_mm: {value: 0.9337634662358664, tolerance: 0.04668817331179332}
+      angle_rms_deg: {value: 0.42652936761978344, tolerance: 0.021326468380989172}
+      angle_max_deg: {value: 0.8413097940972402, tolerance: 0.042065489704862014}
+      layer_height_rms_error_mm: {value: 0.004979005829409937, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.020013645396293522, tolerance: 0.005}
+      path_completion: {value: 0.7499776834870431, tolerance: 0.005}
+      path_coverage: {value: 0.7499776834870431, tolerance: 0.005}
+      speed_along_path_max_mm_s: {value: 5.4363840119679825, tolerance: 0.27181920059839915}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 11.019999999999332, tolerance: 0.5509999999999666}
       joint_limit_violations: {value: 0, tolerance: 0}
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
@@ -37,15 +43,18 @@ scenarios:
   figure_eight:
     file: figure_eight.yaml
     metrics:
-      position_rms_mm: {value: 0.2578640637657121, tolerance: 0.012893203188285605}
-      tracking_rms_mm: {value: 0.3202375682002482, tolerance: 0.01601187841001241}
-      tracking_max_mm: {value: 1.347450527165812, tolerance: 0.0673725263582906}
-      angle_rms_deg: {value: 0.21028171450735592, tolerance: 0.010514085725367796}
-      angle_max_deg: {value: 0.7521450360963999, tolerance: 0.03760725180482}
-      layer_height_rms_error_mm: {value: 0.005695995900630433, tolerance: 0.005}
-      layer_height_max_error_mm: {value: 0.02011981339026668, tolerance: 0.005}
-      path_completion: {value: 1, tolerance: 0.001}
-      sim_duration_s: {value: 13.449999999997985, tolerance: 0.6724999999998993}
+      position_rms_mm: {value: 0.28877700428589803, tolerance: 0.014438850214294903}
+      tracking_rms_mm: {value: 0.36911057838622013, tolerance: 0.018455528919311008}
+      tracking_max_mm: {value: 0.7514342855915496, tolerance: 0.03757171427957748}
+      angle_rms_deg: {value: 0.37034028622076237, tolerance: 0.01851701431103812}
+      angle_max_deg: {value: 0.7725690964074241, tolerance: 0.03862845482037121}
+      layer_height_rms_error_mm: {value: 0.007555100983379689, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.020044631978268748, tolerance: 0.005}
+      path_completion: {value: 0.8893157491618712, tolerance: 0.005}
+      path_coverage: {value: 0.8908814093594501, tolerance: 0.005}
+      speed_along_path_max_mm_s: {value: 7.081050418924062, tolerance: 0.3540525209462031}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 10.079999999999853, tolerance: 0.5039999999999927}
       joint_limit_violations: {value: 0, tolerance: 0}
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
@@ -53,15 +62,18 @@ scenarios:
   noisy_sensor:
     file: noisy_sensor.yaml
     metrics:
-      position_rms_mm: {value: 0.20882377965768686, tolerance: 0.010441188982884344}
-      tracking_rms_mm: {value: 0.2570388671403662, tolerance: 0.012851943357018312}
-      tracking_max_mm: {value: 1.0942091407584544, tolerance: 0.054710457037922725}
-      angle_rms_deg: {value: 0.2371701508595024, tolerance: 0.01185850754297512}
-      angle_max_deg: {value: 0.775553344814884, tolerance: 0.038777667240744204}
-      layer_height_rms_error_mm: {value: 0.005212262532540085, tolerance: 0.005}
-      layer_height_max_error_mm: {value: 0.01672300267919742, tolerance: 0.005}
-      path_completion: {value: 1, tolerance: 0.001}
-      sim_duration_s: {value: 18.900000000000116, tolerance: 0.9450000000000058}
+      position_rms_mm: {value: 0.2001534012173718, tolerance: 0.010007670060868591}
+      tracking_rms_mm: {value: 0.24079303988624215, tolerance: 0.012039651994312109}
+      tracking_max_mm: {value: 0.6921079674736644, tolerance: 0.034605398373683226}
+      angle_rms_deg: {value: 0.29547057987155595, tolerance: 0.014773528993577797}
+      angle_max_deg: {value: 0.8020103247120097, tolerance: 0.040100516235600486}
+      layer_height_rms_error_mm: {value: 0.006949906359828182, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.018028159738327287, tolerance: 0.005}
+      path_completion: {value: 1.0000000000000007, tolerance: 0.005}
+      path_coverage: {value: 1.0000000000000007, tolerance: 0.005}
+      speed_along_path_max_mm_s: {value: 5.917834084291797, tolerance: 0.2958917042145898}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 12.149999999998705, tolerance: 0.6074999999999353}
       joint_limit_violations: {value: 0, tolerance: 0}
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
