@@ -60,7 +60,9 @@ controller:
   max_sqp_iterations: 30
   time_limit_ms: 5.0
   enforce_time_limit: false  # true cuts solves by the wall clock, as on the robot
-  integration: measured_velocity
+  # the choices the paper leaves open (README, "The closed loop")
+  integration: measured_velocity  # (b): qd_f' = measured qd + dt u_1, the OCP's own qd_1
+  previous_input: applied  # u_0 of the next OCP: the acceleration (b) and (c) applied
 
 # the layer-height controller, eq. (22)
 layer_height:
@@ -84,5 +86,13 @@ sim:
   timestep_ms: 1.0
   time_limit_s: 600.0
   friction: true
-  joint_bandwidth_hz: 10.0  # the robot's joint velocity tracking loop
+  max_path_deviation_mm: 2.0  # farther from the path than this for
+  max_path_deviation_s: 0.2  #   longer than this ends the run as lost_path
+  plant: mujoco  # or kinematic: joints that follow the commands exactly
+  # the robot's joint velocity interface: 1 kHz samples, rate limited as
+  # libfranka does, reach the robot's joint loop this late, which tracks them
+  # with this bandwidth and compensates this fraction of the joint friction
+  command_latency_ms: 0.0
+  joint_bandwidth_hz: 10.0
   joint_damping_ratio: 1.0
+  friction_compensation: 0.8

@@ -109,7 +109,9 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
   EXPECT_EQ(r.metrics.nozzle_contacts, 0);
-  EXPECT_GT(count(r.trace, "|time_limit"), 100);
+  // most printing steps were cut (all of them on a slow machine)
+  EXPECT_GT(r.metrics.printed_points, 20);
+  EXPECT_GT(count(r.trace, "|time_limit"), r.metrics.printed_points / 2);
 }
 
 TEST(Faults, AJointAtItsLimitIsHeldThereAndNeverPassesIt) {

@@ -19,8 +19,8 @@ const char* to_string(StepStatus status);
 
 // where block (b) integrates u_1 from
 enum class IntegrationBase {
-  measured_velocity,  // qd'_f = qd_0 + dt u_1, the model's qd_1 (1)
-  previous_command,   // qd'_f = previous qd_f + dt u_1, a pure integrator
+  measured_velocity,  // qd'_f = qd_0 + dt u_1: the model's qd_1 (1) from the measured state
+  previous_command,   // qd'_f = previous qd_f + dt u_1: an integrator of the PPFC's own command
 };
 
 // the previous input u_0 that the next OCP's k_du term (4) compares u_1 with;
