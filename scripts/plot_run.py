@@ -3,8 +3,14 @@
 
     scripts/plot_run.py RUN_DIR
 
-- path_plan.png, path_3d.png: the desired tool path (P_d lifted by h_d) and
-  the printed tool path registered onto it (the paper's Fig. 6);
+- path_plan.png: left, the printed tool path against the achievable one (what
+  a perfect controller prints through the calibration error, no
+  registration), coloured by the distance between them (the tracking
+  metrics); right, the printed path registered onto the desired tool path
+  (P_d lifted by h_d), the paper's Fig. 6 and Table II measure;
+- path_3d.png: the same registered paths in 3-D;
+- speed_along_path.png: the tool's speed along the achievable path while
+  extruding, against pdot_d (places along the path found as the metrics do);
 - angle_error.png: tool axis against the desired normal along the path
   (Fig. 7);
 - layer_height.png: measured and true gap over time, with h_d;
@@ -56,6 +62,42 @@ def slerp_normals(normals, points, k, lam):
     return a * c + np.cross(r, a) * si + r * np.sum(r * a, axis=1)[:, None] * (1 - c)
 
 
+def places_along(path, points, window=3e-3):
+    """arc length (m) of each point's closest point on the polyline, searched
+    within `window` of the previous point's, and the path's direction there
+    (the mean of both segments' at a vertex), as metrics/path_progress.hpp"""
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    s0 = np.concatenate([[0.0], np.cumsum(seg)])
+    dirs = np.diff(path, axis=0) / np.maximum(seg, 1e-30)[:, None]
+    out, tangents, around = np.empty(len(points)), np.zeros((len(points), 3)), 0.0
+    for i, p in enumerate(points):
+        ks = np.nonzero((s0[1:] >= around - window) & (s0[:-1] <= around + window))[0]
+        a, b = path[ks], path[ks + 1]
+        d = b - a
+        f = np.clip(np.sum((p - a) * d, 1) / np.maximum(np.sum(d * d, 1), 1e-30), 0, 1)
+        dist = np.linalg.norm(a + f[:, None] * d - p, axis=1)
+        j = np.argmin(dist)
+        k = ks[j]
+        around = s0[k] + f[j] * seg[k]
+        tangent = dirs[k].copy()
+        if f[j] <= 0 and k > 0:
+            tangent += dirs[k - 1]
+        elif f[j] >= 1 and k + 1 < len(dirs):
+            tangent += dirs[k + 1]
+        out[i], tangents[i] = around, tangent / np.linalg.norm(tangent)
+    return out, tangents
+
+
+def distance_to(path, points):
+    """distance (m) from each point to the polyline's closest segment"""
+    best = np.full(len(points), np.inf)
+    for k in range(len(path) - 1):
+        a, d = path[k], path[k + 1] - path[k]
+        f = np.clip((points - a) @ d / max(d @ d, 1e-30), 0, 1)
+        best = np.minimum(best, np.linalg.norm(a + f[:, None] * d - points, axis=1))
+    return best
+
+
 def main(run_dir):
     trace = read_csv(os.path.join(run_dir, "trace.csv"))
     path = read_csv(os.path.join(run_dir, "path.csv"))
@@ -88,7 +130,23 @@ def main(run_dir):
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
     plan = lambda q: np.stack([(q - desired[0]) @ x, (q - desired[0]) @ y], 1) * 1e3  # noqa: E731
-    fig, ax = plt.subplots(figsize=(8, 7))
+    achievable_csv = read_csv(os.path.join(run_dir, "achievable_path.csv"))
+    achievable = np.stack([achievable_csv["x"], achievable_csv["y"], achievable_csv["z"]], 1)
+    fig, (ax_t, ax) = plt.subplots(1, 2, figsize=(15, 7))
+    a2, q2 = plan(achievable), plan(p[ex])
+    off = distance_to(achievable, p[ex]) * 1e3
+    ax_t.plot(a2[:, 0], a2[:, 1], "-", color="0.3", lw=1.0, label="achievable tool path")
+    lines = ax_t.scatter(q2[:, 0], q2[:, 1], c=off, s=1.5, cmap="viridis",
+                         vmin=0, vmax=max(1.0, off.max() if len(off) else 1.0),
+                         label="printed tool path")
+    fig.colorbar(lines, ax=ax_t, shrink=0.7, label="distance to the achievable path, mm")
+    ax_t.set_aspect("equal")
+    ax_t.set_xlabel("mm")
+    ax_t.set_ylabel("mm")
+    ax_t.set_title("%s (%s): tracking rms %.3f mm, max %.3f mm, coverage %.3f" % (
+        metrics["scenario"], metrics["outcome"], metrics["tracking_rms_mm"],
+        metrics["tracking_max_mm"], metrics["path_coverage"]), fontsize=9)
+    ax_t.legend(loc="best", fontsize=8)
     d2, p2 = plan(desired), plan(printed)
     ax.plot(d2[:, 0], d2[:, 1], "-", color="0.3", lw=1.0, label="desired tool path (registered frame)")
     ax.plot(p2[:, 0], p2[:, 1], "-", color="tab:red", lw=0.8, alpha=0.8, label="printed tool path")
@@ -151,6 +209,36 @@ def main(run_dir):
     fig.savefig(os.path.join(run_dir, "layer_height.png"), dpi=150)
     plt.close(fig)
 
+    # speed along the achievable path while extruding
+    if ex.sum() >= 2:
+        _, tangents = places_along(achievable, p[ex])
+        te = trace["t"][ex]
+        along = np.sum(np.diff(p[ex], axis=0) * 0.5 * (tangents[1:] + tangents[:-1]), axis=1)
+        speed = along / np.diff(te) * 1e3
+        with open(os.path.join(run_dir, "scenario.yaml")) as f:
+            pd = next((float(line.split(":")[1].split("#")[0]) for line in f
+                       if line.strip().startswith("speed_mm_s:")), None)
+        fig, ax = plt.subplots(figsize=(10, 4))
+        ax.plot(te[1:], speed, lw=0.8, color="tab:blue", label="speed along the path")
+        if pd is not None:
+            ax.axhline(pd, color="k", lw=0.8, ls="--", label="pdot_d")
+            ax.axhline(2 * pd, color="tab:red", lw=0.8, ls=":", label="2 pdot_d")
+        ax.axhline(0, color="0.5", lw=0.5)
+        ax.set_xlabel("t, s")
+        ax.set_ylabel("mm/s")
+        ax.set_title("%s: speed along the path p5 %.2f, p50 %.2f, p95 %.2f, max %.2f mm/s; "
+                     "backtrack %.3f mm" % (
+                         metrics["scenario"], metrics["speed_along_path_p5_mm_s"],
+                         metrics["speed_along_path_p50_mm_s"],
+                         metrics["speed_along_path_p95_mm_s"],
+                         metrics["speed_along_path_max_mm_s"], metrics["backtrack_mm"]),
+                     fontsize=9)
+        ax.legend(fontsize=8, loc="upper right")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(run_dir, "speed_along_path.png"), dpi=150)
+        plt.close(fig)
+
     solve = trace["solve_us"][trace["solve_us"] > 0] * 1e-3
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.hist(solve, bins=80, color="tab:green")
@@ -163,8 +251,8 @@ def main(run_dir):
     fig.tight_layout()
     fig.savefig(os.path.join(run_dir, "solve_time.png"), dpi=150)
     plt.close(fig)
-    print("plots in %s: path_plan.png path_3d.png angle_error.png layer_height.png solve_time.png"
-          % run_dir)
+    print("plots in %s: path_plan.png path_3d.png speed_along_path.png angle_error.png "
+          "layer_height.png solve_time.png" % run_dir)
 
 
 if __name__ == "__main__":

@@ -19,24 +19,42 @@ std::vector<double> vertex_arcs(const Eigen::Matrix3Xd& path) {
   return s;
 }
 
-// the arc length of p's closest point among the segments that overlap
-// [around - window, around + window]
-double arc_near(const Eigen::Matrix3Xd& path, const std::vector<double>& s,
-                const Eigen::Vector3d& p, double around, double window) {
+// p's closest point among the segments that overlap [around - window,
+// around + window]: its arc length, and the path's direction there (at a
+// vertex, where every point of a corner's outer wedge lands, the mean of the
+// two segments' directions)
+struct Place {
+  double arc = 0.0;
+  Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
+};
+
+Place place_near(const Eigen::Matrix3Xd& path, const std::vector<double>& s,
+                 const Eigen::Vector3d& p, double around, double window) {
   const auto first = std::lower_bound(s.begin(), s.end(), around - window);
   const auto last = std::upper_bound(s.begin(), s.end(), around + window);
   const Eigen::Index k0 = std::max<Eigen::Index>(0, (first - s.begin()) - 1);
   const Eigen::Index k1 = std::min<Eigen::Index>(path.cols() - 1, last - s.begin());
-  double best_d = INFINITY, best_s = around;
+  const auto direction = [&](Eigen::Index k) -> Eigen::Vector3d {
+    const Eigen::Vector3d d = path.col(k + 1) - path.col(k);
+    return d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
+  };
+  double best_d = INFINITY;
+  Place best{around, Eigen::Vector3d::Zero()};
   for (Eigen::Index k = k0; k < k1; ++k) {
-    const Eigen::Vector3d c = closest_on_segment(path.col(k), path.col(k + 1), p);
-    const double d = (c - p).norm();
-    if (d < best_d) {
-      best_d = d;
-      best_s = s[k] + (c - path.col(k)).norm();
+    const Eigen::Vector3d a = path.col(k), ab = path.col(k + 1) - a;
+    const double len2 = ab.squaredNorm();
+    const double f = len2 > 0 ? std::clamp(ab.dot(p - a) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + f * ab - p).norm();
+    if (d >= best_d) continue;
+    best_d = d;
+    best.arc = s[k] + f * (s[k + 1] - s[k]);
+    best.tangent = direction(k);
+    if (f == 0.0 && k > 0) best.tangent = (best.tangent + direction(k - 1)).normalized();
+    if (f == 1.0 && k + 2 < path.cols()) {
+      best.tangent = (best.tangent + direction(k + 1)).normalized();
     }
   }
-  return best_s;
+  return best;
 }
 
 }  // namespace
@@ -52,17 +70,23 @@ PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd&
   const double length = s.back();
   if (printed.cols() == 0 || !(length > 0)) return out;
 
-  // places along the path, each near the previous one
+  // places along the path, each near the previous one; the speed along the
+  // path is the tool's displacement along the path's direction there
   out.arc.resize(t.size());
+  std::vector<Eigen::Vector3d> tangents(t.size());
   double around = 0.0;
   for (Eigen::Index i = 0; i < printed.cols(); ++i) {
-    around = arc_near(path, s, printed.col(i), around, options.window);
-    out.arc[i] = around;
+    const Place place = place_near(path, s, printed.col(i), around, options.window);
+    around = place.arc;
+    out.arc[i] = place.arc;
+    tangents[i] = place.tangent;
   }
   for (size_t i = 1; i < out.arc.size(); ++i) {
-    const double ds = out.arc[i] - out.arc[i - 1];
-    if (t[i] > t[i - 1]) out.speed.push_back(ds / (t[i] - t[i - 1]));
-    out.backtrack += std::max(0.0, -ds);
+    const Eigen::Vector3d step = printed.col(static_cast<Eigen::Index>(i)) -
+                                 printed.col(static_cast<Eigen::Index>(i - 1));
+    const double along = step.dot(0.5 * (tangents[i - 1] + tangents[i]));
+    if (t[i] > t[i - 1]) out.speed.push_back(along / (t[i] - t[i - 1]));
+    out.backtrack += std::max(0.0, -along);
   }
 
   // coverage: the path in short pieces, each printed when a point is near its middle

@@ -22,8 +22,12 @@ struct PathProgressOptions {
 
 struct PathProgress {
   std::vector<double> arc;    // m along the path, one per printed point
-  std::vector<double> speed;  // m/s along the path between consecutive printed points
-  double backtrack = 0.0;     // m travelled backwards along the path in all
+  // m/s between consecutive printed points: the tool's displacement along the
+  // path's direction at its place (the mean of the two places' directions),
+  // so that a tool outside a corner, whose closest path point sits on the
+  // corner's vertex for a while, still moves at its own speed
+  std::vector<double> speed;
+  double backtrack = 0.0;  // m travelled against the path's direction in all
   double coverage = 0.0;      // fraction of the path's length printed
   // fraction of the path's length printed from its start up to the farthest
   // point reached: what was skipped does not count

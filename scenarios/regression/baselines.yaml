@@ -14,7 +14,7 @@ scenarios:
       layer_height_max_error_mm: {value: 0.020125898009921702, tolerance: 0.005}
       path_completion: {value: 0.9964503080983678, tolerance: 0.005}
       path_coverage: {value: 0.9964503080983678, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 5.924971427485696, tolerance: 0.2962485713742848}
+      speed_along_path_max_mm_s: {value: 5.974170263059763, tolerance: 0.2987085131529882}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 11.999999999998789, tolerance: 0.5999999999999395}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -33,7 +33,7 @@ scenarios:
       layer_height_max_error_mm: {value: 0.020013645396293522, tolerance: 0.005}
       path_completion: {value: 0.7499776834870431, tolerance: 0.005}
       path_coverage: {value: 0.7499776834870431, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 5.4363840119679825, tolerance: 0.27181920059839915}
+      speed_along_path_max_mm_s: {value: 5.166209605057784, tolerance: 0.2583104802528892}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 11.019999999999332, tolerance: 0.5509999999999666}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -52,7 +52,7 @@ scenarios:
       layer_height_max_error_mm: {value: 0.020044631978268748, tolerance: 0.005}
       path_completion: {value: 0.8893157491618712, tolerance: 0.005}
       path_coverage: {value: 0.8908814093594501, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 7.081050418924062, tolerance: 0.3540525209462031}
+      speed_along_path_max_mm_s: {value: 6.160880699037692, tolerance: 0.30804403495188465}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 10.079999999999853, tolerance: 0.5039999999999927}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -71,7 +71,7 @@ scenarios:
       layer_height_max_error_mm: {value: 0.018028159738327287, tolerance: 0.005}
       path_completion: {value: 1.0000000000000007, tolerance: 0.005}
       path_coverage: {value: 1.0000000000000007, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 5.917834084291797, tolerance: 0.2958917042145898}
+      speed_along_path_max_mm_s: {value: 5.988189990031859, tolerance: 0.29940949950159296}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 12.149999999998705, tolerance: 0.6074999999999353}
       joint_limit_violations: {value: 0, tolerance: 0}

@@ -187,8 +187,8 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   for (size_t k = 0; k < ach.numbers.at("x").size(); ++k) {
     a.emplace_back(ach.numbers.at("x")[k], ach.numbers.at("y")[k], ach.numbers.at("z")[k]);
   }
-  std::vector<double> a_arc(a.size(), 0.0);
-  for (size_t k = 1; k < a.size(); ++k) a_arc[k] = a_arc[k - 1] + (a[k] - a[k - 1]).norm();
+  double length = 0;
+  for (size_t k = 1; k < a.size(); ++k) length += (a[k] - a[k - 1]).norm();
   std::vector<Eigen::Vector3d> printed_p;
   std::vector<double> printed_t;
   for (size_t i = 0; i < t.size(); ++i) {
@@ -197,22 +197,33 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
                            trace.numbers.at("pz")[i]);
     printed_t.push_back(t[i]);
   }
-  const auto place = [&](const Eigen::Vector3d& p) {
-    double best = INFINITY, arc = 0;
+  // the path's direction at a point's closest place (the mean of both
+  // segments' at a vertex)
+  const auto direction_at = [&](const Eigen::Vector3d& p) {
+    double best = INFINITY;
+    Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
     for (size_t k = 0; k + 1 < a.size(); ++k) {
       const Eigen::Vector3d ab = a[k + 1] - a[k];
       const double f = std::clamp(ab.dot(p - a[k]) / ab.squaredNorm(), 0.0, 1.0);
       const double d = (a[k] + f * ab - p).norm();
-      if (d < best) best = d, arc = a_arc[k] + f * ab.norm();
+      if (d >= best) continue;
+      best = d;
+      tangent = ab.normalized();
+      if (f == 0.0 && k > 0) tangent = (tangent + (a[k] - a[k - 1]).normalized()).normalized();
+      if (f == 1.0 && k + 2 < a.size()) {
+        tangent = (tangent + (a[k + 2] - a[k + 1]).normalized()).normalized();
+      }
     }
-    return arc;
+    return tangent;
   };
-  double back = 0, fastest = -INFINITY, prev = place(printed_p[0]);
+  double back = 0, fastest = -INFINITY;
+  Eigen::Vector3d before = direction_at(printed_p[0]);
   for (size_t i = 1; i < printed_p.size(); ++i) {
-    const double now = place(printed_p[i]);
-    back += std::max(0.0, prev - now);
-    fastest = std::max(fastest, (now - prev) / (printed_t[i] - printed_t[i - 1]));
-    prev = now;
+    const Eigen::Vector3d now = direction_at(printed_p[i]);
+    const double along = (printed_p[i] - printed_p[i - 1]).dot(0.5 * (before + now));
+    back += std::max(0.0, -along);
+    fastest = std::max(fastest, along / (printed_t[i] - printed_t[i - 1]));
+    before = now;
   }
   double covered = 0;
   for (size_t k = 0; k + 1 < a.size(); ++k) {
@@ -226,7 +237,7 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   }
   EXPECT_NEAR(metrics.at("backtrack_mm").get<double>(), back * 1e3, 1e-6);
   EXPECT_NEAR(metrics.at("speed_along_path_max_mm_s").get<double>(), fastest * 1e3, 1e-3);
-  EXPECT_NEAR(metrics.at("path_coverage").get<double>(), covered / a_arc.back(), 2e-3);
+  EXPECT_NEAR(metrics.at("path_coverage").get<double>(), covered / length, 2e-3);
 
   // deposit.csv: bead points on the true skin, the gap as traced
   const Csv deposit = read_csv(*dir_ / "deposit.csv");
