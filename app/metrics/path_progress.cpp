@@ -86,7 +86,7 @@ PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd&
                                  printed.col(static_cast<Eigen::Index>(i - 1));
     const double along = step.dot(0.5 * (tangents[i - 1] + tangents[i]));
     if (t[i] > t[i - 1]) out.speed.push_back(along / (t[i] - t[i - 1]));
-    out.backtrack += std::max(0.0, -along);
+    out.backtrack += std::max(0.0, out.arc[i - 1] - out.arc[i]);
   }
 
   // coverage: the path in short pieces, each printed when a point is near its middle

@@ -27,7 +27,10 @@ struct PathProgress {
   // so that a tool outside a corner, whose closest path point sits on the
   // corner's vertex for a while, still moves at its own speed
   std::vector<double> speed;
-  double backtrack = 0.0;  // m travelled against the path's direction in all
+  // m that the place along the path went back in all (a tool outside a
+  // corner keeps its place on the vertex, so turns alone add nothing; a loop
+  // or a zig-zag across a turn does)
+  double backtrack = 0.0;
   double coverage = 0.0;      // fraction of the path's length printed
   // fraction of the path's length printed from its start up to the farthest
   // point reached: what was skipped does not count

@@ -221,7 +221,6 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   for (size_t i = 1; i < printed_p.size(); ++i) {
     const Eigen::Vector3d now = direction_at(printed_p[i]);
     const double along = (printed_p[i] - printed_p[i - 1]).dot(0.5 * (before + now));
-    back += std::max(0.0, -along);
     fastest = std::max(fastest, along / (printed_t[i] - printed_t[i - 1]));
     before = now;
   }
@@ -234,6 +233,21 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
       for (const Eigen::Vector3d& p : printed_p) nearest = std::min(nearest, (p - c).norm());
       if (nearest <= 0.5e-3) covered += (a[k + 1] - a[k]).norm() / pieces;
     }
+  }
+  // backtrack: the place along the path going back, by the global nearest point
+  const auto place = [&](const Eigen::Vector3d& p) {
+    double best = INFINITY, arc = 0, at = 0;
+    for (size_t k = 0; k + 1 < a.size(); ++k) {
+      const Eigen::Vector3d ab = a[k + 1] - a[k];
+      const double f = std::clamp(ab.dot(p - a[k]) / ab.squaredNorm(), 0.0, 1.0);
+      const double d = (a[k] + f * ab - p).norm();
+      if (d < best) best = d, arc = at + f * ab.norm();
+      at += ab.norm();
+    }
+    return arc;
+  };
+  for (size_t i = 1; i < printed_p.size(); ++i) {
+    back += std::max(0.0, place(printed_p[i - 1]) - place(printed_p[i]));
   }
   EXPECT_NEAR(metrics.at("backtrack_mm").get<double>(), back * 1e3, 1e-6);
   EXPECT_NEAR(metrics.at("speed_along_path_max_mm_s").get<double>(), fastest * 1e3, 1e-3);
