@@ -20,3 +20,8 @@ target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc::testbed ppfc_ref
 # SurfaceQuery::ray / closest and plan_path on the generated skin
 add_executable(ppfc-bench-surface bench_surface.cpp)
 target_link_libraries(ppfc-bench-surface PRIVATE ppfc_surface ppfc_warnings)
+
+# the joint velocity interface's gain and delay from command to joint velocity
+add_executable(ppfc-bench-interface bench_interface.cpp)
+target_link_libraries(ppfc-bench-interface PRIVATE ppfc::testbed ppfc_warnings)
+target_compile_definitions(ppfc-bench-interface PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
