@@ -108,6 +108,49 @@ TEST(ControlScheme, ProjectionRemovesMotionAlongTheToolAxis) {
   }
 }
 
+TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
+  // two steps from a moving state; after each, next_u0 against its definition
+  const test::CurvedPathCase c = test::curved_path_case();
+  const double dt = ControllerConfig{}.ocp.dt;
+  Eigen::VectorXd qd = Eigen::VectorXd::Constant(7, 0.02);
+  for (IntegrationBase base : {IntegrationBase::measured_velocity, IntegrationBase::previous_command}) {
+    for (PreviousInput input :
+         {PreviousInput::applied, PreviousInput::optimizer, PreviousInput::commanded}) {
+      ControllerConfig config;
+      config.integration = base;
+      config.previous_input = input;
+      auto controller = make_controller(c, config);
+      Eigen::VectorXd u0 = Eigen::VectorXd::Zero(7), previous_f = Eigen::VectorXd::Zero(7);
+      Eigen::VectorXd q = c.q_start;
+      for (int step = 0; step < 2; ++step) {
+        const StepResult& r = controller->step(q, qd, u0, {1.5e-3, true});
+        ASSERT_EQ(r.status, StepStatus::ok);
+        const Eigen::VectorXd& from = base == IntegrationBase::measured_velocity ? qd : previous_f;
+        Eigen::VectorXd expected;
+        switch (input) {
+          case PreviousInput::applied: expected = (r.qd_ppfc - from) / dt; break;
+          case PreviousInput::optimizer: expected = r.u; break;
+          case PreviousInput::commanded: expected = (r.qd_command - qd) / dt; break;
+        }
+        EXPECT_TRUE(test::near_relative(r.next_u0, expected, 1e-12, 1e-12))
+            << "base " << static_cast<int>(base) << " input " << static_cast<int>(input)
+            << " step " << step;
+        // (b) integrated u_1 from that base before (c) projected it
+        Kinematics kin(7);
+        forward_kinematics(c.model, q, kin);
+        const Eigen::VectorXd a = kin.J.topRows<3>().transpose() * kin.n;
+        const Eigen::VectorXd f = from + dt * r.u;
+        EXPECT_TRUE(test::near_relative(r.qd_ppfc, f - a * (a.dot(f) / a.squaredNorm()), 1e-12,
+                                        1e-14))
+            << "base " << static_cast<int>(base) << " step " << step;
+        u0 = r.next_u0;
+        previous_f = r.qd_ppfc;
+        q += dt * qd;
+      }
+    }
+  }
+}
+
 // RMS of a recorded signal
 struct Rms {
   double sum = 0;

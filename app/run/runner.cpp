@@ -230,8 +230,8 @@ RunResult run_world(const World& w, const RunOptions& options) {
       result.deposit.push_back({t, kin.p + gap * kin.n, gap});
     }
 
-    // acceleration limits, at the control rate
-    if (step > 0) {
+    // acceleration limits, at the control rate (when the model has them)
+    if (step > 0 && plant.acceleration_limits().size() == dof) {
       for (int j = 0; j < dof; ++j) {
         if (std::abs(qd(j) - qd_prev(j)) / dt_control > plant.acceleration_limits()(j)) {
           ++m.acceleration_limit_exceedances;
@@ -258,8 +258,8 @@ RunResult run_world(const World& w, const RunOptions& options) {
       }
     } else {
       best_completion = std::max(best_completion, completion(w.path, location));
-      // a controller that lost the path is stopped, not left to wander, and
-      // a run that lost it for a while did not print it
+      // a controller that lost the path is stopped, not left to wander:
+      // beyond sim.max_path_deviation_mm for longer than max_path_deviation_s
       const bool far = achievable.closest(kin.p).distance > s.sim.max_path_deviation_mm * 1e-3;
       lost_steps = far ? lost_steps + 1 : 0;
       if (status == StepStatus::path_complete) {
@@ -285,7 +285,9 @@ RunResult run_world(const World& w, const RunOptions& options) {
       const auto qn = plant.q(), qdn = plant.qd();
       for (int j = 0; j < dof; ++j) {
         if (qn(j) < plant.q_min()(j) || qn(j) > plant.q_max()(j)) ++m.joint_limit_violations;
-        if (std::abs(qdn(j)) > plant.velocity_limits()(j)) ++m.velocity_limit_violations;
+        if (plant.velocity_limits().size() == dof && std::abs(qdn(j)) > plant.velocity_limits()(j)) {
+          ++m.velocity_limit_violations;
+        }
       }
       // nozzle contact: the tip within its radius of the skin, or inside it
       if (std::isfinite(gap) && gap < 5e-3) {

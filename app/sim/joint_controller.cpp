@@ -17,9 +17,14 @@ JointControllerConfig joint_controller_config(const Plant& plant, double bandwid
   c.stream.dt = plant.timestep();
   c.stream.command_period = command_period;
   c.stream.latency = latency;
-  c.stream.velocity_limit = plant.velocity_limits();
-  c.stream.acceleration_limit = plant.acceleration_limits();
-  c.stream.jerk_limit = plant.jerk_limits();
+  // the rate limiter needs all three limits; a model without them gets none
+  const int n = plant.dof();
+  if (plant.velocity_limits().size() == n && plant.acceleration_limits().size() == n &&
+      plant.jerk_limits().size() == n) {
+    c.stream.velocity_limit = plant.velocity_limits();
+    c.stream.acceleration_limit = plant.acceleration_limits();
+    c.stream.jerk_limit = plant.jerk_limits();
+  }
   c.bandwidth = 2 * M_PI * bandwidth_hz;
   c.damping_ratio = damping_ratio;
   c.torque_limit = plant.torque_limits();

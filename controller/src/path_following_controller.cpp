@@ -17,15 +17,6 @@ const char* to_string(StepStatus status) {
   return "unknown";
 }
 
-const char* to_string(PreviousInput input) {
-  switch (input) {
-    case PreviousInput::applied: return "applied";
-    case PreviousInput::optimizer: return "optimizer";
-    case PreviousInput::commanded: return "commanded";
-  }
-  return "unknown";
-}
-
 StepResult::StepResult(int dof)
     : qd_command(Eigen::VectorXd::Zero(dof)),
       qd_ppfc(Eigen::VectorXd::Zero(dof)),

@@ -30,7 +30,6 @@ enum class PreviousInput {
   optimizer,  // u_1 of mu*, as the OCP returned it (before (c) removed the motion along n)
   commanded,  // the whole command's acceleration from the measured state, (d) included
 };
-const char* to_string(PreviousInput input);
 
 struct ControllerConfig {
   OcpConfig ocp;
