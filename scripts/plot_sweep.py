@@ -24,6 +24,9 @@ METRICS = [
     ("angle_rms_deg", "angle rms, deg"),
     ("layer_height_rms_error_mm", "layer height rms error, mm"),
     ("layer_height_max_error_mm", "layer height max error, mm"),
+    ("speed_along_path_max_mm_s", "speed along the path max, mm/s"),
+    ("backtrack_mm", "backtrack, mm"),
+    ("path_coverage", "path coverage"),
 ]
 
 
@@ -51,13 +54,16 @@ def main(sweep_dir):
     failed = len(rows) - len(done)
     title = "%s: %d trials, %d failed" % (os.path.basename(os.path.normpath(sweep_dir)), len(rows), failed)
 
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+    fig, axes = plt.subplots(3, 3, figsize=(13, 10))
     for ax, (name, label) in zip(axes.flat, METRICS):
         v = column(done, name)
         v = v[np.isfinite(v)]
         if len(v):
             ax.hist(v, bins=30, color="tab:blue")
-            ax.axvline(np.percentile(v, 95), color="k", ls="--", lw=0.8, label="p95 %.3g" % np.percentile(v, 95))
+            # the bad tail: the high one of errors, the low one of coverage
+            q = 5 if name == "path_coverage" else 95
+            ax.axvline(np.percentile(v, q), color="k", ls="--", lw=0.8,
+                       label="p%d %.3g" % (q, np.percentile(v, q)))
             ax.legend(fontsize=8)
         ax.set_xlabel(label)
         ax.set_ylabel("trials")
@@ -69,7 +75,7 @@ def main(sweep_dir):
     t = vector_length(done, "calibration.translation_mm")
     r = vector_length(done, "calibration.rotation_deg")
     if t is not None or r is not None:
-        fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+        fig, axes = plt.subplots(3, 3, figsize=(13, 10))
         for ax, (name, label) in zip(axes.flat, METRICS):
             v = column(done, name)
             if t is not None:
