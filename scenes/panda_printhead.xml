@@ -1,6 +1,6 @@
 <!--
   Franka Emika Panda with a bio-ink print head, written by hand from
-  /work/shared/docs/panda-facts.md (no third-party model files):
+  docs/panda.md (no third-party model files):
   - body offsets: the "parent-to-child offsets" table (modified DH chain), each
     child frame's z axis being its joint axis; quaternion (1, +-1, 0, 0) is
     written normalised to 17 digits so that the chain matches the URDF
@@ -38,7 +38,7 @@
   </visual>
 
   <custom>
-    <!-- limits that MJCF has no field for (panda-facts.md) -->
+    <!-- limits that MJCF has no field for (docs/panda.md) -->
     <numeric name="joint_velocity_limit" data="2.1750 2.1750 2.1750 2.1750 2.6100 2.6100 2.6100"/>
     <numeric name="joint_acceleration_limit" data="15 7.5 10 12.5 15 20 20"/>
     <numeric name="joint_jerk_limit" data="7500 3750 5000 6250 7500 10000 10000"/>
@@ -47,7 +47,7 @@
 
   <default>
     <!-- armature 0.1 kg m^2 and damping 1 Nm s/rad per joint: the values
-         commonly used for Panda simulation models (panda-facts.md) -->
+         commonly used for Panda simulation models (docs/panda.md) -->
     <joint type="hinge" axis="0 0 1" limited="true" armature="0.1" damping="1" frictionloss="0"/>
     <motor ctrllimited="true" gear="1"/>
     <default class="arm">

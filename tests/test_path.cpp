@@ -97,7 +97,7 @@ TEST(PathGeometry, InterpolationEndpoints) {
                                     where));
     EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, path.length(k)),
                                     path.normal(k + 1), 0, 1e-12, where));
-    // clamped outside the segment (errata)
+    // clamped outside the segment (docs/paper-notes.md)
     EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, -1.0), path.normal(k), 0, 1e-14,
                                     where));
     EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, 1.0), path.normal(k + 1), 0,
@@ -138,7 +138,7 @@ TEST(ClosestSegment, AdvancesAndStopsAtTheLastSegment) {
   SegmentLocation loc = path.closest_segment(Eigen::Vector3d(2.5e-3, 1e-4, 0), 0);
   EXPECT_EQ(loc.k, 2);
   EXPECT_NEAR(loc.lambda, 0.5e-3, 1e-15);
-  // beyond the end: bounded at the last segment (errata), lambda past its length
+  // beyond the end: bounded at the last segment (docs/paper-notes.md), lambda past its length
   loc = path.closest_segment(Eigen::Vector3d(9e-3, 0, 0), 0);
   EXPECT_EQ(loc.k, path.last_segment());
   EXPECT_NEAR(loc.lambda, 9e-3 - 4e-3, 1e-15);

@@ -26,7 +26,7 @@ const std::string kPandaUrdf = PPFC_SOURCE_DIR "/assets/panda/panda_printhead.ur
 constexpr double kPi = 3.14159265358979323846;
 constexpr unsigned kSeed = 20240611;
 
-// panda-facts.md, modified DH: (a_{i-1}, d_i, alpha_{i-1}) for joints 1..7, then the flange
+// docs/panda.md, modified DH: (a_{i-1}, d_i, alpha_{i-1}) for joints 1..7, then the flange
 struct DhRow {
   double a, d, alpha;
 };
@@ -40,7 +40,7 @@ constexpr DhRow kDh[8] = {{0, 0.333, 0},
                           {0, 0.107, 0}};
 constexpr double kNozzleOffset = 0.12;  // tool frame 0.12 m along the flange z
 
-// panda-facts.md limits
+// docs/panda.md limits
 const double kQMax[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
 const double kQMin[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
 const double kQdMax[7] = {2.1750, 2.1750, 2.1750, 2.1750, 2.6100, 2.6100, 2.6100};

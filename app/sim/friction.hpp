@@ -13,7 +13,7 @@ struct GazFriction {
   Eigen::VectorXd phi;    // rad/s
 };
 
-// the identified values (panda-facts.md)
+// the identified values (docs/panda.md)
 GazFriction panda_friction();
 
 // tau_f(qd): the torque the motors spend on friction; it is zero at rest and

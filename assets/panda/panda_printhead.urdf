@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Franka Emika Panda with a print head, written by hand from
-  /work/shared/docs/panda-facts.md:
+  docs/panda.md:
   - joint origins: the "parent-to-child offsets" table (the modified DH chain),
     every child frame's z axis being its joint axis;
     quaternion (1,-1,0,0)/sqrt(2) = rpy (-pi/2 0 0), (1,1,0,0)/sqrt(2) = rpy (pi/2 0 0);

@@ -148,7 +148,7 @@ double Ocp::stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gr
   position_jacobian_derivative(kin, qd, ws.djp);
 
   if (with_gradient) {
-    // (18) with w d = (I - E E^T)(p - p_{d,k}) (errata), and (19a,b), (17)
+    // (18) with w d = (I - E E^T)(p - p_{d,k}) (docs/paper-notes.md), and (19a,b), (17)
     auto gq = ws.grad_q.col(i - 1);
     auto gqd = ws.grad_qd.col(i - 1);
     gq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * s);
@@ -168,7 +168,7 @@ double Ocp::stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gr
     Hqq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * Jp);
     Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_e * ws.jp_e.transpose());
     Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_m * ws.jp_m.transpose());
-    // alignment as k_a ||n x n_dt||^2 (errata): G = [n]x dn_dt/dq + [n_dt]x [n]x J_r
+    // alignment as k_a ||n x n_dt||^2 (docs/paper-notes.md): G = [n]x dn_dt/dq + [n_dt]x [n]x J_r
     ws.jac_align.noalias() = kin.n.cross(dndt_dir) * ws.jp_e.transpose();
     ws.jac_align.noalias() += (skew(n_dt) * skew(kin.n)) * Jr;
     Hqq.noalias() += (2.0 * g.k_a) * (ws.jac_align.transpose() * ws.jac_align);
@@ -236,7 +236,7 @@ double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::Vect
       }
     }
 
-    // l_u (errata: factor 2 on k_du, blocks at u_{i-1} and u_i only)
+    // l_u (docs/paper-notes.md: factor 2 on k_du, blocks at u_{i-1} and u_i only)
     const auto u = mu.segment((i - 1) * n, n);
     const Eigen::Ref<const Eigen::VectorXd> u_prev = previous_input(in, mu, i, n);
     total += g.k_u * u.squaredNorm() + g.k_du * (u - u_prev).squaredNorm();

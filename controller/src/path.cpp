@@ -84,7 +84,7 @@ Path::Path(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
     arc_lengths_(k + 1) = arc_lengths_(k) + length;
 
     // (6): axis and angle taking n_{d,k} to n_{d,k+1}; parallel normals have
-    // theta = 0 and any axis (errata), antiparallel ones any perpendicular axis
+    // theta = 0 and any axis (docs/paper-notes.md), antiparallel ones any perpendicular axis
     const Eigen::Vector3d nk = normals.col(k), nk1 = normals.col(k + 1);
     const Eigen::Vector3d cross = nk.cross(nk1);
     const double sin_theta = cross.norm(), cos_theta = nk.dot(nk1);
@@ -108,7 +108,7 @@ double Path::segment_coordinate(int k, const Eigen::Vector3d& p) const {
   return directions_.col(k).dot(p - points_.col(k));
 }
 
-// Algorithm 1, bounded at the last segment (errata)
+// Algorithm 1, bounded at the last segment (docs/paper-notes.md)
 SegmentLocation Path::closest_segment(const Eigen::Vector3d& p, int k0) const {
   int k = std::clamp(k0, 0, last_segment());
   double lambda = segment_coordinate(k, p);

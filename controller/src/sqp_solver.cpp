@@ -169,7 +169,7 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   return SolveStatus::iteration_limit;
 }
 
-// Algorithm 2 (with the errata: mu_p <- mu* after each inner solve, and a cap
+// Algorithm 2 (docs/paper-notes.md: mu_p <- mu* after each inner solve, and a cap
 // on the outer iterations)
 const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   start_time_s_ = now_s();

@@ -1,4 +1,4 @@
-// The MuJoCo plant: the hand-written MJCF against the URDF and panda-facts.md,
+// The MuJoCo plant: the hand-written MJCF against the URDF and docs/panda.md,
 // gravity compensation and velocity tracking of the joint loop, the
 // rangefinder and the runtime skin, loading errors, and the physics rate.
 
@@ -37,7 +37,7 @@ using Eigen::VectorXd;
 
 std::string scene_file() { return std::string(PPFC_SOURCE_DIR) + "/scenes/panda_printhead.xml"; }
 
-// ---- the numbers of panda-facts.md, typed in again on the test side ----
+// ---- the numbers of docs/panda.md, typed in again on the test side ----
 
 constexpr std::array<double, 7> kQMin = {-2.8973, -1.7628, -2.8973, -3.0718,
                                          -2.8973, -0.0175, -2.8973};
@@ -182,7 +182,7 @@ class PlantTest : public ::testing::Test {
   }
 };
 
-// ---- the model against the URDF and panda-facts.md ----
+// ---- the model against the URDF and docs/panda.md ----
 
 TEST_F(PlantTest, ToolPoseMatchesUrdfKinematics) {
   const unsigned seed = 20240611;

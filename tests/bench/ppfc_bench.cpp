@@ -143,7 +143,7 @@ json vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
 }
 
 // the 4x4 transform from the DH flange frame to the tool frame: the flange
-// is 0.107 m along the last joint's z (panda-facts.md)
+// is 0.107 m along the last joint's z (docs/panda.md)
 Eigen::Matrix4d flange_to_tool(const RobotModel& model) {
   Eigen::Isometry3d last_to_flange = Eigen::Isometry3d::Identity();
   last_to_flange.translation().z() = 0.107;

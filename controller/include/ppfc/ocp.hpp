@@ -8,7 +8,7 @@
 
 namespace ppfc {
 
-// Table I of the paper, SI units (pd_dot is 6 mm/s, see the errata).
+// Table I of the paper, SI units (pd_dot is 6 mm/s, docs/paper-notes.md).
 struct CostGains {
   double k_u = 6.0e-2;
   double k_du = 1.0;
@@ -82,7 +82,7 @@ class Ocp {
   double cost(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
               OcpWorkspace& ws) const;
 
-  // (3) and its analytic gradient (16)-(21) with the errata's corrections;
+  // (3) and its analytic gradient (16)-(21) with the corrections of docs/paper-notes.md;
   // when hessian is non-null, also the Gauss-Newton model of the Hessian
   // (exact for the quadratic terms)
   double cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
