@@ -7,6 +7,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(common)
+add_subdirectory(yaml)
 add_subdirectory(scenario)
 add_subdirectory(surface)
 add_subdirectory(sim)
@@ -19,7 +21,7 @@ add_subdirectory(render)
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render)
 
 add_executable(ppfc-sim main.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)

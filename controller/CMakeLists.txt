@@ -5,6 +5,7 @@ add_library(ppfc_controller
   src/ocp.cpp
   src/qp_solver.cpp
   src/sqp_solver.cpp
+  src/joint_command.cpp
   src/external_controller.cpp
   src/path_following_controller.cpp
   src/approach_controller.cpp

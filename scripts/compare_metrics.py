@@ -92,12 +92,16 @@ def compare(before, after, rel):
         a, b = [json.load(open(f)) for f in files]
         bad = [k for k in sorted(set(a) | set(b))
                if k not in CLOCK and not same(a.get(k), b.get(k), rel)]
+        compared = [k for k in sorted(set(a) | set(b)) if k not in CLOCK]
         if bad:
             differences += 1
             print("%-28s DIFFERENT: %s" % (name, ", ".join(
                 "%s %r -> %r" % (k, a.get(k), b.get(k)) for k in bad[:6])))
         else:
-            print("%-28s same (%d metrics)" % (name, len([k for k in a if k not in CLOCK])))
+            inexact = [k for k in compared if a.get(k) != b.get(k)]
+            print("%-28s same (%d metrics, %s)" % (
+                name, len(compared), "bit for bit" if not inexact else
+                "%d within --rel: %s" % (len(inexact), ", ".join(inexact[:4]))))
     print("%d scenario(s) differ" % differences)
     return 1 if differences else 0
 

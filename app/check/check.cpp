@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -11,15 +10,15 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
-#include "run/atomic_write.hpp"
+#include "common/atomic_write.hpp"
+#include "common/parallel.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
-#include "scenario/values.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app {
 
@@ -170,15 +169,8 @@ CheckResult run_check(const std::string& baselines_file, const std::vector<std::
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Entry> entries = read_baselines(baselines_file);
   std::vector<std::vector<CheckRow>> per(entries.size());
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < entries.size();) per[i] = check_one(entries[i], overrides);
-  };
-  int n = jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency());
-  n = std::max(1, std::min<int>(n, static_cast<int>(entries.size())));
-  std::vector<std::thread> threads;
-  for (int j = 0; j < n; ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+  parallel_for(entries.size(), jobs,
+               [&](std::size_t i) { per[i] = check_one(entries[i], overrides); });
 
   CheckResult result;
   for (const auto& rows : per) {

@@ -3,13 +3,10 @@
 add_library(ppfc_run
   rangefinder.cpp
   ik.cpp
-  progress.cpp
   world.cpp
-  folder_lock.cpp
-  atomic_write.cpp
   runner.cpp
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_run
-  PUBLIC ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc::controller
+  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc::controller
   PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

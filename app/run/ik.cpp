@@ -1,6 +1,7 @@
 #include "run/ik.hpp"
 
-#include <Eigen/Cholesky>
+#include "ppfc/joint_command.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -33,10 +34,8 @@ IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p,
     task.topRows<3>() = kin.J.topRows<3>();
     task.bottomRows<3>() = kin.J.bottomRows<3>();
     const double lambda2 = 1e-6;
-    Eigen::Matrix<double, 6, 6> JJt = task * task.transpose();
-    JJt.diagonal().array() += lambda2;
-    const Eigen::MatrixXd pinv = task.transpose() * JJt.ldlt().solve(
-                                                        Eigen::Matrix<double, 6, 6>::Identity());
+    const Eigen::MatrixXd pinv =
+        task.transpose() * damped_gram(task, lambda2).solve(Eigen::Matrix<double, 6, 6>::Identity());
     Eigen::VectorXd step = pinv * error;
     // far from the target the redundancy pulls towards the seed; close to it
     // the pull stops, so the last iterations are plain Gauss-Newton steps and

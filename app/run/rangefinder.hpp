@@ -4,7 +4,7 @@
 #include <deque>
 
 #include "ppfc/external_controller.hpp"
-#include "run/random.hpp"
+#include "common/random.hpp"
 #include "scenario/scenario.hpp"
 
 namespace ppfc::app {

@@ -4,7 +4,7 @@
 
 #include "ppfc/error.hpp"
 #include "run/ik.hpp"
-#include "run/random.hpp"
+#include "common/random.hpp"
 #include "surface/skin.hpp"
 
 namespace ppfc::app {

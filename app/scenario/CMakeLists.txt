@@ -5,11 +5,8 @@ add_library(ppfc_scenario
   scenario_loader.cpp
   schema.cpp
   schema_keys.cpp
-  text_scan.cpp
-  values.cpp
-  sweep_spec.cpp
-  parse_budget.cpp)
+  sweep_spec.cpp)
 target_include_directories(ppfc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_scenario
-  PUBLIC ppfc::controller
+  PUBLIC ppfc::controller ppfc_yaml ppfc_common
   PRIVATE yaml-cpp ppfc_warnings)

@@ -7,7 +7,7 @@
 #include <initializer_list>
 
 #include "scenario/schema.hpp"
-#include "scenario/values.hpp"
+#include "yaml/values.hpp"
 #include "sim/joint_loop.hpp"
 
 namespace ppfc::app::detail {

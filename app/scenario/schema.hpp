@@ -16,7 +16,7 @@
 
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_loader.hpp"
-#include "scenario/values.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app::detail {
 

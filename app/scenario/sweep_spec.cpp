@@ -8,9 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "run/random.hpp"
-#include "scenario/text_scan.hpp"
-#include "scenario/values.hpp"
+#include "common/random.hpp"
+#include "yaml/text_scan.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app {
 

@@ -81,7 +81,6 @@ class JointController {
   const Eigen::VectorXd& torque() const { return tau_; }
   const Eigen::VectorXd& q_ref() const { return q_ref_; }    // q_d now
   const Eigen::VectorXd& qd_ref() const { return qd_ref_; }  // qd_d now
-  const Eigen::VectorXd& velocity_command() const { return stream_.command(); }
   const CommandStream& stream() const { return stream_; }
   const ClipCounts& clip_counts() const { return clips_; }
 

@@ -28,10 +28,6 @@ class PlanarPattern {
   Pattern pattern() const { return pattern_; }
   // raster: the turn radius (half the line spacing); spiral: its start radius
   double turn_radius() const { return 0.5 * spacing_; }
-  int raster_lines() const { return lines_; }
-  double raster_line_length() const { return line_length_; }
-  // figure-eight: a in x = a cos t, y = a sin t cos t
-  double lemniscate_size() const { return size_; }
 
  private:
   Eigen::Vector2d raster_at(double t) const;

@@ -38,7 +38,6 @@ class SkinShape {
   // the unit outward normal dS/dtheta x dS/dx, from the analytic derivatives
   Eigen::Vector3d normal(double x, double theta) const;
 
-  const std::vector<Eigen::Vector2d>& bump_centres() const { return bumps_; }
   const SkinSection& section() const { return skin_; }
 
  private:

@@ -40,7 +40,6 @@ class SurfaceQuery {
 
   const TriangleMesh& mesh() const { return mesh_; }
   Eigen::AlignedBox3d bounds() const;
-  int node_count() const { return static_cast<int>(nodes_.size()); }
   int depth() const { return depth_; }
 
   // the outward normal at barycentric (u, v) of a face: the vertex normals

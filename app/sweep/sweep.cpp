@@ -1,7 +1,6 @@
 #include "sweep/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
@@ -11,13 +10,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
-#include "run/atomic_write.hpp"
-#include "run/folder_lock.hpp"
-#include "run/progress.hpp"
+#include "common/atomic_write.hpp"
+#include "common/parallel.hpp"
+#include "common/folder_lock.hpp"
+#include "common/progress.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 
@@ -287,7 +286,6 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   std::mutex mutex;
   std::map<std::size_t, std::string> finished;  // pending index -> row
   std::size_t next_to_write = 0;
-  std::atomic<std::size_t> next_to_run{0};
   Progress progress("ppfc-sim sweep " + spec.name, static_cast<double>(pending.size()), o.quiet);
   int completed_count = 0;
 
@@ -320,28 +318,18 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
     return csv_row(cells);
   };
 
-  const auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next_to_run++;
-      if (i >= pending.size()) return;
-      std::string row = run_trial(pending[i]);
-      std::lock_guard<std::mutex> guard(mutex);
-      finished.emplace(i, std::move(row));
-      while (finished.count(next_to_write)) {
-        out << finished[next_to_write] << '\n';
-        out.flush();
-        finished.erase(next_to_write);
-        ++next_to_write;
-      }
-      progress.update(++completed_count);
+  parallel_for(pending.size(), o.jobs, [&](std::size_t i) {
+    std::string row = run_trial(pending[i]);
+    std::lock_guard<std::mutex> guard(mutex);
+    finished.emplace(i, std::move(row));
+    while (finished.count(next_to_write)) {
+      out << finished[next_to_write] << '\n';
+      out.flush();
+      finished.erase(next_to_write);
+      ++next_to_write;
     }
-  };
-
-  int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency());
-  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(pending.size())));
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+    progress.update(++completed_count);
+  });
   progress.finish();
   out.close();
   outcome.trials_run = static_cast<int>(pending.size());

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ppfc/error.hpp"
+#include "ppfc/joint_command.hpp"
 
 namespace ppfc {
 
@@ -54,27 +55,15 @@ const ApproachResult& ApproachController::step(const Eigen::Ref<const Eigen::Vec
   result_.qd_command += qd_ec_;
 
   // one scale for every joint keeps the direction of the tool's motion
-  double scale = 1.0;
-  for (int j = 0; j < model_.dof(); ++j) {
-    const double limit = gains_.velocity_fraction * model_.qd_max()(j);
-    const double speed = std::abs(result_.qd_command(j));
-    if (speed > limit) scale = std::min(scale, limit / speed);
-  }
-  result_.command_limited = scale < 1.0 || !result_.qd_command.allFinite();
   if (!result_.qd_command.allFinite()) {
     result_.qd_command.setZero();
+    result_.command_limited = true;
   } else {
-    result_.qd_command *= scale;
+    result_.command_limited =
+        scale_to_velocity_limits(model_, gains_.velocity_fraction, result_.qd_command);
   }
-  for (int j = 0; j < model_.dof(); ++j) {
-    const double hi = (model_.q_max()(j) - q(j)) / gains_.dt;
-    const double lo = (model_.q_min()(j) - q(j)) / gains_.dt;
-    const double clipped =
-        std::clamp(result_.qd_command(j), std::min(lo, 0.0), std::max(hi, 0.0));
-    if (clipped != result_.qd_command(j)) {
-      result_.qd_command(j) = clipped;
-      result_.command_limited = true;
-    }
+  if (clip_to_position_limits(model_, q, gains_.dt, result_.qd_command)) {
+    result_.command_limited = true;
   }
   return result_;
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ppfc/error.hpp"
+#include "ppfc/joint_command.hpp"
 
 namespace ppfc {
 
@@ -24,8 +25,7 @@ bool twist_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen:
     const double ratio = sigma_min / singular_threshold;
     rho2 = (1.0 - ratio * ratio) * max_damping * max_damping;
   }
-  JJt.diagonal().array() += rho2;
-  const Eigen::Matrix<double, 6, 1> w = JJt.ldlt().solve(twist);
+  const Eigen::Matrix<double, 6, 1> w = damped_gram(J, rho2).solve(twist);
   qd.noalias() = J.transpose() * w;
   return rho2 == 0.0;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ppfc/error.hpp"
+#include "ppfc/joint_command.hpp"
 
 namespace ppfc {
 
@@ -62,22 +63,10 @@ void PathFollowingController::shift_previous_solution() {
 // safety layer: never command more than qd_max, nor a velocity that would
 // leave [q_min, q_max] within one period
 void PathFollowingController::limit_command(const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const RobotModel& m = ocp_.model();
-  const double dt = ocp_.config().dt;
-  Eigen::VectorXd& cmd = result_.qd_command;
-  const double ratio = (cmd.cwiseAbs().array() / m.qd_max().array()).maxCoeff();
-  if (ratio > 1.0) {
-    cmd /= ratio;
-    result_.command_limited = true;
-  }
-  for (int j = 0; j < ocp_.dof(); ++j) {
-    const double hi = (m.q_max()(j) - q(j)) / dt, lo = (m.q_min()(j) - q(j)) / dt;
-    const double clipped = std::clamp(cmd(j), std::min(lo, 0.0), std::max(hi, 0.0));
-    if (clipped != cmd(j)) {
-      cmd(j) = clipped;
-      result_.command_limited = true;
-    }
-  }
+  const bool scaled = scale_to_velocity_limits(ocp_.model(), 1.0, result_.qd_command);
+  const bool clipped = clip_to_position_limits(ocp_.model(), q, ocp_.config().dt,
+                                               result_.qd_command);
+  result_.command_limited = scaled || clipped;
 }
 
 // the u_0 of the next OCP; base_ holds the velocity (b) integrated from

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "ppfc/error.hpp"
-#include "run/folder_lock.hpp"
+#include "common/folder_lock.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "run/ik.hpp"
-#include "run/random.hpp"
+#include "common/random.hpp"
 #include "run/rangefinder.hpp"
 #include "test_support.hpp"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "scenario/scenario_loader.hpp"
-#include "scenario/values.hpp"
+#include "yaml/values.hpp"
 #include "test_support.hpp"
 
 namespace ppfc::app {

@@ -73,7 +73,6 @@ class PathFollowingController {
 
   const Ocp& ocp() const { return ocp_; }
   const ControllerConfig& config() const { return config_; }
-  const ExternalController& external() const { return *external_; }
   const OcpInput& last_input() const { return input_; }
   // mu* of the last step, stage by stage, and the guess it started from
   const Eigen::VectorXd& solution() const { return mu_; }

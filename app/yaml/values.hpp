@@ -1,7 +1,8 @@
 #pragma once
 
 // Reading single YAML values with one clear error each: numbers, integers,
-// booleans, text, lists and enums. Internal to ppfc_scenario.
+// booleans, text, lists and enums, for the scenario, sweep and baselines
+// readers.
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario_loader.hpp"
+#include "yaml/error.hpp"
 
 namespace ppfc::app::detail {
 

@@ -1,4 +1,4 @@
-#include "run/progress.hpp"
+#include "common/progress.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "run/atomic_write.hpp"
+#include "common/atomic_write.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,7 +1,7 @@
-#include "scenario/values.hpp"
+#include "yaml/values.hpp"
 
-#include "scenario/parse_budget.hpp"
-#include "scenario/text_scan.hpp"
+#include "yaml/parse_budget.hpp"
+#include "yaml/text_scan.hpp"
 
 #include <algorithm>
 #include <cctype>

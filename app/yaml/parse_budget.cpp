@@ -1,4 +1,4 @@
-#include "scenario/parse_budget.hpp"
+#include "yaml/parse_budget.hpp"
 
 #include <algorithm>
 #include <cstdlib>

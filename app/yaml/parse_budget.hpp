@@ -6,7 +6,8 @@
 // the known ones; this budget catches the rest: while a ParseBudget lives,
 // the thread's operator new counts the bytes it hands out and throws
 // std::bad_alloc past the limit, which unwinds yaml-cpp and becomes a
-// ScenarioError. Internal to ppfc_scenario.
+// ScenarioError. Part of the YAML readers'
+// hardening (app/yaml).
 
 #include <cstddef>
 

@@ -2,7 +2,8 @@
 
 // Checks on the raw text before yaml-cpp sees it: binary bytes and broken
 // UTF-8, tabs used for indentation, and nesting deep enough to exhaust the
-// parser's stack. Internal to ppfc_scenario.
+// parser's stack. Part of the YAML readers'
+// hardening (app/yaml).
 
 #include <cstddef>
 #include <string>

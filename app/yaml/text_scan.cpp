@@ -1,8 +1,8 @@
-#include "scenario/text_scan.hpp"
+#include "yaml/text_scan.hpp"
 
 #include <cstdio>
 
-#include "scenario/values.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app::detail {
 

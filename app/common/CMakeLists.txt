@@ -1,0 +1,11 @@
+# ppfc_common: utilities every layer above may use (atomic file writes, one
+# writer per folder, progress on stderr, seeded random draws, a worker pool)
+add_library(ppfc_common
+  atomic_write.cpp
+  folder_lock.cpp
+  progress.cpp
+)
+target_include_directories(ppfc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ppfc_common
+  PUBLIC ppfc::controller Threads::Threads
+  PRIVATE ppfc_warnings)

@@ -1,0 +1,13 @@
+# ppfc_yaml: reading YAML that may be hostile, for the scenario, sweep and
+# baselines readers: a scan of the raw text, yaml-cpp under an allocation
+# budget, and single values read with one clear error each
+add_library(ppfc_yaml
+  error.cpp
+  values.cpp
+  text_scan.cpp
+  parse_budget.cpp
+)
+target_include_directories(ppfc_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ppfc_yaml
+  PUBLIC ppfc::controller yaml-cpp
+  PRIVATE ppfc_warnings)
