@@ -38,3 +38,9 @@ add_test(NAME sweep_kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_resume.sh $<TARGET_FILE:ppfc-sim>
                  ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
                  ${CMAKE_BINARY_DIR}/kill_resume 6)
+
+# the include rule of docs/architecture.md, and that the check would catch a break of it
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME include_layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+add_test(NAME include_layers_refuse_an_upward_include
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)

@@ -50,7 +50,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.solver_failures = 0;
   for (const TraceRow& r : trace) {
     if (r.solve_us > 0) solves.push_back(r.solve_us * 1e-3);
-    if (r.status.rfind("fallback", 0) == 0 || r.status.rfind("stopped", 0) == 0) {
+    if (r.status.kind == StepKind::fallback || r.status.kind == StepKind::stopped) {
       ++out.solver_failures;
     }
     if (!r.extruding) continue;

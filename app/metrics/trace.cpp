@@ -11,7 +11,28 @@ namespace ppfc::app {
 
 namespace {
 
-constexpr int kTraceColumns = 1 + 7 + 7 + 3 + 3 + 7;
+// the columns besides the joints'
+constexpr int kOtherColumns = 1 + 3 + 3 + 7;
+
+// the events in the order the status column lists them
+struct EventName {
+  StepEvent event;
+  const char* name;
+};
+constexpr EventName kEventNames[] = {
+    {kIterationLimit, "iteration_limit"}, {kTimeLimit, "time_limit"},
+    {kStalled, "stalled"},                {kInfeasible, "infeasible"},
+    {kFailed, "failed"},                  {kCommandLimited, "command_limited"},
+    {kSensorInvalid, "sensor_invalid"},   {kSensorNan, "sensor_nan"},
+};
+struct KindName {
+  StepKind kind;
+  const char* name;
+};
+constexpr KindName kKindNames[] = {
+    {StepKind::approach, "approach"}, {StepKind::ok, "ok"},           {StepKind::fallback, "fallback"},
+    {StepKind::stopped, "stopped"},   {StepKind::path_complete, "path_complete"},
+};
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -35,45 +56,104 @@ double number(const std::string& cell, const std::string& file, int line) {
 
 }  // namespace
 
-std::string trace_header() {
+StepKind step_kind(StepStatus status) {
+  switch (status) {
+    case StepStatus::ok: return StepKind::ok;
+    case StepStatus::fallback: return StepKind::fallback;
+    case StepStatus::stopped: return StepKind::stopped;
+    case StepStatus::path_complete: return StepKind::path_complete;
+  }
+  return StepKind::stopped;
+}
+
+std::uint32_t solve_event(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::converged: return 0;
+    case SolveStatus::iteration_limit: return kIterationLimit;
+    case SolveStatus::time_limit: return kTimeLimit;
+    case SolveStatus::stalled: return kStalled;
+    case SolveStatus::infeasible: return kInfeasible;
+    case SolveStatus::failed: return kFailed;
+  }
+  return kFailed;
+}
+
+std::string status_text(const TraceStatus& status) {
+  std::string text;
+  for (const KindName& k : kKindNames) {
+    if (k.kind == status.kind) text = k.name;
+  }
+  for (const EventName& e : kEventNames) {
+    if (status.has(e.event)) text += std::string("|") + e.name;
+  }
+  return text;
+}
+
+TraceStatus parse_status(const std::string& text) {
+  std::vector<std::string> words;
+  std::stringstream s(text);
+  for (std::string w; std::getline(s, w, '|');) words.push_back(w);
+  TraceStatus out;
+  bool known = false;
+  for (const KindName& k : kKindNames) {
+    if (!words.empty() && words[0] == k.name) out.kind = k.kind, known = true;
+  }
+  if (!known) throw Error("expected a step kind (approach, ok, ...), found '" + text + "'");
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    std::uint32_t bit = 0;
+    for (const EventName& e : kEventNames) {
+      if (words[i] == e.name) bit = e.event;
+    }
+    if (bit == 0) throw Error("expected an event (iteration_limit, ...), found '" + words[i] + "'");
+    out.events |= bit;
+  }
+  return out;
+}
+
+std::string trace_header(int dof) {
   std::ostringstream h;
   h << "t";
-  for (int j = 1; j <= 7; ++j) h << ",q" << j;
-  for (int j = 1; j <= 7; ++j) h << ",qd" << j;
+  for (int j = 1; j <= dof; ++j) h << ",q" << j;
+  for (int j = 1; j <= dof; ++j) h << ",qd" << j;
   h << ",px,py,pz,nx,ny,nz,k_hat,lambda,h_measured,h_true,extruding,solve_us,status";
   return h.str();
 }
 
 void write_trace_row(std::ostream& out, const TraceRow& r) {
   out << std::setprecision(17) << r.t;
-  for (int j = 0; j < 7; ++j) out << ',' << r.q(j);
-  for (int j = 0; j < 7; ++j) out << ',' << r.qd(j);
+  for (Eigen::Index j = 0; j < r.q.size(); ++j) out << ',' << r.q(j);
+  for (Eigen::Index j = 0; j < r.qd.size(); ++j) out << ',' << r.qd(j);
   for (int j = 0; j < 3; ++j) out << ',' << r.p(j);
   for (int j = 0; j < 3; ++j) out << ',' << r.n(j);
   out << ',' << r.k_hat << ',' << r.lambda << ',' << r.h_measured << ',' << r.h_true << ','
-      << (r.extruding ? 1 : 0) << ',' << r.solve_us << ',' << r.status << '\n';
+      << (r.extruding ? 1 : 0) << ',' << r.solve_us << ',' << status_text(r.status) << '\n';
 }
 
 std::vector<TraceRow> read_trace(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw Error(file + ": cannot open");
   std::string line;
-  if (!std::getline(in, line) || line != trace_header()) {
-    throw Error(file + ":1: expected the header '" + trace_header() + "'");
+  std::getline(in, line);
+  const int columns = static_cast<int>(split(line).size());
+  const int dof = (columns - kOtherColumns) / 2;
+  if (dof < 1 || line != trace_header(dof)) {
+    throw Error(file + ":1: expected the header '" + trace_header(7) + "' (for 7 joints)");
   }
   std::vector<TraceRow> rows;
   for (int number_of_line = 2; std::getline(in, line); ++number_of_line) {
     const std::vector<std::string> c = split(line);
-    if (static_cast<int>(c.size()) != kTraceColumns) {
+    if (static_cast<int>(c.size()) != columns) {
       throw Error(file + ":" + std::to_string(number_of_line) + ": expected " +
-                  std::to_string(kTraceColumns) + " columns, found " + std::to_string(c.size()));
+                  std::to_string(columns) + " columns, found " + std::to_string(c.size()));
     }
     auto num = [&](int i) { return number(c[i], file, number_of_line); };
     TraceRow r;
+    r.q.resize(dof);
+    r.qd.resize(dof);
     int i = 0;
     r.t = num(i++);
-    for (int j = 0; j < 7; ++j) r.q(j) = num(i++);
-    for (int j = 0; j < 7; ++j) r.qd(j) = num(i++);
+    for (int j = 0; j < dof; ++j) r.q(j) = num(i++);
+    for (int j = 0; j < dof; ++j) r.qd(j) = num(i++);
     for (int j = 0; j < 3; ++j) r.p(j) = num(i++);
     for (int j = 0; j < 3; ++j) r.n(j) = num(i++);
     r.k_hat = static_cast<int>(num(i++));
@@ -82,7 +162,11 @@ std::vector<TraceRow> read_trace(const std::string& file) {
     r.h_true = num(i++);
     r.extruding = num(i++) != 0.0;
     r.solve_us = num(i++);
-    r.status = c[i];
+    try {
+      r.status = parse_status(c[i]);
+    } catch (const Error& e) {
+      throw Error(file + ":" + std::to_string(number_of_line) + ": " + e.what());
+    }
     rows.push_back(r);
   }
   return rows;

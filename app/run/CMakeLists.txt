@@ -4,6 +4,12 @@ add_library(ppfc_run
   rangefinder.cpp
   ik.cpp
   world.cpp
+  controllers.cpp
+  robot.cpp
+  approach_phase.cpp
+  print_phase.cpp
+  recorder.cpp
+  outputs.cpp
   runner.cpp
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "metrics/metrics.hpp"
+#include "ppfc/error.hpp"
 #include "metrics/path_progress.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/registration.hpp"
@@ -123,6 +124,27 @@ TEST(PathProgress, APartSkippedIsNotClaimed) {
   EXPECT_GT(*std::max_element(r.speed.begin(), r.speed.end()), 0.1);  // the jump
 }
 
+TEST(Trace, TheStatusColumnReadsBackToTheSameEvents) {
+  TraceStatus s;
+  s.kind = StepKind::ok;
+  s.events = kIterationLimit | kCommandLimited | kSensorNan;
+  EXPECT_EQ(status_text(s), "ok|iteration_limit|command_limited|sensor_nan");
+  const TraceStatus back = parse_status(status_text(s));
+  EXPECT_EQ(back.kind, StepKind::ok);
+  EXPECT_EQ(back.events, s.events);
+  EXPECT_EQ(status_text(parse_status("approach")), "approach");
+  EXPECT_EQ(parse_status("fallback|failed").kind, StepKind::fallback);
+  try {
+    parse_status("ok|melted");
+    ADD_FAILURE() << "an unknown event was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "expected an event (iteration_limit, ...), found 'melted'");
+  }
+  EXPECT_EQ(solve_event(SolveStatus::converged), 0u);
+  EXPECT_EQ(solve_event(SolveStatus::stalled), static_cast<std::uint32_t>(kStalled));
+  EXPECT_EQ(step_kind(StepStatus::path_complete), StepKind::path_complete);
+}
+
 TEST(Registration, RecoversARigidTransform) {
   const Eigen::Matrix3Xd desired = wavy_polyline(400, 5e-4);
   const PolylineDistance d(desired);
@@ -160,7 +182,10 @@ TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
       r.h_measured = r.h_true;
       r.extruding = k > 2;
       r.solve_us = 100 + 50 * test::uniform(rng, 0, 1);
-      r.status = "ok";
+      r.q = Eigen::VectorXd::Zero(7);
+      r.qd = Eigen::VectorXd::Zero(7);
+      r.status.kind = StepKind::ok;
+      if (s == 1) r.status.events = kIterationLimit | kSensorInvalid;
       trace.push_back(r);
     }
   }
@@ -171,7 +196,7 @@ TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
   const std::string dir = ::testing::TempDir();
   {
     std::ofstream t(dir + "/trace.csv");
-    t << trace_header() << "\n";
+    t << trace_header(7) << "\n";
     for (const TraceRow& r : trace) write_trace_row(t, r);
     std::ofstream p(dir + "/path.csv");
     write_path_csv(p, path.points(), path.normals());
@@ -180,6 +205,10 @@ TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
   Eigen::Matrix3Xd points, normals;
   read_path_csv(dir + "/path.csv", points, normals);
   ASSERT_EQ(rows.size(), trace.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].status.kind, trace[k].status.kind) << k;
+    ASSERT_EQ(rows[k].status.events, trace[k].status.events) << k;
+  }
   const Path reread(points, normals);
 
   // positions: apply the registration found above, then brute-force segment distances

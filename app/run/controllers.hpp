@@ -1,0 +1,21 @@
+#pragma once
+
+// The scenario's controller settings in the controller library's own terms:
+// the one place where ControllerSection and LayerHeightSection (mm, ms) meet
+// ControllerConfig and LayerHeightGains (SI).
+
+#include <memory>
+
+#include "ppfc/external_controller.hpp"
+#include "ppfc/path_following_controller.hpp"
+#include "scenario/scenario.hpp"
+
+namespace ppfc::app {
+
+// Table I and the solver's caps as the scenario sets them, at path.speed_mm_s
+ControllerConfig controller_config(const Scenario& s);
+
+// the layer-height law (22) as the scenario sets it
+std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s);
+
+}  // namespace ppfc::app

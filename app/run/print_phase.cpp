@@ -1,0 +1,71 @@
+#include "run/print_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "run/controllers.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+// control periods beyond the deviation that end the run: more than max_s
+int lost_steps_limit(const Scenario& s) {
+  return 1 + static_cast<int>(
+                 std::floor(s.sim.max_path_deviation_s / (s.controller.dt_ms * 1e-3) + 1e-9));
+}
+
+// arc length reached along the path, 0 to 1
+double completion(const Path& path, const SegmentLocation& loc) {
+  const double along = path.arc_length(loc.k) + std::clamp(loc.lambda, 0.0, path.length(loc.k));
+  return std::clamp(along / path.total_length(), 0.0, 1.0);
+}
+
+}  // namespace
+
+PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
+    : path_(w.path),
+      achievable_(w.achievable_tool_path),
+      max_deviation_(w.scenario.sim.max_path_deviation_mm * 1e-3),
+      lost_steps_limit_(lost_steps_limit(w.scenario)),
+      controller_(w.model, w.path, controller_config(w.scenario),
+                  layer_height_controller(w.scenario)),
+      hook_(std::move(hook)),
+      u0_(Eigen::VectorXd::Zero(w.model.dof())) {}
+
+const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                        const SensorReading& reading, TraceRow& row,
+                                        RunMetrics& m) {
+  const StepResult& r = controller_.step(q, qd, u0_, reading);
+  if (hook_) hook_(controller_, r);
+  u0_ = r.next_u0;
+  status_ = r.status;
+  location_ = r.location;
+  const bool complete = r.status == StepStatus::path_complete;
+  row.k_hat = r.location.k;
+  row.lambda = r.location.lambda;
+  row.extruding = !complete;
+  row.solve_us = complete ? 0.0 : r.solve.solve_time_s * 1e6;
+  row.status.kind = step_kind(r.status);
+  // a solve cut short by a cap, stalled at a kink or failed is an event
+  if (!complete && r.solve.status != SolveStatus::converged) {
+    row.status.events |= solve_event(r.solve.status);
+    ++m.solves_not_converged;
+  }
+  if (r.command_limited) row.status.events |= kCommandLimited;
+  return r.qd_command;
+}
+
+std::optional<std::string> PrintPhase::outcome(const Eigen::Vector3d& p) {
+  progress_ = std::max(progress_, completion(path_, location_));
+  // a controller that lost the path is stopped, not left to wander
+  const bool far = achievable_.closest(p).distance > max_deviation_;
+  lost_steps_ = far ? lost_steps_ + 1 : 0;
+  if (status_ == StepStatus::path_complete) return "completed";
+  if (lost_steps_ >= lost_steps_limit_) return "lost_path";
+  if (status_ == StepStatus::stopped) return "controller_stopped";
+  return std::nullopt;
+}
+
+}  // namespace ppfc::app

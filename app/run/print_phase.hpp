@@ -1,0 +1,52 @@
+#pragma once
+
+// The second phase: the paper's control scheme (Fig. 4) prints the path.
+// It ends when Algorithm 1 reaches the path's end (completed), when the tool
+// stays farther than sim.max_path_deviation_mm from the achievable path for
+// longer than sim.max_path_deviation_s (lost_path), or when nothing feasible
+// is left (controller_stopped).
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "metrics/metrics.hpp"
+#include "metrics/polyline_distance.hpp"
+#include "metrics/trace.hpp"
+#include "ppfc/path_following_controller.hpp"
+#include "run/world.hpp"
+
+namespace ppfc::app {
+
+using PrintStepHook = std::function<void(const PathFollowingController&, const StepResult&)>;
+
+class PrintPhase {
+ public:
+  // hook (may be empty) sees every step, e.g. to record the OCP instances
+  PrintPhase(const World& w, PrintStepHook hook);
+
+  // the command for this control step; fills the row (segment, extrusion,
+  // solve time, status) and counts the solves that did not converge
+  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd,
+                              const SensorReading& reading, TraceRow& row, RunMetrics& m);
+  // after step, with the tool at p: the run's outcome if this step ends it
+  std::optional<std::string> outcome(const Eigen::Vector3d& p);
+  // how far along the path Algorithm 1 got, 0 to 1 (for the progress line)
+  double progress() const { return progress_; }
+
+ private:
+  const Path& path_;
+  const PolylineDistance achievable_;
+  const double max_deviation_;
+  const int lost_steps_limit_;
+  PathFollowingController controller_;
+  PrintStepHook hook_;
+  Eigen::VectorXd u0_;  // the next OCP's previous input
+  StepStatus status_ = StepStatus::ok;
+  SegmentLocation location_;
+  int lost_steps_ = 0;
+  double progress_ = 0.0;
+};
+
+}  // namespace ppfc::app

@@ -1,0 +1,56 @@
+#pragma once
+
+// What every control step of a run leaves behind: its row of trace.csv
+// (written as the run goes, so a run cut short keeps what it did), the bead
+// point where the nozzle axis meets the true skin while extruding, and the
+// acceleration-limit exceedances seen between control instants.
+
+#include <Eigen/Core>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/folder_lock.hpp"
+#include "metrics/metrics.hpp"
+#include "metrics/trace.hpp"
+#include "ppfc/external_controller.hpp"
+#include "ppfc/robot_model.hpp"
+
+namespace ppfc::app {
+
+struct DepositPoint {
+  double t;
+  Eigen::Vector3d point;  // where the nozzle axis meets the true skin
+  double gap;             // true nozzle-to-skin distance along the axis, m
+};
+
+class StepRecorder {
+ public:
+  // out_dir empty: nothing written; otherwise the folder is locked against a
+  // second writer and trace.csv started. acceleration_limits may be empty.
+  StepRecorder(const std::string& out_dir, int dof, Eigen::VectorXd acceleration_limits,
+               double dt);
+
+  // a row with the state, the tool pose and the gaps; the phase fills in the rest
+  TraceRow start_row(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd, const Kinematics& kin,
+                     const SensorReading& reading, double gap) const;
+  // records a finished row (the sensor's events added)
+  void record(TraceRow row, const SensorReading& reading, const Kinematics& kin, RunMetrics& m);
+  // closes trace.csv
+  void finish();
+
+  const std::vector<TraceRow>& trace() const { return trace_; }
+  const std::vector<DepositPoint>& deposit() const { return deposit_; }
+
+ private:
+  std::unique_ptr<FolderLock> lock_;
+  std::unique_ptr<std::ofstream> file_;
+  Eigen::VectorXd acceleration_limits_, qd_previous_;
+  double dt_;
+  std::vector<TraceRow> trace_;
+  std::vector<DepositPoint> deposit_;
+};
+
+}  // namespace ppfc::app

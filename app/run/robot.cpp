@@ -1,0 +1,87 @@
+#include "run/robot.hpp"
+
+#include <cmath>
+
+#include "sim/scene.hpp"
+#include "surface/mesh_io.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+constexpr double kNozzleRadius = 0.2e-3;  // a contact is the tip closer to the skin than this
+constexpr double kContactCheckGap = 5e-3;  // m: farther than this the tip cannot touch in 10 ms
+
+// the scene: the true skin, the rangefinder at its offset in the tool frame
+Plant make_plant(const World& w) {
+  const Scenario& s = w.scenario;
+  const Eigen::Vector3d offset(s.rangefinder.offset_mm[0] * 1e-3, s.rangefinder.offset_mm[1] * 1e-3,
+                               s.rangefinder.offset_mm[2] * 1e-3);
+  Plant plant(load_scene(s.robot.mjcf, to_binary_stl(w.true_skin), Eigen::Isometry3d::Identity(),
+                         offset));
+  plant.set_friction_enabled(s.sim.friction);
+  plant.reset(w.q_start);
+  return plant;
+}
+
+}  // namespace
+
+SimulatedRobot::SimulatedRobot(const World& w)
+    : truth_(*w.truth),
+      plant_(make_plant(w)),
+      kinematic_(w.scenario.sim.plant == PlantKind::kinematic),
+      joints_(joint_controller_config(plant_, w.scenario.sim.joint_bandwidth_hz,
+                                      w.scenario.sim.joint_damping_ratio,
+                                      w.scenario.controller.dt_ms * 1e-3,
+                                      w.scenario.sim.command_latency_ms * 1e-3,
+                                      w.scenario.sim.friction_compensation)),
+      stream_(plant_.dof(), joints_.config().stream) {
+  joints_.reset(plant_.q(), plant_.bias_forces());
+}
+
+void SimulatedRobot::command(const Eigen::VectorXd& qd) {
+  if (kinematic_) {
+    stream_.set_command(qd);
+  } else {
+    joints_.set_velocity_command(qd);
+  }
+}
+
+long SimulatedRobot::rate_limited_samples() const {
+  return kinematic_ ? stream_.limited_samples() : joints_.stream().limited_samples();
+}
+
+// the true robot's limits, not the margin the controller keeps
+void SimulatedRobot::count_violations(RunMetrics& m) {
+  const auto q = plant_.q(), qd = plant_.qd();
+  const bool velocity_limits = plant_.velocity_limits().size() == plant_.dof();
+  for (int j = 0; j < plant_.dof(); ++j) {
+    if (q(j) < plant_.q_min()(j) || q(j) > plant_.q_max()(j)) ++m.joint_limit_violations;
+    if (velocity_limits && std::abs(qd(j)) > plant_.velocity_limits()(j)) {
+      ++m.velocity_limit_violations;
+    }
+  }
+}
+
+void SimulatedRobot::advance(int substeps, double gap, RunMetrics& m) {
+  for (int i = 0; i < substeps; ++i) {
+    if (kinematic_) {
+      step_kinematic(plant_, stream_);
+    } else {
+      step_robot(plant_, joints_);
+    }
+    count_violations(m);
+    // nozzle contact: the tip within its radius of the skin, or inside it
+    if (std::isfinite(gap) && gap < kContactCheckGap) {
+      const Eigen::Vector3d tip = plant_.tool_pose().translation();
+      const SurfaceHit c = truth_.closest(tip);
+      const bool touching = c.distance < kNozzleRadius || c.normal.dot(tip - c.point) < 0;
+      if (touching && !in_contact_) ++m.nozzle_contacts;
+      in_contact_ = touching;
+    } else {
+      in_contact_ = false;
+    }
+  }
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,48 @@
+#pragma once
+
+// The simulated robot of a run: MuJoCo's Panda over the true skin, with the
+// rangefinder where the scenario puts it, behind its joint velocity
+// interface (sim/joint_controller.hpp), or, with sim.plant: kinematic,
+// joints that follow the interface's samples exactly. Between two control
+// instants it steps the physics and counts what the true robot did wrong:
+// joint-limit and velocity-limit violations and nozzle contacts.
+
+#include <Eigen/Core>
+
+#include "metrics/metrics.hpp"
+#include "run/world.hpp"
+#include "sim/command_stream.hpp"
+#include "sim/joint_controller.hpp"
+#include "sim/plant.hpp"
+
+namespace ppfc::app {
+
+class SimulatedRobot {
+ public:
+  // at w.q_start, at rest
+  explicit SimulatedRobot(const World& w);
+
+  Plant& plant() { return plant_; }
+  const Plant& plant() const { return plant_; }
+
+  // the next joint velocity command of the controller
+  void command(const Eigen::VectorXd& qd);
+  // the physics up to the next control instant; gap (the true gap at the
+  // control instant, NaN without a hit) decides whether contacts are checked
+  void advance(int substeps, double gap, RunMetrics& m);
+
+  long torque_clips() const { return joints_.clip_counts().torque; }
+  long rate_limited_samples() const;
+
+ private:
+  void count_violations(RunMetrics& m);
+
+  const SurfaceQuery& truth_;
+  Plant plant_;
+  const bool kinematic_;
+  JointController joints_;
+  CommandStream stream_;  // the kinematic robot's
+  bool in_contact_ = false;
+};
+
+}  // namespace ppfc::app

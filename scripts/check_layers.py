@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""The include rule of docs/architecture.md: a folder includes only itself and
+folders on layers below it.
+
+    scripts/check_layers.py [ROOT]      # exit 1 and one line per broken include
+    scripts/check_layers.py --self-test # a deliberate upward include must be refused
+
+ctest runs both (include_layers, include_layers_refuse_an_upward_include).
+Needs only python3.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# bottom to top; folders on one layer do not include each other
+LAYERS = [
+    ["ppfc"],                      # controller/: the PPFC library
+    ["common"],                    # app/common: utilities
+    ["yaml"],                      # app/yaml: hostile YAML, read safely
+    ["sim", "metrics"],            # the MuJoCo plant; the metrics of a trace
+    ["scenario"],                  # the scenario schema, loader and checks
+    ["surface"],                   # skins, meshes, paths on them
+    ["run"],                       # one closed-loop run
+    ["sweep", "check", "render"],  # many runs, the gate, pictures
+    ["main"],                      # app/main.cpp: the command line
+]
+LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/')
+
+
+def folder_of(root, path):
+    rel = os.path.relpath(path, root).split(os.sep)
+    if rel[0] == "controller":
+        return "ppfc"
+    if rel[0] == "app":
+        return "main" if len(rel) == 2 else rel[1]
+    return None
+
+
+def broken_includes(root):
+    out = []
+    for top in ("controller", "app"):
+        for d, _, files in os.walk(os.path.join(root, top)):
+            for name in sorted(files):
+                if not name.endswith((".cpp", ".hpp")):
+                    continue
+                path = os.path.join(d, name)
+                here = folder_of(root, path)
+                if here not in LAYER:
+                    out.append("%s: folder '%s' is on no layer of scripts/check_layers.py"
+                               % (os.path.relpath(path, root), here))
+                    continue
+                with open(path) as f:
+                    for number, line in enumerate(f, 1):
+                        m = INCLUDE.match(line)
+                        if not m:
+                            continue
+                        there = m.group(1)
+                        if there == here:
+                            continue
+                        if there not in LAYER:
+                            out.append("%s:%d: includes '%s/', a folder on no layer"
+                                       % (os.path.relpath(path, root), number, there))
+                        elif LAYER[there] >= LAYER[here]:
+                            out.append("%s:%d: '%s' (layer %d) includes '%s/' (layer %d): a folder "
+                                       "includes only folders below it"
+                                       % (os.path.relpath(path, root), number, here, LAYER[here],
+                                          there, LAYER[there]))
+    return out
+
+
+def self_test(root):
+    # a copy with scenario/ including run/ (an upward include) must fail, naming it
+    with tempfile.TemporaryDirectory() as tmp:
+        for top in ("controller", "app"):
+            shutil.copytree(os.path.join(root, top), os.path.join(tmp, top))
+        victim = os.path.join(tmp, "app", "scenario", "checks.cpp")
+        with open(victim, "a") as f:
+            f.write('#include "run/runner.hpp"\n')
+        r = subprocess.run([sys.executable, os.path.abspath(__file__), tmp],
+                           stdout=subprocess.PIPE, text=True)
+        print(r.stdout, end="")
+        if r.returncode == 1 and "app/scenario/checks.cpp:" in r.stdout and "'run/'" in r.stdout:
+            print("self-test: the upward include was refused")
+            return 0
+        print("self-test: the upward include was NOT refused (exit %d)" % r.returncode)
+        return 1
+
+
+def main():
+    args = sys.argv[1:]
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if args and args[0] == "--self-test":
+        return self_test(root)
+    if args:
+        root = args[0]
+    broken = broken_includes(root)
+    for line in broken:
+        print(line)
+    if broken:
+        return 1
+    print("include layers: every include points down (%s)"
+          % " < ".join("/".join(layer) for layer in LAYERS))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
