@@ -10,11 +10,22 @@
 #include <utility>
 #include <vector>
 
+#include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 
 namespace ppfc::app {
 
 using Vec3 = std::array<double, 3>;
+
+// The controller's settings take their defaults from the controller
+// library's own structs (Table I, the solver's caps), converted to the
+// scenario's units: there is one source for each value.
+namespace defaults {
+inline constexpr OcpConfig kOcp{};
+inline constexpr SolverOptions kSolver{};
+inline constexpr ControllerConfig kController{};
+inline constexpr LayerHeightGains kLayerHeight{};
+}  // namespace defaults
 
 struct RobotSection {
   std::string urdf = "../assets/panda/panda_printhead.urdf";  // relative to the scenario file
@@ -71,23 +82,23 @@ struct PathSection {
   double area_mm2 = 800.0;        // covered area (raster: a square of this area)
   double line_spacing_mm = 2.0;   // raster lines, spiral turns
   double point_spacing_mm = 0.5;  // between consecutive path points
-  double speed_mm_s = 6.0;        // pdot_d
+  double speed_mm_s = defaults::kOcp.gains.pd_dot * 1e3;  // pdot_d
   std::array<double, 2> centre_mm = {0.0, 0.0};  // on the skin, from the skin frame's top
   double approach_clearance_mm = 10.0;  // the tool comes down from this far above point 0
 };
 
 struct ControllerSection {  // Table I
-  int horizon = 8;
-  double dt_ms = 10.0;
-  double k_u = 6.0e-2;
-  double k_du = 1.0;
-  double k_qd = 6.0;
-  double k_d = 8.0e4;
-  double k_a = 6.0e3;
-  double k_v = 6.0e4;
-  int max_outer_iterations = 5;
-  int max_sqp_iterations = 30;
-  double time_limit_ms = 5.0;
+  int horizon = defaults::kOcp.horizon;
+  double dt_ms = defaults::kOcp.dt * 1e3;
+  double k_u = defaults::kOcp.gains.k_u;
+  double k_du = defaults::kOcp.gains.k_du;
+  double k_qd = defaults::kOcp.gains.k_qd;
+  double k_d = defaults::kOcp.gains.k_d;
+  double k_a = defaults::kOcp.gains.k_a;
+  double k_v = defaults::kOcp.gains.k_v;
+  int max_outer_iterations = defaults::kSolver.max_outer_iterations;
+  int max_sqp_iterations = defaults::kSolver.max_sqp_iterations;
+  double time_limit_ms = defaults::kSolver.time_limit_s * 1e3;
   // Cut a solve at time_limit_ms as on the robot. Off in the testbed by
   // default: a wall-clock cut depends on the machine's load, and a scenario
   // with its seed must always give the same metrics. The iteration caps
@@ -95,14 +106,14 @@ struct ControllerSection {  // Table I
   bool enforce_time_limit = false;
   // the choices the paper leaves open (README, "The closed loop"): what (b)
   // integrates from, and the u_0 of the next OCP
-  IntegrationBase integration = IntegrationBase::measured_velocity;
-  PreviousInput previous_input = PreviousInput::applied;
+  IntegrationBase integration = defaults::kController.integration;
+  PreviousInput previous_input = defaults::kController.previous_input;
 };
 
-struct LayerHeightSection {
-  double target_mm = 0.8;
-  double gain = 4.0;  // k_lh, 1/s
-  double max_speed_mm_s = 20.0;
+struct LayerHeightSection {  // (22)
+  double target_mm = defaults::kLayerHeight.target * 1e3;  // h_d
+  double gain = defaults::kLayerHeight.gain;               // k_lh, 1/s
+  double max_speed_mm_s = defaults::kLayerHeight.max_speed * 1e3;
 };
 
 struct RangefinderSection {
