@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ppfc/error.hpp"
 #include "sim/scene.hpp"
 #include "surface/mesh_io.hpp"
 
@@ -19,6 +20,10 @@ Plant make_plant(const World& w) {
                                s.rangefinder.offset_mm[2] * 1e-3);
   Plant plant(load_scene(s.robot.mjcf, to_binary_stl(w.true_skin), Eigen::Isometry3d::Identity(),
                          offset));
+  if (plant.dof() != w.model.dof()) {
+    throw Error(s.robot.mjcf + ": the plant has " + std::to_string(plant.dof()) +
+                " joints, the chain of " + s.robot.urdf + " " + std::to_string(w.model.dof()));
+  }
   plant.set_friction_enabled(s.sim.friction);
   plant.reset(w.q_start);
   return plant;

@@ -32,8 +32,12 @@ World build_world(const Scenario& s) {
   limits.position_margin = s.robot.position_margin_rad;
   RobotModel model =
       RobotModel::from_urdf_file(s.robot.urdf, s.robot.base_link, s.robot.tool_link, limits);
-  if (model.dof() != 7) fail(s, "robot: expected a 7-joint chain, found " +
-                                    std::to_string(model.dof()));
+  if (static_cast<int>(s.robot.initial_q.size()) != model.dof()) {
+    fail(s, "key 'robot.initial_q': expected " + std::to_string(model.dof()) +
+                " numbers, one per joint of the chain " + s.robot.base_link + " to " +
+                s.robot.tool_link + " in " + s.robot.urdf + ", found " +
+                std::to_string(s.robot.initial_q.size()));
+  }
 
   // the true skin in the robot base frame, and what the camera saw of it
   const Eigen::Isometry3d skin_frame = skin_pose(s.skin);
@@ -49,8 +53,8 @@ World build_world(const Scenario& s) {
   Path path(plan.points, plan.normals);
 
   // the start: the tool over point 0 at the clearance, its axis along n_d,0
-  Eigen::VectorXd seed(7);
-  for (int j = 0; j < 7; ++j) seed(j) = s.robot.initial_q[j];
+  const Eigen::VectorXd seed =
+      Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), model.dof());
   const Eigen::Vector3d start =
       path.point(0) - s.path.approach_clearance_mm * 1e-3 * path.normal(0);
   const IkResult ik = solve_tool_ik(model, start, path.normal(0), seed);

@@ -33,7 +33,7 @@ struct RobotSection {
   std::string base_link = "panda_link0";
   std::string tool_link = "panda_tool";
   // where the arm starts; the approach moves the tool from here to the path
-  std::array<double, 7> initial_q = {0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398};
+  std::vector<double> initial_q = {0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398};
   double position_margin_rad = 1e-3;  // inside the joint limits (Franka keeps 1e-3)
 };
 

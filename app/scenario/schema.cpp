@@ -33,8 +33,8 @@ std::vector<Key> make_schema() {
            "base link of the kinematic chain"),
       text("robot.tool_link", field(&S::robot, &RS::tool_link), TextRule::identifier,
            "nozzle tip link"),
-      reals("robot.initial_q", field(&S::robot, &RS::initial_q), any_number(), "rad",
-            "joint angles at the start"),
+      number_list("robot.initial_q", field(&S::robot, &RS::initial_q), any_number(), "rad",
+                  "joint angles at the start, one per joint of the URDF's chain"),
       real("robot.position_margin_rad", field(&S::robot, &RS::position_margin_rad),
            within(0.0, 0.5), "rad", "margin inside the joint limits"),
 

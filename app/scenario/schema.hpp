@@ -72,6 +72,10 @@ Key flag(std::string path, Field<bool> f, std::string doc);
 Key text(std::string path, Field<std::string> f, TextRule rule, std::string doc);
 Key file_name(std::string path, Field<std::string> f, std::string doc);
 
+// a list of numbers of any length (one per joint: robot.initial_q)
+Key number_list(std::string path, Field<std::vector<double>> f, Bound bound, std::string unit,
+                std::string doc);
+
 template <std::size_t N>
 Key reals(std::string path, Field<std::array<double, N>> f, Bound bound, std::string unit,
           std::string doc) {

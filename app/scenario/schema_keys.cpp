@@ -134,4 +134,20 @@ Key file_name(std::string path, Field<std::string> f, std::string doc) {
   return k;
 }
 
+Key number_list(std::string path, Field<std::vector<double>> f, Bound bound, std::string unit,
+                std::string doc) {
+  Key k = make_key(std::move(path), "list of numbers", bound.range, std::move(unit), std::move(doc));
+  k.read = [f, bound](const YAML::Node& node, const Site& site, Scenario& s) {
+    const std::vector<YAML::Node> items = read_nonempty_list(node, site);
+    std::vector<double> v(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      v[i] = read_number(items[i], item_site(site, items[i], i), bound);
+    }
+    f.ref(s) = v;
+  };
+  k.write = [f](const Scenario& s) { return format_numbers(f.get(s)); };
+  k.equal = equal_by(f);
+  return k;
+}
+
 }  // namespace ppfc::app::detail

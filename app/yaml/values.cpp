@@ -231,6 +231,16 @@ std::vector<YAML::Node> read_list(const YAML::Node& node, const Site& site, std:
   return items;
 }
 
+std::vector<YAML::Node> read_nonempty_list(const YAML::Node& node, const Site& site) {
+  check_untagged(node, site);
+  if (!node.IsSequence() || node.size() == 0) {
+    fail_expected(site, "a list of numbers", describe(node));
+  }
+  std::vector<YAML::Node> items;
+  for (const YAML::Node& item : node) items.push_back(item);
+  return items;
+}
+
 std::string read_choice(const YAML::Node& node, const Site& site,
                         const std::vector<std::string>& names) {
   check_untagged(node, site);

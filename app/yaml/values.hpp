@@ -68,6 +68,8 @@ bool read_bool(const YAML::Node& node, const Site& site);
 std::string read_string(const YAML::Node& node, const Site& site);
 // a list of exactly n items
 std::vector<YAML::Node> read_list(const YAML::Node& node, const Site& site, std::size_t n);
+// a list of at least one item
+std::vector<YAML::Node> read_nonempty_list(const YAML::Node& node, const Site& site);
 // one of names
 std::string read_choice(const YAML::Node& node, const Site& site,
                         const std::vector<std::string>& names);

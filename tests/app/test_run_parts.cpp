@@ -6,7 +6,10 @@
 
 #include "run/ik.hpp"
 #include "common/random.hpp"
+#include "ppfc/error.hpp"
 #include "run/rangefinder.hpp"
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "test_support.hpp"
 
 namespace ppfc::app {
@@ -104,6 +107,23 @@ TEST(ApproachIk, ReachesPoseWithAxis) {
     EXPECT_GT(kin.n.dot(n), 0);
     EXPECT_TRUE((r.q.array() >= model.q_min().array()).all());
     EXPECT_TRUE((r.q.array() <= model.q_max().array()).all());
+  }
+}
+
+TEST(World, TheStartNeedsOneAngleForEveryJointOfTheChain) {
+  const std::string file = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+  const Scenario s = load_scenario(file, {"robot.initial_q=[0, 0, 0, -1, 0, 1, 0, 0]"});
+  try {
+    build_world(s);
+    ADD_FAILURE() << "8 angles for a 7-joint chain were accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(file + ": key 'robot.initial_q': expected 7 numbers, one per joint of the "
+                                "chain panda_link0 to panda_tool in ",
+                         0),
+              0u)
+        << what;
+    EXPECT_NE(what.find(", found 8"), std::string::npos) << what;
   }
 }
 

@@ -328,9 +328,9 @@ TEST_F(ScenarioTest, VectorLengths) {
   EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, 2]\n"),
             src() + ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
                     "a list of 2 items");
-  EXPECT_EQ(error_of("robot:\n  initial_q: [0, 0, 0, 0, 0, 0, 0, 0]\n"),
-            src() + ":2:14: key 'robot.initial_q': expected a list of 7 numbers, found a list of 8 "
-                    "items");
+  // one number per joint: how many the chain has, build_world checks
+  EXPECT_EQ(error_of("robot:\n  initial_q: []\n"),
+            src() + ":2:14: key 'robot.initial_q': expected a list of numbers, found a list of 0 items");
   EXPECT_EQ(error_of("path:\n  centre_mm: 3\n"),
             src() + ":2:14: key 'path.centre_mm': expected a list of 2 numbers, found '3'");
 }

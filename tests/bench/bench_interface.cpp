@@ -35,7 +35,7 @@ Response respond(double bandwidth_hz, double latency_ms, double compensation, do
   Plant plant(load_scene(std::string(PPFC_SOURCE_DIR) + "/scenes/panda_printhead.xml", "",
                          Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero()));
   const Eigen::VectorXd q0 =
-      Eigen::Map<const Eigen::VectorXd>(defaults.robot.initial_q.data(), 7);
+      Eigen::Map<const Eigen::VectorXd>(defaults.robot.initial_q.data(), plant.dof());
   plant.reset(q0);
   const double period = defaults.controller.dt_ms * 1e-3;
   JointController joints(joint_controller_config(plant, bandwidth_hz,
