@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scenario/sweep_spec.hpp"
+#include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
 
@@ -34,20 +35,12 @@ struct SweepOutcome {
   double wall_time_s = 0;
 };
 
-// the columns trials.csv has after the parameters: every metric of a run
-std::vector<std::string> metric_columns();
-// metric columns that depend on the machine's clock (ignored when comparing runs)
-bool is_timing_column(const std::string& column);
-
 SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& options);
 
 // merges shard folders into out_dir (trials.csv sorted by trial, summary.json);
 // throws ppfc::Error when the shards' headers differ or a trial appears twice
 // with different results
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir);
-
-// summary.json of a trials.csv: mean, std, p5, p50, p95, max of each metric
-void write_summary(const std::string& trials_csv, const std::string& summary_json);
 
 // "I/N" as given to --shard; throws ppfc::Error naming the text otherwise
 std::pair<int, int> parse_shard(const std::string& text);
