@@ -42,82 +42,105 @@ Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height) {
   return path.points() - target_height * path.normals();
 }
 
-void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
-                           double target_height, RunMetrics& out,
-                           const Eigen::Matrix3Xd* achievable) {
+namespace {
+
+// the printing rows' samples, and the counts over every row
+struct TraceSamples {
   std::vector<Eigen::Vector3d> printed;
-  std::vector<double> printed_t, angles, gaps, solves;
-  out.solver_failures = 0;
+  std::vector<double> printed_t, angles_deg, gaps_mm, solves_ms;
+  int solver_failures = 0;
+};
+
+TraceSamples trace_samples(const std::vector<TraceRow>& trace, const Path& path,
+                           double target_height) {
+  TraceSamples out;
   for (const TraceRow& r : trace) {
-    if (r.solve_us > 0) solves.push_back(r.solve_us * 1e-3);
+    if (r.solve_us > 0) out.solves_ms.push_back(r.solve_us * 1e-3);
     if (r.status.kind == StepKind::fallback || r.status.kind == StepKind::stopped) {
       ++out.solver_failures;
     }
     if (!r.extruding) continue;
-    printed.push_back(r.p);
-    printed_t.push_back(r.t);
+    out.printed.push_back(r.p);
+    out.printed_t.push_back(r.t);
     const Eigen::Vector3d nd = path.interpolated_normal(r.k_hat, r.lambda);
-    angles.push_back(std::acos(std::clamp(r.n.dot(nd), -1.0, 1.0)) * 180.0 / M_PI);
-    if (std::isfinite(r.h_true)) gaps.push_back((r.h_true - target_height) * 1e3);
+    out.angles_deg.push_back(std::acos(std::clamp(r.n.dot(nd), -1.0, 1.0)) * 180.0 / M_PI);
+    if (std::isfinite(r.h_true)) out.gaps_mm.push_back((r.h_true - target_height) * 1e3);
   }
-  out.printed_points = static_cast<int>(printed.size());
+  return out;
+}
 
-  // positions: ICP of the printed points onto the desired tool path (Section V)
+SampleStats stats_in_mm(const std::vector<double>& metres) {
+  std::vector<double> mm(metres.size());
+  for (size_t i = 0; i < mm.size(); ++i) mm[i] = metres[i] * 1e3;
+  return sample_stats(mm);
+}
+
+// Table II: ICP of the printed points onto the desired tool path (Section V)
+void position_metrics(const Eigen::Matrix3Xd& printed, const PolylineDistance& desired,
+                      RunMetrics& out) {
+  const Registration reg = register_printed_path(printed, desired);
+  const SampleStats s = stats_in_mm(reg.distances);
+  out.position_rms_mm = s.rms;
+  out.position_std_mm = s.std;
+  out.position_max_mm = s.max;
+  out.icp_iterations = reg.iterations;
+  out.registration = reg.desired_to_printed.matrix();
+}
+
+// the printed points against the achievable path: tracking, speed, coverage
+void tracking_metrics(const Eigen::Matrix3Xd& printed, const std::vector<double>& t,
+                      const Eigen::Matrix3Xd& achievable, RunMetrics& out) {
+  const PolylineDistance reachable(achievable);
+  std::vector<double> off(static_cast<size_t>(printed.cols()));
+  for (size_t i = 0; i < off.size(); ++i) off[i] = reachable.closest(printed.col(i)).distance;
+  const SampleStats d = stats_in_mm(off);
+  out.tracking_rms_mm = d.rms;
+  out.tracking_std_mm = d.std;
+  out.tracking_max_mm = d.max;
+
+  const PathProgress progress = path_progress(t, printed, achievable);
+  const SampleStats v = stats_in_mm(progress.speed);
+  out.speed_along_path_p5_mm_s = v.p5;
+  out.speed_along_path_p50_mm_s = v.p50;
+  out.speed_along_path_p95_mm_s = v.p95;
+  out.speed_along_path_max_mm_s = v.max;
+  out.speed_along_path_min_mm_s = v.min;
+  out.backtrack_mm = progress.backtrack * 1e3;
+  out.path_coverage = progress.coverage;
+  out.path_completion = progress.completion;
+}
+
+}  // namespace
+
+void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
+                           double target_height, RunMetrics& out,
+                           const Eigen::Matrix3Xd* achievable) {
+  const TraceSamples samples = trace_samples(trace, path, target_height);
+  out.solver_failures = samples.solver_failures;
+  out.printed_points = static_cast<int>(samples.printed.size());
   const PolylineDistance desired(desired_tool_path(path, target_height));
-  const auto in_mm = [](const std::vector<double>& metres) {
-    std::vector<double> mm(metres.size());
-    for (size_t i = 0; i < mm.size(); ++i) mm[i] = metres[i] * 1e3;
-    return sample_stats(mm);
-  };
-  if (printed.size() >= 3) {
-    Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(printed.size()));
-    for (size_t i = 0; i < printed.size(); ++i) p.col(i) = printed[i];
-    const Registration reg = register_printed_path(p, desired);
-    const SampleStats s = in_mm(reg.distances);
-    out.position_rms_mm = s.rms;
-    out.position_std_mm = s.std;
-    out.position_max_mm = s.max;
-    out.icp_iterations = reg.iterations;
-    out.registration = reg.desired_to_printed.matrix();
-
-    if (achievable != nullptr) {
-      const PolylineDistance reachable(*achievable);
-      std::vector<double> off(printed.size());
-      for (size_t i = 0; i < printed.size(); ++i) off[i] = reachable.closest(printed[i]).distance;
-      const SampleStats t = in_mm(off);
-      out.tracking_rms_mm = t.rms;
-      out.tracking_std_mm = t.std;
-      out.tracking_max_mm = t.max;
-
-      const PathProgress progress = path_progress(printed_t, p, *achievable);
-      std::vector<double> speed(progress.speed.size());
-      for (size_t i = 0; i < speed.size(); ++i) speed[i] = progress.speed[i] * 1e3;
-      const SampleStats v = sample_stats(speed);
-      out.speed_along_path_p5_mm_s = v.p5;
-      out.speed_along_path_p50_mm_s = v.p50;
-      out.speed_along_path_p95_mm_s = v.p95;
-      out.speed_along_path_max_mm_s = v.max;
-      out.speed_along_path_min_mm_s = v.min;
-      out.backtrack_mm = progress.backtrack * 1e3;
-      out.path_coverage = progress.coverage;
-      out.path_completion = progress.completion;
-    }
+  if (samples.printed.size() >= 3) {
+    Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(samples.printed.size()));
+    for (size_t i = 0; i < samples.printed.size(); ++i) p.col(i) = samples.printed[i];
+    position_metrics(p, desired, out);
+    if (achievable != nullptr) tracking_metrics(p, samples.printed_t, *achievable, out);
   }
+  // the floor: what a perfect controller would score on the same measure
   if (achievable != nullptr && achievable->cols() >= 3) {
-    const SampleStats f = in_mm(register_printed_path(*achievable, desired).distances);
+    const SampleStats f = stats_in_mm(register_printed_path(*achievable, desired).distances);
     out.position_floor_rms_mm = f.rms;
     out.position_floor_max_mm = f.max;
   }
-  const SampleStats a = sample_stats(angles);
+  const SampleStats a = sample_stats(samples.angles_deg);
   out.angle_rms_deg = a.rms;
   out.angle_std_deg = a.std;
   out.angle_max_deg = a.max;
-  const SampleStats g = sample_stats(gaps);
-  out.layer_height_rms_error_mm = g.rms;
-  double worst = 0;
-  for (double x : gaps) worst = std::max(worst, std::abs(x));
-  out.layer_height_max_error_mm = worst;
-  const SampleStats t = sample_stats(solves);
+  out.layer_height_rms_error_mm = sample_stats(samples.gaps_mm).rms;
+  out.layer_height_max_error_mm = 0;
+  for (double x : samples.gaps_mm) {
+    out.layer_height_max_error_mm = std::max(out.layer_height_max_error_mm, std::abs(x));
+  }
+  const SampleStats t = sample_stats(samples.solves_ms);
   out.solve_time_mean_ms = t.mean;
   out.solve_time_std_ms = t.std;
   out.solve_time_p99_ms = t.p99;
