@@ -25,9 +25,9 @@ Eigen::Vector3d point_under_centre(const Scenario& s, const SurfaceQuery& truth,
   return hit->point;
 }
 
-}  // namespace
-
-World build_world(const Scenario& s) {
+// the URDF's chain, inside its limits by the scenario's margin, with a start
+// angle for each of its joints
+RobotModel robot_model(const Scenario& s) {
   LimitOverrides limits;
   limits.position_margin = s.robot.position_margin_rad;
   RobotModel model =
@@ -38,21 +38,13 @@ World build_world(const Scenario& s) {
                 s.robot.tool_link + " in " + s.robot.urdf + ", found " +
                 std::to_string(s.robot.initial_q.size()));
   }
+  return model;
+}
 
-  // the true skin in the robot base frame, and what the camera saw of it
-  const Eigen::Isometry3d skin_frame = skin_pose(s.skin);
-  TriangleMesh true_skin = skin_mesh(s.skin, derive_seed(s.seed, 1)).transformed(skin_frame);
-  validate_mesh(true_skin, s.skin.source == SkinSource::mesh ? s.skin.mesh : "generated skin");
-  auto truth = std::make_unique<SurfaceQuery>(true_skin);
-  const Eigen::Isometry3d error =
-      calibration_error(s.calibration, point_under_centre(s, *truth, skin_frame));
-  const SurfaceQuery perceived(true_skin.transformed(error));
-
-  // the print path on the perceived skin
-  PlannedPath plan = plan_path(s.path, perceived, error * skin_frame);
-  Path path(plan.points, plan.normals);
-
-  // the start: the tool over point 0 at the clearance, its axis along n_d,0
+// the start: the tool over point 0 at the clearance, its axis along n_d,0;
+// and every point of the path reachable, followed from there (about a
+// hundred of them, evenly spaced, suffice at sub-millimetre spacing)
+Eigen::VectorXd start_configuration(const Scenario& s, const RobotModel& model, const Path& path) {
   const Eigen::VectorXd seed =
       Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), model.dof());
   const Eigen::Vector3d start =
@@ -63,8 +55,6 @@ World build_world(const Scenario& s) {
                 std::to_string(ik.position_error * 1e3) + " mm, " +
                 std::to_string(ik.axis_error * 180 / M_PI) + " deg off)");
   }
-  // and every point of the path, followed from there (a tenth of them suffice
-  // at sub-millimetre spacing)
   Eigen::VectorXd q = ik.q;
   const int stride = std::max(1, path.size() / 100);
   for (int k = 0; k < path.size(); k += stride) {
@@ -77,13 +67,19 @@ World build_world(const Scenario& s) {
     }
     q = r.q;
   }
-  // the tool path a perfect controller prints through this calibration error
+  return ik.q;
+}
+
+// the tool path a perfect controller prints through the calibration error:
+// each p_d,k carried along n_d,k onto the true skin, lifted by h_d
+Eigen::Matrix3Xd achievable_tool_path(const Scenario& s, const SurfaceQuery& truth,
+                                      const Path& path) {
+  constexpr double kLookBack = 0.05;  // m: the true skin may lie above the perceived one
   const double target = s.layer_height.target_mm * 1e-3;
   Eigen::Matrix3Xd achievable(3, path.size());
   for (int k = 0; k < path.size(); ++k) {
-    constexpr double kLookBack = 0.05;  // m: the true skin may lie above the perceived one
     const std::optional<SurfaceHit> hit =
-        truth->ray(path.point(k) - kLookBack * path.normal(k), path.normal(k), 2 * kLookBack);
+        truth.ray(path.point(k) - kLookBack * path.normal(k), path.normal(k), 2 * kLookBack);
     if (!hit) {
       fail(s, "path point " + std::to_string(k) +
                   ": the true skin is not under it along its normal (the calibration error "
@@ -91,8 +87,28 @@ World build_world(const Scenario& s) {
     }
     achievable.col(k) = hit->point - target * path.normal(k);
   }
+  return achievable;
+}
+
+}  // namespace
+
+World build_world(const Scenario& s) {
+  RobotModel model = robot_model(s);
+  // the true skin in the robot base frame, and what the camera saw of it
+  const Eigen::Isometry3d skin_frame = skin_pose(s.skin);
+  TriangleMesh true_skin = skin_mesh(s.skin, derive_seed(s.seed, 1)).transformed(skin_frame);
+  validate_mesh(true_skin, s.skin.source == SkinSource::mesh ? s.skin.mesh : "generated skin");
+  auto truth = std::make_unique<SurfaceQuery>(true_skin);
+  const Eigen::Isometry3d error =
+      calibration_error(s.calibration, point_under_centre(s, *truth, skin_frame));
+  const SurfaceQuery perceived(true_skin.transformed(error));
+  // the print path on the perceived skin
+  PlannedPath plan = plan_path(s.path, perceived, error * skin_frame);
+  Path path(plan.points, plan.normals);
+  Eigen::VectorXd q_start = start_configuration(s, model, path);
+  Eigen::Matrix3Xd achievable = achievable_tool_path(s, *truth, path);
   return {s,           std::move(model), std::move(true_skin), std::move(truth), error,
-          std::move(plan), std::move(path), std::move(achievable), ik.q};
+          std::move(plan), std::move(path), std::move(achievable), std::move(q_start)};
 }
 
 }  // namespace ppfc::app

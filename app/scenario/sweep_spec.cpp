@@ -58,66 +58,94 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, c
   return out;
 }
 
+// the fields of one parameter's distribution, read with their sites
+class DistributionFields {
+ public:
+  DistributionFields(const YAML::Node& node, const Site& site) : site_(site) {
+    const auto fields = entries(node, site, {"distribution", "min", "max", "mean", "std", "values"});
+    f_ = std::map<std::string, YAML::Node>(fields.begin(), fields.end());
+    if (!f_.count("distribution")) {
+      fail(site.mark, site.key, "expected a 'distribution' (uniform, normal, integer, choice, ball)");
+    }
+    kind_ = read_choice(f_["distribution"], at("distribution"),
+                        {"uniform", "normal", "integer", "choice", "ball"});
+  }
+  const std::string& kind() const { return kind_; }
+  bool has(const std::string& name) const { return f_.count(name) != 0; }
+  Site at(const std::string& name) {
+    return Site{mark_of(f_[name], site_.mark), site_.key + "." + name, site_.base_dir};
+  }
+  // only these fields besides the distribution's name
+  void allow(const std::vector<std::string>& names) {
+    for (const auto& [name, value] : f_) {
+      if (name == "distribution") continue;
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        fail(mark_of(value, site_.mark), site_.key + "." + name,
+             "not a field of a " + kind_ + " distribution (" + join(names, ", ") + ")");
+      }
+    }
+  }
+  double number(const std::string& name, const Bound& bound) {
+    if (!has(name)) fail(site_.mark, site_.key, "a " + kind_ + " distribution needs '" + name + "'");
+    return read_number(f_[name], at(name), bound);
+  }
+  const YAML::Node& node(const std::string& name) { return f_[name]; }
+  const Site& site() const { return site_; }
+
+ private:
+  Site site_;
+  std::map<std::string, YAML::Node> f_;
+  std::string kind_;
+};
+
+// max at least min, naming max
+void require_ordered(DistributionFields& f, const SweepParameter& p) {
+  if (p.max < p.min) fail(f.at("max").mark, f.site().key + ".max", "expected at least min");
+}
+
+void read_values(DistributionFields& f, SweepParameter& p) {
+  if (!f.has("values")) fail(f.site().mark, f.site().key, "a choice distribution needs 'values'");
+  const Site values_site = f.at("values");
+  const YAML::Node& values = f.node("values");
+  check_untagged(values, values_site);
+  if (!values.IsSequence() || values.size() == 0) {
+    fail(values_site.mark, values_site.key,
+         "expected a non-empty list of values, found " + describe(values));
+  }
+  for (const YAML::Node& v : values) p.values.push_back(to_text(v));
+}
+
 SweepParameter read_parameter(const std::string& key, const YAML::Node& node, const Site& site) {
   SweepParameter p;
   p.key = key;
   p.mark = site.mark;
-  const auto fields =
-      entries(node, site, {"distribution", "min", "max", "mean", "std", "values"});
-  std::map<std::string, YAML::Node> f(fields.begin(), fields.end());
-  const auto field_site = [&](const std::string& name) {
-    return Site{mark_of(f[name], site.mark), site.key + "." + name, site.base_dir};
-  };
-  if (!f.count("distribution")) {
-    fail(site.mark, site.key, "expected a 'distribution' (uniform, normal, integer, choice, ball)");
-  }
-  const std::string kind = read_choice(f["distribution"], field_site("distribution"),
-                                       {"uniform", "normal", "integer", "choice", "ball"});
-  const auto need = [&](const std::vector<std::string>& names) {
-    for (const auto& [name, value] : f) {
-      if (name == "distribution") continue;
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        fail(mark_of(value, site.mark), site.key + "." + name,
-             "not a field of a " + kind + " distribution (" + join(names, ", ") + ")");
-      }
-    }
-  };
-  const auto number = [&](const std::string& name, const Bound& bound) {
-    if (!f.count(name)) fail(site.mark, site.key, "a " + kind + " distribution needs '" + name + "'");
-    return read_number(f[name], field_site(name), bound);
-  };
+  DistributionFields f(node, site);
+  const std::string& kind = f.kind();
   if (kind == "uniform" || kind == "integer") {
-    need({"min", "max"});
+    f.allow({"min", "max"});
     p.kind = kind == "uniform" ? SweepParameter::Kind::uniform : SweepParameter::Kind::integer;
-    p.min = number("min", any_number());
-    p.max = number("max", any_number());
-    if (p.max < p.min) fail(field_site("max").mark, site.key + ".max", "expected at least min");
+    p.min = f.number("min", any_number());
+    p.max = f.number("max", any_number());
+    require_ordered(f, p);
     if (p.kind == SweepParameter::Kind::integer &&
         (p.min != std::floor(p.min) || p.max != std::floor(p.max))) {
       fail(site.mark, site.key, "an integer distribution needs whole min and max");
     }
   } else if (kind == "normal") {
-    need({"mean", "std"});
+    f.allow({"mean", "std"});
     p.kind = SweepParameter::Kind::normal;
-    p.mean = number("mean", any_number());
-    p.std = number("std", non_negative());
+    p.mean = f.number("mean", any_number());
+    p.std = f.number("std", non_negative());
   } else if (kind == "ball") {
-    need({"min", "max"});
+    f.allow({"min", "max"});
     p.kind = SweepParameter::Kind::ball;
-    p.max = number("max", non_negative());
-    p.min = f.count("min") ? number("min", non_negative()) : 0.0;
-    if (p.max < p.min) fail(field_site("max").mark, site.key + ".max", "expected at least min");
+    p.max = f.number("max", non_negative());
+    p.min = f.has("min") ? f.number("min", non_negative()) : 0.0;
+    require_ordered(f, p);
   } else {
-    need({"values"});
+    f.allow({"values"});
     p.kind = SweepParameter::Kind::choice;
-    if (!f.count("values")) fail(site.mark, site.key, "a choice distribution needs 'values'");
-    const Site values_site = field_site("values");
-    check_untagged(f["values"], values_site);
-    if (!f["values"].IsSequence() || f["values"].size() == 0) {
-      fail(values_site.mark, values_site.key,
-           "expected a non-empty list of values, found " + describe(f["values"]));
-    }
-    for (const YAML::Node& v : f["values"]) p.values.push_back(to_text(v));
+    read_values(f, p);
   }
   return p;
 }
@@ -138,6 +166,52 @@ std::vector<std::string> parameter_columns(const SweepSpec& spec) {
   return out;
 }
 
+namespace {
+
+// one parameter's value for a trial, as YAML text, and its trials.csv cells
+std::string draw_value(const SweepParameter& p, Random& random, std::vector<std::string>& cells) {
+  switch (p.kind) {
+    case SweepParameter::Kind::uniform:
+      cells.push_back(format_number(random.uniform(p.min, p.max)));
+      return cells.back();
+    case SweepParameter::Kind::normal:
+      cells.push_back(format_number(p.mean + p.std * random.normal()));
+      return cells.back();
+    case SweepParameter::Kind::integer: {
+      const double span = p.max - p.min + 1.0;
+      cells.push_back(format_number(std::min(p.max, p.min + std::floor(random.uniform() * span))));
+      return cells.back();
+    }
+    case SweepParameter::Kind::choice: {
+      const std::size_t i = std::min(p.values.size() - 1,
+                                     static_cast<std::size_t>(random.uniform() * p.values.size()));
+      cells.push_back(p.values[i]);
+      return cells.back();
+    }
+    case SweepParameter::Kind::ball:
+      break;
+  }
+  // a uniform direction (normalised Gaussian) and a uniform length
+  double v[3];
+  double norm = 0.0;
+  do {
+    norm = 0.0;
+    for (double& c : v) {
+      c = random.normal();
+      norm += c * c;
+    }
+  } while (norm < 1e-24);
+  const double length = random.uniform(p.min, p.max) / std::sqrt(norm);
+  std::vector<double> x(3);
+  for (int i = 0; i < 3; ++i) {
+    x[i] = v[i] * length;
+    cells.push_back(format_number(x[i]));
+  }
+  return format_numbers(x);
+}
+
+}  // namespace
+
 TrialDraw draw_trial(const SweepSpec& spec, int trial) {
   TrialDraw d;
   d.trial = trial;
@@ -145,56 +219,7 @@ TrialDraw draw_trial(const SweepSpec& spec, int trial) {
   d.assignments = spec.set;
   Random random(d.seed);
   for (const SweepParameter& p : spec.parameters) {
-    std::string value;
-    switch (p.kind) {
-      case SweepParameter::Kind::uniform: {
-        const double x = random.uniform(p.min, p.max);
-        value = format_number(x);
-        d.cells.push_back(value);
-        break;
-      }
-      case SweepParameter::Kind::normal: {
-        const double x = p.mean + p.std * random.normal();
-        value = format_number(x);
-        d.cells.push_back(value);
-        break;
-      }
-      case SweepParameter::Kind::integer: {
-        const double span = p.max - p.min + 1.0;
-        const double x = std::min(p.max, p.min + std::floor(random.uniform() * span));
-        value = format_number(x);
-        d.cells.push_back(value);
-        break;
-      }
-      case SweepParameter::Kind::choice: {
-        const std::size_t i = std::min(p.values.size() - 1,
-                                       static_cast<std::size_t>(random.uniform() * p.values.size()));
-        value = p.values[i];
-        d.cells.push_back(value);
-        break;
-      }
-      case SweepParameter::Kind::ball: {
-        // a uniform direction (normalised Gaussian) and a uniform length
-        double v[3];
-        double norm = 0.0;
-        do {
-          norm = 0.0;
-          for (double& c : v) {
-            c = random.normal();
-            norm += c * c;
-          }
-        } while (norm < 1e-24);
-        const double length = random.uniform(p.min, p.max) / std::sqrt(norm);
-        std::vector<double> x(3);
-        for (int i = 0; i < 3; ++i) {
-          x[i] = v[i] * length;
-          d.cells.push_back(format_number(x[i]));
-        }
-        value = format_numbers(x);
-        break;
-      }
-    }
-    d.assignments.push_back(p.key + "=" + value);
+    d.assignments.push_back(p.key + "=" + draw_value(p, random, d.cells));
   }
   d.columns = parameter_columns(spec);
   return d;

@@ -118,34 +118,23 @@ double max_angle_between_deg(const Eigen::Matrix3Xd& n) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
 }
 
-PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
-                      const Eigen::Isometry3d& frame) {
-  if (!frame.matrix().allFinite()) throw Error("path: the perceived skin frame is not finite");
-  const PlanarPattern pattern(path);
-  const double spacing = kMm * path.point_spacing_mm;
-  const double estimate = pattern.planar_length() / path.point_spacing_mm;
-  if (estimate > kMaxPoints) {
-    std::ostringstream s;
-    s << "path: point_spacing_mm " << path.point_spacing_mm << " gives about " << estimate
-      << " points, more than " << kMaxPoints;
-    throw Error(s.str());
-  }
-  const Projector projector(perceived, frame);
-  const ProjectedCurve curve(pattern, projector);
+namespace {
 
-  // march along t in steps of at most 1/16 of the spacing in the plane
-  // (no more on the surface than that over the cosine of the slope), then
-  // bisect for the parameter exactly one spacing (chord) from the last point
-  const double dt = path.point_spacing_mm / 16.0 / pattern.max_speed();
-  std::vector<SurfaceHit> hits{curve.at(0.0, 0)};
-  std::vector<double> params{0.0};
+// points of the projected curve one spacing (chord) apart, and their
+// parameters: march along t in steps of at most 1/16 of the spacing in the
+// plane (no more on the surface than that over the cosine of the slope),
+// then bisect for the parameter exactly one spacing from the last point
+void march(const PlanarPattern& pattern, const ProjectedCurve& curve, double point_spacing_mm,
+           std::vector<SurfaceHit>& hits, std::vector<double>& params) {
+  const double spacing = kMm * point_spacing_mm;
+  const double dt = point_spacing_mm / 16.0 / pattern.max_speed();
+  hits = {curve.at(0.0, 0)};
+  params = {0.0};
   double t = 0.0;
-  bool done = false;
-  while (!done) {
+  for (bool done = false; !done;) {
     const int k = static_cast<int>(hits.size());
     const Eigen::Vector3d p = hits.back().point;
-    double lo = t;
-    for (;;) {
+    for (double lo = t;; lo = std::min(lo + dt, pattern.t_end())) {
       const double hi = std::min(lo + dt, pattern.t_end());
       if ((curve.at(hi, k).point - p).norm() >= spacing) {
         t = bisect_spacing(curve, p, spacing, lo, hi, k);
@@ -157,22 +146,15 @@ PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
         done = true;  // the remainder is shorter than one spacing
         break;
       }
-      lo = hi;
     }
   }
-  const int n = static_cast<int>(hits.size());
-  if (n < 2) {
-    std::ostringstream s;
-    s << "path: the " << pattern_name(path.pattern) << " pattern gives " << n
-      << " point(s), fewer than 2: point_spacing_mm " << path.point_spacing_mm
-      << " is too large for area_mm2 " << path.area_mm2;
-    throw Error(s.str());
-  }
+}
 
-  // consecutive normals turn by little on a skin sampled this finely; a jump
-  // means the projection fell through the mesh (a hole or a fold under the path)
+// consecutive normals turn by little on a skin sampled this finely; a jump
+// means the projection fell through the mesh (a hole or a fold under the path)
+void check_normals_turn_smoothly(const std::vector<SurfaceHit>& hits) {
   constexpr double kMaxTurnDeg = 45.0;
-  for (int k = 1; k < n; ++k) {
+  for (std::size_t k = 1; k < hits.size(); ++k) {
     const Eigen::Vector3d a = hits[k - 1].normal, b = hits[k].normal;
     const double turn = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
     if (turn > kMaxTurnDeg) {
@@ -184,6 +166,35 @@ PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
       throw Error(s.str());
     }
   }
+}
+
+}  // namespace
+
+PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
+                      const Eigen::Isometry3d& frame) {
+  if (!frame.matrix().allFinite()) throw Error("path: the perceived skin frame is not finite");
+  const PlanarPattern pattern(path);
+  const double estimate = pattern.planar_length() / path.point_spacing_mm;
+  if (estimate > kMaxPoints) {
+    std::ostringstream s;
+    s << "path: point_spacing_mm " << path.point_spacing_mm << " gives about " << estimate
+      << " points, more than " << kMaxPoints;
+    throw Error(s.str());
+  }
+  const Projector projector(perceived, frame);
+  const ProjectedCurve curve(pattern, projector);
+  std::vector<SurfaceHit> hits;
+  std::vector<double> params;
+  march(pattern, curve, path.point_spacing_mm, hits, params);
+  const int n = static_cast<int>(hits.size());
+  if (n < 2) {
+    std::ostringstream s;
+    s << "path: the " << pattern_name(path.pattern) << " pattern gives " << n
+      << " point(s), fewer than 2: point_spacing_mm " << path.point_spacing_mm
+      << " is too large for area_mm2 " << path.area_mm2;
+    throw Error(s.str());
+  }
+  check_normals_turn_smoothly(hits);
 
   PlannedPath out;
   out.points.resize(3, n);

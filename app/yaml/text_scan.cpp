@@ -92,55 +92,69 @@ class Scanner {
   }
 
   void step(char32_t c, std::size_t i) {
-    if (at_line_start_ && state_ == State::plain) {
-      if (c == ' ') {
-        if (++indent_ > kMaxIndent) {
-          fail_here("expected at most " + std::to_string(kMaxIndent) +
-                    " columns of indentation, found more (nesting too deep)");
-        }
-        return;
-      }
-      if (c == '\t') {
-        if (tab_column_ == 0) tab_column_ = column_;
-        return;
-      }
-      if (c == '\n' || c == '\r') return;  // a blank line
-      at_line_start_ = false;
-      // tabs may separate, never indent (a comment line and a line inside
-      // [ ] or { } do not indent)
-      if (tab_column_ != 0 && c != '#' && flow_depth_ == 0) {
-        fail({file_, line_, tab_column_}, "",
-             "tab used for indentation: expected spaces, found a tab");
-      }
-      check_compact_nesting(i);
-    }
+    if (at_line_start_ && state_ == State::plain && indentation(c, i)) return;
     switch (state_) {
       case State::comment:
         return;
       case State::single_quoted:
-        if (c == '\'') {
-          // '' is a quote inside the string
-          if (skip_quote_) {
-            skip_quote_ = false;
-          } else if (i + 1 < text_.size() && text_[i + 1] == '\'') {
-            skip_quote_ = true;
-          } else {
-            state_ = State::plain;
-          }
-        }
+        single_quoted(c, i);
         return;
       case State::double_quoted:
-        if (escaped_) {
-          escaped_ = false;
-        } else if (c == '\\') {
-          escaped_ = true;
-        } else if (c == '"') {
-          state_ = State::plain;
-        }
+        double_quoted(c);
         return;
       case State::plain:
-        break;
+        plain(c);
+        return;
     }
+  }
+
+  // at the start of a line: true while c is still indentation
+  bool indentation(char32_t c, std::size_t i) {
+    if (c == ' ') {
+      if (++indent_ > kMaxIndent) {
+        fail_here("expected at most " + std::to_string(kMaxIndent) +
+                  " columns of indentation, found more (nesting too deep)");
+      }
+      return true;
+    }
+    if (c == '\t') {
+      if (tab_column_ == 0) tab_column_ = column_;
+      return true;
+    }
+    if (c == '\n' || c == '\r') return true;  // a blank line
+    at_line_start_ = false;
+    // tabs may separate, never indent (a comment line and a line inside
+    // [ ] or { } do not indent)
+    if (tab_column_ != 0 && c != '#' && flow_depth_ == 0) {
+      fail({file_, line_, tab_column_}, "", "tab used for indentation: expected spaces, found a tab");
+    }
+    check_compact_nesting(i);
+    return false;
+  }
+
+  void single_quoted(char32_t c, std::size_t i) {
+    if (c != '\'') return;
+    // '' is a quote inside the string
+    if (skip_quote_) {
+      skip_quote_ = false;
+    } else if (i + 1 < text_.size() && text_[i + 1] == '\'') {
+      skip_quote_ = true;
+    } else {
+      state_ = State::plain;
+    }
+  }
+
+  void double_quoted(char32_t c) {
+    if (escaped_) {
+      escaped_ = false;
+    } else if (c == '\\') {
+      escaped_ = true;
+    } else if (c == '"') {
+      state_ = State::plain;
+    }
+  }
+
+  void plain(char32_t c) {
     const bool after_space = column_ == 1 || previous_ == ' ' || previous_ == '\t';
     if (c == '#' && after_space) {
       state_ = State::comment;
