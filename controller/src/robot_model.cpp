@@ -152,19 +152,16 @@ RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string
   return from_urdf_string(xml.str(), base_link, tool_link, overrides, path);
 }
 
-RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& base_link,
-                                        const std::string& tool_link,
-                                        const LimitOverrides& overrides,
-                                        const std::string& source_name) {
-  const std::string& src = source_name;
-  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, src);
-  RobotModel model;
-
-  // collapse fixed joints into the next joint's offset (or the tool offset)
-  Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
+// the URDF limits of the movable joints, in chain order (NaN: no velocity limit)
+struct RobotModel::ChainLimits {
   std::vector<double> lower, upper, velocity;
-  for (const urdf::JointConstSharedPtr& joint :
-       chain_between(*urdf_model, base_link, tool_link, src)) {
+};
+
+// collapse fixed joints into the next joint's offset (or the tool offset)
+void RobotModel::add_joints(const std::vector<urdf::JointConstSharedPtr>& chain,
+                            const std::string& src, ChainLimits& limits) {
+  Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
+  for (const urdf::JointConstSharedPtr& joint : chain) {
     const std::string name = "joint '" + joint->name + "'";
     const Eigen::Isometry3d origin = to_isometry(joint->parent_to_joint_origin_transform);
     if (!origin.matrix().allFinite()) fail(src, name + ": origin is not finite");
@@ -184,54 +181,55 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
                     num(axis.y()) + " " + num(axis.z()) + ")");
     }
 
-    // limits: continuous joints have none in position, velocity may come from overrides
-    const urdf::JointLimitsSharedPtr& limits = joint->limits;
+    // continuous joints have no position limits; velocity may come from overrides
+    const urdf::JointLimitsSharedPtr& l = joint->limits;
     const bool continuous = joint->type == urdf::Joint::CONTINUOUS;
-    if (!limits && !continuous) fail(src, name + ": expected a <limit> element, found none");
-    lower.push_back(continuous ? -kInf : limits->lower);
-    upper.push_back(continuous ? kInf : limits->upper);
-    velocity.push_back(limits ? limits->velocity : kNaN);
+    if (!l && !continuous) fail(src, name + ": expected a <limit> element, found none");
+    limits.lower.push_back(continuous ? -kInf : l->lower);
+    limits.upper.push_back(continuous ? kInf : l->upper);
+    limits.velocity.push_back(l ? l->velocity : kNaN);
 
-    model.joint_names_.push_back(joint->name);
-    model.joint_offsets_.push_back(pending);
-    model.joint_axes_.push_back(axis / norm);
+    joint_names_.push_back(joint->name);
+    joint_offsets_.push_back(pending);
+    joint_axes_.push_back(axis / norm);
     pending = Eigen::Isometry3d::Identity();
   }
-  model.tool_offset_ = pending;
-  const int n = model.dof();
-  if (n == 0) {
-    fail(src, "expected at least one revolute or continuous joint between base link '" + base_link +
-                  "' and tool link '" + tool_link + "', found none");
-  }
+  tool_offset_ = pending;
+}
 
-  // every joint frame turned by c_i (c_i z = axis_i): stage_i = c_{i-1}^T offset_i c_i
+// every joint frame turned by c_i (c_i z = axis_i): stage_i = c_{i-1}^T offset_i c_i
+void RobotModel::turn_frames_onto_axes() {
   Eigen::Matrix3d c_prev = Eigen::Matrix3d::Identity();
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Matrix3d c = z_onto(model.joint_axes_[i]);
-    model.stage_rotations_.push_back(c_prev.transpose() * model.joint_offsets_[i].linear() * c);
-    model.stage_translations_.push_back(c_prev.transpose() * model.joint_offsets_[i].translation());
+  for (int i = 0; i < dof(); ++i) {
+    const Eigen::Matrix3d c = z_onto(joint_axes_[i]);
+    stage_rotations_.push_back(c_prev.transpose() * joint_offsets_[i].linear() * c);
+    stage_translations_.push_back(c_prev.transpose() * joint_offsets_[i].translation());
     c_prev = c;
   }
-  model.tool_rotation_ = c_prev.transpose() * model.tool_offset_.linear();
-  model.tool_translation_ = c_prev.transpose() * model.tool_offset_.translation();
+  tool_rotation_ = c_prev.transpose() * tool_offset_.linear();
+  tool_translation_ = c_prev.transpose() * tool_offset_.translation();
+}
 
-  // limits: URDF, then overrides, then the margin
-  model.q_min_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), n);
-  model.q_max_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), n);
-  model.qd_max_ = Eigen::Map<const Eigen::VectorXd>(velocity.data(), n);
-  apply_override(overrides.q_min, "q_min", model.joint_names_, src, model.q_min_);
-  apply_override(overrides.q_max, "q_max", model.joint_names_, src, model.q_max_);
-  apply_override(overrides.qd_max, "qd_max", model.joint_names_, src, model.qd_max_);
+// limits: URDF, then overrides, then the margin; each joint's checked
+void RobotModel::set_limits(const ChainLimits& limits, const LimitOverrides& overrides,
+                            const std::string& src) {
+  const int n = dof();
+  q_min_ = Eigen::Map<const Eigen::VectorXd>(limits.lower.data(), n);
+  q_max_ = Eigen::Map<const Eigen::VectorXd>(limits.upper.data(), n);
+  qd_max_ = Eigen::Map<const Eigen::VectorXd>(limits.velocity.data(), n);
+  apply_override(overrides.q_min, "q_min", joint_names_, src, q_min_);
+  apply_override(overrides.q_max, "q_max", joint_names_, src, q_max_);
+  apply_override(overrides.qd_max, "qd_max", joint_names_, src, qd_max_);
   const double margin = overrides.position_margin;
   if (!(margin >= 0.0) || !std::isfinite(margin)) {
     fail(src, "expected a finite position_margin >= 0, found " + num(margin));
   }
-  model.q_min_.array() += margin;
-  model.q_max_.array() -= margin;
+  q_min_.array() += margin;
+  q_max_.array() -= margin;
 
   for (int i = 0; i < n; ++i) {
-    const std::string name = "joint '" + model.joint_names_[i] + "'";
-    const double qd = model.qd_max_[i];
+    const std::string name = "joint '" + joint_names_[i] + "'";
+    const double qd = qd_max_[i];
     if (std::isnan(qd)) {
       fail(src, name +
                     ": expected a velocity limit (<limit velocity=...> or a qd_max override), "
@@ -240,12 +238,28 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     if (!(qd > 0.0) || !std::isfinite(qd)) {
       fail(src, name + ": expected a positive finite velocity limit, found " + num(qd));
     }
-    if (!(model.q_min_[i] < model.q_max_[i])) {
+    if (!(q_min_[i] < q_max_[i])) {
       fail(src, name + ": expected q_min < q_max after a position margin of " + num(margin) +
-                    ", found q_min = " + num(model.q_min_[i]) +
-                    ", q_max = " + num(model.q_max_[i]));
+                    ", found q_min = " + num(q_min_[i]) + ", q_max = " + num(q_max_[i]));
     }
   }
+}
+
+RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& base_link,
+                                        const std::string& tool_link,
+                                        const LimitOverrides& overrides,
+                                        const std::string& source_name) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, source_name);
+  RobotModel model;
+  ChainLimits limits;
+  model.add_joints(chain_between(*urdf_model, base_link, tool_link, source_name), source_name,
+                   limits);
+  if (model.dof() == 0) {
+    fail(source_name, "expected at least one revolute or continuous joint between base link '" +
+                          base_link + "' and tool link '" + tool_link + "', found none");
+  }
+  model.turn_frames_onto_axes();
+  model.set_limits(limits, overrides, source_name);
   return model;
 }
 

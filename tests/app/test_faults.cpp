@@ -111,7 +111,9 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
   // a run whose solves got almost no time may stray and touch the skin
   // before it is stopped as lost_path (1 run in 6 beside two other runs
   // here); one that printed the path did not
-  if (r.metrics.outcome == "completed") EXPECT_EQ(r.metrics.nozzle_contacts, 0);
+  if (r.metrics.outcome == "completed") {
+    EXPECT_EQ(r.metrics.nozzle_contacts, 0);
+  }
   // most printing steps were cut (all of them on a slow machine)
   EXPECT_GT(r.metrics.printed_points, 20);
   EXPECT_GT(count(r.trace, "|time_limit"), r.metrics.printed_points / 2);

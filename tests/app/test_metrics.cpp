@@ -88,7 +88,9 @@ TEST(PathProgress, SpeedBacktrackCoverageAndCompletionOfAKnownPrint) {
   // the place along the path: s, but for the corner, where the point beside
   // the path projects onto the corner vertex
   for (size_t i = 0; i < s.size(); ++i) {
-    if (std::abs(s[i] - 0.02) > 0.2e-3) ASSERT_NEAR(r.arc[i], s[i], 1e-12) << i;
+    if (std::abs(s[i] - 0.02) > 0.2e-3) {
+      ASSERT_NEAR(r.arc[i], s[i], 1e-12) << i;
+    }
   }
   const auto [lo, hi] = std::minmax_element(r.speed.begin(), r.speed.end());
   EXPECT_NEAR(*lo, -6e-3, 1e-9);

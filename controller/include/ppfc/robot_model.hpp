@@ -1,10 +1,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace urdf {
+class Joint;
+}
 
 namespace ppfc {
 
@@ -61,6 +66,14 @@ class RobotModel {
 
   friend void forward_kinematics(const RobotModel& model,
                                  const Eigen::Ref<const Eigen::VectorXd>& q, Kinematics& kin);
+
+  // the steps of from_urdf_string
+  struct ChainLimits;
+  void add_joints(const std::vector<std::shared_ptr<const urdf::Joint>>& chain,
+                  const std::string& source, ChainLimits& limits);
+  void turn_frames_onto_axes();
+  void set_limits(const ChainLimits& limits, const LimitOverrides& overrides,
+                  const std::string& source);
 };
 
 // Results and scratch of one kinematics evaluation, sized once for a model
