@@ -117,70 +117,100 @@ void Ocp::update_segments(OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>&
 }
 
 // (4) at stage i (1-based) for the fixed segment k_hat_i
+namespace {
+
+// what one stage's cost is made of: its segment k, the plane offset (11),
+// the interpolated normal (7) and the alignment with it, the segment's
+// direction e and the speed error along it, and the derivative direction
+// of n_{d,t} (c_k (r x n_{d,t}), zero where (7) clamps lambda)
+struct StageTerms {
+  int k = 0;
+  Eigen::Vector3d s, n_dt, e, dndt_dir, n_cross_ndt;
+  double align = 0.0, speed_error = 0.0;
+};
+
+// (12): l_g = k_d d^2 - k_a (n^T n_{d,t})^2
+double geometric_cost(const CostGains& g, const StageTerms& t) {
+  return g.k_d * t.s.squaredNorm() - g.k_a * t.align * t.align;
+}
+
+// (13): l_v = k_v (e^T pdot - pdot_d)^2
+double speed_cost(const CostGains& g, const StageTerms& t) {
+  return g.k_v * t.speed_error * t.speed_error;
+}
+
+// (17)-(19): the stage's gradient in q and qd, with (18)'s w d = (I - E E^T)
+// (p - p_{d,k}) (docs/paper-notes.md)
+void stage_gradient(const CostGains& g, const StageTerms& t, const Kinematics& kin,
+                    const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Matrix3Xd& djp,
+                    Eigen::Ref<Eigen::VectorXd> gq, Eigen::Ref<Eigen::VectorXd> gqd) {
+  const auto Jp = kin.J.topRows<3>();
+  const auto Jr = kin.J.bottomRows<3>();
+  gq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * t.s);
+  gq.noalias() -= (2.0 * g.k_a * t.align * kin.n.dot(t.dndt_dir)) * (Jp.transpose() * t.e);
+  gq.noalias() -= (2.0 * g.k_a * t.align) * (Jr.transpose() * t.n_cross_ndt);
+  gq.noalias() += (2.0 * g.k_v * t.speed_error) * (djp.transpose() * t.e);
+  gqd.noalias() = (2.0 * g.k_v * t.speed_error) * (Jp.transpose() * t.e);
+  gqd += (2.0 * g.k_qd) * qd;
+}
+
+// Gauss-Newton: a term k ||r||^2 whose residual has Jacobian G adds 2 k G^T G
+void stage_hessian(const CostGains& g, const StageTerms& t, const Kinematics& kin,
+                   const Eigen::Vector3d& plane_normal, int n, OcpWorkspace& ws) {
+  const auto Jp = kin.J.topRows<3>();
+  const auto Jr = kin.J.bottomRows<3>();
+  auto Hqq = ws.hess_stage.topLeftCorner(n, n);
+  // plane distance: G = (I - e e^T - m m^T) J_p, so G^T G = J_p^T J_p - J_p^T e e^T J_p - ...
+  ws.jp_e.noalias() = Jp.transpose() * t.e;
+  ws.jp_m.noalias() = Jp.transpose() * plane_normal;
+  Hqq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * Jp);
+  Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_e * ws.jp_e.transpose());
+  Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_m * ws.jp_m.transpose());
+  // alignment as k_a ||n x n_dt||^2 (docs/paper-notes.md): G = [n]x dn_dt/dq + [n_dt]x [n]x J_r
+  ws.jac_align.noalias() = kin.n.cross(t.dndt_dir) * ws.jp_e.transpose();
+  ws.jac_align.noalias() += (skew(t.n_dt) * skew(kin.n)) * Jr;
+  Hqq.noalias() += (2.0 * g.k_a) * (ws.jac_align.transpose() * ws.jac_align);
+  // joint velocities: 2 k_qd I on the qd block
+  ws.hess_stage.rightCols(n).setZero();
+  ws.hess_stage.bottomLeftCorner(n, n).setZero();
+  ws.hess_stage.bottomRightCorner(n, n).diagonal().setConstant(2.0 * g.k_qd);
+  // speed: r = e^T J_p qd - pd, G = [e^T djp, e^T J_p]
+  ws.row_v.head(n).noalias() = t.e.transpose() * ws.djp;
+  ws.row_v.tail(n) = ws.jp_e.transpose();
+  ws.hess_stage.noalias() += (2.0 * g.k_v) * (ws.row_v.transpose() * ws.row_v);
+}
+
+}  // namespace
+
 double Ocp::stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gradient,
                        bool with_hessian) const {
   const CostGains& g = config_.gains;
-  const int n = dof();
-  const int k = in.k_hat(i - 1);
   const Kinematics& kin = ws.kin[i - 1];
   const auto qd = ws.qd.col(i - 1);
-  const auto Jp = kin.J.topRows<3>();
-  const auto Jr = kin.J.bottomRows<3>();
+  StageTerms t;
+  t.k = in.k_hat(i - 1);
+  // (11) and (7)
+  t.s = path_.plane_offset(t.k, kin.p);
+  const double lambda = path_.segment_coordinate(t.k, kin.p);
+  t.n_dt = path_.interpolated_normal(t.k, lambda);
+  t.align = kin.n.dot(t.n_dt);
+  t.e = path_.direction(t.k);
+  t.speed_error = t.e.dot(kin.J.topRows<3>() * qd) - g.pd_dot;
 
-  // (11)-(12): distance to the plane Pi_k and alignment with n_{d,t} (7)
-  const Eigen::Vector3d s = path_.plane_offset(k, kin.p);
-  const double lambda = path_.segment_coordinate(k, kin.p);
-  const Eigen::Vector3d n_dt = path_.interpolated_normal(k, lambda);
-  const double align = kin.n.dot(n_dt);
-  // (13): speed along e_k
-  const Eigen::Vector3d e = path_.direction(k);
-  const double speed_error = e.dot(Jp * qd) - g.pd_dot;
-
-  double cost = g.k_d * s.squaredNorm() - g.k_a * align * align +
-                g.k_v * speed_error * speed_error + g.k_qd * qd.squaredNorm();
+  // (4) without its input terms
+  const double cost = geometric_cost(g, t) + speed_cost(g, t) + g.k_qd * qd.squaredNorm();
   if (!with_gradient && !with_hessian) return cost;
 
   // d n_{d,t}/dq = c_k (r x n_{d,t}) e^T J_p inside the segment, 0 where lambda is clamped
-  const bool inside = lambda > 0.0 && lambda < path_.length(k);
-  const double c_k = inside ? path_.rotation_angle(k) / path_.length(k) : 0.0;
-  const Eigen::Vector3d dndt_dir = c_k * path_.rotation_axis(k).cross(n_dt);
-  const Eigen::Vector3d n_cross_ndt = kin.n.cross(n_dt);
+  const bool inside = lambda > 0.0 && lambda < path_.length(t.k);
+  const double c_k = inside ? path_.rotation_angle(t.k) / path_.length(t.k) : 0.0;
+  t.dndt_dir = c_k * path_.rotation_axis(t.k).cross(t.n_dt);
+  t.n_cross_ndt = kin.n.cross(t.n_dt);
   position_jacobian_derivative(kin, qd, ws.djp);
-
   if (with_gradient) {
-    // (18) with w d = (I - E E^T)(p - p_{d,k}) (docs/paper-notes.md), and (19a,b), (17)
-    auto gq = ws.grad_q.col(i - 1);
-    auto gqd = ws.grad_qd.col(i - 1);
-    gq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * s);
-    gq.noalias() -= (2.0 * g.k_a * align * kin.n.dot(dndt_dir)) * (Jp.transpose() * e);
-    gq.noalias() -= (2.0 * g.k_a * align) * (Jr.transpose() * n_cross_ndt);
-    gq.noalias() += (2.0 * g.k_v * speed_error) * (ws.djp.transpose() * e);
-    gqd.noalias() = (2.0 * g.k_v * speed_error) * (Jp.transpose() * e);
-    gqd += (2.0 * g.k_qd) * qd;
+    stage_gradient(g, t, kin, qd, ws.djp, ws.grad_q.col(i - 1), ws.grad_qd.col(i - 1));
   }
-
-  if (with_hessian) {
-    // Gauss-Newton: a term k ||r||^2 whose residual has Jacobian G adds 2 k G^T G
-    auto Hqq = ws.hess_stage.topLeftCorner(n, n);
-    // plane distance: G = (I - e e^T - m m^T) J_p, so G^T G = J_p^T J_p - J_p^T e e^T J_p - ...
-    ws.jp_e.noalias() = Jp.transpose() * e;
-    ws.jp_m.noalias() = Jp.transpose() * path_.plane_normal(k);
-    Hqq.noalias() = (2.0 * g.k_d) * (Jp.transpose() * Jp);
-    Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_e * ws.jp_e.transpose());
-    Hqq.noalias() -= (2.0 * g.k_d) * (ws.jp_m * ws.jp_m.transpose());
-    // alignment as k_a ||n x n_dt||^2 (docs/paper-notes.md): G = [n]x dn_dt/dq + [n_dt]x [n]x J_r
-    ws.jac_align.noalias() = kin.n.cross(dndt_dir) * ws.jp_e.transpose();
-    ws.jac_align.noalias() += (skew(n_dt) * skew(kin.n)) * Jr;
-    Hqq.noalias() += (2.0 * g.k_a) * (ws.jac_align.transpose() * ws.jac_align);
-    // joint velocities: 2 k_qd I on the qd block
-    ws.hess_stage.rightCols(n).setZero();
-    ws.hess_stage.bottomLeftCorner(n, n).setZero();
-    ws.hess_stage.bottomRightCorner(n, n).diagonal().setConstant(2.0 * g.k_qd);
-    // speed: r = e^T J_p qd - pd, G = [e^T djp, e^T J_p]
-    ws.row_v.head(n).noalias() = e.transpose() * ws.djp;
-    ws.row_v.tail(n) = ws.jp_e.transpose();
-    ws.hess_stage.noalias() += (2.0 * g.k_v) * (ws.row_v.transpose() * ws.row_v);
-  }
+  if (with_hessian) stage_hessian(g, t, kin, path_.plane_normal(t.k), dof(), ws);
   return cost;
 }
 

@@ -29,11 +29,34 @@ Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& v) {
   return v.cross(axis).normalized();
 }
 
+// (6): the axis r_k and angle theta_k with n_{d,k+1} = R(r_k, theta_k) n_{d,k};
+// parallel normals have theta = 0 and any axis (docs/paper-notes.md),
+// antiparallel ones any perpendicular axis
+void rotation_between(const Eigen::Vector3d& nk, const Eigen::Vector3d& nk1, Eigen::Vector3d& axis,
+                      double& angle) {
+  const Eigen::Vector3d cross = nk.cross(nk1);
+  const double sin_theta = cross.norm(), cos_theta = nk.dot(nk1);
+  angle = std::atan2(sin_theta, cos_theta);
+  axis = sin_theta > 1e-12 ? Eigen::Vector3d(cross / sin_theta) : any_perpendicular(nk);
+}
+
 }  // namespace
 
 Eigen::Vector3d rotate(const Eigen::Vector3d& r, double angle, const Eigen::Vector3d& v) {
   const double c = std::cos(angle), s = std::sin(angle);
   return c * v + s * r.cross(v) + (1.0 - c) * r.dot(v) * r;
+}
+
+// (9): n_{m,k}, the normal halfway between n_{d,k} and n_{d,k+1}, made
+// perpendicular to e_k; false when the segment runs along it (no plane)
+bool segment_plane_normal(const Eigen::Vector3d& e, const Eigen::Vector3d& axis, double angle,
+                          const Eigen::Vector3d& nk, Eigen::Vector3d& n_m) {
+  const Eigen::Vector3d mid = rotate(axis, 0.5 * angle, nk);
+  const Eigen::Vector3d in_plane = mid - e * e.dot(mid);
+  const double in_plane_norm = in_plane.norm();
+  if (in_plane_norm < 1e-9) return false;
+  n_m = in_plane / in_plane_norm;
+  return true;
 }
 
 Path::Path(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
@@ -83,24 +106,18 @@ Path::Path(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
     directions_.col(k) = delta / length;
     arc_lengths_(k + 1) = arc_lengths_(k) + length;
 
-    // (6): axis and angle taking n_{d,k} to n_{d,k+1}; parallel normals have
-    // theta = 0 and any axis (docs/paper-notes.md), antiparallel ones any perpendicular axis
-    const Eigen::Vector3d nk = normals.col(k), nk1 = normals.col(k + 1);
-    const Eigen::Vector3d cross = nk.cross(nk1);
-    const double sin_theta = cross.norm(), cos_theta = nk.dot(nk1);
-    angles_(k) = std::atan2(sin_theta, cos_theta);
-    axes_.col(k) = sin_theta > 1e-12 ? Eigen::Vector3d(cross / sin_theta) : any_perpendicular(nk);
-
-    // (9): the plane's normal direction, halfway between the two normals
-    const Eigen::Vector3d e = directions_.col(k);
-    const Eigen::Vector3d mid = rotate(axes_.col(k), 0.5 * angles_(k), nk);
-    const Eigen::Vector3d in_plane = mid - e * e.dot(mid);
-    const double in_plane_norm = in_plane.norm();
-    if (in_plane_norm < 1e-9) {
-      fail("segment " + std::to_string(k) + " runs along its own normal " + format_vector(mid) +
+    // (6) and (9)
+    Eigen::Vector3d axis, n_m;
+    double angle = 0.0;
+    rotation_between(normals.col(k), normals.col(k + 1), axis, angle);
+    axes_.col(k) = axis;
+    angles_(k) = angle;
+    if (!segment_plane_normal(directions_.col(k), axis, angle, normals.col(k), n_m)) {
+      fail("segment " + std::to_string(k) + " runs along its own normal " +
+           format_vector(rotate(axis, 0.5 * angle, normals.col(k))) +
            "; the plane (9) is undefined");
     }
-    plane_normals_.col(k) = in_plane / in_plane_norm;
+    plane_normals_.col(k) = n_m;
   }
 }
 

@@ -66,4 +66,10 @@ class Path {
 // R(r, a) v by Rodrigues' formula, r a unit vector.
 Eigen::Vector3d rotate(const Eigen::Vector3d& r, double angle, const Eigen::Vector3d& v);
 
+// (9): n_{m,k}, the plane's normal: the normal turned halfway (R(axis,
+// angle / 2) n_k), made perpendicular to the segment's direction e; false
+// when e runs along it and the plane is undefined
+bool segment_plane_normal(const Eigen::Vector3d& e, const Eigen::Vector3d& axis, double angle,
+                          const Eigen::Vector3d& nk, Eigen::Vector3d& n_m);
+
 }  // namespace ppfc
