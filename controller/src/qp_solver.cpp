@@ -112,6 +112,7 @@ QpSolver::QpSolver(int n, int m)
       inv_norm_(m),
       lower_s_(m),
       upper_s_(m),
+      row_norm_sq_(m),
       ax_(m),
       np_(n),
       d_(n),
@@ -172,12 +173,12 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
       polished = true;
       continue;
     }
-    const StepResult result = add_constraint(A, row, side, max_iterations);
+    const AddOutcome result = add_constraint(A, row, side, max_iterations);
     // a skip leaves the active constraints exact, so it cannot repeat for long
-    if (result == StepResult::skipped && ++skipped <= m_) continue;
-    if (result != StepResult::added) {
+    if (result == AddOutcome::skipped && ++skipped <= m_) continue;
+    if (result != AddOutcome::added) {
       write_multipliers();
-      return result == StepResult::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;
+      return result == AddOutcome::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;
     }
   }
 
@@ -205,11 +206,11 @@ void QpSolver::inverse_transposed_factor() {
 
 // row norms and scaled bounds; false when a row can never hold
 bool QpSolver::normalise_rows(const MatrixRef& A, const VectorRef& lower, const VectorRef& upper) {
-  ax_.setZero();
-  for (int j = 0; j < n_; ++j) ax_ += A.col(j).cwiseAbs2();
+  row_norm_sq_.setZero();
+  for (int j = 0; j < n_; ++j) row_norm_sq_ += A.col(j).cwiseAbs2();
   for (int i = 0; i < m_; ++i) {
     if (!(lower[i] <= upper[i]) || lower[i] == kInf || upper[i] == -kInf) return false;
-    const double norm = std::sqrt(ax_[i]);
+    const double norm = std::sqrt(row_norm_sq_[i]);
     if (norm == 0.0) {
       if (lower[i] > 0.0 || upper[i] < 0.0) return false;
       row_state_[i] = 2;
@@ -264,11 +265,11 @@ bool QpSolver::most_violated(const MatrixRef& A, int& row, int& side) {
 
 // one GI major iteration: partial steps (each dropping a constraint) until
 // the full step makes (row, side) active
-QpSolver::StepResult QpSolver::add_constraint(const MatrixRef& A, int row, int side,
+QpSolver::AddOutcome QpSolver::add_constraint(const MatrixRef& A, int row, int side,
                                               int max_iterations) {
   double u_new = 0.0;
   for (bool first = true;; first = false) {
-    if (iterations_ >= max_iterations) return StepResult::iteration_limit;
+    if (iterations_ >= max_iterations) return AddOutcome::iteration_limit;
     step_directions(A, row, side);
 
     // dual step length: the first active multiplier to reach zero (entries of
@@ -291,9 +292,9 @@ QpSolver::StepResult QpSolver::add_constraint(const MatrixRef& A, int row, int s
     if (k < 0 && dependent) {
       // no step is possible: infeasible, unless the violation was rounding
       // drift of the active constraints (a parallel row of an equality)
-      if (!first) return StepResult::infeasible;
+      if (!first) return AddOutcome::infeasible;
       restore_active(A);
-      return violated(A, row, side) ? StepResult::infeasible : StepResult::skipped;
+      return violated(A, row, side) ? AddOutcome::infeasible : AddOutcome::skipped;
     }
 
     // step in x (when z != 0) and in the multipliers (u, u_new) += t (-r, 1)
@@ -304,7 +305,7 @@ QpSolver::StepResult QpSolver::add_constraint(const MatrixRef& A, int row, int s
     ++iterations_;
     if (t_primal <= t_dual) {
       append_active(row, side, u_new);
-      return StepResult::added;
+      return AddOutcome::added;
     }
     u_[k] = 0.0;
     remove_active(k);

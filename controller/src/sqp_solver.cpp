@@ -33,7 +33,10 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
       ws_(ocp.dof(), ocp.horizon()),
       qp_(ocp.num_variables(), ocp.num_constraints()) {
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
-  for (Eigen::VectorXd* v : {&grad_, &step_, &trial_, &mu_prev_, &dual_residual_}) v->resize(nv);
+  for (Eigen::VectorXd* v : {&grad_, &step_, &h_step_, &trial_, &analytic_gradient_, &mu_prev_,
+                             &dual_residual_}) {
+    v->resize(nv);
+  }
   for (Eigen::VectorXd* v :
        {&lower_, &upper_, &shifted_lower_, &shifted_upper_, &constraint_values_}) {
     v->resize(nc);
@@ -44,13 +47,13 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
 
 bool SqpSolver::out_of_time() const { return now_s() - start_time_s_ > options_.time_limit_s; }
 
-double SqpSolver::gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
-                           Eigen::MatrixXd* hessian) {
+double SqpSolver::cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                                    Eigen::MatrixXd* hessian) {
   if (options_.gradient == GradientMode::analytic) {
     return ocp_.cost_gradient(in, mu, ws_, grad_, hessian);
   }
   // the Gauss-Newton model still needs the Jacobians; only the gradient is numeric
-  if (hessian) ocp_.cost_gradient(in, mu, ws_, step_, hessian);
+  if (hessian) ocp_.cost_gradient(in, mu, ws_, analytic_gradient_, hessian);
   return ocp_.cost_gradient_fd(in, mu, ws_, grad_);
 }
 
@@ -80,7 +83,7 @@ bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd>
 
 double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu) {
   // stationarity with the last QP's multipliers, primal feasibility, complementarity
-  gradient(in, mu, nullptr);
+  cost_and_gradient(in, mu, nullptr);
   const Eigen::VectorXd& y = qp_.multipliers();
   dual_residual_ = grad_;
   dual_residual_.noalias() -= ocp_.constraint_matrix().transpose() * y;
@@ -108,7 +111,7 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   const Eigen::MatrixXd& A = ocp_.constraint_matrix();
   ocp_.constraint_bounds(in, lower_, upper_);
   bool feasible = constraint_violation(in, mu) <= 1e-12;
-  double f = gradient(in, mu, &hessian_);
+  double f = cost_and_gradient(in, mu, &hessian_);
   if (!std::isfinite(f)) return SolveStatus::failed;
 
   for (int it = 0; it < options_.max_sqp_iterations; ++it) {
@@ -129,8 +132,8 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
     // converged when, from a feasible point, the step or the decrease the
     // model predicts is negligible (from an infeasible one the step restores
     // feasibility and may well increase the cost)
-    trial_.noalias() = hessian_ * step_;
-    const double predicted = -(grad_.dot(step_) + 0.5 * step_.dot(trial_));
+    h_step_.noalias() = hessian_ * step_;
+    const double predicted = -(grad_.dot(step_) + 0.5 * step_.dot(h_step_));
     const bool small = step_.lpNorm<Eigen::Infinity>() < options_.step_tolerance ||
                        predicted < options_.decrease_tolerance * (1.0 + std::abs(f));
     if (small && feasible) return SolveStatus::converged;
@@ -156,15 +159,15 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
     // a backtracked step that barely lowers J: the iterate sits at a kink of
     // (7), a stage's lambda pinned where it is clamped (in ppfc-bench's
     // stalls always within 1e-7 m of a segment's start), and the model's
-    // one-sided slope promises a decrease the cost does not give. Before this
-    // test the halvings went on to alpha ~ 1e-9 and 30 iterations for a
-    // relative gain below 1e-8: the slowest 1 % of solves.
+    // one-sided slope promises a decrease the cost does not give; more
+    // halvings would gain nothing (alpha ~ 1e-9 for a relative 1e-8), and
+    // Algorithm 2's next segment update moves past the kink
     const bool stall = feasible && alpha < 1.0 &&
                        f - f_trial < options_.stall_tolerance * (1.0 + std::abs(f));
     mu = trial_;
     feasible = true;
     if (stall) return SolveStatus::stalled;
-    f = gradient(in, mu, &hessian_);
+    f = cost_and_gradient(in, mu, &hessian_);
   }
   return SolveStatus::iteration_limit;
 }

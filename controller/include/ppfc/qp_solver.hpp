@@ -43,7 +43,7 @@ class QpSolver {
   int iterations_ = 0;
   int active_count_ = 0;
   // implementation workspace follows
-  enum class StepResult { added, skipped, infeasible, iteration_limit };
+  enum class AddOutcome { added, skipped, infeasible, iteration_limit };
   using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
   using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
@@ -53,7 +53,7 @@ class QpSolver {
   double tolerance(int row, int side, double x_norm) const;
   bool violated(const MatrixRef& A, int row, int side) const;
   bool most_violated(const MatrixRef& A, int& row, int& side);
-  StepResult add_constraint(const MatrixRef& A, int row, int side, int max_iterations);
+  AddOutcome add_constraint(const MatrixRef& A, int row, int side, int max_iterations);
   void step_directions(const MatrixRef& A, int row, int side);
   void append_active(int row, int side, double multiplier);
   void remove_active(int k);
@@ -64,7 +64,8 @@ class QpSolver {
   Eigen::LLT<Eigen::MatrixXd> llt_;                    // H = L L^T
   Eigen::MatrixXd J_;                                  // L^{-T} Q, with L^{-1} N = Q [R; 0]
   Eigen::MatrixXd R_;                                  // upper triangular, top-left q_ x q_ in use
-  Eigen::VectorXd inv_norm_, lower_s_, upper_s_, ax_;  // per row: 1 / |a_i|, bounds / |a_i|
+  // per row: 1 / |a_i|, the bounds / |a_i|, |a_i|^2, a_i x
+  Eigen::VectorXd inv_norm_, lower_s_, upper_s_, row_norm_sq_, ax_;
   Eigen::VectorXd np_, d_, z_, r_, u_, grad_;          // per variable or active slot
   Eigen::VectorXi row_state_;                          // 0 free, +-1 side active, 2 zero row
   Eigen::VectorXi active_row_, active_side_;           // active set, in R's column order

@@ -86,8 +86,10 @@ class SqpSolver {
 
  private:
   SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
-  double gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
-                  Eigen::MatrixXd* hessian);
+  // J at mu; its gradient into grad_ and, when hessian is non-null, its
+  // Gauss-Newton Hessian
+  double cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                           Eigen::MatrixXd* hessian);
   double kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
   bool out_of_time() const;
 
@@ -97,8 +99,11 @@ class SqpSolver {
   QpSolver qp_;
   SolveStats stats_;
   double start_time_s_ = 0.0;
-  Eigen::VectorXd grad_, step_, trial_, mu_prev_, lower_, upper_, shifted_lower_, shifted_upper_,
-      constraint_values_, dual_residual_;
+  // grad_: the gradient at mu; step_: the QP's step d; h_step_: H d;
+  // trial_: a point of the line search; analytic_gradient_: the analytic
+  // gradient the finite-difference mode computes with the Hessian and drops
+  Eigen::VectorXd grad_, step_, h_step_, trial_, analytic_gradient_, mu_prev_, lower_, upper_,
+      shifted_lower_, shifted_upper_, constraint_values_, dual_residual_;
   Eigen::MatrixXd hessian_;
   Eigen::VectorXi k_prev_;
 };
