@@ -73,8 +73,12 @@ TEST(Faults, DropoutsHoldTheLayerHeightAndTheRunCompletes) {
 TEST(Faults, NanReadingsAreRefusedAndCounted) {
   const FaultRun r = run_fault("nan_sensor");
   EXPECT_EQ(r.metrics.outcome, "completed");
-  EXPECT_GT(r.metrics.sensor_nan_readings, 250);  // measured 382
-  EXPECT_GT(count(r.trace, "|sensor_nan"), 250);
+  // 20 % of the 100 Hz samples, one per trace row, within five binomial
+  // standard deviations
+  const double rows = count(r.trace, "\n") - 1;
+  EXPECT_GT(rows, 1000);
+  EXPECT_NEAR(r.metrics.sensor_nan_readings, 0.2 * rows, 5 * std::sqrt(rows * 0.2 * 0.8));
+  EXPECT_NEAR(count(r.trace, "|sensor_nan"), r.metrics.sensor_nan_readings, 2);
   EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.1);
 }
 
@@ -108,9 +112,9 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
       << r.metrics.outcome;
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
-  // a run whose solves got almost no time may stray and touch the skin
-  // before it is stopped as lost_path (1 run in 6 beside two other runs
-  // here); one that printed the path did not
+  // a run whose solves get almost no time may stray and touch the skin
+  // before it is stopped as lost_path (one of six runs beside two other
+  // runs did stray); one that printed the path touches nothing
   if (r.metrics.outcome == "completed") {
     EXPECT_EQ(r.metrics.nozzle_contacts, 0);
   }
@@ -122,8 +126,9 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
 TEST(Faults, AJointAtItsLimitIsHeldThereAndNeverPassesIt) {
   const FaultRun r = run_fault("joint_limit");
   EXPECT_EQ(r.metrics.outcome, "completed");
-  // the true robot's limit: no physics step beyond it (the approach once let
-  // joint 7 pass it by 0.3 mrad before it clipped its command)
+  // the true robot's limit: no physics step beyond it, although joint 7
+  // starts at it (an approach that did not clip its command would take it
+  // 0.3 mrad past)
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
   EXPECT_GT(count(r.trace, "|command_limited"), 100);
@@ -139,7 +144,7 @@ TEST(Faults, ARunThatLosesThePathIsStopped) {
 }
 
 TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {
-  // a figure eight once left its path by 15.8 mm and still ended "completed"
+  // a tool that leaves its path never ends a run as "completed"
   const FaultRun r = run_fault("unstable");
   EXPECT_EQ(r.metrics.outcome, "lost_path");
   EXPECT_EQ(r.exit, 1);

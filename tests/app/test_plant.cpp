@@ -457,8 +457,9 @@ TEST_F(PlantTest, TracksSinusoidalVelocityCommandsFromFiveToAHundredHertz) {
 }
 
 TEST_F(PlantTest, AFastLoopStaysStableOnAVelocityStep) {
-  // a 0.05 rad/s step of the shoulder at 50 Hz made the earlier loop, which
-  // limited its torque rate to 1000 Nm/s, oscillate to 10 rad/s within 0.5 s
+  // a loop that limits its torque rate to 1000 Nm/s lets a 0.05 rad/s step of
+  // the shoulder at 50 Hz oscillate to 10 rad/s within 0.5 s; this one has no
+  // such limit (sim/joint_controller.hpp)
   Plant plant = plant_without_skin();
   for (double hz : {50.0, 100.0}) {
     JointController controller = make_controller(plant, hz);
