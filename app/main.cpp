@@ -22,13 +22,13 @@
 #include <utility>
 #include <vector>
 
+#include "check/check.hpp"
 #include "ppfc/error.hpp"
+#include "render/render.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
-#include "check/check.hpp"
-#include "render/render.hpp"
 #include "sweep/sweep.hpp"
 
 namespace {

@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev
   coinor-libipopt-dev libnlopt-cxx-dev
   python3 python3-matplotlib python3-numpy
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
 )
 
 missing=()

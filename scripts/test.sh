@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds Release and runs
-# ctest (unit tests, closed loops, the regression gate, kill-and-resume);
+# The whole test suite: installs what is missing, builds Release, checks the
+# formatting of every C++ file and runs ctest (unit tests, closed loops, the
+# regression gate, kill-and-resume, the include layers);
 # then the unit tests and the closed-loop tests again in an AddressSanitizer +
 # UndefinedBehaviorSanitizer build (build-asan/), and the scenario loader's
 # fuzzer for a bounded time (build-fuzz/). PPFC_QUICK=1 skips the last two.
@@ -8,6 +9,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PPFC_BUILD_DIR:-$root/build}"
 "$root/scripts/setup.sh"
+# every C++ file as .clang-format has it
+(cd "$root" && git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run -Werror) || {
+  echo "test: files differ from .clang-format (clang-format -i them)" >&2; exit 1; }
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1500)
 [ "${PPFC_QUICK:-0}" = 1 ] && exit 0
 

@@ -113,7 +113,8 @@ TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
   const test::CurvedPathCase c = test::curved_path_case();
   const double dt = ControllerConfig{}.ocp.dt;
   Eigen::VectorXd qd = Eigen::VectorXd::Constant(7, 0.02);
-  for (IntegrationBase base : {IntegrationBase::measured_velocity, IntegrationBase::previous_command}) {
+  for (IntegrationBase base :
+       {IntegrationBase::measured_velocity, IntegrationBase::previous_command}) {
     for (PreviousInput input :
          {PreviousInput::applied, PreviousInput::optimizer, PreviousInput::commanded}) {
       ControllerConfig config;
@@ -128,20 +129,26 @@ TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
         const Eigen::VectorXd& from = base == IntegrationBase::measured_velocity ? qd : previous_f;
         Eigen::VectorXd expected;
         switch (input) {
-          case PreviousInput::applied: expected = (r.qd_ppfc - from) / dt; break;
-          case PreviousInput::optimizer: expected = r.u; break;
-          case PreviousInput::commanded: expected = (r.qd_command - qd) / dt; break;
+          case PreviousInput::applied:
+            expected = (r.qd_ppfc - from) / dt;
+            break;
+          case PreviousInput::optimizer:
+            expected = r.u;
+            break;
+          case PreviousInput::commanded:
+            expected = (r.qd_command - qd) / dt;
+            break;
         }
         EXPECT_TRUE(test::near_relative(r.next_u0, expected, 1e-12, 1e-12))
-            << "base " << static_cast<int>(base) << " input " << static_cast<int>(input)
-            << " step " << step;
+            << "base " << static_cast<int>(base) << " input " << static_cast<int>(input) << " step "
+            << step;
         // (b) integrated u_1 from that base before (c) projected it
         Kinematics kin(7);
         forward_kinematics(c.model, q, kin);
         const Eigen::VectorXd a = kin.J.topRows<3>().transpose() * kin.n;
         const Eigen::VectorXd f = from + dt * r.u;
-        EXPECT_TRUE(test::near_relative(r.qd_ppfc, f - a * (a.dot(f) / a.squaredNorm()), 1e-12,
-                                        1e-14))
+        EXPECT_TRUE(
+            test::near_relative(r.qd_ppfc, f - a * (a.dot(f) / a.squaredNorm()), 1e-12, 1e-14))
             << "base " << static_cast<int>(base) << " step " << step;
         u0 = r.next_u0;
         previous_f = r.qd_ppfc;
@@ -191,10 +198,11 @@ LoopErrors run_curved_path(const ControllerConfig& config) {
     out.angle.add(std::acos(std::clamp(kin.n.dot(nd), -1.0, 1.0)));
     out.gap.add(s.gap_true - 0.8e-3);
   });
-  std::printf("k_qd %.2f: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, "
-              "gap rms %.4f mm max %.4f mm\n",
-              config.ocp.gains.k_qd, out.steps, out.expected_duration, 1e3 * out.plane.value(),
-              out.angle.value() * 180 / M_PI, 1e3 * out.gap.value(), 1e3 * out.gap.max);
+  std::printf(
+      "k_qd %.2f: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, "
+      "gap rms %.4f mm max %.4f mm\n",
+      config.ocp.gains.k_qd, out.steps, out.expected_duration, 1e3 * out.plane.value(),
+      out.angle.value() * 180 / M_PI, 1e3 * out.gap.value(), 1e3 * out.gap.max);
   return out;
 }
 
@@ -246,8 +254,8 @@ TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
   SolverOptions no_stall;
   no_stall.stall_tolerance = 0.0;
   const int without = most_sqp_iterations(no_stall);
-  std::printf("most SQP iterations in one solve: %d with the stall test, %d without\n",
-              with_stall, without);
+  std::printf("most SQP iterations in one solve: %d with the stall test, %d without\n", with_stall,
+              without);
   EXPECT_LE(with_stall, 25);
   EXPECT_GT(without, 30);
 }
@@ -326,12 +334,13 @@ TEST(Approach, ComesDownTheLineOverTheFirstPointToTheLayerHeight) {
       if (!r.command_limited) {
         // the correction alone (command minus (d)) has no velocity along n
         axial_only.joint_velocity(kin, reading, qd_ec);
-        worst_axial_leak = std::max(worst_axial_leak,
-                                    std::abs(kin.n.dot(kin.J.topRows<3>() * (qd - qd_ec))));
+        worst_axial_leak =
+            std::max(worst_axial_leak, std::abs(kin.n.dot(kin.J.topRows<3>() * (qd - qd_ec))));
       }
     }
     allocations += during;
-    worst_ratio = std::max(worst_ratio, (qd.cwiseAbs().array() / c.model.qd_max().array()).maxCoeff());
+    worst_ratio =
+        std::max(worst_ratio, (qd.cwiseAbs().array() / c.model.qd_max().array()).maxCoeff());
     q += dt * qd;
   }
   forward_kinematics(c.model, q, kin);

@@ -1,12 +1,11 @@
 // The OCP (3)-(14): prediction, constraints, and the analytic gradient
 // (16)-(21) against central finite differences.
 
-#include "ppfc/ocp.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 
+#include "ppfc/ocp.hpp"
 #include "random_instances.hpp"
 #include "test_support.hpp"
 
@@ -54,8 +53,9 @@ TEST(OcpPrediction, MatchesTheRecursionAndTheConstraintMatrix) {
     // lower <= A mu <= upper  <=>  q_min <= q_i <= q_max: A mu - lower = q_i - q_min
     EXPECT_TRUE(test::near_relative(Amu.segment(i * n, n) - lower.segment(i * n, n),
                                     q - ocp.model().q_min(), 0, 1e-13));
-    EXPECT_TRUE(test::near_relative(upper.segment(n * hp + i * n, n) - Amu.segment(n * hp + i * n, n),
-                                    ocp.model().qd_max() - qd, 0, 1e-13));
+    EXPECT_TRUE(
+        test::near_relative(upper.segment(n * hp + i * n, n) - Amu.segment(n * hp + i * n, n),
+                            ocp.model().qd_max() - qd, 0, 1e-13));
   }
 }
 

@@ -1,13 +1,12 @@
 // Path geometry: validation, Algorithm 1, interpolation (6)-(7) and the plane (9)-(11).
 
-#include "ppfc/path.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "ppfc/error.hpp"
+#include "ppfc/path.hpp"
 #include "test_support.hpp"
 
 namespace ppfc {
@@ -77,9 +76,9 @@ TEST(PathGeometry, SegmentQuantitiesMatchTheirDefinitions) {
     EXPECT_NEAR(path.length(k), delta.norm(), 1e-15);
     EXPECT_TRUE(test::near_relative(path.direction(k), delta / delta.norm(), 0, 1e-12));
     // (6): R(r_k, theta_k) n_k = n_{k+1}, r_k unit and perpendicular to both
-    EXPECT_TRUE(test::near_relative(
-        rotate(path.rotation_axis(k), path.rotation_angle(k), path.normal(k)), path.normal(k + 1),
-        0, 1e-12, "segment " + std::to_string(k)));
+    EXPECT_TRUE(
+        test::near_relative(rotate(path.rotation_axis(k), path.rotation_angle(k), path.normal(k)),
+                            path.normal(k + 1), 0, 1e-12, "segment " + std::to_string(k)));
     EXPECT_NEAR(path.rotation_axis(k).norm(), 1.0, 1e-12);
     // (9): n_m is a unit vector perpendicular to e_k
     EXPECT_NEAR(path.plane_normal(k).norm(), 1.0, 1e-12);
@@ -93,15 +92,15 @@ TEST(PathGeometry, InterpolationEndpoints) {
   const Path path = test::random_curved_path(rng, Eigen::Vector3d::Zero(), 30, 2e-3, 0.3);
   for (int k = 0; k < path.segment_count(); ++k) {
     const std::string where = "segment " + std::to_string(k);
-    EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, 0.0), path.normal(k), 0, 1e-14,
-                                    where));
-    EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, path.length(k)),
-                                    path.normal(k + 1), 0, 1e-12, where));
+    EXPECT_TRUE(
+        test::near_relative(path.interpolated_normal(k, 0.0), path.normal(k), 0, 1e-14, where));
+    EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, path.length(k)), path.normal(k + 1),
+                                    0, 1e-12, where));
     // clamped outside the segment (docs/paper-notes.md)
-    EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, -1.0), path.normal(k), 0, 1e-14,
-                                    where));
-    EXPECT_TRUE(test::near_relative(path.interpolated_normal(k, 1.0), path.normal(k + 1), 0,
-                                    1e-12, where));
+    EXPECT_TRUE(
+        test::near_relative(path.interpolated_normal(k, -1.0), path.normal(k), 0, 1e-14, where));
+    EXPECT_TRUE(
+        test::near_relative(path.interpolated_normal(k, 1.0), path.normal(k + 1), 0, 1e-12, where));
     // halfway the angle to each end is theta / 2
     const Eigen::Vector3d mid = path.interpolated_normal(k, 0.5 * path.length(k));
     EXPECT_NEAR(std::acos(std::clamp(mid.dot(path.normal(k)), -1.0, 1.0)),

@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "metrics/metrics.hpp"
-#include "ppfc/error.hpp"
 #include "common/atomic_write.hpp"
 #include "common/parallel.hpp"
+#include "metrics/metrics.hpp"
+#include "ppfc/error.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -60,7 +60,8 @@ std::vector<Entry> read_baselines(const std::string& file) {
         !s.second["metrics"].IsMap()) {
       fail(at, key, "expected {file: SCENARIO, metrics: {name: {value, tolerance}}}");
     }
-    e.file_as_written = read_string(s.second["file"], {mark_of(s.second["file"], at), key + ".file", dir});
+    e.file_as_written =
+        read_string(s.second["file"], {mark_of(s.second["file"], at), key + ".file", dir});
     const fs::path f = fs::path(e.file_as_written).is_absolute()
                            ? fs::path(e.file_as_written)
                            : fs::path(dir) / e.file_as_written;
@@ -80,8 +81,8 @@ std::vector<Entry> read_baselines(const std::string& file) {
       if (!m.second.IsMap() || !m.second["value"] || !m.second["tolerance"]) {
         fail(mark_of(m.second, mat), mkey, "expected {value: X, tolerance: T}");
       }
-      x.value = read_number(m.second["value"], {mark_of(m.second["value"], mat), mkey + ".value", dir},
-                            any_number());
+      x.value = read_number(m.second["value"],
+                            {mark_of(m.second["value"], mat), mkey + ".value", dir}, any_number());
       x.tolerance = read_number(m.second["tolerance"],
                                 {mark_of(m.second["tolerance"], mat), mkey + ".tolerance", dir},
                                 non_negative());
@@ -109,7 +110,8 @@ std::vector<CheckRow> check_one(const Entry& e, const std::vector<std::string>& 
   } catch (const std::exception& ex) {
     failure = ex.what();
   }
-  CheckRow outcome{e.name, "outcome", 0, 0, 0, failure.empty(), failure.empty() ? "ok" : "FAILED: " + failure};
+  CheckRow outcome{
+      e.name, "outcome", 0, 0, 0, failure.empty(), failure.empty() ? "ok" : "FAILED: " + failure};
   rows.push_back(outcome);
   for (const Expected& x : e.metrics) {
     CheckRow row{e.name, x.metric, x.value, std::nan(""), x.tolerance, false, "FAILED: no result"};
@@ -137,11 +139,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

@@ -20,7 +20,8 @@ inline int worker_count(int jobs, std::size_t count) {
 
 // body(i) for every i in [0, count), on worker_count(jobs, count) threads;
 // body must not throw
-inline void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& body) {
+inline void parallel_for(std::size_t count, int jobs,
+                         const std::function<void(std::size_t)>& body) {
   std::atomic<std::size_t> next{0};
   const auto worker = [&] {
     for (std::size_t i; (i = next++) < count;) body(i);

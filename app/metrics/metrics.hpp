@@ -35,9 +35,8 @@ struct RunMetrics {
   // along that path while extruding (metrics/path_progress.hpp): speed
   // percentiles, the distance travelled backwards, and the fraction of the
   // path with a printed tool position within 0.5 mm
-  double speed_along_path_p5_mm_s = 0, speed_along_path_p50_mm_s = 0,
-         speed_along_path_p95_mm_s = 0, speed_along_path_max_mm_s = 0,
-         speed_along_path_min_mm_s = 0;
+  double speed_along_path_p5_mm_s = 0, speed_along_path_p50_mm_s = 0, speed_along_path_p95_mm_s = 0,
+         speed_along_path_max_mm_s = 0, speed_along_path_min_mm_s = 0;
   double backtrack_mm = 0;
   double path_coverage = 0;
   // tool axis vs the interpolated desired normal (7), while extruding
@@ -60,8 +59,8 @@ struct RunMetrics {
   long command_rate_limited_samples = 0;  // joint-samples the interface's limiter changed
   int nozzle_contacts = 0;
   int torque_clipping_steps = 0;
-  int sensor_invalid_readings = 0;  // samples dropped, out of range or without a hit
-  int sensor_nan_readings = 0;      // samples that arrived as NaN flagged valid
+  int sensor_invalid_readings = 0;    // samples dropped, out of range or without a hit
+  int sensor_nan_readings = 0;        // samples that arrived as NaN flagged valid
   std::string outcome = "completed";  // or why the run stopped
   // the ICP transform of the position metrics: desired tool path -> printed
   // (not in metrics.json; the runner writes it to registration.json)

@@ -82,8 +82,8 @@ PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd&
     tangents[i] = place.tangent;
   }
   for (size_t i = 1; i < out.arc.size(); ++i) {
-    const Eigen::Vector3d step = printed.col(static_cast<Eigen::Index>(i)) -
-                                 printed.col(static_cast<Eigen::Index>(i - 1));
+    const Eigen::Vector3d step =
+        printed.col(static_cast<Eigen::Index>(i)) - printed.col(static_cast<Eigen::Index>(i - 1));
     const double along = step.dot(0.5 * (tangents[i - 1] + tangents[i]));
     if (t[i] > t[i - 1]) out.speed.push_back(along / (t[i] - t[i - 1]));
     out.backtrack += std::max(0.0, out.arc[i - 1] - out.arc[i]);

@@ -15,13 +15,13 @@ struct PathProgressOptions {
   // a point's place along the path is its closest point within this arc
   // length of the previous point's (so that a lobe or a raster line nearby
   // is not mistaken for it)
-  double window = 3e-3;            // m
+  double window = 3e-3;             // m
   double coverage_radius = 0.5e-3;  // m: a part of the path is printed with a point this close
   double coverage_step = 0.05e-3;   // m: the path is sampled this finely for coverage
 };
 
 struct PathProgress {
-  std::vector<double> arc;    // m along the path, one per printed point
+  std::vector<double> arc;  // m along the path, one per printed point
   // m/s between consecutive printed points: the tool's displacement along the
   // path's direction at its place (the mean of the two places' directions),
   // so that a tool outside a corner, whose closest path point sits on the
@@ -31,7 +31,7 @@ struct PathProgress {
   // corner keeps its place on the vertex, so turns alone add nothing; a loop
   // or a zig-zag across a turn does)
   double backtrack = 0.0;
-  double coverage = 0.0;      // fraction of the path's length printed
+  double coverage = 0.0;  // fraction of the path's length printed
   // fraction of the path's length printed from its start up to the farthest
   // point reached: what was skipped does not count
   double completion = 0.0;

@@ -7,8 +7,8 @@
 
 namespace ppfc::app {
 
-Registration register_printed_path(const Eigen::Matrix3Xd& printed,
-                                   const PolylineDistance& desired, const IcpOptions& options) {
+Registration register_printed_path(const Eigen::Matrix3Xd& printed, const PolylineDistance& desired,
+                                   const IcpOptions& options) {
   if (printed.cols() < 3) throw Error("registration: needs at least 3 printed points");
   Registration out;
   const Eigen::Index n = printed.cols();

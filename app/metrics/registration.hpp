@@ -25,7 +25,7 @@ struct IcpOptions {
 
 // Point-to-polyline ICP: printed points against the desired polyline's
 // segments, each step a closed-form rigid fit (Umeyama, no scaling).
-Registration register_printed_path(const Eigen::Matrix3Xd& printed,
-                                   const PolylineDistance& desired, const IcpOptions& options = {});
+Registration register_printed_path(const Eigen::Matrix3Xd& printed, const PolylineDistance& desired,
+                                   const IcpOptions& options = {});
 
 }  // namespace ppfc::app

@@ -20,18 +20,23 @@ struct EventName {
   const char* name;
 };
 constexpr EventName kEventNames[] = {
-    {kIterationLimit, "iteration_limit"}, {kTimeLimit, "time_limit"},
-    {kStalled, "stalled"},                {kInfeasible, "infeasible"},
-    {kFailed, "failed"},                  {kCommandLimited, "command_limited"},
-    {kSensorInvalid, "sensor_invalid"},   {kSensorNan, "sensor_nan"},
+    {kIterationLimit, "iteration_limit"},
+    {kTimeLimit, "time_limit"},
+    {kStalled, "stalled"},
+    {kInfeasible, "infeasible"},
+    {kFailed, "failed"},
+    {kCommandLimited, "command_limited"},
+    {kSensorInvalid, "sensor_invalid"},
+    {kSensorNan, "sensor_nan"},
 };
 struct KindName {
   StepKind kind;
   const char* name;
 };
 constexpr KindName kKindNames[] = {
-    {StepKind::approach, "approach"}, {StepKind::ok, "ok"},           {StepKind::fallback, "fallback"},
-    {StepKind::stopped, "stopped"},   {StepKind::path_complete, "path_complete"},
+    {StepKind::approach, "approach"},           {StepKind::ok, "ok"},
+    {StepKind::fallback, "fallback"},           {StepKind::stopped, "stopped"},
+    {StepKind::path_complete, "path_complete"},
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -58,22 +63,32 @@ double number(const std::string& cell, const std::string& file, int line) {
 
 StepKind step_kind(StepStatus status) {
   switch (status) {
-    case StepStatus::ok: return StepKind::ok;
-    case StepStatus::fallback: return StepKind::fallback;
-    case StepStatus::stopped: return StepKind::stopped;
-    case StepStatus::path_complete: return StepKind::path_complete;
+    case StepStatus::ok:
+      return StepKind::ok;
+    case StepStatus::fallback:
+      return StepKind::fallback;
+    case StepStatus::stopped:
+      return StepKind::stopped;
+    case StepStatus::path_complete:
+      return StepKind::path_complete;
   }
   return StepKind::stopped;
 }
 
 std::uint32_t solve_event(SolveStatus status) {
   switch (status) {
-    case SolveStatus::converged: return 0;
-    case SolveStatus::iteration_limit: return kIterationLimit;
-    case SolveStatus::time_limit: return kTimeLimit;
-    case SolveStatus::stalled: return kStalled;
-    case SolveStatus::infeasible: return kInfeasible;
-    case SolveStatus::failed: return kFailed;
+    case SolveStatus::converged:
+      return 0;
+    case SolveStatus::iteration_limit:
+      return kIterationLimit;
+    case SolveStatus::time_limit:
+      return kTimeLimit;
+    case SolveStatus::stalled:
+      return kStalled;
+    case SolveStatus::infeasible:
+      return kInfeasible;
+    case SolveStatus::failed:
+      return kFailed;
   }
   return kFailed;
 }
@@ -176,8 +191,8 @@ void write_path_csv(std::ostream& out, const Eigen::Matrix3Xd& points,
                     const Eigen::Matrix3Xd& normals) {
   out << "x,y,z,nx,ny,nz\n" << std::setprecision(17);
   for (Eigen::Index k = 0; k < points.cols(); ++k) {
-    out << points(0, k) << ',' << points(1, k) << ',' << points(2, k) << ',' << normals(0, k)
-        << ',' << normals(1, k) << ',' << normals(2, k) << '\n';
+    out << points(0, k) << ',' << points(1, k) << ',' << points(2, k) << ',' << normals(0, k) << ','
+        << normals(1, k) << ',' << normals(2, k) << '\n';
   }
 }
 

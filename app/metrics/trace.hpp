@@ -52,7 +52,7 @@ struct TraceRow {
   double h_measured = 0.0;  // m, the rangefinder's reading as the controller got it; NaN if invalid
   double h_true = 0.0;      // m, the true gap along the tool axis; NaN without a hit
   bool extruding = false;
-  double solve_us = 0.0;    // 0 when no OCP was solved
+  double solve_us = 0.0;  // 0 when no OCP was solved
   TraceStatus status;
 };
 

@@ -117,8 +117,7 @@ struct View {
   bool closeup;
 };
 
-View make_view(const std::string& name, const Eigen::Matrix3Xd& path,
-               const Eigen::Vector3d& head) {
+View make_view(const std::string& name, const Eigen::Matrix3Xd& path, const Eigen::Vector3d& head) {
   View v{};
   mjv_defaultCamera(&v.camera);
   v.camera.type = mjCAMERA_FREE;
@@ -196,9 +195,7 @@ class Renderer {
     mjv_freeScene(&scene_);
   }
 
-  Frame final_frame() const {
-    return {trace_.back().q, deposit_.size(), trace_.back().t};
-  }
+  Frame final_frame() const { return {trace_.back().q, deposit_.size(), trace_.back().t}; }
 
   Frame frame_at(double t) const {
     const auto row = std::lower_bound(trace_.begin(), trace_.end(), t,
@@ -246,8 +243,7 @@ class Renderer {
   // N_d onto it (the achievable path, metrics.hpp), just above the bead
   void add_path() {
     const Eigen::Matrix3Xd p =
-        world_.achievable_tool_path +
-        (target_ * 1e-3 - 0.5e-3) * world_.path.normals();
+        world_.achievable_tool_path + (target_ * 1e-3 - 0.5e-3) * world_.path.normals();
     const int n = static_cast<int>(p.cols());
     const int stride = std::max(1, n / kMaxPathLines);
     const float rgba[4] = {0.1f, 0.1f, 0.12f, 1.0f};
@@ -303,8 +299,9 @@ class Renderer {
       mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, {left + bar_w + 6, y, w_ / 8, label_h}, text,
                   nullptr, &context_);
     }
-    mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, {left - w_ / 20, bottom + bar_h + 8, w_ / 4, label_h},
-                "gap - h_d, mm", nullptr, &context_);
+    mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT,
+                {left - w_ / 20, bottom + bar_h + 8, w_ / 4, label_h}, "gap - h_d, mm", nullptr,
+                &context_);
 
     // what the picture shows
     const Scenario& s = world_.scenario;
@@ -316,8 +313,8 @@ class Renderer {
            << frame.t << " s\n"
            << frame.beads << " deposit points\n"
            << "desired path on the true skin (dark line)";
-    mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, title.str().c_str(),
-                values.str().c_str(), &context_);
+    mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, title.str().c_str(), values.str().c_str(),
+                &context_);
   }
 
   int w_, h_;
@@ -353,8 +350,8 @@ std::vector<std::string> render_run(const std::string& run_dir, const RenderOpti
     throw Error("render: unknown camera '" + o.camera + "', expected closeup, wide or all");
   }
   if (o.width < 64 || o.height < 64 || o.width > 8192 || o.height > 8192) {
-    throw Error("render: width and height must be in [64, 8192], found " +
-                std::to_string(o.width) + " x " + std::to_string(o.height));
+    throw Error("render: width and height must be in [64, 8192], found " + std::to_string(o.width) +
+                " x " + std::to_string(o.height));
   }
   if (o.camera == "all" && !o.out.empty()) {
     throw Error("render: --out names one file; choose --camera closeup or wide with it");
@@ -364,9 +361,9 @@ std::vector<std::string> render_run(const std::string& run_dir, const RenderOpti
   Renderer renderer(world, dir, o.width, o.height);
 
   std::vector<std::string> written;
-  const std::vector<std::string> cameras =
-      o.camera == "all" ? std::vector<std::string>{"closeup", "wide"}
-                        : std::vector<std::string>{o.camera};
+  const std::vector<std::string> cameras = o.camera == "all"
+                                               ? std::vector<std::string>{"closeup", "wide"}
+                                               : std::vector<std::string>{o.camera};
   for (const std::string& name : cameras) {
     const fs::path file = o.out.empty() ? dir / ("render_" + name + ".png") : fs::path(o.out);
     renderer.render(make_view(name, world.path.points(), renderer.head()), renderer.final_frame(),

@@ -17,8 +17,8 @@ namespace ppfc::app {
 struct RenderOptions {
   std::string camera = "all";  // closeup, wide or all
   int width = 1600, height = 1200;
-  std::string out;             // PNG file (one camera) or "" for RUN_DIR/render_<camera>.png
-  int frames = 0;              // > 0: also a sequence of this many frames in RUN_DIR/frames/
+  std::string out;  // PNG file (one camera) or "" for RUN_DIR/render_<camera>.png
+  int frames = 0;   // > 0: also a sequence of this many frames in RUN_DIR/frames/
 };
 
 // the camera names render_run accepts

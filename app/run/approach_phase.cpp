@@ -8,11 +8,11 @@ namespace ppfc::app {
 
 namespace {
 
-constexpr double kSettleTolerance = 0.05e-3;           // |h_m - h_d| that ends the approach
-constexpr int kSettleReadings = 20;                    // control periods it must hold
-constexpr double kApproachTimeout = 10.0;              // s
-constexpr double kLateralTolerance = 0.02e-3;          // m off the line over point 0
-constexpr double kAxisTolerance = 0.1 * M_PI / 180;    // rad from n_d,0
+constexpr double kSettleTolerance = 0.05e-3;         // |h_m - h_d| that ends the approach
+constexpr int kSettleReadings = 20;                  // control periods it must hold
+constexpr double kApproachTimeout = 10.0;            // s
+constexpr double kLateralTolerance = 0.02e-3;        // m off the line over point 0
+constexpr double kAxisTolerance = 0.1 * M_PI / 180;  // rad from n_d,0
 
 ApproachGains approach_gains(const Scenario& s) {
   ApproachGains g;

@@ -19,9 +19,8 @@ class ApproachPhase {
   explicit ApproachPhase(const World& w);
 
   // the command for this control step; fills the row's status and lambda
-  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const Eigen::Vector3d& p, const SensorReading& reading,
-                              TraceRow& row);
+  const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& p,
+                              const SensorReading& reading, TraceRow& row);
   // after step: has the gap settled, with this reading? (a lost or NaN
   // reading neither counts nor resets the count)
   bool settled(const SensorReading& reading);

@@ -1,16 +1,15 @@
 #include "run/ik.hpp"
 
-#include "ppfc/joint_command.hpp"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
+#include "ppfc/joint_command.hpp"
+
 namespace ppfc::app {
 
-IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p,
-                       const Eigen::Vector3d& n, const Eigen::VectorXd& q_seed,
-                       int max_iterations) {
+IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                       const Eigen::VectorXd& q_seed, int max_iterations) {
   const int dof = model.dof();
   Kinematics kin(dof);
   IkResult out;
@@ -35,7 +34,8 @@ IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p,
     task.bottomRows<3>() = kin.J.bottomRows<3>();
     const double lambda2 = 1e-6;
     const Eigen::MatrixXd pinv =
-        task.transpose() * damped_gram(task, lambda2).solve(Eigen::Matrix<double, 6, 6>::Identity());
+        task.transpose() *
+        damped_gram(task, lambda2).solve(Eigen::Matrix<double, 6, 6>::Identity());
     Eigen::VectorXd step = pinv * error;
     // far from the target the redundancy pulls towards the seed; close to it
     // the pull stops, so the last iterations are plain Gauss-Newton steps and

@@ -17,8 +17,7 @@ struct IkResult {
 // A joint configuration that puts the tool at p with its axis along n (5 DoF;
 // the rotation about n and the arm's redundancy stay near q_seed), inside the
 // model's limits: damped least squares with a null-space pull towards q_seed.
-IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p,
-                       const Eigen::Vector3d& n, const Eigen::VectorXd& q_seed,
-                       int max_iterations = 500);
+IkResult solve_tool_ik(const RobotModel& model, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                       const Eigen::VectorXd& q_seed, int max_iterations = 500);
 
 }  // namespace ppfc::app

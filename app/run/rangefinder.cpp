@@ -18,8 +18,8 @@ void RangefinderModel::observe(double t, double true_range) {
     ++samples_;
     SensorReading r;
     const double range_mm = true_range * 1e3;
-    const bool in_range = true_range >= 0 && range_mm >= config_.min_range_mm &&
-                          range_mm <= config_.max_range_mm;
+    const bool in_range =
+        true_range >= 0 && range_mm >= config_.min_range_mm && range_mm <= config_.max_range_mm;
     if (in_range && !random_.bernoulli(config_.dropout_prob)) {
       double measured = range_mm + config_.noise_std_mm * random_.normal();
       if (config_.resolution_mm > 0) {

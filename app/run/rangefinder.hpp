@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <deque>
 
-#include "ppfc/external_controller.hpp"
 #include "common/random.hpp"
+#include "ppfc/external_controller.hpp"
 #include "scenario/scenario.hpp"
 
 namespace ppfc::app {

@@ -4,8 +4,8 @@
 
 namespace ppfc::app {
 
-StepRecorder::StepRecorder(const std::string& out_dir, int dof,
-                           Eigen::VectorXd acceleration_limits, double dt)
+StepRecorder::StepRecorder(const std::string& out_dir, int dof, Eigen::VectorXd acceleration_limits,
+                           double dt)
     : acceleration_limits_(std::move(acceleration_limits)), dt_(dt) {
   if (!out_dir.empty()) {
     lock_ = std::make_unique<FolderLock>(out_dir);
@@ -15,9 +15,8 @@ StepRecorder::StepRecorder(const std::string& out_dir, int dof,
 }
 
 TraceRow StepRecorder::start_row(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                 const Kinematics& kin, const SensorReading& reading,
-                                 double gap) const {
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd, const Kinematics& kin,
+                                 const SensorReading& reading, double gap) const {
   TraceRow row;
   row.t = t;
   row.q = q;

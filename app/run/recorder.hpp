@@ -29,8 +29,7 @@ class StepRecorder {
  public:
   // out_dir empty: nothing written; otherwise the folder is locked against a
   // second writer and trace.csv started. acceleration_limits may be empty.
-  StepRecorder(const std::string& out_dir, int dof, Eigen::VectorXd acceleration_limits,
-               double dt);
+  StepRecorder(const std::string& out_dir, int dof, Eigen::VectorXd acceleration_limits, double dt);
 
   // a row with the state, the tool pose and the gaps; the phase fills in the rest
   TraceRow start_row(double t, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -10,7 +10,7 @@ namespace ppfc::app {
 
 namespace {
 
-constexpr double kNozzleRadius = 0.2e-3;  // a contact is the tip closer to the skin than this
+constexpr double kNozzleRadius = 0.2e-3;   // a contact is the tip closer to the skin than this
 constexpr double kContactCheckGap = 5e-3;  // m: farther than this the tip cannot touch in 10 ms
 
 // the scene: the true skin, the rangefinder at its offset in the tool frame
@@ -18,8 +18,8 @@ Plant make_plant(const World& w) {
   const Scenario& s = w.scenario;
   const Eigen::Vector3d offset(s.rangefinder.offset_mm[0] * 1e-3, s.rangefinder.offset_mm[1] * 1e-3,
                                s.rangefinder.offset_mm[2] * 1e-3);
-  Plant plant(load_scene(s.robot.mjcf, to_binary_stl(w.true_skin), Eigen::Isometry3d::Identity(),
-                         offset));
+  Plant plant(
+      load_scene(s.robot.mjcf, to_binary_stl(w.true_skin), Eigen::Isometry3d::Identity(), offset));
   if (plant.dof() != w.model.dof()) {
     throw Error(s.robot.mjcf + ": the plant has " + std::to_string(plant.dof()) +
                 " joints, the chain of " + s.robot.urdf + " " + std::to_string(w.model.dof()));
@@ -35,11 +35,10 @@ SimulatedRobot::SimulatedRobot(const World& w)
     : truth_(*w.truth),
       plant_(make_plant(w)),
       kinematic_(w.scenario.sim.plant == PlantKind::kinematic),
-      joints_(joint_controller_config(plant_, w.scenario.sim.joint_bandwidth_hz,
-                                      w.scenario.sim.joint_damping_ratio,
-                                      w.scenario.controller.dt_ms * 1e-3,
-                                      w.scenario.sim.command_latency_ms * 1e-3,
-                                      w.scenario.sim.friction_compensation)),
+      joints_(joint_controller_config(
+          plant_, w.scenario.sim.joint_bandwidth_hz, w.scenario.sim.joint_damping_ratio,
+          w.scenario.controller.dt_ms * 1e-3, w.scenario.sim.command_latency_ms * 1e-3,
+          w.scenario.sim.friction_compensation)),
       stream_(plant_.dof(), joints_.config().stream) {
   joints_.reset(plant_.q(), plant_.bias_forces());
 }

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "common/random.hpp"
 #include "ppfc/error.hpp"
 #include "run/ik.hpp"
-#include "common/random.hpp"
 #include "surface/skin.hpp"
 
 namespace ppfc::app {
@@ -14,7 +14,6 @@ namespace {
 [[noreturn]] void fail(const Scenario& s, const std::string& what) {
   throw Error(s.source_file + ": " + what);
 }
-
 
 // the true skin's point under the path centre, seen from above
 Eigen::Vector3d point_under_centre(const Scenario& s, const SurfaceQuery& truth,
@@ -107,8 +106,15 @@ World build_world(const Scenario& s) {
   Path path(plan.points, plan.normals);
   Eigen::VectorXd q_start = start_configuration(s, model, path);
   Eigen::Matrix3Xd achievable = achievable_tool_path(s, *truth, path);
-  return {s,           std::move(model), std::move(true_skin), std::move(truth), error,
-          std::move(plan), std::move(path), std::move(achievable), std::move(q_start)};
+  return {s,
+          std::move(model),
+          std::move(true_skin),
+          std::move(truth),
+          error,
+          std::move(plan),
+          std::move(path),
+          std::move(achievable),
+          std::move(q_start)};
 }
 
 }  // namespace ppfc::app

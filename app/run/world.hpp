@@ -20,15 +20,15 @@ namespace ppfc::app {
 struct World {
   Scenario scenario;
   RobotModel model;
-  TriangleMesh true_skin;                // robot base frame
-  std::unique_ptr<SurfaceQuery> truth;   // what physics and the rangefinder see
-  Eigen::Isometry3d calibration_error;   // perceived = calibration_error * true
-  PlannedPath plan;                      // on the perceived skin
-  Path path;                             // P_d, N_d for the controller
+  TriangleMesh true_skin;               // robot base frame
+  std::unique_ptr<SurfaceQuery> truth;  // what physics and the rangefinder see
+  Eigen::Isometry3d calibration_error;  // perceived = calibration_error * true
+  PlannedPath plan;                     // on the perceived skin
+  Path path;                            // P_d, N_d for the controller
   // what a perfect controller prints: each p_d,k carried along n_d,k onto
   // the true skin and lifted by h_d (metrics.hpp)
   Eigen::Matrix3Xd achievable_tool_path;
-  Eigen::VectorXd q_start;               // the tool above point 0 at the clearance
+  Eigen::VectorXd q_start;  // the tool above point 0 at the clearance
 };
 
 // Throws ppfc::Error (naming the scenario file) when the skin, the path or

@@ -7,8 +7,8 @@
 #include <initializer_list>
 
 #include "scenario/schema.hpp"
-#include "yaml/values.hpp"
 #include "sim/joint_loop.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app::detail {
 
@@ -93,7 +93,8 @@ void check_time_steps(const Blame& blame, const Scenario& s) {
       blame.fail("controller.dt_ms",
                  "a multiple of sim.timestep_ms (" + num(s.sim.timestep_ms) + ")");
     }
-    blame.fail("sim.timestep_ms", "a divisor of controller.dt_ms (" + num(s.controller.dt_ms) + ")");
+    blame.fail("sim.timestep_ms",
+               "a divisor of controller.dt_ms (" + num(s.controller.dt_ms) + ")");
   }
   require_order(blame, "controller.time_limit_ms", s.controller.time_limit_ms, "controller.dt_ms",
                 s.controller.dt_ms, false, " (a solve must end within a control period)");
@@ -193,11 +194,11 @@ void check_path(const Blame& blame, const Scenario& s) {
   const bool fits = std::abs(p.centre_mm[0]) + e.half_x <= k.length_mm / 2 &&
                     std::abs(p.centre_mm[1]) + e.half_y <= k.semi_axis_y_mm;
   if (!fits) {
-    blame.fail(blame.pick({"path.area_mm2", "path.centre_mm", "skin.length_mm",
-                           "skin.semi_axis_y_mm"}),
-               "the " + std::string(e.name) + " (" + num(2 * e.half_x) + " x " +
-                   num(2 * e.half_y) + " mm around path.centre_mm) to fit on the skin's top (" +
-                   num(k.length_mm) + " x " + num(2 * k.semi_axis_y_mm) + " mm)");
+    blame.fail(
+        blame.pick({"path.area_mm2", "path.centre_mm", "skin.length_mm", "skin.semi_axis_y_mm"}),
+        "the " + std::string(e.name) + " (" + num(2 * e.half_x) + " x " + num(2 * e.half_y) +
+            " mm around path.centre_mm) to fit on the skin's top (" + num(k.length_mm) + " x " +
+            num(2 * k.semi_axis_y_mm) + " mm)");
   }
 }
 
@@ -222,8 +223,8 @@ void check_generated_skin(const Blame& blame, const Scenario& s) {
   const double perimeter = kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
   const double vertices = (k.length_mm / k.resolution_mm + 1) * (perimeter / k.resolution_mm);
   if (vertices > kMaxMeshVertices) {
-    blame.fail("skin.resolution_mm", "at most " + num(kMaxMeshVertices) +
-                                         " mesh vertices, not about " + num(vertices));
+    blame.fail("skin.resolution_mm",
+               "at most " + num(kMaxMeshVertices) + " mesh vertices, not about " + num(vertices));
   }
 }
 

@@ -41,7 +41,7 @@ enum class SkinSource { generated, mesh };
 
 struct SkinSection {
   SkinSource source = SkinSource::generated;
-  std::string mesh;       // STL or OBJ (metres unless mesh_scale says otherwise), when source: mesh
+  std::string mesh;  // STL or OBJ (metres unless mesh_scale says otherwise), when source: mesh
   double mesh_scale = 1.0;
   // pose of the skin frame in the robot base frame: its z axis is "up", out of the skin
   Vec3 position_mm = {450.0, 0.0, 150.0};
@@ -55,9 +55,9 @@ struct SkinSection {
   int bumps = 6;                 // smooth Gaussian bumps at seeded places
   double bump_height_mm = 1.5;
   double bump_width_mm = 8.0;
-  double wound_depth_mm = 1.0;   // a shallow depression at the top centre
+  double wound_depth_mm = 1.0;  // a shallow depression at the top centre
   double wound_radius_mm = 12.0;
-  double resolution_mm = 1.0;    // mesh edge length
+  double resolution_mm = 1.0;  // mesh edge length
 };
 
 struct CalibrationSection {
@@ -83,7 +83,7 @@ struct PathSection {
   double line_spacing_mm = 2.0;   // raster lines, spiral turns
   double point_spacing_mm = 0.5;  // between consecutive path points
   double speed_mm_s = defaults::kOcp.gains.pd_dot * 1e3;  // pdot_d
-  std::array<double, 2> centre_mm = {0.0, 0.0};  // on the skin, from the skin frame's top
+  std::array<double, 2> centre_mm = {0.0, 0.0};           // on the skin, from the skin frame's top
   double approach_clearance_mm = 10.0;  // the tool comes down from this far above point 0
 };
 
@@ -110,7 +110,7 @@ struct ControllerSection {  // Table I
   PreviousInput previous_input = defaults::kController.previous_input;
 };
 
-struct LayerHeightSection {  // (22)
+struct LayerHeightSection {                                // (22)
   double target_mm = defaults::kLayerHeight.target * 1e3;  // h_d
   double gain = defaults::kLayerHeight.gain;               // k_lh, 1/s
   double max_speed_mm_s = defaults::kLayerHeight.max_speed * 1e3;
@@ -134,14 +134,14 @@ enum class PlantKind {
 };
 
 struct SimSection {
-  double timestep_ms = 1.0;   // physics, and the joint velocity interface's sample period
+  double timestep_ms = 1.0;  // physics, and the joint velocity interface's sample period
   double time_limit_s = 600.0;
   // the run stops as lost_path when the tool stays farther than this from
   // the path it should print for longer than max_path_deviation_s
   double max_path_deviation_mm = 2.0;
   double max_path_deviation_s = 0.2;
   PlantKind plant = PlantKind::mujoco;
-  bool friction = true;       // Gaz et al.'s joint friction in the plant
+  bool friction = true;  // Gaz et al.'s joint friction in the plant
   // the robot's joint velocity interface (sim/joint_controller.hpp): a
   // computed-torque loop whose error dynamics have this bandwidth and
   // damping ratio, compensating this fraction of the joint friction, fed by

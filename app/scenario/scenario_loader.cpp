@@ -56,7 +56,8 @@ std::vector<std::string> keys_under(const std::string& prefix) {
   std::string hint = closest(name, known);
   // the right key in the wrong section
   for (const Key& k : schema()) {
-    if (hint.empty() && k.path.find('.') != std::string::npos && leaf(k.path) == name) hint = k.path;
+    if (hint.empty() && k.path.find('.') != std::string::npos && leaf(k.path) == name)
+      hint = k.path;
   }
   if (!hint.empty()) fail(mark, full, "unknown key, did you mean '" + hint + "'?");
   fail(mark, full, "unknown key, expected one of " + join(known, ", "));
@@ -121,8 +122,8 @@ void apply_value(Reader& r, const std::string& key_path, const std::string& yaml
     try {
       value = parse_yaml_document(yaml_value, origin.file);
     } catch (const ScenarioError& e) {
-      fail(origin, key_path, "expected a YAML value, found " + quote(yaml_value) + " (" +
-                                 e.detail() + ")");
+      fail(origin, key_path,
+           "expected a YAML value, found " + quote(yaml_value) + " (" + e.detail() + ")");
     }
     const Site site{origin, key_path, base_dir};
     if (is_section(key_path)) {
@@ -199,8 +200,9 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   std::error_code ec;
   if (!fs::exists(file, ec)) fail(where, "", "expected a scenario file, found no such file");
   if (!fs::is_regular_file(file, ec)) {
-    fail(where, "", std::string("expected a scenario file, found ") +
-                        (fs::is_directory(file, ec) ? "a directory" : "no regular file"));
+    fail(where, "",
+         std::string("expected a scenario file, found ") +
+             (fs::is_directory(file, ec) ? "a directory" : "no regular file"));
   }
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec || size > kMaxScenarioBytes) {
@@ -214,8 +216,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
     if (!in.is_open()) fail(where, "", "expected a readable scenario file, found no permission");
   }
   const fs::path absolute = fs::absolute(file).lexically_normal();
-  return load_text(text.str(), file, absolute.string(), absolute.parent_path().string(),
-                   overrides);
+  return load_text(text.str(), file, absolute.string(), absolute.parent_path().string(), overrides);
 }
 
 Scenario load_scenario_string(const std::string& yaml, const std::string& source_name,
@@ -225,9 +226,8 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& source
   return load_text(yaml, display, absolute.string(), absolute.parent_path().string(), overrides);
 }
 
-void apply_override(Scenario& scenario, const std::string& key_path,
-                    const std::string& yaml_value, const std::string& origin,
-                    const std::string& base_dir) {
+void apply_override(Scenario& scenario, const std::string& key_path, const std::string& yaml_value,
+                    const std::string& origin, const std::string& base_dir) {
   Reader r{scenario, {}, 0};
   apply_value(r, key_path, yaml_value, {origin, 0, 0},
               base_dir.empty() ? fs::current_path().string() : base_dir);

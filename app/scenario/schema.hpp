@@ -88,7 +88,8 @@ Key reals(std::string path, Field<std::array<double, N>> f, Bound bound, std::st
   k.read = [f, bound](const YAML::Node& node, const Site& site, Scenario& s) {
     const std::vector<YAML::Node> items = read_list(node, site, N);
     std::array<double, N> v{};
-    for (std::size_t i = 0; i < N; ++i) v[i] = read_number(items[i], item_site(site, items[i], i), bound);
+    for (std::size_t i = 0; i < N; ++i)
+      v[i] = read_number(items[i], item_site(site, items[i], i), bound);
     f.ref(s) = v;
   };
   k.write = [f](const Scenario& s) {

@@ -62,8 +62,7 @@ Key real(std::string path, Field<double> f, Bound bound, std::string unit, std::
 }
 
 Key integer(std::string path, Field<int> f, IntBound bound, std::string doc) {
-  const std::string range =
-      "[" + std::to_string(bound.lo) + ", " + std::to_string(bound.hi) + "]";
+  const std::string range = "[" + std::to_string(bound.lo) + ", " + std::to_string(bound.hi) + "]";
   Key k = make_key(std::move(path), "integer", range, "", std::move(doc));
   k.read = [f, bound](const YAML::Node& node, const Site& site, Scenario& s) {
     f.ref(s) = static_cast<int>(read_integer(node, site, bound));
@@ -102,7 +101,8 @@ Key text(std::string path, Field<std::string> f, TextRule rule, std::string doc)
     if (is_name && !valid_name(v)) {
       fail(site.mark, site.key,
            "expected a name of letters, digits, '_', '-' and '.' (at most 64, not starting "
-           "with '.' or '-'), found " + describe(node));
+           "with '.' or '-'), found " +
+               describe(node));
     }
     if (!is_name && !valid_identifier(v)) {
       fail(site.mark, site.key, "expected a name without spaces, found " + describe(node));
@@ -115,8 +115,8 @@ Key text(std::string path, Field<std::string> f, TextRule rule, std::string doc)
 }
 
 Key file_name(std::string path, Field<std::string> f, std::string doc) {
-  Key k = make_key(std::move(path), "file", "relative to the scenario's folder", "",
-                   std::move(doc));
+  Key k =
+      make_key(std::move(path), "file", "relative to the scenario's folder", "", std::move(doc));
   k.read = [f](const YAML::Node& node, const Site& site, Scenario& s) {
     const std::string v = read_string(node, site);
     if (v.size() > 4096) fail(site.mark, site.key, "expected a file name, found " + describe(node));
@@ -136,7 +136,8 @@ Key file_name(std::string path, Field<std::string> f, std::string doc) {
 
 Key number_list(std::string path, Field<std::vector<double>> f, Bound bound, std::string unit,
                 std::string doc) {
-  Key k = make_key(std::move(path), "list of numbers", bound.range, std::move(unit), std::move(doc));
+  Key k =
+      make_key(std::move(path), "list of numbers", bound.range, std::move(unit), std::move(doc));
   k.read = [f, bound](const YAML::Node& node, const Site& site, Scenario& s) {
     const std::vector<YAML::Node> items = read_nonempty_list(node, site);
     std::vector<double> v(items.size());

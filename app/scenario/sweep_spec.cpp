@@ -40,18 +40,21 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, c
   std::map<std::string, SourceMark> seen;
   for (const auto& entry : map) {
     const SourceMark at = mark_of(entry.first, site.mark);
-    if (!entry.first.IsScalar()) fail(at, site.key, "expected a key name, found " + describe(entry.first));
+    if (!entry.first.IsScalar())
+      fail(at, site.key, "expected a key name, found " + describe(entry.first));
     const std::string name = entry.first.Scalar();
     const std::string full = site.key.empty() ? name : site.key + "." + name;
     if (const auto first = seen.find(name); first != seen.end()) {
-      fail(at, full, "expected each key once, found it again (first at line " +
-                         std::to_string(first->second.line) + ")");
+      fail(at, full,
+           "expected each key once, found it again (first at line " +
+               std::to_string(first->second.line) + ")");
     }
     seen[name] = at;
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       const std::string hint = closest(name, allowed);
-      fail(at, full, hint.empty() ? "unknown key, expected one of " + join(allowed, ", ")
-                                  : "unknown key, did you mean '" + hint + "'?");
+      fail(at, full,
+           hint.empty() ? "unknown key, expected one of " + join(allowed, ", ")
+                        : "unknown key, did you mean '" + hint + "'?");
     }
     out.emplace_back(name, entry.second);
   }
@@ -62,10 +65,12 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, c
 class DistributionFields {
  public:
   DistributionFields(const YAML::Node& node, const Site& site) : site_(site) {
-    const auto fields = entries(node, site, {"distribution", "min", "max", "mean", "std", "values"});
+    const auto fields =
+        entries(node, site, {"distribution", "min", "max", "mean", "std", "values"});
     f_ = std::map<std::string, YAML::Node>(fields.begin(), fields.end());
     if (!f_.count("distribution")) {
-      fail(site.mark, site.key, "expected a 'distribution' (uniform, normal, integer, choice, ball)");
+      fail(site.mark, site.key,
+           "expected a 'distribution' (uniform, normal, integer, choice, ball)");
     }
     kind_ = read_choice(f_["distribution"], at("distribution"),
                         {"uniform", "normal", "integer", "choice", "ball"});
@@ -86,7 +91,8 @@ class DistributionFields {
     }
   }
   double number(const std::string& name, const Bound& bound) {
-    if (!has(name)) fail(site_.mark, site_.key, "a " + kind_ + " distribution needs '" + name + "'");
+    if (!has(name))
+      fail(site_.mark, site_.key, "a " + kind_ + " distribution needs '" + name + "'");
     return read_number(f_[name], at(name), bound);
   }
   const YAML::Node& node(const std::string& name) { return f_[name]; }
@@ -236,7 +242,8 @@ Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
       const SourceMark& m = spec.parameters[i - fixed].mark;
       origin = m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
     }
-    apply_override_string(s, draw.assignments[i], origin + " (trial " + std::to_string(draw.trial) + ")");
+    apply_override_string(s, draw.assignments[i],
+                          origin + " (trial " + std::to_string(draw.trial) + ")");
   }
   validate_scenario(s, where + " (trial " + std::to_string(draw.trial) + ")");
   return s;
@@ -258,7 +265,9 @@ SweepSpec load_sweep(const std::string& file) {
   Site top;
   top.mark = SourceMark{file, 1, 1};
   top.base_dir = dir;
-  if (!root.IsMap()) fail(top.mark, "", "expected a map with base, seed, trials, set, parameters, found " + describe(root));
+  if (!root.IsMap())
+    fail(top.mark, "",
+         "expected a map with base, seed, trials, set, parameters, found " + describe(root));
 
   bool has_base = false;
   for (const auto& [name, value] :
@@ -270,8 +279,9 @@ SweepSpec load_sweep(const std::string& file) {
       const fs::path base = fs::path(read_string(value, site));
       const fs::path resolved = base.is_absolute() ? base : fs::path(dir) / base;
       if (!fs::is_regular_file(resolved)) {
-        fail(site.mark, name, "expected an existing scenario file, found " +
-                                  quote(resolved.lexically_normal().string()));
+        fail(site.mark, name,
+             "expected an existing scenario file, found " +
+                 quote(resolved.lexically_normal().string()));
       }
       spec.base = resolved.lexically_normal().string();
       has_base = true;
@@ -288,15 +298,18 @@ SweepSpec load_sweep(const std::string& file) {
     } else if (name == "parameters") {
       if (value.IsNull()) continue;
       for (const auto& [key, v] : entries(value, site, {})) {
-        spec.parameters.push_back(read_parameter(key, v, {mark_of(v, site.mark), "parameters." + key, dir}));
+        spec.parameters.push_back(
+            read_parameter(key, v, {mark_of(v, site.mark), "parameters." + key, dir}));
       }
     }
   }
-  if (!has_base) fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
+  if (!has_base)
+    fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
 
   // the base itself, then a dry run of the first draws: errors name the sweep file
   load_scenario(spec.base);
-  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t) trial_scenario(spec, draw_trial(spec, t));
+  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
+    trial_scenario(spec, draw_trial(spec, t));
   return spec;
 }
 

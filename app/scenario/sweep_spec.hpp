@@ -36,16 +36,16 @@ struct SweepParameter {
   enum class Kind { uniform, normal, integer, choice, ball };
   std::string key;  // scenario key path
   Kind kind = Kind::uniform;
-  double min = 0.0, max = 0.0;    // uniform, integer, ball (length)
-  double mean = 0.0, std = 0.0;   // normal
+  double min = 0.0, max = 0.0;      // uniform, integer, ball (length)
+  double mean = 0.0, std = 0.0;     // normal
   std::vector<std::string> values;  // choice: YAML texts
   SourceMark mark;                  // where it was defined
 };
 
 struct SweepSpec {
-  std::string file;      // absolute path of the sweep file
+  std::string file;  // absolute path of the sweep file
   std::string name;
-  std::string base;      // absolute path of the base scenario
+  std::string base;  // absolute path of the base scenario
   std::uint64_t seed = 1;
   int trials = 100;
   std::vector<std::string> set;  // "key=value" applied to every trial
@@ -55,10 +55,10 @@ struct SweepSpec {
 // one trial's draw: its seed, the overrides, and the numbers for trials.csv
 struct TrialDraw {
   int trial = 0;
-  std::uint64_t seed = 0;                 // the seed of the draw (sweep seed, trial)
-  std::vector<std::string> assignments;   // "key=value", after SweepSpec::set
-  std::vector<std::string> columns;       // "calibration.translation_mm[0]", ...
-  std::vector<std::string> cells;         // their values as text
+  std::uint64_t seed = 0;                // the seed of the draw (sweep seed, trial)
+  std::vector<std::string> assignments;  // "key=value", after SweepSpec::set
+  std::vector<std::string> columns;      // "calibration.translation_mm[0]", ...
+  std::vector<std::string> cells;        // their values as text
 };
 
 // Reads and checks a sweep file; a dry run applies the draws of the first

@@ -11,9 +11,10 @@ namespace ppfc::app {
 CommandStream::CommandStream(int dof, CommandStreamConfig config) : config_(std::move(config)) {
   if (dof <= 0) throw Error("command stream: no joints");
   if (!(config_.dt > 0) || !(config_.command_period >= config_.dt)) {
-    throw Error("command stream: the sample period must be positive and at most the command "
-                "period, found " + std::to_string(config_.dt) + " s and " +
-                std::to_string(config_.command_period) + " s");
+    throw Error(
+        "command stream: the sample period must be positive and at most the command "
+        "period, found " +
+        std::to_string(config_.dt) + " s and " + std::to_string(config_.command_period) + " s");
   }
   if (!(config_.latency >= 0) || !std::isfinite(config_.latency)) {
     throw Error("command stream: latency must be finite and >= 0, found " +

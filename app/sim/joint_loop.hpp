@@ -23,8 +23,8 @@ inline constexpr double kJointLoopMargin = 0.8;
 
 // the largest bandwidth (Hz) the loop accepts at this damping ratio and step
 inline double max_joint_bandwidth_hz(double damping_ratio, double dt) {
-  const double limit = std::min(1.0 / damping_ratio,
-                                2.0 * (std::sqrt(damping_ratio * damping_ratio + 1.0) - damping_ratio));
+  const double limit = std::min(
+      1.0 / damping_ratio, 2.0 * (std::sqrt(damping_ratio * damping_ratio + 1.0) - damping_ratio));
   return kJointLoopMargin * limit / (2.0 * 3.14159265358979323846 * dt);
 }
 

@@ -1,9 +1,9 @@
 #include "sim/mujoco_handles.hpp"
 
 #include <atomic>
-#include <mutex>
 #include <cstring>
 #include <iostream>
+#include <mutex>
 
 #include "ppfc/error.hpp"
 

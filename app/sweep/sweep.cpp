@@ -59,10 +59,12 @@ std::vector<std::string> trials_header(const SweepSpec& spec) {
 std::set<int> open_trials_file(const SweepSpec& spec, const SweepOptions& o, const fs::path& dir,
                                const std::vector<std::string>& header) {
   const fs::path trials_file = dir / kTrialsFile, identity_file = dir / "sweep.json";
-  const json identity = {{"sweep", spec.file},   {"base", spec.base},
-                         {"seed", spec.seed},    {"trials", spec.trials},
-                         {"shard", std::to_string(o.shard_index) + "/" +
-                                       std::to_string(o.shard_count)}};
+  const json identity = {
+      {"sweep", spec.file},
+      {"base", spec.base},
+      {"seed", spec.seed},
+      {"trials", spec.trials},
+      {"shard", std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count)}};
   std::set<int> done;
   if (fs::exists(trials_file) && fs::file_size(trials_file) > 0) {
     if (!o.resume) {
@@ -180,7 +182,8 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   outcome.trials_skipped = static_cast<int>(done.size());
   write_summary((dir / kTrialsFile).string(), (dir / kSummaryFile).string());
   const auto oc = std::find(header.begin(), header.end(), "outcome") - header.begin();
-  for (const auto& row : read_trials(dir / kTrialsFile).rows) outcome.failures += row[oc] != "completed";
+  for (const auto& row : read_trials(dir / kTrialsFile).rows)
+    outcome.failures += row[oc] != "completed";
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;

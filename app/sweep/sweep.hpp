@@ -19,12 +19,12 @@ namespace ppfc::app {
 
 struct SweepOptions {
   std::string out_dir;
-  std::optional<int> trials;           // overrides the file's
-  std::optional<std::uint64_t> seed;   // overrides the file's
-  int jobs = 0;                        // 0: all cores
+  std::optional<int> trials;             // overrides the file's
+  std::optional<std::uint64_t> seed;     // overrides the file's
+  int jobs = 0;                          // 0: all cores
   int shard_index = 0, shard_count = 1;  // this process runs trials t with t % count == index
   bool resume = false;
-  bool keep_runs = false;              // each trial's run folder under runs/
+  bool keep_runs = false;  // each trial's run folder under runs/
   bool quiet = false;
 };
 

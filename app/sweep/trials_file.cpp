@@ -105,7 +105,6 @@ TrialsFile read_trials(const std::filesystem::path& file) {
   return t;
 }
 
-
 std::vector<std::string> metric_cells(const RunMetrics& m) {
   const json j = to_json(m);
   std::vector<std::string> cells;
@@ -164,13 +163,14 @@ void write_summary(const std::string& trials_csv, const std::string& summary_jso
     for (double x : v) mean += x;
     mean = v.empty() ? std::nan("") : mean / v.size();
     for (double x : v) var += (x - mean) * (x - mean);
-    metrics[column] = {{"count", v.size()},
-                       {"mean", number_or_null(mean)},
-                       {"std", number_or_null(v.empty() ? std::nan("") : std::sqrt(var / v.size()))},
-                       {"p5", number_or_null(percentile(v, 0.05))},
-                       {"p50", number_or_null(percentile(v, 0.5))},
-                       {"p95", number_or_null(percentile(v, 0.95))},
-                       {"max", number_or_null(v.empty() ? std::nan("") : v.back())}};
+    metrics[column] = {
+        {"count", v.size()},
+        {"mean", number_or_null(mean)},
+        {"std", number_or_null(v.empty() ? std::nan("") : std::sqrt(var / v.size()))},
+        {"p5", number_or_null(percentile(v, 0.05))},
+        {"p50", number_or_null(percentile(v, 0.5))},
+        {"p95", number_or_null(percentile(v, 0.95))},
+        {"max", number_or_null(v.empty() ? std::nan("") : v.back())}};
   }
   const json summary = {{"trials", t.rows.size()},
                         {"failures", failures},

@@ -126,7 +126,8 @@ class Scanner {
     // tabs may separate, never indent (a comment line and a line inside
     // [ ] or { } do not indent)
     if (tab_column_ != 0 && c != '#' && flow_depth_ == 0) {
-      fail({file_, line_, tab_column_}, "", "tab used for indentation: expected spaces, found a tab");
+      fail({file_, line_, tab_column_}, "",
+           "tab used for indentation: expected spaces, found a tab");
     }
     check_compact_nesting(i);
     return false;
@@ -174,8 +175,9 @@ class Scanner {
       // found it after a tag, an anchor, a quoted scalar, at the start of a
       // line...). No scenario value needs an unquoted ',' there, so every
       // one is refused; inside quotes, comments and [ ] or { } it is text.
-      fail_here("expected a value, found ',' outside a [ ] list or { } map (quote the text if "
-                "the ',' belongs to it)");
+      fail_here(
+          "expected a value, found ',' outside a [ ] list or { } map (quote the text if "
+          "the ',' belongs to it)");
     }
   }
 

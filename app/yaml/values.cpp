@@ -1,13 +1,13 @@
 #include "yaml/values.hpp"
 
-#include "yaml/parse_budget.hpp"
-#include "yaml/text_scan.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+
+#include "yaml/parse_budget.hpp"
+#include "yaml/text_scan.hpp"
 
 namespace ppfc::app::detail {
 
@@ -326,6 +326,5 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
   }
   return docs.empty() ? YAML::Node() : docs[0];
 }
-
 
 }  // namespace ppfc::app::detail

@@ -29,8 +29,10 @@ ApproachController::ApproachController(RobotModel model, const Eigen::Vector3d& 
   if (!external_) throw Error("approach: an external controller is required");
   if (!(gains.k_p >= 0 && gains.k_r >= 0 && gains.max_linear_speed > 0 &&
         gains.velocity_fraction > 0 && gains.velocity_fraction <= 1 && gains.dt > 0)) {
-    throw Error("approach: gains must be >= 0, max_linear_speed > 0 and velocity_fraction in "
-                "(0, 1], found velocity_fraction " + std::to_string(gains.velocity_fraction));
+    throw Error(
+        "approach: gains must be >= 0, max_linear_speed > 0 and velocity_fraction in "
+        "(0, 1], found velocity_fraction " +
+        std::to_string(gains.velocity_fraction));
   }
 }
 

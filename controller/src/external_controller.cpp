@@ -17,8 +17,7 @@ bool twist_joint_velocity(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen:
   // damped least squares with damping only near a singularity (Nakamura & Hanafusa)
   Eigen::Matrix<double, 6, 6> JJt;
   JJt.noalias() = J * J.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(JJt,
-                                                                       Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(JJt, Eigen::EigenvaluesOnly);
   const double sigma_min = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
   double rho2 = 0.0;
   if (sigma_min < singular_threshold) {

@@ -15,8 +15,8 @@ double position_coefficient(double dt, int i, int j) { return dt * dt * (0.5 + (
 
 // u_{i-1} for stage i (1-based): the previous input u0 for i = 1
 Eigen::Ref<const Eigen::VectorXd> previous_input(const OcpInput& in,
-                                                 const Eigen::Ref<const Eigen::VectorXd>& mu,
-                                                 int i, int n) {
+                                                 const Eigen::Ref<const Eigen::VectorXd>& mu, int i,
+                                                 int n) {
   if (i == 1) return in.u0;
   return mu.segment((i - 2) * n, n);
 }
@@ -70,7 +70,8 @@ Ocp::Ocp(RobotModel model, Path path, OcpConfig config)
   for (int i = 1; i <= hp; ++i) {
     for (int j = 1; j <= i; ++j) {
       for (int r = 0; r < n; ++r) {
-        constraint_matrix_((i - 1) * n + r, (j - 1) * n + r) = position_coefficient(config_.dt, i, j);
+        constraint_matrix_((i - 1) * n + r, (j - 1) * n + r) =
+            position_coefficient(config_.dt, i, j);
         constraint_matrix_(n * hp + (i - 1) * n + r, (j - 1) * n + r) = config_.dt;
       }
     }
@@ -273,8 +274,7 @@ double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::Vect
     gradient.segment((i - 1) * n, n) += 2.0 * g.k_u * u + 2.0 * g.k_du * (u - u_prev);
     if (i > 1) gradient.segment((i - 2) * n, n) -= 2.0 * g.k_du * (u - u_prev);
     if (hessian) {
-      hessian->block((i - 1) * n, (i - 1) * n, n, n).diagonal().array() +=
-          2.0 * (g.k_u + g.k_du);
+      hessian->block((i - 1) * n, (i - 1) * n, n, n).diagonal().array() += 2.0 * (g.k_u + g.k_du);
       if (i > 1) {
         hessian->block((i - 2) * n, (i - 2) * n, n, n).diagonal().array() += 2.0 * g.k_du;
         hessian->block((i - 2) * n, (i - 1) * n, n, n).diagonal().array() -= 2.0 * g.k_du;

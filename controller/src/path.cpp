@@ -98,8 +98,7 @@ Path::Path(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
     if (!(length > min_segment_length)) {
       std::ostringstream s;
       s << "points " << k << " and " << k + 1 << " are " << length
-        << " m apart; consecutive points must be farther apart than " << min_segment_length
-        << " m";
+        << " m apart; consecutive points must be farther apart than " << min_segment_length << " m";
       fail(s.str());
     }
     lengths_(k) = length;

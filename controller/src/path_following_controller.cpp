@@ -10,10 +10,14 @@ namespace ppfc {
 
 const char* to_string(StepStatus status) {
   switch (status) {
-    case StepStatus::ok: return "ok";
-    case StepStatus::fallback: return "fallback";
-    case StepStatus::stopped: return "stopped";
-    case StepStatus::path_complete: return "path_complete";
+    case StepStatus::ok:
+      return "ok";
+    case StepStatus::fallback:
+      return "fallback";
+    case StepStatus::stopped:
+      return "stopped";
+    case StepStatus::path_complete:
+      return "path_complete";
   }
   return "unknown";
 }
@@ -64,8 +68,8 @@ void PathFollowingController::shift_previous_solution() {
 // leave [q_min, q_max] within one period
 void PathFollowingController::limit_command(const Eigen::Ref<const Eigen::VectorXd>& q) {
   const bool scaled = scale_to_velocity_limits(ocp_.model(), 1.0, result_.qd_command);
-  const bool clipped = clip_to_position_limits(ocp_.model(), q, ocp_.config().dt,
-                                               result_.qd_command);
+  const bool clipped =
+      clip_to_position_limits(ocp_.model(), q, ocp_.config().dt, result_.qd_command);
   result_.command_limited = scaled || clipped;
 }
 
@@ -97,8 +101,7 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
   forward_kinematics(ocp_.model(), q, kin_);
   result_.location = path.closest_segment(kin_.p, k0_);
   k0_ = result_.location.k;
-  const bool complete =
-      k0_ == path.last_segment() && result_.location.lambda >= path.length(k0_);
+  const bool complete = k0_ == path.last_segment() && result_.location.lambda >= path.length(k0_);
 
   if (complete) {
     result_.status = StepStatus::path_complete;

@@ -9,20 +9,25 @@ namespace ppfc {
 namespace {
 
 double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
 
 const char* to_string(SolveStatus status) {
   switch (status) {
-    case SolveStatus::converged: return "converged";
-    case SolveStatus::iteration_limit: return "iteration_limit";
-    case SolveStatus::time_limit: return "time_limit";
-    case SolveStatus::stalled: return "stalled";
-    case SolveStatus::infeasible: return "infeasible";
-    case SolveStatus::failed: return "failed";
+    case SolveStatus::converged:
+      return "converged";
+    case SolveStatus::iteration_limit:
+      return "iteration_limit";
+    case SolveStatus::time_limit:
+      return "time_limit";
+    case SolveStatus::stalled:
+      return "stalled";
+    case SolveStatus::infeasible:
+      return "infeasible";
+    case SolveStatus::failed:
+      return "failed";
   }
   return "unknown";
 }
@@ -33,8 +38,8 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
       ws_(ocp.dof(), ocp.horizon()),
       qp_(ocp.num_variables(), ocp.num_constraints()) {
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
-  for (Eigen::VectorXd* v : {&grad_, &step_, &h_step_, &trial_, &analytic_gradient_, &mu_prev_,
-                             &dual_residual_}) {
+  for (Eigen::VectorXd* v :
+       {&grad_, &step_, &h_step_, &trial_, &analytic_gradient_, &mu_prev_, &dual_residual_}) {
     v->resize(nv);
   }
   for (Eigen::VectorXd* v :
@@ -61,8 +66,8 @@ double SqpSolver::constraint_violation(const OcpInput& in,
                                        const Eigen::Ref<const Eigen::VectorXd>& mu) {
   ocp_.constraint_bounds(in, lower_, upper_);
   constraint_values_.noalias() = ocp_.constraint_matrix() * mu;
-  return std::max({0.0, (lower_ - constraint_values_).maxCoeff(),
-                   (constraint_values_ - upper_).maxCoeff()});
+  return std::max(
+      {0.0, (lower_ - constraint_values_).maxCoeff(), (constraint_values_ - upper_).maxCoeff()});
 }
 
 bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
@@ -90,8 +95,8 @@ double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen:
   const double violation = constraint_violation(in, mu);
   double complementarity = 0.0;
   for (Eigen::Index r = 0; r < y.size(); ++r) {
-    const double slack = y(r) > 0.0 ? constraint_values_(r) - lower_(r)
-                                    : upper_(r) - constraint_values_(r);
+    const double slack =
+        y(r) > 0.0 ? constraint_values_(r) - lower_(r) : upper_(r) - constraint_values_(r);
     if (y(r) != 0.0) complementarity = std::max(complementarity, std::abs(y(r) * slack));
   }
   return std::max({dual_residual_.lpNorm<Eigen::Infinity>(), violation, complementarity});
@@ -122,8 +127,8 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
     constraint_values_.noalias() = A * mu;
     shifted_lower_ = lower_ - constraint_values_;
     shifted_upper_ = upper_ - constraint_values_;
-    const QpStatus qp_status = qp_.solve(hessian_, grad_, A, shifted_lower_, shifted_upper_,
-                                         options_.max_qp_iterations);
+    const QpStatus qp_status =
+        qp_.solve(hessian_, grad_, A, shifted_lower_, shifted_upper_, options_.max_qp_iterations);
     stats_.qp_iterations += qp_.iterations();
     if (qp_status == QpStatus::infeasible) return SolveStatus::infeasible;
     if (qp_status != QpStatus::optimal) return SolveStatus::failed;
@@ -162,8 +167,8 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
     // one-sided slope promises a decrease the cost does not give; more
     // halvings would gain nothing (alpha ~ 1e-9 for a relative 1e-8), and
     // Algorithm 2's next segment update moves past the kink
-    const bool stall = feasible && alpha < 1.0 &&
-                       f - f_trial < options_.stall_tolerance * (1.0 + std::abs(f));
+    const bool stall =
+        feasible && alpha < 1.0 && f - f_trial < options_.stall_tolerance * (1.0 + std::abs(f));
     mu = trial_;
     feasible = true;
     if (stall) return SolveStatus::stalled;

@@ -16,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBaselines = std::string(PPFC_SOURCE_DIR) + "/scenarios/regression/baselines.yaml";
+const std::string kBaselines =
+    std::string(PPFC_SOURCE_DIR) + "/scenarios/regression/baselines.yaml";
 
 std::string read(const fs::path& file) {
   std::ifstream in(file);
@@ -63,8 +64,9 @@ TEST(RegressionGate, MalformedBaselinesNameTheLine) {
     ADD_FAILURE() << "accepted an unknown metric";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
-              file.string() + ":5:7: key 'scenarios.raster.metrics.tracking_rms': not a numeric "
-                              "metric of metrics.json");
+              file.string() +
+                  ":5:7: key 'scenarios.raster.metrics.tracking_rms': not a numeric "
+                  "metric of metrics.json");
   }
 }
 

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "ppfc/error.hpp"
 #include "common/folder_lock.hpp"
+#include "ppfc/error.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"

@@ -4,16 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
-
-#include <Eigen/Core>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "ppfc/error.hpp"
 #include "run/runner.hpp"
@@ -157,8 +155,8 @@ TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {
   std::string line;
   std::getline(path_in, line);
   std::vector<Eigen::Vector3d> path;
-  for (double x, y, z; std::getline(path_in, line) &&
-                       std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &y, &z) == 3;) {
+  for (double x, y, z;
+       std::getline(path_in, line) && std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &y, &z) == 3;) {
     path.emplace_back(x, y, z);
   }
   ASSERT_GT(path.size(), 10u);

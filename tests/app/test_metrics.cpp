@@ -8,11 +8,11 @@
 #include <random>
 
 #include "metrics/metrics.hpp"
-#include "ppfc/error.hpp"
 #include "metrics/path_progress.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/registration.hpp"
 #include "metrics/trace.hpp"
+#include "ppfc/error.hpp"
 #include "test_support.hpp"
 
 namespace ppfc::app {

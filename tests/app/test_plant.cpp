@@ -19,8 +19,8 @@
 #include "ppfc/error.hpp"
 #include "ppfc/robot_model.hpp"
 #include "scenario/scenario.hpp"
-#include "sim/friction.hpp"
 #include "sim/command_stream.hpp"
+#include "sim/friction.hpp"
 #include "sim/joint_controller.hpp"
 #include "sim/joint_loop.hpp"
 #include "sim/mujoco_handles.hpp"
@@ -371,7 +371,8 @@ TEST_F(PlantTest, GazFrictionOpposesMotion) {
 
 // ---- the joint velocity interface ----
 
-JointController make_controller(const Plant& plant, double bandwidth_hz = Scenario().sim.joint_bandwidth_hz,
+JointController make_controller(const Plant& plant,
+                                double bandwidth_hz = Scenario().sim.joint_bandwidth_hz,
                                 double latency = 0.0) {
   const Scenario defaults;
   return JointController(joint_controller_config(plant, bandwidth_hz,
@@ -444,8 +445,10 @@ TEST_F(PlantTest, TracksSinusoidalVelocityCommandsFromFiveToAHundredHertz) {
   for (double hz : {5.0, 10.0, 30.0, 100.0}) {
     JointController controller = make_controller(plant, hz);
     const Tracking t = track_sinusoids(plant, controller);
-    std::printf("joint loop at %5.1f Hz: velocity error RMS %.3g rad/s, max %.3g, max |tau|/limit "
-                "%.3f\n", hz, t.rms, t.max, t.max_tau_ratio);
+    std::printf(
+        "joint loop at %5.1f Hz: velocity error RMS %.3g rad/s, max %.3g, max |tau|/limit "
+        "%.3f\n",
+        hz, t.rms, t.max, t.max_tau_ratio);
     // measured: 1.06e-3 (5 Hz), 3.7e-4 (10 Hz), 1.4e-4 (100 Hz) rad/s RMS,
     // with a fifth of the friction left uncompensated
     EXPECT_LT(t.rms, 2.0e-3) << hz << " Hz";

@@ -36,7 +36,8 @@ TEST(Render, BothCamerasOfAFinishedRun) {
   const fs::path dir = fs::path(::testing::TempDir()) / "ppfc_render_run";
   fs::remove_all(dir);
   const Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
-  ASSERT_EQ(run_world(build_world(s), {dir.string(), true, false, {}}).metrics.outcome, "completed");
+  ASSERT_EQ(run_world(build_world(s), {dir.string(), true, false, {}}).metrics.outcome,
+            "completed");
 
   RenderOptions o;
   o.width = 320;
@@ -59,7 +60,8 @@ TEST(Render, BothCamerasOfAFinishedRun) {
     render_run((dir / "nowhere").string(), {});
     ADD_FAILURE() << "rendered a folder that is not a run";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("scenario.yaml is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scenario.yaml is missing"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "run/ik.hpp"
 #include "common/random.hpp"
 #include "ppfc/error.hpp"
+#include "run/ik.hpp"
 #include "run/rangefinder.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -96,8 +96,8 @@ TEST(ApproachIk, ReachesPoseWithAxis) {
     const Eigen::Vector3d p(test::uniform(rng, 0.35, 0.55), test::uniform(rng, -0.1, 0.1),
                             test::uniform(rng, 0.15, 0.3));
     const Eigen::Vector3d tilt = 0.5 * test::random_unit(rng);
-    const Eigen::Vector3d n = (Eigen::Vector3d(0, 0, -1) + tilt - tilt.z() * Eigen::Vector3d::UnitZ())
-                                  .normalized();
+    const Eigen::Vector3d n =
+        (Eigen::Vector3d(0, 0, -1) + tilt - tilt.z() * Eigen::Vector3d::UnitZ()).normalized();
     const IkResult r = solve_tool_ik(model, p, n, seed);
     ASSERT_TRUE(r.converged) << "trial " << trial << ": " << r.position_error << " m, "
                              << r.axis_error << " rad";

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "scenario/scenario_loader.hpp"
-#include "yaml/values.hpp"
 #include "test_support.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -100,8 +100,8 @@ TEST_F(ScenarioTest, EmptySectionsAndEmptyMapKeepDefaults) {
 TEST_F(ScenarioTest, SchemaListsEveryKey) {
   const std::string help = describe_schema();
   for (const char* key : {"name", "seed", "robot.urdf", "skin.resolution_mm", "path.pattern",
-                          "controller.integration", "layer_height.gain",
-                          "rangefinder.dropout_prob", "sim.joint_damping_ratio"}) {
+                          "controller.integration", "layer_height.gain", "rangefinder.dropout_prob",
+                          "sim.joint_damping_ratio"}) {
     EXPECT_NE(help.find(std::string("  ") + key + " ("), std::string::npos) << key;
   }
   EXPECT_NE(help.find("path.pattern (enum, raster | spiral | figure_eight), default raster"),
@@ -157,8 +157,9 @@ TEST_F(ScenarioTest, EmptyOrNotAMap) {
   EXPECT_EQ(error_of(""), src() + empty);
   EXPECT_EQ(error_of("# only a comment\n\n"), src() + empty);
   EXPECT_EQ(error_of("- path\n- sim\n"),
-            src() + ":1:1: expected a map of scenario sections at the top level, found a list of 2 "
-                    "items");
+            src() +
+                ":1:1: expected a map of scenario sections at the top level, found a list of 2 "
+                "items");
   EXPECT_EQ(error_of("hello\n"),
             src() + ":1:1: expected a map of scenario sections at the top level, found 'hello'");
   EXPECT_EQ(error_of("seed: 1\n---\nseed: 2\n"),
@@ -166,7 +167,9 @@ TEST_F(ScenarioTest, EmptyOrNotAMap) {
 }
 
 TEST_F(ScenarioTest, BinaryGarbage) {
-  EXPECT_EQ(error_of(std::string("\x7f" "ELF\x02\x01\x01\x00", 8)),
+  EXPECT_EQ(error_of(std::string("\x7f"
+                                 "ELF\x02\x01\x01\x00",
+                                 8)),
             src() + ":1:1: expected text, found the control character 0x7f (a binary file?)");
   EXPECT_EQ(error_of("seed: 1\nname: \xff\xfe\n"),
             src() + ":2:7: expected UTF-8 text, found the byte 0xff (a binary file?)");
@@ -176,20 +179,24 @@ TEST_F(ScenarioTest, BinaryGarbage) {
 
 TEST_F(ScenarioTest, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_EQ(error_of(std::string(100000, '[')),
-            src() + ":1:33: expected at most 32 nested lists or maps, found more (nesting too "
-                    "deep)");
+            src() +
+                ":1:33: expected at most 32 nested lists or maps, found more (nesting too "
+                "deep)");
   EXPECT_EQ(error_of("seed: " + std::string(100000, '{')),
-            src() + ":1:39: expected at most 32 nested lists or maps, found more (nesting too "
-                    "deep)");
+            src() +
+                ":1:39: expected at most 32 nested lists or maps, found more (nesting too "
+                "deep)");
   std::string dashes;
   for (int i = 0; i < 100000; ++i) dashes += "- ";
   EXPECT_EQ(error_of(dashes + "x\n"),
-            src() + ":1:1: expected at most 32 nested list items on one line, found more (nesting "
-                    "too deep)");
+            src() +
+                ":1:1: expected at most 32 nested list items on one line, found more (nesting "
+                "too deep)");
   std::string indented = "a:\n";
   for (int i = 1; i < 300; ++i) indented += std::string(i, ' ') + "a:\n";
-  EXPECT_EQ(error_of(indented), src() + ":130:129: expected at most 128 columns of indentation, "
-                                        "found more (nesting too deep)");
+  EXPECT_EQ(error_of(indented), src() +
+                                    ":130:129: expected at most 128 columns of indentation, "
+                                    "found more (nesting too deep)");
   // brackets inside quotes and comments do not count
   const std::string brackets(40, '[');
   const Scenario s = load("skin:\n  mesh: '" + brackets + "x' # " + std::string(40, '{') + "\n");
@@ -198,42 +205,50 @@ TEST_F(ScenarioTest, DeepNestingIsRefusedBeforeParsing) {
 
 TEST_F(ScenarioTest, TagsAreRefused) {
   EXPECT_EQ(error_of("name: x\nskin:\n  mesh: !include other.yaml\n"),
-            src() + ":3:9: key 'skin.mesh': expected a value without a tag, found the tag "
-                    "'!include' (scenario files include and run nothing)");
+            src() +
+                ":3:9: key 'skin.mesh': expected a value without a tag, found the tag "
+                "'!include' (scenario files include and run nothing)");
   EXPECT_EQ(error_of("seed: !!python/object:os.system 1\n"),
-            src() + ":1:7: key 'seed': expected a value without a tag, found the tag "
-                    "'!!python/object:os.system' (scenario files include and run nothing)");
+            src() +
+                ":1:7: key 'seed': expected a value without a tag, found the tag "
+                "'!!python/object:os.system' (scenario files include and run nothing)");
 }
 
 // ---------------------------------------------------------------- keys
 
 TEST_F(ScenarioTest, DuplicateKeys) {
   EXPECT_EQ(error_of("path:\n  area_mm2: 800\n  line_spacing_mm: 2\n  area_mm2: 900\n"),
-            src() + ":4:3: key 'path.area_mm2': expected each key once, found it again (first at "
-                    "line 2, column 3)");
+            src() +
+                ":4:3: key 'path.area_mm2': expected each key once, found it again (first at "
+                "line 2, column 3)");
   EXPECT_EQ(error_of("path: {}\nseed: 2\npath:\n  area_mm2: 9\n"),
-            src() + ":3:1: key 'path': expected each key once, found it again (first at line 1, "
-                    "column 1)");
+            src() +
+                ":3:1: key 'path': expected each key once, found it again (first at line 1, "
+                "column 1)");
   EXPECT_EQ(error_of("path: {area_mm2: 1, area_mm2: 2}\n"),
-            src() + ":1:21: key 'path.area_mm2': expected each key once, found it again (first at "
-                    "line 1, column 8)");
+            src() +
+                ":1:21: key 'path.area_mm2': expected each key once, found it again (first at "
+                "line 1, column 8)");
 }
 
 TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
-  EXPECT_EQ(error_of("path:\n  line_spcing_mm: 2\n"),
-            src() + ":2:3: key 'path.line_spcing_mm': unknown key, did you mean 'line_spacing_mm'?");
+  EXPECT_EQ(
+      error_of("path:\n  line_spcing_mm: 2\n"),
+      src() + ":2:3: key 'path.line_spcing_mm': unknown key, did you mean 'line_spacing_mm'?");
   EXPECT_EQ(error_of("pth:\n  pattern: raster\n"),
             src() + ":1:1: key 'pth': unknown key, did you mean 'path'?");
   EXPECT_EQ(error_of("path:\n  horizon: 8\n"),
             src() + ":2:3: key 'path.horizon': unknown key, did you mean 'controller.horizon'?");
   EXPECT_EQ(error_of("sim:\n  colour: red\n"),
-            src() + ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
-                    "time_limit_s, max_path_deviation_mm, max_path_deviation_s, plant, friction, "
-                    "joint_bandwidth_hz, joint_damping_ratio, friction_compensation, "
-                    "command_latency_ms");
+            src() +
+                ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
+                "time_limit_s, max_path_deviation_mm, max_path_deviation_s, plant, friction, "
+                "joint_bandwidth_hz, joint_damping_ratio, friction_compensation, "
+                "command_latency_ms");
   EXPECT_EQ(error_of("output_dir: /tmp/x\n"),
-            src() + ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
-                    "calibration, path, controller, layer_height, rangefinder, sim");
+            src() +
+                ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
+                "calibration, path, controller, layer_height, rangefinder, sim");
   EXPECT_EQ(error_of("? [a, b]\n: 1\n"),
             src() + ":1:3: expected a key name, found a list of 2 items");
 }
@@ -244,16 +259,19 @@ TEST_F(ScenarioTest, WrongTypes) {
   EXPECT_EQ(error_of("path:\n  area_mm2: big\n"),
             src() + ":2:13: key 'path.area_mm2': expected a positive number, found 'big'");
   EXPECT_EQ(error_of("path:\n  area_mm2: \"800\"\n"),
-            src() + ":2:13: key 'path.area_mm2': expected a positive number, found the string "
-                    "'800'");
+            src() +
+                ":2:13: key 'path.area_mm2': expected a positive number, found the string "
+                "'800'");
   EXPECT_EQ(error_of("path:\n  area_mm2: [800]\n"),
-            src() + ":2:13: key 'path.area_mm2': expected a positive number, found a list of 1 "
-                    "item");
+            src() +
+                ":2:13: key 'path.area_mm2': expected a positive number, found a list of 1 "
+                "item");
   EXPECT_EQ(error_of("path:\n  area_mm2:\n"),
             src() + ":2:3: key 'path.area_mm2': expected a positive number, found nothing");
   EXPECT_EQ(error_of("calibration:\n  translation_mm: {x: 1}\n"),
-            src() + ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
-                    "a map");
+            src() +
+                ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
+                "a map");
   EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, x, 3]\n"),
             src() + ":2:23: key 'calibration.translation_mm[1]': expected a number, found 'x'");
   EXPECT_EQ(error_of("path: 5\n"),
@@ -261,19 +279,23 @@ TEST_F(ScenarioTest, WrongTypes) {
   EXPECT_EQ(error_of("sim:\n  friction: yes\n"),
             src() + ":2:13: key 'sim.friction': expected true or false, found 'yes'");
   EXPECT_EQ(error_of("controller:\n  horizon: 8.5\n"),
-            src() + ":2:12: key 'controller.horizon': expected an integer in [1, 1000], found "
-                    "'8.5'");
+            src() +
+                ":2:12: key 'controller.horizon': expected an integer in [1, 1000], found "
+                "'8.5'");
   EXPECT_EQ(error_of("seed: -1\n"),
             src() + ":1:7: key 'seed': expected an integer in [0, 2^64 - 1], found '-1'");
   EXPECT_EQ(error_of("seed: 18446744073709551616\n"),
-            src() + ":1:7: key 'seed': expected an integer in [0, 2^64 - 1], found "
-                    "18446744073709551616");
+            src() +
+                ":1:7: key 'seed': expected an integer in [0, 2^64 - 1], found "
+                "18446744073709551616");
   EXPECT_EQ(error_of("name: ../../etc\n"),
-            src() + ":1:7: key 'name': expected a name of letters, digits, '_', '-' and '.' (at "
-                    "most 64, not starting with '.' or '-'), found '../../etc'");
+            src() +
+                ":1:7: key 'name': expected a name of letters, digits, '_', '-' and '.' (at "
+                "most 64, not starting with '.' or '-'), found '../../etc'");
   EXPECT_EQ(error_of("robot:\n  tool_link: \"panda tool\"\n"),
-            src() + ":2:14: key 'robot.tool_link': expected a name without spaces, found the "
-                    "string 'panda tool'");
+            src() +
+                ":2:14: key 'robot.tool_link': expected a name without spaces, found the "
+                "string 'panda tool'");
 }
 
 TEST_F(ScenarioTest, NonFiniteNumbers) {
@@ -282,8 +304,9 @@ TEST_F(ScenarioTest, NonFiniteNumbers) {
   EXPECT_EQ(error_of("path:\n  speed_mm_s: .inf\n"),
             src() + ":2:15: key 'path.speed_mm_s': expected a finite number, found .inf");
   EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, -.Inf, 0]\n"),
-            src() + ":2:23: key 'calibration.translation_mm[1]': expected a finite number, found "
-                    "-.Inf");
+            src() +
+                ":2:23: key 'calibration.translation_mm[1]': expected a finite number, found "
+                "-.Inf");
   EXPECT_EQ(error_of("path:\n  speed_mm_s: 1e999\n"),
             src() + ":2:15: key 'path.speed_mm_s': expected a finite number, found 1e999");
 }
@@ -296,11 +319,13 @@ TEST_F(ScenarioTest, RangesOfSingleKeys) {
   EXPECT_EQ(error_of("rangefinder:\n  rate_hz: 0\n"),
             src() + ":2:12: key 'rangefinder.rate_hz': expected a positive number, found 0");
   EXPECT_EQ(error_of("rangefinder:\n  dropout_prob: 1.5\n"),
-            src() + ":2:17: key 'rangefinder.dropout_prob': expected a probability in [0, 1], "
-                    "found 1.5");
+            src() +
+                ":2:17: key 'rangefinder.dropout_prob': expected a probability in [0, 1], "
+                "found 1.5");
   EXPECT_EQ(error_of("rangefinder:\n  dropout_prob: -0.1\n"),
-            src() + ":2:17: key 'rangefinder.dropout_prob': expected a probability in [0, 1], "
-                    "found -0.1");
+            src() +
+                ":2:17: key 'rangefinder.dropout_prob': expected a probability in [0, 1], "
+                "found -0.1");
   EXPECT_EQ(error_of("controller:\n  horizon: 0\n"),
             src() + ":2:12: key 'controller.horizon': expected an integer in [1, 1000], found 0");
   EXPECT_EQ(error_of("controller:\n  k_d: -1\n"),
@@ -308,88 +333,108 @@ TEST_F(ScenarioTest, RangesOfSingleKeys) {
   EXPECT_EQ(error_of("controller:\n  k_u: 0\n"),
             src() + ":2:8: key 'controller.k_u': expected a positive number, found 0");
   EXPECT_EQ(error_of("skin:\n  orientation_deg: [0, 0, 400]\n"),
-            src() + ":2:27: key 'skin.orientation_deg[2]': expected a number in [-360, 360], "
-                    "found 400");
+            src() +
+                ":2:27: key 'skin.orientation_deg[2]': expected a number in [-360, 360], "
+                "found 400");
   EXPECT_EQ(error_of("sim:\n  joint_bandwidth_hz: 200\n"),
-            src() + ":2:23: key 'sim.joint_bandwidth_hz': expected a joint loop the physics step "
-                    "can run stably: sim.joint_bandwidth_hz at most 105.5 Hz at sim.timestep_ms 1 "
-                    "and sim.joint_damping_ratio 1 (the loop samples its error once per physics "
-                    "step), found 200");
+            src() +
+                ":2:23: key 'sim.joint_bandwidth_hz': expected a joint loop the physics step "
+                "can run stably: sim.joint_bandwidth_hz at most 105.5 Hz at sim.timestep_ms 1 "
+                "and sim.joint_damping_ratio 1 (the loop samples its error once per physics "
+                "step), found 200");
   EXPECT_EQ(error_of("sim:\n  command_latency_ms: 6\n"),
             src() + ":2:23: key 'sim.command_latency_ms': expected a number in [0, 5], found 6");
   EXPECT_EQ(error_of("sim:\n  plant: ideal\n"),
             src() + ":2:10: key 'sim.plant': expected one of mujoco, kinematic, found 'ideal'");
   EXPECT_EQ(error_of("controller:\n  previous_input: raw\n"),
-            src() + ":2:19: key 'controller.previous_input': expected one of applied, optimizer, "
-                    "commanded, found 'raw'");
+            src() +
+                ":2:19: key 'controller.previous_input': expected one of applied, optimizer, "
+                "commanded, found 'raw'");
 }
 
 TEST_F(ScenarioTest, VectorLengths) {
   EXPECT_EQ(error_of("calibration:\n  translation_mm: [1, 2]\n"),
-            src() + ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
-                    "a list of 2 items");
+            src() +
+                ":2:19: key 'calibration.translation_mm': expected a list of 3 numbers, found "
+                "a list of 2 items");
   // one number per joint: how many the chain has, build_world checks
-  EXPECT_EQ(error_of("robot:\n  initial_q: []\n"),
-            src() + ":2:14: key 'robot.initial_q': expected a list of numbers, found a list of 0 items");
+  EXPECT_EQ(
+      error_of("robot:\n  initial_q: []\n"),
+      src() + ":2:14: key 'robot.initial_q': expected a list of numbers, found a list of 0 items");
   EXPECT_EQ(error_of("path:\n  centre_mm: 3\n"),
             src() + ":2:14: key 'path.centre_mm': expected a list of 2 numbers, found '3'");
 }
 
 TEST_F(ScenarioTest, UnknownEnumValues) {
   EXPECT_EQ(error_of("path:\n  pattern: hexagon\n"),
-            src() + ":2:12: key 'path.pattern': expected one of raster, spiral, figure_eight, "
-                    "found 'hexagon'");
+            src() +
+                ":2:12: key 'path.pattern': expected one of raster, spiral, figure_eight, "
+                "found 'hexagon'");
   EXPECT_EQ(error_of("path:\n  pattern: sprial\n"),
-            src() + ":2:12: key 'path.pattern': expected one of raster, spiral, figure_eight, "
-                    "found 'sprial' (did you mean 'spiral'?)");
+            src() +
+                ":2:12: key 'path.pattern': expected one of raster, spiral, figure_eight, "
+                "found 'sprial' (did you mean 'spiral'?)");
   EXPECT_EQ(error_of("controller:\n  integration: measured\n"),
-            src() + ":2:16: key 'controller.integration': expected one of measured_velocity, "
-                    "previous_command, found 'measured'");
+            src() +
+                ":2:16: key 'controller.integration': expected one of measured_velocity, "
+                "previous_command, found 'measured'");
 }
 
 // ------------------------------------------------------------ cross checks
 
 TEST_F(ScenarioTest, CrossFieldChecks) {
   EXPECT_EQ(error_of("path:\n  point_spacing_mm: 3\n"),
-            src() + ":2:21: key 'path.point_spacing_mm': expected less than path.line_spacing_mm "
-                    "(2) for a raster, found 3");
+            src() +
+                ":2:21: key 'path.point_spacing_mm': expected less than path.line_spacing_mm "
+                "(2) for a raster, found 3");
   // the key set last is the one blamed
   EXPECT_EQ(error_of("path:\n  point_spacing_mm: 1\n  line_spacing_mm: 0.5\n"),
-            src() + ":3:20: key 'path.line_spacing_mm': expected greater than "
-                    "path.point_spacing_mm (1) for a raster, found 0.5");
+            src() +
+                ":3:20: key 'path.line_spacing_mm': expected greater than "
+                "path.point_spacing_mm (1) for a raster, found 0.5");
   EXPECT_EQ(error_of("rangefinder:\n  min_range_mm: 60\n"),
-            src() + ":2:17: key 'rangefinder.min_range_mm': expected less than "
-                    "rangefinder.max_range_mm (50), found 60");
+            src() +
+                ":2:17: key 'rangefinder.min_range_mm': expected less than "
+                "rangefinder.max_range_mm (50), found 60");
   EXPECT_EQ(error_of("controller:\n  dt_ms: 10.5\n"),
-            src() + ":2:10: key 'controller.dt_ms': expected a multiple of sim.timestep_ms (1), "
-                    "found 10.5");
+            src() +
+                ":2:10: key 'controller.dt_ms': expected a multiple of sim.timestep_ms (1), "
+                "found 10.5");
   EXPECT_EQ(error_of("sim:\n  timestep_ms: 3\n"),
-            src() + ":2:16: key 'sim.timestep_ms': expected a divisor of controller.dt_ms (10), "
-                    "found 3");
+            src() +
+                ":2:16: key 'sim.timestep_ms': expected a divisor of controller.dt_ms (10), "
+                "found 3");
   EXPECT_EQ(error_of("controller:\n  time_limit_ms: 20\n"),
-            src() + ":2:18: key 'controller.time_limit_ms': expected at most controller.dt_ms "
-                    "(10) (a solve must end within a control period), found 20");
+            src() +
+                ":2:18: key 'controller.time_limit_ms': expected at most controller.dt_ms "
+                "(10) (a solve must end within a control period), found 20");
   EXPECT_EQ(error_of("rangefinder:\n  rate_hz: 2000\n"),
-            src() + ":2:12: key 'rangefinder.rate_hz': expected at most 1000, one sample per "
-                    "sim.timestep_ms (1 ms), found 2000");
+            src() +
+                ":2:12: key 'rangefinder.rate_hz': expected at most 1000, one sample per "
+                "sim.timestep_ms (1 ms), found 2000");
   EXPECT_EQ(error_of("layer_height:\n  target_mm: 60\n"),
-            src() + ":2:14: key 'layer_height.target_mm': expected less than "
-                    "rangefinder.max_range_mm (50) (the rangefinder must see the target gap), found "
-                    "60");
+            src() +
+                ":2:14: key 'layer_height.target_mm': expected less than "
+                "rangefinder.max_range_mm (50) (the rangefinder must see the target gap), found "
+                "60");
   const std::string arm = "skin: {length_mm: 120, semi_axis_y_mm: 45, semi_axis_z_mm: 35}\n";
   EXPECT_EQ(error_of(arm + "path:\n  area_mm2: 20000\n"),
-            src() + ":3:13: key 'path.area_mm2': expected the raster (141.4 x 141.4 mm around "
-                    "path.centre_mm) to fit on the skin's top (120 x 90 mm), found 20000");
+            src() +
+                ":3:13: key 'path.area_mm2': expected the raster (141.4 x 141.4 mm around "
+                "path.centre_mm) to fit on the skin's top (120 x 90 mm), found 20000");
   EXPECT_EQ(error_of(arm + "path:\n  pattern: figure_eight\n  centre_mm: [45, 0]\n"),
-            src() + ":4:14: key 'path.centre_mm': expected the figure eight (40 x 20 mm around "
-                    "path.centre_mm) to fit on the skin's top (120 x 90 mm), found [45, 0]");
+            src() +
+                ":4:14: key 'path.centre_mm': expected the figure eight (40 x 20 mm around "
+                "path.centre_mm) to fit on the skin's top (120 x 90 mm), found [45, 0]");
   EXPECT_EQ(error_of(arm + "skin:\n  resolution_mm: 0.001\n"),
-            src() + ":2:1: key 'skin': expected each key once, found it again (first at line 1, "
-                    "column 1)");
+            src() +
+                ":2:1: key 'skin': expected each key once, found it again (first at line 1, "
+                "column 1)");
   EXPECT_EQ(error_of("skin:\n  resolution_mm: 0.001\n  length_mm: 120\n  semi_axis_y_mm: 45\n"
                      "  semi_axis_z_mm: 35\n"),
-            src() + ":2:18: key 'skin.resolution_mm': expected at most 2e+07 mesh vertices, not "
-                    "about 3.028e+10, found 0.001");
+            src() +
+                ":2:18: key 'skin.resolution_mm': expected at most 2e+07 mesh vertices, not "
+                "about 3.028e+10, found 0.001");
   // a sensor off the nozzle measures something else: no range check against the gap
   EXPECT_EQ(load("layer_height:\n  target_mm: 45\nrangefinder:\n  offset_mm: [0, 0, -10]\n")
                 .layer_height.target_mm,
@@ -400,8 +445,9 @@ TEST_F(ScenarioTest, CrossFieldChecks) {
 
 TEST_F(ScenarioTest, MeshFiles) {
   EXPECT_EQ(error_of("skin:\n  source: mesh\n"),
-            src() + ":2:11: key 'skin.mesh': expected a mesh file (STL or OBJ) since skin.source "
-                    "is mesh, found nothing");
+            src() +
+                ":2:11: key 'skin.mesh': expected a mesh file (STL or OBJ) since skin.source "
+                "is mesh, found nothing");
   const std::string missing = (root() / "scenarios/nowhere.stl").string();
   EXPECT_EQ(error_of("skin:\n  source: mesh\n  mesh: nowhere.stl\n"),
             src() + ":3:9: key 'skin.mesh': expected an existing mesh file, found \"" + missing +
@@ -486,8 +532,8 @@ TEST_F(ScenarioTest, OverridesScalarsVectorsEnums) {
   EXPECT_FALSE(s.sim.friction);
   EXPECT_EQ(s.name, "probe-1");
   // a whole section at once, and the last assignment wins
-  const Scenario t = load("seed: 1\n", {"path={pattern: figure_eight, area_mm2: 500}", "seed=3",
-                                        "seed=4"});
+  const Scenario t =
+      load("seed: 1\n", {"path={pattern: figure_eight, area_mm2: 500}", "seed=3", "seed=4"});
   EXPECT_EQ(t.path.pattern, Pattern::figure_eight);
   EXPECT_EQ(t.path.area_mm2, 500.0);
   EXPECT_EQ(t.seed, 4u);
@@ -616,8 +662,9 @@ TEST_F(ScenarioTest, HashIsStableAndSensitive) {
 
 TEST_F(ScenarioTest, RelativePathsResolveAgainstTheScenarioFolder) {
   write_file(root() / "robots/arm.urdf", "<robot name='y'/>\n");
-  write_file(root() / "scenarios/sub/rel.yaml", "robot:\n  urdf: ../../robots/arm.urdf\n"
-                                               "  mjcf: ../../scenes/panda_printhead.xml\n");
+  write_file(root() / "scenarios/sub/rel.yaml",
+             "robot:\n  urdf: ../../robots/arm.urdf\n"
+             "  mjcf: ../../scenes/panda_printhead.xml\n");
   const Scenario s = load_scenario((root() / "scenarios/sub/rel.yaml").string());
   EXPECT_EQ(s.robot.urdf, (root() / "robots/arm.urdf").string());
   EXPECT_EQ(s.robot.mjcf, (root() / "scenes/panda_printhead.xml").string());
@@ -694,10 +741,8 @@ TEST_F(ScenarioTest, GarbageNeverCrashes) {
   // scripts/fuzz.sh; the last has no comma: the loader's allocation budget,
   // parse_budget.hpp, refuses it)
   for (const char* text : {",", ", x", "# c\n, x\n", "- a\n,", "&x ,", "!t ,", "a:\n  b: 1\n,\n",
-                           "!,", "&a,", "a: !t,", "#\n \"\" ,\" a\n",
-                           "&a !,", "!\t,", "a: b, c\n",
-                           "''''&'''''rm, s are relat'''''''''",
-                           "'''0\n 'hor\n?\n?\n?\nO\"5t",
+                           "!,", "&a,", "a: !t,", "#\n \"\" ,\" a\n", "&a !,", "!\t,", "a: b, c\n",
+                           "''''&'''''rm, s are relat'''''''''", "'''0\n 'hor\n?\n?\n?\nO\"5t",
                            "''''c\n? ? 1\n'''/&''\n", "''''c\n? ? 1\n'''/&\n'''/&''''''"}) {
     expect_no_crash(text, src());
   }

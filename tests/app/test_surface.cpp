@@ -664,8 +664,8 @@ TEST(SurfaceQuery, RaysThroughASharedEdgeHitTheSurface) {
     double t = 0, u = 0, v = 0, t2 = 0, u2 = 0, v2 = 0;
     const bool first = ray_triangle(origin, dir, a, b, c, 1.0, t, u, v);
     const bool second = ray_triangle(origin, dir, a, c, d, 1.0, t2, u2, v2);
-    ASSERT_TRUE(first || second) << "trial " << trial << " fell through the edge: u " << u << " v " << v
-                                 << " t " << t << ", u " << u2 << " v " << v2 << " t " << t2;
+    ASSERT_TRUE(first || second) << "trial " << trial << " fell through the edge: u " << u << " v "
+                                 << v << " t " << t << ", u " << u2 << " v " << v2 << " t " << t2;
     EXPECT_NEAR(first ? t : t2, 0.01, 1e-12);
   }
 }

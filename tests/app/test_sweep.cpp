@@ -83,12 +83,12 @@ TEST(SweepSpec, DrawsDependOnTheSeedAndTrialAlone) {
     const TrialDraw a = draw_trial(spec, t), b = draw_trial(spec, t);
     ASSERT_EQ(a.assignments, b.assignments);
     ASSERT_EQ(a.cells.size(), 8u);
-    const double length = std::hypot(std::stod(a.cells[0]), std::stod(a.cells[1]),
-                                     std::stod(a.cells[2]));
+    const double length =
+        std::hypot(std::stod(a.cells[0]), std::stod(a.cells[1]), std::stod(a.cells[2]));
     longest = std::max(longest, length);
     shortest = std::min(shortest, length);
-    const double rotation = std::hypot(std::stod(a.cells[3]), std::stod(a.cells[4]),
-                                       std::stod(a.cells[5]));
+    const double rotation =
+        std::hypot(std::stod(a.cells[3]), std::stod(a.cells[4]), std::stod(a.cells[5]));
     ASSERT_LE(rotation, 2.0 + 1e-12);
     const double noise = std::stod(a.cells[6]);
     ASSERT_TRUE(noise >= 0 && noise <= 0.01);
@@ -123,8 +123,9 @@ TEST(SweepSpec, MalformedFilesNameLineAndKey) {
   EXPECT_EQ(error_of("parameter: {}\n"),
             file + ":5:1: key 'parameter': unknown key, did you mean 'parameters'?");
   EXPECT_EQ(error_of("parameters:\n  seed: {distribution: poisson}\n"),
-            file + ":6:24: key 'parameters.seed.distribution': expected one of uniform, normal, "
-                   "integer, choice, ball, found 'poisson'");
+            file +
+                ":6:24: key 'parameters.seed.distribution': expected one of uniform, normal, "
+                "integer, choice, ball, found 'poisson'");
   EXPECT_EQ(error_of("parameters:\n  path.speed_mm_s: {distribution: uniform, min: 5}\n"),
             file + ":6:20: key 'parameters.path.speed_mm_s': a uniform distribution needs 'max'");
   // a draw the key does not take is refused at load, at the parameter's line

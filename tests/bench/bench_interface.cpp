@@ -53,7 +53,8 @@ Response respond(double bandwidth_hz, double latency_ms, double compensation, do
   for (int k = 0; k < steps; ++k) {
     const double t = k * dt;
     if (k % every == 0) {
-      joints.set_velocity_command(Eigen::VectorXd::Constant(7, amplitude * std::sin(w * (t + period))));
+      joints.set_velocity_command(
+          Eigen::VectorXd::Constant(7, amplitude * std::sin(w * (t + period))));
     }
     step_robot(plant, joints);
     const double t1 = plant.time();
@@ -82,8 +83,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--friction-compensation") == 0) compensation = std::atof(argv[i + 1]);
   }
   const double frequencies[] = {0.5, 1, 2, 5, 10, 20};
-  std::printf("joint velocity interface, friction compensation %.2f: gain / delay (ms) of the "
-              "worst joint\n\n| joint loop | latency |", compensation);
+  std::printf(
+      "joint velocity interface, friction compensation %.2f: gain / delay (ms) of the "
+      "worst joint\n\n| joint loop | latency |",
+      compensation);
   for (double f : frequencies) std::printf(" %g Hz |", f);
   std::printf("\n|---|---|");
   for (std::size_t i = 0; i < sizeof frequencies / sizeof *frequencies; ++i) std::printf("---|");

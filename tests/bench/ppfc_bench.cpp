@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "kinematic_loop.hpp"
-#include "run/runner.hpp"
-#include "sim/mujoco_handles.hpp"
-#include "run/world.hpp"
-#include "scenario/scenario_loader.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "reference_solvers.hpp"
+#include "run/runner.hpp"
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "sim/mujoco_handles.hpp"
 
 namespace {
 
@@ -178,8 +178,13 @@ void write_dump(const std::string& file, const Ocp& ocp, const std::vector<Insta
                  {"k0", 0},
                  {"path", {{"points", points}, {"normals", normals}}},
                  {"gains",
-                  {{"k_u", g.k_u}, {"k_du", g.k_du}, {"k_qd", g.k_qd}, {"k_d", g.k_d},
-                   {"k_a", g.k_a}, {"k_v", g.k_v}, {"pd_dot", g.pd_dot}}},
+                  {{"k_u", g.k_u},
+                   {"k_du", g.k_du},
+                   {"k_qd", g.k_qd},
+                   {"k_d", g.k_d},
+                   {"k_a", g.k_a},
+                   {"k_v", g.k_v},
+                   {"pd_dot", g.pd_dot}}},
                  {"q_min", vec(ocp.model().q_min())},
                  {"q_max", vec(ocp.model().q_max())},
                  {"qd_max", vec(ocp.model().qd_max())},
@@ -273,11 +278,10 @@ int main(int argc, char** argv) {
 
     std::printf("%zu instances, h_p = %d, n = %d, one core\n", instances.size(), ocp.horizon(),
                 ocp.dof());
-    std::printf("%-28s %10s %10s %10s %10s\n", "solver", "median us", "p90 us", "p99 us",
-                "max us");
+    std::printf("%-28s %10s %10s %10s %10s\n", "solver", "median us", "p90 us", "p99 us", "max us");
     auto row = [](const char* name, const Timing& t) {
-      std::printf("%-28s %10.1f %10.1f %10.1f %10.1f\n", name, t.percentile(0.5),
-                  t.percentile(0.9), t.percentile(0.99), t.percentile(1.0));
+      std::printf("%-28s %10.1f %10.1f %10.1f %10.1f\n", name, t.percentile(0.5), t.percentile(0.9),
+                  t.percentile(0.99), t.percentile(1.0));
     };
     row("ours (analytic gradient)", ours);
     row("ours (finite differences)", fd);
@@ -287,10 +291,11 @@ int main(int argc, char** argv) {
                 100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
     std::printf("largest relative cost gap, ours vs the best of the three: %.3g\n", max_gap);
     if (max_gap > 0.0) {
-      std::printf("  at instance %zu (%s after %d outer, %d SQP iterations): ours %.10g, IPOPT "
-                  "%.10g, SLSQP %.10g; %d instances above 1e-6\n",
-                  worst, to_string(effort[worst].status), effort[worst].outer, effort[worst].sqp,
-                  ours_cost[worst], ipopt_cost[worst], slsqp_cost[worst], above_target);
+      std::printf(
+          "  at instance %zu (%s after %d outer, %d SQP iterations): ours %.10g, IPOPT "
+          "%.10g, SLSQP %.10g; %d instances above 1e-6\n",
+          worst, to_string(effort[worst].status), effort[worst].outer, effort[worst].sqp,
+          ours_cost[worst], ipopt_cost[worst], slsqp_cost[worst], above_target);
     }
     std::printf("reference failures: IPOPT %d, SLSQP %d\n", ipopt_failures, slsqp_failures);
 
@@ -307,24 +312,26 @@ int main(int argc, char** argv) {
         us += ours.us[i];
       }
       if (n == 0) return;
-      std::printf("%-28s %4.0f solves: %5.2f outer, %5.1f SQP iterations, %6.1f QP active-set steps, %6.1f us "
-                  "per SQP iteration\n",
-                  name, n, outer / n, sqp / n, qp / n, us / std::max(sqp, 1.0));
+      std::printf(
+          "%-28s %4.0f solves: %5.2f outer, %5.1f SQP iterations, %6.1f QP active-set steps, %6.1f "
+          "us "
+          "per SQP iteration\n",
+          name, n, outer / n, sqp / n, qp / n, us / std::max(sqp, 1.0));
     };
     effort_line("ours, slowest 1 %", true);
     for (size_t i = 0; i < instances.size(); ++i) {
       if (ours.us[i] >= p99) {
-        std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", i, ours.us[i],
-                    to_string(effort[i].status), effort[i].outer, effort[i].sqp);
+        std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", i,
+                    ours.us[i], to_string(effort[i].status), effort[i].outer, effort[i].sqp);
       }
     }
     effort_line("ours, the other 99 %", false);
 
     if (!json_file.empty()) {
-      json summary = {{"instances", instances.size()}, {"horizon", ocp.horizon()},
-                      {"dof", ocp.dof()},              {"ours", ours.summary()},
-                      {"ipopt", ipopt.summary()},      {"slsqp", slsqp.summary()},
-                      {"fd_gradient", fd.summary()},   {"max_rel_cost_gap", max_gap}};
+      json summary = {
+          {"instances", instances.size()}, {"horizon", ocp.horizon()},   {"dof", ocp.dof()},
+          {"ours", ours.summary()},        {"ipopt", ipopt.summary()},   {"slsqp", slsqp.summary()},
+          {"fd_gradient", fd.summary()},   {"max_rel_cost_gap", max_gap}};
       std::ofstream(json_file) << summary.dump(2) << "\n";
     }
     if (!dump_file.empty()) write_dump(dump_file, ocp, instances);

@@ -18,9 +18,9 @@
 namespace ppfc::test {
 
 struct CylinderScene {
-  Eigen::Vector3d centre;     // a point on the axis
-  Eigen::Vector3d axis;       // unit
-  double radius = 0.04;       // m
+  Eigen::Vector3d centre;                                       // a point on the axis
+  Eigen::Vector3d axis;                                         // unit
+  double radius = 0.04;                                         // m
   Eigen::Vector3d calibration_error = Eigen::Vector3d::Zero();  // true = perceived + this
 
   // distance along the unit ray (origin o, direction d) to the true surface
@@ -48,11 +48,9 @@ struct CurvedPathCase {
 // A path over the top of a cylinder under the Panda's ready pose: the tool
 // starts above its first point at the layer height, and the normals turn by
 // arc / radius along it (34 deg for the defaults), with a sideways wave.
-inline CurvedPathCase curved_path_case(double arc = 0.024, double spacing = 5e-4,
-                                       double height = 0.8e-3,
-                                       const Eigen::Vector3d& calibration_error =
-                                           Eigen::Vector3d(0, 0, 0),
-                                       double wave = 3e-3) {
+inline CurvedPathCase curved_path_case(
+    double arc = 0.024, double spacing = 5e-4, double height = 0.8e-3,
+    const Eigen::Vector3d& calibration_error = Eigen::Vector3d(0, 0, 0), double wave = 3e-3) {
   RobotModel model = panda_model();
   const Eigen::VectorXd q = panda_ready_pose();
   Kinematics kin(model.dof());

@@ -47,7 +47,8 @@ inline Eigen::Vector3d random_unit(std::mt19937& rng) {
 inline Eigen::VectorXd random_configuration(const RobotModel& m, std::mt19937& rng,
                                             double margin = 0.05) {
   Eigen::VectorXd q(m.dof());
-  for (int j = 0; j < m.dof(); ++j) q(j) = uniform(rng, m.q_min()(j) + margin, m.q_max()(j) - margin);
+  for (int j = 0; j < m.dof(); ++j)
+    q(j) = uniform(rng, m.q_min()(j) + margin, m.q_max()(j) - margin);
   return q;
 }
 

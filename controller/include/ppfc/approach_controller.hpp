@@ -11,9 +11,9 @@
 //
 // scaled down as a whole where a joint would exceed a fraction of its
 // velocity limit, and clipped per joint so that no joint passes its position
-// limit within one control period (as the PPFC's safety layer does). The correction is orthogonal to n, so it never fights the
-// external controller. Like PathFollowingController::step, step() does not
-// allocate and does not throw.
+// limit within one control period (as the PPFC's safety layer does). The correction is orthogonal
+// to n, so it never fights the external controller. Like PathFollowingController::step, step() does
+// not allocate and does not throw.
 
 #include <memory>
 
@@ -23,8 +23,8 @@
 namespace ppfc {
 
 struct ApproachGains {
-  double k_p = 5.0;               // lateral position gain, 1/s
-  double k_r = 5.0;               // axis alignment gain, 1/s
+  double k_p = 5.0;                // lateral position gain, 1/s
+  double k_r = 5.0;                // axis alignment gain, 1/s
   double max_linear_speed = 0.02;  // |lateral correction| cap, m/s
   double velocity_fraction = 0.5;  // of qd_max that no joint exceeds
   double dt = 0.01;                // s, the control period: no joint passes its limit in one

@@ -20,8 +20,8 @@ struct CostGains {
 };
 
 struct OcpConfig {
-  int horizon = 8;    // h_p
-  double dt = 0.01;   // s
+  int horizon = 8;   // h_p
+  double dt = 0.01;  // s
   CostGains gains;
 };
 
@@ -38,15 +38,15 @@ struct OcpInput {
 // Scratch for evaluating the OCP, sized once for (n, h_p).
 struct OcpWorkspace {
   OcpWorkspace(int dof, int horizon);
-  Eigen::MatrixXd q, qd;               // n x h_p predicted states (2)
-  std::vector<Kinematics> kin;         // one per stage
-  Eigen::Matrix3Xd djp;                // (19b) product
-  Eigen::MatrixXd grad_q, grad_qd;     // n x h_p stage gradients
-  Eigen::MatrixXd hess_stage;          // 2n x 2n stage Gauss-Newton block
-  Eigen::Matrix3Xd jac_align;          // 3 x n alignment residual Jacobian
-  Eigen::RowVectorXd row_v;            // 1 x 2n velocity residual Jacobian
-  Eigen::VectorXd jp_e, jp_m;          // J_p^T e_k and J_p^T n_{m,k}
-  Eigen::VectorXd mu_perturbed;        // finite differences
+  Eigen::MatrixXd q, qd;            // n x h_p predicted states (2)
+  std::vector<Kinematics> kin;      // one per stage
+  Eigen::Matrix3Xd djp;             // (19b) product
+  Eigen::MatrixXd grad_q, grad_qd;  // n x h_p stage gradients
+  Eigen::MatrixXd hess_stage;       // 2n x 2n stage Gauss-Newton block
+  Eigen::Matrix3Xd jac_align;       // 3 x n alignment residual Jacobian
+  Eigen::RowVectorXd row_v;         // 1 x 2n velocity residual Jacobian
+  Eigen::VectorXd jp_e, jp_m;       // J_p^T e_k and J_p^T n_{m,k}
+  Eigen::VectorXd mu_perturbed;     // finite differences
 };
 
 // The OCP (3)-(14) for one robot and one path; built once, then const.

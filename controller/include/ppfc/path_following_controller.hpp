@@ -47,8 +47,8 @@ struct StepResult {
   Eigen::VectorXd next_u0;     // the next call's u_prev, as ControllerConfig::previous_input says
   StepStatus status = StepStatus::ok;
   SolveStats solve;
-  SegmentLocation location;    // Algorithm 1 for the measured tool position
-  double axial_speed = 0.0;    // m/s, from the external controller
+  SegmentLocation location;      // Algorithm 1 for the measured tool position
+  double axial_speed = 0.0;      // m/s, from the external controller
   bool command_limited = false;  // the safety layer scaled or clipped the command
 };
 

@@ -61,15 +61,15 @@ class QpSolver {
   void polish(const MatrixRef& H, const VectorRef& g, const MatrixRef& A);
   void write_multipliers();
 
-  Eigen::LLT<Eigen::MatrixXd> llt_;                    // H = L L^T
-  Eigen::MatrixXd J_;                                  // L^{-T} Q, with L^{-1} N = Q [R; 0]
-  Eigen::MatrixXd R_;                                  // upper triangular, top-left q_ x q_ in use
+  Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L L^T
+  Eigen::MatrixXd J_;                // L^{-T} Q, with L^{-1} N = Q [R; 0]
+  Eigen::MatrixXd R_;                // upper triangular, top-left q_ x q_ in use
   // per row: 1 / |a_i|, the bounds / |a_i|, |a_i|^2, a_i x
   Eigen::VectorXd inv_norm_, lower_s_, upper_s_, row_norm_sq_, ax_;
-  Eigen::VectorXd np_, d_, z_, r_, u_, grad_;          // per variable or active slot
-  Eigen::VectorXi row_state_;                          // 0 free, +-1 side active, 2 zero row
-  Eigen::VectorXi active_row_, active_side_;           // active set, in R's column order
-  Eigen::VectorXi warm_row_, warm_side_;               // last optimal active set
+  Eigen::VectorXd np_, d_, z_, r_, u_, grad_;  // per variable or active slot
+  Eigen::VectorXi row_state_;                  // 0 free, +-1 side active, 2 zero row
+  Eigen::VectorXi active_row_, active_side_;   // active set, in R's column order
+  Eigen::VectorXi warm_row_, warm_side_;       // last optimal active set
   int q_ = 0;
   int warm_count_ = 0;
 };

@@ -1,8 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <memory>
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
