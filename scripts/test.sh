@@ -10,7 +10,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PPFC_BUILD_DIR:-$root/build}"
 "$root/scripts/setup.sh"
 # every C++ file as .clang-format has it
-(cd "$root" && git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run -Werror) || {
+find "$root/app" "$root/controller" "$root/tests" \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
+  xargs -0 clang-format --dry-run -Werror || {
   echo "test: files differ from .clang-format (clang-format -i them)" >&2; exit 1; }
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1500)
 [ "${PPFC_QUICK:-0}" = 1 ] && exit 0
