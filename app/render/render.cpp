@@ -1,8 +1,6 @@
 #include "render/render.hpp"
 
-#include <GL/osmesa.h>
 #include <mujoco/mujoco.h>
-#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +12,8 @@
 
 #include "metrics/trace.hpp"
 #include "ppfc/error.hpp"
+#include "render/image.hpp"
+#include "run/outputs.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
@@ -25,92 +25,6 @@ namespace ppfc::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct DepositPoint {
-  double t;
-  Eigen::Vector3d p;
-  double gap;
-};
-
-std::vector<DepositPoint> read_deposit(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error("cannot read " + file.string());
-  std::string line;
-  std::getline(in, line);
-  if (line != "t,x,y,z,gap") throw Error(file.string() + ":1: expected the header t,x,y,z,gap");
-  std::vector<DepositPoint> out;
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    DepositPoint d;
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &d.t, &d.p.x(), &d.p.y(), &d.p.z(),
-                    &d.gap) != 5) {
-      throw Error(file.string() + ":" + std::to_string(n) + ": expected five numbers");
-    }
-    out.push_back(d);
-  }
-  return out;
-}
-
-// a turbo-like map from blue (x = 0) through green to red (x = 1)
-std::array<float, 3> colour(double x) {
-  static const float anchors[5][3] = {{0.19f, 0.28f, 0.85f},
-                                      {0.10f, 0.75f, 0.90f},
-                                      {0.30f, 0.85f, 0.30f},
-                                      {0.98f, 0.80f, 0.10f},
-                                      {0.85f, 0.12f, 0.10f}};
-  x = std::clamp(x, 0.0, 1.0) * 4.0;
-  const int i = std::min(3, static_cast<int>(x));
-  const float f = static_cast<float>(x - i);
-  return {anchors[i][0] + f * (anchors[i + 1][0] - anchors[i][0]),
-          anchors[i][1] + f * (anchors[i + 1][1] - anchors[i][1]),
-          anchors[i][2] + f * (anchors[i + 1][2] - anchors[i][2])};
-}
-
-void write_png(const fs::path& file, const std::vector<unsigned char>& rgb, int w, int h) {
-  const fs::path tmp = file.string() + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error("cannot write " + tmp.string());
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    throw Error("libpng failed writing " + tmp.string());
-  }
-  png_init_io(png, f);
-  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  // OpenGL rows run bottom-up
-  for (int y = h - 1; y >= 0; --y) {
-    png_write_row(png, const_cast<png_bytep>(&rgb[static_cast<std::size_t>(y) * w * 3]));
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  std::fclose(f);
-  fs::rename(tmp, file);
-}
-
-// an OSMesa context with its own framebuffer, current while it lives
-class OsMesa {
- public:
-  OsMesa(int w, int h) : buffer_(static_cast<std::size_t>(w) * h * 4) {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-    if (!ctx_) throw Error("OSMesa: cannot create a context (is libosmesa6 installed?)");
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w, h)) {
-      OSMesaDestroyContext(ctx_);
-      throw Error("OSMesa: cannot make the context current");
-    }
-  }
-  ~OsMesa() { OSMesaDestroyContext(ctx_); }
-  OsMesa(const OsMesa&) = delete;
-  OsMesa& operator=(const OsMesa&) = delete;
-
- private:
-  OSMesaContext ctx_ = nullptr;
-  std::vector<unsigned char> buffer_;
-};
 
 struct View {
   mjvCamera camera;
@@ -171,7 +85,7 @@ class Renderer {
 
     trace_ = read_trace((run_dir / "trace.csv").string());
     if (trace_.empty()) throw Error((run_dir / "trace.csv").string() + ": no rows");
-    deposit_ = read_deposit(run_dir / "deposit.csv");
+    deposit_ = read_deposit_csv((run_dir / "deposit.csv").string());
     target_ = s.layer_height.target_mm;
     // the colour scale: symmetric, wide enough for the run's worst error
     double worst = 0.05;
@@ -266,14 +180,14 @@ class Renderer {
     const double radius = closeup ? 0.35e-3 : 0.6e-3;
     for (std::size_t i = 0; i + stride < count; i += stride) {
       const DepositPoint &a = deposit_[i], &b = deposit_[i + stride];
-      if ((b.p - a.p).norm() > 5e-3) continue;  // a gap in the bead, not a segment
+      if ((b.point - a.point).norm() > 5e-3) continue;  // a gap in the bead, not a segment
       const auto c = colour(0.5 + 0.5 * (0.5 * (a.gap + b.gap) * 1e3 - target_) / scale_mm_);
       const float rgba[4] = {c[0], c[1], c[2], 1.0f};
       mjvGeom* g = next_geom();
       if (!g) return;
       mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-      mjv_makeConnector(g, mjGEOM_CAPSULE, radius, a.p.x(), a.p.y(), a.p.z(), b.p.x(), b.p.y(),
-                        b.p.z());
+      mjv_makeConnector(g, mjGEOM_CAPSULE, radius, a.point.x(), a.point.y(), a.point.z(),
+                        b.point.x(), b.point.y(), b.point.z());
       g->category = mjCAT_DECOR;
       g->emission = 0.25f;
     }

@@ -1,10 +1,13 @@
 #include "run/outputs.hpp"
 
+#include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/atomic_write.hpp"
+#include "ppfc/error.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace ppfc::app {
@@ -42,6 +45,26 @@ std::string registration_json(const RunMetrics& m, double target_height) {
 }
 
 }  // namespace
+
+std::vector<DepositPoint> read_deposit_csv(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error("cannot read " + file);
+  std::string line;
+  std::getline(in, line);
+  if (line != "t,x,y,z,gap") throw Error(file + ":1: expected the header t,x,y,z,gap");
+  std::vector<DepositPoint> out;
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    DepositPoint d;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &d.t, &d.point.x(), &d.point.y(),
+                    &d.point.z(), &d.gap) != 5) {
+      throw Error(file + ":" + std::to_string(n) + ": expected five numbers");
+    }
+    out.push_back(d);
+  }
+  return out;
+}
 
 void write_run_outputs(const std::string& dir, const World& w, const RunMetrics& m,
                        const std::vector<DepositPoint>& deposit) {

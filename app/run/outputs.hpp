@@ -13,6 +13,9 @@
 
 namespace ppfc::app {
 
+// deposit.csv as write_run_outputs writes it; throws ppfc::Error naming the line
+std::vector<DepositPoint> read_deposit_csv(const std::string& file);
+
 // every file but trace.csv into dir, each written atomically
 void write_run_outputs(const std::string& dir, const World& w, const RunMetrics& m,
                        const std::vector<DepositPoint>& deposit);
