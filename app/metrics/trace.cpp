@@ -11,7 +11,7 @@ namespace ppfc::app {
 
 namespace {
 
-// the columns besides the joints'
+// the columns besides the joints': t, p, n, and k_hat to status
 constexpr int kOtherColumns = 1 + 3 + 3 + 7;
 
 // the events in the order the status column lists them
@@ -152,7 +152,8 @@ std::vector<TraceRow> read_trace(const std::string& file) {
   const int columns = static_cast<int>(split(line).size());
   const int dof = (columns - kOtherColumns) / 2;
   if (dof < 1 || line != trace_header(dof)) {
-    throw Error(file + ":1: expected the header '" + trace_header(7) + "' (for 7 joints)");
+    throw Error(file + ":1: expected a trace.csv header 't,q1..qn,qd1..qn,px,...,status', found '" +
+                line + "'");
   }
   std::vector<TraceRow> rows;
   for (int number_of_line = 2; std::getline(in, line); ++number_of_line) {

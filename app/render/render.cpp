@@ -125,7 +125,7 @@ class Renderer {
   Eigen::Vector3d head() const { return trace_.back().p; }
 
   void render(const View& view, const Frame& frame, const fs::path& file) {
-    for (int j = 0; j < 7; ++j) data_->qpos[j] = frame.q(j);
+    for (Eigen::Index j = 0; j < frame.q.size() && j < model_->nq; ++j) data_->qpos[j] = frame.q(j);
     mj_forward(model_.get(), data_.get());
     mjvCamera camera = view.camera;
     // the close-up shows the skin, the print head and the bead, not the arm
