@@ -9,6 +9,7 @@ add_library(ppfc_controller
   src/external_controller.cpp
   src/path_following_controller.cpp
   src/approach_controller.cpp
+  src/clik_controller.cpp
 )
 add_library(ppfc::controller ALIAS ppfc_controller)
 target_include_directories(ppfc_controller PUBLIC

@@ -48,6 +48,7 @@ path:
 
 # the path-following MPC, Table I (gains in SI units)
 controller:
+  kind: ppfc  # or clik: the classical baseline below (docs/controllers.md)
   horizon: 8
   dt_ms: 10.0
   k_u: 0.06
@@ -63,6 +64,13 @@ controller:
   # the choices the paper leaves open (README, "The closed loop")
   integration: measured_velocity  # (b): qd_f' = measured qd + dt u_1, the OCP's own qd_1
   previous_input: applied  # u_0 of the next OCP: the acceleration (b) and (c) applied
+
+# the baseline, closed-loop inverse kinematics, used when controller.kind is clik
+clik:
+  k_p: 10.0  # position across the tool axis, 1/s
+  k_r: 10.0  # tool axis, 1/s
+  k_c: 0.5  # joint centring in the null space, 1/s
+  max_lag_mm: 2.0  # the time-parameterised reference waits while the tool trails it by more
 
 # the layer-height controller, eq. (22)
 layer_height:

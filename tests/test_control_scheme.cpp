@@ -5,10 +5,12 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "allocation_counter.hpp"
 #include "kinematic_loop.hpp"
 #include "ppfc/approach_controller.hpp"
+#include "ppfc/clik_controller.hpp"
 #include "ppfc/error.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
@@ -300,6 +302,52 @@ namespace {
 // p_d,0 and tilted away from n_d,0, the tool comes to the layer height on that
 // line with its axis along n_d,0, never faster than the velocity fraction
 // allows, without allocating, and its own correction never moves along n.
+// the baseline on the kinematic plant of the curved path: it follows the
+// time-parameterised reference to the end, on the plane, along the normals
+TEST(Clik, FollowsTheCurvedPathOnTheKinematicPlant) {
+  const test::CurvedPathCase c = test::calibrated_curved_path_case();
+  ClikController clik(c.model, c.path, ClikGains{}, std::make_unique<LayerHeightController>());
+  const double dt = ClikGains{}.dt;
+  Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(7);
+  Kinematics kin(7);
+  Rms plane, angle, gap;
+  int steps = 0;
+  long allocations = 0;
+  for (; steps < 3000; ++steps) {
+    forward_kinematics(c.model, q, kin);
+    const std::optional<double> range = c.scene.range(kin.p, kin.n);
+    long during;
+    const StepResult* r;
+    {
+      test::AllocationCounter counter;
+      r = &clik.step(q, qd, {range.value_or(0.0), range.has_value()});
+      during = counter.count();
+    }
+    allocations += during;
+    if (r->status == StepStatus::path_complete) break;
+    const SegmentLocation& loc = r->location;
+    if (c.path.arc_length(loc.k) > 1e-3) {  // after the first millimetre
+      plane.add(c.path.plane_offset(loc.k, kin.p).norm());
+      const Eigen::Vector3d nd = c.path.interpolated_normal(loc.k, loc.lambda);
+      angle.add(std::acos(std::clamp(kin.n.dot(nd), -1.0, 1.0)));
+      if (range) gap.add(*range - 0.8e-3);
+    }
+    qd = r->qd_command;
+    q += dt * qd;
+  }
+  std::printf("clik: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, gap "
+              "rms %.4f mm\n",
+              steps, c.path.total_length() / ClikGains{}.pd_dot, 1e3 * plane.value(),
+              angle.value() * 180 / M_PI, 1e3 * gap.value());
+  EXPECT_LT(steps, 3000) << "the path's end was never reached";
+  EXPECT_LT(plane.value(), 0.05e-3);
+  EXPECT_LT(angle.value(), 0.2 * M_PI / 180);
+  EXPECT_LT(gap.max, 1.5e-3);  // the 2 mm calibration error, settled by (22)
+  if (test::kAllocationCounting) {
+    EXPECT_EQ(allocations, 0);
+  }
+}
+
 TEST(Approach, ComesDownTheLineOverTheFirstPointToTheLayerHeight) {
   const test::CurvedPathCase c = test::curved_path_case();
   Kinematics kin(7);

@@ -23,4 +23,15 @@ std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s
       LayerHeightGains{lh.target_mm * 1e-3, lh.gain, lh.max_speed_mm_s * 1e-3});
 }
 
+ClikGains clik_gains(const Scenario& s) {
+  ClikGains g;
+  g.k_p = s.clik.k_p;
+  g.k_r = s.clik.k_r;
+  g.k_c = s.clik.k_c;
+  g.max_lag = s.clik.max_lag_mm * 1e-3;
+  g.pd_dot = s.path.speed_mm_s * 1e-3;
+  g.dt = s.controller.dt_ms * 1e-3;
+  return g;
+}
+
 }  // namespace ppfc::app

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "ppfc/clik_controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "scenario/scenario.hpp"
@@ -17,5 +18,8 @@ ControllerConfig controller_config(const Scenario& s);
 
 // the layer-height law (22) as the scenario sets it
 std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s);
+
+// the baseline's gains as the scenario sets them, at path.speed_mm_s
+ClikGains clik_gains(const Scenario& s);
 
 }  // namespace ppfc::app

@@ -28,17 +28,23 @@ PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
       achievable_(w.achievable_tool_path),
       max_deviation_(w.scenario.sim.max_path_deviation_mm * 1e-3),
       lost_steps_limit_(lost_steps_limit(w.scenario)),
-      controller_(w.model, w.path, controller_config(w.scenario),
-                  layer_height_controller(w.scenario)),
       hook_(std::move(hook)),
-      u0_(Eigen::VectorXd::Zero(w.model.dof())) {}
+      u0_(Eigen::VectorXd::Zero(w.model.dof())) {
+  if (w.scenario.controller.kind == ControllerKind::clik) {
+    clik_ = std::make_unique<ClikController>(w.model, w.path, clik_gains(w.scenario),
+                                             layer_height_controller(w.scenario));
+  } else {
+    ppfc_ = std::make_unique<PathFollowingController>(
+        w.model, w.path, controller_config(w.scenario), layer_height_controller(w.scenario));
+  }
+}
 
 const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                         const Eigen::Ref<const Eigen::VectorXd>& qd,
                                         const SensorReading& reading, TraceRow& row,
                                         RunMetrics& m) {
-  const StepResult& r = controller_.step(q, qd, u0_, reading);
-  if (hook_) hook_(controller_, r);
+  const StepResult& r = clik_ ? clik_->step(q, qd, reading) : ppfc_->step(q, qd, u0_, reading);
+  if (hook_ && ppfc_) hook_(*ppfc_, r);
   u0_ = r.next_u0;
   status_ = r.status;
   location_ = r.location;

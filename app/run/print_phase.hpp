@@ -1,18 +1,21 @@
 #pragma once
 
-// The second phase: the paper's control scheme (Fig. 4) prints the path.
+// The second phase: the paper's control scheme (Fig. 4) prints the path, or
+// the classical baseline (controller.kind: clik) does.
 // It ends when Algorithm 1 reaches the path's end (completed), when the tool
 // stays farther than sim.max_path_deviation_mm from the achievable path for
 // longer than sim.max_path_deviation_s (lost_path), or when nothing feasible
 // is left (controller_stopped).
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "metrics/metrics.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/trace.hpp"
+#include "ppfc/clik_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "run/world.hpp"
 
@@ -22,7 +25,7 @@ using PrintStepHook = std::function<void(const PathFollowingController&, const S
 
 class PrintPhase {
  public:
-  // hook (may be empty) sees every step, e.g. to record the OCP instances
+  // hook (may be empty) sees every PPFC step, e.g. to record the OCP instances
   PrintPhase(const World& w, PrintStepHook hook);
 
   // the command for this control step; fills the row (segment, extrusion,
@@ -40,7 +43,8 @@ class PrintPhase {
   const PolylineDistance achievable_;
   const double max_deviation_;
   const int lost_steps_limit_;
-  PathFollowingController controller_;
+  std::unique_ptr<PathFollowingController> ppfc_;
+  std::unique_ptr<ClikController> clik_;
   PrintStepHook hook_;
   Eigen::VectorXd u0_;  // the next OCP's previous input
   StepStatus status_ = StepStatus::ok;

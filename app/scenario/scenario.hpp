@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "ppfc/clik_controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 
@@ -25,6 +26,7 @@ inline constexpr OcpConfig kOcp{};
 inline constexpr SolverOptions kSolver{};
 inline constexpr ControllerConfig kController{};
 inline constexpr LayerHeightGains kLayerHeight{};
+inline constexpr ClikGains kClik{};
 }  // namespace defaults
 
 struct RobotSection {
@@ -87,7 +89,11 @@ struct PathSection {
   double approach_clearance_mm = 10.0;  // the tool comes down from this far above point 0
 };
 
+// which controller prints: the paper's PPFC, or the classical baseline
+enum class ControllerKind { ppfc, clik };
+
 struct ControllerSection {  // Table I
+  ControllerKind kind = ControllerKind::ppfc;
   int horizon = defaults::kOcp.horizon;
   double dt_ms = defaults::kOcp.dt * 1e3;
   double k_u = defaults::kOcp.gains.k_u;
@@ -108,6 +114,14 @@ struct ControllerSection {  // Table I
   // integrates from, and the u_0 of the next OCP
   IntegrationBase integration = defaults::kController.integration;
   PreviousInput previous_input = defaults::kController.previous_input;
+};
+
+// the baseline's gains (ppfc/clik_controller.hpp), when controller.kind is clik
+struct ClikSection {
+  double k_p = defaults::kClik.k_p;  // 1/s
+  double k_r = defaults::kClik.k_r;  // 1/s
+  double k_c = defaults::kClik.k_c;  // 1/s
+  double max_lag_mm = defaults::kClik.max_lag * 1e3;
 };
 
 struct LayerHeightSection {                                // (22)
@@ -161,6 +175,7 @@ struct Scenario {
   CalibrationSection calibration;
   PathSection path;
   ControllerSection controller;
+  ClikSection clik;
   LayerHeightSection layer_height;
   RangefinderSection rangefinder;
   SimSection sim;

@@ -18,6 +18,7 @@ std::vector<Key> make_schema() {
   using PS = PathSection;
   using CT = ControllerSection;
   using LH = LayerHeightSection;
+  using CK = ClikSection;
   using RF = RangefinderSection;
   using SM = SimSection;
   const IntBound at_least_one{1, 1000000};
@@ -91,6 +92,9 @@ std::vector<Key> make_schema() {
            non_negative(), "mm", "the tool comes down from this far above point 0"),
 
       // controller (Table I)
+      choice("controller.kind", field(&S::controller, &CT::kind),
+             {{"ppfc", ControllerKind::ppfc}, {"clik", ControllerKind::clik}},
+             "the paper's PPFC, or closed-loop inverse kinematics (the baseline)"),
       integer("controller.horizon", field(&S::controller, &CT::horizon), IntBound{1, 1000},
               "prediction horizon h_p"),
       real("controller.dt_ms", field(&S::controller, &CT::dt_ms), positive(), "ms",
@@ -125,6 +129,16 @@ std::vector<Key> make_schema() {
               {"commanded", PreviousInput::commanded}},
              "u_0 of the next OCP: the acceleration (b)-(c) applied, the optimiser's u_1, or "
              "the whole command's"),
+
+      // the baseline, when controller.kind is clik
+      real("clik.k_p", field(&S::clik, &CK::k_p), non_negative(), "1/s",
+           "position gain of the baseline"),
+      real("clik.k_r", field(&S::clik, &CK::k_r), non_negative(), "1/s",
+           "axis gain of the baseline"),
+      real("clik.k_c", field(&S::clik, &CK::k_c), non_negative(), "1/s",
+           "joint centring in the baseline's null space"),
+      real("clik.max_lag_mm", field(&S::clik, &CK::max_lag_mm), positive(), "mm",
+           "the baseline's reference waits while the tool trails it by more"),
 
       // layer height controller (22)
       real("layer_height.target_mm", field(&S::layer_height, &LH::target_mm), positive(), "mm",

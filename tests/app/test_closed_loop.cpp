@@ -283,6 +283,31 @@ TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
   EXPECT_NE(c.metrics.layer_height_rms_error_mm, a.layer_height_rms_error_mm);
 }
 
+TEST(Baseline, ClikPrintsTheShortScenarioWithTheSameOutputs) {
+  // controller.kind: clik through the same loop, metrics and files
+  const fs::path dir = fresh_dir("clik");
+  const Scenario s = load_scenario(kShort, {"controller.kind=clik"});
+  const RunResult r = run_world(build_world(s), {dir.string(), true, false, {}});
+  const RunMetrics& m = r.metrics;
+  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.joint_limit_violations, 0);
+  EXPECT_EQ(m.velocity_limit_violations, 0);
+  EXPECT_EQ(m.nozzle_contacts, 0);
+  // measured: tracking 0.035 / 0.077 mm, angle 0.120 deg, layer 0.018 mm,
+  // coverage 1.0; no OCP is solved
+  EXPECT_LT(m.tracking_rms_mm, 0.1);
+  EXPECT_LT(m.tracking_max_mm, 0.3);
+  EXPECT_LT(m.angle_rms_deg, 0.3);
+  EXPECT_LT(m.layer_height_rms_error_mm, 0.03);
+  EXPECT_GE(m.path_coverage, 0.999);
+  EXPECT_EQ(m.solve_time_max_ms, 0.0);
+  for (const char* file : {"metrics.json", "trace.csv", "deposit.csv", "scenario.yaml"}) {
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  }
+  EXPECT_NE(read_json(dir / "metrics.json").dump().find("\"outcome\":\"completed\""),
+            std::string::npos);
+}
+
 TEST(RunFolder, ASecondWriterIsRefused) {
   const fs::path dir = fresh_dir("locked");
   const FolderLock first(dir.string());  // another ppfc-sim holds the folder
