@@ -9,6 +9,7 @@
 //   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
 //                   [--frames N]
 //   ppfc-sim check [BASELINES] [--junit FILE] [--set ...] [--jobs J] [--rewrite]
+//   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
 
@@ -30,6 +31,7 @@
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
 #include "sweep/sweep.hpp"
+#include "tune/tune.hpp"
 
 namespace {
 
@@ -211,6 +213,47 @@ struct CheckCommand {
   }
 };
 
+// ppfc-sim tune: NLopt on scenario keys against the metrics of runs
+struct TuneCommand {
+  std::string file;
+  TuneRunOptions o;
+  int max_evaluations = 0;
+  CLI::App* cmd = nullptr;
+
+  CLI::App* add(CLI::App& app) {
+    cmd = app.add_subcommand("tune", "tune scenario keys (gains) on the metrics of runs");
+    cmd->add_option("tune", file, "tune YAML (scenarios/tune/)")->required();
+    cmd->add_option("--out", o.out_dir, "output folder")->required();
+    cmd->add_flag("--resume", o.resume, "replay DIR/history.csv and continue");
+    cmd->add_option("--jobs", o.jobs, "parallel runs in an evaluation (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-evaluations", max_evaluations, "evaluations (default: the file's)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
+    return cmd;
+  }
+
+  int operator()() {
+    const TuneSpec spec = load_tune(file);
+    if (cmd->count("--max-evaluations")) o.max_evaluations = max_evaluations;
+    const TuneOutcome r = run_tune(spec, o);
+    std::printf(
+        "%s: %d evaluations (%d replayed), %s; best: evaluation %d, objective %.6g (%s); "
+        "%.1f s, %.1f s per evaluation\n",
+        spec.name.c_str(), r.evaluations, r.replayed, r.stop.c_str(), r.best, r.best_objective,
+        r.best_feasible ? "feasible" : "infeasible", r.wall_time_s, r.wall_time_per_evaluation_s);
+    std::printf("results in %s/%s, %s/%s\n", o.out_dir.c_str(), kHistoryFile, o.out_dir.c_str(),
+                r.best_feasible ? kTunedFile : kTuneJsonFile);
+    std::string how;
+    if (plot_tune(PPFC_SOURCE_DIR, o.out_dir, how)) {
+      std::printf("plotted %s/tune.png\n", o.out_dir.c_str());
+    } else {
+      std::printf("no plot (python3 with matplotlib): %s\n", how.c_str());
+    }
+    return r.best_feasible ? 0 : 1;
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -222,6 +265,7 @@ int main(int argc, char** argv) {
   SweepCommand sweep;
   MergeCommand merge;
   CheckCommand check;
+  TuneCommand tune;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {run.add(app), std::cref(run)},
       {render.add(app), std::cref(render)},
@@ -234,6 +278,7 @@ int main(int argc, char** argv) {
       {sweep.add(app), std::cref(sweep)},
       {merge.add(app), std::cref(merge)},
       {check.add(app), std::cref(check)},
+      {tune.add(app), std::ref(tune)},
   };
   CLI11_PARSE(app, argc, argv);
   install_mujoco_error_handler();

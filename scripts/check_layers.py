@@ -24,7 +24,7 @@ LAYERS = [
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
     ["run"],                       # one closed-loop run
-    ["sweep", "check", "render"],  # many runs, the gate, pictures
+    ["sweep", "check", "render", "tune"],  # many runs, the gate, pictures, tuning
     ["main"],                      # app/main.cpp: the command line
 ]
 LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}

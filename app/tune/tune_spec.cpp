@@ -1,0 +1,417 @@
+#include "tune/tune_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "metrics/metrics.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "scenario/schema.hpp"
+#include "yaml/text_scan.hpp"
+#include "yaml/values.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace detail;
+
+constexpr int kMaxEvaluations = 100000;
+
+// a value as YAML text, in flow style
+std::string to_text(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);
+  out.SetMapFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
+// one entry of a map: its key's name and position, its value and the value's site
+struct Entry {
+  std::string name;
+  SourceMark key_mark;
+  YAML::Node value;
+  Site site;  // of the value, its key the full path
+};
+
+// a map's entries, each key a plain name given once, and one of allowed
+// unless allowed is empty
+std::vector<Entry> map_entries(const YAML::Node& map, const Site& site,
+                               const std::vector<std::string>& allowed) {
+  check_untagged(map, site);
+  if (!map.IsMap()) fail(site.mark, site.key, "expected a map, found " + describe(map));
+  std::vector<Entry> out;
+  std::map<std::string, int> seen;
+  for (const auto& entry : map) {
+    const SourceMark at = mark_of(entry.first, site.mark);
+    if (!entry.first.IsScalar())
+      fail(at, site.key, "expected a key name, found " + describe(entry.first));
+    const std::string name = entry.first.Scalar();
+    const std::string full = site.key.empty() ? name : site.key + "." + name;
+    if (seen.count(name)) {
+      fail(at, full,
+           "expected each key once, found it again (first at line " + std::to_string(seen[name]) +
+               ")");
+    }
+    seen[name] = at.line;
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      const std::string hint = closest(name, allowed);
+      fail(at, full,
+           hint.empty() ? "unknown key, expected one of " + join(allowed, ", ")
+                        : "unknown key, did you mean '" + hint + "'?");
+    }
+    out.push_back({name, at, entry.second, Site{mark_of(entry.second, at), full, site.base_dir}});
+  }
+  return out;
+}
+
+// the numeric metrics of metrics.json
+std::vector<std::string> numeric_metrics() {
+  std::vector<std::string> out;
+  const nlohmann::json metrics = to_json(RunMetrics{});
+  for (const auto& [name, value] : metrics.items()) {
+    if (value.is_number() && name != "seed") out.push_back(name);
+  }
+  return out;
+}
+
+void check_metric(const std::string& name, const Site& key_site) {
+  const std::vector<std::string> known = numeric_metrics();
+  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  const std::string hint = closest(name, known);
+  fail(key_site.mark, key_site.key,
+       "expected a numeric metric of metrics.json" +
+           (hint.empty() ? std::string() : ", did you mean '" + hint + "'?"));
+}
+
+// a scenario key (not a section), with the closest one as a suggestion
+const Key& scenario_key(const std::string& path, const Site& key_site) {
+  if (const Key* key = find_key(path)) return *key;
+  std::vector<std::string> known;
+  for (const Key& k : schema()) known.push_back(k.path);
+  const std::string hint = closest(path, known);
+  if (is_section(path)) {
+    fail(key_site.mark, key_site.key,
+         "expected a scenario key such as '" + path + "." + "...', found the section '" + path +
+             "'");
+  }
+  fail(key_site.mark, key_site.key,
+       hint.empty() ? "unknown scenario key (ppfc-sim keys lists them)"
+                    : "unknown scenario key, did you mean '" + hint + "'?");
+}
+
+// the fields of a map as name -> (node, site)
+struct Fields {
+  std::map<std::string, std::pair<YAML::Node, Site>> f;
+  Fields(const YAML::Node& node, const Site& site, const std::vector<std::string>& allowed) {
+    for (const Entry& e : map_entries(node, site, allowed))
+      f.emplace(e.name, std::make_pair(e.value, e.site));
+  }
+  bool has(const std::string& name) const { return f.count(name) != 0; }
+  const YAML::Node& node(const std::string& name) const { return f.at(name).first; }
+  const Site& site(const std::string& name) const { return f.at(name).second; }
+};
+
+TuneParameter read_parameter(const std::string& path, const YAML::Node& node, const Site& site,
+                             const Site& key_site) {
+  const Key& key = scenario_key(path, key_site);
+  if (key.type != "number") {
+    fail(key_site.mark, key_site.key,
+         "expected a scenario key of real type (a number), found a key of type '" + key.type + "'");
+  }
+  const Fields f(node, site, {"min", "max", "scale"});
+  for (const char* needed : {"min", "max"}) {
+    if (!f.has(needed))
+      fail(site.mark, site.key, std::string("expected '") + needed + "' (the bounds)");
+  }
+  TuneParameter p;
+  p.key = path;
+  p.mark = key_site.mark;
+  // the key's own type and range, read as the scenario loader would, naming this file
+  Scenario scratch;
+  key.read(f.node("min"), f.site("min"), scratch);
+  key.read(f.node("max"), f.site("max"), scratch);
+  p.min = read_number(f.node("min"), f.site("min"), any_number());
+  p.max = read_number(f.node("max"), f.site("max"), any_number());
+  if (!(p.max > p.min)) {
+    fail(f.site("max").mark, f.site("max").key,
+         "expected more than min (" + format_number(p.min) + "), found " + format_number(p.max));
+  }
+  if (f.has("scale")) {
+    p.log = read_choice(f.node("scale"), f.site("scale"), {"linear", "log"}) == "log";
+  }
+  if (p.log && !(p.min > 0)) {
+    fail(f.site("min").mark, f.site("min").key,
+         "expected a positive min for scale: log, found " + format_number(p.min));
+  }
+  return p;
+}
+
+ObjectiveTerm read_term(const std::string& metric, const YAML::Node& node, const Site& site) {
+  const Fields f(node, site, {"weight", "scale"});
+  ObjectiveTerm t;
+  t.metric = metric;
+  if (f.has("weight")) t.weight = read_number(f.node("weight"), f.site("weight"), any_number());
+  if (f.has("scale")) t.scale = read_number(f.node("scale"), f.site("scale"), positive());
+  return t;
+}
+
+MetricLimit read_limit(const std::string& metric, const YAML::Node& node, const Site& site) {
+  const Fields f(node, site, {"min", "max"});
+  MetricLimit l;
+  l.metric = metric;
+  if (!f.has("min") && !f.has("max")) fail(site.mark, site.key, "expected {max: X} or {min: X}");
+  if ((l.has_min = f.has("min"))) l.min = read_number(f.node("min"), f.site("min"), any_number());
+  if ((l.has_max = f.has("max"))) l.max = read_number(f.node("max"), f.site("max"), any_number());
+  if (l.has_min && l.has_max && l.max < l.min) {
+    fail(f.site("max").mark, f.site("max").key,
+         "expected at least min (" + format_number(l.min) + "), found " + format_number(l.max));
+  }
+  return l;
+}
+
+std::string resolve_scenario(const YAML::Node& item, const Site& site) {
+  const fs::path given(read_string(item, site));
+  const fs::path resolved = given.is_absolute() ? given : fs::path(site.base_dir) / given;
+  if (!fs::is_regular_file(resolved)) {
+    fail(
+        site.mark, site.key,
+        "expected an existing scenario file, found " + quote(resolved.lexically_normal().string()));
+  }
+  return resolved.lexically_normal().string();
+}
+
+std::string origin_of(const SourceMark& m) {
+  return m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
+}
+
+// the scenario file with set: applied (errors name the set entry's line)
+Scenario with_set(const TuneSpec& spec, const std::string& scenario_file) {
+  Scenario s = load_scenario(scenario_file);
+  const std::string dir = fs::path(spec.file).parent_path().string();
+  for (const TuneSpec::Fixed& f : spec.set) {
+    try {
+      apply_override(s, f.key, f.value, origin_of(f.mark), dir);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(f.mark, "set." + f.key, e.detail() + " (in " + scenario_file + ")");
+    }
+  }
+  return s;
+}
+
+// the top-level keys that are single values or lists
+void read_top(TuneSpec& spec, const std::string& name, const YAML::Node& value, const Site& site) {
+  if (name == "name") {
+    spec.name = read_string(value, site);
+  } else if (name == "scenarios") {
+    const std::vector<YAML::Node> items = read_nonempty_list(value, site);
+    for (std::size_t i = 0; i < items.size(); ++i)
+      spec.scenarios.push_back(resolve_scenario(items[i], item_site(site, items[i], i)));
+  } else if (name == "seeds") {
+    spec.seeds.clear();
+    const std::vector<YAML::Node> items = read_nonempty_list(value, site);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Site at = item_site(site, items[i], i);
+      const std::uint64_t seed = read_unsigned64(items[i], at);
+      if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) != spec.seeds.end())
+        fail(at.mark, at.key, "expected each seed once, found " + std::to_string(seed) + " again");
+      spec.seeds.push_back(seed);
+    }
+  } else if (name == "aggregate") {
+    spec.aggregate =
+        read_choice(value, site, {"mean", "max"}) == "mean" ? Aggregate::mean : Aggregate::max;
+  } else if (name == "algorithm") {
+    const std::string a = read_choice(value, site, {"bobyqa", "sbplx", "neldermead", "cobyla"});
+    spec.algorithm = a == "bobyqa"   ? Algorithm::bobyqa
+                     : a == "sbplx"  ? Algorithm::sbplx
+                     : a == "cobyla" ? Algorithm::cobyla
+                                     : Algorithm::neldermead;
+  } else if (name == "max_evaluations") {
+    spec.max_evaluations = static_cast<int>(read_integer(value, site, {1, kMaxEvaluations}));
+  } else if (name == "initial_step") {
+    spec.initial_step =
+        read_number(value, site, {0.0, 0.5, true, false, "a number in (0, 0.5]", "(0, 0.5]"});
+  } else if (name == "seed") {
+    spec.seed = read_unsigned64(value, site);
+  }
+}
+
+}  // namespace
+
+const char* algorithm_name(Algorithm a) {
+  switch (a) {
+    case Algorithm::bobyqa:
+      return "bobyqa";
+    case Algorithm::sbplx:
+      return "sbplx";
+    case Algorithm::neldermead:
+      return "neldermead";
+    case Algorithm::cobyla:
+      return "cobyla";
+  }
+  return "?";
+}
+
+TuneSpec load_tune(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError({file, 0, 0}, "", "cannot read the tune file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().size() > kMaxScenarioBytes) {
+    throw ScenarioError({file, 0, 0}, "", "expected a tune file of at most 1 MiB");
+  }
+  TuneSpec spec;
+  spec.file = fs::absolute(file).lexically_normal().string();
+  spec.file_as_given = file;
+  spec.name = fs::path(file).stem().string();
+  const std::string dir = fs::path(spec.file).parent_path().string();
+  const YAML::Node root = parse_yaml_document(text.str(), file);
+  const Site top{SourceMark{file, 1, 1}, "", dir};
+  if (!root.IsMap()) {
+    fail(top.mark, "",
+         "expected a map with scenarios, parameters, objective, limits, ..., found " +
+             describe(root));
+  }
+  const std::vector<Entry> entries =
+      map_entries(root, top,
+                  {"name", "scenarios", "seeds", "set", "parameters", "objective", "limits",
+                   "aggregate", "algorithm", "max_evaluations", "initial_step", "seed"});
+  std::map<std::string, Site> given;
+  for (const Entry& top_entry : entries) {
+    const std::string& name = top_entry.name;
+    const Site& site = top_entry.site;
+    given.emplace(name, Site{top_entry.key_mark, name, dir});
+    if (name == "set") {
+      if (top_entry.value.IsNull()) continue;
+      for (const Entry& e : map_entries(top_entry.value, site, {})) {
+        const Site key_site{e.key_mark, e.site.key, dir};
+        if (e.name == "seed") fail(e.key_mark, e.site.key, "expected the seeds in 'seeds:'");
+        Scenario scratch;
+        scenario_key(e.name, key_site).read(e.value, e.site, scratch);
+        spec.set.push_back({e.name, to_text(e.value), e.site.mark});
+      }
+    } else if (name == "parameters" || name == "objective" || name == "limits") {
+      if (top_entry.value.IsNull() && name == "limits") continue;
+      const std::vector<Entry> items = map_entries(top_entry.value, site, {});
+      if (items.empty()) fail(site.mark, name, "expected at least one entry");
+      for (const Entry& e : items) {
+        const Site key_site{e.key_mark, e.site.key, dir};
+        if (name == "parameters") {
+          spec.parameters.push_back(read_parameter(e.name, e.value, e.site, key_site));
+        } else if (name == "objective") {
+          check_metric(e.name, key_site);
+          spec.objective.push_back(read_term(e.name, e.value, e.site));
+        } else if (e.name == "outcome") {
+          spec.required_outcome = read_string(e.value, e.site);
+        } else {
+          check_metric(e.name, key_site);
+          spec.limits.push_back(read_limit(e.name, e.value, e.site));
+        }
+      }
+    } else {
+      read_top(spec, name, top_entry.value, site);
+    }
+  }
+  for (const char* needed : {"scenarios", "parameters", "objective"}) {
+    if (!given.count(needed))
+      fail(top.mark, needed, std::string("expected '") + needed + ":' (see scenarios/tune/)");
+  }
+  for (const TuneParameter& p : spec.parameters) {
+    for (const TuneSpec::Fixed& f : spec.set) {
+      if (f.key == p.key)
+        fail(p.mark, "parameters." + p.key, "expected a key not fixed by set: too");
+    }
+  }
+  if (spec.algorithm == Algorithm::bobyqa && spec.parameters.size() < 2) {
+    fail(given.count("algorithm") ? given.at("algorithm").mark : top.mark, "algorithm",
+         "bobyqa needs at least 2 parameters; choose sbplx, neldermead or cobyla");
+  }
+
+  // each scenario with set: and each parameter at its bounds: errors name this file
+  for (const std::string& scenario : spec.scenarios) {
+    const Scenario base = with_set(spec, scenario);
+    validate_scenario(base, scenario + " with " + file + "'s set:");
+    for (const TuneParameter& p : spec.parameters) {
+      for (const double v : {p.min, p.max}) {
+        Scenario s = base;
+        try {
+          apply_override(s, p.key, format_number(v), origin_of(p.mark));
+          validate_scenario(s, origin_of(p.mark));
+        } catch (const ScenarioError& e) {
+          throw ScenarioError(p.mark, "parameters." + p.key,
+                              "at " + format_number(v) + " on " + scenario + ": " + e.detail());
+        }
+      }
+    }
+  }
+  return spec;
+}
+
+Bounds tune_bounds(const TuneSpec& spec) {
+  const Scenario base = with_set(spec, spec.scenarios.at(0));
+  Bounds out;
+  for (const TuneParameter& p : spec.parameters) {
+    ParameterBound b;
+    b.min = p.min;
+    b.max = p.max;
+    b.log = p.log;
+    b.start = std::clamp(std::stod(find_key(p.key)->write(base)), p.min, p.max);
+    out.push_back(b);
+  }
+  return out;
+}
+
+Scenario tune_scenario(const TuneSpec& spec, const std::string& scenario_file, std::uint64_t seed,
+                       const std::vector<double>& values) {
+  Scenario s = with_set(spec, scenario_file);
+  s.seed = seed;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    apply_override(s, spec.parameters[i].key, format_number(values.at(i)),
+                   origin_of(spec.parameters[i].mark));
+  }
+  validate_scenario(s, spec.file);
+  return s;
+}
+
+std::vector<std::string> recorded_metrics(const TuneSpec& spec) {
+  std::vector<std::string> out;
+  for (const ObjectiveTerm& t : spec.objective) out.push_back(t.metric);
+  for (const MetricLimit& l : spec.limits) {
+    if (std::find(out.begin(), out.end(), l.metric) == out.end()) out.push_back(l.metric);
+  }
+  out.push_back("runs_not_completed");
+  return out;
+}
+
+std::string overlay_yaml(const TuneSpec& spec, const std::vector<double>& values) {
+  const Scenario s = tune_scenario(spec, spec.scenarios.at(0), spec.seeds.at(0), values);
+  std::vector<std::string> keys;
+  for (const TuneSpec::Fixed& f : spec.set) keys.push_back(f.key);
+  for (const TuneParameter& p : spec.parameters) keys.push_back(p.key);
+  // top-level keys first, then each section with its keys in the order given
+  std::string out;
+  std::vector<std::string> sections;
+  std::map<std::string, std::string> body;
+  for (const std::string& k : keys) {
+    const std::size_t dot = k.find('.');
+    const std::string value = find_key(k)->write(s);
+    if (dot == std::string::npos) {
+      out += k + ": " + value + "\n";
+      continue;
+    }
+    const std::string section = k.substr(0, dot);
+    if (!body.count(section)) sections.push_back(section);
+    body[section] += "  " + k.substr(dot + 1) + ": " + value + "\n";
+  }
+  for (const std::string& section : sections) out += section + ":\n" + body[section];
+  return out;
+}
+
+}  // namespace ppfc::app

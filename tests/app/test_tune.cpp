@@ -1,0 +1,474 @@
+// ppfc-sim tune: the optimiser on a toy objective (it finds the known
+// minimum, is deterministic, and an interrupted run resumes to the very same
+// history), tune files refused with their line and key, the folder's files
+// and their resume, and one tiny tune with the simulator.
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ppfc/error.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "tune/optimizer.hpp"
+#include "tune/tune.hpp"
+#include "tune/tune_spec.hpp"
+
+namespace ppfc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("ppfc_tune_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// tuned.yaml laid over a scenario as an overlay: each top-level entry (a
+// section's map) through apply_override, as ppfc-sim compare reads it
+void apply_tuned(Scenario& s, const fs::path& file) {
+  const YAML::Node root = YAML::LoadFile(file.string());
+  ASSERT_TRUE(root.IsMap());
+  for (const auto& entry : root) {
+    YAML::Emitter value;
+    value.SetMapFormat(YAML::Flow);
+    value << entry.second;
+    apply_override(s, entry.first.Scalar(), value.c_str(), file.string());
+  }
+  validate_scenario(s, file.string());
+}
+
+// the toy: a quadratic in log10 with its minimum at kMinimum, and the region
+// p0 < 0.5 infeasible (the optimiser's first steps from p0 = 1 reach into it)
+const double kMinimum[3] = {10.0, 100.0, 0.3};
+
+Evaluation toy(const std::vector<double>& p) {
+  Evaluation e;
+  if (p[0] < 0.5) {
+    e.feasible = false;
+    e.violation = std::log10(0.5) - std::log10(p[0]);
+    e.objective = infeasible_objective(e.violation);
+    return e;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double d = std::log10(p[i]) - std::log10(kMinimum[i]);
+    e.objective += d * d;
+  }
+  e.recorded = {e.objective};
+  return e;
+}
+
+Bounds toy_bounds() {
+  Bounds b(3);
+  for (ParameterBound& p : b) {
+    p.min = 1e-2;
+    p.max = 1e4;
+    p.log = true;
+    p.start = 1.0;
+  }
+  return b;
+}
+
+TuneOptions toy_options(int evaluations, Algorithm a = Algorithm::bobyqa) {
+  TuneOptions o;
+  o.algorithm = a;
+  o.max_evaluations = evaluations;
+  o.seed = 3;
+  o.names = {"p0", "p1", "p2"};
+  return o;
+}
+
+// every bit of every point and objective
+bool same_history(const std::vector<HistoryRecord>& a, const std::vector<HistoryRecord>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].x.size() != b[i].x.size() ||
+        std::memcmp(a[i].x.data(), b[i].x.data(), a[i].x.size() * sizeof(double)) != 0 ||
+        std::memcmp(&a[i].evaluation.objective, &b[i].evaluation.objective, sizeof(double)) != 0 ||
+        a[i].evaluation.feasible != b[i].evaluation.feasible) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(TuneOptimizer, ToyObjectiveImprovesByAThousandAndReachesTheMinimum) {
+  const TuneResult r = minimize(toy, toy_bounds(), toy_options(80));
+  ASSERT_GE(r.best, 0);
+  const double start = toy({1.0, 1.0, 1.0}).objective;  // 1 + 4 + 0.27
+  ASSERT_GT(start, 5.0);
+  // the first point is the start
+  for (double x : r.history[0].x) EXPECT_NEAR(x, 1.0, 1e-12);
+  const HistoryRecord& best = r.history[r.best];
+  EXPECT_TRUE(best.evaluation.feasible);
+  EXPECT_LT(best.evaluation.objective, start / 1000);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(std::log10(best.x[i]), std::log10(kMinimum[i]), 0.02) << "parameter " << i;
+  // the infeasible region was visited, recorded as such, and penalised above every feasible point
+  int infeasible = 0;
+  for (const HistoryRecord& h : r.history) {
+    EXPECT_EQ(h.evaluation.feasible, h.x[0] >= 0.5);
+    if (!h.evaluation.feasible) {
+      ++infeasible;
+      EXPECT_GT(h.evaluation.objective, kInfeasiblePenalty);
+    } else {
+      EXPECT_LT(h.evaluation.objective, 100.0);
+    }
+  }
+  EXPECT_GE(infeasible, 1);
+  EXPECT_LE(static_cast<int>(r.history.size()), 80);
+}
+
+TEST(TuneOptimizer, EveryAlgorithmImprovesTheToyByAHundred) {
+  const double start = toy({1.0, 1.0, 1.0}).objective;
+  for (Algorithm a :
+       {Algorithm::bobyqa, Algorithm::sbplx, Algorithm::neldermead, Algorithm::cobyla}) {
+    const TuneResult r = minimize(toy, toy_bounds(), toy_options(200, a));
+    ASSERT_GE(r.best, 0) << algorithm_name(a);
+    EXPECT_TRUE(r.history[r.best].evaluation.feasible) << algorithm_name(a);
+    EXPECT_LT(r.history[r.best].evaluation.objective, start / 100) << algorithm_name(a);
+  }
+}
+
+TEST(TuneOptimizer, InfeasiblePenaltyGrowsWithTheViolation) {
+  EXPECT_GT(infeasible_objective(0.0), 1e5);
+  EXPECT_LT(infeasible_objective(0.1), infeasible_objective(0.2));
+}
+
+TEST(TuneOptimizer, NormalisedCoordinatesMapOntoTheBoundsAndBack) {
+  const ParameterBound log{1e-2, 1e4, true, 0};
+  EXPECT_NEAR(to_unit(log, 1.0), 1.0 / 3.0, 1e-15);  // two of six decades
+  EXPECT_NEAR(from_unit(log, 0.5), 10.0, 1e-12);
+  EXPECT_EQ(from_unit(log, 1.0), 1e4);  // never outside the bounds
+  EXPECT_EQ(to_unit(log, 1e9), 1.0);    // clipped
+  const ParameterBound lin{2, 6, false, 0};
+  EXPECT_DOUBLE_EQ(from_unit(lin, 0.25), 3.0);
+  EXPECT_DOUBLE_EQ(to_unit(lin, 5.0), 0.75);
+}
+
+TEST(TuneOptimizer, TwoRunsGiveTheSameHistoryBitForBit) {
+  const TuneResult a = minimize(toy, toy_bounds(), toy_options(40));
+  const TuneResult b = minimize(toy, toy_bounds(), toy_options(40));
+  ASSERT_EQ(a.history.size(), 40u);
+  EXPECT_TRUE(same_history(a.history, b.history));
+}
+
+TEST(TuneOptimizer, AnInterruptedRunResumesToTheUninterruptedHistory) {
+  const TuneResult whole = minimize(toy, toy_bounds(), toy_options(20));
+  ASSERT_EQ(whole.history.size(), 20u);
+
+  const TuneResult first = minimize(toy, toy_bounds(), toy_options(10));
+  ASSERT_EQ(first.history.size(), 10u);
+  HistoryCache cache{first.history};
+  int calls = 0;
+  const auto counted = [&](const std::vector<double>& x) {
+    ++calls;
+    return toy(x);
+  };
+  const TuneResult resumed = minimize(counted, toy_bounds(), toy_options(20), &cache);
+  EXPECT_EQ(resumed.replayed, 10);
+  EXPECT_EQ(calls, 10);  // the first ten came from the cache
+  EXPECT_TRUE(same_history(resumed.history, whole.history));
+  EXPECT_EQ(resumed.best, whole.best);
+}
+
+TEST(TuneOptimizer, AHistoryOfOtherPointsIsRefusedNamingTheEvaluation) {
+  HistoryCache cache{minimize(toy, toy_bounds(), toy_options(10)).history};
+  cache.records[4].x[1] *= 1.0000001;
+  try {
+    minimize(toy, toy_bounds(), toy_options(20), &cache);
+    FAIL() << "a history of other points was replayed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("evaluation 4, p1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TuneOptimizer, AnExceptionOfTheObjectiveIsRethrown) {
+  int calls = 0;
+  const auto failing = [&](const std::vector<double>& x) {
+    if (++calls == 3) throw Error("the third evaluation broke");
+    return toy(x);
+  };
+  EXPECT_THROW(minimize(failing, toy_bounds(), toy_options(20)), Error);
+  EXPECT_EQ(calls, 3);
+}
+
+// ---- tune files
+
+fs::path write_tune(const fs::path& dir, const std::string& body) {
+  const fs::path file = dir / "tune.yaml";
+  std::ofstream(file) << "scenarios: [" << PPFC_SOURCE_DIR << "/scenarios/short.yaml]\n"
+                      << "seeds: [1]\n"
+                      << body;
+  return file;
+}
+
+const char* kObjective =
+    "objective:\n"
+    "  tracking_rms_mm: {weight: 1.0, scale: 0.05}\n"
+    "limits:\n"
+    "  outcome: completed\n"
+    "  nozzle_contacts: {max: 0}\n";
+
+// the error of a tune file: its line and key, and a part of its message
+void expect_refused(const std::string& body, int line, const std::string& key,
+                    const std::string& detail) {
+  const fs::path file = write_tune(temp_dir("refused"), body);
+  try {
+    load_tune(file.string());
+    FAIL() << "accepted:\n" << body;
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), file.string()) << e.what();
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.detail().find(detail), std::string::npos) << e.what();
+  }
+}
+
+TEST(TuneSpec, AnUnknownKeyIsRefusedWithTheClosestOne) {
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.kd: {min: 1.0e4, max: 1.0e9, scale: log}\n") +
+                     kObjective,
+                 5, "parameters.controller.kd", "did you mean 'controller.k_d'?");
+}
+
+TEST(TuneSpec, MinAboveMaxIsRefusedNamingMax) {
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.k_d: {min: 1.0e9, max: 1.0e4, scale: log}\n") +
+                     kObjective,
+                 5, "parameters.controller.k_d.max", "expected more than min");
+}
+
+TEST(TuneSpec, AnUnknownScaleIsRefused) {
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.k_d: {min: 1.0e4, max: 1.0e9, scale: cubic}\n") +
+                     kObjective,
+                 5, "parameters.controller.k_d.scale", "one of linear, log");
+}
+
+TEST(TuneSpec, OtherMistakesAreRefusedWithTheirLineAndKey) {
+  // a key that is not a real number
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.horizon: {min: 4, max: 20}\n") +
+                     kObjective,
+                 5, "parameters.controller.horizon", "real type");
+  // a log scale needs positive bounds
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.k_du: {min: 0, max: 10, scale: log}\n") +
+                     kObjective,
+                 5, "parameters.controller.k_du.min", "positive min");
+  // outside the key's own range
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.k_d: {min: -1, max: 10}\n") +
+                     kObjective,
+                 5, "parameters.controller.k_d.min", "a number >= 0");
+  // a metric that does not exist
+  expect_refused(
+      "algorithm: sbplx\nparameters:\n  layer_height.gain: {min: 1, max: 8}\n"
+      "objective:\n  tracking_rms: {weight: 1}\n",
+      7, "objective.tracking_rms", "did you mean 'tracking_rms_mm'?");
+  // bobyqa on one parameter
+  expect_refused(std::string("algorithm: bobyqa\nparameters:\n"
+                             "  layer_height.gain: {min: 1, max: 8}\n") +
+                     kObjective,
+                 3, "algorithm", "at least 2 parameters");
+  // a top-level key that does not exist
+  expect_refused(std::string("algoritm: sbplx\nparameters:\n"
+                             "  layer_height.gain: {min: 1, max: 8}\n") +
+                     kObjective,
+                 3, "algoritm", "did you mean 'algorithm'?");
+}
+
+TEST(TuneSpec, TheShippedTuneFileLoads) {
+  const TuneSpec spec = load_tune(std::string(PPFC_SOURCE_DIR) + "/scenarios/tune/plus.yaml");
+  EXPECT_EQ(spec.parameters.size(), 6u);
+  EXPECT_EQ(spec.scenarios.size(), 2u);
+  EXPECT_EQ(spec.seeds.size(), 2u);
+  EXPECT_EQ(spec.required_outcome, "completed");
+  // the start is the base scenario's value: nominal.yaml's k_d
+  const Bounds b = tune_bounds(spec);
+  EXPECT_EQ(spec.parameters[0].key, "controller.k_d");
+  EXPECT_EQ(b[0].start, 80000.0);
+  EXPECT_TRUE(b[0].log);
+}
+
+// ---- the folder: history.csv, tuned.yaml, tune.json, --resume (toy evaluator)
+
+const char* kToyTune =
+    "name: toy\n"
+    "set: {controller.horizon: 6}\n"
+    "parameters:\n"
+    "  controller.k_d: {min: 1.0e-2, max: 1.0e4, scale: log}\n"
+    "  controller.k_a: {min: 1.0e-2, max: 1.0e4, scale: log}\n"
+    "  layer_height.gain: {min: 1.0e-2, max: 1.0e4, scale: log}\n"
+    "algorithm: bobyqa\n"
+    "seed: 3\n";
+
+// the toy as an evaluator of tune points, counting its calls
+struct ToyEvaluator {
+  int calls = 0;
+  PointResult operator()(const std::vector<double>& x) {
+    ++calls;
+    PointResult p;
+    p.evaluation = toy(x);
+    p.evaluation.recorded = {p.evaluation.objective, 0.0, 0.0};
+    p.runs = nlohmann::json::array({{{"scenario", "toy"}, {"seed", 1}}});
+    return p;
+  }
+};
+
+TuneOutcome toy_folder(const TuneSpec& spec, const fs::path& dir, int evaluations, bool resume,
+                       ToyEvaluator& evaluator) {
+  TuneRunOptions o;
+  o.out_dir = dir.string();
+  o.max_evaluations = evaluations;
+  o.resume = resume;
+  o.quiet = true;
+  Bounds b = tune_bounds(spec);
+  for (ParameterBound& p : b) p.start = 1.0;
+  return tune_folder(spec, b, std::ref(evaluator), o);
+}
+
+TEST(TuneFolder, AnInterruptedTuneResumesToTheSameFiles) {
+  const fs::path root = temp_dir("resume");
+  const TuneSpec spec = load_tune(write_tune(root, std::string(kToyTune) + kObjective).string());
+  ToyEvaluator whole_eval, first_eval, resumed_eval;
+  const TuneOutcome whole = toy_folder(spec, root / "whole", 20, false, whole_eval);
+  ASSERT_EQ(whole.evaluations, 20);
+  EXPECT_EQ(whole_eval.calls, 20);
+
+  toy_folder(spec, root / "parts", 10, false, first_eval);
+  // a crash while the eleventh row was written
+  std::ofstream(root / "parts" / kHistoryFile, std::ios::app) << "10,1.25,0.7";
+  EXPECT_THROW(toy_folder(spec, root / "parts", 20, false, resumed_eval), Error);  // no --resume
+  const TuneOutcome resumed = toy_folder(spec, root / "parts", 20, true, resumed_eval);
+  EXPECT_EQ(resumed.replayed, 10);
+  EXPECT_EQ(resumed_eval.calls, 10);
+  const std::string history = read(root / "whole" / kHistoryFile);
+  EXPECT_EQ(read(root / "parts" / kHistoryFile), history);
+  EXPECT_EQ(read(root / "parts" / kTunedFile), read(root / "whole" / kTunedFile));
+  // a header and a row per evaluation
+  EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 21);
+  EXPECT_EQ(history.substr(0, history.find('\n')),
+            "evaluation,controller.k_d,controller.k_a,layer_height.gain,objective,feasible,"
+            "violation,tracking_rms_mm,nozzle_contacts,runs_not_completed");
+}
+
+TEST(TuneFolder, AnotherTuneOrAnEditedHistoryIsRefused) {
+  const fs::path root = temp_dir("refuse");
+  const TuneSpec spec = load_tune(write_tune(root, std::string(kToyTune) + kObjective).string());
+  ToyEvaluator e;
+  toy_folder(spec, root / "out", 8, false, e);
+
+  // other bounds: another tune
+  TuneSpec other = spec;
+  other.parameters[1].max = 1e5;
+  try {
+    toy_folder(other, root / "out", 12, true, e);
+    FAIL() << "resumed another tune";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("holds another tune"), std::string::npos)
+        << error.what();
+  }
+
+  // a point of the history changed: the replay stops at it
+  const fs::path file = root / "out" / kHistoryFile;
+  std::string text = read(file);
+  std::size_t row = 0;
+  for (int i = 0; i < 4; ++i) row = text.find('\n', row) + 1;  // the header, evaluations 0-2
+  const std::size_t cell = text.find(',', text.find(',', row) + 1) + 1;  // k_a of evaluation 3
+  text.insert(cell, "1");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+  try {
+    toy_folder(spec, root / "out", 12, true, e);
+    FAIL() << "replayed an edited history";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("evaluation 3, controller.k_a"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(TuneFolder, TunedYamlIsTheBestPointAsAnOverlay) {
+  const fs::path root = temp_dir("overlay");
+  const TuneSpec spec = load_tune(write_tune(root, std::string(kToyTune) + kObjective).string());
+  ToyEvaluator e;
+  const TuneOutcome r = toy_folder(spec, root / "out", 40, false, e);
+  ASSERT_TRUE(r.best_feasible);
+  std::ifstream in(root / "out" / kTuneJsonFile);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("evaluations").get<int>(), 40);
+  EXPECT_EQ(j.at("best").at("evaluation").get<int>(), r.best);
+  EXPECT_EQ(j.at("best_objective").get<double>(), r.best_objective);
+
+  Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
+  apply_tuned(s, root / "out" / kTunedFile);
+  // the values exactly, and the set: key
+  EXPECT_EQ(s.controller.k_d, j["best"]["parameters"]["controller.k_d"].get<double>());
+  EXPECT_EQ(s.controller.k_a, j["best"]["parameters"]["controller.k_a"].get<double>());
+  EXPECT_EQ(s.layer_height.gain, j["best"]["parameters"]["layer_height.gain"].get<double>());
+  EXPECT_EQ(s.controller.horizon, 6);
+  EXPECT_NEAR(std::log10(s.controller.k_d), 1.0, 0.05);
+}
+
+// ---- the simulator: a tiny tune of the layer-height gain on the short scenario
+
+TEST(TuneRun, ATinyTuneOnTheShortScenarioWritesItsFiles) {
+  const fs::path root = temp_dir("short");
+  const TuneSpec spec = load_tune(
+      write_tune(root,
+                 "name: tiny\nparameters:\n  layer_height.gain: {min: 2, max: 8, scale: linear}\n"
+                 "objective:\n  layer_height_rms_error_mm: {weight: 1.0, scale: 0.03}\n"
+                 "limits:\n  outcome: completed\n  nozzle_contacts: {max: 0}\n"
+                 "algorithm: sbplx\nmax_evaluations: 3\ninitial_step: 0.25\n")
+          .string());
+  TuneRunOptions o;
+  o.out_dir = (root / "out").string();
+  o.quiet = true;
+  o.jobs = 2;
+  const TuneOutcome r = run_tune(spec, o);
+  EXPECT_EQ(r.evaluations, 3);
+  ASSERT_TRUE(r.best_feasible);
+
+  const std::string history = read(root / "out" / kHistoryFile);
+  EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 4);
+  // the first evaluation is the scenario's own gain (4 1/s)
+  const std::size_t row = history.find('\n') + 1;
+  EXPECT_EQ(history.substr(row, 2), "0,");
+  EXPECT_NEAR(std::stod(history.substr(row + 2)), 4.0, 1e-12);
+
+  std::ifstream in(root / "out" / kTuneJsonFile);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("evaluations").get<int>(), 3);
+  const nlohmann::json& best = j.at("best");
+  ASSERT_EQ(best.at("runs").size(), 1u);
+  const nlohmann::json& run = best["runs"][0]["metrics"];
+  EXPECT_EQ(run.at("outcome").get<std::string>(), "completed");
+  // the recorded metric is the run's, and the objective is it over its scale
+  const double lh = run.at("layer_height_rms_error_mm").get<double>();
+  EXPECT_EQ(best.at("metrics").at("layer_height_rms_error_mm").get<double>(), lh);
+  EXPECT_NEAR(best.at("objective").get<double>(), lh / 0.03, 1e-12);
+  EXPECT_GT(lh, 0.0);
+  EXPECT_LT(lh, 0.1);
+
+  Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
+  apply_tuned(s, root / "out" / kTunedFile);
+  EXPECT_EQ(s.layer_height.gain, best.at("parameters").at("layer_height.gain").get<double>());
+}
+
+}  // namespace
+}  // namespace ppfc::app
