@@ -21,6 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 
 def read_history(tune_dir):
@@ -33,13 +34,15 @@ def read_history(tune_dir):
     return columns, params
 
 
-def log_params(tune_dir):
+def parameter_specs(tune_dir):
+    """key -> (min, max, log) from tune_spec.json, empty when it is missing"""
     try:
         with open(os.path.join(tune_dir, "tune_spec.json")) as f:
             spec = json.load(f)
-        return {p["key"] for p in spec.get("parameters", []) if p.get("log")}
-    except (OSError, ValueError):
-        return set()
+        return {p["key"]: (p["min"], p["max"], p.get("log", False))
+                for p in spec.get("parameters", [])}
+    except (OSError, ValueError, KeyError):
+        return {}
 
 
 def main(tune_dir):
@@ -51,7 +54,7 @@ def main(tune_dir):
     index = columns["evaluation"]
     objective = columns["objective"]
     feasible = columns["feasible"] != 0
-    logs = log_params(tune_dir)
+    specs = parameter_specs(tune_dir)
 
     running = np.full(n, np.nan)
     best, best_i = math.inf, -1
@@ -85,10 +88,15 @@ def main(tune_dir):
         ax.plot(index[~feasible], v[~feasible], "x", color="tab:red")
         if best_i >= 0:
             ax.plot([index[best_i]], [v[best_i]], "*", ms=12, color="tab:green")
-        if name in logs:
-            ax.set_yscale("log")
+        if name in specs:
+            lo, hi, log = specs[name]
+            if log:
+                ax.set_yscale("log")
+            ax.set_ylim(lo, hi)  # the search interval
         ax.set_xlabel("evaluation")
         ax.set_title(name)
+    for ax in list(axes.flat)[:panels]:
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     for ax in list(axes.flat)[panels:]:
         ax.axis("off")
     fig.suptitle("%s: %d evaluations" % (os.path.basename(os.path.normpath(tune_dir)), n))

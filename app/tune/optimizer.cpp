@@ -59,6 +59,7 @@ struct State {
   const TuneOptions& options;
   const HistoryCache* cache;
   nlopt::opt& opt;
+  std::vector<double> start;  // normalised
   TuneResult result;
   std::exception_ptr error;
   bool capped = false;
@@ -94,7 +95,12 @@ double callback(const std::vector<double>& u, std::vector<double>& /*grad*/, voi
   try {
     HistoryRecord r;
     r.x.resize(u.size());
-    for (std::size_t i = 0; i < u.size(); ++i) r.x[i] = from_unit(s.bounds[i], u[i]);
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      // a coordinate still at its start is the start's value exactly, not its round trip
+      // through log10 (the paper's 6000 stays 6000 in tuned.yaml)
+      r.x[i] = u[i] == s.start[i] ? std::clamp(s.bounds[i].start, s.bounds[i].min, s.bounds[i].max)
+                                  : from_unit(s.bounds[i], u[i]);
+    }
     bool replayed = false;
     if (s.cache && index < s.cache->records.size()) {
       check_replay(s.cache->records[index], r.x, index, s.options.names);
@@ -180,11 +186,11 @@ TuneResult minimize(const std::function<Evaluation(const std::vector<double>& x)
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_initial_step(std::vector<double>(n, options.initial_step));
   opt.set_xtol_abs(options.xtol);
-  State state{f, bounds, options, cache, opt, {}, nullptr, false};
-  opt.set_min_objective(callback, &state);
-
   std::vector<double> u(n);
   for (unsigned i = 0; i < n; ++i) u[i] = to_unit(bounds[i], bounds[i].start);
+  State state{f, bounds, options, cache, opt, u, {}, nullptr, false};
+  opt.set_min_objective(callback, &state);
+
   double value = 0;
   if (options.max_evaluations > 0) {
     try {

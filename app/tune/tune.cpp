@@ -288,10 +288,17 @@ std::string shell_quote(const std::string& s) {
 
 bool plot_tune(const std::string& source_dir, const std::string& out_dir, std::string& how) {
   const std::string script = (fs::path(source_dir) / "scripts" / "plot_tune.py").string();
-  how = "python3 " + shell_quote(script) + " " + shell_quote(out_dir);
-  if (!fs::exists(script)) return false;
-  if (std::system("python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) return false;
-  return std::system((how + " >/dev/null").c_str()) == 0;
+  // the system's python3 (the Debian packages') before another one on PATH
+  for (const char* python : {"/usr/bin/python3", "python3"}) {
+    if (python[0] == '/' && !fs::exists(python)) continue;
+    how = std::string(python) + " " + shell_quote(script) + " " + shell_quote(out_dir);
+    const std::string probe =
+        std::string(python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
+    if (fs::exists(script) && std::system(probe.c_str()) == 0) {
+      return std::system((how + " >/dev/null").c_str()) == 0;
+    }
+  }
+  return false;
 }
 
 std::vector<std::string> history_header(const TuneSpec& spec) {

@@ -112,8 +112,8 @@ TEST(TuneOptimizer, ToyObjectiveImprovesByAThousandAndReachesTheMinimum) {
   ASSERT_GE(r.best, 0);
   const double start = toy({1.0, 1.0, 1.0}).objective;  // 1 + 4 + 0.27
   ASSERT_GT(start, 5.0);
-  // the first point is the start
-  for (double x : r.history[0].x) EXPECT_NEAR(x, 1.0, 1e-12);
+  // the first point is the start, exactly
+  for (double x : r.history[0].x) EXPECT_EQ(x, 1.0);
   const HistoryRecord& best = r.history[r.best];
   EXPECT_TRUE(best.evaluation.feasible);
   EXPECT_LT(best.evaluation.objective, start / 1000);
@@ -448,8 +448,7 @@ TEST(TuneRun, ATinyTuneOnTheShortScenarioWritesItsFiles) {
   EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 4);
   // the first evaluation is the scenario's own gain (4 1/s)
   const std::size_t row = history.find('\n') + 1;
-  EXPECT_EQ(history.substr(row, 2), "0,");
-  EXPECT_NEAR(std::stod(history.substr(row + 2)), 4.0, 1e-12);
+  EXPECT_EQ(history.substr(row, 4), "0,4,");
 
   std::ifstream in(root / "out" / kTuneJsonFile);
   const nlohmann::json j = nlohmann::json::parse(in);
