@@ -64,6 +64,10 @@ controller:
   # the choices the paper leaves open (README, "The closed loop")
   integration: measured_velocity  # (b): qd_f' = measured qd + dt u_1, the OCP's own qd_1
   previous_input: applied  # u_0 of the next OCP: the acceleration (b) and (c) applied
+  # PPFC+ (docs/controllers.md); these values are the paper's
+  projection: joint  # or task: (c) removes only the tool's velocity along n
+  alignment: predicted  # or reference: (12)'s n_dt at the stage's reference progress
+  terminal_weight: 1.0  # the last stage's cost counts this many times
 
 # the baseline, closed-loop inverse kinematics, used when controller.kind is clik
 clik:

@@ -110,6 +110,47 @@ TEST(ControlScheme, ProjectionRemovesMotionAlongTheToolAxis) {
   }
 }
 
+TEST(ControlScheme, TheTaskProjectionRemovesOnlyTheToolsVelocityAlongTheAxis) {
+  // PPFC+ (c): the twist of qd_f loses its translation along n and nothing
+  // else; the paper's joint-space projection also changes the other five
+  const test::CurvedPathCase c = test::curved_path_case();
+  ControllerConfig task;
+  task.projection = Projection::task;
+  auto plus = make_controller(c, task);
+  auto paper = make_controller(c);
+  std::mt19937 rng(29);
+  Kinematics kin(c.model.dof());
+  double paper_change = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q = c.q_start, qd(7), u(7);
+    for (int j = 0; j < 7; ++j) {
+      q(j) += test::uniform(rng, -0.02, 0.02);
+      qd(j) = test::uniform(rng, -0.1, 0.1);
+      u(j) = test::uniform(rng, -1, 1);
+    }
+    forward_kinematics(c.model, q, kin);
+    for (PathFollowingController* controller : {plus.get(), paper.get()}) {
+      controller->reset();
+      const StepResult& r = controller->step(q, qd, u, {1.5e-3, true});
+      ASSERT_EQ(r.status, StepStatus::ok) << "trial " << trial;
+      // (b): qd_f before (c), from the measured velocity
+      const Eigen::VectorXd qd_f = qd + controller->ocp().config().dt * r.u;
+      const Eigen::Matrix<double, 6, 1> planned = kin.J * qd_f, kept = kin.J * r.qd_ppfc;
+      EXPECT_LE(std::abs(kin.n.dot(kept.head<3>())), 1e-10) << "trial " << trial;
+      Eigen::Matrix<double, 6, 1> expected = planned;
+      expected.head<3>() -= kin.n * kin.n.dot(planned.head<3>());
+      const double change = (kept - expected).norm() / planned.norm();
+      if (controller == plus.get()) {
+        EXPECT_LE(change, 1e-9) << "trial " << trial;
+      } else {
+        paper_change = std::max(paper_change, change);
+      }
+    }
+  }
+  // the joint-space projection is not a task-space one
+  EXPECT_GT(paper_change, 1e-3);
+}
+
 TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
   // two steps from a moving state; after each, next_u0 against its definition
   const test::CurvedPathCase c = test::curved_path_case();
@@ -234,6 +275,25 @@ TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
   EXPECT_LT(e.gap.value(), 0.05e-3);
 }
 
+TEST(ControlScheme, KinematicLoopWithThePlusSwitches) {
+  // PPFC+: the task-space projection and the alignment at the reference
+  // progress, with the stiffer weights they allow (docs/controllers.md)
+  ControllerConfig config;
+  config.projection = Projection::task;
+  config.ocp.alignment = AlignmentNormal::reference;
+  config.ocp.gains.k_d = 8e7;
+  config.ocp.gains.k_a = 6e5;
+  config.ocp.gains.k_qd = 0.6;
+  const LoopErrors e = run_curved_path(config);
+  std::printf("plus: %d steps (%.2f s expected), plane rms %.4f mm, angle rms %.4f deg\n", e.steps,
+              e.expected_duration, 1e3 * e.plane.value(), e.angle.value() * 180 / M_PI);
+  EXPECT_EQ(e.solver_failures, 0);
+  EXPECT_NEAR(e.steps * 0.01, e.expected_duration, 0.05 * e.expected_duration);
+  EXPECT_LT(e.plane.value(), 0.02e-3);
+  EXPECT_LT(e.angle.value(), 0.1 * M_PI / 180);
+  EXPECT_LT(e.gap.value(), 0.05e-3);
+}
+
 // the most SQP iterations (over all outer iterations of Algorithm 2) any one
 // solve of the Table I kinematic loop takes
 int most_sqp_iterations(const SolverOptions& solver) {
@@ -335,10 +395,11 @@ TEST(Clik, FollowsTheCurvedPathOnTheKinematicPlant) {
     qd = r->qd_command;
     q += dt * qd;
   }
-  std::printf("clik: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, gap "
-              "rms %.4f mm\n",
-              steps, c.path.total_length() / ClikGains{}.pd_dot, 1e3 * plane.value(),
-              angle.value() * 180 / M_PI, 1e3 * gap.value());
+  std::printf(
+      "clik: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, gap "
+      "rms %.4f mm\n",
+      steps, c.path.total_length() / ClikGains{}.pd_dot, 1e3 * plane.value(),
+      angle.value() * 180 / M_PI, 1e3 * gap.value());
   EXPECT_LT(steps, 3000) << "the path's end was never reached";
   EXPECT_LT(plane.value(), 0.05e-3);
   EXPECT_LT(angle.value(), 0.2 * M_PI / 180);

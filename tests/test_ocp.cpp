@@ -77,6 +77,92 @@ TEST(OcpGradient, MatchesCentralDifferencesOnRandomInstances) {
   std::printf("largest gradient error relative to its largest entry: %.3g\n", worst);
 }
 
+// PPFC+: the alignment at the reference progress and the terminal weight
+OcpConfig plus_config() {
+  OcpConfig c;
+  c.alignment = AlignmentNormal::reference;
+  c.terminal_weight = 5.0;
+  c.horizon = 16;
+  return c;
+}
+
+void set_reference_from_the_start(const Ocp& ocp, OcpInput& in) {
+  Kinematics kin(ocp.dof());
+  forward_kinematics(ocp.model(), in.q0, kin);
+  ocp.set_reference_normals(in, ocp.path().closest_segment(kin.p, 0));
+}
+
+TEST(OcpGradient, PlusTermsMatchCentralDifferences) {
+  double worst = 0.0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    Instance t = random_instance(seed, plus_config());
+    set_reference_from_the_start(t.ocp, t.input);
+    OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+    Eigen::VectorXd g(t.mu.size());
+    const double f = t.ocp.cost_gradient(t.input, t.mu, ws, g);
+    EXPECT_NEAR(f, t.ocp.cost(t.input, t.mu, ws), 1e-9 * std::abs(f)) << "seed " << seed;
+    const Eigen::VectorXd fd = central_difference(t.ocp, t.input, t.mu, 1e-4);
+    const double scale = fd.lpNorm<Eigen::Infinity>();
+    worst = std::max(worst, (g - fd).lpNorm<Eigen::Infinity>() / scale);
+    ASSERT_TRUE(test::near_relative(g, fd, 1e-6, 1e-6 * scale, "seed " + std::to_string(seed)));
+  }
+  std::printf("PPFC+ terms: largest gradient error relative to its largest entry: %.3g\n", worst);
+}
+
+TEST(OcpPlus, TheTerminalWeightScalesOnlyTheLastStage) {
+  // cost(w) - cost(1) = (w - 1) l(x_hp), and l(x_hp) is what a horizon of one
+  // stage fewer does not see
+  OcpConfig one;
+  one.terminal_weight = 1.0;
+  OcpConfig five = one;
+  five.terminal_weight = 5.0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    Instance a = random_instance(seed, one);
+    Instance b = random_instance(seed, five);
+    OcpWorkspace ws(a.ocp.dof(), a.ocp.horizon());
+    const double fa = a.ocp.cost(a.input, a.mu, ws), fb = b.ocp.cost(b.input, b.mu, ws);
+    // the same instance with the last stage's state cost alone: weight 0
+    OcpConfig zero = one;
+    zero.terminal_weight = 0.0;
+    Instance c = random_instance(seed, zero);
+    const double fc = c.ocp.cost(c.input, c.mu, ws);
+    const double last = fa - fc;
+    EXPECT_NEAR(fb - fa, 4.0 * last, 1e-9 * std::abs(fa)) << "seed " << seed;
+    EXPECT_NE(last, 0.0);
+  }
+}
+
+TEST(OcpPlus, TheReferenceAlignmentEqualsThePapersWhereTheNormalIsConstant) {
+  // with every normal equal, n_dt does not depend on where it is taken: the
+  // cost and gradient are the paper's; where the normals turn they differ
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    Instance t = random_instance(seed);
+    Eigen::Matrix3Xd normals = t.ocp.path().normals();
+    for (int c = 0; c < normals.cols(); ++c) normals.col(c) = t.ocp.path().normal(0);
+    const Path flat(t.ocp.path().points(), normals);
+    OcpConfig reference;
+    reference.alignment = AlignmentNormal::reference;
+    const Ocp paper(t.ocp.model(), flat, OcpConfig{});
+    const Ocp plus(t.ocp.model(), flat, reference);
+    OcpInput in = t.input;
+    set_reference_from_the_start(plus, in);
+    OcpWorkspace ws(paper.dof(), paper.horizon());
+    Eigen::VectorXd ga(t.mu.size()), gb(t.mu.size());
+    const double fa = paper.cost_gradient(in, t.mu, ws, ga);
+    const double fb = plus.cost_gradient(in, t.mu, ws, gb);
+    EXPECT_NEAR(fa, fb, 1e-12 * std::abs(fa)) << "seed " << seed;
+    EXPECT_TRUE(test::near_relative(ga, gb, 1e-9, 1e-9 * ga.lpNorm<Eigen::Infinity>()));
+  }
+  Instance t = random_instance(3);  // a curving path: the two differ
+  OcpConfig reference;
+  reference.alignment = AlignmentNormal::reference;
+  const Ocp plus(t.ocp.model(), t.ocp.path(), reference);
+  OcpInput in = t.input;
+  set_reference_from_the_start(plus, in);
+  OcpWorkspace ws(plus.dof(), plus.horizon());
+  EXPECT_GT(std::abs(plus.cost(in, t.mu, ws) - t.ocp.cost(in, t.mu, ws)), 1e-6);
+}
+
 TEST(OcpGradient, FiniteDifferenceModeAgrees) {
   Instance t = random_instance(42);
   OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());

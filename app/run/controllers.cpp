@@ -8,12 +8,15 @@ ControllerConfig controller_config(const Scenario& s) {
   c.ocp.horizon = k.horizon;
   c.ocp.dt = k.dt_ms * 1e-3;
   c.ocp.gains = {k.k_u, k.k_du, k.k_qd, k.k_d, k.k_a, k.k_v, s.path.speed_mm_s * 1e-3};
+  c.ocp.alignment = k.alignment;
+  c.ocp.terminal_weight = k.terminal_weight;
   c.solver.max_outer_iterations = k.max_outer_iterations;
   c.solver.max_sqp_iterations = k.max_sqp_iterations;
   // without enforcement the iteration caps alone bound a solve (reproducible)
   c.solver.time_limit_s = k.enforce_time_limit ? k.time_limit_ms * 1e-3 : 3600.0;
   c.integration = k.integration;
   c.previous_input = k.previous_input;
+  c.projection = k.projection;
   return c;
 }
 

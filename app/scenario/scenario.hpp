@@ -114,6 +114,10 @@ struct ControllerSection {  // Table I
   // integrates from, and the u_0 of the next OCP
   IntegrationBase integration = defaults::kController.integration;
   PreviousInput previous_input = defaults::kController.previous_input;
+  // PPFC+ (docs/controllers.md); the defaults are the paper's
+  Projection projection = defaults::kController.projection;
+  AlignmentNormal alignment = defaults::kOcp.alignment;
+  double terminal_weight = defaults::kOcp.terminal_weight;
 };
 
 // the baseline's gains (ppfc/clik_controller.hpp), when controller.kind is clik

@@ -130,6 +130,17 @@ std::vector<Key> make_schema() {
              "u_0 of the next OCP: the acceleration (b)-(c) applied, the optimiser's u_1, or "
              "the whole command's"),
 
+      // PPFC+ (docs/controllers.md)
+      choice("controller.projection", field(&S::controller, &CT::projection),
+             {{"joint", Projection::joint}, {"task", Projection::task}},
+             "(c) removes the motion along n in joint space (the paper) or only the tool's "
+             "velocity along n"),
+      choice("controller.alignment", field(&S::controller, &CT::alignment),
+             {{"predicted", AlignmentNormal::predicted}, {"reference", AlignmentNormal::reference}},
+             "(12)'s n_dt at the predicted position (the paper) or at the stage's reference "
+             "progress"),
+      real("controller.terminal_weight", field(&S::controller, &CT::terminal_weight),
+           non_negative(), "", "the last stage's cost counts this many times (1: the paper)"),
       // the baseline, when controller.kind is clik
       real("clik.k_p", field(&S::clik, &CK::k_p), non_negative(), "1/s",
            "position gain of the baseline"),

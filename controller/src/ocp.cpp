@@ -1,5 +1,6 @@
 #include "ppfc/ocp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -33,7 +34,8 @@ OcpInput::OcpInput(int dof, int horizon)
     : q0(Eigen::VectorXd::Zero(dof)),
       qd0(Eigen::VectorXd::Zero(dof)),
       u0(Eigen::VectorXd::Zero(dof)),
-      k_hat(Eigen::VectorXi::Zero(horizon)) {}
+      k_hat(Eigen::VectorXi::Zero(horizon)),
+      n_ref(Eigen::Matrix3Xd::Zero(3, horizon)) {}
 
 OcpWorkspace::OcpWorkspace(int dof, int horizon)
     : q(dof, horizon),
@@ -63,6 +65,10 @@ Ocp::Ocp(RobotModel model, Path path, OcpConfig config)
     }
   }
   if (!(g.k_u > 0.0)) throw Error("ocp: k_u must be positive (it makes the QP strictly convex)");
+  if (!(config_.terminal_weight >= 0.0) || !std::isfinite(config_.terminal_weight)) {
+    throw Error("ocp: terminal_weight must be finite and >= 0, found " +
+                std::to_string(config_.terminal_weight));
+  }
 
   // (14b,c): q_i and qd_i are affine in mu; A holds the linear part
   const int n = dof(), hp = horizon();
@@ -103,6 +109,17 @@ void Ocp::constraint_bounds(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> lowe
     const auto vrows = Eigen::seqN(n * hp + (i - 1) * n, n);
     lower(vrows) = -model_.qd_max() - in.qd0;
     upper(vrows) = model_.qd_max() - in.qd0;
+  }
+}
+
+void Ocp::set_reference_normals(OcpInput& in, const SegmentLocation& measured) const {
+  const double s0 =
+      path_.arc_length(measured.k) + std::clamp(measured.lambda, 0.0, path_.length(measured.k));
+  int k = measured.k;
+  for (int i = 1; i <= horizon(); ++i) {
+    const double s = s0 + i * config_.dt * config_.gains.pd_dot;
+    while (k < path_.last_segment() && path_.arc_length(k + 1) <= s) ++k;
+    in.n_ref.col(i - 1) = path_.interpolated_normal(k, s - path_.arc_length(k));
   }
 }
 
@@ -193,25 +210,36 @@ double Ocp::stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gr
   // (11) and (7)
   t.s = path_.plane_offset(t.k, kin.p);
   const double lambda = path_.segment_coordinate(t.k, kin.p);
-  t.n_dt = path_.interpolated_normal(t.k, lambda);
+  const bool at_reference = config_.alignment == AlignmentNormal::reference;
+  t.n_dt = at_reference ? Eigen::Vector3d(in.n_ref.col(i - 1))
+                        : path_.interpolated_normal(t.k, lambda);
   t.align = kin.n.dot(t.n_dt);
   t.e = path_.direction(t.k);
   t.speed_error = t.e.dot(kin.J.topRows<3>() * qd) - g.pd_dot;
 
-  // (4) without its input terms
-  const double cost = geometric_cost(g, t) + speed_cost(g, t) + g.k_qd * qd.squaredNorm();
+  // (4) without its input terms, the last stage weighted (PPFC+)
+  const double w = i == horizon() ? config_.terminal_weight : 1.0;
+  const double cost = w * (geometric_cost(g, t) + speed_cost(g, t) + g.k_qd * qd.squaredNorm());
   if (!with_gradient && !with_hessian) return cost;
 
   // d n_{d,t}/dq = c_k (r x n_{d,t}) e^T J_p inside the segment, 0 where lambda is clamped
-  const bool inside = lambda > 0.0 && lambda < path_.length(t.k);
+  // (and everywhere at the reference progress, which does not move with q)
+  const bool inside = !at_reference && lambda > 0.0 && lambda < path_.length(t.k);
   const double c_k = inside ? path_.rotation_angle(t.k) / path_.length(t.k) : 0.0;
   t.dndt_dir = c_k * path_.rotation_axis(t.k).cross(t.n_dt);
   t.n_cross_ndt = kin.n.cross(t.n_dt);
   position_jacobian_derivative(kin, qd, ws.djp);
   if (with_gradient) {
     stage_gradient(g, t, kin, qd, ws.djp, ws.grad_q.col(i - 1), ws.grad_qd.col(i - 1));
+    if (w != 1.0) {
+      ws.grad_q.col(i - 1) *= w;
+      ws.grad_qd.col(i - 1) *= w;
+    }
   }
-  if (with_hessian) stage_hessian(g, t, kin, path_.plane_normal(t.k), dof(), ws);
+  if (with_hessian) {
+    stage_hessian(g, t, kin, path_.plane_normal(t.k), dof(), ws);
+    if (w != 1.0) ws.hess_stage *= w;
+  }
   return cost;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ppfc/error.hpp"
+#include "ppfc/external_controller.hpp"
 #include "ppfc/joint_command.hpp"
 
 namespace ppfc {
@@ -42,6 +43,7 @@ PathFollowingController::PathFollowingController(RobotModel model, Path path,
       mu_shifted_(Eigen::VectorXd::Zero(ocp_.num_variables())),
       a_(ocp_.dof()),
       base_(Eigen::VectorXd::Zero(ocp_.dof())),
+      axial_(Eigen::VectorXd::Zero(ocp_.dof())),
       result_(ocp_.dof()) {
   if (!external_) throw Error("controller: an external controller is required");
 }
@@ -89,6 +91,24 @@ void PathFollowingController::set_next_u0(const Eigen::Ref<const Eigen::VectorXd
   }
 }
 
+// (c): no motion of the tool along n in qd_ppfc
+void PathFollowingController::project_off_axis() noexcept {
+  const auto Jp = kin_.J.topRows<3>();
+  bool exact = false;
+  if (config_.projection == Projection::task) {
+    // the translation along n that qd_ppfc plans, taken away by itself
+    const double v_n = kin_.n.dot(Jp * result_.qd_ppfc);
+    exact = axial_joint_velocity(kin_.J, kin_.n, v_n, axial_);
+    result_.qd_ppfc -= axial_;
+  }
+  if (exact) return;
+  // the paper's (and, near a singularity, what the damped inverse left):
+  // a = J_p^T n
+  a_.noalias() = Jp.transpose() * kin_.n;
+  const double aa = a_.squaredNorm();
+  if (aa > 1e-12) result_.qd_ppfc -= a_ * (a_.dot(result_.qd_ppfc) / aa);
+}
+
 const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
                                                 const Eigen::Ref<const Eigen::VectorXd>& u_prev,
@@ -115,6 +135,9 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
     input_.qd0 = qd;
     input_.u0 = u_prev;
     input_.k0 = k0_;
+    if (config_.ocp.alignment == AlignmentNormal::reference) {
+      ocp_.set_reference_normals(input_, result_.location);
+    }
     shift_previous_solution();
     result_.solve = solver_.solve(input_, mu_);
     result_.status = StepStatus::ok;
@@ -139,10 +162,7 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
         base_ = result_.qd_ppfc;
       }
       result_.qd_ppfc = base_ + dt * result_.u;
-      // (c): remove the motion along n, a = J_p^T n
-      a_.noalias() = kin_.J.topRows<3>().transpose() * kin_.n;
-      const double aa = a_.squaredNorm();
-      if (aa > 1e-12) result_.qd_ppfc -= a_ * (a_.dot(result_.qd_ppfc) / aa);
+      project_off_axis();
     }
   }
 

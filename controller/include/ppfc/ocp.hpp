@@ -19,10 +19,21 @@ struct CostGains {
   double pd_dot = 6.0e-3;  // m/s
 };
 
+// PPFC+ (docs/controllers.md): where the alignment term of (12) takes its
+// desired normal n_{d,t}
+enum class AlignmentNormal {
+  predicted,  // (7) at the predicted tool position (the paper): the axis pulls on progress
+  reference,  // (7) at the stage's reference progress s_0 + i dt pd_dot, fixed for the solve
+};
+
 struct OcpConfig {
   int horizon = 8;   // h_p
   double dt = 0.01;  // s
   CostGains gains;
+  AlignmentNormal alignment = AlignmentNormal::predicted;
+  // PPFC+: the last stage's cost (4), input terms aside, counts this many
+  // times (1: the paper's, every stage alike)
+  double terminal_weight = 1.0;
 };
 
 // What changes from one solve to the next: x0 = (q0, qd0), the previous
@@ -33,6 +44,9 @@ struct OcpInput {
   Eigen::VectorXd q0, qd0, u0;
   int k0 = 0;
   Eigen::VectorXi k_hat;
+  // 3 x h_p: n_{d,t} at each stage's reference progress, when the OCP's
+  // alignment is AlignmentNormal::reference (Ocp::set_reference_normals)
+  Eigen::Matrix3Xd n_ref;
 };
 
 // Scratch for evaluating the OCP, sized once for (n, h_p).
@@ -77,6 +91,11 @@ class Ocp {
   // from k_{i-1}, stage 1 from in.k0. Writes in.k_hat.
   void update_segments(OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                        OcpWorkspace& ws) const;
+
+  // AlignmentNormal::reference: in.n_ref from the measured tool's place on
+  // the path, stage i at arc length s_0 + i dt pd_dot (past the end: the
+  // last point's normal)
+  void set_reference_normals(OcpInput& in, const SegmentLocation& measured) const;
 
   // (3) for the fixed sequence in.k_hat
   double cost(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,

@@ -31,11 +31,19 @@ enum class PreviousInput {
   commanded,  // the whole command's acceleration from the measured state, (d) included
 };
 
+// how (c) removes the planned motion along the tool axis n
+enum class Projection {
+  joint,  // the paper's: qd_f minus its component along a = J_p^T n (in joint space)
+  task,   // PPFC+: minus the joint velocity of a pure translation n (n^T J_p qd_f), so the
+          // other five twist components stay as planned
+};
+
 struct ControllerConfig {
   OcpConfig ocp;
   SolverOptions solver;
   IntegrationBase integration = IntegrationBase::measured_velocity;
   PreviousInput previous_input = PreviousInput::applied;
+  Projection projection = Projection::joint;
 };
 
 struct StepResult {
@@ -83,6 +91,7 @@ class PathFollowingController {
   void shift_previous_solution();
   void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q);
   void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd) noexcept;
+  void project_off_axis() noexcept;
 
   const ControllerConfig config_;
   const Ocp ocp_;
@@ -90,7 +99,7 @@ class PathFollowingController {
   SqpSolver solver_;
   OcpInput input_;
   Kinematics kin_;
-  Eigen::VectorXd mu_, mu_shifted_, a_, base_;
+  Eigen::VectorXd mu_, mu_shifted_, a_, base_, axial_;
   StepResult result_;
   int k0_ = 0;
 };
