@@ -108,3 +108,9 @@ sim:
   joint_bandwidth_hz: 10.0
   joint_damping_ratio: 1.0
   friction_compensation: 0.8
+
+# the print head's flow: only the bead's metrics (bead_volume_cv, deposit.csv)
+extruder:
+  mode: constant_flow  # the paper's head (constant pressure), or speed_proportional
+  bead_width_mm: 0.8  # with layer_height.target_mm: the nominal cross-section
+  response_ms: 50.0  # speed_proportional: the flow's lag behind the measured tool speed

@@ -6,6 +6,7 @@ add_library(ppfc_metrics
   path_progress.cpp
   trace.cpp
   metrics.cpp
+  bead.cpp
 )
 target_include_directories(ppfc_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_metrics

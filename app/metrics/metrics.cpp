@@ -168,6 +168,7 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"angle_max_deg", m.angle_max_deg},
           {"layer_height_rms_error_mm", m.layer_height_rms_error_mm},
           {"layer_height_max_error_mm", m.layer_height_max_error_mm},
+          {"bead_volume_cv", m.bead_volume_cv},
           {"solve_time_mean_ms", m.solve_time_mean_ms},
           {"solve_time_std_ms", m.solve_time_std_ms},
           {"solve_time_p99_ms", m.solve_time_p99_ms},

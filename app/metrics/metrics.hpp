@@ -43,6 +43,9 @@ struct RunMetrics {
   double angle_rms_deg = 0, angle_std_deg = 0, angle_max_deg = 0;
   // true gap minus h_d, while extruding
   double layer_height_rms_error_mm = 0, layer_height_max_error_mm = 0;
+  // the bead's volume per mm over 1 mm bins of the printed path, std / mean
+  // (metrics/bead.hpp, extruder.*): the runner fills it in
+  double bead_volume_cv = 0;
   double solve_time_mean_ms = 0, solve_time_std_ms = 0, solve_time_p99_ms = 0,
          solve_time_max_ms = 0;
   int solver_failures = 0;       // steps that fell back or stopped

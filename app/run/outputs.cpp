@@ -16,10 +16,10 @@ namespace {
 
 std::string deposit_csv(const std::vector<DepositPoint>& deposit) {
   std::ostringstream csv;
-  csv << "t,x,y,z,gap\n" << std::setprecision(17);
+  csv << "t,x,y,z,gap,volume_per_mm_mm3\n" << std::setprecision(17);
   for (const DepositPoint& d : deposit) {
     csv << d.t << ',' << d.point.x() << ',' << d.point.y() << ',' << d.point.z() << ',' << d.gap
-        << '\n';
+        << ',' << d.volume_per_mm << '\n';
   }
   return csv.str();
 }
@@ -51,15 +51,21 @@ std::vector<DepositPoint> read_deposit_csv(const std::string& file) {
   if (!in) throw Error("cannot read " + file);
   std::string line;
   std::getline(in, line);
-  if (line != "t,x,y,z,gap") throw Error(file + ":1: expected the header t,x,y,z,gap");
+  // run folders from before the volume column read as well
+  const bool volume = line == "t,x,y,z,gap,volume_per_mm_mm3";
+  if (!volume && line != "t,x,y,z,gap") {
+    throw Error(file + ":1: expected the header t,x,y,z,gap,volume_per_mm_mm3");
+  }
+  const int columns = volume ? 6 : 5;
   std::vector<DepositPoint> out;
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
     DepositPoint d;
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &d.t, &d.point.x(), &d.point.y(),
-                    &d.point.z(), &d.gap) != 5) {
-      throw Error(file + ":" + std::to_string(n) + ": expected five numbers");
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &d.t, &d.point.x(), &d.point.y(),
+                    &d.point.z(), &d.gap, &d.volume_per_mm) != columns) {
+      throw Error(file + ":" + std::to_string(n) + ": expected " + std::to_string(columns) +
+                  " numbers");
     }
     out.push_back(d);
   }

@@ -4,6 +4,13 @@
 
 namespace ppfc::app {
 
+namespace {
+
+// the rows that leave a bead point
+bool deposits(const TraceRow& row) { return row.extruding && std::isfinite(row.h_true); }
+
+}  // namespace
+
 StepRecorder::StepRecorder(const std::string& out_dir, int dof, Eigen::VectorXd acceleration_limits,
                            double dt)
     : acceleration_limits_(std::move(acceleration_limits)), dt_(dt) {
@@ -33,7 +40,7 @@ void StepRecorder::record(TraceRow row, const SensorReading& reading, const Kine
   if (!reading.valid) row.status.events |= kSensorInvalid;
   if (reading.valid && !std::isfinite(reading.value)) row.status.events |= kSensorNan;
   if (file_) write_trace_row(*file_, row);
-  if (row.extruding && std::isfinite(row.h_true)) {
+  if (deposits(row)) {
     deposit_.push_back({row.t, kin.p + row.h_true * kin.n, row.h_true});
   }
   // acceleration limits, at the control rate (when the model has them)
@@ -49,5 +56,12 @@ void StepRecorder::record(TraceRow row, const SensorReading& reading, const Kine
 }
 
 void StepRecorder::finish() { file_.reset(); }
+
+void StepRecorder::set_volumes(const std::vector<double>& per_row) {
+  std::size_t d = 0;
+  for (std::size_t i = 0; i < trace_.size() && i < per_row.size(); ++i) {
+    if (deposits(trace_[i]) && d < deposit_.size()) deposit_[d++].volume_per_mm = per_row[i];
+  }
+}
 
 }  // namespace ppfc::app

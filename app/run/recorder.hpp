@@ -23,6 +23,8 @@ struct DepositPoint {
   double t;
   Eigen::Vector3d point;  // where the nozzle axis meets the true skin
   double gap;             // true nozzle-to-skin distance along the axis, m
+  // mm^3 of bead per mm of path here (metrics/bead.hpp)
+  double volume_per_mm = 0.0;
 };
 
 class StepRecorder {
@@ -39,6 +41,8 @@ class StepRecorder {
   void record(TraceRow row, const SensorReading& reading, const Kinematics& kin, RunMetrics& m);
   // closes trace.csv
   void finish();
+  // each bead point's volume per mm, from its row's (per_row: one per trace row)
+  void set_volumes(const std::vector<double>& per_row);
 
   const std::vector<TraceRow>& trace() const { return trace_; }
   const std::vector<DepositPoint>& deposit() const { return deposit_; }

@@ -5,6 +5,7 @@
 
 #include "common/progress.hpp"
 #include "common/random.hpp"
+#include "metrics/bead.hpp"
 #include "run/approach_phase.hpp"
 #include "run/outputs.hpp"
 #include "run/rangefinder.hpp"
@@ -46,6 +47,17 @@ void finish_metrics(const World& w, const SimulatedRobot& robot, const Rangefind
   for (const TraceRow& r : recorder.trace()) {
     m.solve_overruns += r.solve_us > s.controller.time_limit_ms * 1e3;
   }
+}
+
+// the print head of extruder.* in the bead model's terms (SI)
+ExtruderSettings extruder_settings(const Scenario& s) {
+  ExtruderSettings e;
+  e.mode = s.extruder.mode == ExtruderMode::speed_proportional ? FlowMode::speed_proportional
+                                                               : FlowMode::constant_flow;
+  e.area = s.extruder.bead_width_mm * 1e-3 * s.layer_height.target_mm * 1e-3;
+  e.path_speed = s.path.speed_mm_s * 1e-3;
+  e.response = s.extruder.response_ms * 1e-3;
+  return e;
 }
 
 }  // namespace
@@ -107,6 +119,9 @@ RunResult run_world(const World& w, const RunOptions& options) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   finish_metrics(w, robot, sensor, recorder, wall_s, m);
+  const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(s));
+  m.bead_volume_cv = bead.cv;
+  recorder.set_volumes(bead.per_row);
   if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
   if (options.keep_trace) result.trace = recorder.trace();
   result.deposit = recorder.deposit();

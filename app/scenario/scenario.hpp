@@ -170,6 +170,18 @@ struct SimSection {
   double command_latency_ms = 0.0;
 };
 
+// the print head's flow (README, "Metrics", bead_volume_cv): the paper's head
+// keeps its pressure, so the flow is constant and the bead thickens where the
+// tool slows down; a speed-proportional head follows the measured tool speed
+enum class ExtruderMode { constant_flow, speed_proportional };
+
+struct ExtruderSection {
+  ExtruderMode mode = ExtruderMode::constant_flow;
+  // with layer_height.target_mm, the bead's nominal cross-section
+  double bead_width_mm = 0.8;
+  double response_ms = 50.0;  // speed_proportional: first-order lag of the flow
+};
+
 struct Scenario {
   std::string name = "unnamed";
   std::string source_file;  // absolute path of the YAML it came from ("" for defaults)
@@ -183,6 +195,7 @@ struct Scenario {
   LayerHeightSection layer_height;
   RangefinderSection rangefinder;
   SimSection sim;
+  ExtruderSection extruder;
 };
 
 }  // namespace ppfc::app

@@ -21,6 +21,7 @@ std::vector<Key> make_schema() {
   using CK = ClikSection;
   using RF = RangefinderSection;
   using SM = SimSection;
+  using EX = ExtruderSection;
   const IntBound at_least_one{1, 1000000};
   return {
       // top level
@@ -200,6 +201,17 @@ std::vector<Key> make_schema() {
            "", "fraction of the joint friction the robot's loop compensates"),
       real("sim.command_latency_ms", field(&S::sim, &SM::command_latency_ms), within(0.0, 5.0),
            "ms", "delay from a command sample's sending to the robot acting on it"),
+
+      // the print head's flow (metrics only: the bead's volume per mm)
+      choice("extruder.mode", field(&S::extruder, &EX::mode),
+             {{"constant_flow", ExtruderMode::constant_flow},
+              {"speed_proportional", ExtruderMode::speed_proportional}},
+             "constant flow (the paper's head: constant pressure), or flow following the "
+             "measured tool speed"),
+      real("extruder.bead_width_mm", field(&S::extruder, &EX::bead_width_mm), positive(), "mm",
+           "bead width; with layer_height.target_mm the nominal cross-section"),
+      real("extruder.response_ms", field(&S::extruder, &EX::response_ms), non_negative(), "ms",
+           "speed_proportional: time constant of the flow's lag behind the measured speed"),
   };
 }
 

@@ -248,7 +248,7 @@ TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
   EXPECT_EQ(error_of("output_dir: /tmp/x\n"),
             src() +
                 ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
-                "calibration, path, controller, clik, layer_height, rangefinder, sim");
+                "calibration, path, controller, clik, layer_height, rangefinder, sim, extruder");
   EXPECT_EQ(error_of("? [a, b]\n: 1\n"),
             src() + ":1:3: expected a key name, found a list of 2 items");
 }
