@@ -9,6 +9,8 @@
 //   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
 //                   [--frames N]
 //   ppfc-sim check [BASELINES] [--junit FILE] [--set ...] [--jobs J] [--rewrite]
+//   ppfc-sim compare SCENARIO... --controllers paper,plus,clik [--seeds N] [--jobs J]
+//                    [--resume] --out DIR
 //   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "check/check.hpp"
+#include "compare/compare.hpp"
 #include "ppfc/error.hpp"
 #include "render/render.hpp"
 #include "run/runner.hpp"
@@ -213,6 +216,48 @@ struct CheckCommand {
   }
 };
 
+// ppfc-sim compare: controllers side by side over scenarios and seeds
+struct CompareCommand {
+  CompareOptions o;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c =
+        app.add_subcommand("compare", "controllers side by side over scenarios and seeds");
+    c->add_option("scenarios", o.scenarios, "scenario YAML files")->required();
+    c->add_option("--controllers", o.controllers,
+                  "paper, plus, clik or overlay .yaml files, comma separated")
+        ->required()
+        ->delimiter(',');
+    c->add_option("--seeds", o.seeds, "seeds 1..N of each pair")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    c->add_option("--jobs", o.jobs, "parallel runs (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    c->add_flag("--resume", o.resume, "keep the runs already in --out");
+    c->add_option("--out", o.out_dir, "output folder")->required();
+    return c;
+  }
+
+  int operator()() {
+    o.source_dir = PPFC_SOURCE_DIR;
+    o.on_run = [](const std::string& line) {
+      std::printf("%s\n", line.c_str());
+      std::fflush(stdout);
+    };
+    const CompareOutcome r = run_compare(o);
+    std::printf("compare: %d runs, %d already done, %d not completed, %.1f s; %s/%s, %s/%s\n",
+                r.runs, r.skipped, r.failures, r.wall_time_s, o.out_dir.c_str(), kCompareCsv,
+                o.out_dir.c_str(), kCompareMd);
+    std::string how;
+    if (plot_compare(o.source_dir, o.out_dir, how)) {
+      std::printf("plotted %s/compare.png\n", o.out_dir.c_str());
+    } else {
+      std::printf("no plot (python3 with matplotlib): %s\n", how.c_str());
+    }
+    return r.failures == 0 ? 0 : 1;
+  }
+};
+
 // ppfc-sim tune: NLopt on scenario keys against the metrics of runs
 struct TuneCommand {
   std::string file;
@@ -265,6 +310,7 @@ int main(int argc, char** argv) {
   SweepCommand sweep;
   MergeCommand merge;
   CheckCommand check;
+  CompareCommand compare;
   TuneCommand tune;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {run.add(app), std::cref(run)},
@@ -278,6 +324,7 @@ int main(int argc, char** argv) {
       {sweep.add(app), std::cref(sweep)},
       {merge.add(app), std::cref(merge)},
       {check.add(app), std::cref(check)},
+      {compare.add(app), std::ref(compare)},
       {tune.add(app), std::ref(tune)},
   };
   CLI11_PARSE(app, argc, argv);

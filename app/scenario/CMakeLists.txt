@@ -5,7 +5,8 @@ add_library(ppfc_scenario
   scenario_loader.cpp
   schema.cpp
   schema_keys.cpp
-  sweep_spec.cpp)
+  sweep_spec.cpp
+  overlay.cpp)
 target_include_directories(ppfc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_scenario
   PUBLIC ppfc::controller ppfc_yaml ppfc_common

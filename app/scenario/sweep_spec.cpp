@@ -310,6 +310,17 @@ SweepSpec load_sweep(const std::string& file) {
   load_scenario(spec.base);
   for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
     trial_scenario(spec, draw_trial(spec, t));
+  // and every value of a choice, which those draws may have missed
+  const Scenario base = load_scenario(spec.base);
+  for (const SweepParameter& p : spec.parameters) {
+    if (p.kind != SweepParameter::Kind::choice) continue;
+    const std::string origin =
+        p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
+    for (const std::string& v : p.values) {
+      Scenario s = base;
+      apply_override_string(s, p.key + "=" + v, origin);
+    }
+  }
   return spec;
 }
 

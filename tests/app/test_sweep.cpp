@@ -109,6 +109,37 @@ TEST(SweepSpec, DrawsDependOnTheSeedAndTrialAlone) {
   EXPECT_DOUBLE_EQ(s.path.area_mm2, 30.0);
 }
 
+// a sweep may draw text keys too: the controller itself
+TEST(SweepSpec, DrawsTheControllerKind) {
+  const fs::path dir = temp_dir("kind");
+  const SweepSpec spec = load_sweep(
+      write_sweep(
+          dir, "parameters:\n  controller.kind: {distribution: choice, values: [ppfc, clik]}\n", 40)
+          .string());
+  int clik = 0;
+  for (int t = 0; t < 40; ++t) {
+    const TrialDraw d = draw_trial(spec, t);
+    ASSERT_EQ(d.cells.size(), 1u);
+    const Scenario s = trial_scenario(spec, d);
+    EXPECT_EQ(s.controller.kind == ControllerKind::clik, d.cells[0] == "clik") << d.cells[0];
+    clik += d.cells[0] == "clik";
+  }
+  // both are drawn (40 fair draws give fewer than 5 of either once in 10^6)
+  EXPECT_GE(clik, 5);
+  EXPECT_LE(clik, 35);
+  // a kind the key does not take is refused at its line
+  try {
+    load_sweep(
+        write_sweep(dir,
+                    "parameters:\n  controller.kind: {distribution: choice, values: [ppfc, mpc]}\n")
+            .string());
+    ADD_FAILURE() << "mpc was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.yaml:6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mpc"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepSpec, MalformedFilesNameLineAndKey) {
   const fs::path dir = temp_dir("errors");
   const auto error_of = [&](const std::string& body) -> std::string {

@@ -1,0 +1,6 @@
+# ppfc_compare: controllers side by side over scenarios and seeds (ppfc-sim compare)
+add_library(ppfc_compare compare.cpp report.cpp)
+target_include_directories(ppfc_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ppfc_compare
+  PUBLIC ppfc_run ppfc_scenario ppfc_common
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads ppfc_warnings)

@@ -1,0 +1,66 @@
+#pragma once
+
+// ppfc-sim compare: every (scenario, controller, seed) triple in closed loop
+// on all cores, each run's folder kept under DIR/runs/<scenario stem>/
+// <controller>/seed_<k>/, and their tables: compare.csv (one row per run),
+// compare.md (one row per scenario and controller over the seeds, and which
+// controller is best where) and, through scripts/plot_compare.py,
+// compare.png.
+//
+// Controllers: paper (the scenario as given, controller.kind=ppfc), clik
+// (controller.kind=clik), plus (the PPFC with scenarios/tuned/plus.yaml laid
+// over it), or the path of any overlay .yaml (named by its stem).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ppfc::app {
+
+inline constexpr const char* kCompareCsv = "compare.csv";
+inline constexpr const char* kCompareMd = "compare.md";
+
+struct CompareController {
+  std::string name;
+  std::string kind = "ppfc";  // controller.kind, forced before the overlay
+  std::string overlay;        // "" or an overlay file laid over the scenario
+};
+
+// the controllers of --controllers; source_dir holds scenarios/tuned/plus.yaml.
+// Throws ppfc::Error naming an unknown or repeated name and the valid ones.
+std::vector<CompareController> resolve_controllers(const std::vector<std::string>& names,
+                                                   const std::string& source_dir);
+
+struct CompareOptions {
+  std::vector<std::string> scenarios;    // scenario files
+  std::vector<std::string> controllers;  // names, as resolve_controllers takes them
+  int seeds = 5;                         // seed k = 1..seeds
+  int jobs = 0;                          // 0: all cores
+  bool resume = false;                   // skip the runs whose metrics.json is there
+  std::string out_dir;
+  std::string source_dir;  // the source tree (scenarios/tuned/plus.yaml)
+  // called with one line per finished run, from one thread at a time
+  std::function<void(const std::string&)> on_run;
+};
+
+struct CompareOutcome {
+  int runs = 0;      // by this call
+  int skipped = 0;   // already done (--resume)
+  int failures = 0;  // runs whose outcome is not "completed", of all
+  double wall_time_s = 0;
+};
+
+// every run, then compare.csv and compare.md (not the plot). Throws
+// ScenarioError (a scenario or overlay that does not load) or ppfc::Error
+// before anything runs.
+CompareOutcome run_compare(const CompareOptions& options);
+
+// compare.csv's columns: scenario, controller, seed, run_dir, then every
+// metric of metrics.json but seed and scenario, in its (sorted) order
+std::vector<std::string> compare_columns();
+
+// compare.png by scripts/plot_compare.py when python3 has matplotlib; false
+// (and the command to run, in `how`) when it does not or the plot failed
+bool plot_compare(const std::string& source_dir, const std::string& out_dir, std::string& how);
+
+}  // namespace ppfc::app
