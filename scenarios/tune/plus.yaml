@@ -4,7 +4,8 @@
 # Each gain is searched over about two decades either side of the paper's
 # value, in log10; the objective weighs the tracking, angle and layer-height
 # errors by what counts as good for each, and a run that does not complete
-# the path, touches the skin or leaves the joint limits is infeasible.
+# the path, touches the skin or breaks a joint position or velocity limit is
+# infeasible.
 
 name: plus
 scenarios: [../nominal.yaml, ../spiral.yaml]
@@ -24,6 +25,7 @@ limits:
   outcome: completed
   nozzle_contacts: {max: 0}
   joint_limit_violations: {max: 0}
+  velocity_limit_violations: {max: 0}
 aggregate: mean
 algorithm: bobyqa
 max_evaluations: 60
