@@ -4,7 +4,6 @@
 // and their resume, and one tiny tune with the simulator.
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstring>
@@ -15,6 +14,7 @@
 #include <sstream>
 
 #include "ppfc/error.hpp"
+#include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "tune/optimizer.hpp"
 #include "tune/tune.hpp"
@@ -37,20 +37,6 @@ std::string read(const fs::path& file) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// tuned.yaml laid over a scenario as an overlay: each top-level entry (a
-// section's map) through apply_override, as ppfc-sim compare reads it
-void apply_tuned(Scenario& s, const fs::path& file) {
-  const YAML::Node root = YAML::LoadFile(file.string());
-  ASSERT_TRUE(root.IsMap());
-  for (const auto& entry : root) {
-    YAML::Emitter value;
-    value.SetMapFormat(YAML::Flow);
-    value << entry.second;
-    apply_override(s, entry.first.Scalar(), value.c_str(), file.string());
-  }
-  validate_scenario(s, file.string());
 }
 
 // the toy: a quadratic in log10 with its minimum at kMinimum, and the region
@@ -416,7 +402,7 @@ TEST(TuneFolder, TunedYamlIsTheBestPointAsAnOverlay) {
   EXPECT_EQ(j.at("best_objective").get<double>(), r.best_objective);
 
   Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
-  apply_tuned(s, root / "out" / kTunedFile);
+  apply_overlay(s, (root / "out" / kTunedFile).string());
   // the values exactly, and the set: key
   EXPECT_EQ(s.controller.k_d, j["best"]["parameters"]["controller.k_d"].get<double>());
   EXPECT_EQ(s.controller.k_a, j["best"]["parameters"]["controller.k_a"].get<double>());
@@ -465,7 +451,7 @@ TEST(TuneRun, ATinyTuneOnTheShortScenarioWritesItsFiles) {
   EXPECT_LT(lh, 0.1);
 
   Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
-  apply_tuned(s, root / "out" / kTunedFile);
+  apply_overlay(s, (root / "out" / kTunedFile).string());
   EXPECT_EQ(s.layer_height.gain, best.at("parameters").at("layer_height.gain").get<double>());
 }
 
