@@ -47,13 +47,17 @@ Scenario triple_scenario(const std::string& file, const CompareController& c, in
   return s;
 }
 
-// the run folder's metrics.json when it is there and whole (written atomically)
-json finished_metrics(const fs::path& run_dir) {
+// the run folder's metrics.json when it is there and whole (written
+// atomically), and, given a hash, of a scenario with these settings (an
+// overlay edited since is run again)
+json finished_metrics(const fs::path& run_dir, const std::string& hash = "") {
   const fs::path file = run_dir / "metrics.json";
   if (!fs::exists(file)) return nullptr;
   std::ifstream in(file);
   json m = json::parse(in, nullptr, false);
-  return m.is_object() && m.contains("outcome") ? m : json(nullptr);
+  if (!m.is_object() || !m.contains("outcome")) return nullptr;
+  if (!hash.empty() && m.value("scenario_hash", "") != hash) return nullptr;
+  return m;
 }
 
 std::string run_line(const CompareRow& r, double seconds) {
@@ -154,7 +158,9 @@ CompareOutcome run_compare(const CompareOptions& o) {
   std::vector<std::size_t> pending;
   CompareOutcome outcome;
   for (std::size_t i = 0; i < triples.size(); ++i) {
-    json done = o.resume ? finished_metrics(dir / triples[i].row.run_dir) : json(nullptr);
+    json done = o.resume ? finished_metrics(dir / triples[i].row.run_dir,
+                                            scenario_hash(triples[i].scenario))
+                         : json(nullptr);
     if (done.is_object()) {
       triples[i].row.metrics = std::move(done);
       ++outcome.skipped;

@@ -36,7 +36,8 @@ struct CompareOptions {
   std::vector<std::string> controllers;  // names, as resolve_controllers takes them
   int seeds = 5;                         // seed k = 1..seeds
   int jobs = 0;                          // 0: all cores
-  bool resume = false;                   // skip the runs whose metrics.json is there
+  // skip the runs whose metrics.json is there, of the same settings (scenario_hash)
+  bool resume = false;
   std::string out_dir;
   std::string source_dir;  // the source tree (scenarios/tuned/plus.yaml)
   // called with one line per finished run, from one thread at a time

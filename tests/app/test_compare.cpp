@@ -140,6 +140,22 @@ TEST(Compare, ResumeRunsOnlyWhatIsMissing) {
   EXPECT_EQ(read_csv(dir / kCompareCsv).size(), 3u);
 }
 
+TEST(Compare, ResumeRunsAgainWhatAnEditedOverlayChanged) {
+  const fs::path dir = fresh_dir("edited");
+  const fs::path overlay = dir / "gains.yaml";
+  std::ofstream(overlay) << "controller:\n  k_d: 1.0e+06\n";
+  CompareOptions o = options(dir / "out", {"paper", overlay.string()});
+  o.seeds = 1;
+  ASSERT_EQ(run_compare(o).runs, 2);
+  std::ofstream(overlay) << "controller:\n  k_d: 2.0e+06\n";
+  o.resume = true;
+  const CompareOutcome r = run_compare(o);
+  EXPECT_EQ(r.runs, 1);  // gains, not paper
+  EXPECT_EQ(r.skipped, 1);
+  const Scenario s = load_scenario((dir / "out/runs/short/gains/seed_1/scenario.yaml").string());
+  EXPECT_EQ(s.controller.k_d, 2.0e6);
+}
+
 TEST(Compare, UnknownControllerIsRefusedWithTheValidNames) {
   const fs::path dir = fresh_dir("unknown");
   try {
