@@ -293,6 +293,59 @@ TEST(TuneSpec, TheShippedTuneFileLoads) {
   EXPECT_TRUE(b[0].log);
 }
 
+// ---- the score of an evaluation's runs
+
+nlohmann::json fake_run(double tracking, int contacts, const std::string& outcome,
+                        double completion) {
+  return {{"scenario", "s"},
+          {"seed", 1},
+          {"metrics",
+           {{"tracking_rms_mm", tracking},
+            {"nozzle_contacts", contacts},
+            {"outcome", outcome},
+            {"path_completion", completion}}}};
+}
+
+TEST(TuneScore, TheObjectiveAggregatesAndEveryRunMustKeepTheLimits) {
+  const fs::path dir = temp_dir("score");
+  TuneSpec spec = load_tune(write_tune(dir,
+                                       "algorithm: sbplx\nparameters:\n"
+                                       "  layer_height.gain: {min: 1, max: 8}\n" +
+                                           std::string(kObjective))
+                                .string());
+  const nlohmann::json good = nlohmann::json::array(
+      {fake_run(0.1, 0, "completed", 1.0), fake_run(0.3, 0, "completed", 1.0)});
+  Evaluation e = score_runs(spec, good);
+  EXPECT_TRUE(e.feasible);
+  EXPECT_NEAR(e.objective, 0.2 / 0.05, 1e-12);  // the mean over its scale
+  ASSERT_EQ(e.recorded.size(), 3u);             // tracking, contacts, runs not completed
+  EXPECT_NEAR(e.recorded[0], 0.2, 1e-15);
+  spec.aggregate = Aggregate::max;
+  EXPECT_NEAR(score_runs(spec, good).objective, 0.3 / 0.05, 1e-12);
+
+  // one run touching the skin twice: infeasible, by 2 contacts over the bound 0
+  const nlohmann::json touched = nlohmann::json::array(
+      {fake_run(0.1, 0, "completed", 1.0), fake_run(0.1, 2, "completed", 1.0)});
+  e = score_runs(spec, touched);
+  EXPECT_FALSE(e.feasible);
+  EXPECT_DOUBLE_EQ(e.violation, 2.0);
+  EXPECT_DOUBLE_EQ(e.objective, infeasible_objective(2.0));
+  EXPECT_EQ(e.recorded[1], 2.0);  // the worst run's contacts
+
+  // a lost path: 1 + the part not printed, so printing more is less bad
+  const double lost_early =
+      score_runs(spec, nlohmann::json::array({fake_run(0.1, 0, "lost_path", 0.2)})).objective;
+  const double lost_late =
+      score_runs(spec, nlohmann::json::array({fake_run(0.1, 0, "lost_path", 0.9)})).objective;
+  EXPECT_DOUBLE_EQ(lost_late, infeasible_objective(1.1));
+  EXPECT_GT(lost_early, lost_late);
+  // a run that could not run at all
+  e = score_runs(
+      spec, nlohmann::json::array({{{"scenario", "s"}, {"seed", 1}, {"error", "unreachable"}}}));
+  EXPECT_FALSE(e.feasible);
+  EXPECT_EQ(e.recorded[2], 1.0);
+}
+
 // ---- the folder: history.csv, tuned.yaml, tune.json, --resume (toy evaluator)
 
 const char* kToyTune =
