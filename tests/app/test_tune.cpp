@@ -286,10 +286,13 @@ TEST(TuneSpec, TheShippedTuneFileLoads) {
   EXPECT_EQ(spec.scenarios.size(), 2u);
   EXPECT_EQ(spec.seeds.size(), 2u);
   EXPECT_EQ(spec.required_outcome, "completed");
-  // the start is the base scenario's value: nominal.yaml's k_d
+  // the start is the first scenario's value: nominal.yaml's k_d (the paper's 80000)
   const Bounds b = tune_bounds(spec);
   EXPECT_EQ(spec.parameters[0].key, "controller.k_d");
-  EXPECT_EQ(b[0].start, 80000.0);
+  EXPECT_EQ(b[0].start,
+            load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml").controller.k_d);
+  EXPECT_GT(b[0].start, b[0].min);
+  EXPECT_LT(b[0].start, b[0].max);
   EXPECT_TRUE(b[0].log);
 }
 
