@@ -130,7 +130,6 @@ std::vector<Key> make_schema() {
               {"commanded", PreviousInput::commanded}},
              "u_0 of the next OCP: the acceleration (b)-(c) applied, the optimiser's u_1, or "
              "the whole command's"),
-
       // PPFC+ (docs/controllers.md)
       choice("controller.projection", field(&S::controller, &CT::projection),
              {{"joint", Projection::joint}, {"task", Projection::task}},
@@ -142,6 +141,7 @@ std::vector<Key> make_schema() {
              "progress"),
       real("controller.terminal_weight", field(&S::controller, &CT::terminal_weight),
            non_negative(), "", "the last stage's cost counts this many times (1: the paper)"),
+
       // the baseline, when controller.kind is clik
       real("clik.k_p", field(&S::clik, &CK::k_p), non_negative(), "1/s",
            "position gain of the baseline"),

@@ -126,7 +126,7 @@ TuneParameter read_parameter(const std::string& path, const YAML::Node& node, co
     fail(key_site.mark, key_site.key,
          "expected a scenario key of real type (a number), found a key of type '" + key.type + "'");
   }
-  const Fields f(node, site, {"min", "max", "scale"});
+  const Fields f(node, site, {"min", "max", "scale", "start"});
   for (const char* needed : {"min", "max"}) {
     if (!f.has(needed))
       fail(site.mark, site.key, std::string("expected '") + needed + "' (the bounds)");
@@ -150,6 +150,15 @@ TuneParameter read_parameter(const std::string& path, const YAML::Node& node, co
   if (p.log && !(p.min > 0)) {
     fail(f.site("min").mark, f.site("min").key,
          "expected a positive min for scale: log, found " + format_number(p.min));
+  }
+  if (f.has("start")) {
+    key.read(f.node("start"), f.site("start"), scratch);
+    p.start = read_number(f.node("start"), f.site("start"), any_number());
+    if (!(*p.start >= p.min && *p.start <= p.max)) {
+      fail(f.site("start").mark, f.site("start").key,
+           "expected a start within [" + format_number(p.min) + ", " + format_number(p.max) +
+               "], found " + format_number(*p.start));
+    }
   }
   return p;
 }
@@ -362,7 +371,8 @@ Bounds tune_bounds(const TuneSpec& spec) {
     b.min = p.min;
     b.max = p.max;
     b.log = p.log;
-    b.start = std::clamp(std::stod(find_key(p.key)->write(base)), p.min, p.max);
+    b.start =
+        p.start ? *p.start : std::clamp(std::stod(find_key(p.key)->write(base)), p.min, p.max);
     out.push_back(b);
   }
   return out;

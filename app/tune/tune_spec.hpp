@@ -25,6 +25,7 @@
 // Malformed files throw ScenarioError naming file, line, column and key.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,9 @@ struct TuneParameter {
   std::string key;  // scenario key path ("controller.k_d")
   double min = 0, max = 1;
   bool log = false;  // optimised in log10
-  SourceMark mark;   // where it was defined
+  // where the search starts; without it, the first scenario's value (with set:)
+  std::optional<double> start;
+  SourceMark mark;  // where it was defined
 };
 
 struct ObjectiveTerm {

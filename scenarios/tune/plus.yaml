@@ -1,22 +1,22 @@
-# The PPFC's cost gains (Table I's k_u, k_du, k_qd, k_d, k_a, k_v), tuned on
-# the nominal raster and the spiral, two seeds each: `ppfc-sim tune
-# scenarios/tune/plus.yaml --out runs/tune_plus` (README, "Tuning the gains").
-# Each gain is searched over about two decades either side of the paper's
-# value, in log10; the objective weighs the tracking, angle and layer-height
-# errors by what counts as good for each, and a run that does not complete
-# the path, touches the skin or breaks a joint position or velocity limit is
-# infeasible.
+# PPFC+ (docs/controllers.md): the switches fixed, the cost gains and the
+# layer-height gain tuned from the hand-found start, on the nominal raster
+# and the spiral with two seeds each. The figure eight, seeds 3 to 10 and the
+# calibration sweep (scenarios/sweeps/plus_robustness.yaml) are held out.
+#   ppfc-sim tune scenarios/tune/plus.yaml --out runs/tune_plus
+# Its tuned.yaml is shipped as scenarios/tuned/plus.yaml.
 
 name: plus
 scenarios: [../nominal.yaml, ../spiral.yaml]
 seeds: [1, 2]
-parameters:
-  controller.k_d: {min: 1.0e3, max: 1.0e7, scale: log}
-  controller.k_a: {min: 1.0e2, max: 1.0e6, scale: log}
-  controller.k_v: {min: 1.0e3, max: 1.0e7, scale: log}
-  controller.k_qd: {min: 0.06, max: 600, scale: log}
-  controller.k_u: {min: 6.0e-4, max: 6, scale: log}
-  controller.k_du: {min: 0.01, max: 100, scale: log}
+set:
+  controller.projection: task
+  controller.alignment: reference
+parameters:  # the starts were found by hand (docs/controllers.md)
+  controller.k_d: {min: 1.0e6, max: 1.0e9, scale: log, start: 8.0e+07}
+  controller.k_a: {min: 1.0e4, max: 1.0e7, scale: log, start: 6.0e+05}
+  controller.k_v: {min: 1.0e4, max: 1.0e7, scale: log, start: 2.0e+05}
+  controller.k_qd: {min: 0.06, max: 6.0, scale: log, start: 0.6}
+  layer_height.gain: {min: 4.0, max: 25.0, scale: linear, start: 16.0}
 objective:
   tracking_rms_mm: {weight: 1.0, scale: 0.05}
   angle_rms_deg: {weight: 1.0, scale: 0.2}
@@ -26,8 +26,12 @@ limits:
   nozzle_contacts: {max: 0}
   joint_limit_violations: {max: 0}
   velocity_limit_violations: {max: 0}
+  tracking_max_mm: {max: 0.3}
+  speed_along_path_p5_mm_s: {min: 5.4}
+  speed_along_path_p95_mm_s: {max: 6.6}
+  backtrack_mm: {max: 0.2}
 aggregate: mean
 algorithm: bobyqa
-max_evaluations: 60
+max_evaluations: 30
 initial_step: 0.1
 seed: 1

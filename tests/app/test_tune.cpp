@@ -247,6 +247,13 @@ TEST(TuneSpec, AnUnknownScaleIsRefused) {
                  5, "parameters.controller.k_d.scale", "one of linear, log");
 }
 
+TEST(TuneSpec, AStartOutsideTheBoundsIsRefused) {
+  expect_refused(std::string("algorithm: sbplx\nparameters:\n"
+                             "  controller.k_d: {min: 1.0e4, max: 1.0e9, scale: log, start: 5}\n") +
+                     kObjective,
+                 5, "parameters.controller.k_d.start", "expected a start within [10000, 1e+09]");
+}
+
 TEST(TuneSpec, OtherMistakesAreRefusedWithTheirLineAndKey) {
   // a key that is not a real number
   expect_refused(std::string("algorithm: sbplx\nparameters:\n"
@@ -280,8 +287,19 @@ TEST(TuneSpec, OtherMistakesAreRefusedWithTheirLineAndKey) {
                  3, "algoritm", "did you mean 'algorithm'?");
 }
 
-TEST(TuneSpec, TheShippedTuneFileLoads) {
-  const TuneSpec spec = load_tune(std::string(PPFC_SOURCE_DIR) + "/scenarios/tune/plus.yaml");
+TEST(TuneSpec, TheShippedTuneFilesLoad) {
+  // PPFC+: its own starts, the switches fixed by set:
+  const TuneSpec plus = load_tune(std::string(PPFC_SOURCE_DIR) + "/scenarios/tune/plus.yaml");
+  ASSERT_EQ(plus.parameters.size(), 5u);
+  EXPECT_EQ(plus.parameters[0].key, "controller.k_d");
+  EXPECT_EQ(tune_bounds(plus)[0].start, 8.0e7);
+  EXPECT_EQ(tune_bounds(plus)[4].start, 16.0);
+  EXPECT_EQ(
+      tune_scenario(plus, plus.scenarios[0], 1, {1e7, 1e5, 1e5, 1.0, 10.0}).controller.projection,
+      Projection::task);
+
+  const TuneSpec spec =
+      load_tune(std::string(PPFC_SOURCE_DIR) + "/scenarios/tune/paper_gains.yaml");
   EXPECT_EQ(spec.parameters.size(), 6u);
   EXPECT_EQ(spec.scenarios.size(), 2u);
   EXPECT_EQ(spec.seeds.size(), 2u);

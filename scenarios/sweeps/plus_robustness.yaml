@@ -1,0 +1,22 @@
+# PPFC+ with the shipped gains (scenarios/tuned/plus.yaml) on the whole
+# 800 mm^2 print: each trial draws a pattern, a forearm (seed 1 to 10) and a
+# calibration error up to 3 mm and 2 deg in any direction.
+#   ppfc-sim sweep scenarios/sweeps/plus_robustness.yaml --out runs/plus_robustness
+name: plus_robustness
+base: ../nominal.yaml
+seed: 10
+trials: 60
+set:
+  # the values of scenarios/tuned/plus.yaml
+  controller.projection: task
+  controller.alignment: reference
+  controller.k_d: 8.0e+07
+  controller.k_a: 6.0e+05
+  controller.k_qd: 0.6
+  controller.k_v: 2.0e+05
+  layer_height.gain: 16.0
+parameters:
+  path.pattern: {distribution: choice, values: [raster, spiral, figure_eight]}
+  seed: {distribution: integer, min: 1, max: 10}
+  calibration.translation_mm: {distribution: ball, max: 3.0}
+  calibration.rotation_deg: {distribution: ball, max: 2.0}
