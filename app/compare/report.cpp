@@ -212,6 +212,32 @@ std::string compare_markdown(const std::vector<CompareRow>& rows) {
     }
     md << "\n";
   }
+
+  // the baseline against each PPFC, metric by metric
+  if (std::find(controllers.begin(), controllers.end(), "clik") == controllers.end()) {
+    return md.str();
+  }
+  md << "\nCLIK against each PPFC (lower mean wins):\n\n";
+  for (const std::string& s : scenarios) {
+    const auto baseline = groups.find({s, "clik"});
+    if (baseline == groups.end()) continue;
+    for (const std::string& c : controllers) {
+      const auto it = groups.find({s, c});
+      if (c == "clik" || it == groups.end()) continue;
+      std::string wins, losses;
+      for (const auto& [title, key] : judged) {
+        const double b = mean_of(values(baseline->second, key));
+        const double m = mean_of(values(it->second, key));
+        if (!std::isfinite(b) || !std::isfinite(m) || b == m) continue;
+        std::string& list = b < m ? wins : losses;
+        list += std::string(list.empty() ? "" : ", ") + title + " (" + number(b) + " against " +
+                number(m) + ")";
+      }
+      md << "- " << s << ", clik against " << c << ": "
+         << (wins.empty() ? "better on none" : "**better** on " + wins)
+         << (losses.empty() ? "" : "; worse on " + losses) << "\n";
+    }
+  }
   return md.str();
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/random.hpp"
+#include "scenario/overlay.hpp"
 #include "yaml/text_scan.hpp"
 #include "yaml/values.hpp"
 
@@ -231,8 +232,15 @@ TrialDraw draw_trial(const SweepSpec& spec, int trial) {
   return d;
 }
 
-Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
+// the base scenario with the overlays laid over it
+Scenario base_scenario(const SweepSpec& spec) {
   Scenario s = load_scenario(spec.base);
+  for (const std::string& overlay : spec.overlays) apply_overlay(s, overlay);
+  return s;
+}
+
+Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
+  Scenario s = base_scenario(spec);
   const std::string where = spec.file;
   for (std::size_t i = 0; i < draw.assignments.size(); ++i) {
     // name the line of the parameter (or of set) in the sweep file
@@ -271,7 +279,7 @@ SweepSpec load_sweep(const std::string& file) {
 
   bool has_base = false;
   for (const auto& [name, value] :
-       entries(root, top, {"name", "base", "seed", "trials", "set", "parameters"})) {
+       entries(root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters"})) {
     const Site site{mark_of(value, top.mark), name, dir};
     if (name == "name") {
       spec.name = read_string(value, site);
@@ -285,6 +293,20 @@ SweepSpec load_sweep(const std::string& file) {
       }
       spec.base = resolved.lexically_normal().string();
       has_base = true;
+    } else if (name == "overlays") {
+      if (!value.IsSequence())
+        fail(site.mark, name, "expected a list of overlay files, found " + describe(value));
+      for (const YAML::Node& item : value) {
+        const Site at{mark_of(item, site.mark), name, dir};
+        const fs::path overlay = fs::path(read_string(item, at));
+        const fs::path resolved = overlay.is_absolute() ? overlay : fs::path(dir) / overlay;
+        if (!fs::is_regular_file(resolved)) {
+          fail(at.mark, name,
+               "expected an existing overlay file, found " +
+                   quote(resolved.lexically_normal().string()));
+        }
+        spec.overlays.push_back(resolved.lexically_normal().string());
+      }
     } else if (name == "seed") {
       spec.seed = read_unsigned64(value, site);
     } else if (name == "trials") {
@@ -307,11 +329,11 @@ SweepSpec load_sweep(const std::string& file) {
     fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
 
   // the base itself, then a dry run of the first draws: errors name the sweep file
-  load_scenario(spec.base);
+  base_scenario(spec);
   for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
     trial_scenario(spec, draw_trial(spec, t));
   // and every value of a choice, which those draws may have missed
-  const Scenario base = load_scenario(spec.base);
+  const Scenario base = base_scenario(spec);
   for (const SweepParameter& p : spec.parameters) {
     if (p.kind != SweepParameter::Kind::choice) continue;
     const std::string origin =

@@ -46,6 +46,8 @@ struct SweepSpec {
   std::string file;  // absolute path of the sweep file
   std::string name;
   std::string base;  // absolute path of the base scenario
+  // overlay files (scenario/overlay.hpp) laid over the base in order, before set
+  std::vector<std::string> overlays;
   std::uint64_t seed = 1;
   int trials = 100;
   std::vector<std::string> set;  // "key=value" applied to every trial

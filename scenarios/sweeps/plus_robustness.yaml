@@ -6,15 +6,7 @@ name: plus_robustness
 base: ../nominal.yaml
 seed: 10
 trials: 60
-set:
-  # the values of scenarios/tuned/plus.yaml
-  controller.projection: task
-  controller.alignment: reference
-  controller.k_d: 8.0e+07
-  controller.k_a: 6.0e+05
-  controller.k_qd: 0.6
-  controller.k_v: 2.0e+05
-  layer_height.gain: 16.0
+overlays: [../tuned/plus.yaml]
 parameters:
   path.pattern: {distribution: choice, values: [raster, spiral, figure_eight]}
   seed: {distribution: integer, min: 1, max: 10}

@@ -140,6 +140,30 @@ TEST(SweepSpec, DrawsTheControllerKind) {
   }
 }
 
+// overlays (ppfc-sim compare's controllers) lie under set: and the draws
+TEST(SweepSpec, OverlaysLieOverTheBaseBeforeSet) {
+  const fs::path dir = temp_dir("overlays");
+  std::ofstream(dir / "plus.yaml") << "controller:\n  k_d: 1.0e+07\n  k_a: 5000\n";
+  const SweepSpec spec =
+      load_sweep(write_sweep(dir,
+                             "overlays: [plus.yaml]\nset:\n  controller.k_a: 7000\nparameters:\n"
+                             "  seed: {distribution: integer, min: 1, max: 5}\n")
+                     .string());
+  ASSERT_EQ(spec.overlays.size(), 1u);
+  const Scenario s = trial_scenario(spec, draw_trial(spec, 0));
+  EXPECT_EQ(s.controller.k_d, 1.0e7);  // the overlay's
+  EXPECT_EQ(s.controller.k_a, 7000);   // set: over the overlay
+  // a missing overlay is refused at its line
+  try {
+    load_sweep(write_sweep(dir, "overlays: [missing.yaml]\n").string());
+    ADD_FAILURE() << "a missing overlay was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.yaml:5:12: key 'overlays'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing.yaml"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepSpec, MalformedFilesNameLineAndKey) {
   const fs::path dir = temp_dir("errors");
   const auto error_of = [&](const std::string& body) -> std::string {
