@@ -17,6 +17,7 @@
 #include "ppfc/error.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
+#include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "yaml/values.hpp"
 
@@ -35,6 +36,7 @@ struct Expected {
 struct Entry {
   std::string name, file;  // file: absolute
   std::string file_as_written;
+  std::string overlay, overlay_as_written;  // optional, laid over the scenario
   std::vector<Expected> metrics;
 };
 
@@ -70,6 +72,17 @@ std::vector<Entry> read_baselines(const std::string& file) {
            "expected an existing scenario file, found " + quote(f.string()));
     }
     e.file = f.lexically_normal().string();
+    if (const YAML::Node o = s.second["overlay"]) {
+      e.overlay_as_written = read_string(o, {mark_of(o, at), key + ".overlay", dir});
+      const fs::path of = fs::path(e.overlay_as_written).is_absolute()
+                              ? fs::path(e.overlay_as_written)
+                              : fs::path(dir) / e.overlay_as_written;
+      if (!fs::is_regular_file(of)) {
+        fail(mark_of(o, at), key + ".overlay",
+             "expected an existing overlay file, found " + quote(of.string()));
+      }
+      e.overlay = of.lexically_normal().string();
+    }
     for (const auto& m : s.second["metrics"]) {
       Expected x;
       x.metric = m.first.Scalar();
@@ -103,7 +116,11 @@ std::vector<CheckRow> check_one(const Entry& e, const std::vector<std::string>& 
   nlohmann::json now;
   std::string failure;
   try {
-    const World world = build_world(load_scenario(e.file, overrides));
+    Scenario scenario = load_scenario(e.file);
+    if (!e.overlay.empty()) apply_overlay(scenario, e.overlay);
+    for (const std::string& o : overrides) apply_override_string(scenario, o);
+    validate_scenario(scenario, e.file);
+    const World world = build_world(scenario);
     const RunResult r = run_world(world, {"", true, false, {}});
     now = to_json(r.metrics);
     if (r.metrics.outcome != "completed") failure = "the run ended with " + r.metrics.outcome;
@@ -251,7 +268,9 @@ void rewrite_baselines(const std::string& baselines_file, const CheckResult& res
     << "# floor per unit, zero for counts. Edit a tolerance by hand when it needs a reason.\n"
     << "scenarios:\n";
   for (const Entry& e : entries) {
-    y << "  " << e.name << ":\n    file: " << e.file_as_written << "\n    metrics:\n";
+    y << "  " << e.name << ":\n    file: " << e.file_as_written << "\n";
+    if (!e.overlay.empty()) y << "    overlay: " << e.overlay_as_written << "\n";
+    y << "    metrics:\n";
     for (const Expected& x : e.metrics) {
       double value = x.value;
       for (const CheckRow& r : result.rows) {

@@ -11,6 +11,7 @@
 //   scenarios:
 //     raster:                       # a name for the table
 //       file: raster.yaml           # relative to the baselines file
+//       overlay: ../tuned/plus.yaml # optional (scenario/overlay.hpp), under --set
 //       metrics:
 //         tracking_rms_mm: {value: 0.255, tolerance: 0.013}
 //         nozzle_contacts: {value: 0, tolerance: 0}

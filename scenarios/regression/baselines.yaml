@@ -78,3 +78,66 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+  plus_raster:
+    file: raster.yaml
+    overlay: ../tuned/plus.yaml
+    metrics:
+      position_rms_mm: {value: 0.11901663333833122, tolerance: 0.005950831666916561}
+      tracking_rms_mm: {value: 0.00526292583730196, tolerance: 0.005}
+      tracking_max_mm: {value: 0.015143680156515574, tolerance: 0.005}
+      angle_rms_deg: {value: 0.08648187245084363, tolerance: 0.01}
+      angle_max_deg: {value: 0.21224112752974067, tolerance: 0.010612056376487034}
+      layer_height_rms_error_mm: {value: 0.004673872984049601, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.012084549083259101, tolerance: 0.005}
+      path_completion: {value: 1.0000000000000007, tolerance: 0.005}
+      path_coverage: {value: 1.0000000000000007, tolerance: 0.005}
+      speed_along_path_p5_mm_s: {value: 5.917784255090306, tolerance: 0.29588921275451535}
+      speed_along_path_max_mm_s: {value: 6.433532277010044, tolerance: 0.3216766138505022}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 5.0600000000000245, tolerance: 0.2530000000000012}
+      joint_limit_violations: {value: 0, tolerance: 0}
+      velocity_limit_violations: {value: 0, tolerance: 0}
+      nozzle_contacts: {value: 0, tolerance: 0}
+      solver_failures: {value: 0, tolerance: 0}
+  plus_spiral:
+    file: spiral.yaml
+    overlay: ../tuned/plus.yaml
+    metrics:
+      position_rms_mm: {value: 0.07367963745916595, tolerance: 0.005}
+      tracking_rms_mm: {value: 0.005489202367562835, tolerance: 0.005}
+      tracking_max_mm: {value: 0.015625303629987382, tolerance: 0.005}
+      angle_rms_deg: {value: 0.07183656129828567, tolerance: 0.01}
+      angle_max_deg: {value: 0.24445926164523263, tolerance: 0.012222963082261631}
+      layer_height_rms_error_mm: {value: 0.0037945428353288544, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.01129320613070951, tolerance: 0.005}
+      path_completion: {value: 0.998357967730763, tolerance: 0.005}
+      path_coverage: {value: 0.9999999999999934, tolerance: 0.005}
+      speed_along_path_p5_mm_s: {value: 5.978214691086448, tolerance: 0.29891073455432243}
+      speed_along_path_max_mm_s: {value: 6.348765105332043, tolerance: 0.3174382552666022}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 5.190000000000068, tolerance: 0.2595000000000034}
+      joint_limit_violations: {value: 0, tolerance: 0}
+      velocity_limit_violations: {value: 0, tolerance: 0}
+      nozzle_contacts: {value: 0, tolerance: 0}
+      solver_failures: {value: 0, tolerance: 0}
+  plus_figure_eight:
+    file: figure_eight.yaml
+    overlay: ../tuned/plus.yaml
+    metrics:
+      position_rms_mm: {value: 0.1548605589551687, tolerance: 0.0077430279477584355}
+      tracking_rms_mm: {value: 0.005356141300419737, tolerance: 0.005}
+      tracking_max_mm: {value: 0.020717239484525043, tolerance: 0.005}
+      angle_rms_deg: {value: 0.053292289159219866, tolerance: 0.01}
+      angle_max_deg: {value: 0.2549122094327993, tolerance: 0.012745610471639966}
+      layer_height_rms_error_mm: {value: 0.0031846987613921313, tolerance: 0.005}
+      layer_height_max_error_mm: {value: 0.008884397206193627, tolerance: 0.005}
+      path_completion: {value: 0.9999999999999998, tolerance: 0.005}
+      path_coverage: {value: 0.9999999999999998, tolerance: 0.005}
+      speed_along_path_p5_mm_s: {value: 5.957145100560961, tolerance: 0.29785725502804805}
+      speed_along_path_max_mm_s: {value: 6.204952447221734, tolerance: 0.3102476223610867}
+      backtrack_mm: {value: 0, tolerance: 0.05}
+      sim_duration_s: {value: 5.790000000000268, tolerance: 0.2895000000000134}
+      joint_limit_violations: {value: 0, tolerance: 0}
+      velocity_limit_violations: {value: 0, tolerance: 0}
+      nozzle_contacts: {value: 0, tolerance: 0}
+      solver_failures: {value: 0, tolerance: 0}

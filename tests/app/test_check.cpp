@@ -68,6 +68,18 @@ TEST(RegressionGate, MalformedBaselinesNameTheLine) {
                   ":5:7: key 'scenarios.raster.metrics.tracking_rms': not a numeric "
                   "metric of metrics.json");
   }
+  std::ofstream(file) << "scenarios:\n  plus:\n    file: " << PPFC_SOURCE_DIR
+                      << "/scenarios/regression/raster.yaml\n    overlay: missing.yaml\n"
+                      << "    metrics:\n      tracking_rms_mm: {value: 1, tolerance: 0.1}\n";
+  try {
+    run_check(file.string());
+    ADD_FAILURE() << "accepted a missing overlay";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() +
+                                         ":4:14: key 'scenarios.plus.overlay': expected an "
+                                         "existing overlay file, found \"" +
+                                         (dir / "missing.yaml").string() + "\"");
+  }
 }
 
 }  // namespace

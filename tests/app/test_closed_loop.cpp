@@ -20,6 +20,7 @@
 #include "ppfc/error.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
+#include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace ppfc::app {
@@ -306,6 +307,28 @@ TEST(Baseline, ClikPrintsTheShortScenarioWithTheSameOutputs) {
   }
   EXPECT_NE(read_json(dir / "metrics.json").dump().find("\"outcome\":\"completed\""),
             std::string::npos);
+}
+
+TEST(Baseline, PlusMeetsItsLimitsOnTheShortScenario) {
+  // PPFC+ with the shipped gains (scenarios/tuned/plus.yaml), docs/controllers.md
+  Scenario s = load_scenario(kShort);
+  apply_overlay(s, std::string(PPFC_SOURCE_DIR) + "/scenarios/tuned/plus.yaml");
+  ASSERT_EQ(s.controller.projection, Projection::task);
+  const RunMetrics m = run_world(build_world(s), {"", true, false, {}}).metrics;
+  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.joint_limit_violations + m.velocity_limit_violations + m.nozzle_contacts, 0);
+  // measured: tracking 0.0053 / 0.0151 mm, angle 0.086 deg, layer 0.0047 mm,
+  // speed p5 / p95 5.92 / 6.25 mm/s (the paper's Table I: 0.241 / 0.682,
+  // 0.296, 0.0050, 1.76 / 5.21)
+  EXPECT_LE(m.tracking_rms_mm, 0.05);
+  EXPECT_LE(m.tracking_max_mm, 0.3);
+  EXPECT_LE(m.angle_rms_deg, 0.2);
+  EXPECT_LE(m.layer_height_rms_error_mm, 0.03);
+  const double pd = s.path.speed_mm_s;
+  EXPECT_GE(m.speed_along_path_p5_mm_s, 0.9 * pd);
+  EXPECT_LE(m.speed_along_path_p95_mm_s, 1.1 * pd);
+  EXPECT_LE(m.backtrack_mm, 0.2);
+  EXPECT_GE(m.path_coverage, 0.999);
 }
 
 TEST(RunFolder, ASecondWriterIsRefused) {
