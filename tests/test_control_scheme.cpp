@@ -325,26 +325,32 @@ TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
 TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
   if (!test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
   const test::CurvedPathCase c = test::curved_path_case(0.04);
-  auto controller = make_controller(c);
-  const double dt = controller->ocp().config().dt;
-  Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(7), u = Eigen::VectorXd::Zero(7);
-  long allocations = 0;
-  int steps = 0;
-  for (; steps < 1000; ++steps) {
-    long during;
-    {
-      test::AllocationCounter counter;
-      const StepResult& r = controller->step(q, qd, u, {1.0e-3, steps % 7 != 0});
-      during = counter.count();
-      u = r.next_u0;
-      qd = r.qd_command;
+  // the paper's scheme, and PPFC+'s task projection and reference alignment
+  ControllerConfig plus;
+  plus.projection = Projection::task;
+  plus.ocp.alignment = AlignmentNormal::reference;
+  for (const ControllerConfig& config : {ControllerConfig{}, plus}) {
+    auto controller = make_controller(c, config);
+    const double dt = controller->ocp().config().dt;
+    Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(7), u = Eigen::VectorXd::Zero(7);
+    long allocations = 0;
+    int steps = 0;
+    for (; steps < 1000; ++steps) {
+      long during;
+      {
+        test::AllocationCounter counter;
+        const StepResult& r = controller->step(q, qd, u, {1.0e-3, steps % 7 != 0});
+        during = counter.count();
+        u = r.next_u0;
+        qd = r.qd_command;
+      }
+      allocations += during;
+      ASSERT_EQ(during, 0) << "step " << steps << " allocated";
+      q += dt * qd;
     }
-    allocations += during;
-    ASSERT_EQ(during, 0) << "step " << steps << " allocated";
-    q += dt * qd;
+    EXPECT_EQ(steps, 1000);
+    EXPECT_EQ(allocations, 0);
   }
-  EXPECT_EQ(steps, 1000);
-  EXPECT_EQ(allocations, 0);
   // the counter itself works
   test::AllocationCounter counter;
   Eigen::VectorXd* v = new Eigen::VectorXd(100);
