@@ -31,6 +31,7 @@
 #include "render/render.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
+#include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
 #include "sweep/sweep.hpp"
@@ -47,13 +48,15 @@ void print_rendered(const std::vector<std::string>& files) {
 // ppfc-sim run: one scenario in closed loop
 struct RunCommand {
   std::string scenario, out;
-  std::vector<std::string> sets;
+  std::vector<std::string> overlays, sets;
   bool quiet = false, render = false;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
     c->add_option("scenario", scenario, "scenario YAML")->required();
     c->add_option("--out", out, "output folder")->required();
+    c->add_option("--overlay", overlays,
+                  "lay an overlay file over the scenario before --set (scenarios/tuned/plus.yaml)");
     c->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
     c->add_flag("--quiet", quiet, "no progress on stderr");
     c->add_flag("--render", render, "render the finished run (both cameras)");
@@ -61,7 +64,10 @@ struct RunCommand {
   }
 
   int operator()() const {
-    const Scenario s = load_scenario(scenario, sets);
+    Scenario s = load_scenario(scenario);
+    for (const std::string& o : overlays) apply_overlay(s, o);
+    for (const std::string& a : sets) apply_override_string(s, a);
+    validate_scenario(s, "--set");
     const RunResult result = run_world(build_world(s), {out, quiet, false, {}});
     const RunMetrics& m = result.metrics;
     std::printf(
