@@ -211,8 +211,8 @@ double Ocp::stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gr
   t.s = path_.plane_offset(t.k, kin.p);
   const double lambda = path_.segment_coordinate(t.k, kin.p);
   const bool at_reference = config_.alignment == AlignmentNormal::reference;
-  t.n_dt = at_reference ? Eigen::Vector3d(in.n_ref.col(i - 1))
-                        : path_.interpolated_normal(t.k, lambda);
+  t.n_dt =
+      at_reference ? Eigen::Vector3d(in.n_ref.col(i - 1)) : path_.interpolated_normal(t.k, lambda);
   t.align = kin.n.dot(t.n_dt);
   t.e = path_.direction(t.k);
   t.speed_error = t.e.dot(kin.J.topRows<3>() * qd) - g.pd_dot;
