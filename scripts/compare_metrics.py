@@ -10,7 +10,7 @@
 
 A refactoring that changes no behaviour leaves every metric equal, bit for
 bit or within --rel where it reorders floating-point arithmetic. The clock's
-metrics (wall time, real-time factor, solve times and overruns) are not
+metrics (wall time, real-time factor, solve times, overruns, timing_*) are not
 compared, nor is a run that cuts solves by the wall clock
 (faults/time_limit.yaml). Needs only Debian's python3.
 """
@@ -27,6 +27,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CLOCK = {"wall_time_s", "realtime_factor", "solve_time_mean_ms", "solve_time_std_ms",
          "solve_time_p99_ms", "solve_time_max_ms", "solve_overruns"}
 WALL_CLOCK_SCENARIOS = {"faults_time_limit"}
+
+
+def clock(key):
+    """a metric of the wall clock: never compared"""
+    return key in CLOCK or key.startswith("timing_")
 
 
 def scenarios():
@@ -91,8 +96,8 @@ def compare(before, after, rel):
             continue
         a, b = [json.load(open(f)) for f in files]
         bad = [k for k in sorted(set(a) | set(b))
-               if k not in CLOCK and not same(a.get(k), b.get(k), rel)]
-        compared = [k for k in sorted(set(a) | set(b)) if k not in CLOCK]
+               if not clock(k) and not same(a.get(k), b.get(k), rel)]
+        compared = [k for k in sorted(set(a) | set(b)) if not clock(k)]
         if bad:
             differences += 1
             print("%-28s DIFFERENT: %s" % (name, ", ".join(

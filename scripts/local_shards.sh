@@ -33,7 +33,7 @@ if [ "$compare" = 1 ]; then
   "$sim" sweep "$sweep" --out "$out/single" --quiet "${extra[@]}" || status=1
   /usr/bin/python3 - "$out/single/trials.csv" "$out/merged/trials.csv" <<'PY'
 import csv, sys
-timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith("solve_time_")
+timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith(("solve_time_", "timing_"))
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
 cols = [c for c in a[0] if not timing(c)] if a else []
 same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in cols)

@@ -57,6 +57,13 @@ struct RunMetrics {
   // up to the farthest point the tool reached; a skipped part never counts
   double path_completion = 0;
   double sim_duration_s = 0, wall_time_s = 0, realtime_factor = 0;
+  // wall time per control step, us, by part (the runner's clock): the OCP
+  // solves, the controllers' other work, the plant (physics, joint loop and
+  // command stream), the rangefinder and the true gap, the recorder (trace
+  // row and its online checks), and, spread over the steps, what follows the
+  // loop (metrics, bead, output files); timing_step_us is their sum
+  double timing_solver_us = 0, timing_controller_us = 0, timing_physics_us = 0,
+         timing_sensor_us = 0, timing_record_us = 0, timing_post_us = 0, timing_step_us = 0;
   int joint_limit_violations = 0, velocity_limit_violations = 0;
   int acceleration_limit_exceedances = 0;
   long command_rate_limited_samples = 0;  // joint-samples the interface's limiter changed

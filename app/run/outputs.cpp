@@ -82,6 +82,10 @@ void write_run_outputs(const std::string& dir, const World& w, const RunMetrics&
   write_file_atomically(dir + "/scenario.yaml", to_yaml(w.scenario));
   write_file_atomically(dir + "/registration.json",
                         registration_json(m, w.scenario.layer_height.target_mm * 1e-3));
+  write_metrics_json(dir, m);
+}
+
+void write_metrics_json(const std::string& dir, const RunMetrics& m) {
   write_file_atomically(dir + "/metrics.json", to_json(m).dump(2) + "\n");
 }
 

@@ -20,4 +20,7 @@ std::vector<DepositPoint> read_deposit_csv(const std::string& file);
 void write_run_outputs(const std::string& dir, const World& w, const RunMetrics& m,
                        const std::vector<DepositPoint>& deposit);
 
+// metrics.json alone (the last file write_run_outputs writes)
+void write_metrics_json(const std::string& dir, const RunMetrics& m);
+
 }  // namespace ppfc::app

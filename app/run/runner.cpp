@@ -60,6 +60,40 @@ ExtruderSettings extruder_settings(const Scenario& s) {
   return e;
 }
 
+// wall time by part of a control step (RunMetrics::timing_*_us)
+class StepClock {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // the time since the last lap, added to `part`
+  void lap(double& part) {
+    const Clock::time_point now = Clock::now();
+    part += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+  void restart() { last_ = Clock::now(); }
+  double sensor = 0, controller = 0, record = 0, physics = 0, post = 0;
+
+ private:
+  Clock::time_point last_ = Clock::now();
+};
+
+// seconds of each part over the run as microseconds per control step; the
+// solver's share comes out of the controllers' from the trace's solve times
+void set_timing(const StepClock& c, const StepRecorder& recorder, RunMetrics& m) {
+  const double steps = static_cast<double>(std::max<std::size_t>(recorder.trace().size(), 1));
+  double solve_s = 0;
+  for (const TraceRow& r : recorder.trace()) solve_s += r.solve_us * 1e-6;
+  const double per_step = 1e6 / steps;
+  m.timing_solver_us = solve_s * per_step;
+  m.timing_controller_us = std::max(0.0, c.controller - solve_s) * per_step;
+  m.timing_sensor_us = c.sensor * per_step;
+  m.timing_record_us = c.record * per_step;
+  m.timing_physics_us = c.physics * per_step;
+  m.timing_post_us = c.post * per_step;
+  m.timing_step_us = m.timing_solver_us + m.timing_controller_us + m.timing_sensor_us +
+                     m.timing_record_us + m.timing_physics_us + m.timing_post_us;
+}
+
 }  // namespace
 
 int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
@@ -80,6 +114,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
   Kinematics kin(plant.dof());
   bool printing = false;
+  StepClock clock;
 
   while (plant.time() <= s.sim.time_limit_s) {
     if (!plant.healthy()) {
@@ -92,9 +127,13 @@ RunResult run_world(const World& w, const RunOptions& options) {
     forward_kinematics(w.model, q, kin);
     sensor.observe(t, plant.range());
     const SensorReading& reading = sensor.reading();
-    TraceRow row = recorder.start_row(t, q, qd, kin, reading, true_gap(*w.truth, kin.p, kin.n));
+    const double gap_now = true_gap(*w.truth, kin.p, kin.n);
+    clock.lap(clock.sensor);
+    TraceRow row = recorder.start_row(t, q, qd, kin, reading, gap_now);
+    clock.lap(clock.record);
     const Eigen::VectorXd& command =
         printing ? print.step(q, qd, reading, row, m) : approach.step(q, kin.p, reading, row);
+    clock.lap(clock.controller);
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, kin, m);
 
@@ -110,19 +149,27 @@ RunResult run_world(const World& w, const RunOptions& options) {
       break;
     }
     progress.update(printing ? print.progress() : 0.0);
+    clock.lap(clock.record);
     robot.command(command);
     robot.advance(substeps, gap, m);
+    clock.lap(clock.physics);
   }
   progress.finish();
   recorder.finish();
+  clock.lap(clock.record);
 
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  clock.restart();
   finish_metrics(w, robot, sensor, recorder, wall_s, m);
   const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(s));
   m.bead_volume_cv = bead.cv;
   recorder.set_volumes(bead.per_row);
   if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
+  clock.lap(clock.post);
+  set_timing(clock, recorder, m);
+  // metrics.json again, with the timing (the other files are written once)
+  if (!options.out_dir.empty()) write_metrics_json(options.out_dir, m);
   if (options.keep_trace) result.trace = recorder.trace();
   result.deposit = recorder.deposit();
   return result;

@@ -136,7 +136,7 @@ std::vector<std::string> metric_columns() {
 
 bool is_timing_column(const std::string& c) {
   return c == "wall_time_s" || c == "realtime_factor" || c.rfind("solve_time_", 0) == 0 ||
-         c == "solve_overruns";
+         c.rfind("timing_", 0) == 0 || c == "solve_overruns";
 }
 
 void write_summary(const std::string& trials_csv, const std::string& summary_json) {

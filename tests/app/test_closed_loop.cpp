@@ -329,6 +329,15 @@ TEST(Baseline, PlusMeetsItsLimitsOnTheShortScenario) {
   EXPECT_LE(m.speed_along_path_p95_mm_s, 1.1 * pd);
   EXPECT_LE(m.backtrack_mm, 0.2);
   EXPECT_GE(m.path_coverage, 0.999);
+  // the per-step accounting adds up (its values are the machine's, not asserted)
+  for (const double part : {m.timing_solver_us, m.timing_controller_us, m.timing_physics_us,
+                            m.timing_sensor_us, m.timing_record_us, m.timing_post_us}) {
+    EXPECT_GE(part, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(m.timing_step_us, m.timing_solver_us + m.timing_controller_us +
+                                         m.timing_physics_us + m.timing_sensor_us +
+                                         m.timing_record_us + m.timing_post_us);
+  EXPECT_GT(m.timing_solver_us, 0.0);
 }
 
 TEST(RunFolder, ASecondWriterIsRefused) {

@@ -35,7 +35,7 @@ printf '%s' "$before,12345,0.1" >> "$work/killed/trials.csv"
 
 /usr/bin/python3 - "$work/whole/trials.csv" "$work/killed/trials.csv" "$before" <<'PY'
 import csv, sys
-timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith("solve_time_")
+timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith(("solve_time_", "timing_"))
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
 cols = [c for c in a[0] if not timing(c)]
 same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in cols)
