@@ -17,6 +17,7 @@
 #include "ppfc/error.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -64,7 +65,11 @@ std::set<int> open_trials_file(const SweepSpec& spec, const SweepOptions& o, con
       {"base", spec.base},
       {"seed", spec.seed},
       {"trials", spec.trials},
-      {"shard", std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count)}};
+      {"shard", std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count)},
+      // what the files say now: an edited base, overlay or set: is another sweep
+      {"overlays", spec.overlays},
+      {"set", spec.set},
+      {"first_trial_hash", scenario_hash(trial_scenario(spec, draw_trial(spec, 0)))}};
   std::set<int> done;
   if (fs::exists(trials_file) && fs::file_size(trials_file) > 0) {
     if (!o.resume) {

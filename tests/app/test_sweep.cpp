@@ -249,6 +249,25 @@ TEST(Sweep, ShardsMergeIntoTheSingleRunAndResumeAfterACrash) {
   EXPECT_TRUE(fs::exists(crashed / "summary.json"));
 }
 
+TEST(Sweep, ResumeRefusesAFolderWhoseOverlayWasEdited) {
+  const fs::path dir = temp_dir("edited");
+  std::ofstream(dir / "plus.yaml") << "controller:\n  k_d: 1.0e+07\n";
+  const fs::path file = write_sweep(dir, "overlays: [plus.yaml]\nset:\n  path.area_mm2: 30\n", 1);
+  SweepOptions o;
+  o.quiet = true;
+  o.out_dir = (dir / "out").string();
+  EXPECT_EQ(run_sweep(load_sweep(file.string()), o).trials_run, 1);
+  o.resume = true;
+  EXPECT_EQ(run_sweep(load_sweep(file.string()), o).trials_skipped, 1);  // the same sweep
+  std::ofstream(dir / "plus.yaml") << "controller:\n  k_d: 2.0e+07\n";
+  try {
+    run_sweep(load_sweep(file.string()), o);
+    ADD_FAILURE() << "resumed a sweep whose overlay changed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds another sweep"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Sweep, ASecondWriterIsRefused) {
   const fs::path dir = temp_dir("lock");
   const SweepSpec spec = load_sweep(write_sweep(dir, kParameters, 1).string());
