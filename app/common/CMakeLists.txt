@@ -1,7 +1,8 @@
-# ppfc_common: utilities every layer above may use (atomic file writes, one
+# ppfc_common: utilities every layer above may use (atomic file writes, CSV lines, one
 # writer per folder, progress on stderr, seeded random draws, a worker pool)
 add_library(ppfc_common
   atomic_write.cpp
+  csv.cpp
   folder_lock.cpp
   progress.cpp
 )

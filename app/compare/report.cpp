@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/csv.hpp"
 #include "compare/compare.hpp"
 #include "metrics/metrics.hpp"
 
@@ -14,29 +15,6 @@ namespace ppfc::app {
 namespace {
 
 using nlohmann::json;
-
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c == '\n' || c == '\r' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
-// a metric as text: strings as they are, doubles so that they read back equal
-std::string cell_of(const json& v) {
-  if (v.is_null()) return "";
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_number_float()) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v.get<double>();
-    return s.str();
-  }
-  return v.dump();
-}
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "n/a";
@@ -118,19 +96,17 @@ const std::vector<Column>& columns() {
 std::string compare_csv(const std::vector<CompareRow>& rows) {
   const std::vector<std::string> header = compare_columns();
   std::string out;
-  for (std::size_t c = 0; c < header.size(); ++c) out += (c ? "," : "") + header[c];
-  out += '\n';
+  out += csv_row(header) + '\n';
   for (const CompareRow& r : rows) {
     std::vector<std::string> cells = {r.scenario, r.controller, std::to_string(r.seed), r.run_dir};
     for (std::size_t c = 4; c < header.size(); ++c) {
       if (r.metrics.is_object() && r.metrics.contains(header[c])) {
-        cells.push_back(cell_of(r.metrics[header[c]]));
+        cells.push_back(metric_text(r.metrics[header[c]]));
       } else {
         cells.push_back(header[c] == "outcome" ? "error: " + r.error : "");
       }
     }
-    for (std::size_t c = 0; c < cells.size(); ++c) out += (c ? "," : "") + csv_cell(cells[c]);
-    out += '\n';
+    out += csv_row(cells) + '\n';
   }
   return out;
 }

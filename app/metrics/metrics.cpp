@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "metrics/path_progress.hpp"
 #include "metrics/registration.hpp"
@@ -201,6 +202,18 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"seed", m.seed},
           {"scenario", m.scenario},
           {"scenario_hash", m.scenario_hash}};
+}
+
+std::string metric_text(const nlohmann::json& value) {
+  if (value.is_null()) return "";
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number_float()) {
+    std::ostringstream s;
+    s.precision(17);
+    s << value.get<double>();
+    return s.str();
+  }
+  return value.dump();
 }
 
 }  // namespace ppfc::app

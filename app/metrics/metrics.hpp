@@ -93,4 +93,8 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
 
 nlohmann::json to_json(const RunMetrics& m);
 
+// one metrics.json value as a CSV cell: strings as they are, doubles with
+// 17 digits (they read back equal), null (a NaN) empty, the rest as JSON
+std::string metric_text(const nlohmann::json& value);
+
 }  // namespace ppfc::app

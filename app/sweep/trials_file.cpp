@@ -15,16 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c == '\n' || c == '\r' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
 bool parse_csv_line(const std::string& line, std::vector<std::string>& cells) {
   cells.clear();
   std::string cell;
@@ -66,15 +56,6 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 }  // namespace
 
-std::string csv_row(const std::vector<std::string>& cells) {
-  std::string out;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (i) out += ',';
-    out += csv_cell(cells[i]);
-  }
-  return out;
-}
-
 // one line of cells; false when the line ends inside quotes
 TrialsFile read_trials(const std::filesystem::path& file) {
   TrialsFile t;
@@ -108,19 +89,7 @@ TrialsFile read_trials(const std::filesystem::path& file) {
 std::vector<std::string> metric_cells(const RunMetrics& m) {
   const json j = to_json(m);
   std::vector<std::string> cells;
-  for (const std::string& column : metric_columns()) {
-    const json& v = j.at(column);
-    if (v.is_string()) {
-      cells.push_back(v.get<std::string>());
-    } else if (v.is_number_float()) {
-      std::ostringstream s;
-      s.precision(17);
-      s << v.get<double>();
-      cells.push_back(s.str());
-    } else {
-      cells.push_back(v.dump());
-    }
-  }
+  for (const std::string& column : metric_columns()) cells.push_back(metric_text(j.at(column)));
   return cells;
 }
 

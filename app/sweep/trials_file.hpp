@@ -10,15 +10,13 @@
 #include <utility>
 #include <vector>
 
+#include "common/csv.hpp"
 #include "metrics/metrics.hpp"
 
 namespace ppfc::app {
 
 inline constexpr const char* kTrialsFile = "trials.csv";
 inline constexpr const char* kSummaryFile = "summary.json";
-
-// one CSV line (no newline), cells quoted where they need it
-std::string csv_row(const std::vector<std::string>& cells);
 
 struct TrialsFile {
   std::vector<std::string> header;

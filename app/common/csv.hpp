@@ -1,0 +1,15 @@
+#pragma once
+
+// CSV lines as the testbed writes them (trials.csv, compare.csv): cells
+// joined by commas, a cell with a comma, quote or line break quoted (quotes
+// doubled, line breaks made spaces).
+
+#include <string>
+#include <vector>
+
+namespace ppfc::app {
+
+// one CSV line (no newline), cells quoted where they need it
+std::string csv_row(const std::vector<std::string>& cells);
+
+}  // namespace ppfc::app
