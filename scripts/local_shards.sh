@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The SLURM layout on one machine: SHARDS background processes, one shard
 # each, then the merge; with --compare also a single run of the same sweep,
-# and a row-by-row comparison of the two trials.csv without timing columns.
+# and a row-by-row comparison of the two trials.csv without timing columns
+# (scripts/compare_trials.py).
 #   scripts/local_shards.sh SWEEP.yaml OUT_DIR SHARDS [--compare] [--trials N]
 set -euo pipefail
 if [ $# -lt 3 ]; then
@@ -31,15 +32,7 @@ for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 "$sim" merge "${dirs[@]}" --out "$out/merged"
 if [ "$compare" = 1 ]; then
   "$sim" sweep "$sweep" --out "$out/single" --quiet "${extra[@]}" || status=1
-  /usr/bin/python3 - "$out/single/trials.csv" "$out/merged/trials.csv" <<'PY'
-import csv, sys
-timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith(("solve_time_", "timing_"))
-a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
-cols = [c for c in a[0] if not timing(c)] if a else []
-same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in cols)
-print("single run and merged shards: %d and %d rows, %d columns compared: %s"
-      % (len(a), len(b), len(cols), "identical" if same else "DIFFERENT"))
-sys.exit(0 if same else 1)
-PY
+  /usr/bin/python3 "$root/scripts/compare_trials.py" "$out/single/trials.csv" "$out/merged/trials.csv" \
+    || status=1
 fi
 exit $status

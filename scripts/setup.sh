@@ -14,6 +14,7 @@ packages=(
   coinor-libipopt-dev libnlopt-cxx-dev
   python3 python3-matplotlib python3-numpy
   clang libclang-rt-14-dev clang-format
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

@@ -14,6 +14,9 @@ find "$root/app" "$root/controller" "$root/tests" \( -name '*.cpp' -o -name '*.h
   xargs -0 clang-format --dry-run -Werror || {
   echo "test: files differ from .clang-format (clang-format -i them)" >&2; exit 1; }
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1500)
+# the SLURM test's lines (job ids, array, dependency, comparison, times): ctest
+# shows a passing test's output only with -V
+if [ -s "$build/slurm_cluster.txt" ]; then sed 's/^/test: /' "$build/slurm_cluster.txt" >&2; fi
 [ "${PPFC_QUICK:-0}" = 1 ] && exit 0
 
 echo "test: sanitizer build (build-asan)" >&2

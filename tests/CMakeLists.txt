@@ -39,6 +39,16 @@ add_test(NAME sweep_kill_and_resume
                  ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
                  ${CMAKE_BINARY_DIR}/kill_resume 6)
 
+# SLURM for real (issue 11): a one-node cluster from the Debian packages runs
+# scripts/slurm_sweep.sh (8 trials in 4 shards, then the merge, then one shard
+# cut short and resubmitted with --only); each merged trials.csv must equal a
+# local single run. Skipped (exit 77) where not root.
+add_test(NAME slurm_cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_cluster.sh $<TARGET_FILE:ppfc-sim>
+                 ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
+                 ${CMAKE_BINARY_DIR}/slurm_cluster.txt 8 4)
+set_tests_properties(slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # the include rule of docs/architecture.md, and that the check would catch a break of it
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME include_layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)

@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Compares two sweeps' trials.csv row for row, leaving out the timing columns.
+
+    scripts/compare_trials.py EXPECTED.csv ACTUAL.csv [--label TEXT]
+
+The timing columns (wall time, real-time factor, solve times, overruns,
+timing_*) depend on the machine and its load; the same set as ppfc-sim merge
+ignores (app/sweep/trials_file.cpp, is_timing_column). Every other column must
+be the same, in the same order, with the same rows in the same order.
+Prints one line, "LABEL: N and M rows, K columns compared: identical" (or
+DIFFERENT, with the first difference), and exits 0 if identical, 1 if not,
+2 if a file cannot be read.
+"""
+import argparse
+import csv
+import sys
+
+
+def is_timing(column):
+    return (column in ("wall_time_s", "realtime_factor", "solve_overruns")
+            or column.startswith(("solve_time_", "timing_")))
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise ValueError(path + " is empty (no header)")
+    return rows[0], rows[1:]
+
+
+def first_difference(header_a, rows_a, header_b, rows_b):
+    """None if the two files agree outside the timing columns, else why not."""
+    cols_a = [c for c in header_a if not is_timing(c)]
+    cols_b = [c for c in header_b if not is_timing(c)]
+    if cols_a != cols_b:
+        return "the columns differ: %s" % sorted(set(cols_a) ^ set(cols_b))
+    if len(rows_a) != len(rows_b):
+        return "%d rows against %d" % (len(rows_a), len(rows_b))
+    ia = [header_a.index(c) for c in cols_a]
+    ib = [header_b.index(c) for c in cols_b]
+    for n, (x, y) in enumerate(zip(rows_a, rows_b)):
+        if len(x) != len(header_a) or len(y) != len(header_b):
+            return "row %d has %d and %d cells" % (n + 1, len(x), len(y))
+        for c, i, j in zip(cols_a, ia, ib):
+            if x[i] != y[j]:
+                return "row %d (trial %s), column %s: %r against %r" % (
+                    n + 1, x[0], c, x[i], y[j])
+    return None
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("expected")
+    p.add_argument("actual")
+    p.add_argument("--label", default="single run and merged shards")
+    a = p.parse_args()
+    try:
+        header_a, rows_a = read(a.expected)
+        header_b, rows_b = read(a.actual)
+    except (OSError, ValueError) as e:
+        print("%s: cannot compare: %s" % (a.label, e), file=sys.stderr)
+        return 2
+    why = first_difference(header_a, rows_a, header_b, rows_b)
+    compared = sum(not is_timing(c) for c in header_a)
+    print("%s: %d and %d rows, %d columns compared: %s"
+          % (a.label, len(rows_a), len(rows_b), compared,
+             "identical" if why is None else "DIFFERENT (%s)" % why))
+    return 0 if why is None else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
