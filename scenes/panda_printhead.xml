@@ -20,14 +20,17 @@
   <!-- bodies without an <inertial> are massless; geoms never add mass -->
   <compiler angle="radian" inertiafromgeom="false"/>
 
-  <!-- 1 kHz physics. implicit: the joint damping (and any velocity-dependent
-       force MuJoCo models) is integrated implicitly in velocity, with the
-       armature in the mass matrix, and unlike RK4 it allows mj_step1/mj_step2,
-       so the joint controller sees the state and bias forces of each step.
+  <!-- 1 kHz physics. Euler: MuJoCo 2.2's Euler integrates the joint damping
+       implicitly in velocity, with the armature in the mass matrix, and unlike
+       RK4 it allows mj_step1/mj_step2, so the joint controller sees the state
+       and bias forces of each step. The implicit integrator also
+       differentiates the bias forces, at twice the cost of the step; at
+       printing speeds the nominal run's metrics agree to 4 digits
+       (docs/performance.md).
        Contacts are off: nothing here may collide (the app counts nozzle-skin
        contacts geometrically, MuJoCo would collide the concave skin as its
        convex hull), and the collision pass would cost a fifth of each step. -->
-  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81">
+  <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81">
     <flag contact="disable"/>
   </option>
 

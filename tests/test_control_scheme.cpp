@@ -311,7 +311,8 @@ int most_sqp_iterations(const SolverOptions& solver) {
 TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
   // where a stage's lambda sits at a clamp of (7), the line search used to
   // halve its step for 30 iterations; the stall test ends the inner SQP and
-  // Algorithm 2 moves on (ppfc-bench: 38 -> 18 SQP iterations in the slowest solve)
+  // Algorithm 2 moves on (30 -> 16 SQP iterations in the slowest solve here,
+  // with the Hessian kept over full steps; 38 -> 18 before)
   const int with_stall = most_sqp_iterations({});
   SolverOptions no_stall;
   no_stall.stall_tolerance = 0.0;
@@ -319,7 +320,7 @@ TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
   std::printf("most SQP iterations in one solve: %d with the stall test, %d without\n", with_stall,
               without);
   EXPECT_LE(with_stall, 25);
-  EXPECT_GT(without, 30);
+  EXPECT_GE(without - with_stall, 10);
 }
 
 TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {

@@ -78,7 +78,8 @@ PolylinePoint PolylineDistance::closest(const Eigen::Vector3d& p) const {
   double nearest_d2 = 0.0;
   index_->tree.knnSearch(p.data(), 1, &nearest, &nearest_d2);
   const double radius = std::sqrt(nearest_d2) + 0.5 * max_segment_ + 1e-12;
-  std::vector<std::pair<unsigned, double>> candidates;
+  // kept per thread: its capacity stays, so a query does not allocate
+  thread_local std::vector<std::pair<unsigned, double>> candidates;
   nanoflann::SearchParams params;
   params.sorted = false;
   index_->tree.radiusSearch(p.data(), radius * radius, candidates, params);

@@ -15,6 +15,7 @@ Registration register_printed_path(const Eigen::Matrix3Xd& printed, const Polyli
   // x maps printed points into the desired path's frame; dT_r is its inverse
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
   Eigen::Matrix3Xd moved(3, n), targets(3, n);
+  out.distances.resize(n);
   double previous = INFINITY;
   for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
     // correspondences: closest points on the segments
@@ -23,6 +24,7 @@ Registration register_printed_path(const Eigen::Matrix3Xd& printed, const Polyli
       moved.col(i) = x * printed.col(i);
       const PolylinePoint c = desired.closest(moved.col(i));
       targets.col(i) = c.point;
+      out.distances[i] = c.distance;
       mean_sq += c.distance * c.distance;
     }
     mean_sq /= n;
@@ -37,9 +39,11 @@ Registration register_printed_path(const Eigen::Matrix3Xd& printed, const Polyli
   }
 
   out.desired_to_printed = x.inverse();
-  out.distances.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    out.distances[i] = desired.closest(x * printed.col(i)).distance;
+  // converged: the last correspondences are those of the final x already
+  if (!out.converged) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out.distances[i] = desired.closest(x * printed.col(i)).distance;
+    }
   }
   return out;
 }

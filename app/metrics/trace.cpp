@@ -1,5 +1,7 @@
 #include "metrics/trace.hpp"
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -134,14 +136,34 @@ std::string trace_header(int dof) {
   return h.str();
 }
 
+// the shortest text that reads back as the same double (std::to_chars), a
+// third of the time of an ostream at precision 17 and as exact
 void write_trace_row(std::ostream& out, const TraceRow& r) {
-  out << std::setprecision(17) << r.t;
-  for (Eigen::Index j = 0; j < r.q.size(); ++j) out << ',' << r.q(j);
-  for (Eigen::Index j = 0; j < r.qd.size(); ++j) out << ',' << r.qd(j);
-  for (int j = 0; j < 3; ++j) out << ',' << r.p(j);
-  for (int j = 0; j < 3; ++j) out << ',' << r.n(j);
-  out << ',' << r.k_hat << ',' << r.lambda << ',' << r.h_measured << ',' << r.h_true << ','
-      << (r.extruding ? 1 : 0) << ',' << r.solve_us << ',' << status_text(r.status) << '\n';
+  // 24 characters at most per number
+  if (r.q.size() + r.qd.size() > 128) throw Error("trace row: more than 64 joints");
+  std::array<char, 4096> buffer;
+  char* p = buffer.data();
+  char* const end = buffer.data() + buffer.size() - 64;
+  const auto put = [&](double v) {
+    if (p != buffer.data()) *p++ = ',';
+    p = std::to_chars(p, end, v).ptr;
+  };
+  put(r.t);
+  for (Eigen::Index j = 0; j < r.q.size(); ++j) put(r.q(j));
+  for (Eigen::Index j = 0; j < r.qd.size(); ++j) put(r.qd(j));
+  for (int j = 0; j < 3; ++j) put(r.p(j));
+  for (int j = 0; j < 3; ++j) put(r.n(j));
+  *p++ = ',';
+  p = std::to_chars(p, end, r.k_hat).ptr;
+  put(r.lambda);
+  put(r.h_measured);
+  put(r.h_true);
+  *p++ = ',';
+  *p++ = r.extruding ? '1' : '0';
+  put(r.solve_us);
+  *p++ = ',';
+  out.write(buffer.data(), p - buffer.data());
+  out << status_text(r.status) << '\n';
 }
 
 std::vector<TraceRow> read_trace(const std::string& file) {

@@ -75,15 +75,24 @@ void SimulatedRobot::advance(int substeps, double gap, RunMetrics& m) {
       step_robot(plant_, joints_);
     }
     count_violations(m);
-    // nozzle contact: the tip within its radius of the skin, or inside it
+    // nozzle contact: the tip within its radius of the skin, or inside it.
+    // The distance to the skin is 1-Lipschitz in the tip's position, so a tip
+    // that moved less than the clearance found at the last query is still
+    // clear, and still outside (to get in it would have crossed the skin):
+    // the answer of a query, without one (about one in ten steps while printing)
     if (std::isfinite(gap) && gap < kContactCheckGap) {
       const Eigen::Vector3d tip = plant_.tool_pose().translation();
-      const SurfaceHit c = truth_.closest(tip);
-      const bool touching = c.distance < kNozzleRadius || c.normal.dot(tip - c.point) < 0;
-      if (touching && !in_contact_) ++m.nozzle_contacts;
-      in_contact_ = touching;
+      if (in_contact_ || !((tip - clear_tip_).norm() < clearance_)) {
+        const SurfaceHit c = truth_.closest(tip);
+        const bool touching = c.distance < kNozzleRadius || c.normal.dot(tip - c.point) < 0;
+        if (touching && !in_contact_) ++m.nozzle_contacts;
+        in_contact_ = touching;
+        clear_tip_ = tip;
+        clearance_ = touching ? 0.0 : c.distance - kNozzleRadius;
+      }
     } else {
       in_contact_ = false;
+      clearance_ = 0.0;
     }
   }
 }

@@ -43,6 +43,10 @@ class SimulatedRobot {
   JointController joints_;
   CommandStream stream_;  // the kinematic robot's
   bool in_contact_ = false;
+  // where the tip was last found clear of the skin, and by how much more
+  // than the nozzle's radius (0: query at the next step)
+  Eigen::Vector3d clear_tip_ = Eigen::Vector3d::Zero();
+  double clearance_ = 0.0;
 };
 
 }  // namespace ppfc::app

@@ -66,6 +66,9 @@ Plant::Plant(ModelPtr model, GazFriction friction)
   mass_ = Eigen::MatrixXd::Zero(dof_, dof_);
   read_limits();
   model_->opt.disableflags |= mjDSBL_SENSOR;  // range() evaluates them on demand
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->body_weldid[m->geom_bodyid[g]] != 0) moving_geoms_.push_back(g);
+  }
   data_ = make_data(m);
   reset(Eigen::VectorXd::Zero(dof_));
 }
@@ -114,6 +117,7 @@ void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
   mj_forward(model_.get(), data_.get());
   update_mass_matrix();
   range_current_ = false;
+  geoms_current_ = true;
 }
 
 void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -124,7 +128,18 @@ void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
   mj_forward(model_.get(), data_.get());
   update_mass_matrix();
   range_current_ = false;
+  geoms_current_ = true;
 }
+
+// MuJoCo 2.2 computes every geom's pose in mj_kinematics, and has no switch
+// to skip it; here, with contacts and sensors off, nothing in a step reads
+// them, and they were 70 % of mj_step1 (the arm's 28 geoms and the skin's
+// tiles, callgrind on the nominal run). So a physics step runs with the
+// model's geom count set to 0, and range() puts the arm's geoms in place, as
+// mj_kinematics does, when it needs them. test_plant's StepMatchesMjStep checks the trajectory is
+// MuJoCo's own mj_step on the whole model, to the bit.
+Plant::GeomsHidden::GeomsHidden(mjModel* m) : model(m), ngeom(m->ngeom) { m->ngeom = 0; }
+Plant::GeomsHidden::~GeomsHidden() { model->ngeom = ngeom; }
 
 void Plant::update_mass_matrix() {
   // mj_fullM writes row-major; M is symmetric, so the column-major matrix is the same
@@ -142,15 +157,31 @@ void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
     applied.setZero();
   }
   // finish this step (actuation, acceleration, integration), then compute
-  // positions, velocities, sensors and bias forces of the new state
-  mj_step2(model_.get(), d);
-  mj_step1(model_.get(), d);
+  // positions, velocities and bias forces of the new state, without the
+  // geoms' poses (see physics_only())
+  {
+    const GeomsHidden hidden(model_.get());
+    mj_step2(model_.get(), d);
+    mj_step1(model_.get(), d);
+  }
   update_mass_matrix();
   range_current_ = false;
+  geoms_current_ = false;
 }
 
 double Plant::range() {
   if (!range_current_) {
+    // the arm's geoms where the state puts them (the ray may meet them); the
+    // skin's and the world's never move from where mj_forward put them
+    if (!geoms_current_) {
+      const mjModel* m = model_.get();
+      mjData* d = data_.get();
+      for (int g : moving_geoms_) {
+        mj_local2Global(d, d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_pos + 3 * g,
+                        m->geom_quat + 4 * g, m->geom_bodyid[g], m->geom_sameframe[g]);
+      }
+      geoms_current_ = true;
+    }
     // MuJoCo's position-stage sensors on the kinematics of mj_step1
     model_->opt.disableflags &= ~mjDSBL_SENSOR;
     mj_sensorPos(model_.get(), data_.get());

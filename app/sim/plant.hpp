@@ -6,7 +6,8 @@
 // velocities and bias forces (mj_step1 is done), so the joint controller
 // reads the bias forces of the state it acts on.
 //
-// MuJoCo's sensor stage is switched off for the physics steps: a rangefinder
+// MuJoCo's sensor stage and the geoms' poses are left out of the physics
+// steps (the dynamics reads neither; plant.cpp): a rangefinder
 // ray costs about 1 ms on a 30k-face skin mesh, far too much at 1 kHz.
 // range() runs MuJoCo's own position-stage sensors on demand instead, once
 // per state, at whatever rate the app samples the sensor.
@@ -15,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "sim/friction.hpp"
 #include "sim/mujoco_handles.hpp"
@@ -77,7 +79,8 @@ class Plant {
   // false once MuJoCo reported a bad qpos/qvel/qacc (it then resets the data)
   bool healthy() const;
 
-  // for the renderer and tests; change the state through reset() or set_state() only
+  // for the renderer and tests; change the state through reset() or set_state() only.
+  // After step() the geoms' poses are those of the last reset(), set_state() or range().
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   mjData* data() { return data_.get(); }
@@ -99,6 +102,17 @@ class Plant {
       jerk_limits_, viscous_damping_;
   double torque_rate_limit_ = 0.0;
   bool range_current_ = false;
+  bool geoms_current_ = false;     // geom_xpos/xmat of the state (plant.cpp)
+  std::vector<int> moving_geoms_;  // on bodies not welded to the world
+  // the model's geom count set to 0 for the scope of one physics step
+  struct GeomsHidden {
+    explicit GeomsHidden(mjModel* m);
+    ~GeomsHidden();
+    GeomsHidden(const GeomsHidden&) = delete;
+    GeomsHidden& operator=(const GeomsHidden&) = delete;
+    mjModel* model;
+    int ngeom;
+  };
 };
 
 }  // namespace ppfc::app

@@ -72,6 +72,38 @@ double givens(double a, double b, double& c, double& s) {
   return a * v;
 }
 
+// H = L L^T in place, on the lower triangle (the strict upper one is left
+// as it was). Column by column, each a matrix-vector product on the columns
+// already done: for n ~ 56 this is about twice as fast as Eigen's blocked LLT,
+// whose panels are too small to pay for their packing. False when a pivot is
+// not positive (H not positive definite to rounding).
+bool cholesky_in_place(Eigen::MatrixXd& L) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (j > 0) {
+      L.col(j).tail(n - j).noalias() -= L.block(j, 0, n - j, j) * L.row(j).head(j).transpose();
+    }
+    const double pivot = L(j, j);
+    if (!(pivot > 0.0)) return false;
+    const double d = std::sqrt(pivot);
+    L(j, j) = d;
+    L.col(j).tail(n - j - 1) /= d;
+  }
+  return true;
+}
+
+// x <- (L L^T)^{-1} x: forward then back substitution, both along L's columns
+void cholesky_solve_in_place(const Eigen::MatrixXd& L, Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    x(j) /= L(j, j);
+    x.tail(n - j - 1).noalias() -= x(j) * L.col(j).tail(n - j - 1);
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
+    x(j) = (x(j) - L.col(j).tail(n - j - 1).dot(x.tail(n - j - 1))) / L(j, j);
+  }
+}
+
 // columns (x, y) <- (c x + s y, c y - s x)
 void rotate_columns(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y, double c,
                     double s) {
@@ -86,6 +118,34 @@ void rotate_columns(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y
 }
 
 }  // namespace
+
+SparseRows::SparseRows(int m, int n) : start_(m + 1), column_(m * n), value_(m * n) {}
+
+void SparseRows::set(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  eigen_assert(A.rows() + 1 == start_.size() && A.size() <= value_.size());
+  int k = 0;
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    start_[i] = k;
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+      if (A(i, j) != 0.0) {
+        column_[k] = static_cast<int>(j);
+        value_[k++] = A(i, j);
+      }
+    }
+  }
+  start_[A.rows()] = k;
+}
+
+double SparseRows::row_dot(int row, const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  double sum = 0.0;
+  for (int k = start_[row]; k < start_[row + 1]; ++k) sum += value_[k] * x[column_[k]];
+  return sum;
+}
+
+void SparseRows::multiply(const Eigen::Ref<const Eigen::VectorXd>& x,
+                          Eigen::Ref<Eigen::VectorXd> out) const {
+  for (Eigen::Index i = 0; i + 1 < start_.size(); ++i) out[i] = row_dot(static_cast<int>(i), x);
+}
 
 const char* to_string(QpStatus status) {
   switch (status) {
@@ -106,13 +166,14 @@ QpSolver::QpSolver(int n, int m)
       m_(m),
       x_(Eigen::VectorXd::Zero(n)),
       y_(Eigen::VectorXd::Zero(m)),
-      llt_(n),
+      L_(n, n),
       J_(n, n),
       R_(n, n),
+      sparse_(m, n),
       inv_norm_(m),
       lower_s_(m),
       upper_s_(m),
-      row_norm_sq_(m),
+      row_norm_(m),
       ax_(m),
       np_(n),
       d_(n),
@@ -132,7 +193,8 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
                          const Eigen::Ref<const Eigen::VectorXd>& g,
                          const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::VectorXd>& lower,
-                         const Eigen::Ref<const Eigen::VectorXd>& upper, int max_iterations) {
+                         const Eigen::Ref<const Eigen::VectorXd>& upper, int max_iterations,
+                         QpReuse reuse) {
   eigen_assert(H.rows() == n_ && H.cols() == n_ && g.size() == n_);
   eigen_assert(A.rows() == m_ && A.cols() == n_ && lower.size() == m_ && upper.size() == m_);
   iterations_ = 0;
@@ -141,17 +203,26 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   y_.setZero();
 
   // H = L L^T; J = L^{-T} is formed only when a constraint is first added,
-  // since often none is (the unconstrained step already satisfies them all)
-  llt_.compute(H);
-  if (llt_.info() != Eigen::Success) return QpStatus::not_convex;
+  // since often none is (the unconstrained step already satisfies them all).
+  // Reused, L and the row norms are those of the last solve that made them.
+  if (reuse == QpReuse::none || !factored_) {
+    factored_ = false;
+    L_ = H;
+    if (!cholesky_in_place(L_)) return QpStatus::not_convex;
+    row_norm_.setZero();
+    for (int j = 0; j < n_; ++j) row_norm_ += A.col(j).cwiseAbs2();
+    row_norm_ = row_norm_.cwiseSqrt();
+    sparse_.set(A);
+    factored_ = true;
+  }
   factor_ready_ = false;
 
   // unconstrained minimum x = -H^{-1} g
   x_ = -g;
-  llt_.solveInPlace(x_);
+  cholesky_solve_in_place(L_, x_);
   // H positive definite to rounding only (x overflows): treat as not convex
   if (!x_.allFinite()) return QpStatus::not_convex;
-  if (!normalise_rows(A, lower, upper)) return QpStatus::infeasible;
+  if (!normalise_rows(lower, upper)) return QpStatus::infeasible;
 
   // previous active set first, in its order, then the most violated constraint
   int next_warm = 0;
@@ -162,14 +233,14 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
     int side = 0;
     while (next_warm < warm_count_ && row < 0) {
       const int w = next_warm++;
-      if (row_state_[warm_row_[w]] == 0 && violated(A, warm_row_[w], warm_side_[w])) {
+      if (row_state_[warm_row_[w]] == 0 && violated(warm_row_[w], warm_side_[w])) {
         row = warm_row_[w];
         side = warm_side_[w];
       }
     }
-    if (row < 0 && !most_violated(A, row, side)) {
+    if (row < 0 && !most_violated(row, side)) {
       if (polished) break;
-      polish(H, g, A);
+      polish(H, g);
       polished = true;
       continue;
     }
@@ -196,21 +267,18 @@ void QpSolver::inverse_transposed_factor() {
   J_.setIdentity();
   for (int j0 = 0; j0 < n_; j0 += kBlock) {
     const int rows = n_ - j0;
-    llt_.matrixLLT()
-        .bottomRightCorner(rows, rows)
+    L_.bottomRightCorner(rows, rows)
         .triangularView<Eigen::Lower>()
         .solveInPlace(J_.block(j0, j0, rows, std::min(kBlock, rows)));
   }
   J_.transposeInPlace();
 }
 
-// row norms and scaled bounds; false when a row can never hold
-bool QpSolver::normalise_rows(const MatrixRef& A, const VectorRef& lower, const VectorRef& upper) {
-  row_norm_sq_.setZero();
-  for (int j = 0; j < n_; ++j) row_norm_sq_ += A.col(j).cwiseAbs2();
+// scaled bounds; false when a row can never hold
+bool QpSolver::normalise_rows(const VectorRef& lower, const VectorRef& upper) {
   for (int i = 0; i < m_; ++i) {
     if (!(lower[i] <= upper[i]) || lower[i] == kInf || upper[i] == -kInf) return false;
-    const double norm = std::sqrt(row_norm_sq_[i]);
+    const double norm = row_norm_[i];
     if (norm == 0.0) {
       if (lower[i] > 0.0 || upper[i] < 0.0) return false;
       row_state_[i] = 2;
@@ -226,8 +294,8 @@ bool QpSolver::normalise_rows(const MatrixRef& A, const VectorRef& lower, const 
 }
 
 // side * (a_i^T x - bound_i) / |a_i|, in units of x: negative when violated
-double QpSolver::slack(const MatrixRef& A, int row, int side) const {
-  const double ax = A.row(row).dot(x_) * inv_norm_[row];
+double QpSolver::slack(int row, int side) const {
+  const double ax = sparse_.row_dot(row, x_) * inv_norm_[row];
   return side > 0 ? ax - lower_s_[row] : upper_s_[row] - ax;
 }
 
@@ -236,14 +304,14 @@ double QpSolver::tolerance(int row, int side, double x_norm) const {
   return kFeasibilityTol * std::max({1.0, std::abs(bound), x_norm});
 }
 
-bool QpSolver::violated(const MatrixRef& A, int row, int side) const {
-  const double s = slack(A, row, side);
+bool QpSolver::violated(int row, int side) const {
+  const double s = slack(row, side);
   return s < 0.0 && -s > tolerance(row, side, x_.lpNorm<Eigen::Infinity>());
 }
 
 // the free row side with the largest violation beyond tolerance
-bool QpSolver::most_violated(const MatrixRef& A, int& row, int& side) {
-  ax_.noalias() = A * x_;
+bool QpSolver::most_violated(int& row, int& side) {
+  sparse_.multiply(x_, ax_);
   const double x_norm = x_.lpNorm<Eigen::Infinity>();
   double worst = 0.0;
   row = -1;
@@ -288,13 +356,13 @@ QpSolver::AddOutcome QpSolver::add_constraint(const MatrixRef& A, int row, int s
     const double d2 = d_.tail(n_ - q_).squaredNorm();
     const double nz = np_.dot(z_);
     const bool dependent = d2 <= kDependenceTol * kDependenceTol * d_.squaredNorm() || nz <= 0.0;
-    const double t_primal = dependent ? kInf : -slack(A, row, side) / nz;
+    const double t_primal = dependent ? kInf : -slack(row, side) / nz;
     if (k < 0 && dependent) {
       // no step is possible: infeasible, unless the violation was rounding
       // drift of the active constraints (a parallel row of an equality)
       if (!first) return AddOutcome::infeasible;
-      restore_active(A);
-      return violated(A, row, side) ? AddOutcome::infeasible : AddOutcome::skipped;
+      restore_active();
+      return violated(row, side) ? AddOutcome::infeasible : AddOutcome::skipped;
     }
 
     // step in x (when z != 0) and in the multipliers (u, u_new) += t (-r, 1)
@@ -373,8 +441,8 @@ void QpSolver::remove_active(int k) {
 
 // put x back on the active constraints (the steps leave rounding drift of the
 // size of the largest iterate): N^T dx = -s, H-smallest dx = J1 R^{-T} (-s)
-void QpSolver::restore_active(const MatrixRef& A) {
-  for (int j = 0; j < q_; ++j) r_[j] = -slack(A, active_row_[j], active_side_[j]);
+void QpSolver::restore_active() {
+  for (int j = 0; j < q_; ++j) r_[j] = -slack(active_row_[j], active_side_[j]);
   R_.topLeftCorner(q_, q_).transpose().triangularView<Eigen::Lower>().solveInPlace(r_.head(q_));
   x_.noalias() += J_.leftCols(q_) * r_.head(q_);
 }
@@ -382,17 +450,17 @@ void QpSolver::restore_active(const MatrixRef& A) {
 // at the final active set: restore it, take one Newton step on its null
 // space, dx = -J2 J2^T (H x + g), and solve H x + g = N u for the
 // multipliers, u = R^{-1} J1^T (H x + g)
-void QpSolver::polish(const MatrixRef& H, const VectorRef& g, const MatrixRef& A) {
+void QpSolver::polish(const MatrixRef& H, const VectorRef& g) {
   if (q_ == 0) {
     // no active constraint: one step of iterative refinement, dx = -H^{-1} (H x + g)
     grad_.noalias() = H * x_;
     grad_ += g;
-    llt_.solveInPlace(grad_);
+    cholesky_solve_in_place(L_, grad_);
     x_ -= grad_;
     return;
   }
   const int free = n_ - q_;
-  restore_active(A);
+  restore_active();
   grad_.noalias() = H * x_;
   grad_ += g;
   if (free > 0) {

@@ -36,7 +36,9 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
     : ocp_(ocp),
       options_(options),
       ws_(ocp.dof(), ocp.horizon()),
-      qp_(ocp.num_variables(), ocp.num_constraints()) {
+      qp_(ocp.num_variables(), ocp.num_constraints()),
+      constraint_rows_(ocp.num_constraints(), ocp.num_variables()) {
+  constraint_rows_.set(ocp.constraint_matrix());
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
   for (Eigen::VectorXd* v :
        {&grad_, &step_, &h_step_, &trial_, &analytic_gradient_, &mu_prev_, &dual_residual_}) {
@@ -65,7 +67,7 @@ double SqpSolver::cost_and_gradient(const OcpInput& in, const Eigen::Ref<const E
 double SqpSolver::constraint_violation(const OcpInput& in,
                                        const Eigen::Ref<const Eigen::VectorXd>& mu) {
   ocp_.constraint_bounds(in, lower_, upper_);
-  constraint_values_.noalias() = ocp_.constraint_matrix() * mu;
+  constraint_rows_.multiply(mu, constraint_values_);
   return std::max(
       {0.0, (lower_ - constraint_values_).maxCoeff(), (constraint_values_ - upper_).maxCoeff()});
 }
@@ -73,7 +75,7 @@ double SqpSolver::constraint_violation(const OcpInput& in,
 bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   // min 0.5 ||d||^2 s.t. lower - A mu <= A d <= upper - A mu
   ocp_.constraint_bounds(in, lower_, upper_);
-  constraint_values_.noalias() = ocp_.constraint_matrix() * mu;
+  constraint_rows_.multiply(mu, constraint_values_);
   shifted_lower_ = lower_ - constraint_values_;
   shifted_upper_ = upper_ - constraint_values_;
   hessian_.setIdentity();
@@ -88,7 +90,7 @@ bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd>
 
 double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu) {
   // stationarity with the last QP's multipliers, primal feasibility, complementarity
-  cost_and_gradient(in, mu, nullptr);
+  if (!at_mu_) cost_and_gradient(in, mu, nullptr);
   const Eigen::VectorXd& y = qp_.multipliers();
   dual_residual_ = grad_;
   dual_residual_.noalias() -= ocp_.constraint_matrix().transpose() * y;
@@ -118,17 +120,26 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   bool feasible = constraint_violation(in, mu) <= 1e-12;
   double f = cost_and_gradient(in, mu, &hessian_);
   if (!std::isfinite(f)) return SolveStatus::failed;
+  at_mu_ = true;
+  f_at_mu_ = f;
 
+  // The Gauss-Newton Hessian of an iterate is kept for the next one when
+  // the step to it was a full one (and its Cholesky factor with it), never
+  // for two: the gradient is exact at each iterate, so the stationary point
+  // is the same. From a warm start the last iteration only confirms
+  // convergence, and re-forming H there cost a fifth of the solve; from a
+  // cold start (test_solver_reference) an H kept longer slows the SQP down.
+  QpReuse reuse = QpReuse::none;
   for (int it = 0; it < options_.max_sqp_iterations; ++it) {
     if (out_of_time()) return SolveStatus::time_limit;
     ++stats_.sqp_iterations;
 
     // QP for the step d: min 0.5 d^T H d + g^T d  s.t.  lower - A mu <= A d <= upper - A mu
-    constraint_values_.noalias() = A * mu;
+    constraint_rows_.multiply(mu, constraint_values_);
     shifted_lower_ = lower_ - constraint_values_;
     shifted_upper_ = upper_ - constraint_values_;
-    const QpStatus qp_status =
-        qp_.solve(hessian_, grad_, A, shifted_lower_, shifted_upper_, options_.max_qp_iterations);
+    const QpStatus qp_status = qp_.solve(hessian_, grad_, A, shifted_lower_, shifted_upper_,
+                                         options_.max_qp_iterations, reuse);
     stats_.qp_iterations += qp_.iterations();
     if (qp_status == QpStatus::infeasible) return SolveStatus::infeasible;
     if (qp_status != QpStatus::optimal) return SolveStatus::failed;
@@ -171,8 +182,12 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
         feasible && alpha < 1.0 && f - f_trial < options_.stall_tolerance * (1.0 + std::abs(f));
     mu = trial_;
     feasible = true;
+    at_mu_ = false;
     if (stall) return SolveStatus::stalled;
-    f = cost_and_gradient(in, mu, &hessian_);
+    reuse = alpha == 1.0 && reuse == QpReuse::none ? QpReuse::factor_and_rows : QpReuse::none;
+    f = cost_and_gradient(in, mu, reuse == QpReuse::none ? &hessian_ : nullptr);
+    at_mu_ = true;
+    f_at_mu_ = f;
   }
   return SolveStatus::iteration_limit;
 }
@@ -182,6 +197,7 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
 const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   start_time_s_ = now_s();
   stats_ = SolveStats{};
+  at_mu_ = false;
   SolveStatus status = SolveStatus::iteration_limit;
   for (int outer = 0; outer < options_.max_outer_iterations; ++outer) {
     // step 3: K_hat for the current guess; an unchanged K_hat gives the same solution
@@ -207,7 +223,7 @@ const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu)
   in.k_hat = k_prev_;
   stats_.status = status;
   if (usable(status)) {
-    stats_.cost = ocp_.cost(in, mu, ws_);
+    stats_.cost = at_mu_ ? f_at_mu_ : ocp_.cost(in, mu, ws_);
     stats_.kkt_residual = kkt_residual(in, mu);
   }
   stats_.solve_time_s = now_s() - start_time_s_;

@@ -294,7 +294,7 @@ TEST_F(PlantTest, JointsAndPhysicsOptions) {
                                     Vector3d::UnitZ(), 0, 0, "axis"));
   }
   EXPECT_EQ(m->opt.timestep, 0.001);
-  EXPECT_EQ(m->opt.integrator, mjINT_IMPLICIT);
+  EXPECT_EQ(m->opt.integrator, mjINT_EULER);
   EXPECT_EQ(m->opt.gravity[2], -9.81);
   EXPECT_TRUE(m->opt.disableflags & mjDSBL_CONTACT);  // nothing may collide
   for (const char* camera : {"closeup", "wide"}) {
@@ -324,8 +324,11 @@ TEST_F(PlantTest, NothingCollidesWithTheArmOrTheSkin) {
 // ---- dynamics ----
 
 TEST_F(PlantTest, StepMatchesMjStep) {
-  // the plant's mj_step2/mj_step1 split against MuJoCo's own mj_step
-  Plant plant = plant_without_skin();
+  // the plant's mj_step2/mj_step1 split, without the geoms' poses, against
+  // MuJoCo's own mj_step on the whole model (skin tiles included): the same
+  // trajectory to the bit, and the geoms where mj_step puts them once range()
+  // has been read
+  Plant plant = plant_with_skin(flat_box(), box_pose_below_ready_tool());
   plant.set_friction_enabled(false);
   plant.reset(test::panda_ready_pose());
   DataPtr reference = make_data(plant.model());
@@ -338,9 +341,18 @@ TEST_F(PlantTest, StepMatchesMjStep) {
     plant.step(tau);
     mj_step(plant.model(), reference.get());
   }
-  EXPECT_TRUE(test::near_relative(plant.q(), Eigen::Map<const VectorXd>(reference->qpos, 7), 0,
-                                  1e-12, "qpos"));
-  EXPECT_NEAR(plant.time(), reference->time, 1e-12);
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_EQ(plant.q()(j), reference->qpos[j]) << j;
+    EXPECT_EQ(plant.qd()(j), reference->qvel[j]) << j;
+  }
+  EXPECT_EQ(plant.time(), reference->time);
+  plant.range();
+  mj_forward(plant.model(), reference.get());  // mj_step's poses are of the state before it
+  const mjModel* m = plant.model();
+  ASSERT_GT(m->ngeom, 20);
+  for (int k = 0; k < 3 * m->ngeom; ++k) {
+    EXPECT_EQ(plant.data()->geom_xpos[k], reference->geom_xpos[k]) << k;
+  }
 }
 
 TEST_F(PlantTest, GazFrictionOpposesMotion) {

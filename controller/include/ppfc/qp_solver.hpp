@@ -1,11 +1,29 @@
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace ppfc {
 
 enum class QpStatus { optimal, infeasible, iteration_limit, not_convex };
+// factor_and_rows: H and A are those of the previous solve() (the caller
+// guarantees it), whose Cholesky factor and row norms are kept
+enum class QpReuse { none, factor_and_rows };
+
+// The nonzeros of a dense m x n matrix, row by row, in buffers sized for a
+// full one (so set() never allocates). The application's constraint rows
+// (joint predictions, (14b,c)) have at most h_p nonzeros of n h_p, and A x
+// this way costs a tenth of the dense product.
+class SparseRows {
+ public:
+  SparseRows(int m, int n);
+  void set(const Eigen::Ref<const Eigen::MatrixXd>& A);
+  double row_dot(int row, const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  void multiply(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  Eigen::VectorXi start_, column_;
+  Eigen::VectorXd value_;
+};
 const char* to_string(QpStatus status);
 
 // Dense strictly convex QP with two-sided linear inequalities:
@@ -24,7 +42,8 @@ class QpSolver {
                  const Eigen::Ref<const Eigen::VectorXd>& g,
                  const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& lower,
-                 const Eigen::Ref<const Eigen::VectorXd>& upper, int max_iterations = 500);
+                 const Eigen::Ref<const Eigen::VectorXd>& upper, int max_iterations = 500,
+                 QpReuse reuse = QpReuse::none);
 
   const Eigen::VectorXd& x() const { return x_; }
   // one multiplier per row of A: H x + g = A^T y, with y_i >= 0 where the
@@ -38,6 +57,7 @@ class QpSolver {
 
  private:
   bool factor_ready_ = false;  // J = L^{-T} formed for this solve
+  bool factored_ = false;      // L and row_norm_ hold a solve's H and A
   int n_, m_;
   Eigen::VectorXd x_, y_;
   int iterations_ = 0;
@@ -48,24 +68,25 @@ class QpSolver {
   using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
   void inverse_transposed_factor();
-  bool normalise_rows(const MatrixRef& A, const VectorRef& lower, const VectorRef& upper);
-  double slack(const MatrixRef& A, int row, int side) const;
+  bool normalise_rows(const VectorRef& lower, const VectorRef& upper);
+  double slack(int row, int side) const;
   double tolerance(int row, int side, double x_norm) const;
-  bool violated(const MatrixRef& A, int row, int side) const;
-  bool most_violated(const MatrixRef& A, int& row, int& side);
+  bool violated(int row, int side) const;
+  bool most_violated(int& row, int& side);
   AddOutcome add_constraint(const MatrixRef& A, int row, int side, int max_iterations);
   void step_directions(const MatrixRef& A, int row, int side);
   void append_active(int row, int side, double multiplier);
   void remove_active(int k);
-  void restore_active(const MatrixRef& A);
-  void polish(const MatrixRef& H, const VectorRef& g, const MatrixRef& A);
+  void restore_active();
+  void polish(const MatrixRef& H, const VectorRef& g);
   void write_multipliers();
 
-  Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L L^T
-  Eigen::MatrixXd J_;                // L^{-T} Q, with L^{-1} N = Q [R; 0]
-  Eigen::MatrixXd R_;                // upper triangular, top-left q_ x q_ in use
-  // per row: 1 / |a_i|, the bounds / |a_i|, |a_i|^2, a_i x
-  Eigen::VectorXd inv_norm_, lower_s_, upper_s_, row_norm_sq_, ax_;
+  Eigen::MatrixXd L_;  // H = L L^T, in the lower triangle
+  Eigen::MatrixXd J_;  // L^{-T} Q, with L^{-1} N = Q [R; 0]
+  Eigen::MatrixXd R_;  // upper triangular, top-left q_ x q_ in use
+  SparseRows sparse_;  // A's nonzeros, with L and row_norm_
+  // per row: 1 / |a_i|, the bounds / |a_i|, |a_i|, a_i x
+  Eigen::VectorXd inv_norm_, lower_s_, upper_s_, row_norm_, ax_;
   Eigen::VectorXd np_, d_, z_, r_, u_, grad_;  // per variable or active slot
   Eigen::VectorXi row_state_;                  // 0 free, +-1 side active, 2 zero row
   Eigen::VectorXi active_row_, active_side_;   // active set, in R's column order

@@ -97,6 +97,7 @@ class SqpSolver {
   SolverOptions options_;
   OcpWorkspace ws_;
   QpSolver qp_;
+  SparseRows constraint_rows_;  // (14b,c)'s matrix, for A mu
   SolveStats stats_;
   double start_time_s_ = 0.0;
   // grad_: the gradient at mu; step_: the QP's step d; h_step_: H d;
@@ -106,6 +107,10 @@ class SqpSolver {
       shifted_lower_, shifted_upper_, constraint_values_, dual_residual_;
   Eigen::MatrixXd hessian_;
   Eigen::VectorXi k_prev_;
+  // grad_ and f_at_mu_ are J's gradient and value at the SQP's current mu
+  // (for the k_hat it used), so the end of solve() need not evaluate them again
+  bool at_mu_ = false;
+  double f_at_mu_ = 0.0;
 };
 
 }  // namespace ppfc
