@@ -1,0 +1,12 @@
+# The scale test of issue 11: 1000 trials of the full nominal scenario (the
+# paper's 800 mm^2 raster on the forearm, 79 s of printing each), each with a
+# calibration error drawn uniform in direction and length up to 3 mm and
+# 2 deg. On 2 cores: see docs/performance.md for the measured wall time.
+#   ppfc-sim sweep scenarios/sweeps/calibration_full.yaml --out runs/calibration_full
+name: calibration_full
+base: ../nominal.yaml
+seed: 2027
+trials: 1000
+parameters:
+  calibration.translation_mm: {distribution: ball, max: 3.0}
+  calibration.rotation_deg: {distribution: ball, max: 2.0}
