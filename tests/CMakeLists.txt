@@ -23,6 +23,10 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED)
 add_subdirectory(reference)
 target_link_libraries(test_solver_reference PRIVATE ppfc_reference)
+# ppfc-bench's check of a cost gap (tests/bench/gap_check.hpp) and its instance file
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(test_gap_check PRIVATE ppfc_reference ppfc_bench_support
+                                             nlohmann_json::nlohmann_json)
 
 add_subdirectory(app)
 add_subdirectory(bench)

@@ -13,9 +13,18 @@ target_link_libraries(ppfc-bench-qp PRIVATE ppfc::controller ppfc_warnings)
 # instances recorded from a closed loop
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# its instance file (--dump, --load) and the check of a cost gap (KKT
+# residuals, an independent cost, NLopt's CCSAQ as a third solver), also
+# linked by tests/test_gap_check.cpp; --trace's view of our solver's steps
+add_library(ppfc_bench_support STATIC instance_dump.cpp gap_check.cpp solver_trace.cpp)
+target_include_directories(ppfc_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ppfc_bench_support PUBLIC ppfc::controller
+                                         PRIVATE NLopt::nlopt nlohmann_json::nlohmann_json ppfc_warnings)
+target_compile_definitions(ppfc_bench_support PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(ppfc-bench ppfc_bench.cpp)
 target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc::testbed ppfc_reference ppfc_test_support
-                                         CLI11::CLI11 nlohmann_json::nlohmann_json ppfc_warnings)
+                                         ppfc_bench_support CLI11::CLI11 nlohmann_json::nlohmann_json
+                                         ppfc_warnings)
 
 # SurfaceQuery::ray / closest and plan_path on the generated skin
 add_executable(ppfc-bench-surface bench_surface.cpp)

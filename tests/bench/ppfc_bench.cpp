@@ -1,18 +1,29 @@
 // ppfc-bench: replays OCP instances recorded from a closed-loop run of the
 // controller (by default the testbed's nominal scenario, MuJoCo plant and
-// all; --kinematic for the unit tests' kinematic loop along a curved path)
-// and times, on the same instances, our solver (Algorithm 2 + SQP), IPOPT,
-// NLopt's SLSQP and our solver with finite-difference gradients.
+// all; --kinematic for the unit tests' kinematic loop along a curved path;
+// --load for a file --dump wrote, instance_dump.hpp) and times, on the same
+// instances, our solver (Algorithm 2 + SQP), IPOPT, NLopt's SLSQP and our
+// solver with finite-difference gradients. Where our cost ends more than
+// --gap-threshold above the best reference, both solutions are checked by
+// gap_check.hpp (KKT residuals, an independent cost, two more local
+// solvers) and the instance is called another local minimum or a stop of
+// ours short of one. --trace prints our solver's steps on some instances
+// (solver_trace.hpp), --prototype compares the solver change proposed there.
 //
-//   ppfc-bench [--scenario FILE | --kinematic] [--json FILE] [--dump FILE] [--repeat R]
+//   ppfc-bench [--scenario FILE | --kinematic | --load FILE] [--only I,J,...]
+//              [--dump FILE [--dump-only]] [--json FILE] [--repeat R]
+//              [--gap-threshold G] [--trace I,J,...] [--prototype] [--time-limit-ms T]
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "gap_check.hpp"
+#include "instance_dump.hpp"
 #include "kinematic_loop.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "reference_solvers.hpp"
@@ -20,49 +31,53 @@
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
+#include "solver_trace.hpp"
 
 namespace {
 
 using namespace ppfc;
 using nlohmann::json;
 
-// one solve of the closed loop, as the controller saw it
-struct Instance {
-  OcpInput input;
-  Eigen::VectorXd warm_start;  // the shifted previous solution
-  Eigen::VectorXd mu;          // what the controller applied
-  Eigen::VectorXi k_hat;       // the final segment sequence
-};
+using bench::Instance;
+using bench::InstanceSet;
 
 // the OCPs the controller solved while printing a testbed scenario
-std::vector<Instance> record_scenario(const std::string& file, std::unique_ptr<Ocp>& ocp) {
+InstanceSet record_scenario(const std::string& file) {
   const app::World world = app::build_world(app::load_scenario(file));
-  std::vector<Instance> out;
+  InstanceSet set;
+  set.source = file;
+  set.robot = {world.scenario.robot.urdf, world.scenario.robot.base_link,
+               world.scenario.robot.tool_link, ""};
   app::RunOptions options;
   options.quiet = true;
   options.on_print_step = [&](const PathFollowingController& controller, const StepResult& r) {
     if (r.status != StepStatus::ok) return;
-    if (!ocp) ocp = std::make_unique<Ocp>(controller.ocp());
-    out.push_back({controller.last_input(), controller.warm_start(), controller.solution(),
-                   controller.last_input().k_hat});
+    if (!set.ocp) set.ocp = std::make_unique<Ocp>(controller.ocp());
+    set.instances.push_back({controller.last_input(), controller.warm_start(),
+                             controller.solution(), controller.last_input().k_hat});
   };
   const app::RunResult run = app::run_world(world, options);
   std::fprintf(stderr, "%s: %s, %zu instances\n", file.c_str(), run.metrics.outcome.c_str(),
-               out.size());
-  if (!ocp) throw std::runtime_error(file + ": the run solved no OCP");
-  return out;
+               set.instances.size());
+  if (!set.ocp) throw std::runtime_error(file + ": the run solved no OCP");
+  return set;
 }
 
-std::vector<Instance> record_closed_loop(const test::CurvedPathCase& c) {
+InstanceSet record_closed_loop() {
+  // a closed loop along a curved path through a 2 mm calibration error
+  const test::CurvedPathCase c = test::calibrated_curved_path_case();
   PathFollowingController controller(c.model, c.path, {},
                                      std::make_unique<LayerHeightController>());
-  std::vector<Instance> out;
+  InstanceSet set;
+  set.source = "kinematic";
+  set.robot = {test::panda_urdf_path(), "panda_link0", "panda_tool", ""};
   test::run_kinematic_loop(controller, c, 5000, [&](const test::LoopSample& s) {
     if (s.step.status != StepStatus::ok) return;
-    out.push_back({controller.last_input(), controller.warm_start(), controller.solution(),
-                   controller.last_input().k_hat});
+    set.instances.push_back({controller.last_input(), controller.warm_start(),
+                             controller.solution(), controller.last_input().k_hat});
   });
-  return out;
+  set.ocp = std::make_unique<Ocp>(c.model, c.path, OcpConfig{});
+  return set;
 }
 
 struct Timing {
@@ -83,23 +98,33 @@ struct Timing {
   }
 };
 
-// Algorithm 2 on every instance in recorded order (so the QP's warm start
-// sees the sequence the controller saw); the fastest of `repeat` passes
 // iterations of one solve, to see where the time of the slow ones goes
 struct Effort {
   int outer = 0, sqp = 0, qp = 0;
   SolveStatus status = SolveStatus::converged;
 };
 
+// what our first pass gave on each instance: the cost with the recorded
+// k_hat (the problem the references solve), the solution, the segment
+// sequence of the last inner problem
+struct OursResult {
+  std::vector<double> cost;
+  std::vector<Eigen::VectorXd> mu;
+  std::vector<Eigen::VectorXi> k_hat;
+};
+
+// Algorithm 2 on every instance in recorded order (so the QP's warm start
+// sees the sequence the controller saw); the fastest of `repeat` passes
 Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, SolverOptions options,
-                 GradientMode mode, int repeat, std::vector<double>* costs,
+                 GradientMode mode, int repeat, OursResult* result,
                  std::vector<Effort>* effort = nullptr) {
   options.gradient = mode;
   SqpSolver solver(ocp, options);
   Timing t;
   t.us.assign(instances.size(), 1e300);
-  if (costs) costs->assign(instances.size(), 0.0);
+  if (result) *result = {std::vector<double>(instances.size(), 0.0), {}, {}};
   Eigen::VectorXd mu(ocp.num_variables());
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
   for (int r = 0; r < repeat; ++r) {
     solver.clear_warm_start();
     for (size_t i = 0; i < instances.size(); ++i) {
@@ -111,102 +136,391 @@ Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, SolverO
         effort->resize(instances.size());
         (*effort)[i] = {st.outer_iterations, st.sqp_iterations, st.qp_iterations, st.status};
       }
-      if (costs && r == 0) {
-        // the cost with the recorded k_hat, the problem the references solve
+      if (result && r == 0) {
+        result->mu.push_back(mu);
+        result->k_hat.push_back(in.k_hat);
         in.k_hat = instances[i].k_hat;
-        OcpWorkspace ws(ocp.dof(), ocp.horizon());
-        (*costs)[i] = ocp.cost(in, mu, ws);
+        result->cost[i] = ocp.cost(in, mu, ws);
       }
     }
   }
   return t;
 }
 
+struct ReferenceRun {
+  std::vector<double> cost;  // 1e300 where the solver did not converge
+  std::vector<Eigen::VectorXd> mu;
+  int failures = 0;
+};
+
 template <typename Solve>
-Timing time_reference(const std::vector<Instance>& instances, Solve solve,
-                      std::vector<double>& costs, int& failures) {
+Timing time_reference(const std::vector<Instance>& instances, Solve solve, ReferenceRun& run) {
   Timing t;
-  costs.clear();
+  run = {};
   for (const Instance& inst : instances) {
     OcpInput in = inst.input;
     in.k_hat = inst.k_hat;
-    const reference::ReferenceResult r = solve(in, inst.warm_start);
+    reference::ReferenceResult r = solve(in, inst.warm_start);
     t.us.push_back(1e6 * r.time_s);
-    costs.push_back(r.converged ? r.cost : 1e300);
-    if (!r.converged) ++failures;
+    run.cost.push_back(r.converged ? r.cost : 1e300);
+    run.mu.push_back(std::move(r.mu));
+    if (!r.converged) ++run.failures;
   }
   return t;
 }
 
-json vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
+// the gap section: every instance above the threshold, both solutions
+// checked; positions receives each one's place in instances (GapCase::instance
+// is its number in the whole set, ids)
+// where our solve ended on another K_hat than the recorded one, the
+// references solved another problem than ours: both again on ours
+struct OwnSegments {
+  bool differs = false;
+  double ours = 0.0, ipopt = 0.0, slsqp = 0.0, gap = 0.0;
+};
 
-// the 4x4 transform from the DH flange frame to the tool frame: the flange
-// is 0.107 m along the last joint's z (docs/panda.md)
-Eigen::Matrix4d flange_to_tool(const RobotModel& model) {
-  Eigen::Isometry3d last_to_flange = Eigen::Isometry3d::Identity();
-  last_to_flange.translation().z() = 0.107;
-  return (last_to_flange.inverse() * model.tool_offset()).matrix();
-}
-
-void write_dump(const std::string& file, const Ocp& ocp, const std::vector<Instance>& instances) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file);
-  const CostGains& g = ocp.config().gains;
-  const Eigen::Matrix4d T = flange_to_tool(ocp.model());
-  std::vector<std::vector<double>> T_rows;
-  for (int r = 0; r < 4; ++r) T_rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
+std::vector<bench::GapCase> check_gaps(const Ocp& ocp, const std::vector<Instance>& instances,
+                                       const std::vector<size_t>& ids, const OursResult& ours,
+                                       const ReferenceRun& ipopt, const ReferenceRun& slsqp,
+                                       double threshold, std::vector<size_t>& positions,
+                                       std::vector<OwnSegments>& own) {
+  std::vector<bench::GapCase> out;
+  positions.clear();
+  own.clear();
   OcpWorkspace ws(ocp.dof(), ocp.horizon());
-  for (const Instance& inst : instances) {
-    const int k0 = inst.input.k0;
-    const int last = std::min(inst.k_hat.maxCoeff() + 2, ocp.path().size() - 1);
-    json points = json::array(), normals = json::array();
-    for (int k = k0; k <= last; ++k) {
-      points.push_back(vec(ocp.path().point(k)));
-      normals.push_back(vec(ocp.path().normal(k)));
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const bool ipopt_best = ipopt.cost[i] <= slsqp.cost[i];
+    const double ref = std::min(ipopt.cost[i], slsqp.cost[i]);
+    const double best = std::min(ours.cost[i], ref);
+    const double scale = std::max(std::abs(best), 1e-12);
+    if ((ours.cost[i] - best) / scale <= threshold) continue;
+    OcpInput in = instances[i].input;
+    in.k_hat = instances[i].k_hat;
+    bench::GapCase g = bench::check_gap(ocp, in, ours.mu[i], ipopt_best ? ipopt.mu[i] : slsqp.mu[i],
+                                        ipopt_best ? "IPOPT" : "SLSQP", scale);
+    g.instance = ids[i];
+    OwnSegments o;
+    if (ours.k_hat[i] != instances[i].k_hat) {
+      // the references again, on the K_hat our solve ended on, and the
+      // check there when the gap stays
+      o.differs = true;
+      in.k_hat = ours.k_hat[i];
+      o.ours = ocp.cost(in, ours.mu[i], ws);
+      const reference::ReferenceResult a =
+          reference::solve_with_ipopt(ocp, in, instances[i].warm_start);
+      const reference::ReferenceResult b =
+          reference::solve_with_slsqp(ocp, in, instances[i].warm_start);
+      o.ipopt = a.converged ? a.cost : 1e300;
+      o.slsqp = b.converged ? b.cost : 1e300;
+      const double own_best = std::min({o.ours, o.ipopt, o.slsqp});
+      const double own_scale = std::max(std::abs(own_best), 1e-12);
+      o.gap = (o.ours - own_best) / own_scale;
+      if (o.gap > threshold) {
+        const bool a_best = o.ipopt <= o.slsqp;
+        g = bench::check_gap(ocp, in, ours.mu[i], a_best ? a.mu : b.mu, a_best ? "IPOPT" : "SLSQP",
+                             own_scale);
+        g.instance = ids[i];
+      }
     }
-    std::vector<int> k_hat;
-    for (int i = 0; i < inst.k_hat.size(); ++i) k_hat.push_back(inst.k_hat(i) - k0);
-    OcpInput in = inst.input;
-    in.k_hat = inst.k_hat;
-    json line = {{"hp", ocp.horizon()},
-                 {"dt", ocp.config().dt},
-                 {"q0", vec(inst.input.q0)},
-                 {"qd0", vec(inst.input.qd0)},
-                 {"u0", vec(inst.input.u0)},
-                 {"k0", 0},
-                 {"path", {{"points", points}, {"normals", normals}}},
-                 {"gains",
-                  {{"k_u", g.k_u},
-                   {"k_du", g.k_du},
-                   {"k_qd", g.k_qd},
-                   {"k_d", g.k_d},
-                   {"k_a", g.k_a},
-                   {"k_v", g.k_v},
-                   {"pd_dot", g.pd_dot}}},
-                 {"q_min", vec(ocp.model().q_min())},
-                 {"q_max", vec(ocp.model().q_max())},
-                 {"qd_max", vec(ocp.model().qd_max())},
-                 {"flange_to_tool", T_rows},
-                 {"k_hat", k_hat},
-                 {"mu", vec(inst.mu)},
-                 {"cost", ocp.cost(in, inst.mu, ws)}};
-    out << line.dump() << "\n";
+    out.push_back(std::move(g));
+    positions.push_back(i);
+    own.push_back(o);
   }
+  return out;
+}
+
+void print_gaps(const std::vector<bench::GapCase>& gaps, const std::vector<size_t>& positions,
+                const std::vector<OwnSegments>& own, const OursResult& ours,
+                const std::vector<Instance>& instances, const std::vector<Effort>& effort,
+                double threshold) {
+  int counts[3] = {0, 0, 0}, own_closed = 0;
+  for (size_t c = 0; c < gaps.size(); ++c) {
+    if (own[c].differs && own[c].gap <= threshold) {
+      ++own_closed;
+    } else {
+      ++counts[static_cast<int>(gaps[c].verdict)];
+    }
+  }
+  std::printf(
+      "cost gap check: %zu instances above %.0e (ours vs the best of IPOPT and SLSQP): %d "
+      "different local minima, %d ours not stationary (fixable), %d reference not a local "
+      "minimum, %d within %.0e on the K_hat our solve ended on\n",
+      gaps.size(), threshold, counts[0], counts[1], counts[2], own_closed, threshold);
+  if (gaps.empty()) return;
+  std::printf(
+      "  %5s %-20s %8s | %15s %15s | %15s %15s | %15s %15s | %7s %7s | %7s %7s | %5s %5s | %4s "
+      "%7s %3s %3s | %s\n",
+      "inst", "ours status", "gap", "ours", "ref", "CCSAQ<-ours", "CCSAQ<-ref", "Newton<-ours",
+      "Newton<-ref", "stat", "stat_r", "gain", "gain_r", "eig", "eig_r", "kink", "max|du|", "act",
+      "seg", "verdict");
+  for (size_t c = 0; c < gaps.size(); ++c) {
+    const bench::GapCase& g = gaps[c];
+    const size_t at = positions[c];
+    const Effort& e = effort[at];
+    char status[40], kinks[16];
+    std::snprintf(status, sizeof status, "%s %d/%d", to_string(e.status), e.outer, e.sqp);
+    std::snprintf(kinks, sizeof kinks, "%d/%d", g.ours.kink_stages, g.ref.kink_stages);
+    std::printf(
+        "  %5zu %-20s %8.2e | %15.8f %15.8f | %15.8f %15.8f | %15.8f %15.8f | %7.0e %7.0e | %7.0e "
+        "%7.0e | %5.2f %5.2f | %4s %7.3f %3d %3d | %s%s%s\n",
+        g.instance, status, g.gap, g.ours_cost, g.ref_cost, g.third_from_ours.cost,
+        g.third_from_ref.cost, g.newton_from_ours.cost, g.newton_from_ref.cost,
+        g.ours.stationarity_abs, g.ref.stationarity_abs, g.ours.newton_decrease,
+        g.ref.newton_decrease, g.ours.min_reduced_eigenvalue, g.ref.min_reduced_eigenvalue, kinks,
+        g.max_du, g.active_differ, g.segments_differ,
+        own[c].differs && own[c].gap <= threshold ? "no gap on the K_hat ours ended on"
+                                                  : to_string(g.verdict),
+        g.reference == "SLSQP" ? " (vs SLSQP)" : "",
+        ours.k_hat[at] == instances[at].k_hat ? "" : " [ours on another K_hat]");
+  }
+  std::printf(
+      "  (status: outer/SQP iterations; ref: the lower of IPOPT and SLSQP; CCSAQ, Newton: the "
+      "cost where NLopt's CCSAQ and an exact-Hessian Newton that follows kinks of (7) end from "
+      "each point; stat: ||grad - A_act^T y||_inf with NNLS multipliers y; gain: what one step "
+      "of that Newton would still gain there, in cost units; eig: smallest reduced-Hessian "
+      "eigenvalue; kink: stages on a kink of (7), ours/ref; max|du|: rad/s^2; act: rows active "
+      "at one point only; seg: stages where Algorithm 1 picks other segments at the two points)\n");
+  double worst_violation = 0, worst_compl = 0, worst_cost_diff = 0, worst_grad = 0;
+  double worst_rel_stat = 0, worst_sign = 0;
+  int kinks = 0, inconsistent_ours = 0, inconsistent_ref = 0, ref_higher_consistent = 0;
+  for (const bench::GapCase& g : gaps) {
+    for (const bench::KktCheck* c : {&g.ours, &g.ref}) {
+      worst_violation = std::max(worst_violation, c->violation);
+      worst_compl = std::max(worst_compl, c->complementarity);
+      worst_cost_diff = std::max(worst_cost_diff, std::abs(c->cost - c->independent_cost) /
+                                                      std::max(1.0, std::abs(c->cost)));
+      worst_grad = std::max(worst_grad, c->gradient_error);
+      worst_rel_stat = std::max(worst_rel_stat, c->stationarity);
+      worst_sign = std::max(worst_sign, c->sign_residual);
+      kinks += c->kink_stages > 0;
+    }
+    inconsistent_ours += !g.ours.segments_consistent;
+    inconsistent_ref += !g.ref.segments_consistent;
+    ref_higher_consistent +=
+        !g.ref.segments_consistent && g.ref.consistent_cost >= g.ours.consistent_cost;
+  }
+  std::printf(
+      "  at all %zu x 2 points: max violation %.1e, complementarity %.1e, wrong-sign residual "
+      "%.1e, stationarity relative to max(1, ||grad||_inf) up to %.2g; independent cost within "
+      "%.1e "
+      "relative, analytic gradient within %.1e of central differences; %d points with a stage "
+      "within 1e-7 m of a kink of (7)\n",
+      gaps.size(), worst_violation, worst_compl, worst_sign, worst_rel_stat, worst_cost_diff,
+      worst_grad, kinks);
+  std::printf(
+      "  Algorithm 1 picks another K_hat at %d of ours and %d of the references' points; at %d of "
+      "those references' points the cost with that K_hat is not below ours\n",
+      inconsistent_ours, inconsistent_ref, ref_higher_consistent);
+  for (size_t c = 0; c < gaps.size(); ++c) {
+    if (own[c].differs && own[c].gap <= threshold) continue;  // below
+    std::printf("  %zu: %s: %s\n", gaps[c].instance, to_string(gaps[c].verdict),
+                gaps[c].why.c_str());
+  }
+  auto cost_text = [](double c) {
+    char text[32];
+    std::snprintf(text, sizeof text, c >= 1e299 ? "failed" : "%.8f", c);
+    return std::string(text);
+  };
+  for (size_t c = 0; c < gaps.size(); ++c) {
+    if (!own[c].differs) continue;
+    std::printf(
+        "  %zu: our solve ended on another K_hat than the recorded one; on ours: ours %s, IPOPT "
+        "%s, SLSQP %s, gap %.3g%s\n",
+        gaps[c].instance, cost_text(own[c].ours).c_str(), cost_text(own[c].ipopt).c_str(),
+        cost_text(own[c].slsqp).c_str(), own[c].gap,
+        own[c].gap > threshold ? " (the row above and its check are on ours)" : "");
+  }
+}
+
+json kkt_json(const bench::KktCheck& c) {
+  return {{"cost", c.cost},
+          {"independent_cost", c.independent_cost},
+          {"gradient_norm", c.gradient_norm},
+          {"gradient_error", c.gradient_error},
+          {"active", c.active},
+          {"stationarity", c.stationarity},
+          {"stationarity_abs", c.stationarity_abs},
+          {"sign_residual", c.sign_residual},
+          {"newton_decrease", c.newton_decrease},
+          {"consistent_cost", c.consistent_cost},
+          {"multiplier_norm", c.multiplier_norm},
+          {"violation", c.violation},
+          {"complementarity", c.complementarity},
+          {"min_reduced_eigenvalue", c.min_reduced_eigenvalue},
+          {"max_reduced_eigenvalue", c.max_reduced_eigenvalue},
+          {"reduced_dimension", c.reduced_dimension},
+          {"kink_distance_m", c.kink_distance},
+          {"kink_stages", c.kink_stages},
+          {"segments_consistent", c.segments_consistent}};
+}
+
+json gaps_json(const std::vector<bench::GapCase>& gaps, const std::vector<size_t>& positions,
+               const std::vector<OwnSegments>& own, const std::vector<Effort>& effort) {
+  json out = json::array();
+  for (size_t c = 0; c < gaps.size(); ++c) {
+    const bench::GapCase& g = gaps[c];
+    const Effort& e = effort[positions[c]];
+    auto third = [](const bench::ThirdSolverResult& t) {
+      return json{{"cost", t.cost},
+                  {"status", t.status},
+                  {"evaluations", t.evaluations},
+                  {"moved", t.moved},
+                  {"violation", t.violation}};
+    };
+    out.push_back({{"instance", g.instance},
+                   {"ours_status", to_string(e.status)},
+                   {"ours_outer", e.outer},
+                   {"ours_sqp", e.sqp},
+                   {"reference", g.reference},
+                   {"gap", g.gap},
+                   {"ours_cost", g.ours_cost},
+                   {"ref_cost", g.ref_cost},
+                   {"ours", kkt_json(g.ours)},
+                   {"ref", kkt_json(g.ref)},
+                   {"ccsaq_from_ours", third(g.third_from_ours)},
+                   {"ccsaq_from_ref", third(g.third_from_ref)},
+                   {"exact_newton_from_ours", third(g.newton_from_ours)},
+                   {"exact_newton_from_ref", third(g.newton_from_ref)},
+                   {"max_du", g.max_du},
+                   {"active_differ", g.active_differ},
+                   {"segments_differ", g.segments_differ},
+                   {"max_dlambda_m", g.max_dlambda},
+                   {"ours_local_minimum", g.ours_local_minimum},
+                   {"ref_local_minimum", g.ref_local_minimum},
+                   {"verdict", to_string(g.verdict)},
+                   {"ours_on_another_k_hat", own[c].differs},
+                   {"on_ours_k_hat",
+                    {{"ours", own[c].ours},
+                     {"ipopt", own[c].ipopt},
+                     {"slsqp", own[c].slsqp},
+                     {"gap", own[c].gap}}},
+                   {"why", g.why}});
+  }
+  return out;
+}
+
+// the proposed change (kink_solve) on every instance, with a kink at a
+// segment's end crossed like any other (end_as_bound false) or a bound: its
+// cost with the recorded K_hat against ours and the best reference's
+json compare_prototype(const Ocp& ocp, const std::vector<Instance>& instances,
+                       const std::vector<size_t>& ids, const SolverOptions& options,
+                       const OursResult& ours, const std::vector<Effort>& effort,
+                       const ReferenceRun& ipopt, const ReferenceRun& slsqp, double threshold,
+                       bool end_as_bound) {
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
+  int lower = 0, higher = 0, above = 0, same_k_hat = 0, capped = 0, ours_capped = 0;
+  // the same with each point's own K_hat from Algorithm 1 (Algorithm 2's objective)
+  int lower_c = 0, higher_c = 0;
+  double max_gain_c = 0.0, max_loss_c = 0.0;
+  std::string higher_c_ids;
+  double max_gain = 0.0, max_loss = 0.0, max_gap = 0.0, outer_sum = 0.0, sqp_sum = 0.0;
+  size_t worst = 0;
+  std::string higher_ids;
+  for (size_t i = 0; i < instances.size(); ++i) {
+    OcpInput in = instances[i].input;
+    Eigen::VectorXd mu = instances[i].warm_start;
+    int outer = 0, sqp = 0;
+    bench::kink_solve(ocp, in, mu, options, end_as_bound, outer, sqp);
+    outer_sum += outer;
+    sqp_sum += sqp;
+    capped += outer == options.max_outer_iterations;
+    ours_capped += effort[i].outer == options.max_outer_iterations;
+    same_k_hat += in.k_hat == instances[i].k_hat;
+    OcpInput own = instances[i].input;
+    ocp.update_segments(own, mu, ws);
+    const double consistent = ocp.cost(own, mu, ws);
+    ocp.update_segments(own, ours.mu[i], ws);
+    const double ours_consistent = ocp.cost(own, ours.mu[i], ws);
+    in.k_hat = instances[i].k_hat;
+    const double cost = ocp.cost(in, mu, ws);
+    const double best = std::min({cost, ipopt.cost[i], slsqp.cost[i]});
+    const double scale = std::max(std::abs(best), 1e-12);
+    const double change = (cost - ours.cost[i]) / scale;
+    lower += change < -threshold;
+    if (change > threshold) {
+      ++higher;
+      if (higher <= 10) higher_ids += (higher > 1 ? " " : "") + std::to_string(ids[i]);
+    }
+    max_gain = std::max(max_gain, -change);
+    max_loss = std::max(max_loss, change);
+    const double change_c = (consistent - ours_consistent) / scale;
+    lower_c += change_c < -threshold;
+    if (change_c > threshold) {
+      ++higher_c;
+      if (higher_c <= 10) higher_c_ids += (higher_c > 1 ? " " : "") + std::to_string(ids[i]);
+    }
+    max_gain_c = std::max(max_gain_c, -change_c);
+    max_loss_c = std::max(max_loss_c, change_c);
+    const double gap = (cost - best) / scale;
+    above += gap > threshold;
+    if (gap > max_gap) {
+      max_gap = gap;
+      worst = i;
+    }
+  }
+  const double n = static_cast<double>(std::max<size_t>(instances.size(), 1));
+  std::printf(
+      "proposed change (kink rows in the QP, a segment's end %s; prototype, not timed): %d "
+      "instances more than %.0e below ours, %d above (%s; largest %.3g below, %.3g above); "
+      "largest gap to the best reference %.3g (instance %zu), %d above %.0e; %d of %zu end on the "
+      "recorded K_hat, %d at the cap of outer iterations (ours: %d); %.2f outer, %.1f SQP "
+      "iterations per solve\n",
+      end_as_bound ? "a bound" : "crossed", lower, threshold, higher, higher_ids.c_str(), max_gain,
+      max_loss, max_gap, ids[worst], above, threshold, same_k_hat, instances.size(), capped,
+      ours_capped, outer_sum / n, sqp_sum / n);
+  std::printf(
+      "  with each point's own K_hat (Algorithm 1 at it): %d more than %.0e below ours, %d above "
+      "(%s; largest %.3g below, %.3g above)\n",
+      lower_c, threshold, higher_c, higher_c_ids.c_str(), max_gain_c, max_loss_c);
+  return {{"end_as_bound", end_as_bound},
+          {"consistent_below_ours", lower_c},
+          {"consistent_above_ours", higher_c},
+          {"consistent_max_gain", max_gain_c},
+          {"consistent_max_loss", max_loss_c},
+          {"below_ours", lower},
+          {"above_ours", higher},
+          {"max_gain", max_gain},
+          {"max_loss", max_loss},
+          {"max_rel_cost_gap", max_gap},
+          {"above_gap_threshold", above},
+          {"same_k_hat", same_k_hat},
+          {"outer_cap", capped},
+          {"mean_outer", outer_sum / n},
+          {"mean_sqp", sqp_sum / n}};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"ppfc-bench: solve times of the PPFC's OCP against IPOPT and SLSQP"};
-  std::string json_file, dump_file;
+  std::string json_file, dump_file, load_file;
+  bool dump_only = false, prototype = false;
+  std::vector<size_t> trace, only;
   int repeat = 3;
+  double gap_threshold = 1e-6;
   app.add_option("--json", json_file, "write the summary as JSON");
   app.add_option("--dump", dump_file, "write the instances, one JSON object per line");
+  app.add_flag("--dump-only", dump_only, "stop after writing --dump, solve nothing");
+  app.add_flag("--prototype", prototype,
+               "also solve every instance with the proposed solver change (kink rows in the QP, "
+               "solver_trace.hpp) and compare its costs with ours and the references'");
+  app.add_option("--trace", trace,
+                 "print what our solver does on these instances, step by step, and stop")
+      ->delimiter(',');
+  app.add_option("--only", only,
+                 "run the benchmark on these instances only (in this order; the numbers in the "
+                 "output stay those of the whole set)")
+      ->delimiter(',');
   app.add_option("--repeat", repeat, "passes over the instances for our solver (fastest kept)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--gap-threshold", gap_threshold,
+                 "check both solutions of every instance whose relative cost gap is above this")
+      ->capture_default_str();
   SolverOptions options;  // the controller's defaults unless changed here
+  // scenarios/nominal.yaml's enforce_time_limit: false, so that a solve
+  // ends where the controller's did, whatever the machine's load
+  options.time_limit_s = std::numeric_limits<double>::infinity();
+  double time_limit_ms = 0.0;
   app.add_option("--step-tolerance", options.step_tolerance, "SQP step tolerance, rad/s^2")
       ->capture_default_str();
   app.add_option("--decrease-tolerance", options.decrease_tolerance,
@@ -214,39 +528,87 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-sqp-iterations", options.max_sqp_iterations, "SQP iterations per solve")
       ->capture_default_str();
+  app.add_option("--time-limit-ms", time_limit_ms,
+                 "wall-clock cap on one solve, ms (0: none, as the nominal scenario's "
+                 "controller, enforce_time_limit: false)")
+      ->capture_default_str();
   app.add_option("--stall-tolerance", options.stall_tolerance,
                  "a backtracked SQP step decreasing J by less than this, relative to 1 + |J|, "
                  "ends the SQP")
       ->capture_default_str();
   std::string scenario = std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml";
   bool kinematic = false;
-  app.add_option("--scenario", scenario, "record the instances from this testbed run")
-      ->capture_default_str();
-  app.add_flag("--kinematic", kinematic,
-               "record them from the kinematic loop of the unit tests instead (a curved path)");
+  auto* scenario_option =
+      app.add_option("--scenario", scenario, "record the instances from this testbed run")
+          ->capture_default_str();
+  auto* kinematic_flag =
+      app.add_flag("--kinematic", kinematic,
+                   "record them from the kinematic loop of the unit tests instead (a curved path)");
+  app.add_option("--load", load_file, "read them from a file of --dump instead of recording them")
+      ->excludes(scenario_option)
+      ->excludes(kinematic_flag);
   CLI11_PARSE(app, argc, argv);
+  if (time_limit_ms > 0.0) options.time_limit_s = 1e-3 * time_limit_ms;
 
   try {
     app::install_mujoco_error_handler();
-    std::unique_ptr<Ocp> recorded;
-    std::vector<Instance> instances;
-    if (kinematic) {
-      // a closed loop along a curved path through a 2 mm calibration error
-      const test::CurvedPathCase c = test::calibrated_curved_path_case();
-      instances = record_closed_loop(c);
-      recorded = std::make_unique<Ocp>(c.model, c.path, OcpConfig{});
+    InstanceSet set;
+    if (!load_file.empty()) {
+      set = bench::read_dump(load_file);
+      std::fprintf(stderr, "%s: %zu instances recorded from %s\n", load_file.c_str(),
+                   set.instances.size(), set.source.c_str());
+    } else if (kinematic) {
+      set = record_closed_loop();
     } else {
-      instances = record_scenario(scenario, recorded);
+      set = record_scenario(scenario);
     }
-    const Ocp& ocp = *recorded;
+    // ids: each instance's number in the recorded run
+    std::vector<size_t> ids = set.recorded_index;
+    if (ids.empty()) {
+      ids.resize(set.instances.size());
+      for (size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    }
+    auto position_of = [&](size_t id, const char* option) {
+      const auto it = std::find(ids.begin(), ids.end(), id);
+      if (it == ids.end()) {
+        throw std::runtime_error(std::string(option) + ": no instance " + std::to_string(id));
+      }
+      return static_cast<size_t>(it - ids.begin());
+    };
+    if (!only.empty()) {
+      std::vector<Instance> subset;
+      for (size_t id : only) subset.push_back(set.instances[position_of(id, "--only")]);
+      set.instances = std::move(subset);
+      ids = only;
+      set.recorded_index = ids;
+    }
+    if (!dump_file.empty()) {
+      // a subset only on the part of the path it uses
+      if (only.empty()) {
+        bench::write_dump(dump_file, set);
+      } else {
+        bench::write_dump(dump_file, bench::trimmed(set));
+      }
+      std::fprintf(stderr, "wrote %zu instances to %s\n", set.instances.size(), dump_file.c_str());
+    }
+    if (dump_only) return 0;
+    if (!trace.empty()) {
+      for (size_t id : trace) {
+        const Instance& inst = set.instances[position_of(id, "--trace")];
+        bench::trace_solve(stdout, *set.ocp, inst.input, inst.warm_start, inst.k_hat, options, id);
+      }
+      return 0;
+    }
+    const Ocp& ocp = *set.ocp;
+    const std::vector<Instance>& instances = set.instances;
     std::fprintf(stderr, "recorded %zu instances (h_p = %d, n = %d)\n", instances.size(),
                  ocp.horizon(), ocp.dof());
 
-    std::vector<double> ours_cost, ipopt_cost, slsqp_cost;
-    int ipopt_failures = 0, slsqp_failures = 0;
+    OursResult ours_result;
+    ReferenceRun ipopt_run, slsqp_run;
     std::vector<Effort> effort;
     const Timing ours =
-        time_ours(ocp, instances, options, GradientMode::analytic, repeat, &ours_cost, &effort);
+        time_ours(ocp, instances, options, GradientMode::analytic, repeat, &ours_result, &effort);
     const Timing fd =
         time_ours(ocp, instances, options, GradientMode::finite_difference, repeat, nullptr);
     const Timing ipopt = time_reference(
@@ -254,22 +616,25 @@ int main(int argc, char** argv) {
         [&](const OcpInput& in, const Eigen::VectorXd& mu0) {
           return reference::solve_with_ipopt(ocp, in, mu0);
         },
-        ipopt_cost, ipopt_failures);
+        ipopt_run);
     const Timing slsqp = time_reference(
         instances,
         [&](const OcpInput& in, const Eigen::VectorXd& mu0) {
           return reference::solve_with_slsqp(ocp, in, mu0);
         },
-        slsqp_cost, slsqp_failures);
+        slsqp_run);
+    const std::vector<double>& ours_cost = ours_result.cost;
+    const std::vector<double>& ipopt_cost = ipopt_run.cost;
+    const std::vector<double>& slsqp_cost = slsqp_run.cost;
 
     // how far our cost is above the best of the three
     double max_gap = 0.0;
     size_t worst = 0;
-    int above_target = 0;  // instances with a gap above 1e-6
+    int above_target = 0;  // instances with a gap above the threshold
     for (size_t i = 0; i < instances.size(); ++i) {
       const double best = std::min({ours_cost[i], ipopt_cost[i], slsqp_cost[i]});
       const double gap = (ours_cost[i] - best) / std::max(std::abs(best), 1e-12);
-      if (gap > 1e-6) ++above_target;
+      if (gap > gap_threshold) ++above_target;
       if (gap > max_gap) {
         max_gap = gap;
         worst = i;
@@ -293,11 +658,11 @@ int main(int argc, char** argv) {
     if (max_gap > 0.0) {
       std::printf(
           "  at instance %zu (%s after %d outer, %d SQP iterations): ours %.10g, IPOPT "
-          "%.10g, SLSQP %.10g; %d instances above 1e-6\n",
-          worst, to_string(effort[worst].status), effort[worst].outer, effort[worst].sqp,
-          ours_cost[worst], ipopt_cost[worst], slsqp_cost[worst], above_target);
+          "%.10g, SLSQP %.10g; %d instances above %.0e\n",
+          ids[worst], to_string(effort[worst].status), effort[worst].outer, effort[worst].sqp,
+          ours_cost[worst], ipopt_cost[worst], slsqp_cost[worst], above_target, gap_threshold);
     }
-    std::printf("reference failures: IPOPT %d, SLSQP %d\n", ipopt_failures, slsqp_failures);
+    std::printf("reference failures: IPOPT %d, SLSQP %d\n", ipopt_run.failures, slsqp_run.failures);
 
     // where the time goes: iterations of the slowest 1 % against the rest
     const double p99 = ours.percentile(0.99);
@@ -321,20 +686,39 @@ int main(int argc, char** argv) {
     effort_line("ours, slowest 1 %", true);
     for (size_t i = 0; i < instances.size(); ++i) {
       if (ours.us[i] >= p99) {
-        std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", i,
+        std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", ids[i],
                     ours.us[i], to_string(effort[i].status), effort[i].outer, effort[i].sqp);
       }
     }
     effort_line("ours, the other 99 %", false);
+
+    // every instance above the threshold: another local minimum, or ours short of one
+    std::vector<size_t> positions;
+    std::vector<OwnSegments> own;
+    const std::vector<bench::GapCase> gaps = check_gaps(ocp, instances, ids, ours_result, ipopt_run,
+                                                        slsqp_run, gap_threshold, positions, own);
+    print_gaps(gaps, positions, own, ours_result, instances, effort, gap_threshold);
+
+    json prototype_summary = json::array();
+    if (prototype) {
+      for (bool end_as_bound : {false, true}) {
+        prototype_summary.push_back(compare_prototype(ocp, instances, ids, options, ours_result,
+                                                      effort, ipopt_run, slsqp_run, gap_threshold,
+                                                      end_as_bound));
+      }
+    }
 
     if (!json_file.empty()) {
       json summary = {
           {"instances", instances.size()}, {"horizon", ocp.horizon()},   {"dof", ocp.dof()},
           {"ours", ours.summary()},        {"ipopt", ipopt.summary()},   {"slsqp", slsqp.summary()},
           {"fd_gradient", fd.summary()},   {"max_rel_cost_gap", max_gap}};
+      summary["gap_threshold"] = gap_threshold;
+      summary["above_gap_threshold"] = above_target;
+      summary["gap_check"] = gaps_json(gaps, positions, own, effort);
+      if (prototype) summary["prototype"] = prototype_summary;
       std::ofstream(json_file) << summary.dump(2) << "\n";
     }
-    if (!dump_file.empty()) write_dump(dump_file, ocp, instances);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ppfc-bench: %s\n", e.what());
     return 1;
