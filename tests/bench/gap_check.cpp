@@ -11,9 +11,9 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
-#include <nlopt.hpp>
 
 #include "ppfc/sqp_solver.hpp"
+#include "reference_solvers.hpp"
 
 namespace ppfc::bench {
 
@@ -403,95 +403,21 @@ KktCheck check_kkt(const Ocp& ocp, const OcpInput& in, const Eigen::Ref<const Ei
   return c;
 }
 
-namespace {
-
-struct CcsaqProblem {
-  const Ocp& ocp;
-  const OcpInput& in;
-  OcpWorkspace ws;
-  Eigen::VectorXd lower, upper, gradient;
-  int evaluations = 0;
-};
-
-double ccsaq_cost(unsigned n, const double* x, double* grad, void* data) {
-  auto& p = *static_cast<CcsaqProblem*>(data);
-  ++p.evaluations;
-  const Eigen::Map<const Eigen::VectorXd> mu(x, n);
-  if (grad == nullptr) return p.ocp.cost(p.in, mu, p.ws);
-  const double f = p.ocp.cost_gradient(p.in, mu, p.ws, p.gradient);
-  Eigen::Map<Eigen::VectorXd>(grad, n) = p.gradient;
-  return f;
-}
-
-// (14b,c) as c(mu) <= 0: [A mu - upper; lower - A mu]
-void ccsaq_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                       void* data) {
-  auto& p = *static_cast<CcsaqProblem*>(data);
-  const Eigen::MatrixXd& A = p.ocp.constraint_matrix();
-  const Eigen::Index nc = A.rows();
-  const Eigen::VectorXd values = A * Eigen::Map<const Eigen::VectorXd>(x, n);
-  Eigen::Map<Eigen::VectorXd> c(result, m);
-  c.head(nc) = values - p.upper;
-  c.tail(nc) = p.lower - values;
-  if (grad == nullptr) return;
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> G(grad, m, n);
-  G.topRows(nc) = A;
-  G.bottomRows(nc) = -A;
-}
-
-const char* nlopt_name(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS:
-      return "SUCCESS";
-    case nlopt::STOPVAL_REACHED:
-      return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED:
-      return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED:
-      return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED:
-      return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED:
-      return "MAXTIME_REACHED";
-    default:
-      return "other NLopt result";
-  }
-}
-
-}  // namespace
-
 ThirdSolverResult solve_with_ccsaq(const Ocp& ocp, const OcpInput& in,
                                    const Eigen::Ref<const Eigen::VectorXd>& mu0,
                                    const ThirdSolverOptions& options) {
-  const int nv = ocp.num_variables(), nc = ocp.num_constraints();
-  CcsaqProblem problem{ocp,
-                       in,
-                       OcpWorkspace(ocp.dof(), ocp.horizon()),
-                       Eigen::VectorXd(nc),
-                       Eigen::VectorXd(nc),
-                       Eigen::VectorXd(nv)};
-  ocp.constraint_bounds(in, problem.lower, problem.upper);
-  nlopt::opt opt(nlopt::LD_CCSAQ, static_cast<unsigned>(nv));
-  opt.set_min_objective(ccsaq_cost, &problem);
-  opt.add_inequality_mconstraint(ccsaq_constraints, &problem,
-                                 std::vector<double>(2 * nc, options.constraint_tol));
-  opt.set_ftol_rel(options.ftol_rel);
-  opt.set_xtol_rel(options.xtol_rel);
-  opt.set_maxeval(options.max_evaluations);
-  opt.set_maxtime(options.max_time_s);
-
+  reference::SlsqpOptions nlopt_options;
+  nlopt_options.ftol_rel = options.ftol_rel;
+  nlopt_options.xtol_rel = options.xtol_rel;
+  nlopt_options.constraint_tol = options.constraint_tol;
+  nlopt_options.max_evaluations = options.max_evaluations;
+  nlopt_options.max_time_s = options.max_time_s;
+  const reference::ReferenceResult r =
+      reference::solve_with_nlopt(ocp, in, mu0, reference::NloptAlgorithm::ccsaq, nlopt_options);
   ThirdSolverResult result;
-  std::vector<double> x(mu0.data(), mu0.data() + nv);
-  double f = 0.0;
-  try {
-    result.status = nlopt_name(opt.optimize(x, f));
-  } catch (const nlopt::roundoff_limited&) {
-    result.status = "ROUNDOFF_LIMITED";
-  } catch (const std::exception& e) {
-    result.status = std::string("FAILURE: ") + e.what();
-  }
-  result.mu = Eigen::Map<const Eigen::VectorXd>(x.data(), nv);
-  result.evaluations = problem.evaluations;
+  result.status = r.status;
+  result.mu = r.mu;
+  result.evaluations = r.iterations;
   // CCSAQ ends up to ~1e-5 outside rows it presses against: its point
   // projected onto (14b,c) (least squares), so that its cost compares
   result.violation = violation_of(rows_at(ocp, in, result.mu));
@@ -499,7 +425,8 @@ ThirdSolverResult solve_with_ccsaq(const Ocp& ocp, const OcpInput& in,
     SqpSolver projection(ocp, SolverOptions{});
     if (!projection.project_feasible(in, result.mu)) result.status += ", projection failed";
   }
-  result.cost = ocp.cost(in, result.mu, problem.ws);
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
+  result.cost = ocp.cost(in, result.mu, ws);
   result.moved = (result.mu - mu0).lpNorm<Eigen::Infinity>();
   if (violation_of(rows_at(ocp, in, result.mu)) > 1e-12) {
     result.cost = std::numeric_limits<double>::infinity();

@@ -55,7 +55,16 @@ struct SlsqpOptions {
   double max_time_s = 30.0;
 };
 
-// NLopt's LD_SLSQP from mu0, (14b,c) as one vector-valued inequality
+// the gradient-based NLopt algorithms run on (14)
+enum class NloptAlgorithm { slsqp, ccsaq };
+
+// an NLopt algorithm from mu0, (14b,c) as one vector-valued inequality;
+// the result's iterations are its cost evaluations
+ReferenceResult solve_with_nlopt(const Ocp& ocp, const OcpInput& in,
+                                 const Eigen::Ref<const Eigen::VectorXd>& mu0,
+                                 NloptAlgorithm algorithm, const SlsqpOptions& options = {});
+
+// NLopt's LD_SLSQP from mu0
 ReferenceResult solve_with_slsqp(const Ocp& ocp, const OcpInput& in,
                                  const Eigen::Ref<const Eigen::VectorXd>& mu0,
                                  const SlsqpOptions& options = {});

@@ -1,4 +1,4 @@
-// NLopt's SLSQP on (14): see reference_solvers.hpp.
+// NLopt's SLSQP (and CCSAQ) on (14): see reference_solvers.hpp.
 
 #include <chrono>
 #include <exception>
@@ -75,6 +75,12 @@ const char* to_string(nlopt::result r) {
 ReferenceResult solve_with_slsqp(const Ocp& ocp, const OcpInput& in,
                                  const Eigen::Ref<const Eigen::VectorXd>& mu0,
                                  const SlsqpOptions& options) {
+  return solve_with_nlopt(ocp, in, mu0, NloptAlgorithm::slsqp, options);
+}
+
+ReferenceResult solve_with_nlopt(const Ocp& ocp, const OcpInput& in,
+                                 const Eigen::Ref<const Eigen::VectorXd>& mu0,
+                                 NloptAlgorithm algorithm, const SlsqpOptions& options) {
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
   SlsqpProblem problem{ocp,
                        in,
@@ -84,7 +90,8 @@ ReferenceResult solve_with_slsqp(const Ocp& ocp, const OcpInput& in,
                        Eigen::VectorXd(nv)};
   ocp.constraint_bounds(in, problem.lower, problem.upper);
 
-  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(nv));
+  nlopt::opt opt(algorithm == NloptAlgorithm::slsqp ? nlopt::LD_SLSQP : nlopt::LD_CCSAQ,
+                 static_cast<unsigned>(nv));
   opt.set_min_objective(slsqp_cost, &problem);
   opt.add_inequality_mconstraint(slsqp_constraints, &problem,
                                  std::vector<double>(2 * nc, options.constraint_tol));
