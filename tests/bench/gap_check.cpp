@@ -381,7 +381,10 @@ KktCheck check_kkt(const Ocp& ocp, const OcpInput& in, const Eigen::Ref<const Ei
       c.newton_step.setZero(nv);
       continue;
     }
-    const Eigen::MatrixXd M = llt.matrixL().solve(C);
+    // (an Eigen triangular solve of a matrix with no columns reads its
+    // first coefficient: UBSan's null reference)
+    Eigen::MatrixXd M(nv, C.cols());
+    if (C.cols() > 0) M = llt.matrixL().solve(C);
     const Eigen::VectorXd v = llt.matrixL().solve(g_piece);
     const Eigen::VectorXd y_h = nonnegative_least_squares(M, v);
     const double decrease = 0.5 * (v - M * y_h).squaredNorm();
