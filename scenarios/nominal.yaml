@@ -59,6 +59,7 @@ controller:
   k_v: 60000.0
   max_outer_iterations: 5
   max_sqp_iterations: 30
+  segments_each_step: true  # false: each inner problem of Algorithm 2 solved to the end, as listed
   time_limit_ms: 5.0
   enforce_time_limit: false  # true cuts solves by the wall clock, as on the robot
   # the choices the paper leaves open (README, "The closed loop")

@@ -311,7 +311,8 @@ int most_sqp_iterations(const SolverOptions& solver) {
 TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
   // where a stage's lambda sits at a clamp of (7), the line search used to
   // halve its step for 30 iterations; the stall test ends the inner SQP and
-  // Algorithm 2 moves on (30 -> 16 SQP iterations in the slowest solve here,
+  // Algorithm 2 moves on (49 -> 13 SQP iterations in the slowest solve here,
+  // with the segments re-evaluated after each step; 30 -> 16 as listed,
   // with the Hessian kept over full steps; 38 -> 18 before)
   const int with_stall = most_sqp_iterations({});
   SolverOptions no_stall;
@@ -321,6 +322,54 @@ TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
               without);
   EXPECT_LE(with_stall, 25);
   EXPECT_GE(without - with_stall, 10);
+}
+
+// what Algorithm 2 did over the Table I kinematic loop
+struct OuterLoopRecord {
+  long sqp_iterations = 0;
+  int solves = 0, inconsistent = 0, unusable = 0;
+};
+
+OuterLoopRecord run_outer_loop(bool segments_each_step) {
+  const test::CurvedPathCase c = test::calibrated_curved_path_case();
+  ControllerConfig config;
+  config.solver.segments_each_step = segments_each_step;
+  auto controller = make_controller(c, config);
+  OuterLoopRecord out;
+  OcpWorkspace ws(controller->ocp().dof(), controller->ocp().horizon());
+  test::run_kinematic_loop(*controller, c, 2000, [&](const test::LoopSample& s) {
+    if (s.step.status == StepStatus::path_complete) return;
+    ++out.solves;
+    out.sqp_iterations += s.step.solve.sqp_iterations;
+    if (!usable(s.step.solve.status)) {
+      ++out.unusable;
+      return;
+    }
+    // a converged solve ends on the segment sequence its solution has
+    OcpInput again = s.controller.last_input();
+    s.controller.ocp().update_segments(again, s.controller.solution(), ws);
+    if (s.step.solve.status == SolveStatus::converged &&
+        again.k_hat != s.controller.last_input().k_hat) {
+      ++out.inconsistent;
+    }
+  });
+  return out;
+}
+
+TEST(ControlScheme, SegmentsEachStepEndsOnItsOwnSegmentsInFewerIterations) {
+  // Algorithm 2 taking up a new segment sequence as soon as an SQP step
+  // changes it (the default) against the listing's loop, which first
+  // solves each inner problem to the end
+  const OuterLoopRecord each = run_outer_loop(true), listed = run_outer_loop(false);
+  std::printf("SQP iterations over %d solves: %ld with the segments after each step, %ld as "
+              "listed; converged on other segments than their own: %d, %d\n",
+              each.solves, each.sqp_iterations, listed.sqp_iterations, each.inconsistent,
+              listed.inconsistent);
+  EXPECT_EQ(each.unusable, 0);
+  EXPECT_EQ(listed.unusable, 0);
+  EXPECT_EQ(each.inconsistent, 0);
+  EXPECT_EQ(listed.inconsistent, 0);
+  EXPECT_LT(each.sqp_iterations, listed.sqp_iterations);
 }
 
 TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {

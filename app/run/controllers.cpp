@@ -12,6 +12,7 @@ ControllerConfig controller_config(const Scenario& s) {
   c.ocp.terminal_weight = k.terminal_weight;
   c.solver.max_outer_iterations = k.max_outer_iterations;
   c.solver.max_sqp_iterations = k.max_sqp_iterations;
+  c.solver.segments_each_step = k.segments_each_step;
   // without enforcement the iteration caps alone bound a solve (reproducible)
   c.solver.time_limit_s = k.enforce_time_limit ? k.time_limit_ms * 1e-3 : 3600.0;
   c.integration = k.integration;

@@ -104,6 +104,9 @@ struct ControllerSection {  // Table I
   double k_v = defaults::kOcp.gains.k_v;
   int max_outer_iterations = defaults::kSolver.max_outer_iterations;
   int max_sqp_iterations = defaults::kSolver.max_sqp_iterations;
+  // Algorithm 2 re-poses its inner problem as soon as an SQP step changes
+  // the segment sequence (false: the paper's listing, docs/paper-notes.md)
+  bool segments_each_step = defaults::kSolver.segments_each_step;
   double time_limit_ms = defaults::kSolver.time_limit_s * 1e3;
   // Cut a solve at time_limit_ms as on the robot. Off in the testbed by
   // default: a wall-clock cut depends on the machine's load, and a scenario

@@ -116,6 +116,9 @@ std::vector<Key> make_schema() {
               at_least_one, "outer iterations of Algorithm 2"),
       integer("controller.max_sqp_iterations", field(&S::controller, &CT::max_sqp_iterations),
               at_least_one, "SQP iterations per solve"),
+      flag("controller.segments_each_step", field(&S::controller, &CT::segments_each_step),
+           "Algorithm 2 moves to a new segment sequence as soon as an SQP step changes it "
+           "(false: each inner problem solved to the end, as the paper lists it)"),
       real("controller.time_limit_ms", field(&S::controller, &CT::time_limit_ms), positive(), "ms",
            "solver time limit per control step"),
       flag("controller.enforce_time_limit", field(&S::controller, &CT::enforce_time_limit),

@@ -37,7 +37,8 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
       options_(options),
       ws_(ocp.dof(), ocp.horizon()),
       qp_(ocp.num_variables(), ocp.num_constraints()),
-      constraint_rows_(ocp.num_constraints(), ocp.num_variables()) {
+      constraint_rows_(ocp.num_constraints(), ocp.num_variables()),
+      probe_(ocp.dof(), ocp.horizon()) {
   constraint_rows_.set(ocp.constraint_matrix());
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
   for (Eigen::VectorXd* v :
@@ -50,6 +51,7 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
   }
   hessian_.resize(nv, nv);
   k_prev_.resize(ocp.horizon());
+  k_posed_.resize(ocp.horizon(), std::max(options_.max_outer_iterations, 1));
 }
 
 bool SqpSolver::out_of_time() const { return now_s() - start_time_s_ > options_.time_limit_s; }
@@ -107,15 +109,26 @@ double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen:
 SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   start_time_s_ = now_s();
   stats_ = SolveStats{};
-  const SolveStatus status = sqp(in, mu);
+  const SolveStatus status = sqp(in, mu, false);
   stats_.status = status;
   if (usable(status)) stats_.cost = ocp_.cost(in, mu, ws_);
   stats_.solve_time_s = now_s() - start_time_s_;
   return status;
 }
 
-SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+// an iterate's segments that an earlier outer iteration already solved for
+// do not end the SQP early: leaving for them could cycle between two
+// sequences at a segment boundary, one step each
+bool SqpSolver::posed_before(const Eigen::VectorXi& k_hat) const {
+  for (int c = 0; c < posed_count_; ++c) {
+    if (k_posed_.col(c) == k_hat) return true;
+  }
+  return false;
+}
+
+SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit) {
   const Eigen::MatrixXd& A = ocp_.constraint_matrix();
+  left_for_segments_ = false;
   ocp_.constraint_bounds(in, lower_, upper_);
   bool feasible = constraint_violation(in, mu) <= 1e-12;
   double f = cost_and_gradient(in, mu, &hessian_);
@@ -184,6 +197,19 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
     feasible = true;
     at_mu_ = false;
     if (stall) return SolveStatus::stalled;
+    if (segment_exit) {
+      // the segment sequence of the new iterate; a changed one poses
+      // another inner problem, which Algorithm 2 takes up from here
+      probe_.k0 = in.k0;
+      probe_.q0 = in.q0;
+      probe_.qd0 = in.qd0;
+      probe_.u0 = in.u0;
+      ocp_.update_segments(probe_, mu, ws_);
+      if (probe_.k_hat != in.k_hat && !posed_before(probe_.k_hat)) {
+        left_for_segments_ = true;
+        return SolveStatus::converged;
+      }
+    }
     reuse = alpha == 1.0 && reuse == QpReuse::none ? QpReuse::factor_and_rows : QpReuse::none;
     f = cost_and_gradient(in, mu, reuse == QpReuse::none ? &hessian_ : nullptr);
     at_mu_ = true;
@@ -198,23 +224,32 @@ const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu)
   start_time_s_ = now_s();
   stats_ = SolveStats{};
   at_mu_ = false;
+  left_for_segments_ = false;
+  posed_count_ = 0;
   SolveStatus status = SolveStatus::iteration_limit;
   for (int outer = 0; outer < options_.max_outer_iterations; ++outer) {
-    // step 3: K_hat for the current guess; an unchanged K_hat gives the same solution
-    ocp_.update_segments(in, mu, ws_);
+    // step 3: K_hat for the current guess (the one an SQP left for, when
+    // it left early); an unchanged K_hat gives the same solution
+    if (left_for_segments_) {
+      in.k_hat = probe_.k_hat;
+    } else {
+      ocp_.update_segments(in, mu, ws_);
+    }
     if (outer > 0 && in.k_hat == k_prev_) {
       status = SolveStatus::converged;
       break;
     }
     k_prev_ = in.k_hat;
+    k_posed_.col(posed_count_++) = in.k_hat;
     ++stats_.outer_iterations;
 
     // step 4
     mu_prev_ = mu;
-    status = sqp(in, mu);
+    status = sqp(in, mu, options_.segments_each_step);
     if (!usable(status) || status == SolveStatus::time_limit) break;
-    // step 5
-    if ((mu - mu_prev_).lpNorm<Eigen::Infinity>() < options_.outer_tolerance) {
+    // step 5 (an SQP that left early for other segments has not converged)
+    if (!left_for_segments_ &&
+        (mu - mu_prev_).lpNorm<Eigen::Infinity>() < options_.outer_tolerance) {
       status = status == SolveStatus::converged ? status : SolveStatus::iteration_limit;
       break;
     }

@@ -39,6 +39,12 @@ struct SolverOptions {
   // a backtracked step whose decrease of J is below this, relative to
   // 1 + |J|, ends the SQP as stalled (a kink of (7), sqp_solver.cpp)
   double stall_tolerance = 1e-9;
+  // Algorithm 2 re-evaluates the segment sequence (7) after every accepted
+  // SQP step and re-poses the inner problem as soon as it changes, instead
+  // of solving each inner problem to the tolerances above first (false: the
+  // paper's literal loop; docs/paper-notes.md). Both end at the same kind of
+  // point: a converged SQP whose segment sequence is its own.
+  bool segments_each_step = true;
   double armijo = 1e-4;
   // wall-clock cap on one solve (Algorithm 2 as a whole)
   double time_limit_s = 5e-3;
@@ -85,7 +91,10 @@ class SqpSolver {
   void clear_warm_start() { qp_.clear_warm_start(); }
 
  private:
-  SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+  // segment_exit: as Algorithm 2's inner SQP, which ends early (and sets
+  // left_for_segments_) when an accepted step changes the segment sequence
+  SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit);
+  bool posed_before(const Eigen::VectorXi& k_hat) const;
   // J at mu; its gradient into grad_ and, when hessian is non-null, its
   // Gauss-Newton Hessian
   double cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
@@ -107,6 +116,11 @@ class SqpSolver {
       shifted_lower_, shifted_upper_, constraint_values_, dual_residual_;
   Eigen::MatrixXd hessian_;
   Eigen::VectorXi k_prev_;
+  OcpInput probe_;  // the segment sequence of an SQP iterate, when segment_exit
+  // the segment sequences this solve's outer iterations posed, one per column
+  Eigen::MatrixXi k_posed_;
+  int posed_count_ = 0;
+  bool left_for_segments_ = false;
   // grad_ and f_at_mu_ are J's gradient and value at the SQP's current mu
   // (for the k_hat it used), so the end of solve() need not evaluate them again
   bool at_mu_ = false;
