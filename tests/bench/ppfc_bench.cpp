@@ -42,10 +42,11 @@ using bench::Instance;
 using bench::InstanceSet;
 
 // the OCPs the controller solved while printing a testbed scenario
-InstanceSet record_scenario(const std::string& file) {
-  const app::World world = app::build_world(app::load_scenario(file));
+InstanceSet record_scenario(const std::string& file, const std::vector<std::string>& sets) {
+  const app::World world = app::build_world(app::load_scenario(file, sets));
   InstanceSet set;
   set.source = file;
+  for (const std::string& a : sets) set.source += " --set " + a;
   set.robot = {world.scenario.robot.urdf, world.scenario.robot.base_link,
                world.scenario.robot.tool_link, ""};
   app::RunOptions options;
@@ -489,12 +490,43 @@ json compare_prototype(const Ocp& ocp, const std::vector<Instance>& instances,
           {"mean_sqp", sqp_sum / n}};
 }
 
+// where the time goes: iterations of the slowest 1 % against the rest
+void print_effort(const Timing& ours, const std::vector<Effort>& effort,
+                  const std::vector<size_t>& ids) {
+  const double p99 = ours.percentile(0.99);
+  auto effort_line = [&](const char* name, bool slow) {
+    double n = 0, outer = 0, sqp = 0, qp = 0, us = 0;
+    for (size_t i = 0; i < ours.us.size(); ++i) {
+      if ((ours.us[i] >= p99) != slow) continue;
+      ++n;
+      outer += effort[i].outer;
+      sqp += effort[i].sqp;
+      qp += effort[i].qp;
+      us += ours.us[i];
+    }
+    if (n == 0) return;
+    std::printf(
+        "%-28s %4.0f solves: %5.2f outer, %5.1f SQP iterations, %6.1f QP active-set steps, %6.1f "
+        "us per SQP iteration\n",
+        name, n, outer / n, sqp / n, qp / n, us / std::max(sqp, 1.0));
+  };
+  effort_line("ours, slowest 1 %", true);
+  for (size_t i = 0; i < ours.us.size(); ++i) {
+    if (ours.us[i] >= p99) {
+      std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", ids[i],
+                  ours.us[i], to_string(effort[i].status), effort[i].outer, effort[i].sqp);
+    }
+  }
+  effort_line("ours, the other 99 %", false);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"ppfc-bench: solve times of the PPFC's OCP against IPOPT and SLSQP"};
   std::string json_file, dump_file, load_file;
-  bool dump_only = false, prototype = false;
+  bool dump_only = false, prototype = false, no_references = false;
+  std::vector<std::string> sets;
   std::vector<size_t> trace, only;
   int repeat = 3;
   double gap_threshold = 1e-6;
@@ -513,6 +545,9 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--repeat", repeat, "passes over the instances for our solver (fastest kept)")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--no-references", no_references,
+               "solve with ours only (both gradients): no IPOPT, SLSQP or gap check, for "
+               "horizons where IPOPT takes hours");
   app.add_option("--gap-threshold", gap_threshold,
                  "check both solutions of every instance whose relative cost gap is above this")
       ->capture_default_str();
@@ -532,6 +567,10 @@ int main(int argc, char** argv) {
                  "wall-clock cap on one solve, ms (0: none, as the nominal scenario's "
                  "controller, enforce_time_limit: false)")
       ->capture_default_str();
+  bool segments_as_listed = false;
+  app.add_flag("--segments-as-listed", segments_as_listed,
+               "Algorithm 2 as the paper lists it: each inner problem solved to the end before "
+               "the segments are updated (SolverOptions::segments_each_step = false)");
   app.add_option("--stall-tolerance", options.stall_tolerance,
                  "a backtracked SQP step decreasing J by less than this, relative to 1 + |J|, "
                  "ends the SQP")
@@ -544,10 +583,17 @@ int main(int argc, char** argv) {
   auto* kinematic_flag =
       app.add_flag("--kinematic", kinematic,
                    "record them from the kinematic loop of the unit tests instead (a curved path)");
+  auto* set_option =
+      app.add_option("--set", sets,
+                     "override a key of the recorded scenario: key.path=value, as ppfc-sim run "
+                     "(controller.horizon=16)")
+          ->excludes(kinematic_flag);
   app.add_option("--load", load_file, "read them from a file of --dump instead of recording them")
       ->excludes(scenario_option)
-      ->excludes(kinematic_flag);
+      ->excludes(kinematic_flag)
+      ->excludes(set_option);
   CLI11_PARSE(app, argc, argv);
+  options.segments_each_step = !segments_as_listed;
   if (time_limit_ms > 0.0) options.time_limit_s = 1e-3 * time_limit_ms;
 
   try {
@@ -560,7 +606,7 @@ int main(int argc, char** argv) {
     } else if (kinematic) {
       set = record_closed_loop();
     } else {
-      set = record_scenario(scenario);
+      set = record_scenario(scenario, sets);
     }
     // ids: each instance's number in the recorded run
     std::vector<size_t> ids = set.recorded_index;
@@ -611,6 +657,27 @@ int main(int argc, char** argv) {
         time_ours(ocp, instances, options, GradientMode::analytic, repeat, &ours_result, &effort);
     const Timing fd =
         time_ours(ocp, instances, options, GradientMode::finite_difference, repeat, nullptr);
+    std::printf("%zu instances, h_p = %d, n = %d, one core\n", instances.size(), ocp.horizon(),
+                ocp.dof());
+    std::printf("%-28s %10s %10s %10s %10s\n", "solver", "median us", "p90 us", "p99 us", "max us");
+    auto row = [](const char* name, const Timing& t) {
+      std::printf("%-28s %10.1f %10.1f %10.1f %10.1f\n", name, t.percentile(0.5), t.percentile(0.9),
+                  t.percentile(0.99), t.percentile(1.0));
+    };
+    row("ours (analytic gradient)", ours);
+    row("ours (finite differences)", fd);
+    if (no_references) {
+      std::printf("analytic vs finite-difference gradient: median %.0f %% less time\n",
+                  100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
+      print_effort(ours, effort, ids);
+      if (!json_file.empty()) {
+        const json summary = {{"instances", instances.size()}, {"horizon", ocp.horizon()},
+                              {"dof", ocp.dof()},              {"ours", ours.summary()},
+                              {"fd_gradient", fd.summary()},   {"references", false}};
+        std::ofstream(json_file) << summary.dump(2) << "\n";
+      }
+      return 0;
+    }
     const Timing ipopt = time_reference(
         instances,
         [&](const OcpInput& in, const Eigen::VectorXd& mu0) {
@@ -641,15 +708,6 @@ int main(int argc, char** argv) {
       }
     }
 
-    std::printf("%zu instances, h_p = %d, n = %d, one core\n", instances.size(), ocp.horizon(),
-                ocp.dof());
-    std::printf("%-28s %10s %10s %10s %10s\n", "solver", "median us", "p90 us", "p99 us", "max us");
-    auto row = [](const char* name, const Timing& t) {
-      std::printf("%-28s %10.1f %10.1f %10.1f %10.1f\n", name, t.percentile(0.5), t.percentile(0.9),
-                  t.percentile(0.99), t.percentile(1.0));
-    };
-    row("ours (analytic gradient)", ours);
-    row("ours (finite differences)", fd);
     row("IPOPT (L-BFGS)", ipopt);
     row("NLopt SLSQP", slsqp);
     std::printf("analytic vs finite-difference gradient: median %.0f %% less time\n",
@@ -664,33 +722,7 @@ int main(int argc, char** argv) {
     }
     std::printf("reference failures: IPOPT %d, SLSQP %d\n", ipopt_run.failures, slsqp_run.failures);
 
-    // where the time goes: iterations of the slowest 1 % against the rest
-    const double p99 = ours.percentile(0.99);
-    auto effort_line = [&](const char* name, bool slow) {
-      double n = 0, outer = 0, sqp = 0, qp = 0, us = 0;
-      for (size_t i = 0; i < instances.size(); ++i) {
-        if ((ours.us[i] >= p99) != slow) continue;
-        ++n;
-        outer += effort[i].outer;
-        sqp += effort[i].sqp;
-        qp += effort[i].qp;
-        us += ours.us[i];
-      }
-      if (n == 0) return;
-      std::printf(
-          "%-28s %4.0f solves: %5.2f outer, %5.1f SQP iterations, %6.1f QP active-set steps, %6.1f "
-          "us "
-          "per SQP iteration\n",
-          name, n, outer / n, sqp / n, qp / n, us / std::max(sqp, 1.0));
-    };
-    effort_line("ours, slowest 1 %", true);
-    for (size_t i = 0; i < instances.size(); ++i) {
-      if (ours.us[i] >= p99) {
-        std::printf("  instance %zu: %.0f us, %s after %d outer, %d SQP iterations\n", ids[i],
-                    ours.us[i], to_string(effort[i].status), effort[i].outer, effort[i].sqp);
-      }
-    }
-    effort_line("ours, the other 99 %", false);
+    print_effort(ours, effort, ids);
 
     // every instance above the threshold: another local minimum, or ours short of one
     std::vector<size_t> positions;
