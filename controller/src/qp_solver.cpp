@@ -205,14 +205,17 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   // H = L L^T; J = L^{-T} is formed only when a constraint is first added,
   // since often none is (the unconstrained step already satisfies them all).
   // Reused, L and the row norms are those of the last solve that made them.
-  if (reuse == QpReuse::none || !factored_) {
-    factored_ = false;
-    L_ = H;
-    if (!cholesky_in_place(L_)) return QpStatus::not_convex;
+  if (reuse == QpReuse::none || !rows_ready_) {
     row_norm_.setZero();
     for (int j = 0; j < n_; ++j) row_norm_ += A.col(j).cwiseAbs2();
     row_norm_ = row_norm_.cwiseSqrt();
     sparse_.set(A);
+    rows_ready_ = true;
+  }
+  if (reuse != QpReuse::factor_and_rows || !factored_) {
+    factored_ = false;
+    L_ = H;
+    if (!cholesky_in_place(L_)) return QpStatus::not_convex;
     factored_ = true;
   }
   factor_ready_ = false;

@@ -142,7 +142,8 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
   // is the same. From a warm start the last iteration only confirms
   // convergence, and re-forming H there cost a fifth of the solve; from a
   // cold start (test_solver_reference) an H kept longer slows the SQP down.
-  QpReuse reuse = QpReuse::none;
+  // (14b,c)'s matrix never changes: the QP keeps its row norms and nonzeros
+  QpReuse reuse = QpReuse::rows;
   for (int it = 0; it < options_.max_sqp_iterations; ++it) {
     if (out_of_time()) return SolveStatus::time_limit;
     ++stats_.sqp_iterations;
@@ -210,8 +211,8 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
         return SolveStatus::converged;
       }
     }
-    reuse = alpha == 1.0 && reuse == QpReuse::none ? QpReuse::factor_and_rows : QpReuse::none;
-    f = cost_and_gradient(in, mu, reuse == QpReuse::none ? &hessian_ : nullptr);
+    reuse = alpha == 1.0 && reuse == QpReuse::rows ? QpReuse::factor_and_rows : QpReuse::rows;
+    f = cost_and_gradient(in, mu, reuse == QpReuse::rows ? &hessian_ : nullptr);
     at_mu_ = true;
     f_at_mu_ = f;
   }

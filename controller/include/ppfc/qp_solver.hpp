@@ -5,9 +5,10 @@
 namespace ppfc {
 
 enum class QpStatus { optimal, infeasible, iteration_limit, not_convex };
-// factor_and_rows: H and A are those of the previous solve() (the caller
-// guarantees it), whose Cholesky factor and row norms are kept
-enum class QpReuse { none, factor_and_rows };
+// What the caller guarantees is the same as in the previous solve():
+// rows: A (its row norms and nonzeros are kept); factor_and_rows: H and A
+// (the Cholesky factor too)
+enum class QpReuse { none, rows, factor_and_rows };
 
 // The nonzeros of a dense m x n matrix, row by row, in buffers sized for a
 // full one (so set() never allocates). The application's constraint rows
@@ -57,7 +58,8 @@ class QpSolver {
 
  private:
   bool factor_ready_ = false;  // J = L^{-T} formed for this solve
-  bool factored_ = false;      // L and row_norm_ hold a solve's H and A
+  bool factored_ = false;      // L holds a solve's H
+  bool rows_ready_ = false;    // row_norm_ and sparse_ hold a solve's A
   int n_, m_;
   Eigen::VectorXd x_, y_;
   int iterations_ = 0;
