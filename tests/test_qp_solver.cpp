@@ -515,6 +515,51 @@ TEST(QpSolver, WarmStartMatchesColdStartWithFewerIterations) {
   EXPECT_LT(warm_total, cold_total);
 }
 
+TEST(QpSolver, ReusedRowsAndFactorGiveTheSameSolution) {
+  // the SQP's pattern: A fixed, H and g new at each QP (QpReuse::rows), and
+  // H kept for one more (factor_and_rows): the same x and multipliers, bit
+  // for bit, as a solver that computes everything again
+  int checked = 0, active = 0;
+  for (std::uint64_t seed = 4000; seed < 4005; ++seed) {
+    Rng rng(seed);
+    Qp base;
+    do {
+      base = constructed_qp(rng, RowKind::application, 0.3);
+    } while (base.A.cols() != 56);
+    QpSolver fresh(56, 112), reusing(56, 112);
+    Qp qp = perturbed(base, rng, 1e-3);
+    for (int step = 0; step < 20; ++step) {
+      const bool same_h = step % 3 == 2;
+      if (same_h) {
+        // a new gradient and bounds on the last H
+        const Qp next = perturbed(base, rng, 1e-3);
+        qp.g = next.g;
+        qp.lower = next.lower;
+        qp.upper = next.upper;
+      } else {
+        qp = perturbed(base, rng, 1e-3);
+      }
+      const ppfc::QpReuse reuse =
+          step == 0 ? ppfc::QpReuse::none
+                    : (same_h ? ppfc::QpReuse::factor_and_rows : ppfc::QpReuse::rows);
+      fresh.clear_warm_start();
+      reusing.clear_warm_start();
+      ASSERT_EQ(solve(fresh, qp), QpStatus::optimal) << "seed " << seed << " step " << step;
+      ASSERT_EQ(reusing.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, 500, reuse), QpStatus::optimal)
+          << "seed " << seed << " step " << step;
+      EXPECT_TRUE(kkt_holds(qp, reusing, seed));
+      for (int i = 0; i < 56; ++i) ASSERT_EQ(reusing.x()(i), fresh.x()(i)) << seed << " " << step;
+      for (int i = 0; i < 112; ++i) {
+        ASSERT_EQ(reusing.multipliers()(i), fresh.multipliers()(i)) << seed << " " << step;
+      }
+      active += reusing.active_count() > 0;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 100);
+  EXPECT_GT(active, 50);  // the rows' norms matter only where a row becomes active
+}
+
 // the counter sees allocations at all, so a zero below means something
 TEST(QpSolver, AllocationCounterSeesMallocAndNew) {
   if (!ppfc::test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
