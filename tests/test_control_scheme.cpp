@@ -361,10 +361,11 @@ TEST(ControlScheme, SegmentsEachStepEndsOnItsOwnSegmentsInFewerIterations) {
   // changes it (the default) against the listing's loop, which first
   // solves each inner problem to the end
   const OuterLoopRecord each = run_outer_loop(true), listed = run_outer_loop(false);
-  std::printf("SQP iterations over %d solves: %ld with the segments after each step, %ld as "
-              "listed; converged on other segments than their own: %d, %d\n",
-              each.solves, each.sqp_iterations, listed.sqp_iterations, each.inconsistent,
-              listed.inconsistent);
+  std::printf(
+      "SQP iterations over %d solves: %ld with the segments after each step, %ld as "
+      "listed; converged on other segments than their own: %d, %d\n",
+      each.solves, each.sqp_iterations, listed.sqp_iterations, each.inconsistent,
+      listed.inconsistent);
   EXPECT_EQ(each.unusable, 0);
   EXPECT_EQ(listed.unusable, 0);
   EXPECT_EQ(each.inconsistent, 0);

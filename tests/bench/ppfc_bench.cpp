@@ -671,9 +671,9 @@ int main(int argc, char** argv) {
                   100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
       print_effort(ours, effort, ids);
       if (!json_file.empty()) {
-        const json summary = {{"instances", instances.size()}, {"horizon", ocp.horizon()},
-                              {"dof", ocp.dof()},              {"ours", ours.summary()},
-                              {"fd_gradient", fd.summary()},   {"references", false}};
+        const json summary = {
+            {"instances", instances.size()}, {"horizon", ocp.horizon()},    {"dof", ocp.dof()},
+            {"ours", ours.summary()},        {"fd_gradient", fd.summary()}, {"references", false}};
         std::ofstream(json_file) << summary.dump(2) << "\n";
       }
       return 0;
