@@ -18,8 +18,8 @@ find_package(nlohmann_json REQUIRED)
 # linked by tests/test_gap_check.cpp; --trace's view of our solver's steps
 add_library(ppfc_bench_support STATIC instance_dump.cpp gap_check.cpp solver_trace.cpp)
 target_include_directories(ppfc_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ppfc_bench_support PUBLIC ppfc::controller
-                                         PRIVATE ppfc_reference nlohmann_json::nlohmann_json ppfc_warnings)
+target_link_libraries(ppfc_bench_support PUBLIC ppfc::controller ppfc_reference
+                                         PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)
 target_compile_definitions(ppfc_bench_support PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(ppfc-bench ppfc_bench.cpp)
 target_link_libraries(ppfc-bench PRIVATE ppfc::controller ppfc::testbed ppfc_reference ppfc_test_support

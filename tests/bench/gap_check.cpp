@@ -89,10 +89,6 @@ Rows rows_at(const Ocp& ocp, const OcpInput& in, const Eigen::Ref<const Eigen::V
   return r;
 }
 
-double violation_of(const Rows& r) {
-  return std::max({0.0, (r.lower - r.values).maxCoeff(), (r.values - r.upper).maxCoeff()});
-}
-
 }  // namespace
 
 double independent_cost(const Ocp& ocp, const OcpInput& in,
@@ -280,7 +276,7 @@ KktCheck check_kkt(const Ocp& ocp, const OcpInput& in, const Eigen::Ref<const Ei
   // active rows; multipliers by NNLS: grad = sum_r s_r y_r a_r, y_r >= 0,
   // s_r = +1 at a lower bound, -1 at an upper one
   const Rows rows = rows_at(ocp, in, mu);
-  c.violation = violation_of(rows);
+  c.violation = reference::constraint_violation(ocp, in, mu);
   std::vector<double> slacks;
   for (Eigen::Index r = 0; r < A.rows(); ++r) {
     const double lo = rows.values(r) - rows.lower(r), up = rows.upper(r) - rows.values(r);
@@ -408,22 +404,16 @@ KktCheck check_kkt(const Ocp& ocp, const OcpInput& in, const Eigen::Ref<const Ei
 
 ThirdSolverResult solve_with_ccsaq(const Ocp& ocp, const OcpInput& in,
                                    const Eigen::Ref<const Eigen::VectorXd>& mu0,
-                                   const ThirdSolverOptions& options) {
-  reference::SlsqpOptions nlopt_options;
-  nlopt_options.ftol_rel = options.ftol_rel;
-  nlopt_options.xtol_rel = options.xtol_rel;
-  nlopt_options.constraint_tol = options.constraint_tol;
-  nlopt_options.max_evaluations = options.max_evaluations;
-  nlopt_options.max_time_s = options.max_time_s;
+                                   const reference::SlsqpOptions& options) {
   const reference::ReferenceResult r =
-      reference::solve_with_nlopt(ocp, in, mu0, reference::NloptAlgorithm::ccsaq, nlopt_options);
+      reference::solve_with_nlopt(ocp, in, mu0, reference::NloptAlgorithm::ccsaq, options);
   ThirdSolverResult result;
   result.status = r.status;
   result.mu = r.mu;
   result.evaluations = r.iterations;
   // CCSAQ ends up to ~1e-5 outside rows it presses against: its point
   // projected onto (14b,c) (least squares), so that its cost compares
-  result.violation = violation_of(rows_at(ocp, in, result.mu));
+  result.violation = reference::constraint_violation(ocp, in, result.mu);
   if (result.violation > 0.0) {
     SqpSolver projection(ocp, SolverOptions{});
     if (!projection.project_feasible(in, result.mu)) result.status += ", projection failed";
@@ -431,7 +421,7 @@ ThirdSolverResult solve_with_ccsaq(const Ocp& ocp, const OcpInput& in,
   OcpWorkspace ws(ocp.dof(), ocp.horizon());
   result.cost = ocp.cost(in, result.mu, ws);
   result.moved = (result.mu - mu0).lpNorm<Eigen::Infinity>();
-  if (violation_of(rows_at(ocp, in, result.mu)) > 1e-12) {
+  if (reference::constraint_violation(ocp, in, result.mu) > 1e-12) {
     result.cost = std::numeric_limits<double>::infinity();
   }
   return result;
@@ -480,7 +470,7 @@ ThirdSolverResult solve_with_exact_newton(const Ocp& ocp, const OcpInput& in,
   }
   result.cost = f;
   result.moved = (result.mu - mu0).lpNorm<Eigen::Infinity>();
-  result.violation = violation_of(rows_at(ocp, in, result.mu));
+  result.violation = reference::constraint_violation(ocp, in, result.mu);
   return result;
 }
 

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "ppfc/ocp.hpp"
+#include "reference_solvers.hpp"
 
 namespace ppfc::bench {
 
@@ -120,13 +121,17 @@ struct KktCheck {
 KktCheck check_kkt(const Ocp& ocp, const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                    const KktOptions& options = {});
 
-struct ThirdSolverOptions {
-  double ftol_rel = 1e-15;
-  double xtol_rel = 1e-13;
-  double constraint_tol = 1e-12;
-  int max_evaluations = 10000;
-  double max_time_s = 5.0;
-};
+// NLopt's options for the third solver (reference::solve_with_nlopt runs
+// CCSAQ with them): tighter tolerances than the SLSQP reference's, a shorter cap
+inline reference::SlsqpOptions third_solver_options() {
+  reference::SlsqpOptions o;
+  o.ftol_rel = 1e-15;
+  o.xtol_rel = 1e-13;
+  o.constraint_tol = 1e-12;
+  o.max_evaluations = 10000;
+  o.max_time_s = 5.0;
+  return o;
+}
 
 struct ThirdSolverResult {
   Eigen::VectorXd mu;
@@ -141,7 +146,7 @@ struct ThirdSolverResult {
 // (14b,c) (least squares) where it is outside, and cost is taken there
 ThirdSolverResult solve_with_ccsaq(const Ocp& ocp, const OcpInput& in,
                                    const Eigen::Ref<const Eigen::VectorXd>& mu0,
-                                   const ThirdSolverOptions& options = {});
+                                   const reference::SlsqpOptions& options = third_solver_options());
 
 // the exact-Hessian step of check_kkt (on a kink, that of the piece that
 // gains most; the active rows and kinks as bounds), a feasible backtracking
@@ -181,7 +186,7 @@ struct GapCase {
 
 struct GapOptions {
   KktOptions kkt;
-  ThirdSolverOptions third;
+  reference::SlsqpOptions third = third_solver_options();
   // a point is not a local minimum when the exact-Hessian step would lower
   // its cost by more than this fraction of the gap, or the third solver by
   // more than downhill_fraction of it (either floored at 1e-10 relative)

@@ -666,14 +666,20 @@ int main(int argc, char** argv) {
     };
     row("ours (analytic gradient)", ours);
     row("ours (finite differences)", fd);
-    if (no_references) {
+    auto gradient_line = [&]() {
       std::printf("analytic vs finite-difference gradient: median %.0f %% less time\n",
                   100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
+    };
+    json summary = {{"instances", instances.size()},
+                    {"horizon", ocp.horizon()},
+                    {"dof", ocp.dof()},
+                    {"ours", ours.summary()},
+                    {"fd_gradient", fd.summary()}};
+    if (no_references) {
+      gradient_line();
       print_effort(ours, effort, ids);
       if (!json_file.empty()) {
-        const json summary = {
-            {"instances", instances.size()}, {"horizon", ocp.horizon()},    {"dof", ocp.dof()},
-            {"ours", ours.summary()},        {"fd_gradient", fd.summary()}, {"references", false}};
+        summary["references"] = false;
         std::ofstream(json_file) << summary.dump(2) << "\n";
       }
       return 0;
@@ -710,8 +716,7 @@ int main(int argc, char** argv) {
 
     row("IPOPT (L-BFGS)", ipopt);
     row("NLopt SLSQP", slsqp);
-    std::printf("analytic vs finite-difference gradient: median %.0f %% less time\n",
-                100.0 * (1.0 - ours.percentile(0.5) / fd.percentile(0.5)));
+    gradient_line();
     std::printf("largest relative cost gap, ours vs the best of the three: %.3g\n", max_gap);
     if (max_gap > 0.0) {
       std::printf(
@@ -741,10 +746,9 @@ int main(int argc, char** argv) {
     }
 
     if (!json_file.empty()) {
-      json summary = {
-          {"instances", instances.size()}, {"horizon", ocp.horizon()},   {"dof", ocp.dof()},
-          {"ours", ours.summary()},        {"ipopt", ipopt.summary()},   {"slsqp", slsqp.summary()},
-          {"fd_gradient", fd.summary()},   {"max_rel_cost_gap", max_gap}};
+      summary["ipopt"] = ipopt.summary();
+      summary["slsqp"] = slsqp.summary();
+      summary["max_rel_cost_gap"] = max_gap;
       summary["gap_threshold"] = gap_threshold;
       summary["above_gap_threshold"] = above_target;
       summary["gap_check"] = gaps_json(gaps, positions, own, effort);
