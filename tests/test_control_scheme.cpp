@@ -294,46 +294,17 @@ TEST(ControlScheme, KinematicLoopWithThePlusSwitches) {
   EXPECT_LT(e.gap.value(), 0.05e-3);
 }
 
-// the most SQP iterations (over all outer iterations of Algorithm 2) any one
-// solve of the Table I kinematic loop takes
-int most_sqp_iterations(const SolverOptions& solver) {
-  const test::CurvedPathCase c = test::calibrated_curved_path_case();
-  ControllerConfig config;
-  config.solver = solver;
-  auto controller = make_controller(c, config);
-  int most = 0;
-  test::run_kinematic_loop(*controller, c, 2000, [&](const test::LoopSample& s) {
-    most = std::max(most, s.step.solve.sqp_iterations);
-  });
-  return most;
-}
-
-TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
-  // where a stage's lambda sits at a clamp of (7), the line search used to
-  // halve its step for 30 iterations; the stall test ends the inner SQP and
-  // Algorithm 2 moves on (49 -> 13 SQP iterations in the slowest solve here,
-  // with the segments re-evaluated after each step; 30 -> 16 as listed,
-  // with the Hessian kept over full steps; 38 -> 18 before)
-  const int with_stall = most_sqp_iterations({});
-  SolverOptions no_stall;
-  no_stall.stall_tolerance = 0.0;
-  const int without = most_sqp_iterations(no_stall);
-  std::printf("most SQP iterations in one solve: %d with the stall test, %d without\n", with_stall,
-              without);
-  EXPECT_LE(with_stall, 25);
-  EXPECT_GE(without - with_stall, 10);
-}
-
 // what Algorithm 2 did over the Table I kinematic loop
 struct OuterLoopRecord {
   long sqp_iterations = 0;
+  int most_sqp_iterations = 0;  // in one solve, over all its outer iterations
   int solves = 0, inconsistent = 0, unusable = 0;
 };
 
-OuterLoopRecord run_outer_loop(bool segments_each_step) {
+OuterLoopRecord run_outer_loop(const SolverOptions& solver) {
   const test::CurvedPathCase c = test::calibrated_curved_path_case();
   ControllerConfig config;
-  config.solver.segments_each_step = segments_each_step;
+  config.solver = solver;
   auto controller = make_controller(c, config);
   OuterLoopRecord out;
   OcpWorkspace ws(controller->ocp().dof(), controller->ocp().horizon());
@@ -341,6 +312,7 @@ OuterLoopRecord run_outer_loop(bool segments_each_step) {
     if (s.step.status == StepStatus::path_complete) return;
     ++out.solves;
     out.sqp_iterations += s.step.solve.sqp_iterations;
+    out.most_sqp_iterations = std::max(out.most_sqp_iterations, s.step.solve.sqp_iterations);
     if (!usable(s.step.solve.status)) {
       ++out.unusable;
       return;
@@ -356,11 +328,29 @@ OuterLoopRecord run_outer_loop(bool segments_each_step) {
   return out;
 }
 
+TEST(ControlScheme, AStallAtAKinkOfTheInterpolationEndsTheSqp) {
+  // where a stage's lambda sits at a clamp of (7), the line search used to
+  // halve its step for 30 iterations; the stall test ends the inner SQP and
+  // Algorithm 2 moves on (49 -> 13 SQP iterations in the slowest solve here,
+  // with the segments re-evaluated after each step; 30 -> 16 as listed,
+  // with the Hessian kept over full steps; 38 -> 18 before)
+  const int with_stall = run_outer_loop({}).most_sqp_iterations;
+  SolverOptions no_stall;
+  no_stall.stall_tolerance = 0.0;
+  const int without = run_outer_loop(no_stall).most_sqp_iterations;
+  std::printf("most SQP iterations in one solve: %d with the stall test, %d without\n", with_stall,
+              without);
+  EXPECT_LE(with_stall, 25);
+  EXPECT_GE(without - with_stall, 10);
+}
+
 TEST(ControlScheme, SegmentsEachStepEndsOnItsOwnSegmentsInFewerIterations) {
   // Algorithm 2 taking up a new segment sequence as soon as an SQP step
   // changes it (the default) against the listing's loop, which first
   // solves each inner problem to the end
-  const OuterLoopRecord each = run_outer_loop(true), listed = run_outer_loop(false);
+  SolverOptions as_listed;
+  as_listed.segments_each_step = false;
+  const OuterLoopRecord each = run_outer_loop({}), listed = run_outer_loop(as_listed);
   std::printf(
       "SQP iterations over %d solves: %ld with the segments after each step, %ld as "
       "listed; converged on other segments than their own: %d, %d\n",

@@ -50,7 +50,6 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
     v->resize(nc);
   }
   hessian_.resize(nv, nv);
-  k_prev_.resize(ocp.horizon());
   k_posed_.resize(ocp.horizon(), std::max(options_.max_outer_iterations, 1));
 }
 
@@ -236,11 +235,10 @@ const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu)
     } else {
       ocp_.update_segments(in, mu, ws_);
     }
-    if (outer > 0 && in.k_hat == k_prev_) {
+    if (outer > 0 && in.k_hat == k_posed_.col(posed_count_ - 1)) {
       status = SolveStatus::converged;
       break;
     }
-    k_prev_ = in.k_hat;
     k_posed_.col(posed_count_++) = in.k_hat;
     ++stats_.outer_iterations;
 
@@ -256,7 +254,8 @@ const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu)
     }
     if (outer + 1 == options_.max_outer_iterations) status = SolveStatus::iteration_limit;
   }
-  in.k_hat = k_prev_;
+  // the sequence of the last inner problem
+  if (posed_count_ > 0) in.k_hat = k_posed_.col(posed_count_ - 1);
   stats_.status = status;
   if (usable(status)) {
     stats_.cost = at_mu_ ? f_at_mu_ : ocp_.cost(in, mu, ws_);

@@ -115,9 +115,9 @@ class SqpSolver {
   Eigen::VectorXd grad_, step_, h_step_, trial_, analytic_gradient_, mu_prev_, lower_, upper_,
       shifted_lower_, shifted_upper_, constraint_values_, dual_residual_;
   Eigen::MatrixXd hessian_;
-  Eigen::VectorXi k_prev_;
   OcpInput probe_;  // the segment sequence of an SQP iterate, when segment_exit
-  // the segment sequences this solve's outer iterations posed, one per column
+  // the segment sequences this solve's outer iterations posed, one per
+  // column, the last one's last
   Eigen::MatrixXi k_posed_;
   int posed_count_ = 0;
   bool left_for_segments_ = false;
