@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <utility>
+#include <vector>
 
 #include "ppfc/ocp.hpp"
 #include "random_instances.hpp"
@@ -170,6 +172,42 @@ TEST(OcpGradient, FiniteDifferenceModeAgrees) {
   t.ocp.cost_gradient(t.input, t.mu, ws, g);
   t.ocp.cost_gradient_fd(t.input, t.mu, ws, fd);
   EXPECT_TRUE(test::near_relative(g, fd, 1e-3, 1e-3 * g.lpNorm<Eigen::Infinity>()));
+}
+
+// a workspace's kinematics serve the next evaluation only at the same joint
+// positions of the same OCP: the results are those of a fresh workspace, to
+// the bit, whatever was evaluated in it before
+TEST(OcpWorkspace, KeptKinematicsGiveAFreshWorkspacesResults) {
+  Instance t = random_instance(7);
+  const Ocp& a = t.ocp;
+  // the same path and gains on another tool frame: another forward kinematics
+  const Ocp b(RobotModel::from_urdf_file(test::panda_urdf_path(), "panda_link0", "panda_flange"),
+              a.path(), a.config());
+  const int nv = a.num_variables();
+  const Eigen::VectorXd other = t.mu + Eigen::VectorXd::Constant(nv, 0.5);
+  const auto fresh = [&](const Ocp& ocp, const Eigen::VectorXd& mu, Eigen::VectorXd& g,
+                         Eigen::MatrixXd& h) {
+    OcpWorkspace ws(ocp.dof(), ocp.horizon());
+    return ocp.cost_gradient(t.input, mu, ws, g, &h);
+  };
+  OcpWorkspace shared(a.dof(), a.horizon());
+  Eigen::VectorXd g(nv), g_fresh(nv);
+  Eigen::MatrixXd h(nv, nv), h_fresh(nv, nv);
+  // (ocp, mu) in an order that reuses, changes the point, and changes the OCP
+  const std::vector<std::pair<const Ocp*, const Eigen::VectorXd*>> sequence = {
+      {&a, &t.mu}, {&a, &t.mu}, {&a, &other}, {&b, &other}, {&a, &other}, {&b, &t.mu}};
+  double previous_cost = 0.0;
+  for (const auto& [ocp, mu] : sequence) {
+    const double cost = ocp->cost(t.input, *mu, shared);
+    EXPECT_EQ(cost, ocp->cost_gradient(t.input, *mu, shared, g, &h));
+    EXPECT_EQ(cost, fresh(*ocp, *mu, g_fresh, h_fresh));
+    EXPECT_TRUE(g == g_fresh);
+    EXPECT_TRUE(h == h_fresh);
+    previous_cost = cost;
+  }
+  // the two OCPs differ where they share the point, so a kept kinematics of
+  // the other one would have shown above
+  EXPECT_NE(previous_cost, a.cost(t.input, t.mu, shared));
 }
 
 TEST(OcpHessian, GaussNewtonModelIsSymmetricPositiveDefinite) {

@@ -56,6 +56,7 @@ int stages_on_normal_clamp(const Ocp& ocp, const OcpInput& in,
   int count = 0;
   for (int i = 0; i < ocp.horizon(); ++i) {
     forward_kinematics(ocp.model(), ws.q.col(i), ws.kin[i]);
+    ws.forget_kinematics();
     const int k = in.k_hat(i);
     const double lambda = ocp.path().segment_coordinate(k, ws.kin[i].p);
     const bool curving = ocp.path().rotation_angle(k) != 0.0;

@@ -1,7 +1,9 @@
 #include "ppfc/ocp.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -20,6 +22,11 @@ Eigen::Ref<const Eigen::VectorXd> previous_input(const OcpInput& in,
                                                  int n) {
   if (i == 1) return in.u0;
   return mu.segment((i - 2) * n, n);
+}
+
+std::uint64_t next_ocp_id() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
@@ -41,6 +48,7 @@ OcpWorkspace::OcpWorkspace(int dof, int horizon)
     : q(dof, horizon),
       qd(dof, horizon),
       kin(horizon, Kinematics(dof)),
+      kin_q(dof, horizon),
       djp(3, dof),
       grad_q(dof, horizon),
       grad_qd(dof, horizon),
@@ -52,7 +60,7 @@ OcpWorkspace::OcpWorkspace(int dof, int horizon)
       mu_perturbed(dof * horizon) {}
 
 Ocp::Ocp(RobotModel model, Path path, OcpConfig config)
-    : model_(std::move(model)), path_(std::move(path)), config_(config) {
+    : model_(std::move(model)), path_(std::move(path)), config_(config), id_(next_ocp_id()) {
   const CostGains& g = config_.gains;
   if (config_.horizon < 1) throw Error("ocp: horizon must be at least 1");
   if (!(config_.dt > 0.0)) throw Error("ocp: dt must be positive");
@@ -123,12 +131,25 @@ void Ocp::set_reference_normals(OcpInput& in, const SegmentLocation& measured) c
   }
 }
 
+void Ocp::stage_kinematics(OcpWorkspace& ws, int i) const {
+  const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(dof());
+  if (ws.kin_owner == id_ && std::memcmp(ws.kin_q.col(i).data(), ws.q.col(i).data(), bytes) == 0) {
+    return;
+  }
+  if (ws.kin_owner != id_) {
+    ws.kin_q.setConstant(std::numeric_limits<double>::quiet_NaN());
+    ws.kin_owner = id_;
+  }
+  forward_kinematics(model_, ws.q.col(i), ws.kin[i]);
+  ws.kin_q.col(i) = ws.q.col(i);
+}
+
 void Ocp::update_segments(OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                           OcpWorkspace& ws) const {
   predict(in, mu, ws);
   int k = in.k0;
   for (int i = 0; i < horizon(); ++i) {
-    forward_kinematics(model_, ws.q.col(i), ws.kin[i]);
+    stage_kinematics(ws, i);
     k = path_.closest_segment(ws.kin[i].p, k).k;
     in.k_hat(i) = k;
   }
@@ -250,7 +271,7 @@ double Ocp::cost(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu
   predict(in, mu, ws);
   double total = 0.0;
   for (int i = 1; i <= horizon(); ++i) {
-    forward_kinematics(model_, ws.q.col(i - 1), ws.kin[i - 1]);
+    stage_kinematics(ws, i - 1);
     total += stage_cost(in, i, ws, false, false);
     const auto u = mu.segment((i - 1) * n, n);
     const Eigen::Ref<const Eigen::VectorXd> u_prev = previous_input(in, mu, i, n);
@@ -271,7 +292,7 @@ double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::Vect
 
   double total = 0.0;
   for (int i = 1; i <= hp; ++i) {
-    forward_kinematics(model_, ws.q.col(i - 1), ws.kin[i - 1]);
+    stage_kinematics(ws, i - 1);
     total += stage_cost(in, i, ws, true, hessian != nullptr);
 
     // (20)-(21): v^T dq_i/dmu and v^T dqd_i/dmu

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "ppfc/path.hpp"
@@ -52,8 +53,15 @@ struct OcpInput {
 // Scratch for evaluating the OCP, sized once for (n, h_p).
 struct OcpWorkspace {
   OcpWorkspace(int dof, int horizon);
-  Eigen::MatrixXd q, qd;            // n x h_p predicted states (2)
-  std::vector<Kinematics> kin;      // one per stage
+  Eigen::MatrixXd q, qd;        // n x h_p predicted states (2)
+  std::vector<Kinematics> kin;  // one per stage
+  // kin[i] is the forward kinematics, by the Ocp numbered kin_owner, at
+  // kin_q.col(i): an evaluation whose predicted q_i has these bits reuses it
+  // (a line search's accepted point, then Algorithm 1 and the gradient
+  // there). Code that writes kin itself calls forget_kinematics().
+  Eigen::MatrixXd kin_q;
+  std::uint64_t kin_owner = 0;
+  void forget_kinematics() { kin_owner = 0; }
   Eigen::Matrix3Xd djp;             // (19b) product
   Eigen::MatrixXd grad_q, grad_qd;  // n x h_p stage gradients
   Eigen::MatrixXd hess_stage;       // 2n x 2n stage Gauss-Newton block
@@ -114,6 +122,9 @@ class Ocp {
                           OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient) const;
 
  private:
+  // ws.kin[i] at ws.q.col(i) (0-based), unless it already holds it
+  void stage_kinematics(OcpWorkspace& ws, int i) const;
+
   // stage cost (4) at stage i (1-based) from the predicted state in ws; fills
   // the stage gradients when with_gradient, and ws.hess_stage when with_hessian
   double stage_cost(const OcpInput& in, int i, OcpWorkspace& ws, bool with_gradient,
@@ -123,6 +134,7 @@ class Ocp {
   Path path_;
   OcpConfig config_;
   Eigen::MatrixXd constraint_matrix_;
+  std::uint64_t id_;  // OcpWorkspace::kin_owner: one per constructed OCP, kept by copies
 };
 
 }  // namespace ppfc
