@@ -25,6 +25,9 @@ Plant make_plant(const World& w) {
                 " joints, the chain of " + s.robot.urdf + " " + std::to_string(w.model.dof()));
   }
   plant.set_friction_enabled(s.sim.friction);
+  // farther than the sensor's maximum range is out of range whatever it hits
+  // (RangefinderModel), so the ray need not look beyond it
+  plant.set_range_limit(s.rangefinder.max_range_mm * 1e-3);
   plant.reset(w.q_start);
   return plant;
 }

@@ -62,12 +62,35 @@ Plant::Plant(ModelPtr model, GazFriction friction)
     throw Error("plant: sensor 'range' is not a rangefinder");
   range_adr_ = m->sensor_adr[sensor];
   rangefinder_site_ = m->sensor_objid[sensor];
+  range_cutoff_ = m->sensor_cutoff[sensor];
+  if (mjENABLED(mjENBL_SENSORNOISE) && m->sensor_noise[sensor] > 0) {
+    // MuJoCo draws it from the C library's rand(), which no seed of ours fixes
+    throw Error(
+        "plant: the rangefinder 'range' has MuJoCo sensor noise (noise=\"" +
+        std::to_string(m->sensor_noise[sensor]) +
+        "\" with sensornoise enabled); set the scenario's rangefinder.noise_std_mm instead");
+  }
   tau_f_ = Eigen::VectorXd::Zero(dof_);
   mass_ = Eigen::MatrixXd::Zero(dof_, dof_);
   read_limits();
   model_->opt.disableflags |= mjDSBL_SENSOR;  // range() evaluates them on demand
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->body_weldid[m->geom_bodyid[g]] != 0) moving_geoms_.push_back(g);
+  }
+  // mj_ray's geoms for the rangefinder (engine_ray.c's ray_eliminate with
+  // the sensor's arguments: static geoms included, no group mask, the
+  // site's body excluded, invisible ones left out)
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int material = m->geom_matid[g];
+    const bool invisible =
+        material < 0 ? m->geom_rgba[4 * g + 3] == 0 : m->mat_rgba[4 * material + 3] == 0;
+    if (m->geom_bodyid[g] == m->site_bodyid[rangefinder_site_] || invisible) continue;
+    RayGeom r;
+    r.id = g;
+    const int body = m->geom_bodyid[g];
+    r.boxed =
+        m->geom_type[g] == mjGEOM_MESH && m->body_weldid[body] == 0 && m->body_mocapid[body] < 0;
+    ray_geoms_.push_back(r);
   }
   data_ = make_data(m);
   reset(Eigen::VectorXd::Zero(dof_));
@@ -118,6 +141,25 @@ void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
   update_mass_matrix();
   range_current_ = false;
   geoms_current_ = true;
+  place_ray_boxes();
+}
+
+// a static mesh never moves from where mj_forward put it: its box in the
+// world, a little larger than the oriented box mj_rayMesh tests first, so
+// that rounding never skips a mesh MuJoCo would test
+void Plant::place_ray_boxes() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  constexpr double kMargin = 1e-6;  // m
+  for (RayGeom& r : ray_geoms_) {
+    if (!r.boxed) continue;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->geom_xmat +
+                                                                                  9 * r.id);
+    const Eigen::Map<const Eigen::Vector3d> centre(d->geom_xpos + 3 * r.id);
+    const Eigen::Map<const Eigen::Vector3d> half(m->geom_size + 3 * r.id);
+    const Eigen::Vector3d extent = rotation.cwiseAbs() * half + Eigen::Vector3d::Constant(kMargin);
+    r.box = Eigen::AlignedBox3d(centre - extent, centre + extent);
+  }
 }
 
 void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -182,13 +224,68 @@ double Plant::range() {
       }
       geoms_current_ = true;
     }
-    // MuJoCo's position-stage sensors on the kinematics of mj_step1
-    model_->opt.disableflags &= ~mjDSBL_SENSOR;
-    mj_sensorPos(model_.get(), data_.get());
-    model_->opt.disableflags |= mjDSBL_SENSOR;
+    data_->sensordata[range_adr_] = cast_range();
     range_current_ = true;
   }
   return data_->sensordata[range_adr_];
+}
+
+namespace {
+
+// whether the segment p + t v, 0 <= t <= length, meets box (slabs)
+bool ray_meets(const Eigen::AlignedBox3d& box, const mjtNum* p, const mjtNum* v, double length) {
+  double near = 0.0, far = length;
+  for (int a = 0; a < 3; ++a) {
+    if (v[a] == 0.0) {
+      if (p[a] < box.min()(a) || p[a] > box.max()(a)) return false;
+      continue;
+    }
+    double t0 = (box.min()(a) - p[a]) / v[a], t1 = (box.max()(a) - p[a]) / v[a];
+    if (t0 > t1) std::swap(t0, t1);
+    near = std::max(near, t0);
+    far = std::min(far, t1);
+    if (near > far) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// mj_sensorPos's rangefinder: mj_ray from the site along its z axis
+// (engine_sensor.c, engine_ray.c of MuJoCo 2.2), the same per-geom calls in
+// the same order, minus the static meshes whose box the ray misses within
+// the range limit (those mj_rayMesh would reject on its own box test, or
+// whose hits would lie beyond the limit)
+double Plant::cast_range() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const mjtNum* p = d->site_xpos + 3 * rangefinder_site_;
+  const mjtNum* xmat = d->site_xmat + 9 * rangefinder_site_;
+  const mjtNum v[3] = {xmat[2], xmat[5], xmat[8]};
+  double distance = -1;
+  for (const RayGeom& r : ray_geoms_) {
+    if (r.boxed && !ray_meets(r.box, p, v, range_limit_)) continue;
+    double hit;
+    if (m->geom_type[r.id] == mjGEOM_MESH) {
+      hit = mj_rayMesh(m, d, r.id, p, v);
+    } else if (m->geom_type[r.id] == mjGEOM_HFIELD) {
+      hit = mj_rayHfield(m, d, r.id, p, v);
+    } else {
+      hit = mju_rayGeom(d->geom_xpos + 3 * r.id, d->geom_xmat + 9 * r.id, m->geom_size + 3 * r.id,
+                        p, v, m->geom_type[r.id]);
+    }
+    if (hit >= 0 && (hit < distance || distance < 0)) distance = hit;
+  }
+  if (distance > range_limit_) return -1;
+  // mj_sensorPos's cutoff of a positive sensor
+  return range_cutoff_ > 0 ? std::min(range_cutoff_, distance) : distance;
+}
+
+void Plant::set_range_limit(double metres) {
+  if (!(metres > 0))
+    throw Error("plant: the range limit must be positive, found " + std::to_string(metres));
+  range_limit_ = metres;
+  range_current_ = false;
 }
 
 bool Plant::healthy() const {

@@ -9,8 +9,10 @@
 // MuJoCo's sensor stage and the geoms' poses are left out of the physics
 // steps (the dynamics reads neither; plant.cpp): a rangefinder
 // ray costs about 1 ms on a 30k-face skin mesh, far too much at 1 kHz.
-// range() runs MuJoCo's own position-stage sensors on demand instead, once
-// per state, at whatever rate the app samples the sensor.
+// range() casts the rangefinder's ray on demand instead, once per state, at
+// whatever rate the app samples the sensor: MuJoCo's mj_ray, geom by geom,
+// skipping the static meshes (the skin's tiles) whose bounding box the ray
+// misses, so the same reading at a fraction of the cost.
 
 #include <mujoco/mujoco.h>
 
@@ -60,9 +62,12 @@ class Plant {
   Eigen::Isometry3d tool_pose() const { return site_pose(tool_site_); }
   Eigen::Isometry3d rangefinder_pose() const { return site_pose(rangefinder_site_); }
   // the rangefinder's sensordata: distance along its site's +z to the
-  // nearest geom not on the site's body, -1 without a hit; evaluated by
-  // MuJoCo (mj_sensorPos) on the first call after a step or reset
+  // nearest geom not on the site's body, -1 without a hit; what MuJoCo's
+  // mj_sensorPos gives, evaluated on the first call after a step or reset.
+  // Hits farther than the range limit (m; none by default) count as none,
+  // and the skin's tiles beyond it are not tested.
   double range();
+  void set_range_limit(double metres);
 
   // from the model: joint ranges, the motors' ctrlrange, and the custom
   // numerics joint_velocity_limit, joint_acceleration_limit, joint_jerk_limit
@@ -93,6 +98,8 @@ class Plant {
   DataPtr data_;
   int dof_ = 0;
   int tool_site_ = -1, rangefinder_site_ = -1, range_adr_ = -1;
+  double range_cutoff_ = 0.0;
+  double range_limit_ = mjMAXVAL;
   GazFriction friction_;
   bool friction_enabled_ = true;
   Eigen::VectorXd tau_f_;  // scratch
@@ -104,6 +111,16 @@ class Plant {
   bool range_current_ = false;
   bool geoms_current_ = false;     // geom_xpos/xmat of the state (plant.cpp)
   std::vector<int> moving_geoms_;  // on bodies not welded to the world
+  // the geoms mj_ray would test for the rangefinder, in its order, and the
+  // world bounding boxes of the static meshes among them (plant.cpp)
+  struct RayGeom {
+    int id = -1;
+    bool boxed = false;
+    Eigen::AlignedBox3d box;
+  };
+  std::vector<RayGeom> ray_geoms_;
+  void place_ray_boxes();
+  double cast_range();
   // the model's geom count set to 0 for the scope of one physics step
   struct GeomsHidden {
     explicit GeomsHidden(mjModel* m);

@@ -76,22 +76,33 @@ std::string tile_stl(const std::string& stl, const std::vector<std::uint32_t>& f
 
 std::vector<std::string> split_stl_into_tiles(const std::string& stl, int faces_per_tile) {
   const std::uint32_t n = face_count(stl);
-  // a g x g grid over the centroids' x-y bounding box
-  const int g = std::clamp(
-      static_cast<int>(std::ceil(std::sqrt(double(n) / std::max(faces_per_tile, 1)))), 1, 32);
-  std::vector<Eigen::Vector2f> centroid(n);
-  Eigen::AlignedBox2f box;
+  // a grid of cubes over the centroids, the cube's face about faces_per_tile
+  // faces of the mean area: a tile is a compact patch of one side of the
+  // skin, so a ray meets few tiles, each small
+  std::vector<Eigen::Vector3f> centroid(n);
+  Eigen::AlignedBox3f box;
+  double area = 0;
   for (std::uint32_t f = 0; f < n; ++f) {
-    centroid[f] = ((vertex(stl, f, 0) + vertex(stl, f, 1) + vertex(stl, f, 2)) / 3).head<2>();
+    const Eigen::Vector3f a = vertex(stl, f, 0), b = vertex(stl, f, 1), c = vertex(stl, f, 2);
+    centroid[f] = (a + b + c) / 3;
     box.extend(centroid[f]);
+    area += 0.5 * (b - a).cross(c - a).cast<double>().norm();
   }
-  const Eigen::Vector2f size = box.sizes().cwiseMax(1e-9f);
-  std::vector<std::vector<std::uint32_t>> cells(g * g);
+  const double per_tile = std::max({faces_per_tile, 1, static_cast<int>(n / kMaxSkinTiles)});
+  const Eigen::Array3d size = box.sizes().cast<double>().array();
+  double edge = std::max(std::sqrt(area / n * per_tile), 1e-9 * std::max(size.maxCoeff(), 1e-9));
+  // no more cells than tiles MuJoCo's file system can hold
+  while (((size / edge).floor() + 1).prod() > kMaxSkinTiles) edge *= 1.25;
+  const Eigen::Array3i g = ((size / edge).floor() + 1).cast<int>();
+  std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(g.prod()));
   for (std::uint32_t f = 0; f < n; ++f) {
-    const Eigen::Vector2f s = (centroid[f] - box.min()).cwiseQuotient(size) * float(g);
-    const int i = std::clamp(int(s.x()), 0, g - 1), j = std::clamp(int(s.y()), 0, g - 1);
-    // rows in snake order, so that consecutive cells are neighbours
-    cells[i * g + (i % 2 == 0 ? j : g - 1 - j)].push_back(f);
+    const Eigen::Array3i c =
+        ((centroid[f] - box.min()).cast<double>().array() / edge).cast<int>().min(g - 1).max(0);
+    // snake order along y within x and along z within y, so that
+    // consecutive cells are neighbours
+    const int y = c.x() % 2 == 0 ? c.y() : g.y() - 1 - c.y();
+    const int z = (c.x() * g.y() + y) % 2 == 0 ? c.z() : g.z() - 1 - c.z();
+    cells[(static_cast<std::size_t>(c.x()) * g.y() + y) * g.z() + z].push_back(f);
   }
   // group consecutive cells until a group is not planar
   std::vector<std::vector<std::uint32_t>> groups;

@@ -1,9 +1,11 @@
 #pragma once
 
 // MuJoCo 2.2 tests a ray against every triangle of a mesh whose bounding
-// volume it enters (about 1 ms for a 30k-face skin), so the skin is loaded as
-// tiles: one mesh geom per patch of the surface, of which a ray only tests
-// the few it passes near.
+// box it enters (about 1 ms for a 30k-face skin), so the skin is loaded as
+// tiles: one mesh geom per compact patch of the surface, of which a ray only
+// tests the few it passes through. mj_ray also visits every geom, so tiles
+// too small cost more than they save: 100 faces a tile made the nominal
+// run's readings cheapest (docs/performance.md).
 
 #include <string>
 #include <vector>
@@ -11,13 +13,15 @@
 namespace ppfc::app {
 
 // faces per tile when load_scene splits the skin
-inline constexpr int kSkinTileFaces = 400;
+inline constexpr int kSkinTileFaces = 100;
+// at most this many tiles (MuJoCo 2.2's virtual file system holds 2000 files)
+inline constexpr int kMaxSkinTiles = 1000;
 
 // Splits a binary STL into binary STLs of about faces_per_tile faces each,
-// on a grid over the triangles' centroids in the mesh's x-y plane (the skin
-// frame's z is up, out of the skin). MuJoCo rejects a mesh of zero volume, so
-// a planar patch is merged with its neighbours until it is not (a planar
-// mesh as a whole stays one tile). The faces are copied unchanged.
+// on a grid of cubes over the triangles' centroids (at most kMaxSkinTiles
+// cells). MuJoCo rejects a mesh of zero volume, so a planar patch is merged
+// with its neighbours until it is not (a planar mesh as a whole stays one
+// tile). The faces are copied unchanged.
 // Throws ppfc::Error for text (ASCII) STL, a truncated file or no faces.
 std::vector<std::string> split_stl_into_tiles(const std::string& stl, int faces_per_tile);
 

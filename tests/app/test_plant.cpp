@@ -797,6 +797,11 @@ TEST_F(PlantTest, TiledSkinGivesTheSameRanges) {
   EXPECT_GT(tiled.model()->nmesh, 50);
   EXPECT_EQ(tiled.model()->body_geomnum[skin_body], tiled.model()->nmesh);
   EXPECT_EQ(tiled.model()->nmeshface, static_cast<int>(skin.faces.size()));
+  // MuJoCo's own sensor pass on the tiled model, every tile tested
+  ModelPtr sensing(mj_copyModel(nullptr, tiled.model()));
+  sensing->opt.disableflags &= ~mjDSBL_SENSOR;
+  DataPtr reference = make_data(sensing.get());
+  const int adr = sensing->sensor_adr[mj_name2id(sensing.get(), mjOBJ_SENSOR, kRangefinderSensor)];
   std::mt19937 rng(11);
   double time_whole = 0, time_tiled = 0;
   int hits = 0;
@@ -814,11 +819,38 @@ TEST_F(PlantTest, TiledSkinGivesTheSameRanges) {
     time_tiled += std::chrono::duration<double>(t2 - t1).count();
     // MuJoCo recentres each mesh's float vertices: the rounding differs
     EXPECT_NEAR(r_tiled, r_whole, 2e-8) << "k " << k;
+    // the tiles the ray skips are those mj_ray finds no hit on
+    std::memcpy(reference->qpos, tiled.data()->qpos, sizeof(mjtNum) * 7);
+    mj_forward(sensing.get(), reference.get());
+    EXPECT_EQ(r_tiled, reference->sensordata[adr]) << "k " << k;
     hits += r_whole > 0 && r_whole < 0.2;
   }
   EXPECT_GT(hits, 30);
   std::printf("30k-face skin in %d tiles: range %.1f us per reading (one mesh: %.1f us)\n",
               tiled.model()->nmesh, time_tiled / 40 * 1e6, time_whole / 40 * 1e6);
+}
+
+TEST_F(PlantTest, TheRangeLimitDropsOnlyFartherHits) {
+  const TestMesh skin = wavy_cap(60);
+  Plant plant(
+      load_scene(scene_file(), binary_stl(skin), box_pose_below_ready_tool(), Vector3d::Zero()));
+  std::mt19937 rng(5);
+  int hits = 0;
+  for (int k = 0; k < 20; ++k) {
+    VectorXd q = test::panda_ready_pose();
+    for (int j = 0; j < 7; ++j) q(j) += test::uniform(rng, -0.1, 0.1);
+    plant.reset(q);
+    plant.set_range_limit(1e3);
+    const double r = plant.range();
+    if (r <= 0) continue;
+    ++hits;
+    plant.set_range_limit(r * (1 + 1e-9));
+    EXPECT_EQ(plant.range(), r);
+    plant.set_range_limit(r * (1 - 1e-9));
+    EXPECT_EQ(plant.range(), -1.0);
+  }
+  EXPECT_GT(hits, 15);
+  EXPECT_THROW(plant.set_range_limit(0.0), Error);
 }
 
 TEST_F(PlantTest, TilesKeepEveryFaceAndAvoidPlanarTiles) {
