@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "check/check.hpp"
+#include "common/heap.hpp"
 #include "compare/compare.hpp"
 #include "ppfc/error.hpp"
 #include "render/render.hpp"
@@ -313,6 +314,7 @@ struct TuneCommand {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ppfc::app::keep_freed_memory();
   CLI::App app{"ppfc-sim: the PPFC testbed (MuJoCo Panda printing on a deformed skin)"};
   app.require_subcommand(1);
   RunCommand run;

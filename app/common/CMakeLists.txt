@@ -1,9 +1,10 @@
 # ppfc_common: utilities every layer above may use (atomic file writes, CSV lines, one
-# writer per folder, progress on stderr, seeded random draws, a worker pool)
+# writer per folder, progress on stderr, seeded random draws, a worker pool, the heap's settings)
 add_library(ppfc_common
   atomic_write.cpp
   csv.cpp
   folder_lock.cpp
+  heap.cpp
   progress.cpp
 )
 target_include_directories(ppfc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
