@@ -33,6 +33,11 @@
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81">
     <flag contact="disable"/>
   </option>
+  <!-- With contacts off the only constraints are the 7 joint limits. MuJoCo's
+       default njmax (500) sizes mjData's stack at 10 MB, which the compiler,
+       mj_makeData and every mj_resetData clear: a tenth of a run's set-up
+       (docs/performance.md). -->
+  <size njmax="64" nconmax="16"/>
 
   <visual>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>

@@ -22,6 +22,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using ppfc::QpSolver;
 using ppfc::QpStatus;
+using ppfc::SparseRows;
 using Rng = std::mt19937_64;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -513,6 +514,29 @@ TEST(QpSolver, WarmStartMatchesColdStartWithFewerIterations) {
   std::printf("iterations per solve over %d perturbed problems: cold %.2f, warm %.2f\n", solves,
               static_cast<double>(cold_total) / solves, static_cast<double>(warm_total) / solves);
   EXPECT_LT(warm_total, cold_total);
+}
+
+TEST(SparseRows, ProductsEqualTheDenseOnes) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  const int m = 30, n = 12;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (value(rng) > 0.4) A(i, j) = value(rng);
+    }
+  }
+  A.row(3).setZero();  // an empty row
+  SparseRows rows(m, n);
+  rows.set(A);
+  Eigen::VectorXd x(n), y = Eigen::VectorXd::Zero(m), ax(m), out(n);
+  for (int j = 0; j < n; ++j) x(j) = value(rng);
+  for (int i : {0, 3, 7, 8, 29}) y(i) = value(rng);  // multipliers of a few rows
+  rows.multiply(x, ax);
+  EXPECT_LT((ax - A * x).lpNorm<Eigen::Infinity>(), 1e-15);
+  out = x;
+  rows.subtract_transposed(y, out);
+  EXPECT_LT((out - (x - A.transpose() * y)).lpNorm<Eigen::Infinity>(), 1e-15);
 }
 
 TEST(QpSolver, ReusedRowsAndFactorGiveTheSameSolution) {

@@ -147,6 +147,14 @@ void SparseRows::multiply(const Eigen::Ref<const Eigen::VectorXd>& x,
   for (Eigen::Index i = 0; i + 1 < start_.size(); ++i) out[i] = row_dot(static_cast<int>(i), x);
 }
 
+void SparseRows::subtract_transposed(const Eigen::Ref<const Eigen::VectorXd>& y,
+                                     Eigen::Ref<Eigen::VectorXd> out) const {
+  for (Eigen::Index i = 0; i + 1 < start_.size(); ++i) {
+    if (y[i] == 0.0) continue;
+    for (int k = start_[i]; k < start_[i + 1]; ++k) out[column_[k]] -= value_[k] * y[i];
+  }
+}
+
 const char* to_string(QpStatus status) {
   switch (status) {
     case QpStatus::optimal:

@@ -94,7 +94,7 @@ double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen:
   if (!at_mu_) cost_and_gradient(in, mu, nullptr);
   const Eigen::VectorXd& y = qp_.multipliers();
   dual_residual_ = grad_;
-  dual_residual_.noalias() -= ocp_.constraint_matrix().transpose() * y;
+  constraint_rows_.subtract_transposed(y, dual_residual_);
   const double violation = constraint_violation(in, mu);
   double complementarity = 0.0;
   for (Eigen::Index r = 0; r < y.size(); ++r) {

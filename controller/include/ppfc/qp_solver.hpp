@@ -20,6 +20,10 @@ class SparseRows {
   void set(const Eigen::Ref<const Eigen::MatrixXd>& A);
   double row_dot(int row, const Eigen::Ref<const Eigen::VectorXd>& x) const;
   void multiply(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
+  // out -= A^T y, visiting only the rows where y is not zero (a QP's
+  // multipliers: its active constraints)
+  void subtract_transposed(const Eigen::Ref<const Eigen::VectorXd>& y,
+                           Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
   Eigen::VectorXi start_, column_;
