@@ -280,6 +280,29 @@ double Ocp::cost(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu
   return total;
 }
 
+namespace {
+
+// the chain rule on both sides of stage i's Gauss-Newton block H_i:
+// hessian block (j, l) += M_j^T H_i M_l for j <= l <= i, N = n or Dynamic
+template <int N>
+void add_stage_hessian(const Eigen::MatrixXd& stage, int n, int i, double dt,
+                       Eigen::MatrixXd& hessian) {
+  const auto Hqq = stage.block<N, N>(0, 0, n, n);
+  const auto Hqv = stage.block<N, N>(0, n, n, n);
+  const auto Hvq = stage.block<N, N>(n, 0, n, n);
+  const auto Hvv = stage.block<N, N>(n, n, n, n);
+  for (int j = 1; j <= i; ++j) {
+    const double aj = position_coefficient(dt, i, j);
+    for (int l = j; l <= i; ++l) {
+      const double al = position_coefficient(dt, i, l);
+      hessian.block<N, N>((j - 1) * n, (l - 1) * n, n, n) +=
+          (aj * al) * Hqq + (aj * dt) * Hqv + (dt * al) * Hvq + (dt * dt) * Hvv;
+    }
+  }
+}
+
+}  // namespace
+
 double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                           OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient,
                           Eigen::MatrixXd* hessian) const {
@@ -301,18 +324,11 @@ double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::Vect
           position_coefficient(dt, i, j) * ws.grad_q.col(i - 1) + dt * ws.grad_qd.col(i - 1);
     }
     if (hessian) {
-      // the same chain rule on both sides: block (j, l) += M_j^T H_i M_l
-      const auto Hqq = ws.hess_stage.topLeftCorner(n, n);
-      const auto Hqv = ws.hess_stage.topRightCorner(n, n);
-      const auto Hvq = ws.hess_stage.bottomLeftCorner(n, n);
-      const auto Hvv = ws.hess_stage.bottomRightCorner(n, n);
-      for (int j = 1; j <= i; ++j) {
-        const double aj = position_coefficient(dt, i, j);
-        for (int l = j; l <= i; ++l) {
-          const double al = position_coefficient(dt, i, l);
-          hessian->block((j - 1) * n, (l - 1) * n, n, n) +=
-              (aj * al) * Hqq + (aj * dt) * Hqv + (dt * al) * Hvq + (dt * dt) * Hvv;
-        }
+      // the Panda's 7 joints at compile time: the same sums, unrolled
+      if (n == 7) {
+        add_stage_hessian<7>(ws.hess_stage, n, i, dt, *hessian);
+      } else {
+        add_stage_hessian<Eigen::Dynamic>(ws.hess_stage, n, i, dt, *hessian);
       }
     }
 
