@@ -3,9 +3,10 @@
 // MuJoCo 2.2 tests a ray against every triangle of a mesh whose bounding
 // box it enters (about 1 ms for a 30k-face skin), so the skin is loaded as
 // tiles: one mesh geom per compact patch of the surface, of which a ray only
-// tests the few it passes through. mj_ray also visits every geom, so tiles
-// too small cost more than they save: 100 faces a tile made the nominal
-// run's readings cheapest (docs/performance.md).
+// tests the few it passes through. Every tile costs a box test, so tiles
+// too small cost more than they save: of 400, 200, 100 and 50 faces a tile,
+// 100 made mj_ray's readings on the nominal skin cheapest
+// (docs/performance.md).
 
 #include <string>
 #include <vector>
