@@ -28,6 +28,7 @@
 #include "check/check.hpp"
 #include "common/heap.hpp"
 #include "compare/compare.hpp"
+#include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
 #include "render/render.hpp"
 #include "run/runner.hpp"
@@ -81,11 +82,7 @@ struct RunCommand {
         m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
         m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
         m.solve_time_mean_ms, m.solve_time_p99_ms, m.realtime_factor);
-    std::printf(
-        "per control step: %.1f us = solver %.1f, controllers %.1f, physics %.1f, sensor %.1f, "
-        "recorder %.1f, after the loop %.1f\n",
-        m.timing_step_us, m.timing_solver_us, m.timing_controller_us, m.timing_physics_us,
-        m.timing_sensor_us, m.timing_record_us, m.timing_post_us);
+    std::printf("%s\n", step_timing_text(m).c_str());
     std::printf("results in %s\n", out.c_str());
     if (render) print_rendered(render_run(out, {}));
     return exit_code(m);

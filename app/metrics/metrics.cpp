@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "metrics/path_progress.hpp"
@@ -214,6 +215,16 @@ std::string metric_text(const nlohmann::json& value) {
     return s.str();
   }
   return value.dump();
+}
+
+std::string step_timing_text(const RunMetrics& m) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "per control step: %.1f us = solver %.1f, controllers %.1f, physics %.1f, "
+                "sensor %.1f, recorder %.1f, after the loop %.1f",
+                m.timing_step_us, m.timing_solver_us, m.timing_controller_us, m.timing_physics_us,
+                m.timing_sensor_us, m.timing_record_us, m.timing_post_us);
+  return text;
 }
 
 }  // namespace ppfc::app

@@ -97,4 +97,9 @@ nlohmann::json to_json(const RunMetrics& m);
 // 17 digits (they read back equal), null (a NaN) empty, the rest as JSON
 std::string metric_text(const nlohmann::json& value);
 
+// the timing_*_us parts as one line, without a newline: "per control step:
+// 113.3 us = solver 43.0, controllers 2.3, physics 34.6, sensor 8.7,
+// recorder 2.6, after the loop 22.0" (ppfc-sim run, ppfc-bench)
+std::string step_timing_text(const RunMetrics& m);
+
 }  // namespace ppfc::app

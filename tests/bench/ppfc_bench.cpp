@@ -20,11 +20,13 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "gap_check.hpp"
 #include "instance_dump.hpp"
 #include "kinematic_loop.hpp"
+#include "metrics/metrics.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "reference_solvers.hpp"
 #include "run/runner.hpp"
@@ -41,8 +43,10 @@ using nlohmann::json;
 using bench::Instance;
 using bench::InstanceSet;
 
-// the OCPs the controller solved while printing a testbed scenario
-InstanceSet record_scenario(const std::string& file, const std::vector<std::string>& sets) {
+// the OCPs the controller solved while printing a testbed scenario, and that
+// run's metrics (its wall time per control step by part among them)
+InstanceSet record_scenario(const std::string& file, const std::vector<std::string>& sets,
+                            app::RunMetrics& metrics) {
   const app::World world = app::build_world(app::load_scenario(file, sets));
   InstanceSet set;
   set.source = file;
@@ -61,6 +65,7 @@ InstanceSet record_scenario(const std::string& file, const std::vector<std::stri
   std::fprintf(stderr, "%s: %s, %zu instances\n", file.c_str(), run.metrics.outcome.c_str(),
                set.instances.size());
   if (!set.ocp) throw std::runtime_error(file + ": the run solved no OCP");
+  metrics = run.metrics;
   return set;
 }
 
@@ -599,6 +604,7 @@ int main(int argc, char** argv) {
   try {
     app::install_mujoco_error_handler();
     InstanceSet set;
+    std::optional<app::RunMetrics> recording;  // the testbed run the instances come from
     if (!load_file.empty()) {
       set = bench::read_dump(load_file);
       std::fprintf(stderr, "%s: %zu instances recorded from %s\n", load_file.c_str(),
@@ -606,7 +612,7 @@ int main(int argc, char** argv) {
     } else if (kinematic) {
       set = record_closed_loop();
     } else {
-      set = record_scenario(scenario, sets);
+      set = record_scenario(scenario, sets, recording.emplace());
     }
     // ids: each instance's number in the recorded run
     std::vector<size_t> ids = set.recorded_index;
@@ -659,6 +665,12 @@ int main(int argc, char** argv) {
         time_ours(ocp, instances, options, GradientMode::finite_difference, repeat, nullptr);
     std::printf("%zu instances, h_p = %d, n = %d, one core\n", instances.size(), ocp.horizon(),
                 ocp.dof());
+    // the closed loop they came from, timed as ppfc-sim run times it (copying
+    // each instance out counts as the controllers' work; no trace file is written)
+    if (recording) {
+      std::printf("the recording run (%s): %.1fx real time, %s\n", set.source.c_str(),
+                  recording->realtime_factor, app::step_timing_text(*recording).c_str());
+    }
     std::printf("%-28s %10s %10s %10s %10s\n", "solver", "median us", "p90 us", "p99 us", "max us");
     auto row = [](const char* name, const Timing& t) {
       std::printf("%-28s %10.1f %10.1f %10.1f %10.1f\n", name, t.percentile(0.5), t.percentile(0.9),
@@ -675,6 +687,14 @@ int main(int argc, char** argv) {
                     {"dof", ocp.dof()},
                     {"ours", ours.summary()},
                     {"fd_gradient", fd.summary()}};
+    if (recording) {
+      const json m = app::to_json(*recording);
+      json run = {{"source", set.source}, {"realtime_factor", recording->realtime_factor}};
+      for (const auto& [key, value] : m.items()) {
+        if (key.rfind("timing_", 0) == 0) run[key] = value;
+      }
+      summary["recording_run"] = run;
+    }
     if (no_references) {
       gradient_line();
       print_effort(ours, effort, ids);
