@@ -34,6 +34,7 @@
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
 #include "solver_trace.hpp"
+#include "sweep/trials_file.hpp"
 
 namespace {
 
@@ -688,10 +689,11 @@ int main(int argc, char** argv) {
                     {"ours", ours.summary()},
                     {"fd_gradient", fd.summary()}};
     if (recording) {
-      const json m = app::to_json(*recording);
-      json run = {{"source", set.source}, {"realtime_factor", recording->realtime_factor}};
-      for (const auto& [key, value] : m.items()) {
-        if (key.rfind("timing_", 0) == 0) run[key] = value;
+      // the metrics that depend on the machine, as trials.csv's comparisons set them apart
+      const json metrics = app::to_json(*recording);
+      json run = {{"source", set.source}};
+      for (const auto& [key, value] : metrics.items()) {
+        if (app::is_timing_column(key)) run[key] = value;
       }
       summary["recording_run"] = run;
     }
