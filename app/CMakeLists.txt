@@ -14,16 +14,17 @@ add_subdirectory(metrics)
 add_subdirectory(scenario)
 add_subdirectory(surface)
 add_subdirectory(run)
+add_subdirectory(render)
+add_subdirectory(report)
 add_subdirectory(sweep)
 add_subdirectory(check)
-add_subdirectory(render)
 add_subdirectory(compare)
 add_subdirectory(tune)
 
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render ppfc_compare ppfc_tune)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render ppfc_report ppfc_compare ppfc_tune)
 
 add_executable(ppfc-sim main.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)
@@ -36,10 +37,4 @@ install(TARGETS ppfc-sim RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/assets
                   ${PROJECT_SOURCE_DIR}/scenarios
         DESTINATION share/ppfc)
-install(PROGRAMS
-          ${PROJECT_SOURCE_DIR}/scripts/plot_budget.py
-          ${PROJECT_SOURCE_DIR}/scripts/plot_compare.py
-          ${PROJECT_SOURCE_DIR}/scripts/plot_run.py
-          ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
-          ${PROJECT_SOURCE_DIR}/scripts/plot_tune.py
-        DESTINATION share/ppfc/scripts)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_run.py DESTINATION share/ppfc/scripts)

@@ -8,7 +8,7 @@
 //   ppfc-sim merge DIR... --out DIR [--partial]
 //   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
 //                   [--frames N]
-//   ppfc-sim check [BASELINES] [--only NAME,...] [--junit FILE] [--set ...] [--jobs J]
+//   ppfc-sim check [BASELINES] [--only NAME,...] [--junit FILE] [--out DIR] [--set ...] [--jobs J]
 //                  [--rewrite] [--quiet]
 //   ppfc-sim compare SCENARIO... --controllers paper,plus,clik [--seeds N] [--jobs J]
 //                    [--resume] --out DIR [--quiet]
@@ -17,7 +17,7 @@
 //   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
-// The default baselines, --controllers plus and the plotting scripts come from
+// The default baselines and --controllers plus come from
 // the data folder (common/data_dir.hpp: PPFC_DATA_DIR, an installed
 // <prefix>/share/ppfc, else the source tree); --help names it.
 
@@ -25,6 +25,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -40,6 +42,10 @@
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
 #include "render/render.hpp"
+#include "report/check_report.hpp"
+#include "report/sweep_report.hpp"
+#include "report/table.hpp"
+#include "report/tune_report.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -74,6 +80,13 @@ void print_scan(const SkinScan& scan, const ScanSection& s) {
       "scan: %d samples of %d grid nodes (%d grazing, %d occluded); normals fitted over about "
       "%.0f samples each, about %.2f deg of noise from the depth noise (plane-fit estimate)\n",
       scan.samples, scan.grid_nodes, scan.grazing, scan.occluded, n, tilt);
+}
+
+// a study's summary.md as the study wrote it (report/table.hpp), unless quiet
+void print_summary(const std::string& dir, bool quiet) {
+  if (quiet) return;
+  std::ifstream in(std::filesystem::path(dir) / kSummaryMd);
+  std::cout << '\n' << in.rdbuf() << std::flush;
 }
 
 // ppfc-sim run: one scenario in closed loop
@@ -206,6 +219,9 @@ struct SweepCommand {
     std::printf("%s: %d trials run, %d already done, %d failed in %s/trials.csv, %.1f s\n",
                 spec.name.c_str(), r.trials_run, r.trials_skipped, r.failures, out.c_str(),
                 r.wall_time_s);
+    std::printf("summary in %s/%s, histograms in %s/%s\n", out.c_str(), kSummaryMd, out.c_str(),
+                kSweepPng);
+    print_summary(out, quiet);
     return r.failures == 0 ? 0 : 1;
   }
 };
@@ -243,7 +259,7 @@ struct MergeCommand {
 // ppfc-sim check: the regression gate
 struct CheckCommand {
   std::string baselines;  // empty: the data folder's
-  std::string junit;
+  std::string junit, out;
   CheckOptions o;
   bool rewrite = false, quiet = false;
 
@@ -255,6 +271,7 @@ struct CheckCommand {
     c->add_option("--only", o.only, "run only these scenarios of the file, comma separated")
         ->delimiter(',');
     c->add_option("--junit", junit, "write JUnit XML for CI dashboards");
+    c->add_option("--out", out, "write check.csv, summary.md and check.png into this folder");
     c->add_option("--set", o.sets, "override a key in every scenario (experiments)");
     c->add_option("--jobs", o.jobs, "parallel scenarios (default: all cores)")
         ->check(CLI::NonNegativeNumber);
@@ -273,6 +290,11 @@ struct CheckCommand {
     const CheckResult r = run_check(file, o);
     std::cout << check_table(r);
     if (!junit.empty()) write_junit(r, junit);
+    if (!out.empty()) {
+      write_check_files(r, out);
+      std::printf("%s/%s, %s/%s, %s/%s\n", out.c_str(), kCheckCsv, out.c_str(), kSummaryMd,
+                  out.c_str(), kCheckPng);
+    }
     if (!rewrite) return r.passed ? 0 : 1;
     rewrite_baselines(file, r);
     std::printf("rewrote %s\n", file.c_str());
@@ -280,24 +302,20 @@ struct CheckCommand {
   }
 };
 
-// compare's and budget's end: their runs' line, their table files, their picture
-template <typename Options, typename Run, typename Plot>
-int run_batch(const char* what, Options& o, Run run, const char* csv, const char* md, Plot plot,
-              bool quiet) {
+// compare's and budget's end: their runs' line, their files, their summary
+template <typename Options, typename Run>
+int run_batch(const char* what, Options& o, Run run, const char* csv, const char* md,
+              const char* png, bool quiet) {
   o.data_dir = data_dir();
   if (!quiet) {
     o.on_run = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   }
   const BatchOutcome r = run(o);
-  std::printf("%s: %d runs, %d already done, %d not completed, %.1f s; %s/%s, %s/%s\n", what,
-              r.runs, r.skipped, r.failures, r.wall_time_s, o.out_dir.c_str(), csv,
-              o.out_dir.c_str(), md);
-  std::string how;
-  if (plot(o.data_dir, o.out_dir, how)) {
-    std::printf("plotted %s/%s.png\n", o.out_dir.c_str(), what);
-  } else {
-    std::printf("no plot (python3 with matplotlib): %s\n", how.c_str());
-  }
+  const char* dir = o.out_dir.c_str();
+  std::printf(
+      "%s: %d runs, %d already done, %d not completed, %.1f s; %s/%s, %s/%s, %s/%s, %s/%s\n", what,
+      r.runs, r.skipped, r.failures, r.wall_time_s, dir, csv, dir, md, dir, kSummaryMd, dir, png);
+  print_summary(o.out_dir, quiet);
   return r.failures == 0 ? 0 : 1;
 }
 
@@ -326,7 +344,7 @@ struct CompareCommand {
   }
 
   int operator()() {
-    return run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, plot_compare, quiet);
+    return run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, kComparePng, quiet);
   }
 };
 
@@ -350,7 +368,8 @@ struct BudgetCommand {
         "the preset, then seed=k.\n"
         "Writes DIR/runs/<scenario>/<controller>/<source>/seed_<k>/, budget.csv (one row per\n"
         "run), budget.md (per metric, the mean and worst seed per source and controller, the\n"
-        "dominant source) and, with python3's matplotlib, budget.png.\n"
+        "dominant source), summary.md (per scenario, controller and source the mean and std\n"
+        "over the seeds, as printed at the end) and budget.png (their bars).\n"
         "Exit 0 when every run completed, 1 when one did not, 2 on bad input (a preset with\n"
         "an unknown section or key, a missing preset, an unknown controller), before any run.");
     c->add_option("scenarios", o.scenarios, "scenario YAML files")->required();
@@ -373,7 +392,7 @@ struct BudgetCommand {
   }
 
   int operator()() {
-    return run_batch("budget", o, run_budget, kBudgetCsv, kBudgetMd, plot_budget, quiet);
+    return run_batch("budget", o, run_budget, kBudgetCsv, kBudgetMd, kBudgetPng, quiet);
   }
 };
 
@@ -398,7 +417,6 @@ struct TuneCommand {
   }
 
   int operator()() {
-    const std::string data = data_dir();  // before the runs: a bad PPFC_DATA_DIR stops here
     const TuneSpec spec = load_tune(file);
     if (cmd->count("--max-evaluations")) o.max_evaluations = max_evaluations;
     const TuneOutcome r = run_tune(spec, o);
@@ -409,12 +427,9 @@ struct TuneCommand {
         r.best_feasible ? "feasible" : "infeasible", r.wall_time_s, r.wall_time_per_evaluation_s);
     std::printf("results in %s/%s, %s/%s\n", o.out_dir.c_str(), kHistoryFile, o.out_dir.c_str(),
                 r.best_feasible ? kTunedFile : kTuneJsonFile);
-    std::string how;
-    if (plot_tune(data, o.out_dir, how)) {
-      std::printf("plotted %s/tune.png\n", o.out_dir.c_str());
-    } else {
-      std::printf("no plot (python3 with matplotlib): %s\n", how.c_str());
-    }
+    std::printf("summary in %s/%s, picture in %s/%s\n", o.out_dir.c_str(), kSummaryMd,
+                o.out_dir.c_str(), kTunePng);
+    print_summary(o.out_dir, o.quiet);
     return r.best_feasible ? 0 : 1;
   }
 };

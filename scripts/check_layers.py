@@ -24,7 +24,9 @@ LAYERS = [
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
     ["run"],                       # one closed-loop run
-    ["sweep", "check", "render", "compare", "tune"],  # many runs, the gate, pictures, controllers side by side, tuning
+    ["render"],                    # pictures of a run; the off-screen context
+    ["report"],                    # the studies' summary.md and pictures
+    ["sweep", "check", "compare", "tune"],  # many runs, the gate, controllers side by side, tuning
     ["main"],                      # app/main.cpp: the command line
 ]
 LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}

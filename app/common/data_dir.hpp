@@ -2,7 +2,7 @@
 
 // Where ppfc-sim's data lives: the folder that holds scenes/, assets/,
 // scenarios/ and scripts/ (the default baselines file, the overlay of
-// --controllers plus, the plotting scripts). Scenario files named on the
+// --controllers plus, scripts/plot_run.py). Scenario files named on the
 // command line are not looked up here: they stay relative to the working
 // directory, and their own references relative to themselves.
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -50,12 +49,6 @@ void run_one(const Scenario& scenario, const fs::path& run_dir, RunRow& row) {
     row.metrics = nullptr;
     row.error = e.what();
   }
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 }  // namespace
@@ -170,19 +163,6 @@ std::string run_line(const RunRow& r, double seconds) {
                 m.value("layer_height_rms_error_mm", 0.0), m.value("bead_volume_cv", 0.0),
                 bead.c_str(), seconds);
   return text;
-}
-
-bool plot_with_script(const std::string& data_dir, const std::string& script,
-                      const std::string& out_dir, std::string& how) {
-  const std::string path = (fs::path(data_dir) / "scripts" / script).string();
-  // Debian's python3 (with python3-matplotlib) before whatever else is on PATH
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  how = python + " " + shell_quote(path) + " " + shell_quote(out_dir);
-  if (!fs::exists(path)) return false;
-  if (std::system((python + " -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) != 0) {
-    return false;
-  }
-  return std::system((how + " >/dev/null").c_str()) == 0;
 }
 
 }  // namespace ppfc::app

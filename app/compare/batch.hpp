@@ -70,9 +70,4 @@ std::vector<std::string> scenario_stems(const std::vector<std::string>& files,
 // ..., 1.2 s", with the bead's placement where metrics.json has it
 std::string run_line(const RunRow& row, double seconds);
 
-// out_dir's picture by scripts/<script> when python3 has matplotlib; false
-// (and the command to run, in `how`) when it does not or the plot failed
-bool plot_with_script(const std::string& data_dir, const std::string& script,
-                      const std::string& out_dir, std::string& how);
-
 }  // namespace ppfc::app

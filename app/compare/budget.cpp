@@ -84,6 +84,7 @@ BatchOutcome run_budget(const BudgetOptions& o) {
     const fs::path dir(o.out_dir);
     write_file_atomically((dir / kBudgetCsv).string(), budget_csv(rows));
     write_file_atomically((dir / kBudgetMd).string(), budget_markdown(rows, o.metrics, o.preset));
+    write_batch_report(dir, runs_table(rows, budget_columns()), budget_report());
   };
   const BatchOptions batch{o.out_dir, kBudgetCsv, "an error budget", o.jobs,
                            o.resume,  o.on_run,   write_tables};
@@ -98,8 +99,14 @@ std::vector<std::string> budget_columns() {
   return run_columns({"scenario", "controller", "seed", "source", "run_dir"});
 }
 
-bool plot_budget(const std::string& data_dir, const std::string& out_dir, std::string& how) {
-  return plot_with_script(data_dir, "plot_budget.py", out_dir, how);
+BatchReport budget_report() {
+  return {"ppfc-sim budget",
+          {"scenario", "controller", "source"},
+          {"bead_placement_rms_mm", "bead_on_target", "true_gap_rms_error_mm", "true_angle_rms_deg",
+           "tracking_rms_mm", "layer_height_rms_error_mm"},
+          {"source"},
+          {"scenario", "controller"},
+          kBudgetPng};
 }
 
 }  // namespace ppfc::app

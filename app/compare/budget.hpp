@@ -15,7 +15,7 @@
 // seed=k. The runs are compare's (compare/batch.hpp): on all cores, kept
 // under DIR/runs/<scenario stem>/<controller>/<source>/seed_<k>/, resumed by
 // scenario_hash. Tables: budget.csv (one row per run), budget.md
-// (compare/budget_report.hpp) and, through scripts/plot_budget.py, budget.png.
+// (compare/budget_report.hpp), summary.md and budget.png (budget_report()).
 
 #include <functional>
 #include <string>
@@ -23,11 +23,13 @@
 
 #include "compare/batch.hpp"
 #include "compare/budget_report.hpp"
+#include "report/batch_report.hpp"
 
 namespace ppfc::app {
 
 inline constexpr const char* kBudgetCsv = "budget.csv";
 inline constexpr const char* kBudgetMd = "budget.md";
+inline constexpr const char* kBudgetPng = "budget.png";
 inline constexpr const char* kSourceNone = "none";
 inline constexpr const char* kSourceCalibration = "calibration";
 inline constexpr const char* kSourceAll = "all";
@@ -58,7 +60,7 @@ struct BudgetOptions {
   std::function<void(const std::string&)> on_run;
 };
 
-// every run, then budget.csv and budget.md (not the plot). Throws
+// every run, then budget.csv, budget.md, summary.md and budget.png. Throws
 // ScenarioError (a scenario, overlay or preset that does not load) or
 // ppfc::Error before anything runs.
 BatchOutcome run_budget(const BudgetOptions& options);
@@ -67,8 +69,9 @@ BatchOutcome run_budget(const BudgetOptions& options);
 // every metric of metrics.json but seed and scenario, in its (sorted) order
 std::vector<std::string> budget_columns();
 
-// budget.png by scripts/plot_budget.py when python3 has matplotlib; false
-// (and the command to run, in `how`) when it does not or the plot failed
-bool plot_budget(const std::string& data_dir, const std::string& out_dir, std::string& how);
+// summary.md and budget.png (report/batch_report.hpp): per scenario,
+// controller and source the mean and spread over the seeds of the
+// skin-frame truth metrics and of the robot's view
+BatchReport budget_report();
 
 }  // namespace ppfc::app

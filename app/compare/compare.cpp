@@ -89,6 +89,7 @@ CompareOutcome run_compare(const CompareOptions& o) {
     const fs::path dir(o.out_dir);
     write_file_atomically((dir / kCompareCsv).string(), compare_csv(rows));
     write_file_atomically((dir / kCompareMd).string(), compare_markdown(rows));
+    write_batch_report(dir, runs_table(rows, compare_columns()), compare_report());
   };
   const BatchOptions batch{o.out_dir, kCompareCsv, "a comparison", o.jobs,
                            o.resume,  o.on_run,    write_tables};
@@ -103,8 +104,14 @@ std::vector<std::string> compare_columns() {
   return run_columns({"scenario", "controller", "seed", "run_dir"});
 }
 
-bool plot_compare(const std::string& data_dir, const std::string& out_dir, std::string& how) {
-  return plot_with_script(data_dir, "plot_compare.py", out_dir, how);
+BatchReport compare_report() {
+  return {"ppfc-sim compare",
+          {"scenario", "controller"},
+          {"tracking_rms_mm", "angle_rms_deg", "layer_height_rms_error_mm", "path_coverage",
+           "bead_placement_rms_mm", "true_gap_rms_error_mm"},
+          {"scenario"},
+          {"controller"},
+          kComparePng};
 }
 
 }  // namespace ppfc::app

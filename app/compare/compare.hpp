@@ -4,8 +4,7 @@
 // on all cores, each run's folder kept under DIR/runs/<scenario stem>/
 // <controller>/seed_<k>/, and their tables: compare.csv (one row per run),
 // compare.md (one row per scenario and controller over the seeds, and which
-// controller is best where) and, through scripts/plot_compare.py,
-// compare.png.
+// controller is best where), summary.md and compare.png (compare_report()).
 //
 // Controllers: paper (the scenario as given, controller.kind=ppfc), clik
 // (controller.kind=clik), plus (the PPFC with scenarios/tuned/plus.yaml laid
@@ -17,11 +16,13 @@
 #include <vector>
 
 #include "compare/batch.hpp"
+#include "report/batch_report.hpp"
 
 namespace ppfc::app {
 
 inline constexpr const char* kCompareCsv = "compare.csv";
 inline constexpr const char* kCompareMd = "compare.md";
+inline constexpr const char* kComparePng = "compare.png";
 
 struct CompareController {
   std::string name;
@@ -54,7 +55,7 @@ struct CompareOptions {
 
 using CompareOutcome = BatchOutcome;
 
-// every run, then compare.csv and compare.md (not the plot). Throws
+// every run, then compare.csv, compare.md, summary.md and compare.png. Throws
 // ScenarioError (a scenario or overlay that does not load) or ppfc::Error
 // before anything runs.
 CompareOutcome run_compare(const CompareOptions& options);
@@ -63,8 +64,8 @@ CompareOutcome run_compare(const CompareOptions& options);
 // metric of metrics.json but seed and scenario, in its (sorted) order
 std::vector<std::string> compare_columns();
 
-// compare.png by scripts/plot_compare.py when python3 has matplotlib; false
-// (and the command to run, in `how`) when it does not or the plot failed
-bool plot_compare(const std::string& data_dir, const std::string& out_dir, std::string& how);
+// summary.md and compare.png (report/batch_report.hpp): per scenario and
+// controller the mean and spread over the seeds of the errors
+BatchReport compare_report();
 
 }  // namespace ppfc::app

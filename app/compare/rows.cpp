@@ -42,9 +42,8 @@ std::vector<std::string> run_columns(const std::vector<std::string>& labels) {
   return out;
 }
 
-std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::string>& header) {
-  std::string out;
-  out += csv_row(header) + '\n';
+Table runs_table(const std::vector<RunRow>& rows, const std::vector<std::string>& header) {
+  Table t{header, {}};
   for (const RunRow& r : rows) {
     std::vector<std::string> cells;
     for (const std::string& name : header) {
@@ -57,8 +56,15 @@ std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::str
         cells.push_back(name == "outcome" ? "error: " + r.error : "");
       }
     }
-    out += csv_row(cells) + '\n';
+    t.rows.push_back(std::move(cells));
   }
+  return t;
+}
+
+std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::string>& header) {
+  const Table t = runs_table(rows, header);
+  std::string out = csv_row(t.header) + '\n';
+  for (const auto& cells : t.rows) out += csv_row(cells) + '\n';
   return out;
 }
 

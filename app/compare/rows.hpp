@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "report/table.hpp"
+
 namespace ppfc::app {
 
 struct RunRow {
@@ -25,8 +27,12 @@ struct RunRow {
 // its (sorted) order
 std::vector<std::string> run_columns(const std::vector<std::string>& labels);
 
-// one line per run, the header first; a header cell is a label (scenario,
-// controller, source, seed, run_dir) or a metric
+// one row of cells per run; a header cell is a label (scenario, controller,
+// source, seed, run_dir) or a metric (empty without a value; the outcome
+// "error: ..." of a run that did not run)
+Table runs_table(const std::vector<RunRow>& rows, const std::vector<std::string>& header);
+
+// runs_table as CSV, one line per run, the header first
 std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::string>& header);
 
 // the values of one metric over the rows that have it as a number

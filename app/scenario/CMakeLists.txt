@@ -1,5 +1,6 @@
 # ppfc_scenario: the scenario schema, its YAML loader, checks and dump (the
-# checks of series-elastic joints compile the scene: ppfc_sim)
+# checks of series-elastic joints compile the scene: ppfc_sim; the limits on
+# metrics name the metrics of ppfc_metrics)
 add_library(ppfc_scenario
   checks.cpp
   scenario_dump.cpp
@@ -7,8 +8,9 @@ add_library(ppfc_scenario
   schema.cpp
   schema_keys.cpp
   sweep_spec.cpp
+  metric_limits.cpp
   overlay.cpp)
 target_include_directories(ppfc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_scenario
   PUBLIC ppfc::controller ppfc_yaml ppfc_common
-  PRIVATE yaml-cpp ppfc_sim ppfc_warnings)
+  PRIVATE yaml-cpp ppfc_sim ppfc_metrics ppfc_warnings)

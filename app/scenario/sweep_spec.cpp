@@ -8,6 +8,7 @@
 
 #include "common/hash.hpp"
 #include "common/random.hpp"
+#include "scenario/metric_limits.hpp"
 #include "scenario/overlay.hpp"
 #include "yaml/document.hpp"
 #include "yaml/values.hpp"
@@ -233,8 +234,9 @@ SweepSpec load_sweep(const std::string& file) {
          "expected a map with base, seed, trials, set, parameters, found " + describe(root));
 
   bool has_base = false;
-  for (const MapEntry& e : map_entries(
-           root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters"})) {
+  for (const MapEntry& e :
+       map_entries(root, top,
+                   {"name", "base", "overlays", "seed", "trials", "set", "parameters", "limits"})) {
     const std::string& name = e.name;
     const YAML::Node& value = e.value;
     const Site& site = e.site;
@@ -259,6 +261,12 @@ SweepSpec load_sweep(const std::string& file) {
       if (value.IsNull()) continue;
       for (const MapEntry& p : map_entries(value, site, {}))
         spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
+    } else if (name == "limits") {
+      if (value.IsNull()) continue;
+      for (const MapEntry& l : map_entries(value, site, {})) {
+        check_metric(l.name, {l.key_mark, l.site.key, dir});
+        spec.limits.push_back(read_limit(l.name, l.value, l.site));
+      }
     }
   }
   if (!has_base)

@@ -16,17 +16,24 @@
 //     calibration.rotation_deg: {distribution: ball, max: 2.0}
 //     rangefinder.noise_std_mm: {distribution: uniform, min: 0.0, max: 0.02}
 //     seed: {distribution: integer, min: 1, max: 1000000}
+//   limits:                        # optional: each trial's pass criteria
+//     tracking_max_mm: {max: 0.3}
+//     nozzle_contacts: {max: 0}
 //
 // Distributions: uniform {min, max}; normal {mean, std}; integer {min, max}
 // (inclusive); choice {values: [...]} (YAML values); ball {max[, min]}: a
 // 3-vector in a uniformly random direction whose length is uniform in
-// [min, max] (min defaults to 0). Malformed files throw ScenarioError naming
+// [min, max] (min defaults to 0). Limits (scenario/metric_limits.hpp) are
+// {max: X} and/or {min: X} on a numeric metric of metrics.json: the sweep's
+// summary counts the trials that break each, and its picture draws each on
+// the metric's histogram. Malformed files throw ScenarioError naming
 // file, line, column and key.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "scenario/metric_limits.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -53,6 +60,7 @@ struct SweepSpec {
   int trials = 100;
   std::vector<std::string> set;  // "key=value" applied to every trial
   std::vector<SweepParameter> parameters;
+  std::vector<MetricLimit> limits;  // in the file's order
 };
 
 // one trial's draw: its seed, the overrides, and the numbers for trials.csv

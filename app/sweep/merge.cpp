@@ -10,6 +10,7 @@
 #include "common/atomic_write.hpp"
 #include "common/folder_lock.hpp"
 #include "ppfc/error.hpp"
+#include "report/sweep_report.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -214,6 +215,7 @@ void write_merged(const fs::path& dir, const std::vector<std::string>& header, c
   summary["missing"] = {{"shards", m.missing_shards}, {"trials", m.missing_trials}};
   write_file_atomically((dir / kSummaryFile).string(), summary.dump(2) + "\n");
   write_file_atomically((dir / kStudyFile).string(), record.dump(2) + "\n");
+  write_sweep_report(dir, record.value("name", ""), recorded_limits(record));
 }
 
 }  // namespace

@@ -103,19 +103,42 @@ std::string old_record_hint(const json& record, const fs::path& dir) {
 }  // namespace
 
 json shard_record(const SweepSpec& spec, int index, int count) {
-  return {{"sweep", spec.file},
-          {"name", spec.name},
-          {"spec_hash", spec.spec_hash},
-          {"base", spec.base},
-          {"seed", spec.seed},
-          {"trials", spec.trials},
-          {"shard", std::to_string(index) + "/" + std::to_string(count)},
-          {"shard_index", index},
-          {"shard_count", count},
-          // what the files say now: an edited base, overlay or set: is another sweep
-          {"overlays", spec.overlays},
-          {"set", spec.set},
-          {"first_trial_hash", scenario_hash(trial_scenario(spec, draw_trial(spec, 0)))}};
+  json record = {{"sweep", spec.file},
+                 {"name", spec.name},
+                 {"spec_hash", spec.spec_hash},
+                 {"base", spec.base},
+                 {"seed", spec.seed},
+                 {"trials", spec.trials},
+                 {"shard", std::to_string(index) + "/" + std::to_string(count)},
+                 {"shard_index", index},
+                 {"shard_count", count},
+                 // what the files say now: an edited base, overlay or set: is another sweep
+                 {"overlays", spec.overlays},
+                 {"set", spec.set},
+                 {"first_trial_hash", scenario_hash(trial_scenario(spec, draw_trial(spec, 0)))}};
+  // a sweep without limits keeps the record it had before sweeps had them
+  if (spec.limits.empty()) return record;
+  json& limits = record["limits"] = json::array();
+  for (const MetricLimit& l : spec.limits) {
+    json j = {{"metric", l.metric}};
+    if (l.has_min) j["min"] = l.min;
+    if (l.has_max) j["max"] = l.max;
+    limits.push_back(j);
+  }
+  return record;
+}
+
+std::vector<MetricLimit> recorded_limits(const json& record) {
+  std::vector<MetricLimit> out;
+  if (!record.contains("limits") || !record["limits"].is_array()) return out;
+  for (const json& j : record["limits"]) {
+    MetricLimit l;
+    l.metric = j.value("metric", "");
+    if ((l.has_min = j.contains("min") && j["min"].is_number())) l.min = j["min"].get<double>();
+    if ((l.has_max = j.contains("max") && j["max"].is_number())) l.max = j["max"].get<double>();
+    if (!l.metric.empty() && (l.has_min || l.has_max)) out.push_back(l);
+  }
+  return out;
 }
 
 bool continues(const json& before, const json& now) {

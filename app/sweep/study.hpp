@@ -39,6 +39,10 @@ struct StudyRecord {
 // sweep.json of the folder that runs shard index/count of spec
 nlohmann::json shard_record(const SweepSpec& spec, int index, int count);
 
+// the limits a record holds (a sweep's, which its merged folders keep); none
+// when it has no "limits"
+std::vector<MetricLimit> recorded_limits(const nlohmann::json& record);
+
 // whether a folder whose sweep.json says before may be resumed as now; a
 // record written before sweep.json held the study (no spec_hash) is compared
 // on the fields it has

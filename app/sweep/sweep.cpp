@@ -15,6 +15,7 @@
 #include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "ppfc/error.hpp"
+#include "report/sweep_report.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -178,6 +179,7 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   outcome.trials_run = static_cast<int>(pending.size());
   outcome.trials_skipped = static_cast<int>(done.size());
   write_summary((dir / kTrialsFile).string(), (dir / kSummaryFile).string());
+  write_sweep_report(dir, spec.name, spec.limits);
   const auto oc = std::find(header.begin(), header.end(), "outcome") - header.begin();
   for (const auto& row : read_trials(dir / kTrialsFile).rows)
     outcome.failures += row[oc] != "completed";

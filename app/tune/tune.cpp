@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,6 +14,7 @@
 #include "common/text.hpp"
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
+#include "report/tune_report.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -273,28 +273,7 @@ json earlier_runs(const fs::path& file, int index) {
   return b["runs"];
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 }  // namespace
-
-bool plot_tune(const std::string& data_dir, const std::string& out_dir, std::string& how) {
-  const std::string script = (fs::path(data_dir) / "scripts" / "plot_tune.py").string();
-  // the system's python3 (the Debian packages') before another one on PATH
-  for (const char* python : {"/usr/bin/python3", "python3"}) {
-    if (python[0] == '/' && !fs::exists(python)) continue;
-    how = std::string(python) + " " + shell_quote(script) + " " + shell_quote(out_dir);
-    const std::string probe =
-        std::string(python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
-    if (fs::exists(script) && std::system(probe.c_str()) == 0) {
-      return std::system((how + " >/dev/null").c_str()) == 0;
-    }
-  }
-  return false;
-}
 
 std::vector<std::string> history_header(const TuneSpec& spec) {
   std::vector<std::string> header = {"evaluation"};
@@ -449,6 +428,7 @@ TuneOutcome tune_folder(const TuneSpec& spec, const Bounds& bounds, const PointE
     outcome.best_objective = result.history[result.best].evaluation.objective;
     outcome.best_feasible = result.history[result.best].evaluation.feasible;
   }
+  write_tune_report(dir, spec.name);
   outcome.wall_time_s = seconds();
   outcome.wall_time_per_evaluation_s = fresh > 0 ? fresh_seconds / fresh : 0.0;
   return outcome;

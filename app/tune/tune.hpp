@@ -11,6 +11,8 @@
 // DIR/tune.json     best objective and point, evaluation count, wall time,
 //                   the best point's runs and their metrics
 // DIR/tune_spec.json  what the history was made by (refuses another tune)
+// DIR/summary.md, DIR/tune.png  the history's summary and picture
+//                   (report/tune_report.hpp), when the tune ends
 //
 // --resume replays the complete rows of history.csv (the optimiser is
 // deterministic, so it asks for the same points in the same order; a point
@@ -74,10 +76,6 @@ TuneOutcome tune_folder(const TuneSpec& spec, const Bounds& bounds, const PointE
 
 // the tune with the simulator: tune_folder(spec, tune_bounds(spec), evaluate_point)
 TuneOutcome run_tune(const TuneSpec& spec, const TuneRunOptions& options);
-
-// DIR/tune.png by scripts/plot_tune.py when python3 with matplotlib and numpy
-// is there; how: the command that makes it (to print when it is not)
-bool plot_tune(const std::string& data_dir, const std::string& out_dir, std::string& how);
 
 // history.csv's columns for this tune
 std::vector<std::string> history_header(const TuneSpec& spec);

@@ -7,7 +7,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "metrics/metrics.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/schema.hpp"
 #include "yaml/document.hpp"
@@ -21,25 +20,6 @@ namespace fs = std::filesystem;
 using namespace detail;
 
 constexpr int kMaxEvaluations = 100000;
-
-// the numeric metrics of metrics.json
-std::vector<std::string> numeric_metrics() {
-  std::vector<std::string> out;
-  const nlohmann::json metrics = to_json(RunMetrics{});
-  for (const auto& [name, value] : metrics.items()) {
-    if (value.is_number() && name != "seed") out.push_back(name);
-  }
-  return out;
-}
-
-void check_metric(const std::string& name, const Site& key_site) {
-  const std::vector<std::string> known = numeric_metrics();
-  if (std::find(known.begin(), known.end(), name) != known.end()) return;
-  const std::string hint = closest(name, known);
-  fail(key_site.mark, key_site.key,
-       "expected a numeric metric of metrics.json" +
-           (hint.empty() ? std::string() : ", did you mean '" + hint + "'?"));
-}
 
 // a scenario key (not a section), with the closest one as a suggestion
 const Key& scenario_key(const std::string& path, const Site& key_site) {
@@ -120,20 +100,6 @@ ObjectiveTerm read_term(const std::string& metric, const YAML::Node& node, const
   if (f.has("weight")) t.weight = read_number(f.node("weight"), f.site("weight"), any_number());
   if (f.has("scale")) t.scale = read_number(f.node("scale"), f.site("scale"), positive());
   return t;
-}
-
-MetricLimit read_limit(const std::string& metric, const YAML::Node& node, const Site& site) {
-  const Fields f(node, site, {"min", "max"});
-  MetricLimit l;
-  l.metric = metric;
-  if (!f.has("min") && !f.has("max")) fail(site.mark, site.key, "expected {max: X} or {min: X}");
-  if ((l.has_min = f.has("min"))) l.min = read_number(f.node("min"), f.site("min"), any_number());
-  if ((l.has_max = f.has("max"))) l.max = read_number(f.node("max"), f.site("max"), any_number());
-  if (l.has_min && l.has_max && l.max < l.min) {
-    fail(f.site("max").mark, f.site("max").key,
-         "expected at least min (" + format_number(l.min) + "), found " + format_number(l.max));
-  }
-  return l;
 }
 
 std::string resolve_scenario(const YAML::Node& item, const Site& site) {

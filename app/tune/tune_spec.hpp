@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/metric_limits.hpp"
 #include "scenario/scenario.hpp"
 #include "tune/optimizer.hpp"
 #include "yaml/error.hpp"
@@ -47,12 +48,6 @@ struct TuneParameter {
 struct ObjectiveTerm {
   std::string metric;  // a numeric metric of metrics.json
   double weight = 1, scale = 1;
-};
-
-struct MetricLimit {
-  std::string metric;
-  bool has_min = false, has_max = false;
-  double min = 0, max = 0;
 };
 
 enum class Aggregate { mean, max };

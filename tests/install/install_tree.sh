@@ -21,7 +21,7 @@ prefix="$(cd "$work/prefix" && pwd -P)"  # as /proc/self/exe will name it
 share="$prefix/share/ppfc"
 for f in bin/ppfc-sim share/ppfc/scenarios/short.yaml share/ppfc/scenes/panda_printhead.xml \
   share/ppfc/assets/panda/panda_printhead.urdf share/ppfc/scenarios/regression/baselines.yaml \
-  share/ppfc/scenarios/tuned/plus.yaml share/ppfc/scripts/plot_compare.py \
+  share/ppfc/scenarios/tuned/plus.yaml share/ppfc/scripts/plot_run.py \
   include/ppfc/path_following_controller.hpp "$libdir/libppfc_controller.a" \
   "$libdir/cmake/ppfc/ppfcConfig.cmake" "$libdir/cmake/ppfc/ppfcConfigVersion.cmake" \
   "$libdir/cmake/ppfc/ppfcTargets.cmake"; do

@@ -1,0 +1,119 @@
+#include "report/batch_report.hpp"
+
+#include <algorithm>
+
+namespace ppfc::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// the distinct values of some columns joined by " ", in the order they first appear
+std::vector<std::string> distinct(const Table& t, const std::vector<std::string>& columns) {
+  std::vector<std::string> out;
+  for (const RowGroup& g : group_rows(t, columns)) {
+    std::string name;
+    for (const std::string& l : g.labels) name += (name.empty() ? "" : " ") + l;
+    out.push_back(name);
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& labels, const std::vector<std::string>& by,
+                   const std::vector<std::string>& columns) {
+  std::string name;
+  for (const std::string& c : columns) {
+    const std::size_t i = std::find(by.begin(), by.end(), c) - by.begin();
+    name += (name.empty() ? "" : " ") + labels.at(i);
+  }
+  return name;
+}
+
+// the bars of one metric: a category's series side by side, a whisker of one std on each
+Panel metric_panel(const Table& runs, const BatchReport& r, const std::string& metric) {
+  Panel p;
+  p.title = metric_label(metric);
+  const std::vector<std::string> categories = distinct(runs, r.categories);
+  const std::vector<std::string> series = distinct(runs, r.series);
+  const double width = 0.8 / series.size();
+  std::vector<double> extent = {0};
+  for (const RowGroup& g : group_rows(runs, r.by)) {
+    const SampleStats s = column_stats(runs, metric, g.rows);
+    if (s.count == 0) continue;
+    const std::size_t c =
+        std::find(categories.begin(), categories.end(), joined(g.labels, r.by, r.categories)) -
+        categories.begin();
+    const std::size_t k =
+        std::find(series.begin(), series.end(), joined(g.labels, r.by, r.series)) - series.begin();
+    const double x0 = c - 0.4 + k * width;
+    p.bars.push_back({x0, x0 + width * 0.9, 0, s.mean, series_colour(k)});
+    const double mid = x0 + width * 0.45;
+    p.bars.push_back({mid - width * 0.06,
+                      mid + width * 0.06,
+                      s.mean - s.std,
+                      s.mean + s.std,
+                      {0.15f, 0.15f, 0.15f}});
+    extent.push_back(s.mean + s.std);
+    extent.push_back(s.mean - s.std);
+  }
+  p.x_range = {-0.5, categories.size() - 0.5};
+  p.y_range = padded_range(extent);
+  p.y_range[0] = std::min(0.0, p.y_range[0]);
+  for (std::size_t c = 0; c < categories.size(); ++c)
+    p.categories.push_back({1.0 * c, categories[c]});
+  for (std::size_t k = 0; k < series.size(); ++k)
+    p.lines.push_back({series[k], series_colour(k), {}});
+  p.xlabel = "mean over the seeds, whisker: 1 std";
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> shown_metrics(const Table& runs, const BatchReport& r) {
+  std::vector<std::string> out;
+  for (const std::string& m : r.metrics) {
+    if (runs.has(m) && !column_numbers(runs, m).empty()) out.push_back(m);
+  }
+  return out;
+}
+
+Table batch_summary_table(const Table& runs, const BatchReport& r) {
+  Table t{r.by, {}};
+  t.header.push_back("runs");
+  t.header.push_back("completed");
+  const std::vector<std::string> metrics = shown_metrics(runs, r);
+  for (const std::string& m : metrics) t.header.push_back(metric_label(m));
+  const std::size_t outcome = runs.column("outcome");
+  for (const RowGroup& g : group_rows(runs, r.by)) {
+    std::vector<std::string> row = g.labels;
+    const long completed = std::count_if(g.rows.begin(), g.rows.end(), [&](std::size_t i) {
+      return runs.rows[i][outcome] == "completed";
+    });
+    row.push_back(std::to_string(g.rows.size()));
+    row.push_back(std::to_string(completed));
+    for (const std::string& m : metrics)
+      row.push_back(mean_spread_text(column_stats(runs, m, g.rows)));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Chart batch_chart(const Table& runs, const BatchReport& r) {
+  Chart c;
+  c.title = r.title;
+  c.columns = 2;
+  c.panel_width = 760;
+  c.panel_height = 420;
+  for (const std::string& m : shown_metrics(runs, r)) c.panels.push_back(metric_panel(runs, r, m));
+  return c;
+}
+
+void write_batch_report(const fs::path& dir, const Table& runs, const BatchReport& r) {
+  const std::string text = std::to_string(runs.rows.size()) +
+                           " runs. Each cell: the mean over the group's runs with a value, ± "
+                           "their standard deviation.";
+  write_summary_md(dir, r.title, text, markdown_table(batch_summary_table(runs, r)));
+  write_chart(batch_chart(runs, r), dir / r.png);
+}
+
+}  // namespace ppfc::app

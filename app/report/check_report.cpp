@@ -1,0 +1,89 @@
+#include "report/check_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ppfc::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kShown = 2.0;  // fractions beyond +-2 are drawn at the edge
+
+double cell_at(const Table& t, std::size_t row, const std::string& column) {
+  double v = std::nan("");
+  cell_number(t.rows[row][t.column(column)], v);
+  return v;
+}
+
+// the bars of one metric, one per entry in the order of `entries`
+Panel metric_panel(const Table& t, const std::string& metric,
+                   const std::vector<std::string>& entries) {
+  Panel p;
+  p.title = metric_label(metric);
+  p.x_range = {-0.5, entries.size() - 0.5};
+  p.y_range = {-kShown - 0.2, kShown + 0.2};
+  const std::size_t scenario = t.column("scenario"), name = t.column("metric");
+  int beyond = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.rows[r][name] != metric) continue;
+    const std::size_t e =
+        std::find(entries.begin(), entries.end(), t.rows[r][scenario]) - entries.begin();
+    const double f = tolerance_fraction(cell_at(t, r, "baseline"), cell_at(t, r, "now"),
+                                        cell_at(t, r, "tolerance"));
+    if (std::isnan(f)) continue;
+    beyond += std::abs(f) > kShown;
+    const bool pass = t.rows[r][t.column("pass")] == "1";
+    p.bars.push_back(
+        {e - 0.35, e + 0.35, 0, std::clamp(f, -kShown, kShown), pass ? kBarColour : kLimitColour});
+  }
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    p.categories.push_back({1.0 * e, std::to_string(e + 1)});
+  const double x0 = p.x_range[0], x1 = p.x_range[1];
+  p.lines = {{"+-1: the tolerance", kLimitColour, {{x0, 1}, {x1, 1}}},
+             {"", kLimitColour, {{x0, -1}, {x1, -1}}}};
+  p.xlabel = "entry: (now - baseline) / tolerance";
+  if (beyond > 0) p.note = std::to_string(beyond) + " beyond +-2, drawn at the edge";
+  return p;
+}
+
+}  // namespace
+
+double tolerance_fraction(double baseline, double now, double tolerance) {
+  if (std::isnan(now) || std::isnan(baseline)) return std::nan("");
+  const double change = now - baseline;
+  if (change == 0) return 0;
+  if (!(tolerance > 0)) return std::copysign(std::numeric_limits<double>::infinity(), change);
+  return change / tolerance;
+}
+
+Chart check_chart(const Table& t, const std::string& title) {
+  std::vector<std::string> entries, metrics;
+  const std::size_t scenario = t.column("scenario"), metric = t.column("metric");
+  for (const auto& row : t.rows) {
+    if (std::find(entries.begin(), entries.end(), row[scenario]) == entries.end())
+      entries.push_back(row[scenario]);
+    if (row[metric] != "outcome" &&
+        std::find(metrics.begin(), metrics.end(), row[metric]) == metrics.end())
+      metrics.push_back(row[metric]);
+  }
+  Chart c;
+  c.title = title;
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    c.title += (e ? ", " : ": ") + std::to_string(e + 1) + " " + entries[e];
+  c.columns = 4;
+  c.panel_width = 520;
+  c.panel_height = 340;
+  for (const std::string& m : metrics) c.panels.push_back(metric_panel(t, m, entries));
+  return c;
+}
+
+void write_check_report(const fs::path& dir, const Table& checks, const std::string& table_text,
+                        const std::string& verdict) {
+  write_summary_md(dir, "ppfc-sim check", verdict, "```\n" + table_text + "```\n");
+  write_chart(check_chart(checks, "check"), dir / kCheckPng);
+}
+
+}  // namespace ppfc::app

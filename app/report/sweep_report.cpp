@@ -1,0 +1,137 @@
+#include "report/sweep_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ppfc::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kBins = 20;
+
+// the error metrics a sweep's histograms show after its limits'
+const std::vector<std::string>& metrics_of_interest() {
+  static const std::vector<std::string> m = {"position_rms_mm",
+                                             "position_floor_rms_mm",
+                                             "tracking_rms_mm",
+                                             "angle_rms_deg",
+                                             "layer_height_rms_error_mm",
+                                             "layer_height_max_error_mm",
+                                             "speed_along_path_max_mm_s",
+                                             "backtrack_mm",
+                                             "path_coverage",
+                                             "bead_placement_rms_mm",
+                                             "bead_on_target",
+                                             "true_gap_rms_error_mm"};
+  return m;
+}
+
+const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, const std::string& metric) {
+  const auto it = std::find_if(limits.begin(), limits.end(),
+                               [&](const MetricLimit& l) { return l.metric == metric; });
+  return it == limits.end() ? nullptr : &*it;
+}
+
+// "max 0.3", "min 0.95", "min 0.1, max 0.3"
+std::string limit_text(const MetricLimit& l) {
+  std::string out;
+  if (l.has_min) out = "min " + stat_text(l.min);
+  if (l.has_max) out += (out.empty() ? "max " : ", max ") + stat_text(l.max);
+  return out;
+}
+
+// the limit's bounds, as lines across the histogram from 0 to top
+std::vector<Line> limit_lines(const MetricLimit& l, double top) {
+  std::vector<Line> out;
+  if (l.has_min)
+    out.push_back({"min " + stat_text(l.min), kLimitColour, {{l.min, 0}, {l.min, top}}});
+  if (l.has_max)
+    out.push_back({"max " + stat_text(l.max), kLimitColour, {{l.max, 0}, {l.max, top}}});
+  return out;
+}
+
+Panel histogram_panel(const Table& trials, const std::string& metric, const MetricLimit* limit,
+                      bool any_limits) {
+  Panel p;
+  p.title = metric_label(metric);
+  const std::vector<double> v = column_numbers(trials, metric);
+  std::vector<double> extent = v;
+  if (limit && limit->has_min) extent.push_back(limit->min);
+  if (limit && limit->has_max) extent.push_back(limit->max);
+  p.x_range = padded_range(extent);
+  int largest = 0;
+  p.bars = histogram_bars(v, p.x_range[0], p.x_range[1], kBins, largest);
+  p.y_range = {0, std::max(1.0, std::ceil(largest * 1.15))};
+  p.xlabel = "trials per bin (" + std::to_string(v.size()) + " with a value)";
+  if (limit) p.lines = limit_lines(*limit, p.y_range[1]);
+  if (v.empty()) p.note = "no trial has a value";
+  if (!limit)
+    p.note += (p.note.empty() ? "" : "\n") +
+              std::string(any_limits ? "no limit on this metric" : "no limits in the sweep file");
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> sweep_metrics(const Table& trials,
+                                       const std::vector<MetricLimit>& limits) {
+  std::vector<std::string> out;
+  for (const MetricLimit& l : limits) out.push_back(l.metric);
+  for (const std::string& m : metrics_of_interest()) {
+    if (trials.has(m) && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  }
+  return out;
+}
+
+Table sweep_summary_table(const Table& trials, const std::vector<MetricLimit>& limits) {
+  Table t{{"metric", "trials", "mean", "std", "p5", "p50", "p95", "max", "limit", "beyond it"}, {}};
+  for (const std::string& m : sweep_metrics(trials, limits)) {
+    const std::vector<double> v = trials.has(m) ? column_numbers(trials, m) : std::vector<double>{};
+    const SampleStats s = sample_stats(v);
+    const MetricLimit* l = limit_of(limits, m);
+    const auto stat = [&](double x) { return s.count ? stat_text(x) : std::string("-"); };
+    const long beyond =
+        l ? std::count_if(v.begin(), v.end(), [&](double x) { return breaks(*l, x); }) : 0;
+    t.rows.push_back({metric_label(m), std::to_string(s.count), stat(s.mean), stat(s.std),
+                      stat(s.p5), stat(s.p50), stat(s.p95), stat(s.max), l ? limit_text(*l) : "-",
+                      l ? std::to_string(beyond) : "-"});
+  }
+  return t;
+}
+
+Chart sweep_chart(const Table& trials, const std::vector<MetricLimit>& limits,
+                  const std::string& title) {
+  Chart c;
+  c.title = title;
+  c.columns = 3;
+  c.panel_width = 600;
+  c.panel_height = 400;
+  for (const std::string& m : sweep_metrics(trials, limits)) {
+    if (!trials.has(m)) continue;
+    c.panels.push_back(histogram_panel(trials, m, limit_of(limits, m), !limits.empty()));
+  }
+  return c;
+}
+
+void write_sweep_report(const fs::path& dir, const std::string& name,
+                        const std::vector<MetricLimit>& limits) {
+  const Table trials = read_csv_table(dir / "trials.csv");
+  int failed = 0;
+  if (trials.has("outcome")) {
+    const std::size_t c = trials.column("outcome");
+    for (const auto& row : trials.rows) failed += row[c] != "completed";
+  }
+  const std::string counts =
+      std::to_string(trials.rows.size()) + " trials, " + std::to_string(failed) + " not completed";
+  const std::string text = counts +
+                           ". Over the trials with a value: mean, std, percentiles and max; " +
+                           (limits.empty() ? "the sweep file has no limits."
+                                           : "the trials beyond each limit of the sweep file.");
+  write_summary_md(dir, "ppfc-sim sweep " + name, text,
+                   markdown_table(sweep_summary_table(trials, limits)));
+  write_chart(sweep_chart(trials, limits, "sweep " + name + ": " + counts), dir / kSweepPng);
+}
+
+}  // namespace ppfc::app
