@@ -48,8 +48,8 @@ Panel metric_panel(const Table& runs, const BatchReport& r, const std::string& m
     const double x0 = c - 0.4 + k * width;
     p.bars.push_back({x0, x0 + width * 0.9, 0, s.mean, series_colour(k)});
     const double mid = x0 + width * 0.45;
-    p.bars.push_back({mid - width * 0.06,
-                      mid + width * 0.06,
+    p.bars.push_back({mid - width * 0.015,
+                      mid + width * 0.015,
                       s.mean - s.std,
                       s.mean + s.std,
                       {0.15f, 0.15f, 0.15f}});
@@ -57,8 +57,12 @@ Panel metric_panel(const Table& runs, const BatchReport& r, const std::string& m
     extent.push_back(s.mean - s.std);
   }
   p.x_range = {-0.5, categories.size() - 0.5};
+  // from 0 to a round top, unless a value is below 0
+  const double lowest = *std::min_element(extent.begin(), extent.end());
+  const double highest = *std::max_element(extent.begin(), extent.end());
   p.y_range = padded_range(extent);
-  p.y_range[0] = std::min(0.0, p.y_range[0]);
+  // headroom for the legend at the top right
+  if (lowest >= 0) p.y_range = {0, round_top(1.3 * highest)};
   for (std::size_t c = 0; c < categories.size(); ++c)
     p.categories.push_back({1.0 * c, categories[c]});
   for (std::size_t k = 0; k < series.size(); ++k)
@@ -101,8 +105,10 @@ Table batch_summary_table(const Table& runs, const BatchReport& r) {
 Chart batch_chart(const Table& runs, const BatchReport& r) {
   Chart c;
   c.title = r.title;
-  c.columns = 2;
-  c.panel_width = 760;
+  // many categories (budget's sources): one wide panel a row, their names whole
+  const bool many = distinct(runs, r.categories).size() > 4;
+  c.columns = many ? 1 : 2;
+  c.panel_width = many ? 1400 : 760;
   c.panel_height = 420;
   for (const std::string& m : shown_metrics(runs, r)) c.panels.push_back(metric_panel(runs, r, m));
   return c;

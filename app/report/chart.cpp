@@ -241,6 +241,15 @@ std::vector<Bar> histogram_bars(const std::vector<double>& values, double lo, do
   return bars;
 }
 
+double round_top(double v) {
+  if (!(v > 0)) return 1;
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  for (double m : {1.0, 1.2, 1.6, 2.0, 2.4, 3.2, 4.0, 6.0, 8.0}) {
+    if (m * decade >= v * (1 - 1e-12)) return m * decade;
+  }
+  return 10 * decade;
+}
+
 std::array<double, 2> padded_range(std::vector<double> values) {
   if (values.empty()) return {0, 1};
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());

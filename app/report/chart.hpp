@@ -80,6 +80,10 @@ std::vector<PanelAxes> write_chart(const Chart& chart, const std::filesystem::pa
 std::vector<Bar> histogram_bars(const std::vector<double>& values, double lo, double hi, int bins,
                                 int& largest);
 
+// the smallest of 1, 1.2, 1.6, 2, 2.4, 3.2, 4, 6, 8 times a power of ten at
+// least v > 0: an axis from 0 to it has round ticks at its quarters
+double round_top(double v);
+
 // a range that holds every value with a margin of 5 % (a width of 1 around
 // one value, when they are all the same)
 std::array<double, 2> padded_range(std::vector<double> values);

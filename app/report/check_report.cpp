@@ -24,7 +24,7 @@ Panel metric_panel(const Table& t, const std::string& metric,
   Panel p;
   p.title = metric_label(metric);
   p.x_range = {-0.5, entries.size() - 0.5};
-  p.y_range = {-kShown - 0.2, kShown + 0.2};
+  p.y_range = {-kShown, kShown};  // ticks at -2, -1, 0, 1, 2
   const std::size_t scenario = t.column("scenario"), name = t.column("metric");
   int beyond = 0;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -42,9 +42,8 @@ Panel metric_panel(const Table& t, const std::string& metric,
   for (std::size_t e = 0; e < entries.size(); ++e)
     p.categories.push_back({1.0 * e, std::to_string(e + 1)});
   const double x0 = p.x_range[0], x1 = p.x_range[1];
-  p.lines = {{"+-1: the tolerance", kLimitColour, {{x0, 1}, {x1, 1}}},
-             {"", kLimitColour, {{x0, -1}, {x1, -1}}}};
-  p.xlabel = "entry: (now - baseline) / tolerance";
+  p.lines = {{"", kLimitColour, {{x0, 1}, {x1, 1}}}, {"", kLimitColour, {{x0, -1}, {x1, -1}}}};
+  p.xlabel = "entry: (now - baseline) / tolerance, red: +-1";
   if (beyond > 0) p.note = std::to_string(beyond) + " beyond +-2, drawn at the edge";
   return p;
 }
