@@ -118,6 +118,17 @@ SweepParameter read_parameter(const std::string& key, const YAML::Node& node, co
   return p;
 }
 
+// limits: each a numeric metric's {max: X} and/or {min: X}
+std::vector<MetricLimit> read_limits(const YAML::Node& node, const Site& site) {
+  std::vector<MetricLimit> out;
+  if (node.IsNull()) return out;
+  for (const MapEntry& l : map_entries(node, site, {})) {
+    check_metric(l.name, {l.key_mark, l.site.key, site.base_dir});
+    out.push_back(read_limit(l.name, l.value, l.site));
+  }
+  return out;
+}
+
 bool is_ball(const SweepParameter& p) { return p.kind == SweepParameter::Kind::ball; }
 
 }  // namespace
@@ -262,11 +273,7 @@ SweepSpec load_sweep(const std::string& file) {
       for (const MapEntry& p : map_entries(value, site, {}))
         spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
     } else if (name == "limits") {
-      if (value.IsNull()) continue;
-      for (const MapEntry& l : map_entries(value, site, {})) {
-        check_metric(l.name, {l.key_mark, l.site.key, dir});
-        spec.limits.push_back(read_limit(l.name, l.value, l.site));
-      }
+      spec.limits = read_limits(value, site);
     }
   }
   if (!has_base)
