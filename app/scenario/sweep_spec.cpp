@@ -8,6 +8,7 @@
 
 #include "common/hash.hpp"
 #include "common/random.hpp"
+#include "scenario/metric_limits.hpp"
 #include "scenario/overlay.hpp"
 #include "yaml/document.hpp"
 #include "yaml/values.hpp"
@@ -115,6 +116,17 @@ SweepParameter read_parameter(const std::string& key, const YAML::Node& node, co
     read_values(f, p);
   }
   return p;
+}
+
+// limits: each a numeric metric's {max: X} and/or {min: X}
+std::vector<MetricLimit> read_limits(const YAML::Node& node, const Site& site) {
+  std::vector<MetricLimit> out;
+  if (node.IsNull()) return out;
+  for (const MapEntry& l : map_entries(node, site, {})) {
+    check_metric(l.name, {l.key_mark, l.site.key, site.base_dir});
+    out.push_back(read_limit(l.name, l.value, l.site));
+  }
+  return out;
 }
 
 bool is_ball(const SweepParameter& p) { return p.kind == SweepParameter::Kind::ball; }
@@ -233,8 +245,9 @@ SweepSpec load_sweep(const std::string& file) {
          "expected a map with base, seed, trials, set, parameters, found " + describe(root));
 
   bool has_base = false;
-  for (const MapEntry& e : map_entries(
-           root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters"})) {
+  for (const MapEntry& e :
+       map_entries(root, top,
+                   {"name", "base", "overlays", "seed", "trials", "set", "parameters", "limits"})) {
     const std::string& name = e.name;
     const YAML::Node& value = e.value;
     const Site& site = e.site;
@@ -259,6 +272,8 @@ SweepSpec load_sweep(const std::string& file) {
       if (value.IsNull()) continue;
       for (const MapEntry& p : map_entries(value, site, {}))
         spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
+    } else if (name == "limits") {
+      spec.limits = read_limits(value, site);
     }
   }
   if (!has_base)
