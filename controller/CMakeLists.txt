@@ -4,6 +4,7 @@ add_library(ppfc_controller
   src/path.cpp
   src/ocp.cpp
   src/qp_solver.cpp
+  src/qp_active_set.cpp
   src/sqp_solver.cpp
   src/joint_command.cpp
   src/external_controller.cpp

@@ -66,6 +66,23 @@ void ClikController::reference(double s, Eigen::Vector3d& p, Eigen::Vector3d& n,
   n = path_.interpolated_normal(k, lambda);
 }
 
+// the task's Jacobian (its rows b1, b2 of J_p and J_r, and n of J_p) into
+// task_, and its damped pseudo-inverse into pinv_
+void ClikController::task_inverse(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) {
+  const auto Jp = kin_.J.topRows<3>();
+  const auto Jr = kin_.J.bottomRows<3>();
+  task_.row(0).noalias() = b1.transpose() * Jp;
+  task_.row(1).noalias() = b2.transpose() * Jp;
+  task_.row(2).noalias() = b1.transpose() * Jr;
+  task_.row(3).noalias() = b2.transpose() * Jr;
+  task_.row(4).noalias() = kin_.n.transpose() * Jp;
+  Eigen::Matrix<double, 5, 5> gram;
+  gram.noalias() = task_ * task_.transpose();
+  gram.diagonal().array() += kTaskDamping;
+  const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(gram);
+  pinv_.noalias() = task_.transpose() * ldlt.solve(Eigen::Matrix<double, 5, 5>::Identity());
+}
+
 const StepResult& ClikController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                        const Eigen::Ref<const Eigen::VectorXd>& /*qd*/,
                                        const SensorReading& reading) noexcept {
@@ -105,18 +122,7 @@ const StepResult& ClikController::step(const Eigen::Ref<const Eigen::VectorXd>& 
   Eigen::Matrix<double, 5, 1> xd;
   xd << b1.dot(v), b2.dot(v), b1.dot(w), b2.dot(w), result_.axial_speed;
   if (complete) xd.head<4>().setZero();
-  const auto Jp = kin_.J.topRows<3>();
-  const auto Jr = kin_.J.bottomRows<3>();
-  task_.row(0).noalias() = b1.transpose() * Jp;
-  task_.row(1).noalias() = b2.transpose() * Jp;
-  task_.row(2).noalias() = b1.transpose() * Jr;
-  task_.row(3).noalias() = b2.transpose() * Jr;
-  task_.row(4).noalias() = kin_.n.transpose() * Jp;
-  Eigen::Matrix<double, 5, 5> gram;
-  gram.noalias() = task_ * task_.transpose();
-  gram.diagonal().array() += kTaskDamping;
-  const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(gram);
-  pinv_.noalias() = task_.transpose() * ldlt.solve(Eigen::Matrix<double, 5, 5>::Identity());
+  task_inverse(b1, b2);
   // (d)'s share: the axial column; the rest and the null space's pull
   // towards the middle of every joint's range is the task's
   result_.qd_ec.noalias() = pinv_.col(4) * result_.axial_speed;

@@ -109,12 +109,52 @@ void PathFollowingController::project_off_axis() noexcept {
   if (aa > 1e-12) result_.qd_ppfc -= a_ * (a_.dot(result_.qd_ppfc) / aa);
 }
 
+// (a) and (b) of a step on the path: the OCP's mu*, or the fallback, and
+// the joint velocity it integrates to
+void PathFollowingController::solve_and_integrate(
+    const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+    const Eigen::Ref<const Eigen::VectorXd>& u_prev) noexcept {
+  // (a): the OCP (14) from the measured state, warm-started by the shifted mu*
+  input_.q0 = q;
+  input_.qd0 = qd;
+  input_.u0 = u_prev;
+  input_.k0 = k0_;
+  if (config_.ocp.alignment == AlignmentNormal::reference) {
+    ocp_.set_reference_normals(input_, result_.location);
+  }
+  shift_previous_solution();
+  result_.solve = solver_.solve(input_, mu_);
+  result_.status = StepStatus::ok;
+  if (!usable(result_.solve.status)) {
+    // fallback: the shifted previous solution, projected onto the limits
+    mu_ = mu_shifted_;
+    result_.status =
+        solver_.project_feasible(input_, mu_) ? StepStatus::fallback : StepStatus::stopped;
+  }
+
+  if (result_.status == StepStatus::stopped) {
+    mu_.setZero();
+    result_.u.setZero();
+    result_.qd_ppfc.setZero();
+    base_.setZero();
+  } else {
+    // (b): integrate u_1 over one period
+    result_.u = mu_.head(ocp_.dof());
+    if (config_.integration == IntegrationBase::measured_velocity) {
+      base_ = qd;
+    } else {
+      base_ = result_.qd_ppfc;
+    }
+    result_.qd_ppfc = base_ + ocp_.config().dt * result_.u;
+    project_off_axis();
+  }
+}
+
 const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
                                                 const Eigen::Ref<const Eigen::VectorXd>& u_prev,
                                                 const SensorReading& reading) noexcept {
   const Path& path = ocp_.path();
-  const double dt = ocp_.config().dt;
   result_.command_limited = false;
 
   // where the measured tool is: Algorithm 1 from the last k0
@@ -130,40 +170,7 @@ const StepResult& PathFollowingController::step(const Eigen::Ref<const Eigen::Ve
     base_.setZero();
     result_.solve = SolveStats{};
   } else {
-    // (a): the OCP (14) from the measured state, warm-started by the shifted mu*
-    input_.q0 = q;
-    input_.qd0 = qd;
-    input_.u0 = u_prev;
-    input_.k0 = k0_;
-    if (config_.ocp.alignment == AlignmentNormal::reference) {
-      ocp_.set_reference_normals(input_, result_.location);
-    }
-    shift_previous_solution();
-    result_.solve = solver_.solve(input_, mu_);
-    result_.status = StepStatus::ok;
-    if (!usable(result_.solve.status)) {
-      // fallback: the shifted previous solution, projected onto the limits
-      mu_ = mu_shifted_;
-      result_.status =
-          solver_.project_feasible(input_, mu_) ? StepStatus::fallback : StepStatus::stopped;
-    }
-
-    if (result_.status == StepStatus::stopped) {
-      mu_.setZero();
-      result_.u.setZero();
-      result_.qd_ppfc.setZero();
-      base_.setZero();
-    } else {
-      // (b): integrate u_1 over one period
-      result_.u = mu_.head(ocp_.dof());
-      if (config_.integration == IntegrationBase::measured_velocity) {
-        base_ = qd;
-      } else {
-        base_ = result_.qd_ppfc;
-      }
-      result_.qd_ppfc = base_ + dt * result_.u;
-      project_off_axis();
-    }
+    solve_and_integrate(q, qd, u_prev);
   }
 
   // (d): the external controller along n

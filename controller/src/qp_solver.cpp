@@ -38,6 +38,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dense_kernels.hpp"
+
 namespace ppfc {
 
 namespace {
@@ -50,72 +52,6 @@ constexpr double kFeasibilityTol = 1e-12;
 constexpr double kDependenceTol = 1e-8;
 // an entry of the dual direction r below this * max |r| counts as zero
 constexpr double kDualZeroTol = 1e-10;
-
-// plane rotation with [c s; -s c] [a; b] = [h; 0]; returns h
-double givens(double a, double b, double& c, double& s) {
-  if (b == 0.0) {
-    c = 1.0;
-    s = 0.0;
-    return a;
-  }
-  if (std::abs(b) > std::abs(a)) {
-    const double t = a / b;
-    const double v = std::sqrt(1.0 + t * t);
-    s = 1.0 / v;
-    c = s * t;
-    return b * v;
-  }
-  const double t = b / a;
-  const double v = std::sqrt(1.0 + t * t);
-  c = 1.0 / v;
-  s = c * t;
-  return a * v;
-}
-
-// H = L L^T in place, on the lower triangle (the strict upper one is left
-// as it was). Column by column, each a matrix-vector product on the columns
-// already done: for n ~ 56 this is about twice as fast as Eigen's blocked LLT,
-// whose panels are too small to pay for their packing. False when a pivot is
-// not positive (H not positive definite to rounding).
-bool cholesky_in_place(Eigen::MatrixXd& L) {
-  const Eigen::Index n = L.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (j > 0) {
-      L.col(j).tail(n - j).noalias() -= L.block(j, 0, n - j, j) * L.row(j).head(j).transpose();
-    }
-    const double pivot = L(j, j);
-    if (!(pivot > 0.0)) return false;
-    const double d = std::sqrt(pivot);
-    L(j, j) = d;
-    L.col(j).tail(n - j - 1) /= d;
-  }
-  return true;
-}
-
-// x <- (L L^T)^{-1} x: forward then back substitution, both along L's columns
-void cholesky_solve_in_place(const Eigen::MatrixXd& L, Eigen::Ref<Eigen::VectorXd> x) {
-  const Eigen::Index n = L.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    x(j) /= L(j, j);
-    x.tail(n - j - 1).noalias() -= x(j) * L.col(j).tail(n - j - 1);
-  }
-  for (Eigen::Index j = n - 1; j >= 0; --j) {
-    x(j) = (x(j) - L.col(j).tail(n - j - 1).dot(x.tail(n - j - 1))) / L(j, j);
-  }
-}
-
-// columns (x, y) <- (c x + s y, c y - s x)
-void rotate_columns(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y, double c,
-                    double s) {
-  double* px = x.data();
-  double* py = y.data();
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double xi = px[i];
-    const double yi = py[i];
-    px[i] = c * xi + s * yi;
-    py[i] = c * yi - s * xi;
-  }
-}
 
 }  // namespace
 
@@ -210,9 +146,22 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   q_ = 0;
   y_.setZero();
 
-  // H = L L^T; J = L^{-T} is formed only when a constraint is first added,
-  // since often none is (the unconstrained step already satisfies them all).
-  // Reused, L and the row norms are those of the last solve that made them.
+  if (!factorise(H, A, reuse)) return QpStatus::not_convex;
+
+  // unconstrained minimum x = -H^{-1} g
+  x_ = -g;
+  detail::cholesky_solve_in_place(L_, x_);
+  // H positive definite to rounding only (x overflows): treat as not convex
+  if (!x_.allFinite()) return QpStatus::not_convex;
+  if (!normalise_rows(lower, upper)) return QpStatus::infeasible;
+  return add_violated(H, g, A, max_iterations);
+}
+
+// H = L L^T; J = L^{-T} is formed only when a constraint is first added,
+// since often none is (the unconstrained step already satisfies them all).
+// Reused, L and the row norms are those of the last solve that made them.
+// False when H is not positive definite.
+bool QpSolver::factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse) {
   if (reuse == QpReuse::none || !rows_ready_) {
     row_norm_.setZero();
     for (int j = 0; j < n_; ++j) row_norm_ += A.col(j).cwiseAbs2();
@@ -223,19 +172,19 @@ QpStatus QpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
   if (reuse != QpReuse::factor_and_rows || !factored_) {
     factored_ = false;
     L_ = H;
-    if (!cholesky_in_place(L_)) return QpStatus::not_convex;
+    if (!detail::cholesky_in_place(L_)) return false;
     factored_ = true;
   }
   factor_ready_ = false;
+  return true;
+}
 
-  // unconstrained minimum x = -H^{-1} g
-  x_ = -g;
-  cholesky_solve_in_place(L_, x_);
-  // H positive definite to rounding only (x overflows): treat as not convex
-  if (!x_.allFinite()) return QpStatus::not_convex;
-  if (!normalise_rows(lower, upper)) return QpStatus::infeasible;
-
-  // previous active set first, in its order, then the most violated constraint
+// the GI iterations from the unconstrained minimum: the previous active set
+// first, in its order, then the most violated constraint, until none is
+// violated after the polish; an optimal end keeps the active set for the
+// next warm start
+QpStatus QpSolver::add_violated(const MatrixRef& H, const VectorRef& g, const MatrixRef& A,
+                                int max_iterations) {
   int next_warm = 0;
   int skipped = 0;
   bool polished = false;
@@ -389,109 +338,6 @@ QpSolver::AddOutcome QpSolver::add_constraint(const MatrixRef& A, int row, int s
     u_[k] = 0.0;
     remove_active(k);
   }
-}
-
-// d = J^T n, primal direction z = J2 d2, dual direction r = R^{-1} d1
-void QpSolver::step_directions(const MatrixRef& A, int row, int side) {
-  if (!factor_ready_) {
-    inverse_transposed_factor();
-    factor_ready_ = true;
-  }
-  np_ = (side * inv_norm_[row]) * A.row(row).transpose();
-  d_.noalias() = J_.transpose() * np_;
-  const int free = n_ - q_;
-  if (free > 0) {
-    z_.noalias() = J_.rightCols(free) * d_.tail(free);
-  } else {
-    z_.setZero();
-  }
-  r_.head(q_) = d_.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
-}
-
-// add the constraint whose d = J^T n is in d_: rotate d2 onto its first entry
-void QpSolver::append_active(int row, int side, double multiplier) {
-  for (int j = n_ - 1; j > q_; --j) {
-    if (d_[j] == 0.0) continue;
-    double c, s;
-    d_[j - 1] = givens(d_[j - 1], d_[j], c, s);
-    d_[j] = 0.0;
-    rotate_columns(J_.col(j - 1), J_.col(j), c, s);
-  }
-  R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
-  active_row_[q_] = row;
-  active_side_[q_] = side;
-  u_[q_] = multiplier;
-  row_state_[row] = side;
-  ++q_;
-}
-
-// drop active constraint k: delete R's column k, restore the triangle
-void QpSolver::remove_active(int k) {
-  row_state_[active_row_[k]] = 0;
-  for (int j = k; j < q_ - 1; ++j) {
-    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
-    active_row_[j] = active_row_[j + 1];
-    active_side_[j] = active_side_[j + 1];
-    u_[j] = u_[j + 1];
-  }
-  for (int j = k; j < q_ - 1; ++j) {
-    double c, s;
-    R_(j, j) = givens(R_(j, j), R_(j + 1, j), c, s);
-    R_(j + 1, j) = 0.0;
-    for (int l = j + 1; l < q_ - 1; ++l) {
-      const double a = R_(j, l);
-      const double b = R_(j + 1, l);
-      R_(j, l) = c * a + s * b;
-      R_(j + 1, l) = c * b - s * a;
-    }
-    rotate_columns(J_.col(j), J_.col(j + 1), c, s);
-  }
-  --q_;
-}
-
-// put x back on the active constraints (the steps leave rounding drift of the
-// size of the largest iterate): N^T dx = -s, H-smallest dx = J1 R^{-T} (-s)
-void QpSolver::restore_active() {
-  for (int j = 0; j < q_; ++j) r_[j] = -slack(active_row_[j], active_side_[j]);
-  R_.topLeftCorner(q_, q_).transpose().triangularView<Eigen::Lower>().solveInPlace(r_.head(q_));
-  x_.noalias() += J_.leftCols(q_) * r_.head(q_);
-}
-
-// at the final active set: restore it, take one Newton step on its null
-// space, dx = -J2 J2^T (H x + g), and solve H x + g = N u for the
-// multipliers, u = R^{-1} J1^T (H x + g)
-void QpSolver::polish(const MatrixRef& H, const VectorRef& g) {
-  if (q_ == 0) {
-    // no active constraint: one step of iterative refinement, dx = -H^{-1} (H x + g)
-    grad_.noalias() = H * x_;
-    grad_ += g;
-    cholesky_solve_in_place(L_, grad_);
-    x_ -= grad_;
-    return;
-  }
-  const int free = n_ - q_;
-  restore_active();
-  grad_.noalias() = H * x_;
-  grad_ += g;
-  if (free > 0) {
-    r_.head(free).noalias() = J_.rightCols(free).transpose() * grad_;
-    x_.noalias() -= J_.rightCols(free) * r_.head(free);
-    grad_.noalias() = H * x_;
-    grad_ += g;
-  }
-  u_.head(q_).noalias() = J_.leftCols(q_).transpose() * grad_;
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u_.head(q_));
-  u_.head(q_) = u_.head(q_).cwiseMax(0.0);
-}
-
-// y_i = side u / ||a_i||, so that H x + g = A^T y
-void QpSolver::write_multipliers() {
-  y_.setZero();
-  for (int j = 0; j < q_; ++j) {
-    y_[active_row_[j]] = active_side_[j] * u_[j] * inv_norm_[active_row_[j]];
-  }
-  active_count_ = q_;
 }
 
 }  // namespace ppfc

@@ -126,7 +126,6 @@ bool SqpSolver::posed_before(const Eigen::VectorXi& k_hat) const {
 }
 
 SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit) {
-  const Eigen::MatrixXd& A = ocp_.constraint_matrix();
   left_for_segments_ = false;
   ocp_.constraint_bounds(in, lower_, upper_);
   bool feasible = constraint_violation(in, mu) <= 1e-12;
@@ -146,41 +145,13 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
   for (int it = 0; it < options_.max_sqp_iterations; ++it) {
     if (out_of_time()) return SolveStatus::time_limit;
     ++stats_.sqp_iterations;
-
-    // QP for the step d: min 0.5 d^T H d + g^T d  s.t.  lower - A mu <= A d <= upper - A mu
-    constraint_rows_.multiply(mu, constraint_values_);
-    shifted_lower_ = lower_ - constraint_values_;
-    shifted_upper_ = upper_ - constraint_values_;
-    const QpStatus qp_status = qp_.solve(hessian_, grad_, A, shifted_lower_, shifted_upper_,
-                                         options_.max_qp_iterations, reuse);
-    stats_.qp_iterations += qp_.iterations();
+    const QpStatus qp_status = step_qp(mu, reuse);
     if (qp_status == QpStatus::infeasible) return SolveStatus::infeasible;
     if (qp_status != QpStatus::optimal) return SolveStatus::failed;
-    step_ = qp_.x();
+    if (step_negligible(f) && feasible) return SolveStatus::converged;
 
-    // converged when, from a feasible point, the step or the decrease the
-    // model predicts is negligible (from an infeasible one the step restores
-    // feasibility and may well increase the cost)
-    h_step_.noalias() = hessian_ * step_;
-    const double predicted = -(grad_.dot(step_) + 0.5 * step_.dot(h_step_));
-    const bool small = step_.lpNorm<Eigen::Infinity>() < options_.step_tolerance ||
-                       predicted < options_.decrease_tolerance * (1.0 + std::abs(f));
-    if (small && feasible) return SolveStatus::converged;
-
-    // backtracking line search on J (3); an infeasible start takes the full
-    // step, which the QP made feasible
     double alpha = 1.0, f_trial = f;
-    const double slope = grad_.dot(step_);
-    int trials = 0;
-    for (; trials < options_.max_line_search_steps; ++trials) {
-      trial_ = mu + alpha * step_;
-      f_trial = ocp_.cost(in, trial_, ws_);
-      if (!feasible || (std::isfinite(f_trial) && f_trial <= f + options_.armijo * alpha * slope)) {
-        break;
-      }
-      alpha *= 0.5;
-    }
-    if (trials == options_.max_line_search_steps) {
+    if (!line_search(in, mu, f, feasible, alpha, f_trial)) {
       // no decrease along a descent direction: a kink of J, where (7) clamps lambda
       return SolveStatus::stalled;
     }
@@ -197,18 +168,9 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
     feasible = true;
     at_mu_ = false;
     if (stall) return SolveStatus::stalled;
-    if (segment_exit) {
-      // the segment sequence of the new iterate; a changed one poses
-      // another inner problem, which Algorithm 2 takes up from here
-      probe_.k0 = in.k0;
-      probe_.q0 = in.q0;
-      probe_.qd0 = in.qd0;
-      probe_.u0 = in.u0;
-      ocp_.update_segments(probe_, mu, ws_);
-      if (probe_.k_hat != in.k_hat && !posed_before(probe_.k_hat)) {
-        left_for_segments_ = true;
-        return SolveStatus::converged;
-      }
+    if (segment_exit && segments_changed(in, mu)) {
+      left_for_segments_ = true;
+      return SolveStatus::converged;
     }
     reuse = alpha == 1.0 && reuse == QpReuse::rows ? QpReuse::factor_and_rows : QpReuse::rows;
     f = cost_and_gradient(in, mu, reuse == QpReuse::rows ? &hessian_ : nullptr);
@@ -216,6 +178,56 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
     f_at_mu_ = f;
   }
   return SolveStatus::iteration_limit;
+}
+
+// the QP for the step d into step_: min 0.5 d^T H d + g^T d  s.t.
+// lower - A mu <= A d <= upper - A mu
+QpStatus SqpSolver::step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse) {
+  constraint_rows_.multiply(mu, constraint_values_);
+  shifted_lower_ = lower_ - constraint_values_;
+  shifted_upper_ = upper_ - constraint_values_;
+  const QpStatus status = qp_.solve(hessian_, grad_, ocp_.constraint_matrix(), shifted_lower_,
+                                    shifted_upper_, options_.max_qp_iterations, reuse);
+  stats_.qp_iterations += qp_.iterations();
+  if (status == QpStatus::optimal) step_ = qp_.x();
+  return status;
+}
+
+// converged when, from a feasible point, the step or the decrease the
+// model predicts is negligible (from an infeasible one the step restores
+// feasibility and may well increase the cost)
+bool SqpSolver::step_negligible(double f) {
+  h_step_.noalias() = hessian_ * step_;
+  const double predicted = -(grad_.dot(step_) + 0.5 * step_.dot(h_step_));
+  return step_.lpNorm<Eigen::Infinity>() < options_.step_tolerance ||
+         predicted < options_.decrease_tolerance * (1.0 + std::abs(f));
+}
+
+// backtracking line search on J (3) into trial_; an infeasible start takes
+// the full step, which the QP made feasible. False when every halving failed
+bool SqpSolver::line_search(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
+                            double f, bool feasible, double& alpha, double& f_trial) {
+  const double slope = grad_.dot(step_);
+  for (int trials = 0; trials < options_.max_line_search_steps; ++trials) {
+    trial_ = mu + alpha * step_;
+    f_trial = ocp_.cost(in, trial_, ws_);
+    if (!feasible || (std::isfinite(f_trial) && f_trial <= f + options_.armijo * alpha * slope)) {
+      return true;
+    }
+    alpha *= 0.5;
+  }
+  return false;
+}
+
+// the segment sequence of the new iterate into probe_; a changed one poses
+// another inner problem, which Algorithm 2 takes up from here
+bool SqpSolver::segments_changed(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu) {
+  probe_.k0 = in.k0;
+  probe_.q0 = in.q0;
+  probe_.qd0 = in.qd0;
+  probe_.u0 = in.u0;
+  ocp_.update_segments(probe_, mu, ws_);
+  return probe_.k_hat != in.k_hat && !posed_before(probe_.k_hat);
 }
 
 // Algorithm 2 (docs/paper-notes.md: mu_p <- mu* after each inner solve, and a cap

@@ -62,6 +62,7 @@ class ClikController {
  private:
   // p_r and n_r at arc length s (past the end: along the last segment)
   void reference(double s, Eigen::Vector3d& p, Eigen::Vector3d& n, int& k) const;
+  void task_inverse(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 
   const RobotModel model_;
   const Path path_;

@@ -88,6 +88,9 @@ class PathFollowingController {
   const Kinematics& kinematics() const { return kin_; }
 
  private:
+  void solve_and_integrate(const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& qd,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_prev) noexcept;
   void shift_previous_solution();
   void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q);
   void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd) noexcept;

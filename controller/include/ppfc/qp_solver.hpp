@@ -36,7 +36,8 @@ const char* to_string(QpStatus status);
 //   min 0.5 x^T H x + g^T x   s.t.   lower <= A x <= upper
 //
 // (entries of lower/upper may be -inf/+inf). Sized once for (n, m); solve()
-// never allocates. See qp_solver.cpp for the method and why it was chosen.
+// never allocates. See qp_solver.cpp for the method and why it was chosen
+// (its active-set updates are in qp_active_set.cpp).
 class QpSolver {
  public:
   QpSolver(int n, int m);
@@ -73,6 +74,9 @@ class QpSolver {
   using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
   using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
+  bool factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse);
+  QpStatus add_violated(const MatrixRef& H, const VectorRef& g, const MatrixRef& A,
+                        int max_iterations);
   void inverse_transposed_factor();
   bool normalise_rows(const VectorRef& lower, const VectorRef& upper);
   double slack(int row, int side) const;

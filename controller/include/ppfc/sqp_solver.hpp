@@ -94,6 +94,12 @@ class SqpSolver {
   // segment_exit: as Algorithm 2's inner SQP, which ends early (and sets
   // left_for_segments_) when an accepted step changes the segment sequence
   SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit);
+  // the pieces of one SQP iteration (sqp_solver.cpp)
+  QpStatus step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse);
+  bool step_negligible(double f);
+  bool line_search(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu, double f,
+                   bool feasible, double& alpha, double& f_trial);
+  bool segments_changed(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
   bool posed_before(const Eigen::VectorXi& k_hat) const;
   // J at mu; its gradient into grad_ and, when hessian is non-null, its
   // Gauss-Newton Hessian
