@@ -3,7 +3,7 @@
 # build-fuzz/ and runs it for a bounded time on a corpus seeded from
 # scenarios/ (the corpus grows in build-fuzz/corpus and is kept between runs).
 # A crash leaves its input in build-fuzz/findings/; turn it into a regression
-# test in tests/app/test_scenario.cpp.
+# test in tests/app/test_scenario_rules.cpp (GarbageNeverCrashes).
 #   scripts/fuzz.sh [SECONDS]   (default 60)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

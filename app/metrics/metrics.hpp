@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/skin_metrics.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/path.hpp"
 
@@ -18,7 +19,13 @@ struct SampleStats {
 SampleStats sample_stats(std::vector<double> values);
 
 // The metrics of one run (metrics.json). Errors in mm and deg, times in ms and s.
-struct RunMetrics {
+// Its base, SkinMetrics, is what the skin got, in the skin's own frame
+// (metrics/skin_metrics.hpp), from the true nozzle on the skin as it is at
+// each instant: where the bead landed against where the planner meant it
+// (along the skin), the part of the intended bead it covers, the true gap
+// against h_d and the nozzle axis against the true normal there. The runner
+// fills it in.
+struct RunMetrics : SkinMetrics {
   // Table II: printed tool positions (while extruding) registered by ICP onto
   // the desired tool path, P_d offset by h_d along -N_d (where the nozzle
   // should be); distances to the polyline's segments
@@ -46,15 +53,6 @@ struct RunMetrics {
   // the bead's volume per mm over 1 mm bins of the printed path, std / mean
   // (metrics/bead.hpp, extruder.*): the runner fills it in
   double bead_volume_cv = 0;
-  // What the skin got, in the skin's own frame (metrics/skin_metrics.hpp),
-  // from the true nozzle on the skin as it is at each instant: where the
-  // bead landed against where the planner meant it (along the skin), the
-  // part of the intended bead it covers, the true gap against h_d and the
-  // nozzle axis against the true normal there. The runner fills them in.
-  double bead_placement_rms_mm = 0, bead_placement_max_mm = 0;
-  double bead_on_target = 0;
-  double true_gap_rms_error_mm = 0, true_gap_max_error_mm = 0;
-  double true_angle_rms_deg = 0, true_angle_max_deg = 0;
   double solve_time_mean_ms = 0, solve_time_std_ms = 0, solve_time_p99_ms = 0,
          solve_time_max_ms = 0;
   int solver_failures = 0;       // steps that fell back or stopped

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
+#include <string>
 
 #include "common/progress.hpp"
 #include "common/random.hpp"
@@ -105,15 +107,8 @@ void truth_metrics(const World& w, const std::vector<TraceRow>& trace,
                    const std::vector<DepositPoint>& deposit, RunMetrics& m) {
   const Scenario& s = w.scenario;
   const double width = s.extruder.bead_width_mm * 1e-3;
-  const SkinMetrics k = skin_metrics(bead_samples(deposit, trace, width), w.intended,
-                                     s.layer_height.target_mm * 1e-3, width);
-  m.bead_placement_rms_mm = k.bead_placement_rms_mm;
-  m.bead_placement_max_mm = k.bead_placement_max_mm;
-  m.bead_on_target = k.bead_on_target;
-  m.true_gap_rms_error_mm = k.true_gap_rms_error_mm;
-  m.true_gap_max_error_mm = k.true_gap_max_error_mm;
-  m.true_angle_rms_deg = k.true_angle_rms_deg;
-  m.true_angle_max_deg = k.true_angle_max_deg;
+  static_cast<SkinMetrics&>(m) = skin_metrics(bead_samples(deposit, trace, width), w.intended,
+                                              s.layer_height.target_mm * 1e-3, width);
 }
 
 // When the rangefinder samples: at the control instants, where its period
@@ -165,6 +160,68 @@ void set_timing(const StepClock& c, const StepRecorder& recorder, RunMetrics& m)
                      m.timing_record_us + m.timing_physics_us + m.timing_post_us;
 }
 
+// the rangefinder's samples due by now, each on the skin as it is when taken
+void sample_rangefinder(SimulatedRobot& robot, const RangefinderTiming& timing,
+                        RangefinderModel& sensor) {
+  const double now = robot.plant().time();
+  sensor.observe(now, sensor.sample_due(now, timing.tolerance) ? robot.range() : -1.0,
+                 timing.tolerance);
+}
+
+// at a control instant: the true nozzle on the skin as it is now, where the
+// robot believes the skin is, and the gap the controller's kinematics give
+struct Sight {
+  NozzleTruth nozzle;
+  Eigen::Vector3d belief;
+  double gap;
+};
+
+Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin) {
+  const Eigen::Vector3d skin = robot.skin_offset();
+  const Eigen::Isometry3d nozzle_pose = robot.plant().tool_pose();
+  const NozzleTruth nozzle = nozzle_truth(*w.truth, nozzle_pose, skin);
+  // a robot that is not its own model sees the skin moved by its own error
+  // at the nozzle (beyond the one the registration absorbed, robot_view)
+  const Eigen::Vector3d belief =
+      robot.exact() ? Eigen::Vector3d::Zero()
+                    : Eigen::Vector3d(kin.p - w.robot_view * nozzle_pose.translation());
+  const double gap_now = signed_gap(w.skin_seen_by_robot(), kin.p - skin - belief, kin.n);
+  return {nozzle, belief, gap_now};
+}
+
+// the approach ends when the gap has settled (printing turns true); the
+// print ends the run. The run's outcome when it ends here
+std::optional<std::string> next_phase(ApproachPhase& approach, PrintPhase& print,
+                                      const SensorReading& reading, double t,
+                                      const Eigen::Vector3d& tool, bool& printing) {
+  if (printing) return print.outcome(tool);
+  printing = approach.settled(reading);
+  if (!printing && approach.timed_out(t)) return "approach_failed";
+  return std::nullopt;
+}
+
+// after the loop: the metrics, the bead's volumes, the run's files and the
+// timing (metrics.json again with it: the other files are written once)
+void finish_run(const World& w, const SimulatedRobot& robot, const RangefinderModel& sensor,
+                std::chrono::steady_clock::time_point wall_start, const RunOptions& options,
+                StepClock& clock, StepRecorder& recorder, RunResult& result) {
+  RunMetrics& m = result.metrics;
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  clock.restart();
+  finish_metrics(w, robot, sensor, recorder, wall_s, m);
+  const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(w.scenario));
+  m.bead_volume_cv = bead.cv;
+  recorder.set_volumes(bead.per_row);
+  truth_metrics(w, recorder.trace(), recorder.deposit(), m);
+  if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
+  clock.lap(clock.post);
+  set_timing(clock, recorder, m);
+  if (!options.out_dir.empty()) write_metrics_json(options.out_dir, m);
+  if (options.keep_trace) result.trace = recorder.trace();
+  result.deposit = recorder.deposit();
+}
+
 }  // namespace
 
 int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
@@ -187,12 +244,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   bool printing = false;
   StepClock clock;
   const RangefinderTiming timing = rangefinder_timing(s, plant.timestep());
-  // the rangefinder's samples due by now, each on the skin as it is when taken
-  const auto sense = [&] {
-    const double now = plant.time();
-    sensor.observe(now, sensor.sample_due(now, timing.tolerance) ? robot.range() : -1.0,
-                   timing.tolerance);
-  };
+  const auto sense = [&] { sample_rangefinder(robot, timing, sensor); };
   const std::function<void()> between = timing.every_step ? sense : std::function<void()>([] {});
 
   while (plant.time() <= s.sim.time_limit_s) {
@@ -206,34 +258,19 @@ RunResult run_world(const World& w, const RunOptions& options) {
     forward_kinematics(w.model, q, kin);
     sense();
     const SensorReading& reading = sensor.reading();
-    // the gap the controller's kinematics give, and the true nozzle's, on the skin as it is now
-    const Eigen::Vector3d skin = robot.skin_offset();
-    const Eigen::Isometry3d nozzle_pose = plant.tool_pose();
-    const NozzleTruth nozzle = nozzle_truth(*w.truth, nozzle_pose, skin);
-    // a robot that is not its own model sees the skin moved by its own error
-    // at the nozzle (beyond the one the registration absorbed, robot_view)
-    const Eigen::Vector3d belief =
-        robot.exact() ? Eigen::Vector3d::Zero()
-                      : Eigen::Vector3d(kin.p - w.robot_view * nozzle_pose.translation());
-    const double gap_now = signed_gap(w.skin_seen_by_robot(), kin.p - skin - belief, kin.n);
+    const Sight sight = look_at_skin(w, robot, kin);
     clock.lap(clock.sensor);
-    TraceRow row = recorder.start_row(t, q, qd, kin, reading, gap_now);
-    if (!robot.exact()) recorder.add_belief_offset(belief);
+    TraceRow row = recorder.start_row(t, q, qd, kin, reading, sight.gap);
+    if (!robot.exact()) recorder.add_belief_offset(sight.belief);
     clock.lap(clock.record);
     const Eigen::VectorXd& command =
         printing ? print.step(q, qd, reading, row, m) : approach.step(q, kin.p, reading, row);
     clock.lap(clock.controller);
     const double gap = row.h_true;
-    recorder.record(std::move(row), reading, nozzle, m);
+    recorder.record(std::move(row), reading, sight.nozzle, m);
 
-    // the approach ends when the gap has settled; the print ends the run
-    if (!printing) {
-      printing = approach.settled(reading);
-      if (!printing && approach.timed_out(t)) {
-        m.outcome = "approach_failed";
-        break;
-      }
-    } else if (const std::optional<std::string> end = print.outcome(kin.p)) {
+    if (const std::optional<std::string> end =
+            next_phase(approach, print, reading, t, kin.p, printing)) {
       m.outcome = *end;
       break;
     }
@@ -246,22 +283,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
   progress.finish();
   recorder.finish();
   clock.lap(clock.record);
-
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  clock.restart();
-  finish_metrics(w, robot, sensor, recorder, wall_s, m);
-  const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(s));
-  m.bead_volume_cv = bead.cv;
-  recorder.set_volumes(bead.per_row);
-  truth_metrics(w, recorder.trace(), recorder.deposit(), m);
-  if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
-  clock.lap(clock.post);
-  set_timing(clock, recorder, m);
-  // metrics.json again, with the timing (the other files are written once)
-  if (!options.out_dir.empty()) write_metrics_json(options.out_dir, m);
-  if (options.keep_trace) result.trace = recorder.trace();
-  result.deposit = recorder.deposit();
+  finish_run(w, robot, sensor, wall_start, options, clock, recorder, result);
   return result;
 }
 

@@ -1,7 +1,9 @@
 # ppfc_scenario: the scenario schema, its YAML loader, checks and dump (the
 # checks of series-elastic joints compile the scene: ppfc_sim)
 add_library(ppfc_scenario
+  blame.cpp
   checks.cpp
+  checks_elastic.cpp
   scenario_dump.cpp
   scenario_loader.cpp
   schema.cpp

@@ -217,6 +217,28 @@ Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
   return s;
 }
 
+namespace {
+
+// the base itself, then a dry run of the first draws: errors name the sweep
+// file; and every value of a choice, which those draws may have missed
+void dry_run(const SweepSpec& spec) {
+  base_scenario(spec);
+  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
+    trial_scenario(spec, draw_trial(spec, t));
+  const Scenario base = base_scenario(spec);
+  for (const SweepParameter& p : spec.parameters) {
+    if (p.kind != SweepParameter::Kind::choice) continue;
+    const std::string origin =
+        p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
+    for (const std::string& v : p.values) {
+      Scenario s = base;
+      apply_override_string(s, p.key + "=" + v, origin);
+    }
+  }
+}
+
+}  // namespace
+
 SweepSpec load_sweep(const std::string& file) {
   const std::string text = read_yaml_text(file, "a sweep file");
   const YAML::Node root = parse_yaml_document(text, file);
@@ -264,21 +286,7 @@ SweepSpec load_sweep(const std::string& file) {
   if (!has_base)
     fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
 
-  // the base itself, then a dry run of the first draws: errors name the sweep file
-  base_scenario(spec);
-  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
-    trial_scenario(spec, draw_trial(spec, t));
-  // and every value of a choice, which those draws may have missed
-  const Scenario base = base_scenario(spec);
-  for (const SweepParameter& p : spec.parameters) {
-    if (p.kind != SweepParameter::Kind::choice) continue;
-    const std::string origin =
-        p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
-    for (const std::string& v : p.values) {
-      Scenario s = base;
-      apply_override_string(s, p.key + "=" + v, origin);
-    }
-  }
+  dry_run(spec);
   return spec;
 }
 

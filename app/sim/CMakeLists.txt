@@ -23,6 +23,7 @@ add_library(ppfc_sim
   robot_errors.cpp
   friction.cpp
   plant.cpp
+  plant_rays.cpp
   command_stream.cpp
   joint_controller.cpp
 )

@@ -58,22 +58,7 @@ Plant::Plant(ModelPtr model, GazFriction friction)
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->body_weldid[m->geom_bodyid[g]] != 0) moving_geoms_.push_back(g);
   }
-  // mj_ray's geoms for the rangefinder (engine_ray.c's ray_eliminate with
-  // the sensor's arguments: static geoms included, no group mask, the
-  // site's body excluded, invisible ones left out)
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int material = m->geom_matid[g];
-    const bool invisible =
-        material < 0 ? m->geom_rgba[4 * g + 3] == 0 : m->mat_rgba[4 * material + 3] == 0;
-    if (m->geom_bodyid[g] == m->site_bodyid[rangefinder_site_] || invisible) continue;
-    RayGeom r;
-    r.id = g;
-    const int body = m->geom_bodyid[g];
-    r.on_skin = body == skin_body_ && skin_mocap_ >= 0;
-    r.boxed = m->geom_type[g] == mjGEOM_MESH && m->body_weldid[body] == 0 &&
-              (m->body_mocapid[body] < 0 || r.on_skin);
-    ray_geoms_.push_back(r);
-  }
+  find_ray_geoms();
   data_ = make_data(m);
   reset(Eigen::VectorXd::Zero(dof_));
 }
@@ -222,24 +207,6 @@ void Plant::set_skin_offset(const Eigen::Vector3d& offset) {
   range_current_ = false;
 }
 
-// a static mesh never moves from where mj_forward put it: its box in the
-// world, a little larger than the oriented box mj_rayMesh tests first, so
-// that rounding never skips a mesh MuJoCo would test
-void Plant::place_ray_boxes() {
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
-  constexpr double kMargin = 1e-6;  // m
-  for (RayGeom& r : ray_geoms_) {
-    if (!r.boxed) continue;
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->geom_xmat +
-                                                                                  9 * r.id);
-    const Eigen::Map<const Eigen::Vector3d> centre(d->geom_xpos + 3 * r.id);
-    const Eigen::Map<const Eigen::Vector3d> half(m->geom_size + 3 * r.id);
-    const Eigen::Vector3d extent = rotation.cwiseAbs() * half + Eigen::Vector3d::Constant(kMargin);
-    r.box = Eigen::AlignedBox3d(centre - extent, centre + extent);
-  }
-}
-
 void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd, double time) {
   if (elastic_) {
@@ -305,138 +272,6 @@ void Plant::place_geoms() {
                     m->geom_quat + 4 * g, m->geom_bodyid[g], m->geom_sameframe[g]);
   }
   geoms_current_ = true;
-}
-
-double Plant::range() {
-  if (!range_current_) {
-    place_geoms();
-    const mjtNum* xmat = data_->site_xmat + 9 * rangefinder_site_;
-    const mjtNum axis[3] = {xmat[2], xmat[5], xmat[8]};
-    data_->sensordata[range_adr_] = cast_range(data_->site_xpos + 3 * rangefinder_site_, axis);
-    range_current_ = true;
-  }
-  return data_->sensordata[range_adr_];
-}
-
-double Plant::spot_range(double diameter) {
-  if (diameter <= 0) return range();
-  place_geoms();
-  const Eigen::Isometry3d site = site_pose(rangefinder_site_);
-  const Eigen::Vector3d axis = site.linear().col(2);
-  const double radius = diameter / (2.0 * std::sqrt(2.0));
-  std::array<Eigen::Vector3d, kSpotRays> origins;
-  for (int i = 0; i < kSpotRays; ++i) {
-    const double angle = 2.0 * M_PI * i / kSpotRays;
-    origins[i] = site * Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.0);
-  }
-  const std::array<double, kSpotRays> ranges = cast_spot(site.translation(), radius, origins, axis);
-  double sum = 0.0;
-  int hits = 0;
-  for (double r : ranges) {
-    if (r < 0) continue;
-    sum += r;
-    ++hits;
-  }
-  return hits > 0 ? sum / hits : -1.0;
-}
-
-namespace {
-
-// whether the segment p + t v, 0 <= t <= length, meets box (slabs)
-bool ray_meets(const Eigen::AlignedBox3d& box, const mjtNum* p, const mjtNum* v, double length) {
-  double near = 0.0, far = length;
-  for (int a = 0; a < 3; ++a) {
-    if (v[a] == 0.0) {
-      if (p[a] < box.min()(a) || p[a] > box.max()(a)) return false;
-      continue;
-    }
-    double t0 = (box.min()(a) - p[a]) / v[a], t1 = (box.max()(a) - p[a]) / v[a];
-    if (t0 > t1) std::swap(t0, t1);
-    near = std::max(near, t0);
-    far = std::min(far, t1);
-    if (near > far) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
-// mj_sensorPos's rangefinder: mj_ray from the site along its z axis
-// (engine_sensor.c, engine_ray.c of MuJoCo 2.2), the same per-geom calls in
-// the same order, minus the static meshes whose box the ray misses within
-// the range limit (those mj_rayMesh would reject on its own box test, or
-// whose hits would lie beyond the limit)
-double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
-  // the skin's boxes moved with it since the last reset
-  const Eigen::Vector3d shift = skin_offset_ - reset_offset_;
-  const mjtNum p_skin[3] = {p[0] - shift.x(), p[1] - shift.y(), p[2] - shift.z()};
-  double distance = -1;
-  for (const RayGeom& r : ray_geoms_) {
-    if (r.boxed && !ray_meets(r.box, r.on_skin ? p_skin : p, v, range_limit_)) continue;
-    double hit;
-    if (m->geom_type[r.id] == mjGEOM_MESH) {
-      hit = mj_rayMesh(m, d, r.id, p, v);
-    } else if (m->geom_type[r.id] == mjGEOM_HFIELD) {
-      hit = mj_rayHfield(m, d, r.id, p, v);
-    } else {
-      hit = mju_rayGeom(d->geom_xpos + 3 * r.id, d->geom_xmat + 9 * r.id, m->geom_size + 3 * r.id,
-                        p, v, m->geom_type[r.id]);
-    }
-    if (hit >= 0 && (hit < distance || distance < 0)) distance = hit;
-  }
-  if (distance > range_limit_) return -1;
-  // mj_sensorPos's cutoff of a positive sensor
-  return range_cutoff_ > 0 ? std::min(range_cutoff_, distance) : distance;
-}
-
-// the spot's rays as cast_range casts each, with the static meshes culled
-// once for all: a mesh whose box, grown by the spot's radius, the axis
-// misses is missed by every ray of the spot
-std::array<double, Plant::kSpotRays> Plant::cast_spot(
-    const Eigen::Vector3d& centre, double radius,
-    const std::array<Eigen::Vector3d, kSpotRays>& origins, const Eigen::Vector3d& v) const {
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
-  const Eigen::Vector3d shift = skin_offset_ - reset_offset_;
-  const Eigen::Vector3d centre_skin = centre - shift;
-  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
-  std::array<double, kSpotRays> distance;
-  distance.fill(-1.0);
-  for (const RayGeom& r : ray_geoms_) {
-    if (r.boxed) {
-      const Eigen::AlignedBox3d grown(r.box.min() - grow, r.box.max() + grow);
-      if (!ray_meets(grown, (r.on_skin ? centre_skin : centre).data(), v.data(), range_limit_)) {
-        continue;
-      }
-    }
-    for (int i = 0; i < kSpotRays; ++i) {
-      const mjtNum* p = origins[i].data();
-      double hit;
-      if (m->geom_type[r.id] == mjGEOM_MESH) {
-        hit = mj_rayMesh(m, d, r.id, p, v.data());
-      } else if (m->geom_type[r.id] == mjGEOM_HFIELD) {
-        hit = mj_rayHfield(m, d, r.id, p, v.data());
-      } else {
-        hit = mju_rayGeom(d->geom_xpos + 3 * r.id, d->geom_xmat + 9 * r.id, m->geom_size + 3 * r.id,
-                          p, v.data(), m->geom_type[r.id]);
-      }
-      if (hit >= 0 && (hit < distance[i] || distance[i] < 0)) distance[i] = hit;
-    }
-  }
-  for (double& x : distance) {
-    if (x > range_limit_) x = -1;
-    if (x >= 0 && range_cutoff_ > 0) x = std::min(range_cutoff_, x);
-  }
-  return distance;
-}
-
-void Plant::set_range_limit(double metres) {
-  if (!(metres > 0))
-    throw Error("plant: the range limit must be positive, found " + std::to_string(metres));
-  range_limit_ = metres;
-  range_current_ = false;
 }
 
 bool Plant::healthy() const {

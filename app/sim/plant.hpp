@@ -176,7 +176,7 @@ class Plant {
   bool geoms_current_ = false;     // geom_xpos/xmat of the state (plant.cpp)
   std::vector<int> moving_geoms_;  // on bodies not welded to the world
   // the geoms mj_ray would test for the rangefinder, in its order, and the
-  // world bounding boxes of the static meshes among them (plant.cpp)
+  // world bounding boxes of the static meshes among them (plant_rays.cpp)
   struct RayGeom {
     int id = -1;
     bool boxed = false;
@@ -184,6 +184,8 @@ class Plant {
     Eigen::AlignedBox3d box;
   };
   std::vector<RayGeom> ray_geoms_;
+  // plant_rays.cpp
+  void find_ray_geoms();
   void place_ray_boxes();
   void place_geoms();
   double cast_range(const mjtNum* origin, const mjtNum* direction) const;
