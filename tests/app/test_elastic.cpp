@@ -1,72 +1,13 @@
 // Series-elastic joints: the scene's two hinges per joint, the plant's motor
 // and link sides, the static deflection, one joint against the equations of
-// a series-elastic joint, the stability bounds of the springs and of the
-// joint loop on the motors, a stiff joint in closed loop against the rigid
-// one, and the scenario's refusals.
+// a series-elastic joint, and the stability bounds of the springs and of the
+// joint loop on the motors (in closed loop and the scenario's refusals:
+// test_elastic_closed_loop.cpp).
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Eigenvalues>
-#include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <random>
-#include <string>
-#include <vector>
-
-#include "ppfc/error.hpp"
-#include "run/runner.hpp"
-#include "run/world.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/elastic_joints.hpp"
-#include "sim/elastic_modes.hpp"
-#include "sim/joint_controller.hpp"
-#include "sim/mujoco_handles.hpp"
-#include "sim/plant.hpp"
-#include "sim/scene.hpp"
-#include "temp_files.hpp"
-#include "test_support.hpp"
+#include "elastic_test_support.hpp"
 
 namespace ppfc::app {
 namespace {
-
-using Eigen::MatrixXd;
-using Eigen::VectorXd;
-
-std::string scene_file() { return std::string(PPFC_SOURCE_DIR) + "/scenes/panda_printhead.xml"; }
-const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
-
-// Franka's reflected motor inertias (kg m^2): with them the joint loop on
-// the motors is stable at 10 Hz (sim/elastic_modes.hpp)
-const std::vector<double> kFrankaInertia = {0.6057, 0.6057, 0.4625, 0.4625, 0.2055, 0.2055, 0.2055};
-// the elastic nominal run's springs (Nm/rad)
-const std::vector<double> kNominalStiffness = {1.5e4, 1.5e4, 1.5e4, 1.5e4, 5e3, 5e3, 5e3};
-
-ModelPtr elastic_scene(const std::vector<double>& stiffness, const std::vector<double>& damping,
-                       const std::vector<double>& inertia) {
-  SceneLayout layout;
-  layout.elasticity = {stiffness, damping, inertia};
-  return load_scene(scene_file(), "", layout);
-}
-
-JointController joint_loop(const Plant& plant, double bandwidth_hz = 10.0) {
-  return JointController(joint_controller_config(plant, bandwidth_hz, 1.0, 0.01, 0.0, 0.8));
-}
-
-// the largest eigenvalue of K x = w^2 M x over the model's dofs at the plant's state
-double fastest_spring_rate(const Plant& plant) {
-  const mjModel* m = plant.model();
-  MatrixXd mass(m->nv, m->nv), stiffness = MatrixXd::Zero(m->nv, m->nv);
-  mj_fullM(m, mass.data(), plant.data()->qM);
-  for (int j = 0; j < m->njnt; ++j) stiffness(j, j) = m->jnt_stiffness[j];
-  const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> modes(stiffness, mass);
-  return std::sqrt(modes.eigenvalues().maxCoeff());
-}
-
-class Elastic : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { install_mujoco_error_handler(); }
-};
 
 // ---- the scene ----
 
@@ -383,93 +324,6 @@ TEST_F(Elastic, TheMotorLoopBoundIsTheDiscreteStabilityLimit) {
   EXPECT_TRUE(rings(1.1 * limit_hz));
   // the poses the scenario's check samples include worse ones than this
   EXPECT_GE(elastic_modes(*plant.model(), 256).motor_gain, mu);
-}
-
-// ---- in closed loop, and the scenario's keys ----
-
-// short.yaml with overrides, as --set applies them (checked, the last one blamed first)
-RunMetrics short_run(const std::vector<std::string>& overrides) {
-  return run_world(build_world(load_scenario(kShort, overrides)), {"", true, false, {}}).metrics;
-}
-
-TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
-  // 1e7 Nm/rad on every joint needs a step of 0.03 ms (the check's); 0.025
-  // divides 10 ms. The controller reads the link side, where the rigid
-  // plant's angles are: the plant itself must be the rigid one
-  const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
-  const RunMetrics stiff = short_run(
-      {"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7", "elasticity.measured=link"});
-  std::printf("tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm\n", rigid.tracking_rms_mm,
-              stiff.tracking_rms_mm);
-  EXPECT_EQ(rigid.outcome, "completed");
-  EXPECT_EQ(stiff.outcome, "completed");
-  // measured: 0.240378 and 0.240439 mm
-  EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1e-3);
-  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 1e-4);
-  EXPECT_EQ(stiff.torque_clipping_steps, 0);
-}
-
-TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
-  // reading the motor side, the controller does not see the link's sag under
-  // gravity, g / k: about 3 urad at 1e7 Nm/rad, a few um at the nozzle. The
-  // bead the skin gets matches the rigid plant's to that
-  const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
-  const RunMetrics stiff = short_run({"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7"});
-  EXPECT_EQ(stiff.outcome, "completed");
-  const double sag_mm = 30.0 / 1e7 * 800.0;  // joint 2's gravity torque over k, at 0.8 m
-  std::printf("bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm\n",
-              rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm);
-  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 2 * sag_mm);
-  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 1e-4);
-}
-
-// the message of the error loading short.yaml with these overrides throws
-std::string refusal(const std::vector<std::string>& overrides) {
-  return test::error_of([&] { load_scenario(kShort, overrides); });
-}
-
-void expect_mentions(const std::string& message, const std::vector<std::string>& parts) {
-  ASSERT_FALSE(message.empty());
-  for (const std::string& p : parts) EXPECT_NE(message.find(p), std::string::npos) << message;
-}
-
-TEST_F(Elastic, TheScenarioRefusesWhatThePlantCannotRun) {
-  const std::string franka =
-      "elasticity.motor_inertia_kgm2=[0.6057,0.6057,0.4625,0.4625,0.2055,0.2055,0.2055]";
-  // lists that fit no joints
-  expect_mentions(refusal({"elasticity.stiffness_nm_rad=[1e3,1e3,1e3]"}),
-                  {"key 'elasticity.stiffness_nm_rad'", "7 (one per joint of robot.mjcf)",
-                   "found [1000, 1000, 1000]"});
-  expect_mentions(refusal({"elasticity.stiffness_nm_rad=1e3", "elasticity.damping_nms_rad=[1,2]"}),
-                  {"key 'elasticity.damping_nms_rad'", "found [1, 2]"});
-  // too stiff for the step: the largest stiffness and the step it needs
-  expect_mentions(refusal({franka, "elasticity.stiffness_nm_rad=1e5"}),
-                  {"key 'elasticity.stiffness_nm_rad'", "sim.timestep_ms at most 0.3",
-                   "joint 7 at most 9", "found [1e+05]"});
-  // the same set by the step last blames the step
-  expect_mentions(
-      refusal({franka, "elasticity.stiffness_nm_rad=1e5", "sim.timestep_ms=0.5"}),
-      {"key 'sim.timestep_ms'", "at most 0.3", "elasticity.stiffness_nm_rad", "found 0.5"});
-  EXPECT_EQ(refusal({franka, "elasticity.stiffness_nm_rad=1e5", "sim.timestep_ms=0.25"}), "");
-  // the scene's light motors: the joint loop on them would ring at 10 Hz
-  expect_mentions(refusal({"elasticity.stiffness_nm_rad=5e3"}),
-                  {"key 'elasticity.stiffness_nm_rad'", "sim.joint_bandwidth_hz at most 3",
-                   "elasticity.motor_inertia_kgm2"});
-  EXPECT_EQ(refusal({"elasticity.stiffness_nm_rad=5e3", "sim.joint_bandwidth_hz=2.5"}), "");
-  // springs on a kinematic robot
-  expect_mentions(refusal({franka, "elasticity.stiffness_nm_rad=5e3", "sim.plant=kinematic"}),
-                  {"key 'sim.plant'", "elasticity.stiffness_nm_rad", "found kinematic"});
-  expect_mentions(refusal({"sim.plant=kinematic", "elasticity.stiffness_nm_rad=5e3"}),
-                  {"key 'elasticity.stiffness_nm_rad'", "sim.plant kinematic", "found [5000]"});
-  // a file MuJoCo cannot compile is the scenario's error, on robot.mjcf
-  const std::vector<std::string> not_a_scene = {
-      "robot.mjcf=" + std::string(PPFC_SOURCE_DIR) + "/README.md", franka,
-      "elasticity.stiffness_nm_rad=5e3"};
-  EXPECT_THROW(load_scenario(kShort, not_a_scene), ScenarioError);
-  expect_mentions(refusal(not_a_scene), {"key 'robot.mjcf'", "README.md"});
-  // the nominal springs on Franka's motors pass
-  EXPECT_EQ(refusal({franka, "elasticity.stiffness_nm_rad=[1.5e4,1.5e4,1.5e4,1.5e4,5e3,5e3,5e3]"}),
-            "");
 }
 
 }  // namespace

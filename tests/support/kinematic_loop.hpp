@@ -7,6 +7,7 @@
 // calibration error.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -16,6 +17,19 @@
 #include "test_support.hpp"
 
 namespace ppfc::test {
+
+// RMS of a recorded signal
+struct Rms {
+  double sum = 0;
+  int count = 0;
+  double max = 0;
+  void add(double x) {
+    sum += x * x;
+    ++count;
+    max = std::max(max, std::abs(x));
+  }
+  double value() const { return std::sqrt(sum / std::max(count, 1)); }
+};
 
 struct CylinderScene {
   Eigen::Vector3d centre;                                       // a point on the axis
