@@ -2,7 +2,9 @@
 # checks of series-elastic joints compile the scene: ppfc_sim; the limits on
 # metrics name the metrics of ppfc_metrics)
 add_library(ppfc_scenario
+  blame.cpp
   checks.cpp
+  checks_elastic.cpp
   scenario_dump.cpp
   scenario_loader.cpp
   schema.cpp
