@@ -3,6 +3,7 @@
 //   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet]
 //   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...]
 //   ppfc-sim keys
+//   ppfc-sim metrics [--json | --markdown [--full]]
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
 //                  [--resume] [--keep-runs] [--quiet]
 //   ppfc-sim merge DIR... --out DIR [--partial]
@@ -37,6 +38,7 @@
 #include "common/heap.hpp"
 #include "compare/budget.hpp"
 #include "compare/compare.hpp"
+#include "metrics/metric_tables.hpp"
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
 #include "render/render.hpp"
@@ -140,6 +142,32 @@ struct ValidateCommand {
     std::printf("%s: valid; path of %d points, %.1f mm, normals vary by %.1f deg, %.0f mm^2\n",
                 scenario.c_str(), w.path.size(), w.path.total_length() * 1e3,
                 w.plan.max_normal_variation_deg, w.plan.area_mm2);
+    return 0;
+  }
+};
+
+// ppfc-sim metrics: the metric registry (metrics/metric_facts.hpp)
+struct MetricsCommand {
+  bool json = false, markdown = false, full = false;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand(
+        "metrics", "list every metric with its unit, direction, gate tolerance and meaning");
+    CLI::Option* j = c->add_flag("--json", json, "as JSON (what the scripts read)");
+    CLI::Option* m = c->add_flag("--markdown", markdown, "README.md's metric table")->excludes(j);
+    c->add_flag("--full", full, "with --markdown: docs/usage.md's table, a row per metric")
+        ->needs(m);
+    return c;
+  }
+
+  int operator()() const {
+    if (json) {
+      std::cout << metrics_json().dump(2) << "\n";
+    } else if (markdown) {
+      std::cout << (full ? metrics_full_markdown() : metrics_readme_markdown());
+    } else {
+      std::cout << metrics_text();
+    }
     return 0;
   }
 };
@@ -435,6 +463,7 @@ int main(int argc, char** argv) {
   RunCommand run;
   ValidateCommand validate;
   RenderCommand render;
+  MetricsCommand metrics;
   SweepCommand sweep;
   MergeCommand merge;
   CheckCommand check;
@@ -450,6 +479,7 @@ int main(int argc, char** argv) {
          std::cout << describe_schema();
          return 0;
        }},
+      {metrics.add(app), std::cref(metrics)},
       {sweep.add(app), std::cref(sweep)},
       {merge.add(app), std::cref(merge)},
       {check.add(app), std::ref(check)},

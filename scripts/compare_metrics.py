@@ -10,12 +10,14 @@
 
 A refactoring that changes no behaviour leaves every metric equal, bit for
 bit or within --rel where it reorders floating-point arithmetic. The clock's
-metrics (wall time, real-time factor, solve times, overruns, timing_*) are not
-compared, nor is a run that cuts solves by the wall clock
-(faults/time_limit.yaml). A metric that only AFTER has is listed as new, not
+metrics (machine_dependent in `ppfc-sim metrics --json`: wall time, real-time
+factor, solve times, overruns, timing_*) are not compared, nor is a run that
+cuts solves by the wall clock (faults/time_limit.yaml). A metric that only AFTER has is listed as new, not
 as a difference (a new model adds metrics); one that only BEFORE has is a
 difference. scenario_hash names the settings, so it changes whenever the
-schema gains a key: it is reported, not compared. Needs only Debian's python3.
+schema gains a key: it is reported, not compared. Needs only Debian's python3
+and the built ppfc-sim (PPFC_SIM, else $PPFC_BUILD_DIR/app/ppfc-sim, else
+build/app/ppfc-sim).
 """
 import argparse
 import concurrent.futures
@@ -26,16 +28,11 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CLOCK = {"wall_time_s", "realtime_factor", "solve_time_mean_ms", "solve_time_std_ms",
-         "solve_time_p99_ms", "solve_time_max_ms", "solve_overruns"}
+import ppfc_metrics
+
+ROOT = ppfc_metrics.ROOT
 WALL_CLOCK_SCENARIOS = {"faults_time_limit"}
 IDENTITY = {"scenario_hash"}
-
-
-def clock(key):
-    """a metric of the wall clock: never compared"""
-    return key in CLOCK or key.startswith("timing_")
 
 
 def scenarios():
@@ -52,8 +49,7 @@ def scenarios():
 
 
 def run(out_dir, jobs):
-    sim = os.path.join(os.environ.get("PPFC_BUILD_DIR", os.path.join(ROOT, "build")), "app",
-                       "ppfc-sim")
+    sim = ppfc_metrics.sim_path()
 
     def one(item):
         name, file = item
@@ -82,6 +78,7 @@ def same(a, b, rel):
 
 
 def compare(before, after, rel):
+    clock = ppfc_metrics.machine_dependent().__contains__  # never compared
     differences = 0
     for name, _ in scenarios():
         if name in WALL_CLOCK_SCENARIOS:

@@ -1,24 +1,22 @@
 #!/usr/bin/env python3
 """Compares two sweeps' trials.csv row for row, leaving out the timing columns.
 
-    scripts/compare_trials.py EXPECTED.csv ACTUAL.csv [--label TEXT]
+    scripts/compare_trials.py EXPECTED.csv ACTUAL.csv [--label TEXT] [--sim PPFC_SIM]
 
 The timing columns (wall time, real-time factor, solve times, overruns,
 timing_*) depend on the machine and its load; the same set as ppfc-sim merge
-ignores (machine_dependent in app/metrics/metric_facts.cpp). Every other column must
-be the same, in the same order, with the same rows in the same order.
-Prints one line, "LABEL: N and M rows, K columns compared: identical" (or
-DIFFERENT, with the first difference), and exits 0 if identical, 1 if not,
-2 if a file cannot be read.
+ignores, machine_dependent in `ppfc-sim metrics --json` (--sim, else PPFC_SIM,
+else $PPFC_BUILD_DIR/app/ppfc-sim, else build/app/ppfc-sim). Every other
+column must be the same, in the same order, with the same rows in the same
+order. Prints one line, "LABEL: N and M rows, K columns compared: identical"
+(or DIFFERENT, with the first difference), and exits 0 if identical, 1 if not,
+2 if a file or ppfc-sim cannot be read.
 """
 import argparse
 import csv
 import sys
 
-
-def is_timing(column):
-    return (column in ("wall_time_s", "realtime_factor", "solve_overruns")
-            or column.startswith(("solve_time_", "timing_")))
+import ppfc_metrics
 
 
 def read(path):
@@ -29,10 +27,10 @@ def read(path):
     return rows[0], rows[1:]
 
 
-def first_difference(header_a, rows_a, header_b, rows_b):
+def first_difference(header_a, rows_a, header_b, rows_b, timing):
     """None if the two files agree outside the timing columns, else why not."""
-    cols_a = [c for c in header_a if not is_timing(c)]
-    cols_b = [c for c in header_b if not is_timing(c)]
+    cols_a = [c for c in header_a if c not in timing]
+    cols_b = [c for c in header_b if c not in timing]
     if cols_a != cols_b:
         return "the columns differ: %s" % sorted(set(cols_a) ^ set(cols_b))
     if len(rows_a) != len(rows_b):
@@ -54,15 +52,17 @@ def main():
     p.add_argument("expected")
     p.add_argument("actual")
     p.add_argument("--label", default="single run and merged shards")
+    p.add_argument("--sim", help="the ppfc-sim binary whose metric registry to read")
     a = p.parse_args()
+    timing = ppfc_metrics.machine_dependent(a.sim)
     try:
         header_a, rows_a = read(a.expected)
         header_b, rows_b = read(a.actual)
     except (OSError, ValueError) as e:
         print("%s: cannot compare: %s" % (a.label, e), file=sys.stderr)
         return 2
-    why = first_difference(header_a, rows_a, header_b, rows_b)
-    compared = sum(not is_timing(c) for c in header_a)
+    why = first_difference(header_a, rows_a, header_b, rows_b, timing)
+    compared = sum(c not in timing for c in header_a)
     print("%s: %d and %d rows, %d columns compared: %s"
           % (a.label, len(rows_a), len(rows_b), compared,
              "identical" if why is None else "DIFFERENT (%s)" % why))

@@ -33,6 +33,6 @@ for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 if [ "$compare" = 1 ]; then
   "$sim" sweep "$sweep" --out "$out/single" --quiet "${extra[@]}" || status=1
   /usr/bin/python3 "$root/scripts/compare_trials.py" "$out/single/trials.csv" "$out/merged/trials.csv" \
-    || status=1
+    --sim "$sim" || status=1
 fi
 exit $status

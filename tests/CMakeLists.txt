@@ -71,3 +71,16 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME include_layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
 add_test(NAME include_layers_refuse_an_upward_include
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+
+# the metric tables of README.md and docs/usage.md are the registry's (ppfc-sim metrics
+# --markdown); scripts/metric_tables.py rewrites them. Without ppfc-sim the scripts that read
+# the registry say what to build.
+add_test(NAME metric_tables
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/metric_tables.py --check
+                 --sim $<TARGET_FILE:ppfc-sim>)
+add_test(NAME metric_registry_names_what_to_build
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/compare_trials.py
+                 ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/README.md
+                 --sim ${CMAKE_BINARY_DIR}/no_such_ppfc-sim)
+set_tests_properties(metric_registry_names_what_to_build PROPERTIES
+  PASS_REGULAR_EXPRESSION "no_such_ppfc-sim is not an executable: build it \\(cmake --build build --target ppfc-sim\\)")

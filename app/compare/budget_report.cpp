@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "compare/budget.hpp"
+#include "metrics/metric_facts.hpp"
 
 namespace ppfc::app {
 
@@ -50,6 +51,7 @@ std::string signed_text(double v) { return (v >= 0 ? "+" : "") + number_text(v);
 // below an attributed table: the dominant source, and the sources' increments
 // (how much worse than none each source's mean is) against all's
 void attribution(std::ostringstream& md, const Groups& g, const BudgetMetric& metric) {
+  const MetricFacts& facts = app::metric(metric.key);
   for (const std::string& s : g.scenarios) {
     for (const std::string& c : g.controllers) {
       md << "- " << s << ", " << c << ": ";
@@ -60,7 +62,9 @@ void attribution(std::ostringstream& md, const Groups& g, const BudgetMetric& me
       }
       const auto increment = [&](const std::string& source) {
         const double m = mean_of(g.values(s, c, source, metric.key));
-        return metric.higher_is_better ? none - m : m - none;
+        return facts.better == Better::higher  ? none - m
+               : facts.better == Better::lower ? m - none
+                                               : std::abs(m - none);
       };
       std::string dominant;
       double largest = 0, sum_of_squares = 0;
@@ -88,7 +92,8 @@ void attribution(std::ostringstream& md, const Groups& g, const BudgetMetric& me
 
 void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const Groups& g,
                   const BudgetMetric& metric) {
-  md << "## " << metric.title << "\n\n";
+  const MetricFacts& facts = app::metric(metric.key);
+  md << "## " << metric_title(facts) << (metric.attributed ? "" : ", the robot's view") << "\n\n";
   if (!any_row_has(rows, metric.key)) {
     md << "`" << metric.key << "` is not in these runs' metrics.json.\n\n";
     return;
@@ -102,8 +107,7 @@ void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const
     for (const std::string& source : g.sources) {
       md << "| " << s << " | " << source << " |";
       for (const std::string& c : g.controllers) {
-        md << ' ' << mean_and_worst(g.values(s, c, source, metric.key), metric.higher_is_better)
-           << " |";
+        md << ' ' << mean_and_worst(g.values(s, c, source, metric.key), facts.better) << " |";
       }
       md << "\n";
     }
@@ -118,16 +122,11 @@ void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const
 
 const std::vector<BudgetMetric>& budget_metrics() {
   static const std::vector<BudgetMetric> m = {
-      {"bead_placement_rms_mm", "bead placement rms (mm)", false, true},
-      {"bead_placement_max_mm", "bead placement max (mm)", false, true},
-      {"bead_on_target", "bead on target (0-1)", true, true},
-      {"true_gap_rms_error_mm", "true gap rms error (mm)", false, true},
-      {"true_gap_max_error_mm", "true gap max error (mm)", false, true},
-      {"true_angle_rms_deg", "true angle rms (deg)", false, true},
-      {"true_angle_max_deg", "true angle max (deg)", false, true},
-      {"tracking_rms_mm", "tracking rms (mm), the robot's view", false, false},
-      {"angle_rms_deg", "angle rms (deg), the robot's view", false, false},
-      {"layer_height_rms_error_mm", "layer height rms error (mm), the robot's view", false, false},
+      {"bead_placement_rms_mm"}, {"bead_placement_max_mm"},
+      {"bead_on_target"},        {"true_gap_rms_error_mm"},
+      {"true_gap_max_error_mm"}, {"true_angle_rms_deg"},
+      {"true_angle_max_deg"},    {"tracking_rms_mm", false},
+      {"angle_rms_deg", false},  {"layer_height_rms_error_mm", false},
   };
   return m;
 }
@@ -144,16 +143,20 @@ std::string budget_markdown(const std::vector<RunRow>& rows,
      << "other section of the preset alone, all (the calibration and the whole preset). "
      << "Each cell: the mean over the seeds, and the worst seed in brackets (the largest; the "
      << "smallest where higher is better). A source's increment: its mean minus none's (none's "
-     << "minus its own where higher is better).\n\n";
+     << "minus its own where higher is better; `ppfc-sim metrics` says which).\n\n";
   for (const BudgetMetric& metric : metrics) metric_table(md, rows, g, metric);
 
   md << "## Runs\n\n";
   for (const std::string& c : g.controllers) {
     const std::vector<const RunRow*>& runs = g.by_controller.at(c);
-    md << "- " << c << ": " << outcome_counts(runs) << "; nozzle contacts "
-       << metric_total(runs, "nozzle_contacts") << ", joint limit violations "
-       << metric_total(runs, "joint_limit_violations") << ", velocity limit violations "
-       << metric_total(runs, "velocity_limit_violations") << "\n";
+    md << "- " << c << ": " << outcome_counts(runs);
+    const char* separator = "; ";
+    for (const char* key :
+         {"nozzle_contacts", "joint_limit_violations", "velocity_limit_violations"}) {
+      md << separator << app::metric(key).label << ' ' << metric_total(runs, key);
+      separator = ", ";
+    }
+    md << "\n";
   }
   return md.str();
 }

@@ -9,13 +9,13 @@
 
 namespace ppfc::app {
 
-// one table of budget.md
+// one table of budget.md; its title and which seed is the worst come from
+// the metric registry (metrics/metric_facts.hpp)
 struct BudgetMetric {
-  std::string key;                // in metrics.json
-  std::string title;              // "bead placement rms (mm)"
-  bool higher_is_better = false;  // the worst seed is the smallest (bead_on_target)
+  std::string key;  // in metrics.json
   // below the table, per controller: the dominant source and whether the
-  // sources' increments add up to all's (the skin-frame truth metrics)
+  // sources' increments add up to all's (the skin-frame truth metrics); the
+  // others are the robot's view, for contrast
   bool attributed = true;
 };
 

@@ -2,43 +2,76 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <sstream>
 
 #include "compare/compare.hpp"
+#include "metrics/metric_facts.hpp"
 
 namespace ppfc::app {
 
 namespace {
 
+// a column of compare.md: a metric of the registry, which gives its title
+// and which seed is the worst
 struct Column {
-  const char* title;
   const char* key;
-  enum { worst_high, worst_low, mean_only } style;
+  bool mean_only = false;     // not the controller's doing (a floor): the mean alone
   bool when_present = false;  // only when a row has the metric
 };
 
 const std::vector<Column>& columns() {
   static const std::vector<Column> c = {
-      {"tracking rms (mm)", "tracking_rms_mm", Column::worst_high},
-      {"tracking max (mm)", "tracking_max_mm", Column::worst_high},
-      {"position rms (mm)", "position_rms_mm", Column::worst_high},
-      {"its floor (mm)", "position_floor_rms_mm", Column::mean_only},
-      {"angle rms (deg)", "angle_rms_deg", Column::worst_high},
-      {"layer height rms error (mm)", "layer_height_rms_error_mm", Column::worst_high},
-      {"bead placement rms (mm)", "bead_placement_rms_mm", Column::worst_high, true},
-      {"bead on target", "bead_on_target", Column::worst_low, true},
-      {"true gap rms error (mm)", "true_gap_rms_error_mm", Column::worst_high, true},
-      {"speed along path p5 (mm/s)", "speed_along_path_p5_mm_s", Column::worst_low},
-      {"p95 (mm/s)", "speed_along_path_p95_mm_s", Column::worst_high},
-      {"backtrack (mm)", "backtrack_mm", Column::worst_high},
-      {"coverage", "path_coverage", Column::worst_low},
-      {"bead volume cv", "bead_volume_cv", Column::worst_high},
-      {"solve p99 (ms)", "solve_time_p99_ms", Column::worst_high},
+      {"tracking_rms_mm"},
+      {"tracking_max_mm"},
+      {"position_rms_mm"},
+      {"position_floor_rms_mm", true},
+      {"angle_rms_deg"},
+      {"layer_height_rms_error_mm"},
+      {"bead_placement_rms_mm", false, true},
+      {"bead_on_target", false, true},
+      {"true_gap_rms_error_mm", false, true},
+      {"speed_along_path_p5_mm_s"},
+      {"speed_along_path_p95_mm_s"},
+      {"backtrack_mm"},
+      {"path_coverage"},
+      {"bead_volume_cv"},
+      {"solve_time_p99_ms"},
   };
   return c;
 }
+
+// the runs by scenario and controller, each in the order they first appear
+struct Groups {
+  std::vector<std::string> scenarios, controllers;
+  std::map<std::pair<std::string, std::string>, std::vector<const RunRow*>> runs;
+
+  explicit Groups(const std::vector<RunRow>& rows) {
+    const auto add = [](std::vector<std::string>& names, const std::string& name) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    };
+    for (const RunRow& r : rows) {
+      add(scenarios, r.scenario);
+      add(controllers, r.controller);
+      runs[{r.scenario, r.controller}].push_back(&r);
+    }
+  }
+
+  bool has(const std::string& controller) const {
+    return std::find(controllers.begin(), controllers.end(), controller) != controllers.end();
+  }
+
+  const std::vector<const RunRow*>* find(const std::string& s, const std::string& c) const {
+    const auto it = runs.find({s, c});
+    return it == runs.end() ? nullptr : &it->second;
+  }
+
+  // the mean over the seeds, NaN without a value
+  double mean(const std::string& s, const std::string& c, const std::string& key) const {
+    const std::vector<const RunRow*>* group = find(s, c);
+    return group ? mean_of(metric_values(*group, key)) : std::nan("");
+  }
+};
 
 // the columns of compare.md for these rows
 std::vector<Column> shown_columns(const std::vector<RunRow>& rows) {
@@ -53,116 +86,114 @@ std::vector<Column> shown_columns(const std::vector<RunRow>& rows) {
   return out;
 }
 
-}  // namespace
-
-std::string compare_csv(const std::vector<RunRow>& rows) {
-  return runs_csv(rows, compare_columns());
-}
-
-std::string compare_markdown(const std::vector<RunRow>& rows) {
-  // the groups in the order of the rows
-  std::vector<std::string> scenarios, controllers;
-  std::map<std::pair<std::string, std::string>, std::vector<const RunRow*>> groups;
-  for (const RunRow& r : rows) {
-    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
-      scenarios.push_back(r.scenario);
-    if (std::find(controllers.begin(), controllers.end(), r.controller) == controllers.end())
-      controllers.push_back(r.controller);
-    groups[{r.scenario, r.controller}].push_back(&r);
-  }
-
-  std::ostringstream md;
-  md << "# ppfc-sim compare\n\n"
-     << "Each cell: the mean over the seeds, and the worst seed in brackets.\n\n"
-     << "| scenario | controller |";
+// a row per scenario and controller, a cell per column
+void table(std::ostringstream& md, const std::vector<RunRow>& rows, const Groups& g) {
+  md << "| scenario | controller |";
   const std::vector<Column> shown = shown_columns(rows);
-  for (const Column& c : shown) md << ' ' << c.title << " |";
+  for (const Column& c : shown) md << ' ' << metric_title(metric(c.key)) << " |";
   md << " outcomes |\n|---|---|";
   for (std::size_t i = 0; i < shown.size(); ++i) md << "---|";
   md << "---|\n";
-  for (const std::string& s : scenarios) {
-    for (const std::string& c : controllers) {
-      const auto it = groups.find({s, c});
-      if (it == groups.end()) continue;
+  for (const std::string& s : g.scenarios) {
+    for (const std::string& c : g.controllers) {
+      const std::vector<const RunRow*>* group = g.find(s, c);
+      if (!group) continue;
       md << "| " << s << " | " << c << " |";
       for (const Column& column : shown) {
-        const std::vector<double> v = metric_values(it->second, column.key);
+        const std::vector<double> v = metric_values(*group, column.key);
         md << ' '
-           << (column.style == Column::mean_only
-                   ? (v.empty() ? std::string("n/a") : number_text(mean_of(v)))
-                   : mean_and_worst(v, column.style == Column::worst_low))
+           << (column.mean_only ? number_text(mean_of(v))
+                                : mean_and_worst(v, metric(column.key).better))
            << " |";
       }
-      md << ' ' << outcome_counts(it->second) << " |\n";
+      md << ' ' << outcome_counts(*group) << " |\n";
     }
   }
+}
 
-  // the best controller of each scenario on the three errors (lowest mean)
-  md << "\nBest (lowest mean over the seeds):\n\n";
-  const std::vector<std::pair<const char*, const char*>> judged = {
-      {"tracking rms", "tracking_rms_mm"},
-      {"angle rms", "angle_rms_deg"},
-      {"layer height rms error", "layer_height_rms_error_mm"}};
-  for (const std::string& s : scenarios) {
+// one judged metric of one scenario: the best controller in bold and the
+// others' means; a metric neither way better names no best
+std::string best_of(const Groups& g, const std::string& s, const MetricFacts& m) {
+  std::string best, others;
+  double best_value = std::nan("");
+  for (const std::string& c : g.controllers) {
+    const double v = g.mean(s, c, m.name);
+    if (!std::isfinite(v)) continue;
+    if (m.better != Better::neither && (best.empty() || is_better(m.better, v, best_value))) {
+      if (!best.empty()) others += ", " + best + " " + number_text(best_value);
+      best = c;
+      best_value = v;
+    } else {
+      others += ", " + c + " " + number_text(v);
+    }
+  }
+  if (m.better == Better::neither) {
+    return others.empty() ? "no runs with metrics" : others.substr(2) + " (neither is better)";
+  }
+  if (best.empty()) return "no runs with metrics";
+  std::string text = "**" + best + "** (" + number_text(best_value) + others + ")";
+  if (best == "clik" && g.has("paper")) text += ", CLIK beats the PPFC";
+  return text;
+}
+
+void best_lines(std::ostringstream& md, const Groups& g, const std::vector<std::string>& judged) {
+  md << "\nBest (the mean over the seeds, lower or higher as `ppfc-sim metrics` says):\n\n";
+  for (const std::string& s : g.scenarios) {
     md << "- " << s << ":";
-    bool first = true;
-    for (const auto& [title, key] : judged) {
-      std::string best;
-      double best_value = std::nan("");
-      std::string others;
-      for (const std::string& c : controllers) {
-        const auto it = groups.find({s, c});
-        if (it == groups.end()) continue;
-        const double m = mean_of(metric_values(it->second, key));
-        if (!std::isfinite(m)) continue;
-        if (best.empty() || m < best_value) {
-          if (!best.empty()) others += ", " + best + " " + number_text(best_value);
-          best = c;
-          best_value = m;
-        } else {
-          others += ", " + c + " " + number_text(m);
-        }
-      }
-      md << (first ? " " : "; ") << title << ": ";
-      first = false;
-      if (best.empty()) {
-        md << "no runs with metrics";
-        continue;
-      }
-      md << "**" << best << "** (" << number_text(best_value) << others << ")";
-      if (best == "clik" &&
-          std::find(controllers.begin(), controllers.end(), "paper") != controllers.end()) {
-        md << ", CLIK beats the PPFC";
-      }
+    for (std::size_t i = 0; i < judged.size(); ++i) {
+      const MetricFacts& m = metric(judged[i]);
+      md << (i == 0 ? " " : "; ") << m.label << ": " << best_of(g, s, m);
     }
     md << "\n";
   }
+}
 
-  // the baseline against each PPFC, metric by metric
-  if (std::find(controllers.begin(), controllers.end(), "clik") == controllers.end()) {
-    return md.str();
-  }
-  md << "\nCLIK against each PPFC (lower mean wins):\n\n";
-  for (const std::string& s : scenarios) {
-    const auto baseline = groups.find({s, "clik"});
-    if (baseline == groups.end()) continue;
-    for (const std::string& c : controllers) {
-      const auto it = groups.find({s, c});
-      if (c == "clik" || it == groups.end()) continue;
+// the baseline against each PPFC, metric by metric (none neither way better)
+void baseline_lines(std::ostringstream& md, const Groups& g,
+                    const std::vector<std::string>& judged) {
+  md << "\nCLIK against each PPFC (the better mean wins):\n\n";
+  for (const std::string& s : g.scenarios) {
+    if (!g.find(s, "clik")) continue;
+    for (const std::string& c : g.controllers) {
+      if (c == "clik" || !g.find(s, c)) continue;
       std::string wins, losses;
-      for (const auto& [title, key] : judged) {
-        const double b = mean_of(metric_values(baseline->second, key));
-        const double m = mean_of(metric_values(it->second, key));
-        if (!std::isfinite(b) || !std::isfinite(m) || b == m) continue;
-        std::string& list = b < m ? wins : losses;
-        list += std::string(list.empty() ? "" : ", ") + title + " (" + number_text(b) +
-                " against " + number_text(m) + ")";
+      for (const std::string& key : judged) {
+        const MetricFacts& m = metric(key);
+        const double b = g.mean(s, "clik", key), v = g.mean(s, c, key);
+        if (!is_better(m.better, b, v) && !is_better(m.better, v, b)) continue;
+        std::string& list = is_better(m.better, b, v) ? wins : losses;
+        list += (list.empty() ? "" : ", ") + m.label + " (" + number_text(b) + " against " +
+                number_text(v) + ")";
       }
       md << "- " << s << ", clik against " << c << ": "
          << (wins.empty() ? "better on none" : "**better** on " + wins)
          << (losses.empty() ? "" : "; worse on " + losses) << "\n";
     }
   }
+}
+
+}  // namespace
+
+const std::vector<std::string>& compare_judged() {
+  static const std::vector<std::string> judged = {"tracking_rms_mm", "angle_rms_deg",
+                                                  "layer_height_rms_error_mm", "path_completion"};
+  return judged;
+}
+
+std::string compare_csv(const std::vector<RunRow>& rows) {
+  return runs_csv(rows, compare_columns());
+}
+
+std::string compare_markdown(const std::vector<RunRow>& rows,
+                             const std::vector<std::string>& judged) {
+  const Groups g(rows);
+  std::ostringstream md;
+  md << "# ppfc-sim compare\n\n"
+     << "Each cell: the mean over the seeds, and the worst seed in brackets (the largest, or the "
+     << "smallest where higher is better; both ends where neither is).\n\n";
+  table(md, rows, g);
+  best_lines(md, g, judged);
+  if (g.has("clik")) baseline_lines(md, g, judged);
   return md.str();
 }
 

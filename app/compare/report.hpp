@@ -1,6 +1,7 @@
 #pragma once
 
-// compare.csv and compare.md from the runs of ppfc-sim compare.
+// compare.csv and compare.md from the runs of ppfc-sim compare. Titles and
+// which way is better come from the metric registry (metrics/metric_facts.hpp).
 
 #include <string>
 #include <vector>
@@ -12,10 +13,17 @@ namespace ppfc::app {
 // one line per run, the header first (compare_columns())
 std::string compare_csv(const std::vector<RunRow>& rows);
 
+// the metrics compare.md names a best controller on: tracking rms, angle
+// rms, layer height rms error, path completion
+const std::vector<std::string>& compare_judged();
+
 // the Markdown table, one row per scenario and controller in the order they
-// first appear in rows, then one line per scenario naming the best
-// controller on tracking rms, angle rms and layer height. The skin-frame
-// columns (bead placement, on target, true gap) appear when a row has them.
-std::string compare_markdown(const std::vector<RunRow>& rows);
+// first appear in rows (the skin-frame columns, bead placement, on target and
+// true gap, when a row has them); then one line per scenario naming the best
+// controller on each judged metric by its direction (none for a metric
+// neither way better), and, with clik among the controllers, where CLIK is
+// better or worse than each other controller
+std::string compare_markdown(const std::vector<RunRow>& rows,
+                             const std::vector<std::string>& judged = compare_judged());
 
 }  // namespace ppfc::app

@@ -96,13 +96,15 @@ std::string number_text(double v) {
   return text;
 }
 
-std::string mean_and_worst(const std::vector<double>& v, bool low_is_worse) {
+std::string mean_and_worst(const std::vector<double>& v, Better better) {
   if (v.empty()) return "n/a";
   if (v.size() == 1) return number_text(v[0]);
-  const double worst =
-      low_is_worse ? *std::min_element(v.begin(), v.end()) : *std::max_element(v.begin(), v.end());
-  return number_text(mean_of(v)) + " (" + (low_is_worse ? "min " : "max ") + number_text(worst) +
-         ")";
+  const auto [low, high] = std::minmax_element(v.begin(), v.end());
+  const std::string worst = better == Better::lower ? "max " + number_text(*high)
+                            : better == Better::higher
+                                ? "min " + number_text(*low)
+                                : number_text(*low) + " to " + number_text(*high);
+  return number_text(mean_of(v)) + " (" + worst + ")";
 }
 
 std::string outcome_counts(const std::vector<const RunRow*>& group) {

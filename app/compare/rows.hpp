@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "metrics/metric_facts.hpp"
+
 namespace ppfc::app {
 
 struct RunRow {
@@ -40,9 +42,10 @@ double mean_of(const std::vector<double>& v);  // NaN when empty
 // "%.4g", or "n/a" when not finite
 std::string number_text(double v);
 
-// "mean (max worst)", the worst being the largest (or, low_is_worse, the
-// smallest: "(min worst)"); one value alone, "n/a" without any
-std::string mean_and_worst(const std::vector<double>& v, bool low_is_worse = false);
+// "mean (max worst)", the worst seed by the metric's direction: the largest
+// where lower is better, the smallest where higher is ("(min worst)"), both
+// ends where neither is ("(low to high)"); one value alone, "n/a" without any
+std::string mean_and_worst(const std::vector<double>& v, Better better);
 
 // "5/5 completed", "3/5 completed, 2 lost_path"
 std::string outcome_counts(const std::vector<const RunRow*>& group);

@@ -1,7 +1,8 @@
 # ppfc_metrics: ICP registration against the desired polyline, the run's error
 # metrics (the paper's Table II and more), trace.csv and metrics.json, and what
 # the skin got in its own frame (skin_metrics); what the tools know about
-# each metric (metric_facts: which way is better, the machine, the gate)
+# each metric (metric_facts, the registry: unit, which way is better, the
+# machine, the gate, its text; metric_tables: the registry as tables and JSON)
 add_library(ppfc_metrics
   polyline_distance.cpp
   registration.cpp
@@ -11,6 +12,7 @@ add_library(ppfc_metrics
   bead.cpp
   skin_metrics.cpp
   metric_facts.cpp
+  metric_tables.cpp
 )
 target_include_directories(ppfc_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_metrics

@@ -9,6 +9,7 @@
 
 #include "common/atomic_write.hpp"
 #include "common/folder_lock.hpp"
+#include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
 #include "sweep/trials_file.hpp"
 
@@ -132,7 +133,7 @@ Rows collect_rows(const std::vector<Folder>& folders, std::vector<std::string>& 
       const auto [it, inserted] = rows.emplace(trial, row);
       if (inserted) continue;
       for (std::size_t c = 0; c < header.size(); ++c) {
-        if (!is_timing_column(header[c]) && it->second[c] != row[c]) {
+        if (!depends_on_machine(header[c]) && it->second[c] != row[c]) {
           throw Error("merge: trial " + std::to_string(trial) + " differs in '" + header[c] +
                       "' between shards (" + it->second[c] + " and " + row[c] + ")");
         }

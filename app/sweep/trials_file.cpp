@@ -104,8 +104,6 @@ std::vector<std::string> metric_columns() {
   return out;
 }
 
-bool is_timing_column(const std::string& c) { return depends_on_machine(c); }
-
 json summarize(const TrialsFile& t) {
   const auto column_index = [&](const std::string& name) {
     const auto it = std::find(t.header.begin(), t.header.end(), name);
@@ -129,7 +127,10 @@ json summarize(const TrialsFile& t) {
     for (double x : v) mean += x;
     mean = v.empty() ? std::nan("") : mean / v.size();
     for (double x : v) var += (x - mean) * (x - mean);
+    const MetricFacts& facts = metric(column);
     metrics[column] = {
+        {"label", facts.label},
+        {"unit", facts.unit},
         {"count", v.size()},
         {"mean", number_or_null(mean)},
         {"std", number_or_null(v.empty() ? std::nan("") : std::sqrt(var / v.size()))},

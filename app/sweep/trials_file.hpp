@@ -33,12 +33,10 @@ TrialsFile read_trials(const std::filesystem::path& file);
 std::vector<std::string> metric_columns();
 // a run's metrics as cells of those columns
 std::vector<std::string> metric_cells(const RunMetrics& m);
-// metric columns that depend on the machine's clock (ignored when comparing runs;
-// metrics/metric_facts.hpp says which)
-bool is_timing_column(const std::string& column);
 
-// summary.json's content: the trial, failure and completed counts, and the
-// count, mean, std, p5, p50, p95 and max of each metric over the rows
+// summary.json's content: the trial, failure and completed counts, and of
+// each metric its label and unit (the metric registry) and the count, mean,
+// std, p5, p50, p95 and max over the rows
 nlohmann::json summarize(const TrialsFile& t);
 
 // summary.json of a trials.csv

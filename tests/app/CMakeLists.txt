@@ -9,6 +9,8 @@ foreach(source ${app_test_sources})
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# test_command_line runs the ppfc-sim binary itself
-target_compile_definitions(app_test_command_line PRIVATE PPFC_SIM="$<TARGET_FILE:ppfc-sim>")
-add_dependencies(app_test_command_line ppfc-sim)
+# test_command_line and test_metric_registry run the ppfc-sim binary itself
+foreach(target app_test_command_line app_test_metric_registry)
+  target_compile_definitions(${target} PRIVATE PPFC_SIM="$<TARGET_FILE:ppfc-sim>")
+  add_dependencies(${target} ppfc-sim)
+endforeach()

@@ -402,8 +402,7 @@ TEST(Budget, HigherIsBetterMetricsTakeTheSmallestSeedAndTheDropAsIncrement) {
       row("paper", "all", 1, {{"bead_on_target", 0.2}}),
       row("paper", "all", 2, {{"bead_on_target", 0.1}}),
   };
-  const std::string md =
-      budget_markdown(rows, {{"bead_on_target", "bead on target", true, true}}, "lab.yaml");
+  const std::string md = budget_markdown(rows, {{"bead_on_target"}}, "lab.yaml");
   EXPECT_NE(md.find("| arm | none | 0.8 (min 0.7) |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| arm | all | 0.15 (min 0.1) |\n"), std::string::npos) << md;
   // drops 0.4 (calibration) and 0.2 (patient): sqrt(0.2) = 0.4472; all's 0.65

@@ -4,13 +4,12 @@
 // the progress on stderr.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "ppfc_sim.hpp"
 #include "temp_files.hpp"
 
 namespace ppfc::app {
@@ -22,23 +21,8 @@ const std::string kSource = PPFC_SOURCE_DIR;
 const std::string kShort = kSource + "/scenarios/short.yaml";
 const std::string kBaselines = kSource + "/scenarios/regression/baselines.yaml";
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// ppfc-sim with args (shell words), its stdout and stderr kept in dir
-Outcome ppfc_sim(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("'") + PPFC_SIM + "' " + args + " > '" + out.string() +
-                              "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  Outcome o;
-  if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
-  o.out = test::read_text(out);
-  o.err = test::read_text(err);
-  return o;
-}
+using test::Outcome;
+using test::ppfc_sim;
 
 TEST(CommandLine, RunAndValidateNameTheSameKeyForTheSameBadSet) {
   const fs::path dir = test::fresh_dir("command_line", "same_key");

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/sweep_spec.hpp"
 #include "sweep/merge.hpp"
@@ -54,7 +55,7 @@ std::string without_timing(const fs::path& file) {
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
     if (header) {
-      for (const std::string& c : cells) keep.push_back(!is_timing_column(c));
+      for (const std::string& c : cells) keep.push_back(!depends_on_machine(c));
       header = false;
     }
     for (std::size_t i = 0; i < cells.size() && i < keep.size(); ++i) {

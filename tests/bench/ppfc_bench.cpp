@@ -26,6 +26,7 @@
 #include "gap_check.hpp"
 #include "instance_dump.hpp"
 #include "kinematic_loop.hpp"
+#include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "reference_solvers.hpp"
@@ -34,7 +35,6 @@
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
 #include "solver_trace.hpp"
-#include "sweep/trials_file.hpp"
 
 namespace {
 
@@ -693,7 +693,7 @@ int main(int argc, char** argv) {
       const json metrics = app::to_json(*recording);
       json run = {{"source", set.source}};
       for (const auto& [key, value] : metrics.items()) {
-        if (app::is_timing_column(key)) run[key] = value;
+        if (app::depends_on_machine(key)) run[key] = value;
       }
       summary["recording_run"] = run;
     }

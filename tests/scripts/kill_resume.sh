@@ -6,6 +6,7 @@
 #   tests/scripts/kill_resume.sh PPFC_SIM SWEEP.yaml WORK_DIR [TRIALS]
 set -euo pipefail
 sim="$1"; sweep="$2"; work="$3"; trials="${4:-6}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 rm -rf "$work"; mkdir -p "$work"
 
 "$sim" sweep "$sweep" --out "$work/whole" --trials "$trials" --jobs 2 --quiet
@@ -33,14 +34,6 @@ printf '%s' "$before,12345,0.1" >> "$work/killed/trials.csv"
 
 "$sim" sweep "$sweep" --out "$work/killed" --trials "$trials" --jobs 2 --resume --quiet
 
-/usr/bin/python3 - "$work/whole/trials.csv" "$work/killed/trials.csv" "$before" <<'PY'
-import csv, sys
-timing = lambda c: c in ("wall_time_s", "realtime_factor", "solve_overruns") or c.startswith(("solve_time_", "timing_"))
-a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
-cols = [c for c in a[0] if not timing(c)]
-same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in cols)
-trials = [r["trial"] for r in b]
-print("killed after %s complete rows, resumed: %d rows (uninterrupted %d), trials %s, %s"
-      % (sys.argv[3], len(b), len(a), ",".join(trials), "identical" if same else "DIFFERENT"))
-sys.exit(0 if same and len(set(trials)) == len(trials) else 1)
-PY
+# every column the machine does not change, row for row (scripts/compare_trials.py)
+/usr/bin/python3 "$root/scripts/compare_trials.py" "$work/whole/trials.csv" "$work/killed/trials.csv" \
+  --sim "$sim" --label "killed after $before complete rows, resumed, against uninterrupted"

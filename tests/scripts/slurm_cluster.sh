@@ -208,7 +208,7 @@ submit_and_wait() {
 }
 compare() { # the merged trials.csv against the local single run's
   python3 "$root/scripts/compare_trials.py" "$dir/single/trials.csv" "$dir/sweep/merged/trials.csv" \
-    --label "$1" > "$dir/compare.out" 2>&1 || { say "$(cat "$dir/compare.out")"; fail "$1 differ"; }
+    --label "$1" --sim "$sim" > "$dir/compare.out" 2>&1 || { say "$(cat "$dir/compare.out")"; fail "$1 differ"; }
   say "$(cat "$dir/compare.out")"
 }
 

@@ -1,0 +1,167 @@
+// The metric registry (metrics/metric_facts.hpp): `ppfc-sim metrics --json`
+// is JSON with every field of every entry, its entries are exactly the
+// numeric metrics of a real run's metrics.json, the Markdown tables are made
+// of it, and compare.md judges each metric by the registry's direction.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "compare/report.hpp"
+#include "metrics/metric_facts.hpp"
+#include "metrics/metric_tables.hpp"
+#include "ppfc_sim.hpp"
+#include "temp_files.hpp"
+
+namespace ppfc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+
+std::set<std::string> registry_names() {
+  std::set<std::string> names;
+  for (const MetricFacts& m : metric_facts()) names.insert(m.name);
+  return names;
+}
+
+TEST(MetricRegistry, JsonOfTheCommandHasEveryFieldOfEveryEntry) {
+  const fs::path dir = test::fresh_dir("metric_registry", "json");
+  const test::Outcome o = test::ppfc_sim(dir, "metrics --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json j = json::parse(o.out);  // throws (and fails) on anything but JSON
+  const json& list = j.at("metrics");
+  ASSERT_EQ(list.size(), metric_facts().size());
+  std::set<std::string> names;
+  for (const json& m : list) {
+    const std::string name = m.at("name").get<std::string>();
+    names.insert(name);
+    const MetricFacts& facts = metric(name);
+    EXPECT_EQ(m.at("unit").get<std::string>(), facts.unit) << name;
+    EXPECT_NE(std::string("mm deg mm/s ms us s 1 count").find(facts.unit), std::string::npos)
+        << name << ": " << facts.unit;
+    EXPECT_EQ(m.at("better").get<std::string>(), better_text(facts.better)) << name;
+    EXPECT_EQ(m.at("machine_dependent").get<bool>(), facts.machine_dependent) << name;
+    EXPECT_EQ(m.at("gate").at("relative").get<double>(), facts.gate.relative) << name;
+    EXPECT_EQ(m.at("gate").at("floor").get<double>(), facts.gate.floor) << name;
+    EXPECT_FALSE(m.at("label").get<std::string>().empty()) << name;
+    EXPECT_FALSE(m.at("description").get<std::string>().empty()) << name;
+  }
+  EXPECT_EQ(names, registry_names());  // no name twice
+  // the facts the tools act on
+  EXPECT_TRUE(metric("solve_time_p99_ms").machine_dependent);
+  EXPECT_FALSE(metric("tracking_rms_mm").machine_dependent);
+  EXPECT_EQ(metric("path_completion").better, Better::higher);
+  EXPECT_EQ(metric("speed_along_path_p50_mm_s").better, Better::neither);
+  EXPECT_THROW(metric("no_such_metric"), Error);
+}
+
+TEST(MetricRegistry, EveryNumericKeyOfARealRunIsAnEntryAndEveryEntryIsAKey) {
+  const fs::path dir = test::fresh_dir("metric_registry", "run");
+  const test::Outcome o =
+      test::ppfc_sim(dir, "run '" + kShort + "' --out '" + (dir / "run").string() + "' --quiet");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json metrics = json::parse(test::read_text(dir / "run" / "metrics.json"));
+  std::set<std::string> numeric;
+  for (const auto& [key, value] : metrics.items()) {
+    if (value.is_number() && key != "seed") numeric.insert(key);
+  }
+  EXPECT_EQ(numeric, registry_names());
+  // the run printed its path: its tracking error is a number, its completion a part
+  EXPECT_GT(metrics.at("tracking_rms_mm").get<double>(), 0.0);
+  EXPECT_GT(metrics.at("path_completion").get<double>(), 0.5);
+  EXPECT_LE(metrics.at("path_completion").get<double>(), 1.0);
+}
+
+TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
+  const fs::path dir = test::fresh_dir("metric_registry", "markdown");
+  const test::Outcome readme = test::ppfc_sim(dir, "metrics --markdown");
+  ASSERT_EQ(readme.exit_code, 0) << readme.err;
+  EXPECT_EQ(readme.out, metrics_readme_markdown());
+  EXPECT_EQ(readme.out.rfind("| metric | unit | what it measures |\n|---|---|---|\n", 0), 0u);
+  // a family is one row, its names joined where they differ
+  EXPECT_NE(readme.out.find("| `position_{rms,std,max}_mm` | mm | Table II's measure"),
+            std::string::npos)
+      << readme.out;
+  EXPECT_NE(readme.out.find("| `layer_height_{rms,max}_error_mm` | mm |"), std::string::npos);
+  EXPECT_NE(readme.out.find("| `speed_along_path_{p5,p50,p95,max,min}_mm_s` | mm/s |"),
+            std::string::npos);
+  EXPECT_NE(readme.out.find("| `backtrack_mm` | mm |"), std::string::npos);
+
+  const test::Outcome full = test::ppfc_sim(dir, "metrics --markdown --full");
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_EQ(full.out, metrics_full_markdown());
+  EXPECT_EQ(static_cast<std::size_t>(std::count(full.out.begin(), full.out.end(), '\n')),
+            metric_facts().size() + 2);  // the header, its rule and a row per metric
+  EXPECT_NE(full.out.find("| `tracking_rms_mm` | tracking rms | mm | lower | 5 %, at least "
+                          "0.0001 | printed tool positions against the achievable path"),
+            std::string::npos)
+      << full.out;
+  EXPECT_NE(full.out.find("| `path_completion` | path completion | 1 | higher | 0.005 |"),
+            std::string::npos);
+  EXPECT_NE(full.out.find("| `nozzle_contacts` | nozzle contacts | count | lower | exact |"),
+            std::string::npos);
+  EXPECT_NE(full.out.find("| `timing_step_us` | control step | us | lower | not compared"),
+            std::string::npos);
+  // --json and --markdown together are refused
+  EXPECT_NE(test::ppfc_sim(dir, "metrics --json --markdown").exit_code, 0);
+}
+
+// a run's row of compare with the metrics given
+RunRow row(const std::string& controller, int seed, json metrics) {
+  RunRow r;
+  r.scenario = "arm";
+  r.controller = controller;
+  r.seed = seed;
+  r.run_dir = "runs/arm/" + controller + "/seed_" + std::to_string(seed);
+  metrics["outcome"] = "completed";
+  r.metrics = std::move(metrics);
+  return r;
+}
+
+TEST(CompareReport, EachMetricIsJudgedByItsDirection) {
+  // paper tracks better (lower), clik prints more of the path (higher), and
+  // their speeds differ, neither way better
+  const auto metrics = [](double tracking, double completion, double coverage, double speed) {
+    return json{{"tracking_rms_mm", tracking},
+                {"path_completion", completion},
+                {"path_coverage", coverage},
+                {"speed_along_path_p5_mm_s", speed},
+                {"speed_along_path_p50_mm_s", speed}};
+  };
+  const std::vector<RunRow> rows = {
+      row("paper", 1, metrics(0.1, 0.8, 0.7, 5.0)), row("paper", 2, metrics(0.3, 0.6, 0.5, 6.0)),
+      row("clik", 1, metrics(0.5, 0.9, 0.9, 7.0)), row("clik", 2, metrics(0.7, 1.0, 0.8, 8.0))};
+  const std::string md =
+      compare_markdown(rows, {"tracking_rms_mm", "path_completion", "speed_along_path_p50_mm_s"});
+
+  // the worst seed: the largest tracking, the smallest coverage, both ends of a speed
+  EXPECT_NE(md.find("| arm | paper | 0.2 (max 0.3) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.6 (min 0.5) |"), std::string::npos) << md;   // paper's coverage
+  EXPECT_NE(md.find("| 0.85 (min 0.8) |"), std::string::npos) << md;  // clik's coverage
+  EXPECT_NE(md.find("| 5.5 (5 to 6) |"), std::string::npos) << md;    // paper's speed p5
+  EXPECT_NE(md.find("| speed along path p5 (mm/s) |"), std::string::npos) << md;
+
+  // best: the lowest tracking, the highest completion, no best speed
+  EXPECT_NE(md.find("- arm: tracking rms: **paper** (0.2, clik 0.6); path completion: **clik** "
+                    "(0.95, paper 0.7), CLIK beats the PPFC; speed along path p50: paper 5.5, "
+                    "clik 7.5 (neither is better)\n"),
+            std::string::npos)
+      << md;
+  // clik against paper: better where it prints more, worse where it tracks worse, and
+  // the speed on neither side
+  EXPECT_NE(md.find("- arm, clik against paper: **better** on path completion (0.95 against "
+                    "0.7); worse on tracking rms (0.6 against 0.2)\n"),
+            std::string::npos)
+      << md;
+}
+
+}  // namespace
+}  // namespace ppfc::app
