@@ -42,9 +42,8 @@ bool same_word(const std::vector<std::vector<std::string>>& w, std::size_t k, bo
 }
 
 // a family's names as one: `position_{rms,std,max}_mm`, the words they share
-// before and after the part that differs
+// before and after the part that differs; names that share no word, in turn
 std::string family_name(const std::vector<const MetricFacts*>& family) {
-  if (family.size() == 1) return "`" + family[0]->name + "`";
   std::vector<std::vector<std::string>> w;
   std::size_t shortest = SIZE_MAX;
   for (const MetricFacts* m : family) {
@@ -58,9 +57,21 @@ std::string family_name(const std::vector<const MetricFacts*>& family) {
   for (const auto& x : w) {
     parts += (parts.empty() ? "" : ",") + joined(x, head, x.size() - tail, "_");
   }
-  const std::string before = joined(w[0], 0, head, "_") + (head ? "_" : "");
-  const std::string after = (tail ? "_" : "") + joined(w[0], w[0].size() - tail, w[0].size(), "_");
-  return "`" + before + "{" + parts + "}" + after + "`";
+  if (family.size() > 1 && head + tail > 0) {
+    const std::string before = joined(w[0], 0, head, "_") + (head ? "_" : "");
+    const std::string after =
+        (tail ? "_" : "") + joined(w[0], w[0].size() - tail, w[0].size(), "_");
+    return "`" + before + "{" + parts + "}" + after + "`";
+  }
+  std::string names;
+  for (const MetricFacts* m : family) names += (names.empty() ? "`" : ", `") + m->name + "`";
+  return names;
+}
+
+// one row of README.md's table: a family measures one thing in one unit, and
+// the counts that follow one another share a row
+bool same_row(const MetricFacts& a, const MetricFacts& b) {
+  return a.unit == b.unit && (a.description == b.description || a.unit == "count");
 }
 
 }  // namespace
@@ -108,12 +119,12 @@ std::string metrics_readme_markdown() {
   const std::vector<MetricFacts>& all = metric_facts();
   for (std::size_t i = 0; i < all.size();) {
     std::vector<const MetricFacts*> family{&all[i]};
-    while (++i < all.size() && all[i].unit == all[i - 1].unit &&
-           all[i].description == all[i - 1].description) {
+    std::string what = all[i].description;
+    while (++i < all.size() && same_row(all[i - 1], all[i])) {
       family.push_back(&all[i]);
+      if (all[i].description != all[i - 1].description) what += "; " + all[i].description;
     }
-    md << "| " << family_name(family) << " | " << family[0]->unit << " | " << family[0]->description
-       << " |\n";
+    md << "| " << family_name(family) << " | " << family[0]->unit << " | " << what << " |\n";
   }
   return md.str();
 }

@@ -23,7 +23,7 @@ std::string metrics_text();
 
 // README.md's table, "| metric | unit | what it measures |": a row per
 // family (consecutive metrics of one unit and description, named
-// `position_{rms,std,max}_mm`)
+// `position_{rms,std,max}_mm`), and one per run of consecutive counts
 std::string metrics_readme_markdown();
 
 // docs/usage.md's table: a row per metric with its label, unit, better,

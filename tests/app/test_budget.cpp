@@ -98,9 +98,7 @@ BudgetOptions options(const fs::path& dir, const fs::path& preset) {
   o.out_dir = (dir / "out").string();
   o.data_dir = PPFC_SOURCE_DIR;
   // metrics every run has today, both attributed, and one no run has yet
-  o.metrics = {{"tracking_rms_mm", "tracking rms (mm)", false, true},
-               {"layer_height_rms_error_mm", "layer height rms error (mm)", false, true},
-               {"bead_placement_rms_mm", "bead placement rms (mm)", false, true}};
+  o.metrics = {{"tracking_rms_mm"}, {"layer_height_rms_error_mm"}, {"bead_placement_rms_mm"}};
   return o;
 }
 
