@@ -1,10 +1,7 @@
 #include "compare/budget_report.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
-#include <tuple>
 
 #include "compare/budget.hpp"
 #include "metrics/metric_facts.hpp"
@@ -12,32 +9,6 @@
 namespace ppfc::app {
 
 namespace {
-
-// the labels of the rows in the order they first appear
-struct Groups {
-  std::vector<std::string> scenarios, controllers, sources;
-  std::map<std::tuple<std::string, std::string, std::string>, std::vector<const RunRow*>> runs;
-  std::map<std::string, std::vector<const RunRow*>> by_controller;
-
-  explicit Groups(const std::vector<RunRow>& rows) {
-    const auto add = [](std::vector<std::string>& names, const std::string& name) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    };
-    for (const RunRow& r : rows) {
-      add(scenarios, r.scenario);
-      add(controllers, r.controller);
-      add(sources, r.source);
-      runs[{r.scenario, r.controller, r.source}].push_back(&r);
-      by_controller[r.controller].push_back(&r);
-    }
-  }
-
-  std::vector<double> values(const std::string& scenario, const std::string& controller,
-                             const std::string& source, const std::string& key) const {
-    const auto it = runs.find({scenario, controller, source});
-    return it == runs.end() ? std::vector<double>{} : metric_values(it->second, key);
-  }
-};
 
 bool any_row_has(const std::vector<RunRow>& rows, const std::string& key) {
   for (const RunRow& r : rows) {
@@ -50,7 +21,7 @@ std::string signed_text(double v) { return (v >= 0 ? "+" : "") + number_text(v);
 
 // below an attributed table: the dominant source, and the sources' increments
 // (how much worse than none each source's mean is) against all's
-void attribution(std::ostringstream& md, const Groups& g, const BudgetMetric& metric) {
+void attribution(std::ostringstream& md, const RunGroups& g, const BudgetMetric& metric) {
   const MetricFacts& facts = app::metric(metric.key);
   for (const std::string& s : g.scenarios) {
     for (const std::string& c : g.controllers) {
@@ -90,7 +61,7 @@ void attribution(std::ostringstream& md, const Groups& g, const BudgetMetric& me
   }
 }
 
-void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const Groups& g,
+void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const RunGroups& g,
                   const BudgetMetric& metric) {
   const MetricFacts& facts = app::metric(metric.key);
   md << "## " << metric_title(facts) << (metric.attributed ? "" : ", the robot's view") << "\n\n";
@@ -135,7 +106,7 @@ std::string budget_csv(const std::vector<RunRow>& rows) { return runs_csv(rows, 
 
 std::string budget_markdown(const std::vector<RunRow>& rows,
                             const std::vector<BudgetMetric>& metrics, const std::string& preset) {
-  const Groups g(rows);
+  const RunGroups g(rows);
   std::ostringstream md;
   md << "# ppfc-sim budget\n\n"
      << "Preset: " << preset << ". Sources: none (no error: the calibration zeroed, nothing of "

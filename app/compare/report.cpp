@@ -1,8 +1,6 @@
 #include "compare/report.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 #include "compare/compare.hpp"
@@ -41,37 +39,11 @@ const std::vector<Column>& columns() {
   return c;
 }
 
-// the runs by scenario and controller, each in the order they first appear
-struct Groups {
-  std::vector<std::string> scenarios, controllers;
-  std::map<std::pair<std::string, std::string>, std::vector<const RunRow*>> runs;
-
-  explicit Groups(const std::vector<RunRow>& rows) {
-    const auto add = [](std::vector<std::string>& names, const std::string& name) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    };
-    for (const RunRow& r : rows) {
-      add(scenarios, r.scenario);
-      add(controllers, r.controller);
-      runs[{r.scenario, r.controller}].push_back(&r);
-    }
-  }
-
-  bool has(const std::string& controller) const {
-    return std::find(controllers.begin(), controllers.end(), controller) != controllers.end();
-  }
-
-  const std::vector<const RunRow*>* find(const std::string& s, const std::string& c) const {
-    const auto it = runs.find({s, c});
-    return it == runs.end() ? nullptr : &it->second;
-  }
-
-  // the mean over the seeds, NaN without a value
-  double mean(const std::string& s, const std::string& c, const std::string& key) const {
-    const std::vector<const RunRow*>* group = find(s, c);
-    return group ? mean_of(metric_values(*group, key)) : std::nan("");
-  }
-};
+// the mean of a metric over a group's seeds, NaN without a value
+double mean(const RunGroups& g, const std::string& s, const std::string& c,
+            const std::string& key) {
+  return mean_of(g.values(s, c, "", key));
+}
 
 // the columns of compare.md for these rows
 std::vector<Column> shown_columns(const std::vector<RunRow>& rows) {
@@ -87,7 +59,7 @@ std::vector<Column> shown_columns(const std::vector<RunRow>& rows) {
 }
 
 // a row per scenario and controller, a cell per column
-void table(std::ostringstream& md, const std::vector<RunRow>& rows, const Groups& g) {
+void table(std::ostringstream& md, const std::vector<RunRow>& rows, const RunGroups& g) {
   md << "| scenario | controller |";
   const std::vector<Column> shown = shown_columns(rows);
   for (const Column& c : shown) md << ' ' << metric_title(metric(c.key)) << " |";
@@ -113,11 +85,11 @@ void table(std::ostringstream& md, const std::vector<RunRow>& rows, const Groups
 
 // one judged metric of one scenario: the best controller in bold and the
 // others' means; a metric neither way better names no best
-std::string best_of(const Groups& g, const std::string& s, const MetricFacts& m) {
+std::string best_of(const RunGroups& g, const std::string& s, const MetricFacts& m) {
   std::string best, others;
   double best_value = std::nan("");
   for (const std::string& c : g.controllers) {
-    const double v = g.mean(s, c, m.name);
+    const double v = mean(g, s, c, m.name);
     if (!std::isfinite(v)) continue;
     if (m.better != Better::neither && (best.empty() || is_better(m.better, v, best_value))) {
       if (!best.empty()) others += ", " + best + " " + number_text(best_value);
@@ -132,11 +104,12 @@ std::string best_of(const Groups& g, const std::string& s, const MetricFacts& m)
   }
   if (best.empty()) return "no runs with metrics";
   std::string text = "**" + best + "** (" + number_text(best_value) + others + ")";
-  if (best == "clik" && g.has("paper")) text += ", CLIK beats the PPFC";
+  if (best == "clik" && g.has_controller("paper")) text += ", CLIK beats the PPFC";
   return text;
 }
 
-void best_lines(std::ostringstream& md, const Groups& g, const std::vector<std::string>& judged) {
+void best_lines(std::ostringstream& md, const RunGroups& g,
+                const std::vector<std::string>& judged) {
   md << "\nBest (the mean over the seeds, lower or higher as `ppfc-sim metrics` says):\n\n";
   for (const std::string& s : g.scenarios) {
     md << "- " << s << ":";
@@ -149,7 +122,7 @@ void best_lines(std::ostringstream& md, const Groups& g, const std::vector<std::
 }
 
 // the baseline against each PPFC, metric by metric (none neither way better)
-void baseline_lines(std::ostringstream& md, const Groups& g,
+void baseline_lines(std::ostringstream& md, const RunGroups& g,
                     const std::vector<std::string>& judged) {
   md << "\nCLIK against each PPFC (the better mean wins):\n\n";
   for (const std::string& s : g.scenarios) {
@@ -159,7 +132,7 @@ void baseline_lines(std::ostringstream& md, const Groups& g,
       std::string wins, losses;
       for (const std::string& key : judged) {
         const MetricFacts& m = metric(key);
-        const double b = g.mean(s, "clik", key), v = g.mean(s, c, key);
+        const double b = mean(g, s, "clik", key), v = mean(g, s, c, key);
         if (!is_better(m.better, b, v) && !is_better(m.better, v, b)) continue;
         std::string& list = is_better(m.better, b, v) ? wins : losses;
         list += (list.empty() ? "" : ", ") + m.label + " (" + number_text(b) + " against " +
@@ -186,14 +159,14 @@ std::string compare_csv(const std::vector<RunRow>& rows) {
 
 std::string compare_markdown(const std::vector<RunRow>& rows,
                              const std::vector<std::string>& judged) {
-  const Groups g(rows);
+  const RunGroups g(rows);
   std::ostringstream md;
   md << "# ppfc-sim compare\n\n"
      << "Each cell: the mean over the seeds, and the worst seed in brackets (the largest, or the "
      << "smallest where higher is better; both ends where neither is).\n\n";
   table(md, rows, g);
   best_lines(md, g, judged);
-  if (g.has("clik")) baseline_lines(md, g, judged);
+  if (g.has_controller("clik")) baseline_lines(md, g, judged);
   return md.str();
 }
 

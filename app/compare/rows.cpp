@@ -107,6 +107,36 @@ std::string mean_and_worst(const std::vector<double>& v, Better better) {
   return number_text(mean_of(v)) + " (" + worst + ")";
 }
 
+RunGroups::RunGroups(const std::vector<RunRow>& rows) {
+  const auto add = [](std::vector<std::string>& names, const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  };
+  for (const RunRow& r : rows) {
+    add(scenarios, r.scenario);
+    add(controllers, r.controller);
+    add(sources, r.source);
+    runs[{r.scenario, r.controller, r.source}].push_back(&r);
+    by_controller[r.controller].push_back(&r);
+  }
+}
+
+bool RunGroups::has_controller(const std::string& controller) const {
+  return by_controller.count(controller) > 0;
+}
+
+const std::vector<const RunRow*>* RunGroups::find(const std::string& scenario,
+                                                  const std::string& controller,
+                                                  const std::string& source) const {
+  const auto it = runs.find({scenario, controller, source});
+  return it == runs.end() ? nullptr : &it->second;
+}
+
+std::vector<double> RunGroups::values(const std::string& scenario, const std::string& controller,
+                                      const std::string& source, const std::string& key) const {
+  const std::vector<const RunRow*>* group = find(scenario, controller, source);
+  return group ? metric_values(*group, key) : std::vector<double>{};
+}
+
 std::string outcome_counts(const std::vector<const RunRow*>& group) {
   std::map<std::string, int> counts;
   int completed = 0;

@@ -5,8 +5,10 @@
 // and the statistics over a group of rows that compare.md and budget.md
 // print (every number in them comes from the CSV's cells).
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "metrics/metric_facts.hpp"
@@ -46,6 +48,24 @@ std::string number_text(double v);
 // where lower is better, the smallest where higher is ("(min worst)"), both
 // ends where neither is ("(low to high)"); one value alone, "n/a" without any
 std::string mean_and_worst(const std::vector<double>& v, Better better);
+
+// the rows by scenario, controller and source (budget's; "" in compare),
+// each label in the order it first appears
+struct RunGroups {
+  std::vector<std::string> scenarios, controllers, sources;
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<const RunRow*>> runs;
+  std::map<std::string, std::vector<const RunRow*>> by_controller;
+
+  explicit RunGroups(const std::vector<RunRow>& rows);
+
+  bool has_controller(const std::string& controller) const;
+  // the runs of one group, nullptr when there are none
+  const std::vector<const RunRow*>* find(const std::string& scenario, const std::string& controller,
+                                         const std::string& source = "") const;
+  // one metric's values over a group (none without the group)
+  std::vector<double> values(const std::string& scenario, const std::string& controller,
+                             const std::string& source, const std::string& key) const;
+};
 
 // "5/5 completed", "3/5 completed, 2 lost_path"
 std::string outcome_counts(const std::vector<const RunRow*>& group);

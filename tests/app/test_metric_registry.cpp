@@ -1,7 +1,8 @@
 // The metric registry (metrics/metric_facts.hpp): `ppfc-sim metrics --json`
 // is JSON with every field of every entry, its entries are exactly the
 // numeric metrics of a real run's metrics.json, the Markdown tables are made
-// of it, and compare.md judges each metric by the registry's direction.
+// of it, a sweep's summary names each metric's label and unit, and compare.md
+// judges each metric by the registry's direction.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include "metrics/metric_facts.hpp"
 #include "metrics/metric_tables.hpp"
 #include "ppfc_sim.hpp"
+#include "sweep/trials_file.hpp"
 #include "temp_files.hpp"
 
 namespace ppfc::app {
@@ -112,6 +114,20 @@ TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
             std::string::npos);
   // --json and --markdown together are refused
   EXPECT_NE(test::ppfc_sim(dir, "metrics --json --markdown").exit_code, 0);
+}
+
+TEST(MetricRegistry, SweepSummaryGivesEachMetricItsLabelAndUnit) {
+  TrialsFile t;
+  t.header = {"trial", "seed", "tracking_rms_mm", "path_completion", "outcome"};
+  t.rows = {{"0", "1", "0.25", "1", "completed"}, {"1", "2", "0.75", "0.5", "lost_path"}};
+  const json summary = summarize(t);
+  EXPECT_EQ(summary.at("failures").get<int>(), 1);
+  const json& tracking = summary.at("metrics").at("tracking_rms_mm");
+  EXPECT_EQ(tracking.at("label").get<std::string>(), "tracking rms");
+  EXPECT_EQ(tracking.at("unit").get<std::string>(), "mm");
+  EXPECT_EQ(tracking.at("mean").get<double>(), 0.5);
+  EXPECT_EQ(tracking.at("max").get<double>(), 0.75);
+  EXPECT_EQ(summary.at("metrics").at("path_completion").at("unit").get<std::string>(), "1");
 }
 
 // a run's row of compare with the metrics given
