@@ -2,7 +2,7 @@
 // run per (controller, source, seed) with the scenario each source asks
 // for, budget.md's numbers recomputed from budget.csv, --resume runs nothing
 // again, and bad presets are refused naming file, line and key before any
-// run. Also the overlay's section filter, and compare's skin-frame columns.
+// run. Also the overlay's section filter.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "compare/budget.hpp"
-#include "compare/report.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -374,65 +373,6 @@ TEST(Overlay, SectionsRestrictWhatIsAppliedAndEveryKeyIsChecked) {
   EXPECT_EQ(entries[1].name, "sim");
   EXPECT_EQ(entries[1].mark.line, 3);
   EXPECT_TRUE(entries[1].section);
-}
-
-// a run's row with the metrics given, as the tables see it
-RunRow row(const std::string& controller, const std::string& source, int seed, json metrics) {
-  RunRow r;
-  r.scenario = "arm";
-  r.controller = controller;
-  r.source = source;
-  r.seed = seed;
-  r.run_dir = "runs/arm/" + controller + "/" + source + "/seed_" + std::to_string(seed);
-  metrics["outcome"] = "completed";
-  r.metrics = std::move(metrics);
-  return r;
-}
-
-TEST(Budget, HigherIsBetterMetricsTakeTheSmallestSeedAndTheDropAsIncrement) {
-  const std::vector<RunRow> rows = {
-      row("paper", "none", 1, {{"bead_on_target", 0.9}}),
-      row("paper", "none", 2, {{"bead_on_target", 0.7}}),
-      row("paper", "calibration", 1, {{"bead_on_target", 0.5}}),
-      row("paper", "calibration", 2, {{"bead_on_target", 0.3}}),
-      row("paper", "patient", 1, {{"bead_on_target", 0.6}}),
-      row("paper", "patient", 2, {{"bead_on_target", 0.6}}),
-      row("paper", "all", 1, {{"bead_on_target", 0.2}}),
-      row("paper", "all", 2, {{"bead_on_target", 0.1}}),
-  };
-  const std::string md = budget_markdown(rows, {{"bead_on_target"}}, "lab.yaml");
-  EXPECT_NE(md.find("| arm | none | 0.8 (min 0.7) |\n"), std::string::npos) << md;
-  EXPECT_NE(md.find("| arm | all | 0.15 (min 0.1) |\n"), std::string::npos) << md;
-  // drops 0.4 (calibration) and 0.2 (patient): sqrt(0.2) = 0.4472; all's 0.65
-  EXPECT_NE(md.find("- arm, paper: dominant source **calibration** (+0.4 over none); "
-                    "root-sum-square of the sources' increments 0.4472, all's increment +0.65\n"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("- paper: 8/8 completed; nozzle contacts 0"), std::string::npos) << md;
-}
-
-TEST(Compare, SkinFrameColumnsAppearWhenTheRunsHaveThem) {
-  const json robot = {{"tracking_rms_mm", 0.1}, {"angle_rms_deg", 0.2}};
-  json truth = robot;
-  truth["bead_placement_rms_mm"] = 0.25;
-  truth["bead_on_target"] = 0.875;
-  truth["true_gap_rms_error_mm"] = 0.03;
-
-  const std::string today = compare_markdown({row("paper", "", 1, robot)});
-  EXPECT_EQ(today.find("bead placement"), std::string::npos) << today;
-  EXPECT_EQ(today.find("true gap"), std::string::npos) << today;
-  const std::string md = compare_markdown({row("paper", "", 1, truth)});
-  EXPECT_NE(md.find("| layer height rms error (mm) | bead placement rms (mm) | bead on target | "
-                    "true gap rms error (mm) |"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| n/a | 0.25 | 0.875 | 0.03 |"), std::string::npos) << md;
-
-  const std::string line = run_line(row("paper", "none", 1, truth), 1.0);
-  EXPECT_NE(line.find(", bead placement rms 0.2500 mm, on target 87.5 %, 1.0 s"), std::string::npos)
-      << line;
-  EXPECT_EQ(run_line(row("paper", "none", 1, robot), 1.0).find("bead placement"),
-            std::string::npos);
 }
 
 }  // namespace

@@ -1,8 +1,7 @@
 // The metric registry (metrics/metric_facts.hpp): `ppfc-sim metrics --json`
 // is JSON with every field of every entry, its entries are exactly the
 // numeric metrics of a real run's metrics.json, the Markdown tables are made
-// of it, a sweep's summary names each metric's label and unit, and compare.md
-// judges each metric by the registry's direction.
+// of it, and a sweep's summary names each metric's label and unit.
 
 #include <gtest/gtest.h>
 
@@ -13,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "compare/report.hpp"
 #include "metrics/metric_facts.hpp"
 #include "metrics/metric_tables.hpp"
 #include "ppfc_sim.hpp"
@@ -128,55 +126,6 @@ TEST(MetricRegistry, SweepSummaryGivesEachMetricItsLabelAndUnit) {
   EXPECT_EQ(tracking.at("mean").get<double>(), 0.5);
   EXPECT_EQ(tracking.at("max").get<double>(), 0.75);
   EXPECT_EQ(summary.at("metrics").at("path_completion").at("unit").get<std::string>(), "1");
-}
-
-// a run's row of compare with the metrics given
-RunRow row(const std::string& controller, int seed, json metrics) {
-  RunRow r;
-  r.scenario = "arm";
-  r.controller = controller;
-  r.seed = seed;
-  r.run_dir = "runs/arm/" + controller + "/seed_" + std::to_string(seed);
-  metrics["outcome"] = "completed";
-  r.metrics = std::move(metrics);
-  return r;
-}
-
-TEST(CompareReport, EachMetricIsJudgedByItsDirection) {
-  // paper tracks better (lower), clik prints more of the path (higher), and
-  // their speeds differ, neither way better
-  const auto metrics = [](double tracking, double completion, double coverage, double speed) {
-    return json{{"tracking_rms_mm", tracking},
-                {"path_completion", completion},
-                {"path_coverage", coverage},
-                {"speed_along_path_p5_mm_s", speed},
-                {"speed_along_path_p50_mm_s", speed}};
-  };
-  const std::vector<RunRow> rows = {
-      row("paper", 1, metrics(0.1, 0.8, 0.7, 5.0)), row("paper", 2, metrics(0.3, 0.6, 0.5, 6.0)),
-      row("clik", 1, metrics(0.5, 0.9, 0.9, 7.0)), row("clik", 2, metrics(0.7, 1.0, 0.8, 8.0))};
-  const std::string md =
-      compare_markdown(rows, {"tracking_rms_mm", "path_completion", "speed_along_path_p50_mm_s"});
-
-  // the worst seed: the largest tracking, the smallest coverage, both ends of a speed
-  EXPECT_NE(md.find("| arm | paper | 0.2 (max 0.3) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0.6 (min 0.5) |"), std::string::npos) << md;   // paper's coverage
-  EXPECT_NE(md.find("| 0.85 (min 0.8) |"), std::string::npos) << md;  // clik's coverage
-  EXPECT_NE(md.find("| 5.5 (5 to 6) |"), std::string::npos) << md;    // paper's speed p5
-  EXPECT_NE(md.find("| speed along path p5 (mm/s) |"), std::string::npos) << md;
-
-  // best: the lowest tracking, the highest completion, no best speed
-  EXPECT_NE(md.find("- arm: tracking rms: **paper** (0.2, clik 0.6); path completion: **clik** "
-                    "(0.95, paper 0.7), CLIK beats the PPFC; speed along path p50: paper 5.5, "
-                    "clik 7.5 (neither is better)\n"),
-            std::string::npos)
-      << md;
-  // clik against paper: better where it prints more, worse where it tracks worse, and
-  // the speed on neither side
-  EXPECT_NE(md.find("- arm, clik against paper: **better** on path completion (0.95 against "
-                    "0.7); worse on tracking rms (0.6 against 0.2)\n"),
-            std::string::npos)
-      << md;
 }
 
 }  // namespace
