@@ -68,8 +68,6 @@ std::vector<std::string> metric_columns() {
   return out;
 }
 
-bool is_timing_column(const std::string& c) { return depends_on_machine(c); }
-
 json summarize(const TrialsFile& t) {
   const Table table{t.header, t.rows};
   int failures = 0;
@@ -82,9 +80,10 @@ json summarize(const TrialsFile& t) {
     if (!table.has(column) || column == "outcome" || column == "scenario_hash") continue;
     const SampleStats s = column_stats(table, column);
     const auto value = [&](double v) { return s.count > 0 ? number_or_null(v) : json(nullptr); };
-    metrics[column] = {{"count", s.count},   {"mean", value(s.mean)}, {"std", value(s.std)},
-                       {"p5", value(s.p5)},  {"p50", value(s.p50)},   {"p95", value(s.p95)},
-                       {"max", value(s.max)}};
+    const MetricFacts& facts = metric(column);
+    metrics[column] = {{"label", facts.label}, {"unit", facts.unit},  {"count", s.count},
+                       {"mean", value(s.mean)}, {"std", value(s.std)}, {"p5", value(s.p5)},
+                       {"p50", value(s.p50)},   {"p95", value(s.p95)}, {"max", value(s.max)}};
   }
   return {{"trials", t.rows.size()},
           {"failures", failures},
