@@ -65,7 +65,7 @@ Panel histogram_panel(const Table& trials, const std::string& metric, const Metr
   p.bars = histogram_bars(v, p.x_range[0], p.x_range[1], kBins, largest);
   // whole counts at the quarters
   p.y_range = {0, 4.0 * std::ceil(largest * 1.15 / 4.0)};
-  p.xlabel = "trials per bin (" + std::to_string(v.size()) + " with a value)";
+  p.xlabel = "the value; a bar: its bin's trials (" + std::to_string(v.size()) + " with a value)";
   if (limit) p.lines = limit_lines(*limit, p.y_range[1]);
   if (v.empty()) p.note = "no trial has a value";
   if (!limit)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
 
 namespace ppfc::app {
@@ -43,8 +44,12 @@ std::vector<double> column_numbers(const Table& t, const std::string& column,
 SampleStats column_stats(const Table& t, const std::string& column,
                          const std::vector<std::size_t>& rows = {});
 
-// the name a table or a picture gives a metric (its key of metrics.json)
-inline std::string metric_label(const std::string& name) { return name; }
+// the name a table or a picture gives a metric: its title in the registry
+// ("tracking rms (mm)"), or the key itself for a column the registry lacks
+inline std::string metric_label(const std::string& name) {
+  const MetricFacts* facts = find_metric(name);
+  return facts ? metric_title(*facts) : name;
+}
 
 // a number as the summaries print it ("%.4g"; "-" when not finite)
 std::string stat_text(double v);

@@ -17,3 +17,9 @@ parameters:
   calibration.translation_mm: {distribution: ball, max: 3.0}
   calibration.rotation_deg: {distribution: ball, max: 2.0}
   seed: {distribution: integer, min: 1, max: 1000000000}
+# what the sweep reports each trial against (sweep.png draws them; they change
+# no exit code): the print is safe, with no contact and no limit crossed
+limits:
+  nozzle_contacts: {max: 0}
+  joint_limit_violations: {max: 0}
+  velocity_limit_violations: {max: 0}

@@ -12,3 +12,14 @@ parameters:
   seed: {distribution: integer, min: 1, max: 10}
   calibration.translation_mm: {distribution: ball, max: 3.0}
   calibration.rotation_deg: {distribution: ball, max: 2.0}
+# what the sweep reports each trial against (sweep.png draws them; they change
+# no exit code): the print is safe (no contact, no limit crossed), and the
+# limits PPFC+ was tuned under (scenarios/tune/plus.yaml)
+limits:
+  nozzle_contacts: {max: 0}
+  joint_limit_violations: {max: 0}
+  velocity_limit_violations: {max: 0}
+  tracking_max_mm: {max: 0.3}
+  speed_along_path_p5_mm_s: {min: 5.4}
+  speed_along_path_p95_mm_s: {max: 6.6}
+  backtrack_mm: {max: 0.2}

@@ -16,3 +16,9 @@ parameters:
   sim.joint_bandwidth_hz: {distribution: uniform, min: 5.0, max: 100.0}
   sim.command_latency_ms: {distribution: uniform, min: 0.0, max: 3.0}
   rangefinder.noise_std_mm: {distribution: uniform, min: 0.0, max: 0.02}
+# what the sweep reports each trial against (sweep.png draws them; they change
+# no exit code): the print is safe, with no contact and no limit crossed
+limits:
+  nozzle_contacts: {max: 0}
+  joint_limit_violations: {max: 0}
+  velocity_limit_violations: {max: 0}

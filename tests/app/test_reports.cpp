@@ -97,11 +97,20 @@ void expect_printed(const std::string& text, double exact) {
   EXPECT_NEAR(printed, exact, 5e-4 * std::abs(exact) + 1e-12) << text << " against " << exact;
 }
 
-// the numbers of one CSV column over its rows (empty cells left out)
+// the metric whose label a table prints (the label itself when none is)
+std::string metric_key(const std::string& label) {
+  for (const MetricFacts& m : metric_facts()) {
+    if (metric_label(m.name) == label) return m.name;
+  }
+  return label;
+}
+
+// the numbers of one CSV column over its rows (empty cells left out); the
+// column by its key, or by the label a summary prints for it
 std::vector<double> csv_numbers(const Table& t, const std::string& column,
                                 const std::vector<std::size_t>& rows = {}) {
   std::vector<double> out;
-  const std::size_t c = t.column(column);
+  const std::size_t c = t.column(metric_key(column));
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (!rows.empty() && std::find(rows.begin(), rows.end(), r) == rows.end()) continue;
     if (!t.rows[r][c].empty()) out.push_back(std::stod(t.rows[r][c]));
@@ -152,8 +161,8 @@ TEST(SweepReport, SummaryHoldsTheCsvsNumbersAndTheLimitIsDrawnAtItsValue) {
   ASSERT_EQ(trials.rows.size(), 4u);
   const auto rows = md_table(dir / "out" / kSummaryMd, "metric");
   ASSERT_EQ(rows.size(), 1 + sweep_metrics(trials, spec.limits).size());
-  EXPECT_EQ(rows[1][0], "tracking_rms_mm");  // the limits' metrics first
-  EXPECT_EQ(rows[2][0], "path_coverage");
+  EXPECT_EQ(rows[1][0], "tracking rms (mm)");  // the limits' metrics first
+  EXPECT_EQ(rows[2][0], "path coverage");
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const std::vector<double> v = csv_numbers(trials, rows[r][0]);
     EXPECT_EQ(rows[r][1], std::to_string(v.size()));
