@@ -156,8 +156,6 @@ struct RenderCommand {
     c->add_option("--camera", options.camera, "closeup, wide or all")->capture_default_str();
     c->add_option("--width", options.width, "pixels")->capture_default_str();
     c->add_option("--height", options.height, "pixels")->capture_default_str();
-    c->add_option("--frames", options.frames, "also a frame sequence in RUN_DIR/frames/")
-        ->check(CLI::NonNegativeNumber);
     return c;
   }
 

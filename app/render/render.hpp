@@ -4,11 +4,11 @@
 // OSMesa context (no display, no GPU): the arm in its final pose, the true
 // skin, the deposited bead (capsules along deposit.csv, coloured by the
 // layer-height error, with a legend) and the intended path (where the plan
-// meant to print on the patient) as a thin line, all moved with the skin.
+// meant to print on the patient) as a thin line, all moved with the skin
+// (replay_scene.hpp draws them; video.hpp replays the run as a video).
 //
 // Cameras: "closeup" looks down at the print area, "wide" shows the arm and
-// the forearm; "all" renders both. A frame sequence replays the run with the
-// bead growing, for a video (ffmpeg -i frame_%05d.png ...).
+// the forearm; "all" renders both.
 
 #include <string>
 #include <vector>
@@ -19,7 +19,6 @@ struct RenderOptions {
   std::string camera = "all";  // closeup, wide or all
   int width = 1600, height = 1200;
   std::string out;  // PNG file (one camera) or "" for RUN_DIR/render_<camera>.png
-  int frames = 0;   // > 0: also a sequence of this many frames in RUN_DIR/frames/
 };
 
 // the camera names render_run accepts

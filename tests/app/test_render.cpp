@@ -42,11 +42,9 @@ TEST(Render, BothCamerasOfAFinishedRun) {
   RenderOptions o;
   o.width = 320;
   o.height = 240;
-  o.frames = 2;
   const std::vector<std::string> files = render_run(dir.string(), o);
-  ASSERT_EQ(files.size(), 3u);  // closeup, wide, the frame pattern
-  for (const char* name : {"render_closeup.png", "render_wide.png", "frames/frame_00000.png",
-                           "frames/frame_00001.png"}) {
+  ASSERT_EQ(files.size(), 2u);  // closeup, wide
+  for (const char* name : {"render_closeup.png", "render_wide.png"}) {
     const fs::path f = dir / name;
     ASSERT_TRUE(fs::exists(f)) << f;
     EXPECT_EQ(png_size(f), std::make_pair(320u, 240u)) << f;

@@ -1,0 +1,219 @@
+#include "render/replay_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ppfc/error.hpp"
+#include "render/image.hpp"
+#include "run/robot.hpp"
+#include "sim/scene.hpp"
+#include "surface/mesh_io.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+constexpr int kMaxBeads = 20000;
+constexpr int kMaxPathLines = 6000;
+
+double degrees(double radians) { return radians * 180.0 / M_PI; }
+
+// a free camera looking at p
+mjvCamera camera_at(const Eigen::Vector3d& p, double distance, double azimuth, double elevation) {
+  mjvCamera c;
+  mjv_defaultCamera(&c);
+  c.type = mjCAMERA_FREE;
+  for (int i = 0; i < 3; ++i) c.lookat[i] = p(i);
+  c.distance = distance;
+  c.azimuth = azimuth;
+  c.elevation = elevation;
+  return c;
+}
+
+// the azimuth looking from the side of the print area away from where the
+// print head ends, which then stands behind the bead instead of in front of it
+double azimuth_away_from_head(const Eigen::Vector3d& centre, const Eigen::Vector3d& head) {
+  Eigen::Vector2d away = (head - centre).head<2>();
+  if (away.norm() < 1e-6) away = Eigen::Vector2d(-1.0, 0.0);
+  return degrees(std::atan2(away.y(), away.x()));
+}
+
+std::string fixed(const char* format, double value) {
+  if (!std::isfinite(value)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+}  // namespace
+
+const std::vector<std::string>& view_names() {
+  static const std::vector<std::string> names = {"closeup", "wide", "follow"};
+  return names;
+}
+
+View make_view(const std::string& name, const Replay& replay, const ReplayState& state) {
+  const Eigen::Matrix3Xd& path = replay.world().path.points();
+  const Eigen::Vector3d lo = path.rowwise().minCoeff(), hi = path.rowwise().maxCoeff();
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const double extent = std::max((hi - lo).norm(), 0.01);
+  const Eigen::Vector3d head = replay.trace().back().p;
+  if (name == "closeup") {
+    return {
+        camera_at(centre, std::max(0.06, 1.7 * extent), azimuth_away_from_head(centre, head), -55),
+        true};
+  }
+  if (name == "wide") {
+    return {camera_at(Eigen::Vector3d(0.5 * centre.x(), 0.5 * centre.y(), 0.3), 1.45, 140, -22),
+            false};
+  }
+  if (name == "follow") {
+    // from beyond the nozzle, looking back towards the robot's base over the
+    // print, so that the arm stands behind the nozzle and the bead in front
+    const Eigen::Vector2d to_base = -state.tool.head<2>();
+    const double azimuth =
+        to_base.norm() > 1e-6 ? degrees(std::atan2(to_base.y(), to_base.x())) : 0;
+    return {camera_at(state.tool, std::max(0.12, 1.2 * extent), azimuth, -40), false};
+  }
+  throw Error("render: unknown camera '" + name + "', expected closeup, wide or follow");
+}
+
+ReplayScene::ReplayScene(const Replay& replay, int width, int height) : replay_(replay) {
+  const World& world = replay.world();
+  model_ =
+      load_scene(world.scenario.robot.mjcf, to_binary_stl(world.true_skin), scene_layout(world));
+  skin_body_ = mj_name2id(model_.get(), mjOBJ_BODY, kSkinName);
+  skin_mocap_ = skin_body_ >= 0 ? model_->body_mocapid[skin_body_] : -1;
+  model_->vis.global.offwidth = width;
+  model_->vis.global.offheight = height;
+  model_->vis.quality.offsamples = 8;  // anti-aliasing
+  model_->vis.quality.shadowsize = 4096;
+  data_ = make_data(model_.get());
+  scene_ = make_default_scene();
+  mjv_makeScene(model_.get(), scene_.get(), model_->ngeom + kMaxBeads + kMaxPathLines + 200);
+  mjv_defaultOption(&option_);
+  option_.flags[mjVIS_RANGEFINDER] = 0;
+}
+
+ReplayScene::~ReplayScene() = default;
+
+void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool closeup) {
+  for (Eigen::Index j = 0; j < state.q.size() && j < model_->nq; ++j) data_->qpos[j] = state.q(j);
+  // the skin where the patient's motion had it then; the bead moves with it
+  if (skin_mocap_ >= 0) {
+    for (int a = 0; a < 3; ++a) {
+      data_->mocap_pos[3 * skin_mocap_ + a] =
+          model_->body_pos[3 * skin_body_ + a] + state.skin_offset(a);
+    }
+  }
+  mj_forward(model_.get(), data_.get());
+  mjvCamera c = camera;
+  // the close-up shows the skin, the print head and the bead, not the arm
+  option_.geomgroup[1] = closeup ? 0 : 1;
+  mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &c, mjCAT_ALL, scene_.get());
+  scene_->flags[mjRND_SHADOW] = closeup ? 0 : 1;
+  add_path(state.skin_offset);
+  add_beads(state.beads, state.skin_offset, closeup);
+}
+
+mjvGeom* ReplayScene::next_geom() {
+  if (scene_->ngeom >= scene_->maxgeom) return nullptr;
+  return &scene_->geoms[scene_->ngeom++];
+}
+
+// the intended path as a thin dark line on the true skin (where the plan
+// meant to print, World::intended), just above the bead
+void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
+  const IntendedPath& intended = replay_.world().intended;
+  const Eigen::Matrix3Xd p = (intended.points + 0.5e-3 * intended.normals).colwise() + skin_offset;
+  const int n = static_cast<int>(p.cols());
+  const int stride = std::max(1, n / kMaxPathLines);
+  const float rgba[4] = {0.1f, 0.1f, 0.12f, 1.0f};
+  for (int k = 0; k + stride < n; k += stride) {
+    mjvGeom* g = next_geom();
+    if (!g) return;
+    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+    const Eigen::Vector3d a = p.col(k), b = p.col(k + stride);
+    mjv_makeConnector(g, mjGEOM_LINE, 2.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+    g->category = mjCAT_DECOR;
+  }
+}
+
+// the bead: capsules between consecutive deposit points, coloured by the
+// layer-height error there
+void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup) {
+  const std::vector<DepositPoint>& deposit = replay_.deposit();
+  count = std::min(count, deposit.size());
+  if (count < 2) return;
+  const double target = replay_.target_mm(), scale = replay_.scale_mm();
+  const std::size_t stride = std::max<std::size_t>(1, count / kMaxBeads);
+  const double radius = closeup ? 0.35e-3 : 0.6e-3;
+  for (std::size_t i = 0; i + stride < count; i += stride) {
+    const DepositPoint &a = deposit[i], &b = deposit[i + stride];
+    if ((b.point - a.point).norm() > 5e-3) continue;  // a gap in the bead, not a segment
+    const auto c = colour(0.5 + 0.5 * (0.5 * (a.gap + b.gap) * 1e3 - target) / scale);
+    const float rgba[4] = {c[0], c[1], c[2], 1.0f};
+    mjvGeom* g = next_geom();
+    if (!g) return;
+    mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
+    const Eigen::Vector3d pa = a.point + skin_offset, pb = b.point + skin_offset;
+    mjv_makeConnector(g, mjGEOM_CAPSULE, radius, pa.x(), pa.y(), pa.z(), pb.x(), pb.y(), pb.z());
+    g->category = mjCAT_DECOR;
+    g->emission = 0.25f;
+  }
+}
+
+void ReplayScene::draw_legend(const mjrRect& viewport, const mjrContext& context) const {
+  // a vertical colour bar on the right, with its ticks
+  const int w = viewport.width, h = viewport.height;
+  const int bar_w = w / 40, bar_h = h / 2;
+  const int left = viewport.left + w - bar_w - w / 9, bottom = viewport.bottom + h / 4;
+  const int steps = 64;
+  mjr_rectangle({left - 4, bottom - 4, bar_w + 8, bar_h + 8}, 0.1f, 0.1f, 0.1f, 0.85f);
+  for (int i = 0; i < steps; ++i) {
+    const auto c = colour((i + 0.5) / steps);
+    mjr_rectangle({left, bottom + i * bar_h / steps, bar_w, bar_h / steps + 1}, c[0], c[1], c[2],
+                  1.0f);
+  }
+  const double scale = replay_.scale_mm();
+  const int label_h = h / 24;
+  for (int tick = 0; tick <= 4; ++tick) {
+    const std::string value = fixed("%+.3f", -scale + tick * scale / 2.0);
+    const int y = bottom + tick * bar_h / 4 - label_h / 2;
+    mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, {left + bar_w + 6, y, w / 8, label_h},
+                value.c_str(), nullptr, &context);
+  }
+  mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, {left - w / 20, bottom + bar_h + 8, w / 4, label_h},
+              "gap - h_d, mm", nullptr, &context);
+}
+
+void ReplayScene::draw_overlay(const mjrRect& viewport, const ReplayState& state,
+                               const mjrContext& context, const TextRows& extra) const {
+  const Scenario& s = replay_.world().scenario;
+  TextRows rows = {
+      {"scenario", s.name},
+      {"seed", std::to_string(s.seed)},
+      {"time", fixed("%.2f s", state.t) + " of " + fixed("%.2f s", replay_.duration())},
+      {"progress", fixed("%.1f %% of the path", 100.0 * state.progress)},
+      {"tracking", state.extruding ? fixed("%.3f mm", state.tracking_mm) : "- (not printing)"},
+      {"layer", fixed("%+.3f mm", state.layer_error_mm) + " true, " +
+                    fixed("%+.3f mm", state.measured_error_mm) + " measured"},
+      {"bead", std::to_string(state.beads) + " deposit points"},
+      {"path", "intended path on the true skin (dark line)"},
+  };
+  rows.insert(rows.end(), extra.begin(), extra.end());
+  draw_text(viewport, mjGRID_TOPLEFT, rows, context);
+}
+
+void draw_text(const mjrRect& viewport, int corner, const TextRows& rows,
+               const mjrContext& context) {
+  std::string titles, values;
+  for (const auto& [title, value] : rows) {
+    titles += (titles.empty() ? "" : "\n") + title;
+    values += (values.empty() ? "" : "\n") + value;
+  }
+  mjr_overlay(mjFONT_SHADOW, corner, viewport, titles.c_str(), values.c_str(), &context);
+}
+
+}  // namespace ppfc::app
