@@ -1,17 +1,19 @@
 // ppfc-sim: the testbed's command line.
 //
-//   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet]
+//   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet] [--render]
+//                [--video FILE.mp4 [--camera C] [--size WxH] [--fps F] [--speed S]]
 //   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...]
 //   ppfc-sim keys
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
 //                  [--resume] [--keep-runs] [--quiet]
 //   ppfc-sim merge DIR... --out DIR [--partial]
-//   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
-//                   [--frames N]
+//   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--size WxH]
+//   ppfc-sim render RUN_DIR --video FILE.mp4 [--camera closeup|wide|follow] [--size WxH]
+//                   [--fps F] [--speed S] [--quiet]
 //   ppfc-sim check [BASELINES] [--only NAME,...] [--junit FILE] [--set ...] [--jobs J]
 //                  [--rewrite] [--quiet]
 //   ppfc-sim compare SCENARIO... --controllers paper,plus,clik [--seeds N] [--jobs J]
-//                    [--resume] --out DIR [--quiet]
+//                    [--resume] --out DIR [--quiet] [--video [--camera C] [--size WxH] ...]
 //   ppfc-sim budget SCENARIO... --preset FILE --controllers paper,plus,clik --seeds N --out DIR
 //                   [--jobs J] [--resume] [--quiet]
 //   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
@@ -39,7 +41,7 @@
 #include "compare/compare.hpp"
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
-#include "render/render.hpp"
+#include "render/video.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -47,14 +49,11 @@
 #include "sweep/merge.hpp"
 #include "sweep/sweep.hpp"
 #include "tune/tune.hpp"
+#include "video_cli.hpp"
 
 namespace {
 
 using namespace ppfc::app;
-
-void print_rendered(const std::vector<std::string>& files) {
-  for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
-}
 
 // what building the world found worth saying (a misreading mount, ...)
 void print_warnings(const World& w) {
@@ -81,6 +80,7 @@ struct RunCommand {
   std::string scenario, out;
   std::vector<std::string> overlays, sets;
   bool quiet = false, render = false;
+  VideoCli video;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
@@ -91,10 +91,15 @@ struct RunCommand {
     c->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
     c->add_flag("--quiet", quiet, "no progress on stderr");
     c->add_flag("--render", render, "render the finished run (both cameras)");
+    c->add_option("--video", video.file, "render the finished run's video (FILE.mp4)");
+    video.add_options(c, "the video's camera: closeup, wide or follow", "the video's WxH pixels");
     return c;
   }
 
   int operator()() const {
+    // a bad video option or a missing encoder stops before the run
+    const VideoOptions vo = video.checked();
+    if (!video.file.empty()) find_encoder();
     const Scenario s = compose_scenario(scenario, overlays, sets);
     const World w = build_world(s);
     print_warnings(w);
@@ -115,6 +120,12 @@ struct RunCommand {
     std::printf("%s\n", step_timing_text(m).c_str());
     std::printf("results in %s\n", out.c_str());
     if (render) print_rendered(render_run(out, {}));
+    if (!video.file.empty()) {
+      VideoOptions o = vo;
+      o.quiet = quiet;
+      render_video(out, video.file, o);
+      print_rendered({video.file});
+    }
     return exit_code(m);
   }
 };
@@ -140,27 +151,6 @@ struct ValidateCommand {
     std::printf("%s: valid; path of %d points, %.1f mm, normals vary by %.1f deg, %.0f mm^2\n",
                 scenario.c_str(), w.path.size(), w.path.total_length() * 1e3,
                 w.plan.max_normal_variation_deg, w.plan.area_mm2);
-    return 0;
-  }
-};
-
-// ppfc-sim render: off-screen pictures of a finished run
-struct RenderCommand {
-  std::string run_dir;
-  RenderOptions options;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("render", "off-screen pictures of a finished run");
-    c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
-    c->add_option("--out", options.out, "PNG file (one camera)");
-    c->add_option("--camera", options.camera, "closeup, wide or all")->capture_default_str();
-    c->add_option("--width", options.width, "pixels")->capture_default_str();
-    c->add_option("--height", options.height, "pixels")->capture_default_str();
-    return c;
-  }
-
-  int operator()() const {
-    print_rendered(render_run(run_dir, options));
     return 0;
   }
 };
@@ -302,7 +292,8 @@ int run_batch(const char* what, Options& o, Run run, const char* csv, const char
 // ppfc-sim compare: controllers side by side over scenarios and seeds
 struct CompareCommand {
   CompareOptions o;
-  bool quiet = false;
+  bool quiet = false, videos = false;
+  VideoCli video;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c =
@@ -320,11 +311,21 @@ struct CompareCommand {
     c->add_flag("--resume", o.resume, "keep the runs already in --out");
     c->add_option("--out", o.out_dir, "output folder")->required();
     c->add_flag("--quiet", quiet, "no progress on stderr");
+    c->add_flag("--video", videos,
+                "a video per scenario and seed, the controllers side by side: DIR/videos/");
+    video.options.width = 640;  // each tile's
+    video.options.height = 480;
+    video.add_options(c, "the videos' camera: closeup, wide or follow", "each tile's WxH pixels");
     return c;
   }
 
   int operator()() {
-    return run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, plot_compare, quiet);
+    const VideoOptions vo = video.checked();  // before the runs
+    if (videos) find_encoder();
+    const int code =
+        run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, plot_compare, quiet);
+    if (videos) render_compare_videos(o, vo, quiet);
+    return code;
   }
 };
 
@@ -455,7 +456,12 @@ int main(int argc, char** argv) {
       {budget.add(app), std::ref(budget)},
       {tune.add(app), std::ref(tune)},
   };
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad option is bad input
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   install_mujoco_error_handler();
   try {
     for (const auto& [command, action] : commands) {

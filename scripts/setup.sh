@@ -14,6 +14,7 @@ packages=(
   coinor-libipopt-dev libnlopt-cxx-dev
   python3 python3-matplotlib python3-numpy
   clang libclang-rt-14-dev clang-format
+  ffmpeg  # render --video and compare --video: the H.264 encoder (libx264), and ffprobe for the tests
   slurmctld slurmd slurm-client munge
 )
 

@@ -65,6 +65,26 @@ std::vector<CompareController> resolve_controllers(const std::vector<std::string
   return out;
 }
 
+std::string compare_run_dir(const std::string& stem, const std::string& controller, int seed) {
+  return "runs/" + stem + "/" + controller + "/seed_" + std::to_string(seed);
+}
+
+std::vector<CompareGroup> compare_groups(const CompareOptions& o) {
+  const std::vector<CompareController> controllers = resolve_controllers(o.controllers, o.data_dir);
+  std::vector<CompareGroup> groups;
+  for (const std::string& stem : scenario_stems(o.scenarios, "compare")) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      CompareGroup g{stem + "_seed_" + std::to_string(seed), {}, {}};
+      for (const CompareController& c : controllers) {
+        g.controllers.push_back(c.name);
+        g.run_dirs.push_back(compare_run_dir(stem, c.name, seed));
+      }
+      groups.push_back(std::move(g));
+    }
+  }
+  return groups;
+}
+
 CompareOutcome run_compare(const CompareOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   if (o.scenarios.empty()) throw Error("compare: expected at least one scenario file");
@@ -79,7 +99,7 @@ CompareOutcome run_compare(const CompareOptions& o) {
       for (int seed = 1; seed <= o.seeds; ++seed) {
         RunSpec spec = controller_spec(o.scenarios[f], c, seed);
         spec.row.scenario = stems[f];
-        spec.row.run_dir = "runs/" + stems[f] + "/" + c.name + "/seed_" + std::to_string(seed);
+        spec.row.run_dir = compare_run_dir(stems[f], c.name, seed);
         specs.push_back(std::move(spec));
       }
     }

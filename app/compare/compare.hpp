@@ -59,6 +59,17 @@ using CompareOutcome = BatchOutcome;
 // before anything runs.
 CompareOutcome run_compare(const CompareOptions& options);
 
+// a run's folder under DIR: runs/<scenario stem>/<controller>/seed_<k>
+std::string compare_run_dir(const std::string& stem, const std::string& controller, int seed);
+
+// the runs of one scenario and seed, one per controller in --controllers'
+// order (for their side-by-side video)
+struct CompareGroup {
+  std::string name;                                // <scenario stem>_seed_<k>
+  std::vector<std::string> controllers, run_dirs;  // run_dirs under DIR
+};
+std::vector<CompareGroup> compare_groups(const CompareOptions& options);
+
 // compare.csv's columns: scenario, controller, seed, run_dir, then every
 // metric of metrics.json but seed and scenario, in its (sorted) order
 std::vector<std::string> compare_columns();

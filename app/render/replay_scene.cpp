@@ -69,12 +69,11 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
             false};
   }
   if (name == "follow") {
-    // from beyond the nozzle, looking back towards the robot's base over the
-    // print, so that the arm stands behind the nozzle and the bead in front
-    const Eigen::Vector2d to_base = -state.tool.head<2>();
-    const double azimuth =
-        to_base.norm() > 1e-6 ? degrees(std::atan2(to_base.y(), to_base.x())) : 0;
-    return {camera_at(state.tool, std::max(0.12, 1.2 * extent), azimuth, -40), false};
+    // at the nozzle from the close-up's side, low enough to see under the
+    // print head's barrel (20 mm wide, 14 mm above the nozzle)
+    return {camera_at(state.tool, std::max(0.15, 2.0 * extent),
+                      azimuth_away_from_head(centre, head), -30),
+            false};
   }
   throw Error("render: unknown camera '" + name + "', expected closeup, wide or follow");
 }
@@ -140,24 +139,29 @@ void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
   }
 }
 
-// the bead: capsules between consecutive deposit points, coloured by the
-// layer-height error there
+// the bead: capsules along the deposit points, each from a point to the
+// first one kBeadStep away (the points lie a control step apart, far closer
+// than the bead is wide), coloured by the mean layer-height error over them
 void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup) {
+  constexpr double kBeadStep = 0.3e-3, kBeadGap = 5e-3;  // m
   const std::vector<DepositPoint>& deposit = replay_.deposit();
   count = std::min(count, deposit.size());
-  if (count < 2) return;
   const double target = replay_.target_mm(), scale = replay_.scale_mm();
-  const std::size_t stride = std::max<std::size_t>(1, count / kMaxBeads);
   const double radius = closeup ? 0.35e-3 : 0.6e-3;
-  for (std::size_t i = 0; i + stride < count; i += stride) {
-    const DepositPoint &a = deposit[i], &b = deposit[i + stride];
-    if ((b.point - a.point).norm() > 5e-3) continue;  // a gap in the bead, not a segment
-    const auto c = colour(0.5 + 0.5 * (0.5 * (a.gap + b.gap) * 1e3 - target) / scale);
+  for (std::size_t i = 0, j = 1; j < count; i = j++) {
+    if ((deposit[j].point - deposit[i].point).norm() > kBeadGap) continue;  // a gap in the bead
+    double gap_sum = deposit[i].gap + deposit[j].gap;
+    while (j + 1 < count && (deposit[j].point - deposit[i].point).norm() < kBeadStep &&
+           (deposit[j + 1].point - deposit[j].point).norm() <= kBeadGap) {
+      gap_sum += deposit[++j].gap;
+    }
+    const double gap_mm = gap_sum / static_cast<double>(j - i + 1) * 1e3;
+    const auto c = colour(0.5 + 0.5 * (gap_mm - target) / scale);
     const float rgba[4] = {c[0], c[1], c[2], 1.0f};
     mjvGeom* g = next_geom();
     if (!g) return;
     mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-    const Eigen::Vector3d pa = a.point + skin_offset, pb = b.point + skin_offset;
+    const Eigen::Vector3d pa = deposit[i].point + skin_offset, pb = deposit[j].point + skin_offset;
     mjv_makeConnector(g, mjGEOM_CAPSULE, radius, pa.x(), pa.y(), pa.z(), pb.x(), pb.y(), pb.z());
     g->category = mjCAT_DECOR;
     g->emission = 0.25f;

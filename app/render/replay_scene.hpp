@@ -30,7 +30,7 @@ struct View {
 
 // the presets: "closeup" looks down at the print area from the side away
 // from the print head, "wide" shows the arm, the forearm and the table,
-// "follow" looks at the nozzle from beyond it, the arm behind it
+// "follow" looks steeply down at the nozzle wherever it is, the arm shown
 const std::vector<std::string>& view_names();
 
 // the preset name for replay at state (follow moves with the nozzle, the

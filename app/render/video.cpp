@@ -1,0 +1,150 @@
+#include "render/video.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "common/progress.hpp"
+#include "ppfc/error.hpp"
+#include "render/encoder.hpp"
+#include "render/offscreen.hpp"
+#include "render/replay.hpp"
+#include "render/replay_scene.hpp"
+
+namespace ppfc::app {
+
+namespace fs = std::filesystem;
+
+int video_frame_count(double duration, double fps, double speed) {
+  return static_cast<int>(std::ceil(std::max(0.0, duration) * fps / speed - 1e-9)) + 1;
+}
+
+double video_frame_time(int i, double duration, double fps, double speed) {
+  return std::min(i * speed / fps, duration);
+}
+
+void check_video_options(const VideoOptions& o) {
+  const auto& cameras = view_names();
+  if (std::find(cameras.begin(), cameras.end(), o.camera) == cameras.end()) {
+    throw Error("--camera: expected closeup, wide or follow, found '" + o.camera + "'");
+  }
+  if (o.width < 64 || o.height < 64 || o.width > 8192 || o.height > 8192 || o.width % 2 != 0 ||
+      o.height % 2 != 0) {
+    throw Error(
+        "--size: expected an even width and height in [64, 8192] (H.264 in yuv420p), "
+        "found " +
+        std::to_string(o.width) + "x" + std::to_string(o.height));
+  }
+  if (!(o.fps >= 1.0 && o.fps <= 240.0)) {
+    throw Error("--fps: expected frames per second in [1, 240], found " + std::to_string(o.fps));
+  }
+  if (!(o.speed > 0.0 && std::isfinite(o.speed))) {
+    throw Error("--speed: expected sim seconds per video second > 0, found " +
+                std::to_string(o.speed));
+  }
+}
+
+namespace {
+
+// one run drawn in a canvas: its replay, its scene and its MuJoCo context
+struct Tile {
+  Tile(const fs::path& dir, const OffscreenCanvas& canvas)
+      : replay(dir),
+        scene(replay, canvas.width(), canvas.height()),
+        context(canvas.make_context(scene)) {}
+  Replay replay;
+  ReplayScene scene;
+  ContextPtr context;
+  TextRows label;
+};
+
+// the camera of frame at state: the preset's fixed place, or the nozzle's
+View frame_view(const VideoOptions& o, const View& fixed, const Replay& r, const ReplayState& s) {
+  return o.camera == "follow" ? make_view(o.camera, r, s) : fixed;
+}
+
+// a tile's label: its controller and the final metrics of its metrics.json
+TextRows tile_label(const VideoTile& tile) {
+  TextRows rows = {{"controller", tile.label}};
+  std::ifstream in(fs::path(tile.run_dir) / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (!m.is_object()) return rows.push_back({"metrics", "none (no metrics.json)"}), rows;
+  const auto mm = [&](const char* key) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3f mm", m.value(key, std::nan("")));
+    return std::string(text);
+  };
+  char completion[32];
+  std::snprintf(completion, sizeof completion, "%.1f %%", 100.0 * m.value("path_completion", 0.0));
+  rows.insert(rows.end(), {{"outcome", m.value("outcome", "?")},
+                           {"final: tracking rms", mm("tracking_rms_mm")},
+                           {"position rms", mm("position_rms_mm")},
+                           {"layer rms", mm("layer_height_rms_error_mm")},
+                           {"bead placement rms", mm("bead_placement_rms_mm")},
+                           {"completion", completion}});
+  return rows;
+}
+
+// tile's picture into frame (rows bottom-up) at column c and row r from the top
+void place(const Picture& tile, int c, int r, Picture& frame) {
+  const int rows = frame.height / tile.height;
+  const std::size_t tile_row = static_cast<std::size_t>(tile.width) * 3;
+  const std::size_t frame_row = static_cast<std::size_t>(frame.width) * 3;
+  for (int y = 0; y < tile.height; ++y) {
+    const std::size_t to =
+        (static_cast<std::size_t>(rows - 1 - r) * tile.height + y) * frame_row + c * tile_row;
+    std::copy_n(&tile.rgb[y * tile_row], tile_row, &frame.rgb[to]);
+  }
+}
+
+}  // namespace
+
+int render_video(const std::string& run_dir, const std::string& file, const VideoOptions& o) {
+  return render_side_by_side({{run_dir, ""}}, file, o);
+}
+
+int render_side_by_side(const std::vector<VideoTile>& tiles, const std::string& file,
+                        const VideoOptions& o) {
+  check_video_options(o);
+  if (tiles.empty()) throw Error("render --video: no run to render");
+  find_encoder();  // before the runs are loaded
+  const int n = static_cast<int>(tiles.size());
+  const int columns = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(n)));
+  const int rows = (n + columns - 1) / columns;
+  const OffscreenCanvas canvas(o.width, o.height);
+  std::vector<std::unique_ptr<Tile>> runs;
+  double duration = 0.0;
+  for (const VideoTile& t : tiles) {
+    runs.push_back(std::make_unique<Tile>(t.run_dir, canvas));
+    if (n > 1) runs.back()->label = tile_label(t);
+    duration = std::max(duration, runs.back()->replay.duration());
+  }
+  // the same camera in every tile: the first run's preset
+  const Replay& first = runs.front()->replay;
+  const View fixed = make_view(o.camera, first, first.at(0.0));
+  const int frames = video_frame_count(duration, o.fps, o.speed);
+  VideoEncoder encoder(file, columns * o.width, rows * o.height, o.fps);
+  Progress progress("video " + fs::path(file).filename().string(), frames, o.quiet);
+  Picture tile, frame{columns * o.width, rows * o.height, {}};
+  frame.rgb.assign(static_cast<std::size_t>(frame.width) * frame.height * 3, 0);
+  for (int i = 0; i < frames; ++i) {
+    const double t = video_frame_time(i, duration, o.fps, o.speed);
+    for (int k = 0; k < n; ++k) {
+      Tile& run = *runs[k];
+      const ReplayState state = run.replay.at(t);
+      canvas.draw(run.scene, *run.context, state, frame_view(o, fixed, run.replay, state), tile,
+                  run.label);
+      place(tile, k % columns, k / columns, frame);
+    }
+    encoder.write(frame);
+    progress.update(i + 1);
+  }
+  encoder.finish();
+  progress.finish();
+  return frames;
+}
+
+}  // namespace ppfc::app

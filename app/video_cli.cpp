@@ -1,0 +1,87 @@
+#include "video_cli.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+
+void parse_size(const std::string& text, int& width, int& height) {
+  static const std::regex size(R"(\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*)");
+  std::smatch m;
+  if (!std::regex_match(text, m, size)) {
+    throw Error("--size: expected WIDTHxHEIGHT in pixels (1280x720), found '" + text + "'");
+  }
+  width = std::stoi(m[1]);
+  height = std::stoi(m[2]);
+}
+
+void VideoCli::add_options(CLI::App* c, const std::string& camera_help,
+                           const std::string& size_help) {
+  c->add_option("--camera", camera, camera_help);
+  c->add_option("--size", size, size_help);
+  c->add_option("--fps", options.fps, "video frames per second")->capture_default_str();
+  c->add_option("--speed", options.speed, "sim seconds per video second")->capture_default_str();
+}
+
+VideoOptions VideoCli::checked() const {
+  VideoOptions o = options;
+  if (!camera.empty()) o.camera = camera;
+  if (!size.empty()) parse_size(size, o.width, o.height);
+  check_video_options(o);
+  return o;
+}
+
+void render_compare_videos(const CompareOptions& compare, VideoOptions options, bool quiet) {
+  const std::filesystem::path out(compare.out_dir), dir = out / "videos";
+  std::filesystem::create_directories(dir);
+  options.quiet = quiet;
+  for (const CompareGroup& g : compare_groups(compare)) {
+    std::vector<VideoTile> tiles;
+    for (std::size_t k = 0; k < g.run_dirs.size(); ++k) {
+      tiles.push_back({(out / g.run_dirs[k]).string(), g.controllers[k]});
+    }
+    const std::string file = (dir / (g.name + ".mp4")).string();
+    render_side_by_side(tiles, file, options);
+    print_rendered({file});
+  }
+}
+
+void print_rendered(const std::vector<std::string>& files) {
+  for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
+}
+
+CLI::App* RenderCommand::add(CLI::App& app) {
+  CLI::App* c = app.add_subcommand("render", "off-screen pictures or a video of a finished run");
+  c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
+  c->add_option("--out", options.out, "PNG file (one camera)");
+  c->add_option("--video", video.file, "an H.264 video of the run (FILE.mp4) instead of stills");
+  video.add_options(c,
+                    "stills: closeup, wide or all (default all); video: closeup, wide or follow "
+                    "(default closeup)",
+                    "WxH pixels (stills 1600x1200, video 1280x720)");
+  c->add_flag("--quiet", video.options.quiet, "no progress bar on stderr");
+  c->footer(
+      "A video has N = ceil(T * fps / speed) + 1 frames (T the run's sim time), frame i at sim\n"
+      "time min(i * speed / fps, T), encoded H.264 (yuv420p) by the ffmpeg program.");
+  return c;
+}
+
+int RenderCommand::operator()() const {
+  if (video.file.empty()) {
+    RenderOptions o = options;
+    if (!video.camera.empty()) o.camera = video.camera;
+    if (!video.size.empty()) parse_size(video.size, o.width, o.height);
+    print_rendered(render_run(run_dir, o));
+    return 0;
+  }
+  const VideoOptions o = video.checked();
+  const int frames = render_video(run_dir, video.file, o);
+  std::printf("rendered %s: %d frames, %dx%d at %g fps, %g sim s per video s\n", video.file.c_str(),
+              frames, o.width, o.height, o.fps, o.speed);
+  return 0;
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,54 @@
+#pragma once
+
+// ppfc-sim's command-line pieces for pictures and videos: the render
+// command, and --video with its options (--fps, --speed, --camera, --size),
+// shared by render, run and compare.
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "compare/compare.hpp"
+#include "render/encoder.hpp"
+#include "render/render.hpp"
+#include "render/video.hpp"
+
+namespace ppfc::app {
+
+// --video FILE and the options that shape it
+struct VideoCli {
+  std::string file;    // "" when no video is asked for
+  std::string size;    // WxH, "" for the default
+  std::string camera;  // "" for the default
+  VideoOptions options;
+
+  // adds --camera, --size, --fps and --speed to c (--video itself is the
+  // caller's: a file for render and run, a flag for compare)
+  void add_options(CLI::App* c, const std::string& camera_help, const std::string& size_help);
+  // the options with --camera and --size read (without --size: the size
+  // already in options); throws ppfc::Error naming the bad option, before
+  // any run or frame
+  VideoOptions checked() const;
+};
+
+// "WxH" as width and height; throws ppfc::Error naming --size
+void parse_size(const std::string& text, int& width, int& height);
+
+// ppfc-sim render: off-screen pictures of a finished run, or its video
+struct RenderCommand {
+  std::string run_dir;
+  RenderOptions options;
+  VideoCli video;
+
+  CLI::App* add(CLI::App& app);
+  int operator()() const;
+};
+
+// the side-by-side video of each scenario and seed of a finished compare,
+// into DIR/videos/<scenario stem>_seed_<k>.mp4
+void render_compare_videos(const CompareOptions& compare, VideoOptions options, bool quiet);
+
+// the files written, one line each
+void print_rendered(const std::vector<std::string>& files);
+
+}  // namespace ppfc::app
