@@ -60,7 +60,7 @@ CLI::App* RenderCommand::add(CLI::App& app) {
   c->add_option("--video", video.file, "an H.264 video of the run (FILE.mp4) instead of stills");
   video.add_options(c,
                     "stills: closeup, wide or all (default all); video: closeup, wide or follow "
-                    "(default closeup)",
+                    "(default follow)",
                     "WxH pixels (stills 1600x1200, video 1280x720)");
   c->add_flag("--quiet", video.options.quiet, "no progress bar on stderr");
   c->footer(

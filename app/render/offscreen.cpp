@@ -18,8 +18,9 @@ int checked_size(int width, int height) {
   return width;
 }
 
-// MuJoCo's font scale for a picture h pixels high: 200 % at 1200, in steps of 50
-int font_scale(int h) { return std::clamp(50 * ((h + 150) / 300), 100, 300); }
+// MuJoCo's font scale for a picture h pixels high: 200 % at 1200, 100 % at 480-749, in
+// steps of 50 from 50 %
+int font_scale(int h) { return std::clamp(50 * ((h + 150) / 300), 50, 300); }
 
 }  // namespace
 

@@ -69,8 +69,10 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
             false};
   }
   if (name == "follow") {
-    // at the nozzle from the close-up's side, low enough to see under the
-    // print head's barrel (20 mm wide, 14 mm above the nozzle)
+    // at the nozzle from the close-up's side, low enough (30 deg) to see
+    // under the print head's barrel (40 mm wide, its bottom 14 mm above the
+    // nozzle) the bead beside and before the nozzle; a print smaller than
+    // the barrel stays mostly hidden under it
     return {camera_at(state.tool, std::max(0.15, 2.0 * extent),
                       azimuth_away_from_head(centre, head), -30),
             false};
@@ -78,7 +80,8 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
   throw Error("render: unknown camera '" + name + "', expected closeup, wide or follow");
 }
 
-ReplayScene::ReplayScene(const Replay& replay, int width, int height) : replay_(replay) {
+ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video)
+    : replay_(replay) {
   const World& world = replay.world();
   model_ =
       load_scene(world.scenario.robot.mjcf, to_binary_stl(world.true_skin), scene_layout(world));
@@ -88,6 +91,12 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height) : replay_(
   model_->vis.global.offheight = height;
   model_->vis.quality.offsamples = 8;  // anti-aliasing
   model_->vis.quality.shadowsize = 4096;
+  if (video) {
+    // coarser spheres and cylinders: on llvmpipe the bead's capsules (about
+    // a thousand on the nominal path) cost more than the pixels
+    model_->vis.quality.numslices = 12;
+    model_->vis.quality.numstacks = 6;
+  }
   data_ = make_data(model_.get());
   scene_ = make_default_scene();
   mjv_makeScene(model_.get(), scene_.get(), model_->ngeom + kMaxBeads + kMaxPathLines + 200);

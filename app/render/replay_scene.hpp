@@ -42,8 +42,9 @@ using TextRows = std::vector<std::pair<std::string, std::string>>;
 
 class ReplayScene {
  public:
-  // the scene of replay, with offscreen buffers up to width x height
-  ReplayScene(const Replay& replay, int width, int height);
+  // the scene of replay, with offscreen buffers up to width x height; for a
+  // video, with coarser primitives (a frame costs half as much)
+  ReplayScene(const Replay& replay, int width, int height, bool video = false);
   ~ReplayScene();
   ReplayScene(const ReplayScene&) = delete;
   ReplayScene& operator=(const ReplayScene&) = delete;

@@ -53,7 +53,7 @@ namespace {
 struct Tile {
   Tile(const fs::path& dir, const OffscreenCanvas& canvas)
       : replay(dir),
-        scene(replay, canvas.width(), canvas.height()),
+        scene(replay, canvas.width(), canvas.height(), true),
         context(canvas.make_context(scene)) {}
   Replay replay;
   ReplayScene scene;

@@ -25,7 +25,7 @@ namespace ppfc::app {
 inline constexpr double kDefaultVideoSpeed = 4.0;
 
 struct VideoOptions {
-  std::string camera = "closeup";  // closeup, wide or follow (replay_scene.hpp)
+  std::string camera = "follow";   // closeup, wide or follow (replay_scene.hpp)
   int width = 1280, height = 720;  // of the video, or of each tile side by side
   double fps = 30.0;
   double speed = kDefaultVideoSpeed;

@@ -1,4 +1,4 @@
-// Videos of a finished short run (OSMesa frames into the ffmpeg program):
+// Videos of finished runs (OSMesa frames into the ffmpeg program):
 // ffprobe reads back H.264 of the size asked for with the frame count that
 // the run's duration, --fps and --speed give; a frame from the middle shows
 // more bead than one from the first second; runs side by side tile the
@@ -28,6 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+// the nominal print: wider than the print head's barrel, which hides all of
+// the short scenario's print from the follow camera
+const std::string kNominal = std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml";
 
 bool have_program(const char* name) {
   return std::system((std::string("command -v ") + name + " > /dev/null 2>&1").c_str()) == 0;
@@ -88,9 +91,10 @@ int bead_pixels(const std::vector<unsigned char>& rgb, int width, int height) {
   return count;
 }
 
-// a finished run of the short scenario in dir, with --set overrides
-void run_short(const fs::path& dir, const std::vector<std::string>& sets = {}) {
-  const World w = build_world(compose_scenario(kShort, {}, sets));
+// a finished run of a scenario in dir, with --set overrides
+void run_scenario(const fs::path& dir, const std::string& file = kShort,
+                  const std::vector<std::string>& sets = {}) {
+  const World w = build_world(compose_scenario(file, {}, sets));
   ASSERT_EQ(run_world(w, {dir.string(), true, false, {}}).metrics.outcome, "completed");
 }
 
@@ -98,34 +102,34 @@ double run_duration(const fs::path& dir) {
   return read_trace((dir / "trace.csv").string()).back().t;
 }
 
-TEST(Video, OfAShortRunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
+TEST(Video, OfARunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
   if (!have_program("ffprobe")) GTEST_SKIP() << "ffprobe is not installed (scripts/setup.sh)";
-  const fs::path dir = test::fresh_dir("video", "short");
-  run_short(dir / "run");
-  VideoOptions o;
-  o.width = 320;
-  o.height = 240;
-  o.fps = 10;
-  o.speed = 1.5;
+  const fs::path dir = test::fresh_dir("video", "nominal");
+  run_scenario(dir / "run", kNominal);
+  VideoOptions o;  // the follow camera
+  o.width = 480;
+  o.height = 360;
+  o.fps = 2;
+  o.speed = 8;
   o.quiet = true;
   const fs::path video = dir / "print.mp4";
   const int frames = render_video((dir / "run").string(), video.string(), o);
 
   // N = ceil(T fps / speed) + 1: frame i at min(i speed / fps, T)
   const double t = run_duration(dir / "run");
-  const int expected = static_cast<int>(std::ceil(t * 10 / 1.5 - 1e-9)) + 1;
+  const int expected = static_cast<int>(std::ceil(t * 2 / 8.0 - 1e-9)) + 1;
   EXPECT_EQ(frames, expected) << "T = " << t;
   const auto info = probe(video);
   EXPECT_EQ(info.at("codec_name"), "h264");
-  EXPECT_EQ(info.at("width"), "320");
-  EXPECT_EQ(info.at("height"), "240");
+  EXPECT_EQ(info.at("width"), "480");
+  EXPECT_EQ(info.at("height"), "360");
   EXPECT_EQ(info.at("nb_read_frames"), std::to_string(expected));
   EXPECT_FALSE(fs::exists(dir / "print.part.mp4"));
 
-  // the bead: some in the middle of the print, none yet in the first second
+  // the bead: some in the middle of the print, none yet at the start
   const double middle = 0.5 * expected / o.fps;
-  const int early = bead_pixels(frame_at(video, 0.5, dir), 320, 240);
-  const int mid = bead_pixels(frame_at(video, middle, dir), 320, 240);
+  const int early = bead_pixels(frame_at(video, 0.0, dir), 480, 360);
+  const int mid = bead_pixels(frame_at(video, middle, dir), 480, 360);
   EXPECT_GT(mid, 200) << "middle " << middle << " s";
   EXPECT_GT(mid, 4 * early + 100) << "first second " << early << ", middle " << mid;
 }
@@ -133,8 +137,8 @@ TEST(Video, OfAShortRunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
 TEST(Video, SideBySideTilesTheRunsAndLastsAsLongAsTheLongest) {
   if (!have_program("ffprobe")) GTEST_SKIP() << "ffprobe is not installed (scripts/setup.sh)";
   const fs::path dir = test::fresh_dir("video", "side_by_side");
-  run_short(dir / "paper");
-  run_short(dir / "clik", {"controller.kind=clik"});
+  run_scenario(dir / "paper");
+  run_scenario(dir / "clik", kShort, {"controller.kind=clik"});
   VideoOptions o;
   o.width = 160;
   o.height = 120;
