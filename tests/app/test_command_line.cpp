@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "temp_files.hpp"
 
@@ -27,11 +29,12 @@ struct Outcome {
   std::string out, err;
 };
 
-// ppfc-sim with args (shell words), its stdout and stderr kept in dir
-Outcome ppfc_sim(const fs::path& dir, const std::string& args) {
+// ppfc-sim with args (shell words) after env (VAR=value words), its stdout
+// and stderr kept in dir
+Outcome ppfc_sim(const fs::path& dir, const std::string& args, const std::string& env = "") {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("'") + PPFC_SIM + "' " + args + " > '" + out.string() +
-                              "' 2> '" + err.string() + "'";
+  const std::string command =
+      env + " '" + PPFC_SIM + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   Outcome o;
   if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
@@ -108,6 +111,36 @@ TEST(CommandLine, CompareQuietWritesNoProgress) {
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
   EXPECT_NE(quiet.out.find("compare: 1 runs"), std::string::npos) << quiet.out;
+}
+
+TEST(CommandLine, VideoRefusesBadOptionsAndAMissingEncoderWithExit2) {
+  const fs::path dir = test::fresh_dir("command_line", "video");
+  const std::string render =
+      "render '" + (dir / "run").string() + "' --video '" + (dir / "print.mp4").string() + "' ";
+  // each bad option named, before the run folder is even read
+  for (const auto& [option, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--size", "641x480"},
+                                                        {"--size", "big"},
+                                                        {"--fps", "0"},
+                                                        {"--speed", "-2"},
+                                                        {"--speed", "fast"},
+                                                        {"--camera", "top"}}) {
+    const Outcome o = ppfc_sim(dir, render + option + " " + value);
+    EXPECT_EQ(o.exit_code, 2) << option << " " << value << ": " << o.err;
+    EXPECT_NE(o.err.find(option), std::string::npos) << o.err;
+  }
+  // no ffmpeg on PATH: said, exit 2, nothing written
+  const Outcome none = ppfc_sim(dir, render, "PATH=/nonexistent");
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("ffmpeg is not on PATH"), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(dir / "print.mp4"));
+  // and run --video says so before the run
+  const Outcome run = ppfc_sim(dir,
+                               "run " + kShort + " --out '" + (dir / "run").string() +
+                                   "' --quiet --video '" + (dir / "print.mp4").string() + "'",
+                               "PATH=/nonexistent");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "run" / "metrics.json"));
 }
 
 }  // namespace
