@@ -66,6 +66,8 @@ class Replay {
   // and wide enough for the run's worst error, in steps of 0.05 mm
   double target_mm() const { return target_mm_; }
   double scale_mm() const { return scale_mm_; }
+  // another scale (runs side by side share the widest)
+  void set_scale_mm(double scale) { scale_mm_ = scale; }
 
  private:
   std::filesystem::path dir_;

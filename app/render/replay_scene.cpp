@@ -213,10 +213,10 @@ void ReplayScene::draw_overlay(const mjrRect& viewport, const ReplayState& state
       {"layer", fixed("%+.3f mm", state.layer_error_mm) + " true, " +
                     fixed("%+.3f mm", state.measured_error_mm) + " measured"},
       {"bead", std::to_string(state.beads) + " deposit points"},
-      {"path", "intended path on the true skin (dark line)"},
+      {"path", "dark line: the intended path"},
   };
-  rows.insert(rows.end(), extra.begin(), extra.end());
   draw_text(viewport, mjGRID_TOPLEFT, rows, context);
+  if (!extra.empty()) draw_text(viewport, mjGRID_BOTTOMLEFT, extra, context);
 }
 
 void draw_text(const mjrRect& viewport, int corner, const TextRows& rows,

@@ -58,7 +58,7 @@ class ReplayScene {
   // after mjr_render into viewport: the colour bar and its ticks on the right
   void draw_legend(const mjrRect& viewport, const mjrContext& context) const;
   // the overlay at the top left: scenario, seed, time, progress, tracking and
-  // layer errors, the bead, then extra rows
+  // layer errors, the bead; extra rows at the bottom left
   void draw_overlay(const mjrRect& viewport, const ReplayState& state, const mjrContext& context,
                     const TextRows& extra = {}) const;
 

@@ -122,6 +122,10 @@ int render_side_by_side(const std::vector<VideoTile>& tiles, const std::string& 
     if (n > 1) runs.back()->label = tile_label(t);
     duration = std::max(duration, runs.back()->replay.duration());
   }
+  // the same colour scale in every tile, the widest
+  double scale = 0.0;
+  for (const auto& run : runs) scale = std::max(scale, run->replay.scale_mm());
+  for (const auto& run : runs) run->replay.set_scale_mm(scale);
   // the same camera in every tile: the first run's preset
   const Replay& first = runs.front()->replay;
   const View fixed = make_view(o.camera, first, first.at(0.0));
