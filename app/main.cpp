@@ -1,18 +1,20 @@
 // ppfc-sim: the testbed's command line.
 //
-//   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet]
+//   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet] [--render]
+//                [--video FILE.mp4 [--camera C] [--size WxH] [--fps F] [--speed S]]
 //   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...]
 //   ppfc-sim keys
 //   ppfc-sim metrics [--json | --markdown [--full]]
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
 //                  [--resume] [--keep-runs] [--quiet]
 //   ppfc-sim merge DIR... --out DIR [--partial]
-//   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
-//                   [--frames N]
+//   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--size WxH]
+//   ppfc-sim render RUN_DIR --video FILE.mp4 [--camera closeup|wide|follow] [--size WxH]
+//                   [--fps F] [--speed S] [--quiet]
 //   ppfc-sim check [BASELINES] [--only NAME,...] [--junit FILE] [--out DIR] [--set ...] [--jobs J]
 //                  [--rewrite] [--quiet]
 //   ppfc-sim compare SCENARIO... --controllers paper,plus,clik [--seeds N] [--jobs J]
-//                    [--resume] --out DIR [--quiet]
+//                    [--resume] --out DIR [--quiet] [--video [--camera C] [--size WxH] ...]
 //   ppfc-sim budget SCENARIO... --preset FILE --controllers paper,plus,clik --seeds N --out DIR
 //                   [--jobs J] [--resume] [--quiet]
 //   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
@@ -43,11 +45,11 @@
 #include "metrics/metric_tables.hpp"
 #include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
-#include "render/render.hpp"
 #include "report/check_report.hpp"
 #include "report/sweep_report.hpp"
 #include "report/table.hpp"
 #include "report/tune_report.hpp"
+#include "render/video.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -55,14 +57,11 @@
 #include "sweep/merge.hpp"
 #include "sweep/sweep.hpp"
 #include "tune/tune.hpp"
+#include "video_cli.hpp"
 
 namespace {
 
 using namespace ppfc::app;
-
-void print_rendered(const std::vector<std::string>& files) {
-  for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
-}
 
 // what building the world found worth saying (a misreading mount, ...)
 void print_warnings(const World& w) {
@@ -96,6 +95,7 @@ struct RunCommand {
   std::string scenario, out;
   std::vector<std::string> overlays, sets;
   bool quiet = false, render = false;
+  VideoCli video;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
@@ -106,10 +106,15 @@ struct RunCommand {
     c->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
     c->add_flag("--quiet", quiet, "no progress on stderr");
     c->add_flag("--render", render, "render the finished run (both cameras)");
+    c->add_option("--video", video.file, "render the finished run's video (FILE.mp4)");
+    video.add_options(c, "the video's camera: closeup, wide or follow", "the video's WxH pixels");
     return c;
   }
 
   int operator()() const {
+    // a bad video option or a missing encoder stops before the run
+    const VideoOptions vo = video.checked();
+    if (!video.file.empty()) find_encoder();
     const Scenario s = compose_scenario(scenario, overlays, sets);
     const World w = build_world(s);
     print_warnings(w);
@@ -130,6 +135,12 @@ struct RunCommand {
     std::printf("%s\n", step_timing_text(m).c_str());
     std::printf("results in %s\n", out.c_str());
     if (render) print_rendered(render_run(out, {}));
+    if (!video.file.empty()) {
+      VideoOptions o = vo;
+      o.quiet = quiet;
+      render_video(out, video.file, o);
+      print_rendered({video.file});
+    }
     return exit_code(m);
   }
 };
@@ -181,29 +192,6 @@ struct MetricsCommand {
     } else {
       std::cout << metrics_text();
     }
-    return 0;
-  }
-};
-
-// ppfc-sim render: off-screen pictures of a finished run
-struct RenderCommand {
-  std::string run_dir;
-  RenderOptions options;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("render", "off-screen pictures of a finished run");
-    c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
-    c->add_option("--out", options.out, "PNG file (one camera)");
-    c->add_option("--camera", options.camera, "closeup, wide or all")->capture_default_str();
-    c->add_option("--width", options.width, "pixels")->capture_default_str();
-    c->add_option("--height", options.height, "pixels")->capture_default_str();
-    c->add_option("--frames", options.frames, "also a frame sequence in RUN_DIR/frames/")
-        ->check(CLI::NonNegativeNumber);
-    return c;
-  }
-
-  int operator()() const {
-    print_rendered(render_run(run_dir, options));
     return 0;
   }
 };
@@ -350,7 +338,8 @@ int run_batch(const char* what, Options& o, Run run, const char* csv, const char
 // ppfc-sim compare: controllers side by side over scenarios and seeds
 struct CompareCommand {
   CompareOptions o;
-  bool quiet = false;
+  bool quiet = false, videos = false;
+  VideoCli video;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c =
@@ -368,11 +357,21 @@ struct CompareCommand {
     c->add_flag("--resume", o.resume, "keep the runs already in --out");
     c->add_option("--out", o.out_dir, "output folder")->required();
     c->add_flag("--quiet", quiet, "no progress on stderr");
+    c->add_flag("--video", videos,
+                "a video per scenario and seed, the controllers side by side: DIR/videos/");
+    video.options.width = 640;  // each tile's
+    video.options.height = 480;
+    video.add_options(c, "the videos' camera: closeup, wide or follow", "each tile's WxH pixels");
     return c;
   }
 
   int operator()() {
-    return run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, kComparePng, quiet);
+    const VideoOptions vo = video.checked();  // before the runs
+    if (videos) find_encoder();
+    const int code =
+        run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, kComparePng, quiet);
+    if (videos) render_compare_videos(o, vo, quiet);
+    return code;
   }
 };
 
@@ -502,7 +501,12 @@ int main(int argc, char** argv) {
       {budget.add(app), std::ref(budget)},
       {tune.add(app), std::ref(tune)},
   };
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad option is bad input
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   install_mujoco_error_handler();
   try {
     for (const auto& [command, action] : commands) {

@@ -19,10 +19,12 @@ struct Outcome {
   std::string out, err;
 };
 
-// ppfc-sim with args (shell words), its stdout and stderr kept in dir
-inline Outcome ppfc_sim(const std::filesystem::path& dir, const std::string& args) {
+// ppfc-sim with args (shell words) after env (VAR=value words), its stdout
+// and stderr kept in dir
+inline Outcome ppfc_sim(const std::filesystem::path& dir, const std::string& args,
+                        const std::string& env = "") {
   const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("'") + PPFC_SIM + "' " + args + " > '" + out.string() +
+  const std::string command = env + " '" + PPFC_SIM + "' " + args + " > '" + out.string() +
                               "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   Outcome o;
