@@ -1,6 +1,7 @@
 // ppfc-sim: the testbed's command line.
 //
 //   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet]
+//                [--view [--look AZ,EL,DIST] [--screenshot PNG --at SECONDS]]
 //   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...]
 //   ppfc-sim keys
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
@@ -15,6 +16,8 @@
 //   ppfc-sim budget SCENARIO... --preset FILE --controllers paper,plus,clik --seeds N --out DIR
 //                   [--jobs J] [--resume] [--quiet]
 //   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
+//   ppfc-sim view RUN_DIR [--camera closeup|wide|follow] [--look AZ,EL,DIST] [--speed X]
+//                 [--screenshot PNG] [--at SECONDS]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
 // The default baselines, --controllers plus and the plotting scripts come from
@@ -47,6 +50,8 @@
 #include "sweep/merge.hpp"
 #include "sweep/sweep.hpp"
 #include "tune/tune.hpp"
+#include "view/playback.hpp"
+#include "view/view.hpp"
 
 namespace {
 
@@ -76,11 +81,45 @@ void print_scan(const SkinScan& scan, const ScanSection& s) {
       scan.samples, scan.grid_nodes, scan.grazing, scan.occluded, n, tilt);
 }
 
+// what run prints of a finished run
+void print_run(const std::string& name, const RunMetrics& m, const std::string& out) {
+  std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n", name.c_str(),
+              m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage, m.realtime_factor);
+  std::printf(
+      "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
+      "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "
+      "p50 %.2f / max %.2f mm/s, backtrack %.3f mm, solve %.3f ms mean / %.3f p99\n",
+      m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm, m.position_floor_rms_mm,
+      m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
+      m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
+      m.solve_time_mean_ms, m.solve_time_p99_ms);
+  std::printf("%s\n", truth_text(m).c_str());
+  std::printf("%s\n", step_timing_text(m).c_str());
+  std::printf("results in %s\n", out.c_str());
+  std::fflush(stdout);
+}
+
+// the window's options shared by view and run --view
+void add_window_options(CLI::App* c, ViewOptions& o, const std::string& at_help) {
+  c->add_option_function<std::vector<double>>(
+       "--look",
+       [&o](const std::vector<double>& v) {
+         o.look = Look{v[0], v[1], v[2]};
+       },
+       "AZIMUTH,ELEVATION,DISTANCE: where the start camera looks from (deg, deg, m)")
+      ->expected(3)
+      ->delimiter(',');
+  c->add_option("--screenshot", o.screenshot,
+                "draw one moment (--at) in the window, save it, close");
+  c->add_option("--at", o.at, at_help)->check(CLI::NonNegativeNumber);
+}
+
 // ppfc-sim run: one scenario in closed loop
 struct RunCommand {
   std::string scenario, out;
   std::vector<std::string> overlays, sets;
-  bool quiet = false, render = false;
+  bool quiet = false, render = false, view = false;
+  ViewOptions view_options;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
@@ -91,6 +130,10 @@ struct RunCommand {
     c->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
     c->add_flag("--quiet", quiet, "no progress on stderr");
     c->add_flag("--render", render, "render the finished run (both cameras)");
+    CLI::Option* v =
+        c->add_flag("--view", view, "show the run live in a window (as ppfc-sim view)");
+    add_window_options(c, view_options, "s: the screenshot's moment (default: the run's end)");
+    for (const char* o : {"--look", "--screenshot", "--at"}) c->get_option(o)->needs(v);
     return c;
   }
 
@@ -98,24 +141,15 @@ struct RunCommand {
     const Scenario s = compose_scenario(scenario, overlays, sets);
     const World w = build_world(s);
     print_warnings(w);
-    const RunResult result = run_world(w, {out, quiet, false, {}});
-    const RunMetrics& m = result.metrics;
-    std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n",
-                s.name.c_str(), m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage,
-                m.realtime_factor);
-    std::printf(
-        "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
-        "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "
-        "p50 %.2f / max %.2f mm/s, backtrack %.3f mm, solve %.3f ms mean / %.3f p99\n",
-        m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm, m.position_floor_rms_mm,
-        m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
-        m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
-        m.solve_time_mean_ms, m.solve_time_p99_ms);
-    std::printf("%s\n", truth_text(m).c_str());
-    std::printf("%s\n", step_timing_text(m).c_str());
-    std::printf("results in %s\n", out.c_str());
+    const RunOptions options{out, quiet, false, {}};
+    const auto report = [&](const RunResult& r) { print_run(s.name, r.metrics, out); };
+    const RunResult result =
+        view ? run_viewed(w, options, view_options, report) : run_world(w, options);
+    if (!view) report(result);
+    if (!view_options.screenshot.empty())
+      std::printf("saved %s\n", view_options.screenshot.c_str());
     if (render) print_rendered(render_run(out, {}));
-    return exit_code(m);
+    return exit_code(result.metrics);
   }
 };
 
@@ -161,6 +195,32 @@ struct RenderCommand {
 
   int operator()() const {
     print_rendered(render_run(run_dir, options));
+    return 0;
+  }
+};
+
+// ppfc-sim view: a finished run replayed in a window
+struct ViewCommand {
+  std::string run_dir;
+  ViewOptions options;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand(
+        "view", "replay a finished run in a window (keys and mouse as in MuJoCo's simulate)");
+    c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
+    c->add_option("--camera", options.camera, "start preset: closeup, wide or follow")
+        ->capture_default_str();
+    c->add_option("--speed", options.speed, "sim seconds per wall second (up/down change it)")
+        ->capture_default_str()
+        ->check(CLI::Range(Playback::kSlowest, Playback::kFastest));
+    add_window_options(
+        c, options, "s: where the replay starts (default 0), the screenshot's (default: the end)");
+    return c;
+  }
+
+  int operator()() const {
+    view_run(run_dir, options);
+    if (!options.screenshot.empty()) std::printf("saved %s\n", options.screenshot.c_str());
     return 0;
   }
 };
@@ -433,6 +493,7 @@ int main(int argc, char** argv) {
   RunCommand run;
   ValidateCommand validate;
   RenderCommand render;
+  ViewCommand view;
   SweepCommand sweep;
   MergeCommand merge;
   CheckCommand check;
@@ -442,6 +503,7 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {run.add(app), std::cref(run)},
       {render.add(app), std::cref(render)},
+      {view.add(app), std::cref(view)},
       {validate.add(app), std::cref(validate)},
       {app.add_subcommand("keys", "list every scenario key with its type and unit"),
        [] {

@@ -44,14 +44,29 @@ double path_fraction(const Path& path, int k, double lambda) {
 }  // namespace
 
 Replay::Replay(const fs::path& run_dir)
-    : dir_(run_dir), world_(build_world(load_scenario(finished_run_scenario(run_dir)))) {
+    : dir_(run_dir),
+      own_world_(std::make_unique<const World>(
+          build_world(load_scenario(finished_run_scenario(run_dir))))),
+      world_(own_world_.get()) {
   trace_ = read_trace((dir_ / "trace.csv").string());
   if (trace_.empty()) throw Error((dir_ / "trace.csv").string() + ": no rows");
   deposit_ = read_deposit_csv((dir_ / "deposit.csv").string());
-  target_mm_ = world_.scenario.layer_height.target_mm;
+  target_mm_ = world_->scenario.layer_height.target_mm;
   scale_mm_ = colour_scale_mm(deposit_, target_mm_);
   achievable_ = std::make_unique<MovingAchievablePath>(
-      world_.path, world_.achievable_tool_path, world_.skin_seen_by_robot(), target_mm_ * 1e-3);
+      world_->path, world_->achievable_tool_path, world_->skin_seen_by_robot(), target_mm_ * 1e-3);
+}
+
+Replay::Replay(const World& world) : world_(&world) {
+  target_mm_ = world.scenario.layer_height.target_mm;
+  achievable_ = std::make_unique<MovingAchievablePath>(
+      world.path, world.achievable_tool_path, world.skin_seen_by_robot(), target_mm_ * 1e-3);
+}
+
+void Replay::append(const std::vector<TraceRow>& rows, const std::vector<DepositPoint>& points) {
+  trace_.insert(trace_.end(), rows.begin(), rows.end());
+  deposit_.insert(deposit_.end(), points.begin(), points.end());
+  if (!points.empty()) scale_mm_ = std::max(scale_mm_, colour_scale_mm(points, target_mm_));
 }
 
 Replay::~Replay() = default;
@@ -69,10 +84,10 @@ ReplayState Replay::at(double t) const {
   s.row = static_cast<std::size_t>(row - trace_.begin());
   s.q = r.q;
   s.tool = r.p;
-  s.skin_offset = world_.skin_motion.displacement(r.t);
+  s.skin_offset = world_->skin_motion.displacement(r.t);
   s.beads = static_cast<std::size_t>(bead - deposit_.begin());
   s.extruding = r.extruding;
-  s.progress = path_fraction(world_.path, r.k_hat, r.lambda);
+  s.progress = path_fraction(world_->path, r.k_hat, r.lambda);
   s.tracking_mm = achievable_->distance(r.p, s.skin_offset) * 1e3;
   s.layer_error_mm = (r.h_true - target_mm_ * 1e-3) * 1e3;
   s.measured_error_mm = (r.h_measured - target_mm_ * 1e-3) * 1e3;

@@ -47,15 +47,23 @@ class Replay {
   // Loads run_dir (a ppfc-sim run folder: scenario.yaml, trace.csv,
   // deposit.csv). Throws ppfc::Error naming the missing or bad file.
   explicit Replay(const std::filesystem::path& run_dir);
+  // a run in progress in world (which outlives this), with no rows yet: the
+  // run's rows and deposit points are appended as they are recorded
+  // (ppfc-sim run --view); at() needs at least one row
+  explicit Replay(const World& world);
   ~Replay();
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;
 
   const std::filesystem::path& dir() const { return dir_; }
-  const World& world() const { return world_; }
+  const World& world() const { return *world_; }
   const std::vector<TraceRow>& trace() const { return trace_; }
   const std::vector<DepositPoint>& deposit() const { return deposit_; }
-  double duration() const { return trace_.back().t; }
+  double duration() const { return trace_.empty() ? 0.0 : trace_.back().t; }
+
+  // rows and deposit points recorded after those held, in time order; the
+  // colour scale widens to the worst error so far
+  void append(const std::vector<TraceRow>& rows, const std::vector<DepositPoint>& points);
 
   // the state at sim time t (before the first row: the first row; after the
   // last: the last)
@@ -69,7 +77,8 @@ class Replay {
 
  private:
   std::filesystem::path dir_;
-  World world_;
+  std::unique_ptr<const World> own_world_;  // null for a run in progress
+  const World* world_;
   std::vector<TraceRow> trace_;
   std::vector<DepositPoint> deposit_;
   std::unique_ptr<MovingAchievablePath> achievable_;

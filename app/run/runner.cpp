@@ -169,7 +169,9 @@ void set_timing(const StepClock& c, const StepRecorder& recorder, RunMetrics& m)
 
 int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
 
-RunResult run_world(const World& w, const RunOptions& options) {
+RunResult run_world(const World& w, const RunOptions& options) { return run_world(w, options, {}); }
+
+RunResult run_world(const World& w, const RunOptions& options, const RecordObserver& observer) {
   const Scenario& s = w.scenario;
   const auto wall_start = std::chrono::steady_clock::now();
   SimulatedRobot robot(w);
@@ -225,6 +227,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
     clock.lap(clock.controller);
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, nozzle, m);
+    if (observer) observer(recorder.trace(), recorder.deposit());
 
     // the approach ends when the gap has settled; the print ends the run
     if (!printing) {
