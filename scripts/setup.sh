@@ -9,6 +9,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libmujoco-dev libqhull-dev libosmesa6-dev libpng-dev
+  libglfw3-dev xvfb
   libyaml-cpp-dev libcli11-dev libnanoflann-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
   coinor-libipopt-dev libnlopt-cxx-dev

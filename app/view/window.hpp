@@ -2,10 +2,11 @@
 
 // A window for MuJoCo's renderer: GLFW's window with its OpenGL context
 // current on the calling thread (the main one, as GLFW asks), and the mouse
-// moving a camera as in MuJoCo's `simulate`: the left button drags rotate
-// (vertically, with shift horizontally), the right button drags move the
-// camera (vertically, with shift horizontally), the middle button drags and
-// the scroll wheel zoom. Keys are queued for the caller.
+// moving a camera as in MuJoCo's `simulate`: a left-button drag rotates it
+// (mjMOUSE_ROTATE_V, with shift mjMOUSE_ROTATE_H), a right-button drag moves
+// it in the vertical plane (mjMOUSE_MOVE_V; with shift the horizontal one,
+// mjMOUSE_MOVE_H), a middle-button drag and the scroll wheel zoom. Keys are
+// queued for the caller.
 
 #include <mujoco/mujoco.h>
 
