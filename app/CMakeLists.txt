@@ -26,7 +26,7 @@ add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
 target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render ppfc_view ppfc_compare ppfc_tune)
 
-add_executable(ppfc-sim main.cpp)
+add_executable(ppfc-sim main.cpp view_cli.cpp)
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)
 
 # installed: the executable and what it reads at run time, laid out as in the source tree so

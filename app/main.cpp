@@ -50,8 +50,8 @@
 #include "sweep/merge.hpp"
 #include "sweep/sweep.hpp"
 #include "tune/tune.hpp"
-#include "view/playback.hpp"
 #include "view/view.hpp"
+#include "view_cli.hpp"
 
 namespace {
 
@@ -97,21 +97,6 @@ void print_run(const std::string& name, const RunMetrics& m, const std::string& 
   std::printf("%s\n", step_timing_text(m).c_str());
   std::printf("results in %s\n", out.c_str());
   std::fflush(stdout);
-}
-
-// the window's options shared by view and run --view
-void add_window_options(CLI::App* c, ViewOptions& o, const std::string& at_help) {
-  c->add_option_function<std::vector<double>>(
-       "--look",
-       [&o](const std::vector<double>& v) {
-         o.look = Look{v[0], v[1], v[2]};
-       },
-       "AZIMUTH,ELEVATION,DISTANCE: where the start camera looks from (deg, deg, m)")
-      ->expected(3)
-      ->delimiter(',');
-  c->add_option("--screenshot", o.screenshot,
-                "draw one moment (--at) in the window, save it, close");
-  c->add_option("--at", o.at, at_help)->check(CLI::NonNegativeNumber);
 }
 
 // ppfc-sim run: one scenario in closed loop
@@ -195,32 +180,6 @@ struct RenderCommand {
 
   int operator()() const {
     print_rendered(render_run(run_dir, options));
-    return 0;
-  }
-};
-
-// ppfc-sim view: a finished run replayed in a window
-struct ViewCommand {
-  std::string run_dir;
-  ViewOptions options;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand(
-        "view", "replay a finished run in a window (keys and mouse as in MuJoCo's simulate)");
-    c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
-    c->add_option("--camera", options.camera, "start preset: closeup, wide or follow")
-        ->capture_default_str();
-    c->add_option("--speed", options.speed, "sim seconds per wall second (up/down change it)")
-        ->capture_default_str()
-        ->check(CLI::Range(Playback::kSlowest, Playback::kFastest));
-    add_window_options(
-        c, options, "s: where the replay starts (default 0), the screenshot's (default: the end)");
-    return c;
-  }
-
-  int operator()() const {
-    view_run(run_dir, options);
-    if (!options.screenshot.empty()) std::printf("saved %s\n", options.screenshot.c_str());
     return 0;
   }
 };
