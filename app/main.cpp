@@ -119,6 +119,7 @@ struct RunCommand {
         c->add_flag("--view", view, "show the run live in a window (as ppfc-sim view)");
     add_window_options(c, view_options, "s: the screenshot's moment (default: the run's end)");
     for (const char* o : {"--look", "--screenshot", "--at"}) c->get_option(o)->needs(v);
+    c->get_option("--at")->needs(c->get_option("--screenshot"));
     return c;
   }
 

@@ -25,6 +25,7 @@ LAYERS = [
     ["surface"],                   # skins, meshes, paths on them
     ["run"],                       # one closed-loop run
     ["sweep", "check", "render", "compare", "tune"],  # many runs, the gate, pictures, controllers side by side, tuning
+    ["view"],                      # a print in a window (GLFW), replayed or live: on render and run
     ["main"],                      # app/main.cpp: the command line
 ]
 LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}
