@@ -2,6 +2,7 @@
 //
 //   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet] [--render]
 //                [--video FILE.mp4 [--camera C] [--size WxH] [--fps F] [--speed S]]
+//                [--view [--look AZ,EL,DIST] [--screenshot PNG --at SECONDS]]
 //   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...]
 //   ppfc-sim keys
 //   ppfc-sim metrics [--json | --markdown [--full]]
@@ -18,6 +19,8 @@
 //   ppfc-sim budget SCENARIO... --preset FILE --controllers paper,plus,clik --seeds N --out DIR
 //                   [--jobs J] [--resume] [--quiet]
 //   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
+//   ppfc-sim view RUN_DIR [--camera closeup|wide|follow] [--look AZ,EL,DIST] [--speed X]
+//                 [--screenshot PNG] [--at SECONDS]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
 // The default baselines and --controllers plus come from
@@ -58,6 +61,8 @@
 #include "sweep/sweep.hpp"
 #include "tune/tune.hpp"
 #include "video_cli.hpp"
+#include "view/view.hpp"
+#include "view_cli.hpp"
 
 namespace {
 
@@ -90,12 +95,31 @@ void print_summary(const std::string& dir, bool quiet) {
   std::cout << '\n' << in.rdbuf() << std::flush;
 }
 
+// what run prints of a finished run
+void print_run(const std::string& name, const RunMetrics& m, const std::string& out) {
+  std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n", name.c_str(),
+              m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage, m.realtime_factor);
+  std::printf(
+      "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
+      "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "
+      "p50 %.2f / max %.2f mm/s, backtrack %.3f mm, solve %.3f ms mean / %.3f p99\n",
+      m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm, m.position_floor_rms_mm,
+      m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
+      m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
+      m.solve_time_mean_ms, m.solve_time_p99_ms);
+  std::printf("%s\n", truth_text(m).c_str());
+  std::printf("%s\n", step_timing_text(m).c_str());
+  std::printf("results in %s\n", out.c_str());
+  std::fflush(stdout);
+}
+
 // ppfc-sim run: one scenario in closed loop
 struct RunCommand {
   std::string scenario, out;
   std::vector<std::string> overlays, sets;
-  bool quiet = false, render = false;
+  bool quiet = false, render = false, view = false;
   VideoCli video;
+  ViewOptions view_options;
 
   CLI::App* add(CLI::App& app) {
     CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
@@ -108,6 +132,11 @@ struct RunCommand {
     c->add_flag("--render", render, "render the finished run (both cameras)");
     c->add_option("--video", video.file, "render the finished run's video (FILE.mp4)");
     video.add_options(c, "the video's camera: closeup, wide or follow", "the video's WxH pixels");
+    CLI::Option* v =
+        c->add_flag("--view", view, "show the run live in a window (as ppfc-sim view)");
+    add_window_options(c, view_options, "s: the screenshot's moment (default: the run's end)");
+    for (const char* o : {"--look", "--screenshot", "--at"}) c->get_option(o)->needs(v);
+    c->get_option("--at")->needs(c->get_option("--screenshot"));
     return c;
   }
 
@@ -118,22 +147,13 @@ struct RunCommand {
     const Scenario s = compose_scenario(scenario, overlays, sets);
     const World w = build_world(s);
     print_warnings(w);
-    const RunResult result = run_world(w, {out, quiet, false, {}});
-    const RunMetrics& m = result.metrics;
-    std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n",
-                s.name.c_str(), m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage,
-                m.realtime_factor);
-    std::printf(
-        "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
-        "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "
-        "p50 %.2f / max %.2f mm/s, backtrack %.3f mm, solve %.3f ms mean / %.3f p99\n",
-        m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm, m.position_floor_rms_mm,
-        m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
-        m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
-        m.solve_time_mean_ms, m.solve_time_p99_ms);
-    std::printf("%s\n", truth_text(m).c_str());
-    std::printf("%s\n", step_timing_text(m).c_str());
-    std::printf("results in %s\n", out.c_str());
+    const RunOptions options{out, quiet, false, {}};
+    const auto report = [&](const RunResult& r) { print_run(s.name, r.metrics, out); };
+    const RunResult result =
+        view ? run_viewed(w, options, view_options, report) : run_world(w, options);
+    if (!view) report(result);
+    if (!view_options.screenshot.empty())
+      std::printf("saved %s\n", view_options.screenshot.c_str());
     if (render) print_rendered(render_run(out, {}));
     if (!video.file.empty()) {
       VideoOptions o = vo;
@@ -141,7 +161,7 @@ struct RunCommand {
       render_video(out, video.file, o);
       print_rendered({video.file});
     }
-    return exit_code(m);
+    return exit_code(result.metrics);
   }
 };
 
@@ -478,6 +498,7 @@ int main(int argc, char** argv) {
   ValidateCommand validate;
   RenderCommand render;
   MetricsCommand metrics;
+  ViewCommand view;
   SweepCommand sweep;
   MergeCommand merge;
   CheckCommand check;
@@ -487,6 +508,7 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {run.add(app), std::cref(run)},
       {render.add(app), std::cref(render)},
+      {view.add(app), std::cref(view)},
       {validate.add(app), std::cref(validate)},
       {app.add_subcommand("keys", "list every scenario key with its type and unit"),
        [] {

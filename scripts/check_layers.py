@@ -27,6 +27,7 @@ LAYERS = [
     ["render"],                    # pictures of a run; the off-screen context
     ["report"],                    # the studies' summary.md and pictures
     ["sweep", "check", "compare", "tune"],  # many runs, the gate, controllers side by side, tuning
+    ["view"],                      # a print in a window (GLFW), replayed or live: on render and run
     ["main"],                      # app/main.cpp: the command line
 ]
 LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}

@@ -226,7 +226,9 @@ void finish_run(const World& w, const SimulatedRobot& robot, const RangefinderMo
 
 int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
 
-RunResult run_world(const World& w, const RunOptions& options) {
+RunResult run_world(const World& w, const RunOptions& options) { return run_world(w, options, {}); }
+
+RunResult run_world(const World& w, const RunOptions& options, const RecordObserver& observer) {
   const Scenario& s = w.scenario;
   const auto wall_start = std::chrono::steady_clock::now();
   SimulatedRobot robot(w);
@@ -268,6 +270,7 @@ RunResult run_world(const World& w, const RunOptions& options) {
     clock.lap(clock.controller);
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, sight.nozzle, m);
+    if (observer) observer(recorder.trace(), recorder.deposit());
 
     if (const std::optional<std::string> end =
             next_phase(approach, print, reading, t, kin.p, printing)) {
