@@ -14,6 +14,7 @@ add_subdirectory(metrics)
 add_subdirectory(scenario)
 add_subdirectory(surface)
 add_subdirectory(run)
+add_subdirectory(batch)
 add_subdirectory(sweep)
 add_subdirectory(check)
 add_subdirectory(render)
@@ -23,9 +24,11 @@ add_subdirectory(tune)
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_sweep ppfc_check ppfc_render ppfc_compare ppfc_tune)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_batch ppfc_sweep ppfc_check ppfc_render ppfc_compare ppfc_tune)
 
-add_executable(ppfc-sim main.cpp)
+add_executable(ppfc-sim main.cpp cli/scenario_commands.cpp cli/sweep_commands.cpp
+                        cli/batch_commands.cpp)
+target_include_directories(ppfc-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)
 
 # installed: the executable and what it reads at run time, laid out as in the source tree so

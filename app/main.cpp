@@ -1,425 +1,41 @@
 // ppfc-sim: the testbed's command line.
 //
-//   ppfc-sim run SCENARIO --out DIR [--set key.path=value ...] [--quiet]
-//   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...]
+//   ppfc-sim run SCENARIO --out DIR [--overlay FILE ...] [--set key.path=value ...] [--quiet]
+//   ppfc-sim validate SCENARIO [--overlay FILE ...] [--set ...] [--quiet]
 //   ppfc-sim keys
 //   ppfc-sim sweep SWEEP --out DIR [--trials N] [--jobs J] [--seed S] [--shard I/N]
-//                  [--resume] [--keep-runs] [--quiet]
+//                  [--resume | --restart] [--keep-runs] [--overlay ...] [--set ...] [--quiet]
 //   ppfc-sim merge DIR... --out DIR [--partial]
 //   ppfc-sim render RUN_DIR [--out PNG] [--camera closeup|wide|all] [--width W --height H]
 //                   [--frames N]
-//   ppfc-sim check [BASELINES] [--only NAME,...] [--junit FILE] [--set ...] [--jobs J]
-//                  [--rewrite] [--quiet]
+//   ppfc-sim check [BASELINES] [--only NAME,...] [--junit FILE] [--jobs J] [--rewrite]
+//                  [--overlay ...] [--set ...] [--quiet]
 //   ppfc-sim compare SCENARIO... --controllers paper,plus,clik [--seeds N] [--jobs J]
-//                    [--resume] --out DIR [--quiet]
+//                    [--resume | --restart] --out DIR [--overlay ...] [--set ...] [--quiet]
 //   ppfc-sim budget SCENARIO... --preset FILE --controllers paper,plus,clik --seeds N --out DIR
-//                   [--jobs J] [--resume] [--quiet]
-//   ppfc-sim tune TUNE --out DIR [--resume] [--jobs J] [--max-evaluations N] [--quiet]
+//                   [--jobs J] [--resume | --restart] [--overlay ...] [--set ...] [--quiet]
+//   ppfc-sim tune TUNE --out DIR [--resume | --restart] [--jobs J] [--max-evaluations N]
+//                 [--overlay ...] [--set ...] [--quiet]
 //
 // Exit codes: 0 success, 1 a run that did not complete, 2 bad input.
+// The subcommands themselves are in app/cli/ (cli/command.hpp).
 // The default baselines, --controllers plus and the plotting scripts come from
 // the data folder (common/data_dir.hpp: PPFC_DATA_DIR, an installed
 // <prefix>/share/ppfc, else the source tree); --help names it.
 
 #include <CLI/CLI.hpp>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <functional>
-#include <iostream>
 #include <string>
-#include <tuple>
-#include <utility>
 #include <vector>
 
-#include "check/check.hpp"
+#include "cli/command.hpp"
 #include "common/data_dir.hpp"
 #include "common/heap.hpp"
-#include "compare/budget.hpp"
-#include "compare/compare.hpp"
-#include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
-#include "render/render.hpp"
-#include "run/runner.hpp"
-#include "run/world.hpp"
-#include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
-#include "sweep/merge.hpp"
-#include "sweep/sweep.hpp"
-#include "tune/tune.hpp"
-
-namespace {
 
 using namespace ppfc::app;
-
-void print_rendered(const std::vector<std::string>& files) {
-  for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
-}
-
-// what building the world found worth saying (a misreading mount, ...)
-void print_warnings(const World& w) {
-  for (const std::string& warning : w.warnings) {
-    std::fprintf(stderr, "%s: warning: %s\n", w.scenario.source_file.c_str(), warning.c_str());
-  }
-}
-
-// what the scan saw, and the normal noise its plane fits should leave: a
-// disk of radius r holds about pi r^2 / s^2 samples at spacing s, and a plane
-// fit to N samples of noise sz tilts by sz sqrt(12 / N) / (sqrt(3) r) per axis
-void print_scan(const SkinScan& scan, const ScanSection& s) {
-  const double n = M_PI * s.normal_radius_mm * s.normal_radius_mm / (s.spacing_mm * s.spacing_mm);
-  const double tilt = std::sqrt(2.0) * s.noise_std_mm * std::sqrt(12.0 / n) /
-                      (std::sqrt(3.0) * s.normal_radius_mm) * 180.0 / M_PI;
-  std::printf(
-      "scan: %d samples of %d grid nodes (%d grazing, %d occluded); normals fitted over about "
-      "%.0f samples each, about %.2f deg of noise from the depth noise (plane-fit estimate)\n",
-      scan.samples, scan.grid_nodes, scan.grazing, scan.occluded, n, tilt);
-}
-
-// ppfc-sim run: one scenario in closed loop
-struct RunCommand {
-  std::string scenario, out;
-  std::vector<std::string> overlays, sets;
-  bool quiet = false, render = false;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
-    c->add_option("scenario", scenario, "scenario YAML")->required();
-    c->add_option("--out", out, "output folder")->required();
-    c->add_option("--overlay", overlays,
-                  "lay an overlay file over the scenario before --set (scenarios/tuned/plus.yaml)");
-    c->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
-    c->add_flag("--quiet", quiet, "no progress on stderr");
-    c->add_flag("--render", render, "render the finished run (both cameras)");
-    return c;
-  }
-
-  int operator()() const {
-    const Scenario s = compose_scenario(scenario, overlays, sets);
-    const World w = build_world(s);
-    print_warnings(w);
-    const RunResult result = run_world(w, {out, quiet, false, {}});
-    const RunMetrics& m = result.metrics;
-    std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n",
-                s.name.c_str(), m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage,
-                m.realtime_factor);
-    std::printf(
-        "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
-        "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "
-        "p50 %.2f / max %.2f mm/s, backtrack %.3f mm, solve %.3f ms mean / %.3f p99\n",
-        m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm, m.position_floor_rms_mm,
-        m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
-        m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
-        m.solve_time_mean_ms, m.solve_time_p99_ms);
-    std::printf("%s\n", truth_text(m).c_str());
-    std::printf("%s\n", step_timing_text(m).c_str());
-    std::printf("results in %s\n", out.c_str());
-    if (render) print_rendered(render_run(out, {}));
-    return exit_code(m);
-  }
-};
-
-// ppfc-sim validate: build everything a run needs, as run builds it, run nothing
-struct ValidateCommand {
-  std::string scenario;
-  std::vector<std::string> overlays, sets;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("validate", "check a scenario without running it");
-    c->add_option("scenario", scenario, "scenario YAML")->required();
-    c->add_option("--overlay", overlays,
-                  "lay an overlay file over the scenario before --set (scenarios/tuned/plus.yaml)");
-    c->add_option("--set", sets, "override a key: key.path=value (a YAML value)");
-    return c;
-  }
-
-  int operator()() const {
-    const World w = build_world(compose_scenario(scenario, overlays, sets));
-    print_warnings(w);
-    if (w.scan) print_scan(*w.scan, w.scenario.scan);
-    std::printf("%s: valid; path of %d points, %.1f mm, normals vary by %.1f deg, %.0f mm^2\n",
-                scenario.c_str(), w.path.size(), w.path.total_length() * 1e3,
-                w.plan.max_normal_variation_deg, w.plan.area_mm2);
-    return 0;
-  }
-};
-
-// ppfc-sim render: off-screen pictures of a finished run
-struct RenderCommand {
-  std::string run_dir;
-  RenderOptions options;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("render", "off-screen pictures of a finished run");
-    c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
-    c->add_option("--out", options.out, "PNG file (one camera)");
-    c->add_option("--camera", options.camera, "closeup, wide or all")->capture_default_str();
-    c->add_option("--width", options.width, "pixels")->capture_default_str();
-    c->add_option("--height", options.height, "pixels")->capture_default_str();
-    c->add_option("--frames", options.frames, "also a frame sequence in RUN_DIR/frames/")
-        ->check(CLI::NonNegativeNumber);
-    return c;
-  }
-
-  int operator()() const {
-    print_rendered(render_run(run_dir, options));
-    return 0;
-  }
-};
-
-// ppfc-sim sweep: Monte-Carlo trials
-struct SweepCommand {
-  std::string file, out, shard = "0/1";
-  int trials = 0, jobs = 0;
-  std::uint64_t seed = 0;
-  bool resume = false, keep_runs = false, quiet = false;
-  CLI::App* cmd = nullptr;
-
-  CLI::App* add(CLI::App& app) {
-    cmd = app.add_subcommand("sweep", "Monte-Carlo trials over scenario keys");
-    cmd->add_option("sweep", file, "sweep YAML (scenarios/sweeps/)")->required();
-    cmd->add_option("--out", out, "output folder")->required();
-    cmd->add_option("--trials", trials, "number of trials (default: the file's)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--jobs", jobs, "parallel trials (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--seed", seed, "sweep seed (default: the file's)");
-    cmd->add_option("--shard", shard, "run only trials t with t % N == I")->capture_default_str();
-    cmd->add_flag("--resume", resume, "continue the sweep already in --out");
-    cmd->add_flag("--keep-runs", keep_runs, "keep each trial's run folder");
-    cmd->add_flag("--quiet", quiet, "no progress on stderr");
-    return cmd;
-  }
-
-  int operator()() const {
-    const SweepSpec spec = load_sweep(file);
-    SweepOptions o;
-    o.out_dir = out;
-    if (cmd->count("--trials")) o.trials = trials;
-    if (cmd->count("--seed")) o.seed = seed;
-    o.jobs = jobs;
-    std::tie(o.shard_index, o.shard_count) = parse_shard(shard);
-    o.resume = resume;
-    o.keep_runs = keep_runs;
-    o.quiet = quiet;
-    const SweepOutcome r = run_sweep(spec, o);
-    std::printf("%s: %d trials run, %d already done, %d failed in %s/trials.csv, %.1f s\n",
-                spec.name.c_str(), r.trials_run, r.trials_skipped, r.failures, out.c_str(),
-                r.wall_time_s);
-    return r.failures == 0 ? 0 : 1;
-  }
-};
-
-// ppfc-sim merge: the shard folders of one study into one
-struct MergeCommand {
-  std::vector<std::string> dirs;
-  std::string out;
-  bool partial = false;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("merge", "merge the shard folders of one sweep");
-    c->add_option("dirs", dirs, "shard folders (or merged ones)")->required();
-    c->add_option("--out", out, "merged folder")->required();
-    c->add_flag("--partial", partial,
-                "merge although shards or trials are missing (summary.json lists them)");
-    c->footer(
-        "Refused with exit code 2, before anything is written: a folder without trials.csv\n"
-        "or sweep.json, folders of different studies (sweep file bytes, seed, trial count,\n"
-        "shard count, trial 0's scenario), a shard given twice, and, without --partial, a\n"
-        "missing shard or a shard that did not finish.");
-    return c;
-  }
-
-  int operator()() const {
-    const MergeOutcome m = merge_sweeps(dirs, out, partial);
-    std::printf("merged %zu folder%s into %s: %d of %d trials of %s\n", dirs.size(),
-                dirs.size() == 1 ? "" : "s", out.c_str(), m.trials, m.study.trials,
-                describe(m.study).c_str());
-    if (!m.missing.empty()) std::printf("partial: %s\n", m.missing.c_str());
-    return 0;
-  }
-};
-
-// ppfc-sim check: the regression gate
-struct CheckCommand {
-  std::string baselines;  // empty: the data folder's
-  std::string junit;
-  CheckOptions o;
-  bool rewrite = false, quiet = false;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("check", "the regression gate on the error metrics");
-    c->add_option(
-        "baselines", baselines,
-        "baselines file (default: the data folder's scenarios/regression/baselines.yaml)");
-    c->add_option("--only", o.only, "run only these scenarios of the file, comma separated")
-        ->delimiter(',');
-    c->add_option("--junit", junit, "write JUnit XML for CI dashboards");
-    c->add_option("--set", o.sets, "override a key in every scenario (experiments)");
-    c->add_option("--jobs", o.jobs, "parallel scenarios (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
-    c->add_flag("--rewrite", rewrite,
-                "replace the baselines with this run's values (scripts/rebaseline.sh)");
-    c->add_flag("--quiet", quiet, "no progress on stderr");
-    return c;
-  }
-
-  int operator()() {
-    const std::string file =
-        baselines.empty() ? data_dir() + "/scenarios/regression/baselines.yaml" : baselines;
-    if (!quiet) {
-      o.on_scenario = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    }
-    const CheckResult r = run_check(file, o);
-    std::cout << check_table(r);
-    if (!junit.empty()) write_junit(r, junit);
-    if (!rewrite) return r.passed ? 0 : 1;
-    rewrite_baselines(file, r);
-    std::printf("rewrote %s\n", file.c_str());
-    return 0;
-  }
-};
-
-// compare's and budget's end: their runs' line, their table files, their picture
-template <typename Options, typename Run, typename Plot>
-int run_batch(const char* what, Options& o, Run run, const char* csv, const char* md, Plot plot,
-              bool quiet) {
-  o.data_dir = data_dir();
-  if (!quiet) {
-    o.on_run = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  }
-  const BatchOutcome r = run(o);
-  std::printf("%s: %d runs, %d already done, %d not completed, %.1f s; %s/%s, %s/%s\n", what,
-              r.runs, r.skipped, r.failures, r.wall_time_s, o.out_dir.c_str(), csv,
-              o.out_dir.c_str(), md);
-  std::string how;
-  if (plot(o.data_dir, o.out_dir, how)) {
-    std::printf("plotted %s/%s.png\n", o.out_dir.c_str(), what);
-  } else {
-    std::printf("no plot (python3 with matplotlib): %s\n", how.c_str());
-  }
-  return r.failures == 0 ? 0 : 1;
-}
-
-// ppfc-sim compare: controllers side by side over scenarios and seeds
-struct CompareCommand {
-  CompareOptions o;
-  bool quiet = false;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c =
-        app.add_subcommand("compare", "controllers side by side over scenarios and seeds");
-    c->add_option("scenarios", o.scenarios, "scenario YAML files")->required();
-    c->add_option("--controllers", o.controllers,
-                  "paper, plus, clik or overlay .yaml files, comma separated")
-        ->required()
-        ->delimiter(',');
-    c->add_option("--seeds", o.seeds, "seeds 1..N of each pair")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    c->add_option("--jobs", o.jobs, "parallel runs (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
-    c->add_flag("--resume", o.resume, "keep the runs already in --out");
-    c->add_option("--out", o.out_dir, "output folder")->required();
-    c->add_flag("--quiet", quiet, "no progress on stderr");
-    return c;
-  }
-
-  int operator()() {
-    return run_batch("compare", o, run_compare, kCompareCsv, kCompareMd, plot_compare, quiet);
-  }
-};
-
-// ppfc-sim budget: the error budget of a print, one error source at a time
-struct BudgetCommand {
-  BudgetOptions o;
-  bool quiet = false;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c =
-        app.add_subcommand("budget", "the error budget of a print: each error source alone");
-    c->footer(
-        "Error sources, each run for every scenario, controller and seed k = 1..N:\n"
-        "  none         the calibration error zeroed, nothing of the preset\n"
-        "  calibration  the scenario's calibration error alone (the preset's calibration:\n"
-        "               section laid over it, if it has one)\n"
-        "  <section>    each other top-level section of the preset alone, calibration zeroed\n"
-        "  all          the scenario's calibration error and every section of the preset\n"
-        "A run's scenario: the file (with controller.kind, and the calibration zeroed where\n"
-        "the source says so), then the controller's overlay, then the source's sections of\n"
-        "the preset, then seed=k.\n"
-        "Writes DIR/runs/<scenario>/<controller>/<source>/seed_<k>/, budget.csv (one row per\n"
-        "run), budget.md (per metric, the mean and worst seed per source and controller, the\n"
-        "dominant source) and, with python3's matplotlib, budget.png.\n"
-        "Exit 0 when every run completed, 1 when one did not, 2 on bad input (a preset with\n"
-        "an unknown section or key, a missing preset, an unknown controller), before any run.");
-    c->add_option("scenarios", o.scenarios, "scenario YAML files")->required();
-    c->add_option("--preset", o.preset,
-                  "overlay YAML with a section per error model (scenarios/realism/lab.yaml)")
-        ->required();
-    c->add_option("--controllers", o.controllers,
-                  "paper, plus, clik or overlay .yaml files, comma separated")
-        ->required()
-        ->delimiter(',');
-    c->add_option("--seeds", o.seeds, "seeds 1..N of each source")
-        ->required()
-        ->check(CLI::PositiveNumber);
-    c->add_option("--out", o.out_dir, "output folder")->required();
-    c->add_option("--jobs", o.jobs, "parallel runs (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
-    c->add_flag("--resume", o.resume, "keep the runs already in --out");
-    c->add_flag("--quiet", quiet, "no progress on stderr");
-    return c;
-  }
-
-  int operator()() {
-    return run_batch("budget", o, run_budget, kBudgetCsv, kBudgetMd, plot_budget, quiet);
-  }
-};
-
-// ppfc-sim tune: NLopt on scenario keys against the metrics of runs
-struct TuneCommand {
-  std::string file;
-  TuneRunOptions o;
-  int max_evaluations = 0;
-  CLI::App* cmd = nullptr;
-
-  CLI::App* add(CLI::App& app) {
-    cmd = app.add_subcommand("tune", "tune scenario keys (gains) on the metrics of runs");
-    cmd->add_option("tune", file, "tune YAML (scenarios/tune/)")->required();
-    cmd->add_option("--out", o.out_dir, "output folder")->required();
-    cmd->add_flag("--resume", o.resume, "replay DIR/history.csv and continue");
-    cmd->add_option("--jobs", o.jobs, "parallel runs in an evaluation (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--max-evaluations", max_evaluations, "evaluations (default: the file's)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
-    return cmd;
-  }
-
-  int operator()() {
-    const std::string data = data_dir();  // before the runs: a bad PPFC_DATA_DIR stops here
-    const TuneSpec spec = load_tune(file);
-    if (cmd->count("--max-evaluations")) o.max_evaluations = max_evaluations;
-    const TuneOutcome r = run_tune(spec, o);
-    std::printf(
-        "%s: %d evaluations (%d replayed), %s; best: evaluation %d, objective %.6g (%s); "
-        "%.1f s, %.1f s per evaluation\n",
-        spec.name.c_str(), r.evaluations, r.replayed, r.stop.c_str(), r.best, r.best_objective,
-        r.best_feasible ? "feasible" : "infeasible", r.wall_time_s, r.wall_time_per_evaluation_s);
-    std::printf("results in %s/%s, %s/%s\n", o.out_dir.c_str(), kHistoryFile, o.out_dir.c_str(),
-                r.best_feasible ? kTunedFile : kTuneJsonFile);
-    std::string how;
-    if (plot_tune(data, o.out_dir, how)) {
-      std::printf("plotted %s/tune.png\n", o.out_dir.c_str());
-    } else {
-      std::printf("no plot (python3 with matplotlib): %s\n", how.c_str());
-    }
-    return r.best_feasible ? 0 : 1;
-  }
-};
-
-}  // namespace
+using namespace ppfc::app::cli;
 
 int main(int argc, char** argv) {
   ppfc::app::keep_freed_memory();
@@ -432,36 +48,20 @@ int main(int argc, char** argv) {
       return std::string(e.what());
     }
   });
-  RunCommand run;
-  ValidateCommand validate;
-  RenderCommand render;
-  SweepCommand sweep;
-  MergeCommand merge;
-  CheckCommand check;
-  CompareCommand compare;
-  BudgetCommand budget;
-  TuneCommand tune;
-  const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
-      {run.add(app), std::cref(run)},
-      {render.add(app), std::cref(render)},
-      {validate.add(app), std::cref(validate)},
-      {app.add_subcommand("keys", "list every scenario key with its type and unit"),
-       [] {
-         std::cout << describe_schema();
-         return 0;
-       }},
-      {sweep.add(app), std::cref(sweep)},
-      {merge.add(app), std::cref(merge)},
-      {check.add(app), std::ref(check)},
-      {compare.add(app), std::ref(compare)},
-      {budget.add(app), std::ref(budget)},
-      {tune.add(app), std::ref(tune)},
-  };
-  CLI11_PARSE(app, argc, argv);
+  std::vector<Command> commands = scenario_commands(app);
+  for (auto* group : {&sweep_commands, &batch_commands}) {
+    for (Command& c : (*group)(app)) commands.push_back(std::move(c));
+  }
+  // bad options are bad input (exit 2) like every other; --help is not
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   install_mujoco_error_handler();
   try {
-    for (const auto& [command, action] : commands) {
-      if (*command) return action();
+    for (const Command& c : commands) {
+      if (*c.app) return c.run();
     }
   } catch (const ppfc::Error& e) {
     std::fprintf(stderr, "ppfc-sim: %s\n", e.what());

@@ -24,7 +24,9 @@ LAYERS = [
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
     ["run"],                       # one closed-loop run
+    ["batch"],                     # the batch engine: jobs on all cores, a study's table and resume
     ["sweep", "check", "render", "compare", "tune"],  # many runs, the gate, pictures, controllers side by side, tuning
+    ["cli"],                       # app/cli: one struct per subcommand
     ["main"],                      # app/main.cpp: the command line
 ]
 LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}

@@ -2,5 +2,5 @@
 add_library(ppfc_check baselines.cpp check.cpp)
 target_include_directories(ppfc_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_check
-  PUBLIC ppfc_run ppfc_scenario
+  PUBLIC ppfc_batch ppfc_run ppfc_scenario
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads ppfc_warnings)

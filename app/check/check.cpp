@@ -4,17 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "batch/jobs.hpp"
 #include "check/baselines.hpp"
 #include "common/atomic_write.hpp"
-#include "common/parallel.hpp"
 #include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
-#include "run/runner.hpp"
-#include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "yaml/values.hpp"
 
@@ -60,17 +57,12 @@ CheckRow judge(const std::string& scenario, const BaselineMetric& x, const nlohm
   return row;
 }
 
-// the entry's scenario run, its outcome and every metric judged
-std::vector<CheckRow> check_one(const BaselineEntry& e, const Scenario& scenario) {
-  nlohmann::json now;
-  std::string failure;
-  try {
-    const RunResult r = run_world(build_world(scenario), {"", true, false, {}});
-    now = to_json(r.metrics);
-    if (r.metrics.outcome != "completed") failure = "the run ended with " + r.metrics.outcome;
-  } catch (const std::exception& ex) {
-    failure = ex.what();
-  }
+// the entry's run, its outcome and every metric judged
+std::vector<CheckRow> judge_entry(const BaselineEntry& e, const JobResult& run) {
+  const nlohmann::json now = run.metrics.is_object() ? run.metrics : nlohmann::json::object();
+  std::string failure = run.error;
+  const std::string outcome = now.value("outcome", "");
+  if (failure.empty() && outcome != "completed") failure = "the run ended with " + outcome;
   std::vector<CheckRow> rows{
       {e.name, "outcome", 0, 0, 0, failure.empty(), failure.empty() ? "ok" : "FAILED: " + failure}};
   for (const BaselineMetric& x : e.metrics) rows.push_back(judge(e.name, x, now));
@@ -116,23 +108,25 @@ CheckResult run_check(const std::string& baselines_file, const CheckOptions& o) 
   };
   const std::vector<BaselineEntry> entries =
       selected(read_baselines(baselines_file), o.only, baselines_file);
-  // every scenario before any run: bad input stops the gate here
-  std::vector<Scenario> scenarios;
-  for (const BaselineEntry& e : entries)
-    scenarios.push_back(compose_scenario(e.file, e.overlays, o.sets));
+  // every scenario before any run: bad input stops the gate here. The
+  // entry's overlays, then --overlay, then --set, then the checks between keys
+  std::vector<Job> jobs;
+  for (const BaselineEntry& e : entries) {
+    std::vector<std::string> overlays = e.overlays;
+    overlays.insert(overlays.end(), o.overlays.begin(), o.overlays.end());
+    jobs.push_back({compose_scenario(e.file, overlays, o.sets), "", {}, ""});
+  }
 
+  // the entries as jobs of the batch engine, each judged as it finishes
   std::vector<std::vector<CheckRow>> per(entries.size());
-  std::mutex mutex;
   int done = 0;
-  parallel_for(entries.size(), o.jobs, [&](std::size_t i) {
-    const auto entry_start = std::chrono::steady_clock::now();
-    per[i] = check_one(entries[i], scenarios[i]);
+  run_all_jobs(jobs, o.jobs, [&](std::size_t i, const JobResult& run) {
+    per[i] = judge_entry(entries[i], run);
     int failed = 0;
     for (const CheckRow& r : per[i]) failed += !r.pass;
     char line[256];
-    std::lock_guard<std::mutex> guard(mutex);
     std::snprintf(line, sizeof line, "%s: %zu checks, %d failed, %.1f s (%d of %zu)",
-                  entries[i].name.c_str(), per[i].size(), failed, seconds(entry_start), ++done,
+                  entries[i].name.c_str(), per[i].size(), failed, run.seconds, ++done,
                   entries.size());
     if (o.on_scenario) o.on_scenario(line);
   });

@@ -28,7 +28,9 @@ struct CheckResult {
 };
 
 struct CheckOptions {
-  std::vector<std::string> sets;  // key.path=value over every scenario (experiments)
+  // --overlay files and --set key.path=value over every scenario, after the
+  // entry's own overlays (experiments)
+  std::vector<std::string> overlays, sets;
   std::vector<std::string> only;  // the entries to run, by name (empty: all)
   int jobs = 0;                   // parallel scenarios (0: all cores)
   // after each scenario: "plus_raster: 20 checks, 0 failed, 4.1 s (1 of 1)"

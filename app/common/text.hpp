@@ -1,7 +1,7 @@
 #pragma once
 
 // Numbers written so that reading them back gives the same double (%.17g):
-// the MJCF the scene edits, the tune files' parameters.
+// the MJCF the scene edits, the tune files' parameters; words quoted for sh.
 
 #include <cstdio>
 #include <initializer_list>
@@ -23,6 +23,13 @@ inline std::string full_precision(std::initializer_list<double> values) {
     out += full_precision(v);
   }
   return out;
+}
+
+// a word for sh: in single quotes, each ' as '\''
+inline std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
 }
 
 }  // namespace ppfc::app

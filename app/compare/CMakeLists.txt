@@ -3,5 +3,5 @@
 add_library(ppfc_compare batch.cpp budget.cpp budget_report.cpp compare.cpp report.cpp rows.cpp)
 target_include_directories(ppfc_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_compare
-  PUBLIC ppfc_run ppfc_scenario ppfc_common
+  PUBLIC ppfc_batch ppfc_run ppfc_scenario ppfc_common
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads ppfc_warnings)

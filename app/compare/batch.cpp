@@ -1,20 +1,13 @@
 #include "compare/batch.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <mutex>
 
 #include "common/folder_lock.hpp"
-#include "common/parallel.hpp"
+#include "common/text.hpp"
 #include "ppfc/error.hpp"
-#include "run/runner.hpp"
-#include "run/world.hpp"
-#include "scenario/overlay.hpp"
-#include "scenario/scenario_loader.hpp"
 
 namespace ppfc::app {
 
@@ -23,106 +16,46 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// the run folder's metrics.json when it is there and whole (written
-// atomically), and, given a hash, of a scenario with these settings (an
-// overlay edited since is run again)
-json finished_metrics(const fs::path& run_dir, const std::string& hash = "") {
-  const fs::path file = run_dir / "metrics.json";
-  if (!fs::exists(file)) return nullptr;
-  std::ifstream in(file);
-  json m = json::parse(in, nullptr, false);
-  if (!m.is_object() || !m.contains("outcome")) return nullptr;
-  if (!hash.empty() && m.value("scenario_hash", "") != hash) return nullptr;
-  return m;
-}
-
-// one run into its folder, its metrics (or why not) into row
-void run_one(const Scenario& scenario, const fs::path& run_dir, RunRow& row) {
-  try {
-    fs::create_directories(run_dir);
-    RunOptions options;
-    options.out_dir = run_dir.string();
-    options.quiet = true;
-    run_world(build_world(scenario), options);
-    row.metrics = finished_metrics(run_dir);
-    if (!row.metrics.is_object()) row.error = "no metrics.json written";
-  } catch (const std::exception& e) {
-    row.metrics = nullptr;
-    row.error = e.what();
-  }
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
+// a row with a job's outcome
+RunRow with_result(RunRow row, const JobResult& r) {
+  row.metrics = r.metrics;
+  row.error = r.error;
+  return row;
 }
 
 }  // namespace
 
-Scenario spec_scenario(const RunSpec& spec) {
-  Scenario s = load_scenario(spec.scenario_file, spec.sets);
-  for (const OverlayLayer& layer : spec.overlays) {
-    if (layer.sections.empty()) {
-      apply_overlay(s, layer.file);
-    } else {
-      apply_overlay(s, layer.file, layer.sections);
-    }
-  }
-  apply_override(s, "seed", std::to_string(spec.row.seed), "--seeds");
-  validate_scenario(s, spec.scenario_file);
-  return s;
-}
-
 std::vector<RunRow> run_batch(const std::vector<RunSpec>& specs, const BatchOptions& o,
                               BatchOutcome& outcome) {
-  const auto start = std::chrono::steady_clock::now();
   // every run's scenario first: a file that does not load stops the command
   // before any run
-  std::vector<Scenario> scenarios;
+  std::vector<Job> jobs;
   std::vector<RunRow> rows;
   for (const RunSpec& spec : specs) {
-    scenarios.push_back(spec_scenario(spec));
+    Job job;
+    job.scenario = compose_job(spec.job);
+    job.labels = label_cells(spec.row, o.labels);
+    job.run_dir = spec.row.run_dir;
+    jobs.push_back(std::move(job));
     rows.push_back(spec.row);
   }
-
-  const fs::path dir(o.out_dir);
-  fs::create_directories(dir);
-  FolderLock lock(dir.string());
-  if (!o.resume && fs::exists(dir / o.table)) {
-    throw Error(dir.string() + " already holds " + o.table_holds + " (" + (dir / o.table).string() +
-                "); --resume continues it, or choose another --out");
+  StudyOptions study;
+  study.folder.out_dir = o.out_dir;
+  study.folder.table = o.table;
+  study.folder.kind = o.kind;
+  study.folder.header = o.labels;
+  study.folder.resume = o.resume;
+  study.folder.restart = o.restart;
+  study.threads = o.jobs;
+  study.on_done = [&](std::size_t i, const JobResult& r) {
+    if (o.on_run) o.on_run(run_line(with_result(rows[i], r), r.seconds));
+  };
+  const std::vector<JobResult> results = run_study(jobs, study, outcome);
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = with_result(rows[i], results[i]);
+  if (o.write_tables) {
+    FolderLock lock(o.out_dir);
+    o.write_tables(rows);
   }
-  std::vector<std::size_t> pending;
-  outcome = BatchOutcome{};
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    json done = o.resume ? finished_metrics(dir / rows[i].run_dir, scenario_hash(scenarios[i]))
-                         : json(nullptr);
-    if (done.is_object()) {
-      rows[i].metrics = std::move(done);
-      ++outcome.skipped;
-    } else {
-      pending.push_back(i);
-    }
-  }
-
-  std::mutex mutex;
-  parallel_for(pending.size(), o.jobs, [&](std::size_t k) {
-    const std::size_t i = pending[k];
-    const auto run_start = std::chrono::steady_clock::now();
-    run_one(scenarios[i], dir / rows[i].run_dir, rows[i]);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    std::lock_guard<std::mutex> guard(mutex);
-    if (o.on_run) o.on_run(run_line(rows[i], seconds));
-  });
-  outcome.runs = static_cast<int>(pending.size());
-  for (const RunRow& r : rows) {
-    outcome.failures += !r.metrics.is_object() || r.metrics["outcome"] != "completed";
-  }
-  if (o.write_tables) o.write_tables(rows);
-  outcome.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rows;
 }
 

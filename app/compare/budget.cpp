@@ -1,6 +1,5 @@
 #include "compare/budget.hpp"
 
-#include <chrono>
 #include <filesystem>
 
 #include "common/atomic_write.hpp"
@@ -25,11 +24,12 @@ const std::vector<std::string>& zero_calibration_sets() {
 RunSpec budget_spec(const std::string& file, const CompareController& c, const BudgetSource& source,
                     const std::string& preset, int seed) {
   RunSpec spec = controller_spec(file, c, seed);
+  // the zeroed calibration beside controller.kind, before the controller's overlay
+  std::vector<std::string>& defining = spec.job.layers.front().sets;
   if (source.zero_calibration) {
-    spec.sets.insert(spec.sets.end(), zero_calibration_sets().begin(),
-                     zero_calibration_sets().end());
+    defining.insert(defining.end(), zero_calibration_sets().begin(), zero_calibration_sets().end());
   }
-  if (!source.sections.empty()) spec.overlays.push_back({preset, source.sections});
+  if (!source.sections.empty()) spec.job.layers.push_back({preset, source.sections, {}});
   spec.row.source = source.name;
   return spec;
 }
@@ -56,21 +56,21 @@ std::vector<BudgetSource> budget_sources(const std::string& preset) {
   return out;
 }
 
-BatchOutcome run_budget(const BudgetOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  if (o.scenarios.empty()) throw Error("budget: expected at least one scenario file");
-  if (o.seeds < 1) throw Error("--seeds: expected at least 1, found " + std::to_string(o.seeds));
-  if (o.preset.empty()) throw Error("--preset: expected an overlay file with the error models");
+namespace {
+
+// every (scenario, controller, source, seed), with the command line's overlays and sets
+std::vector<RunSpec> budget_specs(const BudgetOptions& o) {
   const std::vector<CompareController> controllers = resolve_controllers(o.controllers, o.data_dir);
   const std::vector<std::string> stems = scenario_stems(o.scenarios, "budget");
   const std::vector<BudgetSource> sources = budget_sources(o.preset);
-
   std::vector<RunSpec> specs;
   for (std::size_t f = 0; f < o.scenarios.size(); ++f) {
     for (const CompareController& c : controllers) {
       for (const BudgetSource& source : sources) {
         for (int seed = 1; seed <= o.seeds; ++seed) {
           RunSpec spec = budget_spec(o.scenarios[f], c, source, o.preset, seed);
+          spec.job.overlays = o.overlays;
+          spec.job.sets = o.sets;
           spec.row.scenario = stems[f];
           spec.row.run_dir = "runs/" + stems[f] + "/" + c.name + "/" + source.name + "/seed_" +
                              std::to_string(seed);
@@ -79,18 +79,31 @@ BatchOutcome run_budget(const BudgetOptions& o) {
       }
     }
   }
+  return specs;
+}
 
-  const auto write_tables = [&](const std::vector<RunRow>& rows) {
-    const fs::path dir(o.out_dir);
-    write_file_atomically((dir / kBudgetCsv).string(), budget_csv(rows));
-    write_file_atomically((dir / kBudgetMd).string(), budget_markdown(rows, o.metrics, o.preset));
+}  // namespace
+
+BatchOutcome run_budget(const BudgetOptions& o) {
+  if (o.scenarios.empty()) throw Error("budget: expected at least one scenario file");
+  if (o.seeds < 1) throw Error("--seeds: expected at least 1, found " + std::to_string(o.seeds));
+  if (o.preset.empty()) throw Error("--preset: expected an overlay file with the error models");
+  BatchOptions batch;
+  batch.out_dir = o.out_dir;
+  batch.table = kBudgetCsv;
+  batch.kind = "budget";
+  batch.labels = {"scenario", "controller", "seed", "source", "run_dir"};
+  batch.jobs = o.jobs;
+  batch.resume = o.resume;
+  batch.restart = o.restart;
+  batch.on_run = o.on_run;
+  // the end of the study: its Markdown from the table's rows
+  batch.write_tables = [&](const std::vector<RunRow>& rows) {
+    write_file_atomically((fs::path(o.out_dir) / kBudgetMd).string(),
+                          budget_markdown(rows, o.metrics, o.preset));
   };
-  const BatchOptions batch{o.out_dir, kBudgetCsv, "an error budget", o.jobs,
-                           o.resume,  o.on_run,   write_tables};
   BatchOutcome outcome;
-  run_batch(specs, batch, outcome);
-  outcome.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run_batch(budget_specs(o), batch, outcome);
   return outcome;
 }
 

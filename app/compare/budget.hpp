@@ -12,7 +12,8 @@
 //
 // A run's scenario: the file (controller.kind, the zeroed calibration), then
 // the controller's overlay, then the source's sections of the preset, then
-// seed=k. The runs are compare's (compare/batch.hpp): on all cores, kept
+// seed=k, then the command line's --overlay and --set. The runs are
+// compare's (compare/batch.hpp, jobs of the batch engine): on all cores, kept
 // under DIR/runs/<scenario stem>/<controller>/<source>/seed_<k>/, resumed by
 // scenario_hash. Tables: budget.csv (one row per run), budget.md
 // (compare/budget_report.hpp) and, through scripts/plot_budget.py, budget.png.
@@ -50,7 +51,11 @@ struct BudgetOptions {
   std::string preset;                    // an overlay with a section per error model
   int seeds = 5;                         // seed k = 1..seeds
   int jobs = 0;                          // 0: all cores
-  bool resume = false;                   // keep the runs already there (scenario_hash)
+  // the folder rule of batch/study_table.hpp: keep the runs already in
+  // budget.csv (of the same scenario_hash), or start it over
+  bool resume = false, restart = false;
+  // --overlay and --set, laid over every run after its source's sections
+  std::vector<std::string> overlays, sets;
   std::string out_dir;
   std::string data_dir;  // holds scenarios/tuned/plus.yaml (common/data_dir.hpp)
   std::vector<BudgetMetric> metrics = budget_metrics();  // the tables of budget.md

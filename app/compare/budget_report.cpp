@@ -132,8 +132,6 @@ const std::vector<BudgetMetric>& budget_metrics() {
   return m;
 }
 
-std::string budget_csv(const std::vector<RunRow>& rows) { return runs_csv(rows, budget_columns()); }
-
 std::string budget_markdown(const std::vector<RunRow>& rows,
                             const std::vector<BudgetMetric>& metrics, const std::string& preset) {
   const Groups g(rows);

@@ -23,9 +23,6 @@ struct BudgetMetric {
 // view: tracking rms, angle rms, layer height rms error
 const std::vector<BudgetMetric>& budget_metrics();
 
-// one line per run, the header first (budget_columns())
-std::string budget_csv(const std::vector<RunRow>& rows);
-
 // one table per metric: a row per scenario and source (in the order of the
 // rows: none first, all last), a column per controller, each cell the mean
 // over the seeds with the worst seed in brackets; below an attributed

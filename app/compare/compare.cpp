@@ -1,9 +1,9 @@
 #include "compare/compare.hpp"
 
-#include <chrono>
 #include <filesystem>
 
 #include "common/atomic_write.hpp"
+#include "common/paths.hpp"
 #include "compare/report.hpp"
 #include "ppfc/error.hpp"
 
@@ -24,9 +24,10 @@ bool is_yaml(const std::string& name) {
 
 RunSpec controller_spec(const std::string& scenario_file, const CompareController& c, int seed) {
   RunSpec spec;
-  spec.scenario_file = scenario_file;
-  spec.sets = {"controller.kind=" + c.kind};
-  if (!c.overlay.empty()) spec.overlays.push_back({c.overlay, {}});
+  spec.job.scenario_file = scenario_file;
+  spec.job.layers.push_back({"", {}, {"controller.kind=" + c.kind}});
+  if (!c.overlay.empty()) spec.job.layers.push_back({c.overlay, {}, {}});
+  spec.job.seed = static_cast<std::uint64_t>(seed);
   spec.row.controller = c.name;
   spec.row.seed = seed;
   return spec;
@@ -46,9 +47,9 @@ std::vector<CompareController> resolve_controllers(const std::vector<std::string
     } else if (name == "plus") {
       c.name = name;
       c.overlay = (fs::path(data_dir) / "scenarios" / "tuned" / "plus.yaml").string();
-    } else if (is_yaml(name) && fs::is_regular_file(name)) {
+    } else if (is_yaml(name) && fs::is_regular_file(resolve_path(name, ""))) {
       c.name = fs::path(name).stem().string();
-      c.overlay = name;
+      c.overlay = resolve_path(name, "").string();
     } else {
       throw Error("--controllers: unknown controller '" + name + "', expected one of " + kBuiltIn +
                   " or the path of an overlay .yaml file" +
@@ -65,37 +66,48 @@ std::vector<CompareController> resolve_controllers(const std::vector<std::string
   return out;
 }
 
-CompareOutcome run_compare(const CompareOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  if (o.scenarios.empty()) throw Error("compare: expected at least one scenario file");
-  if (o.seeds < 1) throw Error("--seeds: expected at least 1, found " + std::to_string(o.seeds));
+namespace {
+
+// every (scenario, controller, seed) triple, with the command line's overlays and sets
+std::vector<RunSpec> compare_specs(const CompareOptions& o) {
   const std::vector<CompareController> controllers = resolve_controllers(o.controllers, o.data_dir);
   const std::vector<std::string> stems = scenario_stems(o.scenarios, "compare");
-
-  // every (scenario, controller, seed) triple
   std::vector<RunSpec> specs;
   for (std::size_t f = 0; f < o.scenarios.size(); ++f) {
     for (const CompareController& c : controllers) {
       for (int seed = 1; seed <= o.seeds; ++seed) {
         RunSpec spec = controller_spec(o.scenarios[f], c, seed);
+        spec.job.overlays = o.overlays;
+        spec.job.sets = o.sets;
         spec.row.scenario = stems[f];
         spec.row.run_dir = "runs/" + stems[f] + "/" + c.name + "/seed_" + std::to_string(seed);
         specs.push_back(std::move(spec));
       }
     }
   }
+  return specs;
+}
 
-  const auto write_tables = [&](const std::vector<RunRow>& rows) {
-    const fs::path dir(o.out_dir);
-    write_file_atomically((dir / kCompareCsv).string(), compare_csv(rows));
-    write_file_atomically((dir / kCompareMd).string(), compare_markdown(rows));
+}  // namespace
+
+CompareOutcome run_compare(const CompareOptions& o) {
+  if (o.scenarios.empty()) throw Error("compare: expected at least one scenario file");
+  if (o.seeds < 1) throw Error("--seeds: expected at least 1, found " + std::to_string(o.seeds));
+  BatchOptions batch;
+  batch.out_dir = o.out_dir;
+  batch.table = kCompareCsv;
+  batch.kind = "comparison";
+  batch.labels = {"scenario", "controller", "seed", "run_dir"};
+  batch.jobs = o.jobs;
+  batch.resume = o.resume;
+  batch.restart = o.restart;
+  batch.on_run = o.on_run;
+  // the end of the study: its Markdown from the table's rows
+  batch.write_tables = [&](const std::vector<RunRow>& rows) {
+    write_file_atomically((fs::path(o.out_dir) / kCompareMd).string(), compare_markdown(rows));
   };
-  const BatchOptions batch{o.out_dir, kCompareCsv, "a comparison", o.jobs,
-                           o.resume,  o.on_run,    write_tables};
   CompareOutcome outcome;
-  run_batch(specs, batch, outcome);
-  outcome.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run_batch(compare_specs(o), batch, outcome);
   return outcome;
 }
 

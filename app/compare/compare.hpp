@@ -10,7 +10,8 @@
 // Controllers: paper (the scenario as given, controller.kind=ppfc), clik
 // (controller.kind=clik), plus (the PPFC with scenarios/tuned/plus.yaml laid
 // over it), or the path of any overlay .yaml (named by its stem). The runs
-// themselves are compare/batch.hpp's, shared with ppfc-sim budget.
+// themselves are compare/batch.hpp's (jobs of the batch engine), shared with
+// ppfc-sim budget.
 
 #include <functional>
 #include <string>
@@ -30,11 +31,13 @@ struct CompareController {
 };
 
 // the run spec of one (scenario file, controller, seed): controller.kind,
-// then the controller's overlay, then seed; labels and run_dir unset
+// then the controller's overlay (its layers), then seed; labels and run_dir
+// unset
 RunSpec controller_spec(const std::string& scenario_file, const CompareController& controller,
                         int seed);
 
-// the controllers of --controllers; data_dir holds scenarios/tuned/plus.yaml.
+// the controllers of --controllers (an overlay file's name resolves against
+// the working directory); data_dir holds scenarios/tuned/plus.yaml.
 // Throws ppfc::Error naming an unknown or repeated name and the valid ones.
 std::vector<CompareController> resolve_controllers(const std::vector<std::string>& names,
                                                    const std::string& data_dir);
@@ -44,8 +47,11 @@ struct CompareOptions {
   std::vector<std::string> controllers;  // names, as resolve_controllers takes them
   int seeds = 5;                         // seed k = 1..seeds
   int jobs = 0;                          // 0: all cores
-  // skip the runs whose metrics.json is there, of the same settings (scenario_hash)
-  bool resume = false;
+  // the folder rule of batch/study_table.hpp: keep the runs already in
+  // compare.csv (of the same scenario_hash), or start it over
+  bool resume = false, restart = false;
+  // --overlay and --set, laid over every run after its controller
+  std::vector<std::string> overlays, sets;
   std::string out_dir;
   std::string data_dir;  // holds scenarios/tuned/plus.yaml (common/data_dir.hpp)
   // called with one line per finished run, from one thread at a time
@@ -54,7 +60,8 @@ struct CompareOptions {
 
 using CompareOutcome = BatchOutcome;
 
-// every run, then compare.csv and compare.md (not the plot). Throws
+// every run, compare.csv appended as each finishes, then compare.md (not
+// the plot). Throws
 // ScenarioError (a scenario or overlay that does not load) or ppfc::Error
 // before anything runs.
 CompareOutcome run_compare(const CompareOptions& options);

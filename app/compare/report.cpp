@@ -55,10 +55,6 @@ std::vector<Column> shown_columns(const std::vector<RunRow>& rows) {
 
 }  // namespace
 
-std::string compare_csv(const std::vector<RunRow>& rows) {
-  return runs_csv(rows, compare_columns());
-}
-
 std::string compare_markdown(const std::vector<RunRow>& rows) {
   // the groups in the order of the rows
   std::vector<std::string> scenarios, controllers;

@@ -9,9 +9,6 @@
 
 namespace ppfc::app {
 
-// one line per run, the header first (compare_columns())
-std::string compare_csv(const std::vector<RunRow>& rows);
-
 // the Markdown table, one row per scenario and controller in the order they
 // first appear in rows, then one line per scenario naming the best
 // controller on tracking rms, angle rms and layer height. The skin-frame

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "batch/study_table.hpp"
 #include "common/csv.hpp"
 #include "metrics/metrics.hpp"
 
@@ -34,32 +35,14 @@ bool label_cell(const RunRow& r, const std::string& name, std::string& cell) {
 
 std::vector<std::string> run_columns(const std::vector<std::string>& labels) {
   std::vector<std::string> out = labels;
-  const nlohmann::json metrics = to_json(RunMetrics{});
-  for (const auto& [key, value] : metrics.items()) {
-    if (key == "seed" || key == "scenario") continue;  // columns already
-    out.push_back(key);
-  }
+  for (const std::string& c : metric_columns()) out.push_back(c);
   return out;
 }
 
-std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::string>& header) {
-  std::string out;
-  out += csv_row(header) + '\n';
-  for (const RunRow& r : rows) {
-    std::vector<std::string> cells;
-    for (const std::string& name : header) {
-      std::string cell;
-      if (label_cell(r, name, cell)) {
-        cells.push_back(cell);
-      } else if (r.metrics.is_object() && r.metrics.contains(name)) {
-        cells.push_back(metric_text(r.metrics[name]));
-      } else {
-        cells.push_back(name == "outcome" ? "error: " + r.error : "");
-      }
-    }
-    out += csv_row(cells) + '\n';
-  }
-  return out;
+std::vector<std::string> label_cells(const RunRow& row, const std::vector<std::string>& labels) {
+  std::vector<std::string> cells(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) label_cell(row, labels[i], cells[i]);
+  return cells;
 }
 
 std::vector<double> metric_values(const std::vector<const RunRow*>& group, const std::string& key) {

@@ -25,9 +25,9 @@ struct RunRow {
 // its (sorted) order
 std::vector<std::string> run_columns(const std::vector<std::string>& labels);
 
-// one line per run, the header first; a header cell is a label (scenario,
-// controller, source, seed, run_dir) or a metric
-std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::string>& header);
+// the row's cells of these label columns (scenario, controller, source,
+// seed, run_dir)
+std::vector<std::string> label_cells(const RunRow& row, const std::vector<std::string>& labels);
 
 // the values of one metric over the rows that have it as a number
 std::vector<double> metric_values(const std::vector<const RunRow*>& group, const std::string& key);

@@ -266,9 +266,10 @@ void apply_override(Scenario& scenario, const std::string& key_path, const std::
 }
 
 void apply_override_string(Scenario& scenario, const std::string& assignment,
-                           const std::string& origin) {
+                           const std::string& origin, const std::string& base_dir) {
   Reader r{scenario, {}, 0};
-  apply_assignment(r, assignment, {origin, 0, 0}, fs::current_path().string());
+  apply_assignment(r, assignment, {origin, 0, 0},
+                   base_dir.empty() ? fs::current_path().string() : base_dir);
   scenario = std::move(r.scenario);
 }
 

@@ -41,9 +41,10 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& source
 void apply_override(Scenario& scenario, const std::string& key_path, const std::string& yaml_value,
                     const std::string& origin, const std::string& base_dir = "");
 
-// applies a `key.path=value` string, as given to --set
+// applies a `key.path=value` string, as given to --set; a relative file name
+// resolves against base_dir (default: the working directory)
 void apply_override_string(Scenario& scenario, const std::string& assignment,
-                           const std::string& origin = "--set");
+                           const std::string& origin = "--set", const std::string& base_dir = "");
 
 // the checks that involve more than one key (spacings, ranges, time steps)
 // and the files a scenario names; errors name origin as their source

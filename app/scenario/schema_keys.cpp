@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "common/paths.hpp"
 #include "scenario/schema.hpp"
 
 namespace ppfc::app::detail {
@@ -125,8 +126,7 @@ Key file_name(std::string path, Field<std::string> f, std::string doc) {
       f.ref(s).clear();
       return;
     }
-    const fs::path base = site.base_dir.empty() ? fs::current_path() : fs::path(site.base_dir);
-    f.ref(s) = (fs::path(v).is_absolute() ? fs::path(v) : base / v).lexically_normal().string();
+    f.ref(s) = resolve_path(v, site.base_dir).string();
   };
   k.write = [f](const Scenario& s) { return quote(f.get(s)); };
   k.equal = equal_by(f);

@@ -202,6 +202,8 @@ Scenario base_scenario(const SweepSpec& spec) {
 Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
   Scenario s = base_scenario(spec);
   const std::string where = spec.file;
+  // file values of set: and of the draws resolve against the sweep file's folder
+  const std::string dir = fs::path(spec.file).parent_path().string();
   for (std::size_t i = 0; i < draw.assignments.size(); ++i) {
     // name the line of the parameter (or of set) in the sweep file
     std::string origin = where;
@@ -211,8 +213,11 @@ Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
       origin = m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
     }
     apply_override_string(s, draw.assignments[i],
-                          origin + " (trial " + std::to_string(draw.trial) + ")");
+                          origin + " (trial " + std::to_string(draw.trial) + ")", dir);
   }
+  // the command line's, after the file's
+  for (const std::string& overlay : spec.command_line_overlays) apply_overlay(s, overlay);
+  for (const std::string& a : spec.command_line_sets) apply_override_string(s, a, "--set");
   validate_scenario(s, where + " (trial " + std::to_string(draw.trial) + ")");
   return s;
 }
@@ -276,7 +281,7 @@ SweepSpec load_sweep(const std::string& file) {
         p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
     for (const std::string& v : p.values) {
       Scenario s = base;
-      apply_override_string(s, p.key + "=" + v, origin);
+      apply_override_string(s, p.key + "=" + v, origin, dir);
     }
   }
   return spec;

@@ -18,7 +18,8 @@
 //     seed: {distribution: integer, min: 1, max: 1000000}
 //
 // Distributions: uniform {min, max}; normal {mean, std}; integer {min, max}
-// (inclusive); choice {values: [...]} (YAML values); ball {max[, min]}: a
+// (inclusive); choice {values: [...]} (YAML values; a file name resolves
+// against the sweep file's folder, as in set:); ball {max[, min]}: a
 // 3-vector in a uniformly random direction whose length is uniform in
 // [min, max] (min defaults to 0). Malformed files throw ScenarioError naming
 // file, line, column and key.
@@ -53,6 +54,9 @@ struct SweepSpec {
   int trials = 100;
   std::vector<std::string> set;  // "key=value" applied to every trial
   std::vector<SweepParameter> parameters;
+  // ppfc-sim sweep's --overlay files and --set assignments, laid over every
+  // trial after its draw (empty as load_sweep reads the file)
+  std::vector<std::string> command_line_overlays, command_line_sets;
 };
 
 // one trial's draw: its seed, the overrides, and the numbers for trials.csv

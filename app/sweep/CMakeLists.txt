@@ -2,5 +2,5 @@
 add_library(ppfc_sweep trials_file.cpp study.cpp sweep.cpp merge.cpp)
 target_include_directories(ppfc_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_sweep
-  PUBLIC ppfc_run ppfc_scenario ppfc_common nlohmann_json::nlohmann_json
+  PUBLIC ppfc_batch ppfc_run ppfc_scenario ppfc_common nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads ppfc_warnings)

@@ -103,19 +103,25 @@ std::string old_record_hint(const json& record, const fs::path& dir) {
 }  // namespace
 
 json shard_record(const SweepSpec& spec, int index, int count) {
-  return {{"sweep", spec.file},
-          {"name", spec.name},
-          {"spec_hash", spec.spec_hash},
-          {"base", spec.base},
-          {"seed", spec.seed},
-          {"trials", spec.trials},
-          {"shard", std::to_string(index) + "/" + std::to_string(count)},
-          {"shard_index", index},
-          {"shard_count", count},
-          // what the files say now: an edited base, overlay or set: is another sweep
-          {"overlays", spec.overlays},
-          {"set", spec.set},
-          {"first_trial_hash", scenario_hash(trial_scenario(spec, draw_trial(spec, 0)))}};
+  json record = {{"sweep", spec.file},
+                 {"name", spec.name},
+                 {"spec_hash", spec.spec_hash},
+                 {"base", spec.base},
+                 {"seed", spec.seed},
+                 {"trials", spec.trials},
+                 {"shard", std::to_string(index) + "/" + std::to_string(count)},
+                 {"shard_index", index},
+                 {"shard_count", count},
+                 // what the files say now: an edited base, overlay or set: is another sweep
+                 {"overlays", spec.overlays},
+                 {"set", spec.set},
+                 {"first_trial_hash", scenario_hash(trial_scenario(spec, draw_trial(spec, 0)))}};
+  // --overlay and --set make another study too (recorded only when given)
+  if (!spec.command_line_overlays.empty() || !spec.command_line_sets.empty()) {
+    record["command_line"] = {{"overlays", spec.command_line_overlays},
+                              {"set", spec.command_line_sets}};
+  }
+  return record;
 }
 
 bool continues(const json& before, const json& now) {

@@ -1,23 +1,11 @@
 #include "sweep/sweep.hpp"
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <mutex>
-#include <nlohmann/json.hpp>
-#include <set>
 
-#include "common/atomic_write.hpp"
-#include "common/folder_lock.hpp"
-#include "common/parallel.hpp"
+#include "batch/study_table.hpp"
 #include "common/progress.hpp"
 #include "ppfc/error.hpp"
-#include "run/runner.hpp"
-#include "run/world.hpp"
-#include "scenario/scenario_loader.hpp"
 #include "sweep/study.hpp"
 #include "sweep/trials_file.hpp"
 
@@ -26,7 +14,27 @@ namespace ppfc::app {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
+
+// one trial as a job of the batch engine: its scenario (or why it has none),
+// its labels (trial, seed, the values drawn) and, with --keep-runs, its folder
+Job trial_job(const SweepSpec& spec, int trial, bool keep_runs) {
+  const TrialDraw draw = draw_trial(spec, trial);
+  Job job;
+  job.labels = {std::to_string(trial), ""};
+  job.labels.insert(job.labels.end(), draw.cells.begin(), draw.cells.end());
+  try {
+    job.scenario = trial_scenario(spec, draw);
+    job.labels[1] = std::to_string(job.scenario.seed);
+  } catch (const std::exception& e) {
+    job.error = e.what();  // its row says so; the other trials run
+  }
+  if (keep_runs) {
+    char name[32];
+    std::snprintf(name, sizeof name, "trial_%06d", trial);
+    job.run_dir = (fs::path("runs") / name).string();
+  }
+  return job;
+}
 
 }  // namespace
 
@@ -46,143 +54,47 @@ std::pair<int, int> parse_shard(const std::string& text) {
   throw Error("--shard: expected I/N with 0 <= I < N (for example 0/4), found '" + text + "'");
 }
 
-namespace {
-
-// trials.csv's columns for this sweep
-std::vector<std::string> trials_header(const SweepSpec& spec) {
-  std::vector<std::string> header = {"trial", "seed"};
-  for (const std::string& c : parameter_columns(spec)) header.push_back(c);
-  for (const std::string& c : metric_columns()) header.push_back(c);
-  return header;
-}
-
-// starts trials.csv in dir, or, with --resume, checks that the folder holds
-// this very sweep and drops a half-written last row; the trials done already
-std::set<int> open_trials_file(const SweepSpec& spec, const SweepOptions& o, const fs::path& dir,
-                               const std::vector<std::string>& header) {
-  const fs::path trials_file = dir / kTrialsFile, identity_file = dir / kStudyFile;
-  const json identity = shard_record(spec, o.shard_index, o.shard_count);
-  std::set<int> done;
-  if (fs::exists(trials_file) && fs::file_size(trials_file) > 0) {
-    if (!o.resume) {
-      throw Error(dir.string() + " already holds a sweep (" + trials_file.string() +
-                  "); --resume continues it, or choose another --out");
-    }
-    if (fs::exists(identity_file)) {
-      std::ifstream in(identity_file);
-      const json before = json::parse(in, nullptr, false);
-      if (!continues(before, identity)) {
-        throw Error(dir.string() + " holds another sweep (" + identity_file.string() +
-                    " differs: " + before.dump() + "); choose another --out");
-      }
-    }
-    const TrialsFile existing = read_trials(trials_file);
-    if (existing.header != header) {
-      throw Error(trials_file.string() + ": its columns differ from this sweep's");
-    }
-    for (const auto& row : existing.rows) done.insert(std::stoi(row[0]));
-    fs::resize_file(trials_file, existing.complete_bytes);
-  } else {
-    write_file_atomically(trials_file.string(), csv_row(header) + "\n");
-  }
-  write_file_atomically(identity_file.string(), identity.dump(2) + "\n");
-  return done;
-}
-
-// one trial's row: its draw, then its run's metrics, or why it could not run
-std::string trial_row(const SweepSpec& spec, int trial, const SweepOptions& o,
-                      const fs::path& dir) {
-  const TrialDraw draw = draw_trial(spec, trial);
-  std::vector<std::string> cells = {std::to_string(trial), ""};
-  cells.insert(cells.end(), draw.cells.begin(), draw.cells.end());
-  try {
-    const Scenario s = trial_scenario(spec, draw);
-    cells[1] = std::to_string(s.seed);
-    RunOptions options;
-    options.quiet = true;
-    if (o.keep_runs) {
-      char name[32];
-      std::snprintf(name, sizeof name, "trial_%06d", trial);
-      options.out_dir = (dir / "runs" / name).string();
-    }
-    const std::vector<std::string> m = metric_cells(run_world(build_world(s), options).metrics);
-    cells.insert(cells.end(), m.begin(), m.end());
-  } catch (const std::exception& e) {
-    // its metrics stay empty
-    for (const std::string& column : metric_columns()) {
-      cells.push_back(column == "outcome" ? std::string("error: ") + e.what() : "");
-    }
-  }
-  return csv_row(cells);
-}
-
-// rows handed in any order, from any thread, appended to a file in the
-// order of their index as soon as every row before them is there
-class OrderedRows {
- public:
-  OrderedRows(const fs::path& file, Progress& progress)
-      : out_(file, std::ios::binary | std::ios::app), progress_(progress) {
-    if (!out_) throw Error("cannot append to " + file.string());
-  }
-  void add(std::size_t index, std::string row) {
-    std::lock_guard<std::mutex> guard(mutex_);
-    progress_.update(static_cast<double>(++received_));
-    finished_.emplace(index, std::move(row));
-    for (auto it = finished_.find(next_); it != finished_.end(); it = finished_.find(next_)) {
-      out_ << it->second << '\n';
-      out_.flush();
-      finished_.erase(it);
-      ++next_;
-    }
-  }
-
- private:
-  std::ofstream out_;
-  Progress& progress_;
-  std::mutex mutex_;
-  int received_ = 0;
-  std::map<std::size_t, std::string> finished_;
-  std::size_t next_ = 0;
-};
-
-}  // namespace
-
 SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
   if (o.trials) spec.trials = *o.trials;
   if (o.seed) spec.seed = *o.seed;
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
     throw Error("sweep: shard " + std::to_string(o.shard_index) + "/" +
                 std::to_string(o.shard_count) + " does not exist");
   }
-  const fs::path dir(o.out_dir);
-  fs::create_directories(dir);
-  FolderLock lock(dir.string());
-  const std::vector<std::string> header = trials_header(spec);
-  const std::set<int> done = open_trials_file(spec, o, dir, header);
-  std::vector<int> pending;
+  std::vector<Job> jobs;
   for (int t = o.shard_index; t < spec.trials; t += o.shard_count) {
-    if (!done.count(t)) pending.push_back(t);
+    jobs.push_back(trial_job(spec, t, o.keep_runs));
   }
 
-  // workers take trials in order; rows go out in that order as they finish
-  Progress progress("ppfc-sim sweep " + spec.name, static_cast<double>(pending.size()), o.quiet);
-  {
-    OrderedRows rows(dir / kTrialsFile, progress);
-    parallel_for(pending.size(), o.jobs,
-                 [&](std::size_t i) { rows.add(i, trial_row(spec, pending[i], o, dir)); });
-  }
+  StudyOptions study;
+  study.folder.out_dir = o.out_dir;
+  study.folder.table = kTrialsFile;
+  study.folder.kind = "sweep";
+  study.folder.header = {"trial", "seed"};
+  for (const std::string& c : parameter_columns(spec)) study.folder.header.push_back(c);
+  study.folder.identity_file = kStudyFile;
+  study.folder.identity = shard_record(spec, o.shard_index, o.shard_count);
+  study.folder.continues = [&](const nlohmann::json& before) {
+    return continues(before, study.folder.identity);
+  };
+  study.folder.resume = o.resume;
+  study.folder.restart = o.restart;
+  study.threads = o.jobs;
+  Progress progress("ppfc-sim sweep " + spec.name, static_cast<double>(jobs.size()), o.quiet);
+  int finished = 0;
+  study.on_done = [&](std::size_t, const JobResult&) { progress.update(++finished); };
+  StudyOutcome done;
+  run_study(jobs, study, done);
   progress.finish();
 
+  // summary.json over the whole file: the end of the study
+  write_summary((fs::path(o.out_dir) / kTrialsFile).string(),
+                (fs::path(o.out_dir) / kSummaryFile).string());
   SweepOutcome outcome;
-  outcome.trials_run = static_cast<int>(pending.size());
-  outcome.trials_skipped = static_cast<int>(done.size());
-  write_summary((dir / kTrialsFile).string(), (dir / kSummaryFile).string());
-  const auto oc = std::find(header.begin(), header.end(), "outcome") - header.begin();
-  for (const auto& row : read_trials(dir / kTrialsFile).rows)
-    outcome.failures += row[oc] != "completed";
-  outcome.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.trials_run = done.runs;
+  outcome.trials_skipped = done.skipped;
+  outcome.failures = done.failures;
+  outcome.wall_time_s = done.wall_time_s;
   return outcome;
 }
 

@@ -5,10 +5,12 @@
 // order), summary.json over the finished rows, and sweep.json, the study and
 // shard the folder holds (sweep/study.hpp). sweep/merge.hpp joins shards.
 //
-// A folder holds one sweep: a lock file refuses a second process writing into
-// it, and --resume continues a folder after a crash without redoing the
-// trials whose rows are complete (a half-written last row is dropped), if the
-// folder's sweep.json is this sweep's.
+// The trials are jobs of the batch engine (batch/study_table.hpp), whose
+// folder rule it follows: a lock file refuses a second process writing into
+// the folder, --resume continues it after a crash without redoing the trials
+// whose rows are complete (a half-written last row is dropped) if its
+// sweep.json is this sweep's and every kept row's scenario_hash is its
+// trial's now, and --restart starts it over.
 
 #include <optional>
 #include <string>
@@ -26,6 +28,7 @@ struct SweepOptions {
   int jobs = 0;                          // 0: all cores
   int shard_index = 0, shard_count = 1;  // this process runs trials t with t % count == index
   bool resume = false;
+  bool restart = false;    // start the folder's trials.csv over
   bool keep_runs = false;  // each trial's run folder under runs/
   bool quiet = false;
 };

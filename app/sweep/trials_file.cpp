@@ -16,34 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-bool parse_csv_line(const std::string& line, std::vector<std::string>& cells) {
-  cells.clear();
-  std::string cell;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(cell);
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  cells.push_back(cell);
-  return !quoted;
-}
-
 double percentile(std::vector<double> sorted, double p) {
   if (sorted.empty()) return std::nan("");
   const double pos = p * (sorted.size() - 1);
@@ -57,51 +29,12 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 }  // namespace
 
-// one line of cells; false when the line ends inside quotes
 TrialsFile read_trials(const std::filesystem::path& file) {
-  TrialsFile t;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error("cannot read " + file.string());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t pos = 0;
-  int line_number = 0;
-  while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) break;  // no newline: half written
-    const std::string line = text.substr(pos, end - pos);
-    ++line_number;
-    std::vector<std::string> cells;
-    const bool whole = parse_csv_line(line, cells);
-    if (line_number == 1) {
-      if (!whole || cells.size() < 2 || cells[0] != "trial" || cells[1] != "seed") {
-        throw Error(file.string() + ":1: expected a trials.csv header 'trial,seed,...'");
-      }
-      t.header = cells;
-    } else {
-      if (!whole || cells.size() != t.header.size()) break;
-      t.rows.push_back(cells);
-    }
-    pos = end + 1;
-    t.complete_bytes = pos;
+  TrialsFile t = read_csv(file);
+  if (t.header.size() < 2 || t.header[0] != "trial" || t.header[1] != "seed") {
+    throw Error(file.string() + ":1: expected a trials.csv header 'trial,seed,...'");
   }
   return t;
-}
-
-std::vector<std::string> metric_cells(const RunMetrics& m) {
-  const json j = to_json(m);
-  std::vector<std::string> cells;
-  for (const std::string& column : metric_columns()) cells.push_back(metric_text(j.at(column)));
-  return cells;
-}
-
-std::vector<std::string> metric_columns() {
-  std::vector<std::string> out;
-  const json metrics = to_json(RunMetrics{});
-  for (const auto& [key, value] : metrics.items()) {
-    if (key == "seed" || key == "scenario") continue;  // trials.csv has them already
-    out.push_back(key);
-  }
-  return out;
 }
 
 bool is_timing_column(const std::string& c) { return depends_on_machine(c); }

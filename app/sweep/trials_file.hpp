@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "batch/study_table.hpp"
 #include "common/csv.hpp"
 #include "metrics/metrics.hpp"
 
@@ -19,20 +20,12 @@ namespace ppfc::app {
 inline constexpr const char* kTrialsFile = "trials.csv";
 inline constexpr const char* kSummaryFile = "summary.json";
 
-struct TrialsFile {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::uintmax_t complete_bytes = 0;  // up to the end of the last complete row
-};
+using TrialsFile = CsvTable;
 
-// the complete rows of a trials.csv; a last line without its newline or with
-// the wrong number of cells (a crash while writing) is left out
+// the complete rows of a trials.csv (read_csv); throws ppfc::Error when its
+// header is not a trials.csv's
 TrialsFile read_trials(const std::filesystem::path& file);
 
-// the columns trials.csv has after the parameters: every metric of a run
-std::vector<std::string> metric_columns();
-// a run's metrics as cells of those columns
-std::vector<std::string> metric_cells(const RunMetrics& m);
 // metric columns that depend on the machine's clock (ignored when comparing runs;
 // metrics/metric_facts.hpp says which)
 bool is_timing_column(const std::string& column);

@@ -64,18 +64,18 @@ struct State {
 void check_replay(const HistoryRecord& cached, const std::vector<double>& x, std::size_t index,
                   const std::vector<std::string>& names) {
   if (cached.x.size() != x.size()) {
-    throw Error("replaying the history: evaluation " + std::to_string(index) + " has " +
-                std::to_string(cached.x.size()) + " parameters, the tune has " +
-                std::to_string(x.size()));
+    throw ReplayError("replaying the history: evaluation " + std::to_string(index) + " has " +
+                      std::to_string(cached.x.size()) + " parameters, the tune has " +
+                      std::to_string(x.size()));
   }
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (std::memcmp(&cached.x[i], &x[i], sizeof(double)) == 0) continue;
     const std::string name = i < names.size() ? names[i] : "parameter " + std::to_string(i);
-    throw Error("replaying the history: evaluation " + std::to_string(index) + ", " + name +
-                ": the optimiser asks for " + full_precision(x[i]) + ", the history holds " +
-                full_precision(cached.x[i]) +
-                "; the history was made by another tune (file, bounds, algorithm, seed or "
-                "program changed)");
+    throw ReplayError("replaying the history: evaluation " + std::to_string(index) + ", " + name +
+                      ": the optimiser asks for " + full_precision(x[i]) + ", the history holds " +
+                      full_precision(cached.x[i]) +
+                      "; the history was made by another tune (file, bounds, algorithm, seed or "
+                      "program changed)");
   }
 }
 

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "ppfc/error.hpp"
+
 namespace ppfc::app {
 
 // one parameter's bounds and starting value (clipped into the bounds)
@@ -44,8 +46,14 @@ struct HistoryRecord {
   Evaluation evaluation;
 };
 
+// what minimize throws when the optimiser asks for another point than the
+// cached history holds: the history was made by another tune
+struct ReplayError : Error {
+  using Error::Error;
+};
+
 // earlier evaluations, in order: minimize replays them instead of calling the
-// objective, and throws ppfc::Error when the optimiser asks for another point
+// objective, and throws ReplayError when the optimiser asks for another point
 struct HistoryCache {
   std::vector<HistoryRecord> records;
 };

@@ -23,12 +23,13 @@
 #include <string>
 #include <vector>
 
+#include "tune/history.hpp"
 #include "tune/optimizer.hpp"
+#include "tune/score.hpp"
 #include "tune/tune_spec.hpp"
 
 namespace ppfc::app {
 
-inline constexpr const char* kHistoryFile = "history.csv";
 inline constexpr const char* kTunedFile = "tuned.yaml";
 inline constexpr const char* kTuneJsonFile = "tune.json";
 
@@ -36,7 +37,8 @@ struct TuneRunOptions {
   std::string out_dir;
   std::optional<int> max_evaluations;  // overrides the file's
   int jobs = 0;                        // parallel runs in an evaluation; 0: all cores
-  bool resume = false;
+  bool resume = false;                 // replay history.csv and continue (tune/history.hpp)
+  bool restart = false;                // start history.csv over
   bool quiet = false;
 };
 
@@ -59,13 +61,8 @@ struct TuneOutcome {
   double wall_time_per_evaluation_s = 0;  // of the evaluations this call ran
 };
 
-// the score of an evaluation's runs: infeasible when a run broke a limit
-// (objective infeasible_objective(violation)), else the weighted sum of the
-// aggregated objective metrics over their scales; recorded as in
-// recorded_metrics(spec)
-Evaluation score_runs(const TuneSpec& spec, const nlohmann::json& runs);
-
-// every (scenario, seed) run at these parameter values, on `jobs` threads
+// every (scenario, seed) run at these parameter values, jobs of the batch
+// engine on `jobs` threads
 PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& values, int jobs);
 
 // the tune into a folder with any evaluator (the simulator's in run_tune)
@@ -78,8 +75,5 @@ TuneOutcome run_tune(const TuneSpec& spec, const TuneRunOptions& options);
 // DIR/tune.png by scripts/plot_tune.py when python3 with matplotlib and numpy
 // is there; how: the command that makes it (to print when it is not)
 bool plot_tune(const std::string& data_dir, const std::string& out_dir, std::string& how);
-
-// history.csv's columns for this tune
-std::vector<std::string> history_header(const TuneSpec& spec);
 
 }  // namespace ppfc::app

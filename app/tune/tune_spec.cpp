@@ -7,7 +7,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "metrics/metrics.hpp"
+#include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/schema.hpp"
 #include "yaml/document.hpp"
@@ -137,14 +139,12 @@ MetricLimit read_limit(const std::string& metric, const YAML::Node& node, const 
 }
 
 std::string resolve_scenario(const YAML::Node& item, const Site& site) {
-  const fs::path given(read_string(item, site));
-  const fs::path resolved = given.is_absolute() ? given : fs::path(site.base_dir) / given;
+  const fs::path resolved = resolve_path(read_string(item, site), site.base_dir);
   if (!fs::is_regular_file(resolved)) {
-    fail(
-        site.mark, site.key,
-        "expected an existing scenario file, found " + quote(resolved.lexically_normal().string()));
+    fail(site.mark, site.key,
+         "expected an existing scenario file, found " + quote(resolved.string()));
   }
-  return resolved.lexically_normal().string();
+  return resolved.string();
 }
 
 std::string origin_of(const SourceMark& m) {
@@ -329,6 +329,8 @@ Scenario tune_scenario(const TuneSpec& spec, const std::string& scenario_file, s
     apply_override(s, spec.parameters[i].key, format_number(values.at(i)),
                    origin_of(spec.parameters[i].mark));
   }
+  for (const std::string& overlay : spec.command_line_overlays) apply_overlay(s, overlay);
+  for (const std::string& a : spec.command_line_sets) apply_override_string(s, a, "--set");
   validate_scenario(s, spec.file);
   return s;
 }

@@ -78,6 +78,9 @@ struct TuneSpec {
   int max_evaluations = 40;
   double initial_step = 0.1;
   std::uint64_t seed = 1;
+  // ppfc-sim tune's --overlay files and --set assignments, laid over every
+  // run after the parameters (empty as load_tune reads the file)
+  std::vector<std::string> command_line_overlays, command_line_sets;
 };
 
 // Reads and checks a tune file: parameters must be scenario keys of real type
@@ -90,7 +93,8 @@ TuneSpec load_tune(const std::string& file);
 // key after set:, clipped into the bounds
 Bounds tune_bounds(const TuneSpec& spec);
 
-// one run's scenario: the file with set:, the seed and the parameter values
+// one run's scenario: the file with set:, the seed, the parameter values,
+// then --overlay and --set
 Scenario tune_scenario(const TuneSpec& spec, const std::string& scenario_file, std::uint64_t seed,
                        const std::vector<double>& values);
 

@@ -11,5 +11,5 @@ add_library(ppfc_yaml
 )
 target_include_directories(ppfc_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_yaml
-  PUBLIC ppfc::controller yaml-cpp
+  PUBLIC ppfc::controller ppfc_common yaml-cpp
   PRIVATE ppfc_warnings)

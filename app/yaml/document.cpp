@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/paths.hpp"
 #include "yaml/text_scan.hpp"
 
 namespace ppfc::app::detail {
@@ -63,9 +64,7 @@ std::vector<MapEntry> map_entries(const YAML::Node& map, const Site& site,
 }
 
 std::string read_existing_file(const YAML::Node& node, const Site& site, const std::string& what) {
-  const fs::path name = fs::path(read_string(node, site));
-  const fs::path resolved =
-      (name.is_absolute() ? name : fs::path(site.base_dir) / name).lexically_normal();
+  const fs::path resolved = resolve_path(read_string(node, site), site.base_dir);
   std::error_code ec;
   if (!fs::is_regular_file(resolved, ec)) {
     fail(site.mark, site.key,

@@ -12,3 +12,7 @@ endforeach()
 # test_command_line runs the ppfc-sim binary itself
 target_compile_definitions(app_test_command_line PRIVATE PPFC_SIM="$<TARGET_FILE:ppfc-sim>")
 add_dependencies(app_test_command_line ppfc-sim)
+
+# test_resume starts, kills and resumes the ppfc-sim binary itself
+target_compile_definitions(app_test_resume PRIVATE PPFC_SIM="$<TARGET_FILE:ppfc-sim>")
+add_dependencies(app_test_resume ppfc-sim)

@@ -1,0 +1,95 @@
+#include "batch/jobs.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+
+#include "common/parallel.hpp"
+#include "run/runner.hpp"
+#include "run/world.hpp"
+#include "scenario/overlay.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void apply_layer(Scenario& s, const ScenarioLayer& layer) {
+  if (layer.file.empty()) {
+    for (const std::string& a : layer.sets) apply_override_string(s, a, "the job's definition");
+  } else if (layer.sections.empty()) {
+    apply_overlay(s, layer.file);
+  } else {
+    apply_overlay(s, layer.file, layer.sections);
+  }
+}
+
+// one run, its metrics or why it did not run
+JobResult run_one(const Job& job, const fs::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  JobResult result;
+  if (!job.error.empty()) {
+    result.error = job.error;
+    return result;
+  }
+  try {
+    RunOptions options;
+    options.quiet = true;
+    if (!job.run_dir.empty()) {
+      fs::create_directories(dir / job.run_dir);
+      options.out_dir = (dir / job.run_dir).string();
+    }
+    result.metrics = to_json(run_world(build_world(job.scenario), options).metrics);
+  } catch (const std::exception& e) {
+    result.metrics = nullptr;
+    result.error = e.what();
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace
+
+std::string job_hash(const Job& job) {
+  return job.error.empty() ? scenario_hash(job.scenario) : "";
+}
+
+void apply_command_line(Scenario& s, const std::vector<std::string>& overlays,
+                        const std::vector<std::string>& sets) {
+  for (const std::string& overlay : overlays) apply_overlay(s, overlay);
+  for (const std::string& a : sets) apply_override_string(s, a, "--set");
+}
+
+Scenario compose_job(const JobSpec& spec) {
+  Scenario s = load_scenario(spec.scenario_file);
+  for (const ScenarioLayer& layer : spec.layers) apply_layer(s, layer);
+  apply_command_line(s, spec.overlays, spec.sets);
+  if (spec.seed) apply_override(s, "seed", std::to_string(*spec.seed), "the job's seed");
+  validate_scenario(s, spec.scenario_file);
+  return s;
+}
+
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs,
+                                const std::vector<std::size_t>& indices, const std::string& dir,
+                                int threads, const JobDone& on_done) {
+  std::vector<JobResult> results(jobs.size());
+  std::mutex mutex;
+  parallel_for(indices.size(), threads, [&](std::size_t k) {
+    const std::size_t i = indices[k];
+    results[i] = run_one(jobs[i], dir);
+    std::lock_guard<std::mutex> guard(mutex);
+    if (on_done) on_done(i, results[i]);
+  });
+  return results;
+}
+
+std::vector<JobResult> run_all_jobs(const std::vector<Job>& jobs, int threads,
+                                    const JobDone& on_done) {
+  std::vector<std::size_t> all(jobs.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return run_jobs(jobs, all, "", threads, on_done);
+}
+
+}  // namespace ppfc::app

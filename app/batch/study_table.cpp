@@ -1,0 +1,222 @@
+#include "batch/study_table.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+
+#include "common/atomic_write.hpp"
+#include "common/folder_lock.hpp"
+#include "metrics/metrics.hpp"
+#include "ppfc/error.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* kErrorPrefix = "error: ";
+
+std::string joined(const std::vector<std::string>& cells, std::size_t count) {
+  std::string out;
+  for (std::size_t i = 0; i < count && i < cells.size(); ++i) out += (i ? ", " : "") + cells[i];
+  return out;
+}
+
+// refuses the resume unless the folder's record is this study's
+void check_identity(const StudyFolder& f) {
+  const fs::path file = fs::path(f.out_dir) / f.identity_file;
+  if (f.identity_file.empty() || !fs::exists(file)) return;
+  std::ifstream in(file);
+  const json before = json::parse(in, nullptr, false);
+  if (f.continues ? f.continues(before) : before == f.identity) return;
+  throw Error(f.out_dir + " holds another " + f.kind + " (" + file.string() + " differs: " +
+              before.dump() + "); --restart starts it over, or choose another --out");
+}
+
+// a cell read back as to_json typed the metric (its type in a default run's metrics)
+json cell_value(const std::string& cell, const json& kind) {
+  if (cell.empty()) return nullptr;
+  if (kind.is_string()) return cell;
+  if (kind.is_number_float()) return std::strtod(cell.c_str(), nullptr);
+  if (kind.is_number_unsigned()) return std::strtoull(cell.c_str(), nullptr, 10);
+  if (kind.is_number_integer()) return std::strtoll(cell.c_str(), nullptr, 10);
+  const json parsed = json::parse(cell, nullptr, false);
+  return parsed.is_discarded() ? json(cell) : parsed;
+}
+
+// rows handed in any order, from any thread, appended to a file in the order
+// of their position as soon as every row before them is there
+class OrderedRows {
+ public:
+  explicit OrderedRows(const fs::path& file)
+      : file_(file), out_(file, std::ios::binary | std::ios::app) {
+    if (!out_) throw Error("cannot append to " + file.string());
+  }
+  void add(std::size_t position, std::string row) {
+    std::lock_guard<std::mutex> guard(mutex_);
+    finished_.emplace(position, std::move(row));
+    for (auto it = finished_.find(next_); it != finished_.end(); it = finished_.find(next_)) {
+      out_ << it->second << '\n';
+      out_.flush();
+      finished_.erase(it);
+      ++next_;
+    }
+  }
+
+ private:
+  fs::path file_;
+  std::ofstream out_;
+  std::mutex mutex_;
+  std::map<std::size_t, std::string> finished_;
+  std::size_t next_ = 0;
+};
+
+// the kept rows' results, refusing a row of no job or of an edited input
+std::vector<bool> keep_rows(const std::vector<Job>& jobs, const CsvTable& t, std::size_t labels,
+                            const fs::path& file, std::vector<JobResult>& results) {
+  std::map<std::vector<std::string>, std::size_t> job_of;
+  for (std::size_t i = 0; i < jobs.size(); ++i) job_of[jobs[i].labels] = i;
+  const std::size_t hash_column =
+      std::find(t.header.begin(), t.header.end(), "scenario_hash") - t.header.begin();
+  std::vector<bool> kept(jobs.size(), false);
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const std::vector<std::string>& row = t.rows[k];
+    const std::string where = file.string() + ":" + std::to_string(k + 2) + ": ";
+    const auto it = job_of.find({row.begin(), row.begin() + labels});
+    if (it == job_of.end()) {
+      throw Error(where + "a row of no job of this study (" + joined(row, labels) +
+                  "); --restart starts it over, or choose another --out");
+    }
+    const std::string now = job_hash(jobs[it->second]);
+    if (row.at(hash_column) != now) {
+      throw Error(where + joined(row, labels) + ": its scenario_hash was " + row[hash_column] +
+                  ", its scenario's is now " + now +
+                  " (an input was edited since); --restart runs the study again, or choose "
+                  "another --out");
+    }
+    results[it->second] = result_of_cells(t.header, row);
+    kept[it->second] = true;
+  }
+  return kept;
+}
+
+}  // namespace
+
+CsvTable open_study_table(const StudyFolder& f) {
+  const fs::path dir(f.out_dir), file = dir / f.table;
+  CsvTable t;
+  if (fs::exists(file) && fs::file_size(file) > 0 && !f.restart) {
+    if (!f.resume) {
+      throw Error(f.out_dir + " already holds a " + f.kind + " (" + file.string() +
+                  "); --resume continues it, --restart starts it over, or choose another --out");
+    }
+    check_identity(f);
+    t = drop_partial_row(file);
+    if (t.header != f.header) {
+      throw Error(file.string() + ":1: its columns differ from this study's (" +
+                  joined(f.header, f.header.size()) +
+                  "); --restart starts it over, or choose another --out");
+    }
+  } else {
+    write_file_atomically(file.string(), csv_row(f.header) + "\n");
+    t.header = f.header;
+  }
+  if (!f.identity_file.empty()) {
+    write_file_atomically((dir / f.identity_file).string(), f.identity.dump(2) + "\n");
+  }
+  return t;
+}
+
+std::vector<std::string> metric_columns() {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : to_json(RunMetrics{}).items()) {
+    if (key == "seed" || key == "scenario") continue;  // a table's labels have them
+    out.push_back(key);
+  }
+  return out;
+}
+
+std::vector<std::string> metric_cells(const JobResult& r, const std::string& hash) {
+  std::vector<std::string> cells;
+  for (const std::string& column : metric_columns()) {
+    if (r.metrics.is_object()) {
+      const auto it = r.metrics.find(column);
+      cells.push_back(it == r.metrics.end() ? "" : metric_text(*it));
+    } else {
+      cells.push_back(column == "outcome"         ? kErrorPrefix + r.error
+                      : column == "scenario_hash" ? hash
+                                                  : "");
+    }
+  }
+  return cells;
+}
+
+JobResult result_of_cells(const std::vector<std::string>& header,
+                          const std::vector<std::string>& row) {
+  static const json kinds = to_json(RunMetrics{});
+  JobResult r;
+  const auto outcome = std::find(header.begin(), header.end(), "outcome") - header.begin();
+  const std::string& o = row.at(outcome);
+  if (o.rfind(kErrorPrefix, 0) == 0) {
+    r.metrics = nullptr;
+    r.error = o.substr(std::string(kErrorPrefix).size());
+    return r;
+  }
+  r.metrics = json::object();
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const auto kind = kinds.find(header[c]);
+    if (kind == kinds.end() || header[c] == "seed" || header[c] == "scenario") continue;
+    r.metrics[header[c]] = cell_value(row[c], *kind);
+  }
+  return r;
+}
+
+std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOptions& o,
+                                 StudyOutcome& outcome) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir(o.folder.out_dir), file = dir / o.folder.table;
+  fs::create_directories(dir);
+  FolderLock lock(dir.string());
+  StudyFolder folder = o.folder;
+  for (const std::string& c : metric_columns()) folder.header.push_back(c);
+  const CsvTable table = open_study_table(folder);
+
+  std::vector<JobResult> results(jobs.size());
+  const std::vector<bool> kept = keep_rows(jobs, table, o.folder.header.size(), file, results);
+  std::vector<std::size_t> pending, position(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (kept[i]) continue;
+    position[i] = pending.size();
+    pending.push_back(i);
+  }
+  {
+    OrderedRows rows(file);
+    run_jobs(jobs, pending, dir.string(), o.threads, [&](std::size_t i, const JobResult& r) {
+      std::vector<std::string> cells = jobs[i].labels;
+      for (std::string& c : metric_cells(r, job_hash(jobs[i]))) cells.push_back(c);
+      const double seconds = r.seconds;
+      results[i] = result_of_cells(folder.header, cells);
+      results[i].seconds = seconds;
+      rows.add(position[i], csv_row(cells));
+      if (o.on_done) o.on_done(i, results[i]);
+    });
+  }
+
+  outcome = StudyOutcome{};
+  outcome.runs = static_cast<int>(pending.size());
+  outcome.skipped = static_cast<int>(jobs.size() - pending.size());
+  for (const JobResult& r : results) {
+    outcome.failures += !r.metrics.is_object() || r.metrics.value("outcome", "") != "completed";
+  }
+  outcome.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+}  // namespace ppfc::app

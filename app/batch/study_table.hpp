@@ -1,0 +1,84 @@
+#pragma once
+
+// The batch engine, its second half: a study's folder and its table. A study
+// is a list of jobs (batch/jobs.hpp) and one CSV file (trials.csv,
+// compare.csv, budget.csv) with a row per job: its labels, then every metric
+// of its run (metric_columns()), scenario_hash among them. The engine appends
+// each job's row as it finishes, in the jobs' order (a row waits for the rows
+// before it), so the file a killed process leaves is a prefix of the whole
+// study's, perhaps with a half-written last row.
+//
+// One rule for a folder that already holds the study's table:
+//   - without --resume or --restart it is refused;
+//   - --restart starts the table over (every job runs again);
+//   - --resume drops a half-written last row, keeps every complete row and
+//     runs the jobs that have none. A row is a job's when its labels are; a
+//     kept row's scenario_hash must be its job's scenario's hash now. A row of
+//     no job of this study, a different header, a different identity record
+//     (sweep.json, tune_spec.json) or a scenario_hash that differs (an input
+//     edited since: a base, an overlay, a scene) refuses the resume, naming
+//     the row and what differs, before anything runs.
+// ppfc-sim tune uses the same folder rule for its history.csv
+// (open_study_table), its rows being evaluations rather than jobs.
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "batch/jobs.hpp"
+#include "common/csv.hpp"
+
+namespace ppfc::app {
+
+// a study's folder: where its table is and what must match to continue it
+struct StudyFolder {
+  std::string out_dir;
+  std::string table;                // its CSV's file name ("compare.csv")
+  std::string kind;                 // what the folder holds, for messages ("sweep", "tune")
+  std::vector<std::string> header;  // the table's columns
+  std::string identity_file;        // "" or a record of what made the study ("sweep.json")
+  nlohmann::json identity;          // written there
+  // whether a folder whose record says `before` continues this study
+  // (default: the same record)
+  std::function<bool(const nlohmann::json& before)> continues;
+  bool resume = false, restart = false;
+};
+
+// the folder's table as the rule above leaves it: new (a header only), or
+// with the complete rows of the earlier call; the identity record written.
+// The caller holds the folder's FolderLock. Throws ppfc::Error (exit 2).
+CsvTable open_study_table(const StudyFolder& folder);
+
+// the columns after a table's labels: every metric of a run's metrics.json
+// but seed and scenario, in its (sorted) order
+std::vector<std::string> metric_columns();
+
+// a run's metrics as cells of those columns; a job that did not run has
+// "error: <why>" as its outcome, its scenario's hash and nothing else
+std::vector<std::string> metric_cells(const JobResult& result, const std::string& scenario_hash);
+
+// the metrics a row's cells say, as to_json gives them (the inverse of
+// metric_cells: numbers written with 17 digits read back to the same double)
+JobResult result_of_cells(const std::vector<std::string>& header,
+                          const std::vector<std::string>& row);
+
+struct StudyOptions {
+  StudyFolder folder;  // header: the label columns; metric_columns() follow
+  int threads = 0;     // 0: all cores
+  JobDone on_done;     // as each job finishes (not the kept ones)
+};
+
+struct StudyOutcome {
+  int runs = 0;      // by this call
+  int skipped = 0;   // kept from an earlier call (--resume)
+  int failures = 0;  // jobs whose outcome is not "completed", of all
+  double wall_time_s = 0;
+};
+
+// the study: its table opened, the jobs it lacks run and their rows
+// appended; every job's result in the jobs' order, read back from its row
+std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOptions& options,
+                                 StudyOutcome& outcome);
+
+}  // namespace ppfc::app

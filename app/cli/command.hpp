@@ -1,0 +1,41 @@
+#pragma once
+
+// The subcommands of ppfc-sim (app/main.cpp), one struct each, in three
+// files: the scenario's own (run, validate, render, keys), the studies over
+// one sweep or baselines file (sweep, merge, check) and the studies over
+// several scenarios (compare, budget, tune). Each group registers its
+// subcommands on the application and hands back what runs each.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ppfc::app::cli {
+
+// a registered subcommand and what it does when given (its exit code)
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+// the flags every subcommand that runs scenarios has, meaning the same on
+// each: --overlay files laid over every scenario after what the subcommand
+// itself lays over it, then --set, then the checks between keys; --quiet
+struct ScenarioFlags {
+  std::vector<std::string> overlays, sets;
+  bool quiet = false;
+};
+
+inline void add_scenario_flags(CLI::App* c, ScenarioFlags& f) {
+  c->add_option("--overlay", f.overlays,
+                "lay an overlay file over every scenario before --set (scenarios/tuned/plus.yaml)");
+  c->add_option("--set", f.sets, "override a key: key.path=value (a YAML value), after --overlay");
+  c->add_flag("--quiet", f.quiet, "no progress on stderr");
+}
+
+std::vector<Command> scenario_commands(CLI::App& app);  // run, render, validate, keys
+std::vector<Command> sweep_commands(CLI::App& app);     // sweep, merge, check
+std::vector<Command> batch_commands(CLI::App& app);     // compare, budget, tune
+
+}  // namespace ppfc::app::cli

@@ -1,0 +1,141 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "metrics/metrics.hpp"
+#include "render/render.hpp"
+#include "run/runner.hpp"
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace ppfc::app::cli {
+
+namespace {
+
+void print_rendered(const std::vector<std::string>& files) {
+  for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
+}
+
+// what building the world found worth saying (a misreading mount, ...)
+void print_warnings(const World& w) {
+  for (const std::string& warning : w.warnings) {
+    std::fprintf(stderr, "%s: warning: %s\n", w.scenario.source_file.c_str(), warning.c_str());
+  }
+}
+
+// what the scan saw, and the normal noise its plane fits should leave: a
+// disk of radius r holds about pi r^2 / s^2 samples at spacing s, and a plane
+// fit to N samples of noise sz tilts by sz sqrt(12 / N) / (sqrt(3) r) per axis
+void print_scan(const SkinScan& scan, const ScanSection& s) {
+  const double n = M_PI * s.normal_radius_mm * s.normal_radius_mm / (s.spacing_mm * s.spacing_mm);
+  const double tilt = std::sqrt(2.0) * s.noise_std_mm * std::sqrt(12.0 / n) /
+                      (std::sqrt(3.0) * s.normal_radius_mm) * 180.0 / M_PI;
+  std::printf(
+      "scan: %d samples of %d grid nodes (%d grazing, %d occluded); normals fitted over about "
+      "%.0f samples each, about %.2f deg of noise from the depth noise (plane-fit estimate)\n",
+      scan.samples, scan.grid_nodes, scan.grazing, scan.occluded, n, tilt);
+}
+
+// ppfc-sim run: one scenario in closed loop
+struct RunCommand {
+  std::string scenario, out;
+  ScenarioFlags flags;
+  bool render = false;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand("run", "run a scenario in closed loop");
+    c->add_option("scenario", scenario, "scenario YAML")->required();
+    c->add_option("--out", out, "output folder")->required();
+    add_scenario_flags(c, flags);
+    c->add_flag("--render", render, "render the finished run (both cameras)");
+    return c;
+  }
+
+  int operator()() const {
+    const Scenario s = compose_scenario(scenario, flags.overlays, flags.sets);
+    const World w = build_world(s);
+    print_warnings(w);
+    const RunResult result = run_world(w, {out, flags.quiet, false, {}});
+    const RunMetrics& m = result.metrics;
+    std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n",
+                s.name.c_str(), m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage,
+                m.realtime_factor);
+    std::printf(
+        "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
+        "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "
+        "p50 %.2f / max %.2f mm/s, backtrack %.3f mm, solve %.3f ms mean / %.3f p99\n",
+        m.tracking_rms_mm, m.tracking_max_mm, m.position_rms_mm, m.position_floor_rms_mm,
+        m.angle_rms_deg, m.layer_height_rms_error_mm, m.layer_height_max_error_mm,
+        m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
+        m.solve_time_mean_ms, m.solve_time_p99_ms);
+    std::printf("%s\n", truth_text(m).c_str());
+    std::printf("%s\n", step_timing_text(m).c_str());
+    std::printf("results in %s\n", out.c_str());
+    if (render) print_rendered(render_run(out, {}));
+    return exit_code(m);
+  }
+};
+
+// ppfc-sim validate: build everything a run needs, as run builds it, run nothing
+struct ValidateCommand {
+  std::string scenario;
+  ScenarioFlags flags;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand("validate", "check a scenario without running it");
+    c->add_option("scenario", scenario, "scenario YAML")->required();
+    add_scenario_flags(c, flags);
+    return c;
+  }
+
+  int operator()() const {
+    const World w = build_world(compose_scenario(scenario, flags.overlays, flags.sets));
+    if (!flags.quiet) print_warnings(w);
+    if (w.scan) print_scan(*w.scan, w.scenario.scan);
+    std::printf("%s: valid; path of %d points, %.1f mm, normals vary by %.1f deg, %.0f mm^2\n",
+                scenario.c_str(), w.path.size(), w.path.total_length() * 1e3,
+                w.plan.max_normal_variation_deg, w.plan.area_mm2);
+    return 0;
+  }
+};
+
+// ppfc-sim render: off-screen pictures of a finished run
+struct RenderCommand {
+  std::string run_dir;
+  RenderOptions options;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand("render", "off-screen pictures of a finished run");
+    c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
+    c->add_option("--out", options.out, "PNG file (one camera)");
+    c->add_option("--camera", options.camera, "closeup, wide or all")->capture_default_str();
+    c->add_option("--width", options.width, "pixels")->capture_default_str();
+    c->add_option("--height", options.height, "pixels")->capture_default_str();
+    c->add_option("--frames", options.frames, "also a frame sequence in RUN_DIR/frames/")
+        ->check(CLI::NonNegativeNumber);
+    return c;
+  }
+
+  int operator()() const {
+    print_rendered(render_run(run_dir, options));
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::vector<Command> scenario_commands(CLI::App& app) {
+  const auto run = std::make_shared<RunCommand>();
+  const auto validate = std::make_shared<ValidateCommand>();
+  const auto render = std::make_shared<RenderCommand>();
+  return {{run->add(app), [run] { return (*run)(); }},
+          {render->add(app), [render] { return (*render)(); }},
+          {validate->add(app), [validate] { return (*validate)(); }},
+          {app.add_subcommand("keys", "list every scenario key with its type and unit"), [] {
+             std::cout << describe_schema();
+             return 0;
+           }}};
+}
+
+}  // namespace ppfc::app::cli

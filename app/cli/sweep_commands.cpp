@@ -1,0 +1,149 @@
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <tuple>
+
+#include "check/check.hpp"
+#include "cli/command.hpp"
+#include "common/data_dir.hpp"
+#include "sweep/merge.hpp"
+#include "sweep/study.hpp"
+#include "sweep/sweep.hpp"
+
+namespace ppfc::app::cli {
+
+namespace {
+
+// ppfc-sim sweep: Monte-Carlo trials
+struct SweepCommand {
+  std::string file, out, shard = "0/1";
+  int trials = 0, jobs = 0;
+  std::uint64_t seed = 0;
+  bool resume = false, restart = false, keep_runs = false;
+  ScenarioFlags flags;
+  CLI::App* cmd = nullptr;
+
+  CLI::App* add(CLI::App& app) {
+    cmd = app.add_subcommand("sweep", "Monte-Carlo trials over scenario keys");
+    cmd->add_option("sweep", file, "sweep YAML (scenarios/sweeps/)")->required();
+    cmd->add_option("--out", out, "output folder")->required();
+    cmd->add_option("--trials", trials, "number of trials (default: the file's)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--jobs", jobs, "parallel trials (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--seed", seed, "sweep seed (default: the file's)");
+    cmd->add_option("--shard", shard, "run only trials t with t % N == I")->capture_default_str();
+    cmd->add_flag("--resume", resume, "continue the sweep already in --out");
+    cmd->add_flag("--restart", restart, "start the sweep in --out over");
+    cmd->add_flag("--keep-runs", keep_runs, "keep each trial's run folder");
+    add_scenario_flags(cmd, flags);
+    return cmd;
+  }
+
+  int operator()() const {
+    SweepSpec spec = load_sweep(file);
+    spec.command_line_overlays = flags.overlays;
+    spec.command_line_sets = flags.sets;
+    SweepOptions o;
+    o.out_dir = out;
+    if (cmd->count("--trials")) o.trials = trials;
+    if (cmd->count("--seed")) o.seed = seed;
+    o.jobs = jobs;
+    std::tie(o.shard_index, o.shard_count) = parse_shard(shard);
+    o.resume = resume;
+    o.restart = restart;
+    o.keep_runs = keep_runs;
+    o.quiet = flags.quiet;
+    const SweepOutcome r = run_sweep(spec, o);
+    std::printf("%s: %d trials run, %d already done, %d failed in %s/trials.csv, %.1f s\n",
+                spec.name.c_str(), r.trials_run, r.trials_skipped, r.failures, out.c_str(),
+                r.wall_time_s);
+    return r.failures == 0 ? 0 : 1;
+  }
+};
+
+// ppfc-sim merge: the shard folders of one study into one
+struct MergeCommand {
+  std::vector<std::string> dirs;
+  std::string out;
+  bool partial = false;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand("merge", "merge the shard folders of one sweep");
+    c->add_option("dirs", dirs, "shard folders (or merged ones)")->required();
+    c->add_option("--out", out, "merged folder")->required();
+    c->add_flag("--partial", partial,
+                "merge although shards or trials are missing (summary.json lists them)");
+    c->footer(
+        "Refused with exit code 2, before anything is written: a folder without trials.csv\n"
+        "or sweep.json, folders of different studies (sweep file bytes, seed, trial count,\n"
+        "shard count, trial 0's scenario), a shard given twice, and, without --partial, a\n"
+        "missing shard or a shard that did not finish.");
+    return c;
+  }
+
+  int operator()() const {
+    const MergeOutcome m = merge_sweeps(dirs, out, partial);
+    std::printf("merged %zu folder%s into %s: %d of %d trials of %s\n", dirs.size(),
+                dirs.size() == 1 ? "" : "s", out.c_str(), m.trials, m.study.trials,
+                describe(m.study).c_str());
+    if (!m.missing.empty()) std::printf("partial: %s\n", m.missing.c_str());
+    return 0;
+  }
+};
+
+// ppfc-sim check: the regression gate
+struct CheckCommand {
+  std::string baselines;  // empty: the data folder's
+  std::string junit;
+  CheckOptions o;
+  ScenarioFlags flags;
+  bool rewrite = false;
+
+  CLI::App* add(CLI::App& app) {
+    CLI::App* c = app.add_subcommand("check", "the regression gate on the error metrics");
+    c->add_option(
+        "baselines", baselines,
+        "baselines file (default: the data folder's scenarios/regression/baselines.yaml)");
+    c->add_option("--only", o.only, "run only these scenarios of the file, comma separated")
+        ->delimiter(',');
+    c->add_option("--junit", junit, "write JUnit XML for CI dashboards");
+    c->add_option("--jobs", o.jobs, "parallel scenarios (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    c->add_flag("--rewrite", rewrite,
+                "replace the baselines with this run's values (scripts/rebaseline.sh)");
+    add_scenario_flags(c, flags);
+    return c;
+  }
+
+  int operator()() {
+    const std::string file =
+        baselines.empty() ? data_dir() + "/scenarios/regression/baselines.yaml" : baselines;
+    o.overlays = flags.overlays;
+    o.sets = flags.sets;
+    if (!flags.quiet) {
+      o.on_scenario = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    }
+    const CheckResult r = run_check(file, o);
+    std::cout << check_table(r);
+    if (!junit.empty()) write_junit(r, junit);
+    if (!rewrite) return r.passed ? 0 : 1;
+    rewrite_baselines(file, r);
+    std::printf("rewrote %s\n", file.c_str());
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::vector<Command> sweep_commands(CLI::App& app) {
+  const auto sweep = std::make_shared<SweepCommand>();
+  const auto merge = std::make_shared<MergeCommand>();
+  const auto check = std::make_shared<CheckCommand>();
+  return {{sweep->add(app), [sweep] { return (*sweep)(); }},
+          {merge->add(app), [merge] { return (*merge)(); }},
+          {check->add(app), [check] { return (*check)(); }}};
+}
+
+}  // namespace ppfc::app::cli
