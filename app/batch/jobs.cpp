@@ -7,7 +7,6 @@
 #include "common/parallel.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
-#include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace ppfc::app {
@@ -15,16 +14,6 @@ namespace ppfc::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-void apply_layer(Scenario& s, const ScenarioLayer& layer) {
-  if (layer.file.empty()) {
-    for (const std::string& a : layer.sets) apply_override_string(s, a, "the job's definition");
-  } else if (layer.sections.empty()) {
-    apply_overlay(s, layer.file);
-  } else {
-    apply_overlay(s, layer.file, layer.sections);
-  }
-}
 
 // one run, its metrics or why it did not run
 JobResult run_one(const Job& job, const fs::path& dir) {
@@ -56,19 +45,12 @@ std::string job_hash(const Job& job) {
   return job.error.empty() ? scenario_hash(job.scenario) : "";
 }
 
-void apply_command_line(Scenario& s, const std::vector<std::string>& overlays,
-                        const std::vector<std::string>& sets) {
-  for (const std::string& overlay : overlays) apply_overlay(s, overlay);
-  for (const std::string& a : sets) apply_override_string(s, a, "--set");
-}
-
 Scenario compose_job(const JobSpec& spec) {
-  Scenario s = load_scenario(spec.scenario_file);
-  for (const ScenarioLayer& layer : spec.layers) apply_layer(s, layer);
-  apply_command_line(s, spec.overlays, spec.sets);
-  if (spec.seed) apply_override(s, "seed", std::to_string(*spec.seed), "the job's seed");
-  validate_scenario(s, spec.scenario_file);
-  return s;
+  std::vector<ScenarioLayer> layers = spec.layers;
+  for (const std::string& o : spec.overlays) layers.push_back({o, {}, {}, o});
+  layers.push_back({"", {}, spec.sets, "--set"});
+  if (spec.seed) layers.push_back({"", {}, {"seed=" + std::to_string(*spec.seed)}, "--seeds"});
+  return compose_layers(spec.scenario_file, layers);
 }
 
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs,

@@ -20,16 +20,9 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "scenario/scenario_loader.hpp"
 
 namespace ppfc::app {
-
-// what a layer lays over the scenario: an overlay file (all of it, or only
-// some of its top-level sections), or key.path=value assignments
-struct ScenarioLayer {
-  std::string file;
-  std::vector<std::string> sections;  // empty: the whole file
-  std::vector<std::string> sets;      // used when file is ""
-};
 
 // one job of compare or budget, before it is composed
 struct JobSpec {
@@ -40,14 +33,10 @@ struct JobSpec {
   std::optional<std::uint64_t> seed;  // last
 };
 
-// the spec's scenario, composed in the order above and checked; throws
-// ScenarioError naming the file, line and key that are wrong
+// the spec's scenario, composed in the order above (compose_layers, the
+// checks between keys after each layer); throws ScenarioError naming the
+// file, line and key that are wrong
 Scenario compose_job(const JobSpec& spec);
-
-// the command line's --overlay files and --set assignments laid over a
-// scenario that a subcommand composed (a sweep's trial, a tune's point)
-void apply_command_line(Scenario& scenario, const std::vector<std::string>& overlays,
-                        const std::vector<std::string>& sets);
 
 struct Job {
   Scenario scenario;                // composed and checked

@@ -135,7 +135,8 @@ CsvTable open_study_table(const StudyFolder& f) {
 
 std::vector<std::string> metric_columns() {
   std::vector<std::string> out;
-  for (const auto& [key, value] : to_json(RunMetrics{}).items()) {
+  const json metrics = to_json(RunMetrics{});
+  for (const auto& [key, value] : metrics.items()) {
     if (key == "seed" || key == "scenario") continue;  // a table's labels have them
     out.push_back(key);
   }

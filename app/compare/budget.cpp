@@ -29,7 +29,7 @@ RunSpec budget_spec(const std::string& file, const CompareController& c, const B
   if (source.zero_calibration) {
     defining.insert(defining.end(), zero_calibration_sets().begin(), zero_calibration_sets().end());
   }
-  if (!source.sections.empty()) spec.job.layers.push_back({preset, source.sections, {}});
+  if (!source.sections.empty()) spec.job.layers.push_back({preset, source.sections, {}, preset});
   spec.row.source = source.name;
   return spec;
 }

@@ -25,8 +25,8 @@ bool is_yaml(const std::string& name) {
 RunSpec controller_spec(const std::string& scenario_file, const CompareController& c, int seed) {
   RunSpec spec;
   spec.job.scenario_file = scenario_file;
-  spec.job.layers.push_back({"", {}, {"controller.kind=" + c.kind}});
-  if (!c.overlay.empty()) spec.job.layers.push_back({c.overlay, {}, {}});
+  spec.job.layers.push_back({"", {}, {"controller.kind=" + c.kind}, "--controllers " + c.name});
+  if (!c.overlay.empty()) spec.job.layers.push_back({c.overlay, {}, {}, c.overlay});
   spec.job.seed = static_cast<std::uint64_t>(seed);
   spec.row.controller = c.name;
   spec.row.seed = seed;

@@ -34,6 +34,7 @@ OverlayFile read_overlay(const std::string& file) {
   const auto add = [&](const std::string& key, const YAML::Node& key_node,
                        const YAML::Node& value) {
     const SourceMark mark = mark_of(key_node, top);
+    check_untagged(value, Site{mark_of(value, mark), key, out.base_dir});
     if (const auto first = seen.find(key); first != seen.end()) {
       fail(mark, key,
            "expected each key once, found it again (first at line " +
@@ -91,9 +92,11 @@ void apply_overlay(Scenario& scenario, const std::string& file) {
   validate_scenario(scenario, file);
 }
 
-void apply_overlay(Scenario& scenario, const std::string& file,
-                   const std::vector<std::string>& sections) {
-  const OverlayFile overlay = read_overlay(file);
+namespace detail {
+
+std::vector<bool> chosen_sections(const OverlayFile& overlay, const std::string& file,
+                                  const std::vector<std::string>& sections) {
+  if (sections.empty()) return std::vector<bool>(overlay.entries.size(), true);
   for (const std::string& name : sections) {
     if (is_section(name)) continue;
     SourceMark mark{file, 0, 0};
@@ -112,7 +115,15 @@ void apply_overlay(Scenario& scenario, const std::string& file,
     chosen.push_back(e.section &&
                      std::find(sections.begin(), sections.end(), e.name) != sections.end());
   }
-  apply_keys(scenario, overlay, chosen);
+  return chosen;
+}
+
+}  // namespace detail
+
+void apply_overlay(Scenario& scenario, const std::string& file,
+                   const std::vector<std::string>& sections) {
+  const OverlayFile overlay = read_overlay(file);
+  apply_keys(scenario, overlay, chosen_sections(overlay, file, sections));
   validate_scenario(scenario, file);
 }
 

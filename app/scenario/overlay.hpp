@@ -63,6 +63,12 @@ struct OverlayFile {
 // the file's keys, each once, in its order; its shape checked, not its keys
 OverlayFile read_overlay(const std::string& file);
 
+// which of the file's entries are under the sections named (all when none
+// is); a name that is no section of the schema is refused, with its line
+// when the file holds it
+std::vector<bool> chosen_sections(const OverlayFile& overlay, const std::string& file,
+                                  const std::vector<std::string>& sections);
+
 }  // namespace detail
 
 }  // namespace ppfc::app

@@ -232,22 +232,43 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
                    overrides);
 }
 
-Scenario compose_scenario(const std::string& file, const std::vector<std::string>& overlays,
-                          const std::vector<std::string>& sets) {
+Scenario compose_layers(const std::string& file, const std::vector<ScenarioLayer>& layers) {
   Reader r;
   const fs::path absolute = fs::absolute(file).lexically_normal();
   read_text(r, scenario_text(file), file, absolute.string(), absolute.parent_path().string());
   check_scenario(r.scenario, r.origins, {file, 0, 0});
-  for (const std::string& o : overlays) {
-    const OverlayFile overlay = read_overlay(o);
-    for (const OverlayKey& k : overlay.keys)
-      apply_value(r, k.path, k.value, k.mark, overlay.base_dir);
-    check_scenario(r.scenario, r.origins, {o, 0, 0});
-  }
   const std::string cwd = fs::current_path().string();
-  for (const std::string& a : sets) apply_assignment(r, a, {"--set", 0, 0}, cwd);
-  check_scenario(r.scenario, r.origins, {"--set", 0, 0});
+  for (const ScenarioLayer& layer : layers) {
+    if (layer.file.empty()) {
+      for (const std::string& a : layer.sets) apply_assignment(r, a, {layer.origin, 0, 0}, cwd);
+      check_scenario(r.scenario, r.origins, {layer.origin, 0, 0});
+      continue;
+    }
+    // the chosen sections onto the scenario, the rest onto a copy: every key meets the checks
+    const OverlayFile overlay = read_overlay(layer.file);
+    const std::vector<bool> chosen = chosen_sections(overlay, layer.file, layer.sections);
+    Scenario scratch = r.scenario;
+    for (const OverlayKey& k : overlay.keys) {
+      if (chosen[k.entry]) {
+        apply_value(r, k.path, k.value, k.mark, overlay.base_dir);
+      } else {
+        apply_override(
+            scratch, k.path, k.value,
+            k.mark.file + ":" + std::to_string(k.mark.line) + ":" + std::to_string(k.mark.column),
+            overlay.base_dir);
+      }
+    }
+    check_scenario(r.scenario, r.origins, {layer.file, 0, 0});
+  }
   return r.scenario;
+}
+
+Scenario compose_scenario(const std::string& file, const std::vector<std::string>& overlays,
+                          const std::vector<std::string>& sets) {
+  std::vector<ScenarioLayer> layers;
+  for (const std::string& o : overlays) layers.push_back({o, {}, {}, o});
+  layers.push_back({"", {}, sets, "--set"});
+  return compose_layers(file, layers);
 }
 
 Scenario load_scenario_string(const std::string& yaml, const std::string& source_name,

@@ -21,6 +21,23 @@ namespace ppfc::app {
 // the file's stem
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
 
+// one layer laid over a scenario: an overlay file (all of it, or only some of
+// its top-level sections), or, when file is "", key.path=value assignments
+// (relative file names against the working directory), named origin in
+// messages ("--set", "--controllers clik")
+struct ScenarioLayer {
+  std::string file;
+  std::vector<std::string> sections;  // empty: the whole file
+  std::vector<std::string> sets;
+  std::string origin = "--set";
+};
+
+// the one way a scenario is composed: the file, checked; then each layer in
+// order, each followed by the checks between keys. A rule that fails blames
+// the key set last among its keys, where it was set (a layer's file and
+// line, or its origin), so one mistake names one key in every command.
+Scenario compose_layers(const std::string& file, const std::vector<ScenarioLayer>& layers);
+
 // the scenario a command runs (ppfc-sim run, validate, check): the file,
 // checked; each overlay laid over it in order (apply_overlay), checked; then
 // the `key.path=value` assignments of --set; then the checks between keys.

@@ -222,6 +222,52 @@ Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
   return s;
 }
 
+namespace {
+
+// one top-level entry of a sweep file into spec
+void read_entry(SweepSpec& spec, const MapEntry& e, const std::string& dir) {
+  const YAML::Node& value = e.value;
+  const Site& site = e.site;
+  if (e.name == "name") {
+    spec.name = read_string(value, site);
+  } else if (e.name == "base") {
+    spec.base = read_existing_file(value, site, "scenario file");
+  } else if (e.name == "overlays") {
+    spec.overlays = read_existing_files(value, site, "overlay file");
+  } else if (e.name == "seed") {
+    spec.seed = read_unsigned64(value, site);
+  } else if (e.name == "trials") {
+    spec.trials = static_cast<int>(read_integer(value, site, {1, kMaxTrials}));
+  } else if (e.name == "set" && !value.IsNull()) {
+    for (const MapEntry& v : map_entries(value, site, {})) {
+      check_untagged(v.value, {v.site.mark, v.name, dir});
+      spec.set.push_back(v.name + "=" + flow_text(v.value));
+    }
+  } else if (e.name == "parameters" && !value.IsNull()) {
+    for (const MapEntry& p : map_entries(value, site, {}))
+      spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
+  }
+}
+
+// the base itself, a dry run of the first draws and every value of a choice
+// (which those draws may have missed): errors name the sweep file
+void dry_run(const SweepSpec& spec, const std::string& dir) {
+  const Scenario base = base_scenario(spec);
+  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
+    trial_scenario(spec, draw_trial(spec, t));
+  for (const SweepParameter& p : spec.parameters) {
+    if (p.kind != SweepParameter::Kind::choice) continue;
+    const std::string origin =
+        p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
+    for (const std::string& v : p.values) {
+      Scenario s = base;
+      apply_override_string(s, p.key + "=" + v, origin, dir);
+    }
+  }
+}
+
+}  // namespace
+
 SweepSpec load_sweep(const std::string& file) {
   const std::string text = read_yaml_text(file, "a sweep file");
   const YAML::Node root = parse_yaml_document(text, file);
@@ -236,54 +282,12 @@ SweepSpec load_sweep(const std::string& file) {
   if (!root.IsMap())
     fail(top.mark, "",
          "expected a map with base, seed, trials, set, parameters, found " + describe(root));
-
-  bool has_base = false;
-  for (const MapEntry& e : map_entries(
-           root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters"})) {
-    const std::string& name = e.name;
-    const YAML::Node& value = e.value;
-    const Site& site = e.site;
-    if (name == "name") {
-      spec.name = read_string(value, site);
-    } else if (name == "base") {
-      spec.base = read_existing_file(value, site, "scenario file");
-      has_base = true;
-    } else if (name == "overlays") {
-      spec.overlays = read_existing_files(value, site, "overlay file");
-    } else if (name == "seed") {
-      spec.seed = read_unsigned64(value, site);
-    } else if (name == "trials") {
-      spec.trials = static_cast<int>(read_integer(value, site, {1, kMaxTrials}));
-    } else if (name == "set") {
-      if (value.IsNull()) continue;
-      for (const MapEntry& v : map_entries(value, site, {})) {
-        check_untagged(v.value, {v.site.mark, v.name, dir});
-        spec.set.push_back(v.name + "=" + flow_text(v.value));
-      }
-    } else if (name == "parameters") {
-      if (value.IsNull()) continue;
-      for (const MapEntry& p : map_entries(value, site, {}))
-        spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
-    }
-  }
-  if (!has_base)
+  for (const MapEntry& e :
+       map_entries(root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters"}))
+    read_entry(spec, e, dir);
+  if (spec.base.empty())
     fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
-
-  // the base itself, then a dry run of the first draws: errors name the sweep file
-  base_scenario(spec);
-  for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
-    trial_scenario(spec, draw_trial(spec, t));
-  // and every value of a choice, which those draws may have missed
-  const Scenario base = base_scenario(spec);
-  for (const SweepParameter& p : spec.parameters) {
-    if (p.kind != SweepParameter::Kind::choice) continue;
-    const std::string origin =
-        p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
-    for (const std::string& v : p.values) {
-      Scenario s = base;
-      apply_override_string(s, p.key + "=" + v, origin, dir);
-    }
-  }
+  dry_run(spec, dir);
   return spec;
 }
 

@@ -61,6 +61,8 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
     throw Error("sweep: shard " + std::to_string(o.shard_index) + "/" +
                 std::to_string(o.shard_count) + " does not exist");
   }
+  // trial 0 with --overlay and --set, before any run: bad input is refused here
+  trial_scenario(spec, draw_trial(spec, 0));
   std::vector<Job> jobs;
   for (int t = o.shard_index; t < spec.trials; t += o.shard_count) {
     jobs.push_back(trial_job(spec, t, o.keep_runs));

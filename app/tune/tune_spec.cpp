@@ -218,6 +218,83 @@ const char* algorithm_name(Algorithm a) {
   return "?";
 }
 
+namespace {
+
+// set: every key a scenario key of the value given, seed excepted
+void read_set(TuneSpec& spec, const MapEntry& top_entry, const std::string& dir) {
+  if (top_entry.value.IsNull()) return;
+  for (const MapEntry& e : map_entries(top_entry.value, top_entry.site, {})) {
+    const Site key_site{e.key_mark, e.site.key, dir};
+    if (e.name == "seed") fail(e.key_mark, e.site.key, "expected the seeds in 'seeds:'");
+    Scenario scratch;
+    scenario_key(e.name, key_site).read(e.value, e.site, scratch);
+    spec.set.push_back({e.name, flow_text(e.value), e.site.mark});
+  }
+}
+
+// parameters:, objective: and limits:, each a map of at least one entry
+void read_terms(TuneSpec& spec, const MapEntry& top_entry, const std::string& dir) {
+  const std::string& name = top_entry.name;
+  if (top_entry.value.IsNull() && name == "limits") return;
+  const std::vector<MapEntry> items = map_entries(top_entry.value, top_entry.site, {});
+  if (items.empty()) fail(top_entry.site.mark, name, "expected at least one entry");
+  for (const MapEntry& e : items) {
+    const Site key_site{e.key_mark, e.site.key, dir};
+    if (name == "parameters") {
+      spec.parameters.push_back(read_parameter(e.name, e.value, e.site, key_site));
+    } else if (name == "objective") {
+      check_metric(e.name, key_site);
+      spec.objective.push_back(read_term(e.name, e.value, e.site));
+    } else if (e.name == "outcome") {
+      spec.required_outcome = read_string(e.value, e.site);
+    } else {
+      check_metric(e.name, key_site);
+      spec.limits.push_back(read_limit(e.name, e.value, e.site));
+    }
+  }
+}
+
+// what needs more than one key: the sections needed, no parameter fixed by
+// set:, bobyqa's two parameters
+void check_tune(const TuneSpec& spec, const std::map<std::string, Site>& given, const Site& top) {
+  for (const char* needed : {"scenarios", "parameters", "objective"}) {
+    if (!given.count(needed))
+      fail(top.mark, needed, std::string("expected '") + needed + ":' (see scenarios/tune/)");
+  }
+  for (const TuneParameter& p : spec.parameters) {
+    for (const TuneSpec::Fixed& f : spec.set) {
+      if (f.key == p.key)
+        fail(p.mark, "parameters." + p.key, "expected a key not fixed by set: too");
+    }
+  }
+  if (spec.algorithm == Algorithm::bobyqa && spec.parameters.size() < 2) {
+    fail(given.count("algorithm") ? given.at("algorithm").mark : top.mark, "algorithm",
+         "bobyqa needs at least 2 parameters; choose sbplx, neldermead or cobyla");
+  }
+}
+
+// each scenario with set: and each parameter at its bounds: errors name this file
+void dry_run(const TuneSpec& spec, const std::string& file) {
+  for (const std::string& scenario : spec.scenarios) {
+    const Scenario base = with_set(spec, scenario);
+    validate_scenario(base, scenario + " with " + file + "'s set:");
+    for (const TuneParameter& p : spec.parameters) {
+      for (const double v : {p.min, p.max}) {
+        Scenario s = base;
+        try {
+          apply_override(s, p.key, format_number(v), origin_of(p.mark));
+          validate_scenario(s, origin_of(p.mark));
+        } catch (const ScenarioError& e) {
+          throw ScenarioError(p.mark, "parameters." + p.key,
+                              "at " + format_number(v) + " on " + scenario + ": " + e.detail());
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 TuneSpec load_tune(const std::string& file) {
   const YAML::Node root = read_yaml_file(file, "a tune file");
   TuneSpec spec;
@@ -236,73 +313,18 @@ TuneSpec load_tune(const std::string& file) {
                   {"name", "scenarios", "seeds", "set", "parameters", "objective", "limits",
                    "aggregate", "algorithm", "max_evaluations", "initial_step", "seed"});
   std::map<std::string, Site> given;
-  for (const MapEntry& top_entry : entries) {
-    const std::string& name = top_entry.name;
-    const Site& site = top_entry.site;
-    given.emplace(name, Site{top_entry.key_mark, name, dir});
-    if (name == "set") {
-      if (top_entry.value.IsNull()) continue;
-      for (const MapEntry& e : map_entries(top_entry.value, site, {})) {
-        const Site key_site{e.key_mark, e.site.key, dir};
-        if (e.name == "seed") fail(e.key_mark, e.site.key, "expected the seeds in 'seeds:'");
-        Scenario scratch;
-        scenario_key(e.name, key_site).read(e.value, e.site, scratch);
-        spec.set.push_back({e.name, flow_text(e.value), e.site.mark});
-      }
-    } else if (name == "parameters" || name == "objective" || name == "limits") {
-      if (top_entry.value.IsNull() && name == "limits") continue;
-      const std::vector<MapEntry> items = map_entries(top_entry.value, site, {});
-      if (items.empty()) fail(site.mark, name, "expected at least one entry");
-      for (const MapEntry& e : items) {
-        const Site key_site{e.key_mark, e.site.key, dir};
-        if (name == "parameters") {
-          spec.parameters.push_back(read_parameter(e.name, e.value, e.site, key_site));
-        } else if (name == "objective") {
-          check_metric(e.name, key_site);
-          spec.objective.push_back(read_term(e.name, e.value, e.site));
-        } else if (e.name == "outcome") {
-          spec.required_outcome = read_string(e.value, e.site);
-        } else {
-          check_metric(e.name, key_site);
-          spec.limits.push_back(read_limit(e.name, e.value, e.site));
-        }
-      }
+  for (const MapEntry& e : entries) {
+    given.emplace(e.name, Site{e.key_mark, e.name, dir});
+    if (e.name == "set") {
+      read_set(spec, e, dir);
+    } else if (e.name == "parameters" || e.name == "objective" || e.name == "limits") {
+      read_terms(spec, e, dir);
     } else {
-      read_top(spec, name, top_entry.value, site);
+      read_top(spec, e.name, e.value, e.site);
     }
   }
-  for (const char* needed : {"scenarios", "parameters", "objective"}) {
-    if (!given.count(needed))
-      fail(top.mark, needed, std::string("expected '") + needed + ":' (see scenarios/tune/)");
-  }
-  for (const TuneParameter& p : spec.parameters) {
-    for (const TuneSpec::Fixed& f : spec.set) {
-      if (f.key == p.key)
-        fail(p.mark, "parameters." + p.key, "expected a key not fixed by set: too");
-    }
-  }
-  if (spec.algorithm == Algorithm::bobyqa && spec.parameters.size() < 2) {
-    fail(given.count("algorithm") ? given.at("algorithm").mark : top.mark, "algorithm",
-         "bobyqa needs at least 2 parameters; choose sbplx, neldermead or cobyla");
-  }
-
-  // each scenario with set: and each parameter at its bounds: errors name this file
-  for (const std::string& scenario : spec.scenarios) {
-    const Scenario base = with_set(spec, scenario);
-    validate_scenario(base, scenario + " with " + file + "'s set:");
-    for (const TuneParameter& p : spec.parameters) {
-      for (const double v : {p.min, p.max}) {
-        Scenario s = base;
-        try {
-          apply_override(s, p.key, format_number(v), origin_of(p.mark));
-          validate_scenario(s, origin_of(p.mark));
-        } catch (const ScenarioError& e) {
-          throw ScenarioError(p.mark, "parameters." + p.key,
-                              "at " + format_number(v) + " on " + scenario + ": " + e.detail());
-        }
-      }
-    }
-  }
+  check_tune(spec, given, top);
+  dry_run(spec, file);
   return spec;
 }
 

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "temp_files.hpp"
 
@@ -108,6 +110,69 @@ TEST(CommandLine, CompareQuietWritesNoProgress) {
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
   EXPECT_NE(quiet.out.find("compare: 1 runs"), std::string::npos) << quiet.out;
+}
+
+// bad input is exit 2 on every subcommand, before anything is written
+TEST(CommandLine, EverySubcommandRefusesBadInputWithExitCodeTwo) {
+  const fs::path dir = test::fresh_dir("command_line", "exit_two");
+  const std::string out = " --out '" + (dir / "out").string() + "'";
+  const std::string missing = "'" + (dir / "missing.yaml").string() + "'";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"run", "run " + kShort + out + " --set controller.kd=1"},
+      {"validate", "validate " + kShort + " --overlay " + missing},
+      {"render", "render '" + (dir / "no_run").string() + "'"},
+      {"keys", "keys --bogus"},
+      {"sweep", "sweep " + missing + out},
+      {"merge", "merge '" + (dir / "no_shard").string() + "'" + out},
+      {"check", "check " + missing},
+      {"compare", "compare " + kShort + " --controllers paper,mpc" + out},
+      {"budget",
+       "budget " + kShort + " --preset " + missing + " --controllers paper --seeds 1" + out},
+      {"tune", "tune " + missing + out},
+      {"an unknown option", "compare " + kShort + " --controllers paper --bogus" + out},
+  };
+  for (const auto& [what, args] : bad) {
+    const Outcome o = ppfc_sim(dir, args);
+    EXPECT_EQ(o.exit_code, 2) << what << ": " << o.err;
+    EXPECT_FALSE(o.err.empty()) << what;
+    EXPECT_FALSE(fs::exists(dir / "out" / "compare.csv")) << what;
+  }
+}
+
+// compare's controller files and budget's presets are overlays: a misspelled
+// key, a repeated key, a YAML tag and a relative file that is not there are
+// each refused with exit 2, the message naming file, line and key
+TEST(CommandLine, MalformedComparePresetAndBudgetPresetAreRefusedWithFileLineAndKey) {
+  const fs::path dir = test::fresh_dir("command_line", "bad_presets");
+  const std::string f = (dir / "bad.yaml").string();
+  struct Case {
+    std::string what, text, expected;
+  };
+  const std::vector<Case> cases = {
+      {"misspelled", "controler:\n  k_d: 1.0e+06\n",
+       f + ":1:1: key 'controler': unknown key, did you mean 'controller'?"},
+      {"repeated", "controller:\n  k_d: 1.0e+06\n  k_d: 2.0e+06\n",
+       f + ":3:3: key 'controller.k_d': expected each key once, found it again (first at line 2)"},
+      {"tagged", "controller:\n  k_d: !!float 1.0e+06\n", f + ":2:8: key 'controller.k_d': "},
+      {"missing file", "skin:\n  source: mesh\n  mesh: missing.stl\n",
+       f + ":3:3: key 'skin.mesh': expected an existing mesh file, found \"" +
+           (dir / "missing.stl").string() + "\""},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(f) << c.text;
+    const Outcome compare =
+        ppfc_sim(dir, "compare " + kShort + " --controllers paper,'" + f +
+                          "' --seeds 1 --quiet --out '" + (dir / "compare").string() + "'");
+    EXPECT_EQ(compare.exit_code, 2) << c.what;
+    EXPECT_NE(compare.err.find(c.expected), std::string::npos) << c.what << ": " << compare.err;
+    const Outcome budget = ppfc_sim(dir, "budget " + kShort + " --preset '" + f +
+                                             "' --controllers paper --seeds 1 --quiet --out '" +
+                                             (dir / "budget").string() + "'");
+    EXPECT_EQ(budget.exit_code, 2) << c.what;
+    EXPECT_NE(budget.err.find(c.expected), std::string::npos) << c.what << ": " << budget.err;
+    EXPECT_FALSE(fs::exists(dir / "compare" / "runs")) << c.what;
+    EXPECT_FALSE(fs::exists(dir / "budget" / "runs")) << c.what;
+  }
 }
 
 }  // namespace

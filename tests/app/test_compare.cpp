@@ -1,6 +1,7 @@
 // ppfc-sim compare on the short CI scenario: the table's rows are the runs'
 // metrics, the Markdown names the best controller, --resume runs nothing
-// again, and bad controllers and overlays are refused before any run.
+// again and refuses an edited input, and bad controllers and overlays are
+// refused before any run.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -130,18 +131,28 @@ TEST(Compare, ResumeRunsOnlyWhatIsMissing) {
   EXPECT_EQ(read_csv(dir / kCompareCsv).size(), 3u);
 }
 
-TEST(Compare, ResumeRunsAgainWhatAnEditedOverlayChanged) {
+// the batch engine's one rule for an edited input: --resume refuses it,
+// naming the row, and keeps the table; --restart runs every run again
+TEST(Compare, ResumeRefusesAnEditedOverlayAndRestartRunsItAgain) {
   const fs::path dir = fresh_dir("edited");
   const fs::path overlay = dir / "gains.yaml";
   std::ofstream(overlay) << "controller:\n  k_d: 1.0e+06\n";
   CompareOptions o = options(dir / "out", {"paper", overlay.string()});
   o.seeds = 1;
   ASSERT_EQ(run_compare(o).runs, 2);
+  const std::string before = read(dir / "out" / kCompareCsv);
   std::ofstream(overlay) << "controller:\n  k_d: 2.0e+06\n";
   o.resume = true;
+  const std::string refused = test::error_of([&] { run_compare(o); });
+  EXPECT_NE(refused.find(":3: short, gains, 1, runs/short/gains/seed_1: its scenario_hash was "),
+            std::string::npos)
+      << refused;
+  EXPECT_EQ(read(dir / "out" / kCompareCsv), before);
+  o.resume = false;
+  o.restart = true;
   const CompareOutcome r = run_compare(o);
-  EXPECT_EQ(r.runs, 1);  // gains, not paper
-  EXPECT_EQ(r.skipped, 1);
+  EXPECT_EQ(r.runs, 2);
+  EXPECT_EQ(r.skipped, 0);
   const Scenario s = load_scenario((dir / "out/runs/short/gains/seed_1/scenario.yaml").string());
   EXPECT_EQ(s.controller.k_d, 2.0e6);
 }
