@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/paths.hpp"
 #include "scenario/checks.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/schema.hpp"
@@ -292,6 +293,16 @@ void apply_override_string(Scenario& scenario, const std::string& assignment,
   apply_assignment(r, assignment, {origin, 0, 0},
                    base_dir.empty() ? fs::current_path().string() : base_dir);
   scenario = std::move(r.scenario);
+}
+
+void check_named_file(const std::string& key, const YAML::Node& value, const Site& site) {
+  const Key* k = find_key(key);
+  if (!k || !k->file || !value.IsScalar() || value.Scalar().empty()) return;
+  const fs::path file = resolve_path(value.Scalar(), site.base_dir);
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    fail(site.mark, site.key, "expected an existing file, found " + quote(file.string()));
+  }
 }
 
 void validate_scenario(const Scenario& scenario, const std::string& origin) {

@@ -12,6 +12,7 @@
 
 #include "scenario/scenario.hpp"
 #include "yaml/error.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app {
 
@@ -62,6 +63,12 @@ void apply_override(Scenario& scenario, const std::string& key_path, const std::
 // resolves against base_dir (default: the working directory)
 void apply_override_string(Scenario& scenario, const std::string& assignment,
                            const std::string& origin = "--set", const std::string& base_dir = "");
+
+// a file named by a study file's value for a key (a sweep's set: or choice,
+// a tune file's set:): when the key is a file key and the value names a
+// file, the file must be there, resolved against site.base_dir; refused
+// naming the study file's line and the key otherwise
+void check_named_file(const std::string& key, const YAML::Node& value, const detail::Site& site);
 
 // the checks that involve more than one key (spacings, ranges, time steps)
 // and the files a scenario names; errors name origin as their source

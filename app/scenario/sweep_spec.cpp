@@ -79,7 +79,11 @@ void read_values(DistributionFields& f, SweepParameter& p) {
     fail(values_site.mark, values_site.key,
          "expected a non-empty list of values, found " + describe(values));
   }
-  for (const YAML::Node& v : values) p.values.push_back(flow_text(v));
+  for (const YAML::Node& v : values) {
+    check_named_file(p.key, v,
+                     {mark_of(v, values_site.mark), values_site.key, values_site.base_dir});
+    p.values.push_back(flow_text(v));
+  }
 }
 
 SweepParameter read_parameter(const std::string& key, const YAML::Node& node, const Site& site) {
@@ -241,6 +245,7 @@ void read_entry(SweepSpec& spec, const MapEntry& e, const std::string& dir) {
   } else if (e.name == "set" && !value.IsNull()) {
     for (const MapEntry& v : map_entries(value, site, {})) {
       check_untagged(v.value, {v.site.mark, v.name, dir});
+      check_named_file(v.name, v.value, {v.site.mark, "set." + v.name, dir});
       spec.set.push_back(v.name + "=" + flow_text(v.value));
     }
   } else if (e.name == "parameters" && !value.IsNull()) {

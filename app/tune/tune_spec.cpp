@@ -228,6 +228,7 @@ void read_set(TuneSpec& spec, const MapEntry& top_entry, const std::string& dir)
     if (e.name == "seed") fail(e.key_mark, e.site.key, "expected the seeds in 'seeds:'");
     Scenario scratch;
     scenario_key(e.name, key_site).read(e.value, e.site, scratch);
+    check_named_file(e.name, e.value, {e.site.mark, "set." + e.name, dir});
     spec.set.push_back({e.name, flow_text(e.value), e.site.mark});
   }
 }

@@ -175,5 +175,51 @@ TEST(CommandLine, MalformedComparePresetAndBudgetPresetAreRefusedWithFileLineAnd
   }
 }
 
+// the sweep, tune and baselines files: the same four mistakes, each refused
+// with exit 2 and a message naming file, line and key
+TEST(CommandLine, MalformedSweepTuneAndBaselinesFilesAreRefusedWithFileLineAndKey) {
+  const fs::path dir = test::fresh_dir("command_line", "bad_study_files");
+  const std::string f = (dir / "bad.yaml").string(), missing = (dir / "missing.stl").string();
+  const std::string sweep = "base: " + kShort + "\ntrials: 2\n";
+  const std::string tune = "scenarios: [" + kShort + "]\nalgorithm: sbplx\nobjective:\n" +
+                           "  tracking_rms_mm: {weight: 1.0, scale: 0.05}\nparameters:\n" +
+                           "  layer_height.gain: {min: 1, max: 8}\n";
+  const std::string entry = "scenarios:\n  s:\n    file: " + kShort + "\n    metrics:\n";
+  struct Case {
+    std::string command, text, expected;
+  };
+  const std::vector<Case> cases = {
+      {"sweep", sweep + "trails: 3\n", f + ":3:1: key 'trails': "},
+      {"sweep", sweep + "trials: 3\n", f + ":3:1: key 'trials': expected each key once"},
+      {"sweep", sweep + "seed: !!int 3\n", f + ":3:7: key 'seed': expected a value without a tag"},
+      {"sweep", sweep + "set:\n  skin.source: mesh\n  skin.mesh: missing.stl\n",
+       f + ":5:14: key 'set.skin.mesh': expected an existing file, found \"" + missing + "\""},
+      {"tune", tune + "algorthm: sbplx\n", f + ":7:1: key 'algorthm': "},
+      {"tune", tune + "algorithm: cobyla\n", f + ":7:1: key 'algorithm': expected each key once"},
+      {"tune", tune + "seed: !!int 3\n", f + ":7:7: key 'seed': expected a value without a tag"},
+      {"tune", tune + "set: {skin.source: mesh, skin.mesh: missing.stl}\n",
+       f + ":7:37: key 'set.skin.mesh': expected an existing file, found \"" + missing + "\""},
+      {"check", entry + "      tracking_rms: {value: 0.1, tolerance: 0.01}\n",
+       f + ":5:7: key 'scenarios.s.metrics.tracking_rms': "},
+      {"check",
+       entry + "      tracking_rms_mm: {value: 0.1, tolerance: 0.01}\n" +
+           "      tracking_rms_mm: {value: 0.1, tolerance: 0.01}\n",
+       f + ":6:7: key 'scenarios.s.metrics.tracking_rms_mm': expected each key once"},
+      {"check", entry + "      tracking_rms_mm: !!map {value: 0.1, tolerance: 0.01}\n",
+       f + ":5:24: key 'scenarios.s.metrics.tracking_rms_mm': expected a value without a tag"},
+      {"check", "scenarios:\n  s:\n    file: missing.yaml\n",
+       f + ":3:11: key 'scenarios.s.file': expected an existing scenario file"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(f) << c.text;
+    const std::string out = c.command == "check" ? "" : " --out '" + (dir / "out").string() + "'";
+    const Outcome o = ppfc_sim(dir, c.command + " '" + f + "' --quiet" + out);
+    EXPECT_EQ(o.exit_code, 2) << c.text;
+    EXPECT_NE(o.err.find(c.expected), std::string::npos) << c.text << "\n" << o.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "trials.csv")) << c.text;
+    EXPECT_FALSE(fs::exists(dir / "out" / "history.csv")) << c.text;
+  }
+}
+
 }  // namespace
 }  // namespace ppfc::app

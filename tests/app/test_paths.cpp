@@ -66,7 +66,7 @@ TEST(RelativePaths, ATuneFilesSetResolvesAgainstTheTuneFile) {
   const Folders f("tune");
   const fs::path file = f.files / "probe.yaml";
   std::ofstream(file) << "scenarios: [" << kShort << "]\nseeds: [1]\n"
-                      << "set: {skin.source: mesh, skin.mesh: b.stl}\n"
+                      << "set: {skin.source: mesh, skin.mesh: b.stl}\nalgorithm: sbplx\n"
                       << "parameters:\n  layer_height.gain: {min: 1, max: 8}\n"
                       << "objective:\n  tracking_rms_mm: {weight: 1.0, scale: 0.05}\n";
   const TuneSpec spec = load_tune(file.string());
