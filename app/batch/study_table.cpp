@@ -196,6 +196,7 @@ std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOption
     position[i] = pending.size();
     pending.push_back(i);
   }
+  if (o.on_start) o.on_start(pending.size());
   {
     OrderedRows rows(file);
     run_jobs(jobs, pending, dir.string(), o.threads, [&](std::size_t i, const JobResult& r) {

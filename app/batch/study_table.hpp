@@ -67,6 +67,8 @@ struct StudyOptions {
   StudyFolder folder;  // header: the label columns; metric_columns() follow
   int threads = 0;     // 0: all cores
   JobDone on_done;     // as each job finishes (not the kept ones)
+  // once the table is open, with the number of jobs left to run
+  std::function<void(std::size_t pending)> on_start;
 };
 
 struct StudyOutcome {

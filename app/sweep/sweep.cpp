@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "batch/study_table.hpp"
 #include "common/progress.hpp"
@@ -82,12 +83,15 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   study.folder.resume = o.resume;
   study.folder.restart = o.restart;
   study.threads = o.jobs;
-  Progress progress("ppfc-sim sweep " + spec.name, static_cast<double>(jobs.size()), o.quiet);
+  std::optional<Progress> progress;
   int finished = 0;
-  study.on_done = [&](std::size_t, const JobResult&) { progress.update(++finished); };
+  study.on_start = [&](std::size_t pending) {
+    progress.emplace("ppfc-sim sweep " + spec.name, static_cast<double>(pending), o.quiet);
+  };
+  study.on_done = [&](std::size_t, const JobResult&) { progress->update(++finished); };
   StudyOutcome done;
   run_study(jobs, study, done);
-  progress.finish();
+  progress->finish();
 
   // summary.json over the whole file: the end of the study
   write_summary((fs::path(o.out_dir) / kTrialsFile).string(),
