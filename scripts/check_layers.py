@@ -26,8 +26,10 @@ LAYERS = [
     ["run"],                       # one closed-loop run
     ["render"],                    # pictures of a run; the off-screen context
     ["report"],                    # the studies' summary.md and pictures
+    ["batch"],                     # the batch engine: jobs on all cores, a study's table and resume
     ["sweep", "check", "compare", "tune"],  # many runs, the gate, controllers side by side, tuning
     ["view"],                      # a print in a window (GLFW), replayed or live: on render and run
+    ["cli"],                       # app/cli: one struct per subcommand
     ["main"],                      # app/main.cpp: the command line
 ]
 LAYER = {folder: i for i, layer in enumerate(LAYERS) for folder in layer}

@@ -153,10 +153,6 @@ const std::vector<std::string>& compare_judged() {
   return judged;
 }
 
-std::string compare_csv(const std::vector<RunRow>& rows) {
-  return runs_csv(rows, compare_columns());
-}
-
 std::string compare_markdown(const std::vector<RunRow>& rows,
                              const std::vector<std::string>& judged) {
   const RunGroups g(rows);

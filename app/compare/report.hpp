@@ -10,9 +10,6 @@
 
 namespace ppfc::app {
 
-// one line per run, the header first (compare_columns())
-std::string compare_csv(const std::vector<RunRow>& rows);
-
 // the metrics compare.md names a best controller on: tracking rms, angle
 // rms, layer height rms error, path completion
 const std::vector<std::string>& compare_judged();

@@ -30,13 +30,9 @@ struct RunRow {
 // its (sorted) order
 std::vector<std::string> run_columns(const std::vector<std::string>& labels);
 
-// one row of cells per run; a header cell is a label (scenario, controller,
-// source, seed, run_dir) or a metric (empty without a value; the outcome
-// "error: ..." of a run that did not run)
-Table runs_table(const std::vector<RunRow>& rows, const std::vector<std::string>& header);
-
-// runs_table as CSV, one line per run, the header first
-std::string runs_csv(const std::vector<RunRow>& rows, const std::vector<std::string>& header);
+// the row's cells of these label columns (scenario, controller, source,
+// seed, run_dir)
+std::vector<std::string> label_cells(const RunRow& row, const std::vector<std::string>& labels);
 
 // the values of one metric over the rows that have it as a number
 std::vector<double> metric_values(const std::vector<const RunRow*>& group, const std::string& key);

@@ -26,23 +26,8 @@ bool Table::has(const std::string& name) const {
 }
 
 Table read_csv_table(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error("cannot read " + file.string());
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Table t;
-  std::vector<std::string> cells;
-  for (std::size_t pos = 0, end; (end = text.find('\n', pos)) != std::string::npos; pos = end + 1) {
-    // a row cut short by a crash: its quotes or its cells do not add up
-    if (!csv_cells(text.substr(pos, end - pos), cells)) break;
-    if (t.header.empty()) {
-      t.header = cells;
-    } else if (cells.size() == t.header.size()) {
-      t.rows.push_back(cells);
-    } else {
-      break;
-    }
-  }
-  return t;
+  CsvTable csv = read_csv(file);
+  return {std::move(csv.header), std::move(csv.rows)};
 }
 
 bool cell_number(const std::string& cell, double& value) {

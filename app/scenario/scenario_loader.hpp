@@ -12,6 +12,7 @@
 
 #include "scenario/scenario.hpp"
 #include "yaml/error.hpp"
+#include "yaml/values.hpp"
 
 namespace ppfc::app {
 
@@ -20,6 +21,23 @@ namespace ppfc::app {
 // relative file names resolve against the file's folder, name defaults to
 // the file's stem
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+// one layer laid over a scenario: an overlay file (all of it, or only some of
+// its top-level sections), or, when file is "", key.path=value assignments
+// (relative file names against the working directory), named origin in
+// messages ("--set", "--controllers clik")
+struct ScenarioLayer {
+  std::string file;
+  std::vector<std::string> sections;  // empty: the whole file
+  std::vector<std::string> sets;
+  std::string origin = "--set";
+};
+
+// the one way a scenario is composed: the file, checked; then each layer in
+// order, each followed by the checks between keys. A rule that fails blames
+// the key set last among its keys, where it was set (a layer's file and
+// line, or its origin), so one mistake names one key in every command.
+Scenario compose_layers(const std::string& file, const std::vector<ScenarioLayer>& layers);
 
 // the scenario a command runs (ppfc-sim run, validate, check): the file,
 // checked; each overlay laid over it in order (apply_overlay), checked; then
@@ -41,9 +59,16 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& source
 void apply_override(Scenario& scenario, const std::string& key_path, const std::string& yaml_value,
                     const std::string& origin, const std::string& base_dir = "");
 
-// applies a `key.path=value` string, as given to --set
+// applies a `key.path=value` string, as given to --set; a relative file name
+// resolves against base_dir (default: the working directory)
 void apply_override_string(Scenario& scenario, const std::string& assignment,
-                           const std::string& origin = "--set");
+                           const std::string& origin = "--set", const std::string& base_dir = "");
+
+// a file named by a study file's value for a key (a sweep's set: or choice,
+// a tune file's set:): when the key is a file key and the value names a
+// file, the file must be there, resolved against site.base_dir; refused
+// naming the study file's line and the key otherwise
+void check_named_file(const std::string& key, const YAML::Node& value, const detail::Site& site);
 
 // the checks that involve more than one key (spacings, ranges, time steps)
 // and the files a scenario names; errors name origin as their source

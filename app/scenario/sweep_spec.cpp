@@ -80,7 +80,11 @@ void read_values(DistributionFields& f, SweepParameter& p) {
     fail(values_site.mark, values_site.key,
          "expected a non-empty list of values, found " + describe(values));
   }
-  for (const YAML::Node& v : values) p.values.push_back(flow_text(v));
+  for (const YAML::Node& v : values) {
+    check_named_file(p.key, v,
+                     {mark_of(v, values_site.mark), values_site.key, values_site.base_dir});
+    p.values.push_back(flow_text(v));
+  }
 }
 
 SweepParameter read_parameter(const std::string& key, const YAML::Node& node, const Site& site) {
@@ -214,6 +218,8 @@ Scenario base_scenario(const SweepSpec& spec) {
 Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
   Scenario s = base_scenario(spec);
   const std::string where = spec.file;
+  // file values of set: and of the draws resolve against the sweep file's folder
+  const std::string dir = fs::path(spec.file).parent_path().string();
   for (std::size_t i = 0; i < draw.assignments.size(); ++i) {
     // name the line of the parameter (or of set) in the sweep file
     std::string origin = where;
@@ -223,28 +229,58 @@ Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
       origin = m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column);
     }
     apply_override_string(s, draw.assignments[i],
-                          origin + " (trial " + std::to_string(draw.trial) + ")");
+                          origin + " (trial " + std::to_string(draw.trial) + ")", dir);
   }
+  // the command line's, after the file's
+  for (const std::string& overlay : spec.command_line_overlays) apply_overlay(s, overlay);
+  for (const std::string& a : spec.command_line_sets) apply_override_string(s, a, "--set");
   validate_scenario(s, where + " (trial " + std::to_string(draw.trial) + ")");
   return s;
 }
 
 namespace {
 
-// the base itself, then a dry run of the first draws: errors name the sweep
-// file; and every value of a choice, which those draws may have missed
-void dry_run(const SweepSpec& spec) {
-  base_scenario(spec);
+// one top-level entry of a sweep file into spec
+void read_entry(SweepSpec& spec, const MapEntry& e, const std::string& dir) {
+  const YAML::Node& value = e.value;
+  const Site& site = e.site;
+  if (e.name == "name") {
+    spec.name = read_string(value, site);
+  } else if (e.name == "base") {
+    spec.base = read_existing_file(value, site, "scenario file");
+  } else if (e.name == "overlays") {
+    spec.overlays = read_existing_files(value, site, "overlay file");
+  } else if (e.name == "seed") {
+    spec.seed = read_unsigned64(value, site);
+  } else if (e.name == "trials") {
+    spec.trials = static_cast<int>(read_integer(value, site, {1, kMaxTrials}));
+  } else if (e.name == "set" && !value.IsNull()) {
+    for (const MapEntry& v : map_entries(value, site, {})) {
+      check_untagged(v.value, {v.site.mark, v.name, dir});
+      check_named_file(v.name, v.value, {v.site.mark, "set." + v.name, dir});
+      spec.set.push_back(v.name + "=" + flow_text(v.value));
+    }
+  } else if (e.name == "parameters" && !value.IsNull()) {
+    for (const MapEntry& p : map_entries(value, site, {}))
+      spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
+  } else if (e.name == "limits") {
+    spec.limits = read_limits(value, site);
+  }
+}
+
+// the base itself, a dry run of the first draws and every value of a choice
+// (which those draws may have missed): errors name the sweep file
+void dry_run(const SweepSpec& spec, const std::string& dir) {
+  const Scenario base = base_scenario(spec);
   for (int t = 0; t < std::min(spec.trials, kDryRunTrials); ++t)
     trial_scenario(spec, draw_trial(spec, t));
-  const Scenario base = base_scenario(spec);
   for (const SweepParameter& p : spec.parameters) {
     if (p.kind != SweepParameter::Kind::choice) continue;
     const std::string origin =
         p.mark.file + ":" + std::to_string(p.mark.line) + ":" + std::to_string(p.mark.column);
     for (const std::string& v : p.values) {
       Scenario s = base;
-      apply_override_string(s, p.key + "=" + v, origin);
+      apply_override_string(s, p.key + "=" + v, origin, dir);
     }
   }
 }
@@ -265,43 +301,13 @@ SweepSpec load_sweep(const std::string& file) {
   if (!root.IsMap())
     fail(top.mark, "",
          "expected a map with base, seed, trials, set, parameters, found " + describe(root));
-
-  bool has_base = false;
   for (const MapEntry& e :
-       map_entries(root, top,
-                   {"name", "base", "overlays", "seed", "trials", "set", "parameters", "limits"})) {
-    const std::string& name = e.name;
-    const YAML::Node& value = e.value;
-    const Site& site = e.site;
-    if (name == "name") {
-      spec.name = read_string(value, site);
-    } else if (name == "base") {
-      spec.base = read_existing_file(value, site, "scenario file");
-      has_base = true;
-    } else if (name == "overlays") {
-      spec.overlays = read_existing_files(value, site, "overlay file");
-    } else if (name == "seed") {
-      spec.seed = read_unsigned64(value, site);
-    } else if (name == "trials") {
-      spec.trials = static_cast<int>(read_integer(value, site, {1, kMaxTrials}));
-    } else if (name == "set") {
-      if (value.IsNull()) continue;
-      for (const MapEntry& v : map_entries(value, site, {})) {
-        check_untagged(v.value, {v.site.mark, v.name, dir});
-        spec.set.push_back(v.name + "=" + flow_text(v.value));
-      }
-    } else if (name == "parameters") {
-      if (value.IsNull()) continue;
-      for (const MapEntry& p : map_entries(value, site, {}))
-        spec.parameters.push_back(read_parameter(p.name, p.value, p.site));
-    } else if (name == "limits") {
-      spec.limits = read_limits(value, site);
-    }
-  }
-  if (!has_base)
+       map_entries(root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters",
+                                "limits"}))
+    read_entry(spec, e, dir);
+  if (spec.base.empty())
     fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
-
-  dry_run(spec);
+  dry_run(spec, dir);
   return spec;
 }
 

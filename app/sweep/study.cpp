@@ -116,6 +116,11 @@ json shard_record(const SweepSpec& spec, int index, int count) {
                  {"overlays", spec.overlays},
                  {"set", spec.set},
                  {"first_trial_hash", scenario_hash(trial_scenario(spec, draw_trial(spec, 0)))}};
+  // --overlay and --set make another study too (recorded only when given)
+  if (!spec.command_line_overlays.empty() || !spec.command_line_sets.empty()) {
+    record["command_line"] = {{"overlays", spec.command_line_overlays},
+                              {"set", spec.command_line_sets}};
+  }
   // a sweep without limits keeps the record it had before sweeps had them
   if (spec.limits.empty()) return record;
   json& limits = record["limits"] = json::array();

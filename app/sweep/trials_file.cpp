@@ -23,50 +23,13 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 }  // namespace
 
 TrialsFile read_trials(const std::filesystem::path& file) {
-  TrialsFile t;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error("cannot read " + file.string());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t pos = 0;
-  int line_number = 0;
-  while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) break;  // no newline: half written
-    const std::string line = text.substr(pos, end - pos);
-    ++line_number;
-    std::vector<std::string> cells;
-    const bool whole = csv_cells(line, cells);
-    if (line_number == 1) {
-      if (!whole || cells.size() < 2 || cells[0] != "trial" || cells[1] != "seed") {
-        throw Error(file.string() + ":1: expected a trials.csv header 'trial,seed,...'");
-      }
-      t.header = cells;
-    } else {
-      if (!whole || cells.size() != t.header.size()) break;
-      t.rows.push_back(cells);
-    }
-    pos = end + 1;
-    t.complete_bytes = pos;
+  TrialsFile t = read_csv(file);
+  if (t.header.size() < 2 || t.header[0] != "trial" || t.header[1] != "seed") {
+    throw Error(file.string() + ":1: expected a trials.csv header 'trial,seed,...'");
   }
   return t;
 }
 
-std::vector<std::string> metric_cells(const RunMetrics& m) {
-  const json j = to_json(m);
-  std::vector<std::string> cells;
-  for (const std::string& column : metric_columns()) cells.push_back(metric_text(j.at(column)));
-  return cells;
-}
-
-std::vector<std::string> metric_columns() {
-  std::vector<std::string> out;
-  const json metrics = to_json(RunMetrics{});
-  for (const auto& [key, value] : metrics.items()) {
-    if (key == "seed" || key == "scenario") continue;  // trials.csv has them already
-    out.push_back(key);
-  }
-  return out;
-}
 
 json summarize(const TrialsFile& t) {
   const Table table{t.header, t.rows};

@@ -10,8 +10,8 @@ foreach(source ${app_test_sources})
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# test_command_line and test_metric_registry run the ppfc-sim binary itself
-foreach(target app_test_command_line app_test_metric_registry)
+# test_command_line, test_metric_registry and test_resume (which kills it and resumes) run the ppfc-sim binary itself
+foreach(target app_test_command_line app_test_metric_registry app_test_resume)
   target_compile_definitions(${target} PRIVATE PPFC_SIM="$<TARGET_FILE:ppfc-sim>")
   add_dependencies(${target} ppfc-sim)
 endforeach()

@@ -126,5 +126,114 @@ TEST(CommandLine, VideoRefusesBadOptionsAndAMissingEncoderWithExit2) {
   EXPECT_FALSE(fs::exists(dir / "run" / "metrics.json"));
 }
 
+// bad input is exit 2 on every subcommand, before anything is written
+TEST(CommandLine, EverySubcommandRefusesBadInputWithExitCodeTwo) {
+  const fs::path dir = test::fresh_dir("command_line", "exit_two");
+  const std::string out = " --out '" + (dir / "out").string() + "'";
+  const std::string missing = "'" + (dir / "missing.yaml").string() + "'";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"run", "run " + kShort + out + " --set controller.kd=1"},
+      {"validate", "validate " + kShort + " --overlay " + missing},
+      {"render", "render '" + (dir / "no_run").string() + "'"},
+      {"keys", "keys --bogus"},
+      {"sweep", "sweep " + missing + out},
+      {"merge", "merge '" + (dir / "no_shard").string() + "'" + out},
+      {"check", "check " + missing},
+      {"compare", "compare " + kShort + " --controllers paper,mpc" + out},
+      {"budget",
+       "budget " + kShort + " --preset " + missing + " --controllers paper --seeds 1" + out},
+      {"tune", "tune " + missing + out},
+      {"an unknown option", "compare " + kShort + " --controllers paper --bogus" + out},
+  };
+  for (const auto& [what, args] : bad) {
+    const Outcome o = ppfc_sim(dir, args);
+    EXPECT_EQ(o.exit_code, 2) << what << ": " << o.err;
+    EXPECT_FALSE(o.err.empty()) << what;
+    EXPECT_FALSE(fs::exists(dir / "out" / "compare.csv")) << what;
+  }
+}
+
+// compare's controller files and budget's presets are overlays: a misspelled
+// key, a repeated key, a YAML tag and a relative file that is not there are
+// each refused with exit 2, the message naming file, line and key
+TEST(CommandLine, MalformedComparePresetAndBudgetPresetAreRefusedWithFileLineAndKey) {
+  const fs::path dir = test::fresh_dir("command_line", "bad_presets");
+  const std::string f = (dir / "bad.yaml").string();
+  struct Case {
+    std::string what, text, expected;
+  };
+  const std::vector<Case> cases = {
+      {"misspelled", "controler:\n  k_d: 1.0e+06\n",
+       f + ":1:1: key 'controler': unknown key, did you mean 'controller'?"},
+      {"repeated", "controller:\n  k_d: 1.0e+06\n  k_d: 2.0e+06\n",
+       f + ":3:3: key 'controller.k_d': expected each key once, found it again (first at line 2)"},
+      {"tagged", "controller:\n  k_d: !!float 1.0e+06\n", f + ":2:8: key 'controller.k_d': "},
+      {"missing file", "skin:\n  source: mesh\n  mesh: missing.stl\n",
+       f + ":3:3: key 'skin.mesh': expected an existing mesh file, found \"" +
+           (dir / "missing.stl").string() + "\""},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(f) << c.text;
+    const Outcome compare =
+        ppfc_sim(dir, "compare " + kShort + " --controllers paper,'" + f +
+                          "' --seeds 1 --quiet --out '" + (dir / "compare").string() + "'");
+    EXPECT_EQ(compare.exit_code, 2) << c.what;
+    EXPECT_NE(compare.err.find(c.expected), std::string::npos) << c.what << ": " << compare.err;
+    const Outcome budget = ppfc_sim(dir, "budget " + kShort + " --preset '" + f +
+                                             "' --controllers paper --seeds 1 --quiet --out '" +
+                                             (dir / "budget").string() + "'");
+    EXPECT_EQ(budget.exit_code, 2) << c.what;
+    EXPECT_NE(budget.err.find(c.expected), std::string::npos) << c.what << ": " << budget.err;
+    EXPECT_FALSE(fs::exists(dir / "compare" / "runs")) << c.what;
+    EXPECT_FALSE(fs::exists(dir / "budget" / "runs")) << c.what;
+  }
+}
+
+// the sweep, tune and baselines files: the same four mistakes, each refused
+// with exit 2 and a message naming file, line and key
+TEST(CommandLine, MalformedSweepTuneAndBaselinesFilesAreRefusedWithFileLineAndKey) {
+  const fs::path dir = test::fresh_dir("command_line", "bad_study_files");
+  const std::string f = (dir / "bad.yaml").string(), missing = (dir / "missing.stl").string();
+  const std::string sweep = "base: " + kShort + "\ntrials: 2\n";
+  const std::string tune = "scenarios: [" + kShort + "]\nalgorithm: sbplx\nobjective:\n" +
+                           "  tracking_rms_mm: {weight: 1.0, scale: 0.05}\nparameters:\n" +
+                           "  layer_height.gain: {min: 1, max: 8}\n";
+  const std::string entry = "scenarios:\n  s:\n    file: " + kShort + "\n    metrics:\n";
+  struct Case {
+    std::string command, text, expected;
+  };
+  const std::vector<Case> cases = {
+      {"sweep", sweep + "trails: 3\n", f + ":3:1: key 'trails': "},
+      {"sweep", sweep + "trials: 3\n", f + ":3:1: key 'trials': expected each key once"},
+      {"sweep", sweep + "seed: !!int 3\n", f + ":3:7: key 'seed': expected a value without a tag"},
+      {"sweep", sweep + "set:\n  skin.source: mesh\n  skin.mesh: missing.stl\n",
+       f + ":5:14: key 'set.skin.mesh': expected an existing file, found \"" + missing + "\""},
+      {"tune", tune + "algorthm: sbplx\n", f + ":7:1: key 'algorthm': "},
+      {"tune", tune + "algorithm: cobyla\n", f + ":7:1: key 'algorithm': expected each key once"},
+      {"tune", tune + "seed: !!int 3\n", f + ":7:7: key 'seed': expected a value without a tag"},
+      {"tune", tune + "set: {skin.source: mesh, skin.mesh: missing.stl}\n",
+       f + ":7:37: key 'set.skin.mesh': expected an existing file, found \"" + missing + "\""},
+      {"check", entry + "      tracking_rms: {value: 0.1, tolerance: 0.01}\n",
+       f + ":5:7: key 'scenarios.s.metrics.tracking_rms': "},
+      {"check",
+       entry + "      tracking_rms_mm: {value: 0.1, tolerance: 0.01}\n" +
+           "      tracking_rms_mm: {value: 0.1, tolerance: 0.01}\n",
+       f + ":6:7: key 'scenarios.s.metrics.tracking_rms_mm': expected each key once"},
+      {"check", entry + "      tracking_rms_mm: !!map {value: 0.1, tolerance: 0.01}\n",
+       f + ":5:24: key 'scenarios.s.metrics.tracking_rms_mm': expected a value without a tag"},
+      {"check", "scenarios:\n  s:\n    file: missing.yaml\n",
+       f + ":3:11: key 'scenarios.s.file': expected an existing scenario file"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(f) << c.text;
+    const std::string out = c.command == "check" ? "" : " --out '" + (dir / "out").string() + "'";
+    const Outcome o = ppfc_sim(dir, c.command + " '" + f + "' --quiet" + out);
+    EXPECT_EQ(o.exit_code, 2) << c.text;
+    EXPECT_NE(o.err.find(c.expected), std::string::npos) << c.text << "\n" << o.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "trials.csv")) << c.text;
+    EXPECT_FALSE(fs::exists(dir / "out" / "history.csv")) << c.text;
+  }
+}
+
 }  // namespace
 }  // namespace ppfc::app

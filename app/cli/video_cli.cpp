@@ -1,4 +1,4 @@
-#include "video_cli.hpp"
+#include "cli/video_cli.hpp"
 
 #include <cstdio>
 #include <filesystem>

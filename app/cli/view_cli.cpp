@@ -1,4 +1,4 @@
-#include "view_cli.hpp"
+#include "cli/view_cli.hpp"
 
 #include <cstdio>
 #include <vector>
