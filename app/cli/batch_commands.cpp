@@ -2,13 +2,14 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/video_cli.hpp"
 #include "common/data_dir.hpp"
 #include "compare/budget.hpp"
 #include "compare/compare.hpp"
 #include "render/video.hpp"
 #include "report/table.hpp"
+#include "report/tune_report.hpp"
 #include "tune/tune.hpp"
-#include "cli/video_cli.hpp"
 
 namespace ppfc::app::cli {
 

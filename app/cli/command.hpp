@@ -46,8 +46,9 @@ inline void print_summary(const std::string& dir, bool quiet) {
   std::cout << '\n' << in.rdbuf() << std::flush;
 }
 
-std::vector<Command> scenario_commands(CLI::App& app);  // run, render, validate, view, keys, metrics
-std::vector<Command> sweep_commands(CLI::App& app);     // sweep, merge, check
-std::vector<Command> batch_commands(CLI::App& app);     // compare, budget, tune
+std::vector<Command> scenario_commands(
+    CLI::App& app);                                  // run, render, validate, view, keys, metrics
+std::vector<Command> sweep_commands(CLI::App& app);  // sweep, merge, check
+std::vector<Command> batch_commands(CLI::App& app);  // compare, budget, tune
 
 }  // namespace ppfc::app::cli

@@ -164,7 +164,8 @@ std::vector<Command> scenario_commands(CLI::App& app) {
           {render->add(app), [render] { return (*render)(); }},
           {view->add(app), [view] { return (*view)(); }},
           {validate->add(app), [validate] { return (*validate)(); }},
-          {app.add_subcommand("keys", "list every scenario key with its type and unit"), [] {
+          {app.add_subcommand("keys", "list every scenario key with its type and unit"),
+           [] {
              std::cout << describe_schema();
              return 0;
            }},

@@ -11,7 +11,6 @@
 #include <tuple>
 #include <vector>
 
-#include "report/table.hpp"
 #include "metrics/metric_facts.hpp"
 
 namespace ppfc::app {

@@ -302,8 +302,8 @@ SweepSpec load_sweep(const std::string& file) {
     fail(top.mark, "",
          "expected a map with base, seed, trials, set, parameters, found " + describe(root));
   for (const MapEntry& e :
-       map_entries(root, top, {"name", "base", "overlays", "seed", "trials", "set", "parameters",
-                                "limits"}))
+       map_entries(root, top,
+                   {"name", "base", "overlays", "seed", "trials", "set", "parameters", "limits"}))
     read_entry(spec, e, dir);
   if (spec.base.empty())
     fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");

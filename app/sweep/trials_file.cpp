@@ -30,7 +30,6 @@ TrialsFile read_trials(const std::filesystem::path& file) {
   return t;
 }
 
-
 json summarize(const TrialsFile& t) {
   const Table table{t.header, t.rows};
   int failures = 0;
@@ -44,7 +43,7 @@ json summarize(const TrialsFile& t) {
     const SampleStats s = column_stats(table, column);
     const auto value = [&](double v) { return s.count > 0 ? number_or_null(v) : json(nullptr); };
     const MetricFacts& facts = metric(column);
-    metrics[column] = {{"label", facts.label}, {"unit", facts.unit},  {"count", s.count},
+    metrics[column] = {{"label", facts.label},  {"unit", facts.unit},  {"count", s.count},
                        {"mean", value(s.mean)}, {"std", value(s.std)}, {"p5", value(s.p5)},
                        {"p50", value(s.p50)},   {"p95", value(s.p95)}, {"max", value(s.max)}};
   }

@@ -164,8 +164,6 @@ TuneOptions optimizer_options(const TuneSpec& spec, int budget) {
 
 }  // namespace
 
-}
-
 PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& values, int jobs) {
   // every (scenario, seed) run as a job of the batch engine; a scenario the
   // values do not make (a check between keys) is a run that could not run

@@ -74,5 +74,4 @@ TuneOutcome tune_folder(const TuneSpec& spec, const Bounds& bounds, const PointE
 // the tune with the simulator: tune_folder(spec, tune_bounds(spec), evaluate_point)
 TuneOutcome run_tune(const TuneSpec& spec, const TuneRunOptions& options);
 
-
 }  // namespace ppfc::app

@@ -24,8 +24,8 @@ struct Outcome {
 inline Outcome ppfc_sim(const std::filesystem::path& dir, const std::string& args,
                         const std::string& env = "") {
   const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = env + " '" + PPFC_SIM + "' " + args + " > '" + out.string() +
-                              "' 2> '" + err.string() + "'";
+  const std::string command =
+      env + " '" + PPFC_SIM + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   Outcome o;
   if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
