@@ -42,6 +42,24 @@ struct BatchOptions {
 
 using BatchOutcome = StudyOutcome;
 
+// what compare and budget are both given: the scenarios, the controllers,
+// the seeds, the folder and how to treat what it holds
+struct ControllerStudyOptions {
+  std::vector<std::string> scenarios;    // scenario files
+  std::vector<std::string> controllers;  // names, as resolve_controllers takes them
+  int seeds = 5;                         // seed k = 1..seeds
+  int jobs = 0;                          // 0: all cores
+  // the folder rule of batch/study_table.hpp: keep the runs already in the
+  // study's table (of the same scenario_hash), or start it over
+  bool resume = false, restart = false;
+  // --overlay and --set, laid over every run after what the study lays over it
+  std::vector<std::string> overlays, sets;
+  std::string out_dir;
+  std::string data_dir;  // holds scenarios/tuned/plus.yaml (common/data_dir.hpp)
+  // called with one line per finished run, from one thread at a time
+  std::function<void(const std::string&)> on_run;
+};
+
 // every spec's scenario first (a bad one throws before any run), then the
 // study of batch/study_table.hpp, then write_tables; the rows are in the
 // specs' order, their metrics read back from the table's cells

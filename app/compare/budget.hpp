@@ -47,22 +47,9 @@ struct BudgetSource {
 // unknown section or key, a top-level key that is not a section (seed:).
 std::vector<BudgetSource> budget_sources(const std::string& preset);
 
-struct BudgetOptions {
-  std::vector<std::string> scenarios;    // scenario files
-  std::vector<std::string> controllers;  // names, as resolve_controllers takes them
-  std::string preset;                    // an overlay with a section per error model
-  int seeds = 5;                         // seed k = 1..seeds
-  int jobs = 0;                          // 0: all cores
-  // the folder rule of batch/study_table.hpp: keep the runs already in
-  // budget.csv (of the same scenario_hash), or start it over
-  bool resume = false, restart = false;
-  // --overlay and --set, laid over every run after its source's sections
-  std::vector<std::string> overlays, sets;
-  std::string out_dir;
-  std::string data_dir;  // holds scenarios/tuned/plus.yaml (common/data_dir.hpp)
+struct BudgetOptions : ControllerStudyOptions {
+  std::string preset;                                    // a section per error model
   std::vector<BudgetMetric> metrics = budget_metrics();  // the tables of budget.md
-  // called with one line per finished run, from one thread at a time
-  std::function<void(const std::string&)> on_run;
 };
 
 // every run, then budget.csv, budget.md, summary.md and budget.png. Throws

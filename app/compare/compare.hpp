@@ -43,21 +43,7 @@ RunSpec controller_spec(const std::string& scenario_file, const CompareControlle
 std::vector<CompareController> resolve_controllers(const std::vector<std::string>& names,
                                                    const std::string& data_dir);
 
-struct CompareOptions {
-  std::vector<std::string> scenarios;    // scenario files
-  std::vector<std::string> controllers;  // names, as resolve_controllers takes them
-  int seeds = 5;                         // seed k = 1..seeds
-  int jobs = 0;                          // 0: all cores
-  // the folder rule of batch/study_table.hpp: keep the runs already in
-  // compare.csv (of the same scenario_hash), or start it over
-  bool resume = false, restart = false;
-  // --overlay and --set, laid over every run after its controller
-  std::vector<std::string> overlays, sets;
-  std::string out_dir;
-  std::string data_dir;  // holds scenarios/tuned/plus.yaml (common/data_dir.hpp)
-  // called with one line per finished run, from one thread at a time
-  std::function<void(const std::string&)> on_run;
-};
+struct CompareOptions : ControllerStudyOptions {};
 
 using CompareOutcome = BatchOutcome;
 

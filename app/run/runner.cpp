@@ -271,7 +271,6 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, sight.nozzle, m);
     if (observer) observer(recorder.trace(), recorder.deposit());
-
     if (const std::optional<std::string> end =
             next_phase(approach, print, reading, t, kin.p, printing)) {
       m.outcome = *end;
