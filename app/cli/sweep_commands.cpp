@@ -60,8 +60,7 @@ struct SweepCommand {
     o.quiet = flags.quiet;
     const SweepOutcome r = run_sweep(spec, o);
     std::printf("%s: %d trials run, %d already done, %d failed in %s/trials.csv, %.1f s\n",
-                spec.name.c_str(), r.trials_run, r.trials_skipped, r.failures, out.c_str(),
-                r.wall_time_s);
+                spec.name.c_str(), r.runs, r.skipped, r.failures, out.c_str(), r.wall_time_s);
     std::printf("summary in %s/%s, histograms in %s/%s\n", out.c_str(), kSummaryMd, out.c_str(),
                 kSweepPng);
     print_summary(out, flags.quiet);

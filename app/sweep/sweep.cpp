@@ -98,12 +98,7 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   write_summary((fs::path(o.out_dir) / kTrialsFile).string(),
                 (fs::path(o.out_dir) / kSummaryFile).string());
   write_sweep_report(o.out_dir, spec.name, spec.limits);
-  SweepOutcome outcome;
-  outcome.trials_run = done.runs;
-  outcome.trials_skipped = done.skipped;
-  outcome.failures = done.failures;
-  outcome.wall_time_s = done.wall_time_s;
-  return outcome;
+  return done;
 }
 
 }  // namespace ppfc::app

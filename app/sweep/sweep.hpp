@@ -33,12 +33,9 @@ struct SweepOptions {
   bool quiet = false;
 };
 
-struct SweepOutcome {
-  int trials_run = 0;      // by this call
-  int trials_skipped = 0;  // already in trials.csv (resume)
-  int failures = 0;        // rows whose outcome is not "completed", in the whole file
-  double wall_time_s = 0;
-};
+// runs: trials run by this call; skipped: already in trials.csv (resume);
+// failures: rows whose outcome is not "completed", in the whole file
+using SweepOutcome = StudyOutcome;
 
 SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& options);
 

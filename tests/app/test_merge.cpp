@@ -67,8 +67,8 @@ std::string study_text(const fs::path& file, int seed, int trials) {
 TEST(Merge, RefusesShardsOfTwoStudies) {
   const fs::path dir = test::fresh_dir("merge", "studies");
   const fs::path file = write_sweep(dir, 2);
-  ASSERT_EQ(run_shard(file, dir / "s0", 0, 2).trials_run, 1);
-  ASSERT_EQ(run_shard(file, dir / "s1", 1, 2, 99).trials_run, 1);  // the same file, --seed 99
+  ASSERT_EQ(run_shard(file, dir / "s0", 0, 2).runs, 1);
+  ASSERT_EQ(run_shard(file, dir / "s1", 1, 2, 99).runs, 1);  // the same file, --seed 99
   EXPECT_EQ(merge_error({dir / "s0", dir / "s1"}, dir / "merged"),
             "merge: the folders hold 2 studies: " + study_text(file, 11, 2) + " in " +
                 (dir / "s0").string() + "; " + study_text(file, 99, 2) + " in " +
@@ -80,7 +80,7 @@ TEST(Merge, RefusesShardsOfTwoStudies) {
   // the same seed from an edited sweep file (a comment) is another study too
   const std::string before = load_sweep(file.string()).spec_hash;
   std::ofstream(file, std::ios::app) << "# edited\n";
-  ASSERT_EQ(run_shard(file, dir / "s1_edited", 1, 2).trials_run, 1);
+  ASSERT_EQ(run_shard(file, dir / "s1_edited", 1, 2).runs, 1);
   const std::string after = load_sweep(file.string()).spec_hash;
   ASSERT_NE(before, after);
   const std::string e = merge_error({dir / "s0", dir / "s1_edited"}, dir / "merged");
@@ -109,7 +109,7 @@ TEST(Merge, RefusesShardsOfTwoStudies) {
 TEST(Merge, RefusesAShardGivenTwice) {
   const fs::path dir = test::fresh_dir("merge", "twice");
   const fs::path file = write_sweep(dir, 2);
-  ASSERT_EQ(run_shard(file, dir / "s0", 0, 2).trials_run, 1);
+  ASSERT_EQ(run_shard(file, dir / "s0", 0, 2).runs, 1);
   fs::copy(dir / "s0", dir / "s0_copy", fs::copy_options::recursive);
   const std::string twice =
       "merge: shard 0/2 of " + study_text(file, 11, 2) + " is given twice: in ";
@@ -150,7 +150,7 @@ TEST(Merge, RefusesAnIncompleteSetAndPartialRecordsWhatIsMissing) {
   const fs::path dir = test::fresh_dir("merge", "partial");
   const fs::path file = write_sweep(dir, 4);
   const fs::path s0 = dir / "s0", out = dir / "merged";
-  ASSERT_EQ(run_shard(file, s0, 0, 2).trials_run, 2);  // trials 0 and 2
+  ASSERT_EQ(run_shard(file, s0, 0, 2).runs, 2);  // trials 0 and 2
   const std::string study = study_text(file, 11, 4);
   const std::string partial = "; --partial merges what is there and records what is missing";
   EXPECT_EQ(merge_error({s0}, out), "merge: missing shard 1/2 of " + study + partial);
@@ -204,7 +204,7 @@ TEST(Merge, AnOldRecordResumesAsBeforeAndThenMerges) {
   const fs::path dir = test::fresh_dir("merge", "old_record");
   const fs::path file = write_sweep(dir, 2);
   const fs::path s0 = dir / "s0";
-  ASSERT_EQ(run_shard(file, s0, 0, 2).trials_run, 1);
+  ASSERT_EQ(run_shard(file, s0, 0, 2).runs, 1);
   json old = read_json(s0 / "sweep.json");
   for (const char* key : {"name", "spec_hash", "shard_index", "shard_count"}) {
     ASSERT_EQ(old.erase(key), 1u) << key;
@@ -228,8 +228,8 @@ TEST(Merge, AnOldRecordResumesAsBeforeAndThenMerges) {
             std::string::npos);
 
   const SweepOutcome resumed = run_shard(file, s0, 0, 2, {}, true);
-  EXPECT_EQ(resumed.trials_run, 0);
-  EXPECT_EQ(resumed.trials_skipped, 1);
+  EXPECT_EQ(resumed.runs, 0);
+  EXPECT_EQ(resumed.skipped, 1);
   EXPECT_EQ(read_json(s0 / "sweep.json").at("spec_hash"), load_sweep(file.string()).spec_hash);
   EXPECT_EQ(merge_sweeps({s0.string()}, (dir / "merged").string(), true).missing_shards,
             std::vector<int>{1});

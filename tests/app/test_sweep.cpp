@@ -198,7 +198,7 @@ TEST(Sweep, ShardsMergeIntoTheSingleRunAndResumeAfterACrash) {
   o.jobs = 2;
   o.out_dir = (dir / "single").string();
   const SweepOutcome single = run_sweep(spec, o);
-  EXPECT_EQ(single.trials_run, 4);
+  EXPECT_EQ(single.runs, 4);
   EXPECT_EQ(single.failures, 0);
 
   // two shards, one job each, then merged
@@ -208,7 +208,7 @@ TEST(Sweep, ShardsMergeIntoTheSingleRunAndResumeAfterACrash) {
     s.shard_index = i;
     s.shard_count = 2;
     s.out_dir = (dir / ("shard" + std::to_string(i))).string();
-    EXPECT_EQ(run_sweep(spec, s).trials_run, 2);
+    EXPECT_EQ(run_sweep(spec, s).runs, 2);
   }
   const MergeOutcome merged = merge_sweeps({(dir / "shard1").string(), (dir / "shard0").string()},
                                            (dir / "merged").string());
@@ -247,8 +247,8 @@ TEST(Sweep, ShardsMergeIntoTheSingleRunAndResumeAfterACrash) {
   EXPECT_THROW(run_sweep(spec, r), Error);  // not without --resume
   r.resume = true;
   const SweepOutcome resumed = run_sweep(spec, r);
-  EXPECT_EQ(resumed.trials_skipped, 2);
-  EXPECT_EQ(resumed.trials_run, 2);
+  EXPECT_EQ(resumed.skipped, 2);
+  EXPECT_EQ(resumed.runs, 2);
   EXPECT_EQ(without_timing(crashed / "trials.csv"), without_timing(dir / "single" / "trials.csv"));
   EXPECT_TRUE(fs::exists(crashed / "summary.json"));
 }
@@ -260,9 +260,9 @@ TEST(Sweep, ResumeRefusesAFolderWhoseOverlayWasEdited) {
   SweepOptions o;
   o.quiet = true;
   o.out_dir = (dir / "out").string();
-  EXPECT_EQ(run_sweep(load_sweep(file.string()), o).trials_run, 1);
+  EXPECT_EQ(run_sweep(load_sweep(file.string()), o).runs, 1);
   o.resume = true;
-  EXPECT_EQ(run_sweep(load_sweep(file.string()), o).trials_skipped, 1);  // the same sweep
+  EXPECT_EQ(run_sweep(load_sweep(file.string()), o).skipped, 1);  // the same sweep
   std::ofstream(dir / "plus.yaml") << "controller:\n  k_d: 2.0e+07\n";
   try {
     run_sweep(load_sweep(file.string()), o);
