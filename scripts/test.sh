@@ -28,7 +28,7 @@ cmake --build "$root/build-asan" -j "$(nproc)" > "$root/build-asan.log" 2>&1 || 
 # installed tree is packaging, checked in the Release pass (an outside program built without the
 # sanitizers cannot link the sanitized library)
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
+  LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
   ctest --output-on-failure -j "$(nproc)" --timeout 1500 -E "SolverReference|regression_gate|install_tree")
 
 echo "test: fuzzing the scenario loader for ${PPFC_FUZZ_SECONDS:-60} s (build-fuzz)" >&2
