@@ -52,9 +52,13 @@ Outcome shell(const fs::path& dir, const std::string& command) {
 
 std::string ppfc_sim(const std::string& args) { return std::string("'") + PPFC_SIM + "' " + args; }
 
-// ppfc-sim under a virtual display of its own
+// ppfc-sim under a virtual display of its own. In the sanitizer build it is
+// checked for memory errors but not for leaks: Mesa's software renderer
+// behind the window is unloaded when the window closes, so LeakSanitizer can
+// no longer name the driver's leftovers and tests/lsan.supp cannot match them.
 Outcome on_display(const fs::path& dir, const std::string& args) {
-  const Outcome o = shell(dir, "xvfb-run -a " + ppfc_sim(args));
+  const Outcome o = shell(dir, "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" " +
+                                   std::string("xvfb-run -a ") + ppfc_sim(args));
   EXPECT_NE(o.exit_code, 127) << "xvfb-run is missing: scripts/setup.sh installs xvfb";
   return o;
 }
