@@ -103,7 +103,7 @@ double run_duration(const fs::path& dir) {
 }
 
 TEST(Video, OfARunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
-  if (!have_program("ffprobe")) GTEST_SKIP() << "ffprobe is not installed (scripts/setup.sh)";
+  ASSERT_TRUE(have_program("ffprobe")) << "ffprobe is missing: scripts/setup.sh installs ffmpeg";
   const fs::path dir = test::fresh_dir("video", "nominal");
   run_scenario(dir / "run", kNominal);
   VideoOptions o;  // the follow camera
@@ -135,7 +135,7 @@ TEST(Video, OfARunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
 }
 
 TEST(Video, SideBySideTilesTheRunsAndLastsAsLongAsTheLongest) {
-  if (!have_program("ffprobe")) GTEST_SKIP() << "ffprobe is not installed (scripts/setup.sh)";
+  ASSERT_TRUE(have_program("ffprobe")) << "ffprobe is missing: scripts/setup.sh installs ffmpeg";
   const fs::path dir = test::fresh_dir("video", "side_by_side");
   run_scenario(dir / "paper");
   run_scenario(dir / "clik", kShort, {"controller.kind=clik"});
