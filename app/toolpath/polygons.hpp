@@ -1,0 +1,44 @@
+#pragma once
+
+// Planar polygons and polylines in the skin frame's x-y plane (m), and the
+// Clipper operations on them (libpolyclipping: integer coordinates, here
+// nanometres). A polygon is a closed loop without its first point repeated;
+// an outer loop runs counter-clockwise seen from +z (positive area), a hole
+// clockwise.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace ppfc::app {
+
+using Polyline2 = Eigen::Matrix2Xd;  // xy columns, m
+using Polygons = std::vector<Polyline2>;
+
+// the shoelace area, positive counter-clockwise
+double signed_area(const Polyline2& loop);
+// the planar length; closed adds the last-to-first edge
+double planar_length(const Polyline2& line, bool closed);
+
+// the area where the winding number of the loops is positive, as outer
+// loops and holes (Clipper's union, pftPositive)
+Polygons union_positive(const Polygons& loops);
+// the area where the winding number is not zero (pftNonZero)
+Polygons union_nonzero(const Polygons& loops);
+// planar offset by delta (positive grows), round joins within `tolerance`
+Polygons offset_planar(const Polygons& area, double delta, double tolerance);
+// the parts of the open lines inside the area (winding not zero), each in its
+// line's own direction
+std::vector<Polyline2> clip_lines(const std::vector<Polyline2>& lines, const Polygons& area);
+// inside the area (winding not zero); points on the boundary count as inside
+bool inside(const Polygons& area, const Eigen::Vector2d& p);
+// the area's total (outer loops minus holes), m^2
+double polygons_area(const Polygons& area);
+// the planar area of the polygon (either orientation) inside the area
+double intersection_area(const Polygons& area, const Polyline2& polygon);
+
+// points inserted so that no edge is longer than max_edge
+Polyline2 densified(const Polyline2& line, double max_edge, bool closed);
+// the point of the line at planar arc length s (clamped)
+Eigen::Vector2d point_at_length(const Polyline2& line, double s);
+
+}  // namespace ppfc::app

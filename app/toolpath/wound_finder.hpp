@@ -1,0 +1,55 @@
+#pragma once
+
+// The wound as a print region: where the skin lies deeper than a threshold
+// below a smooth fit of the skin around it, on whatever surface the planner
+// sees (the scan, or the exact skin).
+//
+// The skin's height z along the skin frame's z is sampled on a square grid
+// around the search centre. The fit b keeps the skin as it is outside the
+// depression and spans the depression with a thin plate: b = z at every
+// node outside, and inside b minimises the plate's bending
+//
+//   sum (b_xx^2 + 2 b_xy^2 + b_yy^2)   (second differences on the grid)
+//
+// so that b meets the skin around with its height and slope. The
+// depression's extent is found with the fit: first the plate spans the
+// whole square but a border of rim_margin; then it spans the part deeper
+// than rim_fraction of the threshold that holds the node at the centre
+// (else the largest part), grown by rim_margin, again and again until that
+// part stops changing. The depth is b - z; the region is the part of that
+// extent deeper than the threshold that holds the centre (else the
+// largest), its edge the contour at the threshold (grid_contour.hpp),
+// placed between grid nodes by interpolation. Bumps and the skin's own
+// curvature outside the depression are the skin, never a depth.
+
+#include <Eigen/Core>
+
+#include "toolpath/region.hpp"
+#include "toolpath/skin_chart.hpp"
+
+namespace ppfc::app {
+
+struct WoundSearch {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // skin frame, m
+  double search_radius = 0.02;                       // half the searched square's side, m
+  double threshold = 0.3e-3;                         // deeper than this below the fit, m
+  double grid_spacing = 0.5e-3;                      // m
+  double rim_margin = 4e-3;         // the fit spans the depression and this much skin around it, m
+  double rim_fraction = 1.0 / 3.0;  // the depression: deeper than this fraction of the threshold
+  int max_iterations = 30;
+};
+
+struct FoundWound {
+  PrintRegion region;
+  double max_depth = 0.0;  // below the fit, in the region, m
+  int iterations = 0;      // of the reweighting
+  int nodes = 0;           // grid nodes over the skin
+  int missed = 0;          // grid nodes with no skin under them (left out of the fit)
+};
+
+// Throws ppfc::Error on bad settings, when no part of the skin within the
+// square lies deeper than the threshold, or when the deepest part reaches
+// the square's edge (the search radius is too small).
+FoundWound find_wound(const SkinChart& chart, const WoundSearch& search);
+
+}  // namespace ppfc::app
