@@ -13,6 +13,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libnanoflann-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
   coinor-libipopt-dev libnlopt-cxx-dev
+  libpolyclipping-dev  # app/toolpath: polygon offsets and clipping (Clipper)
   python3 python3-matplotlib python3-numpy
   clang libclang-rt-14-dev clang-format
   ffmpeg  # render --video and compare --video: the H.264 encoder (libx264), and ffprobe for the tests

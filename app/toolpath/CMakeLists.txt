@@ -13,6 +13,10 @@ add_library(ppfc_toolpath
   grid_contour.cpp
   wound_finder.cpp
   skin_offset.cpp
+  toolpath.cpp
+  turns.cpp
+  zigzag.cpp
+  infill.cpp
 )
 target_include_directories(ppfc_toolpath PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_toolpath
