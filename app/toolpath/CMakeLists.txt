@@ -17,8 +17,10 @@ add_library(ppfc_toolpath
   turns.cpp
   zigzag.cpp
   infill.cpp
+  gcode.cpp
+  gcode_place.cpp
 )
 target_include_directories(ppfc_toolpath PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_toolpath
-  PUBLIC ppfc_surface Eigen3::Eigen
+  PUBLIC ppfc_surface ppfc_yaml Eigen3::Eigen
   PRIVATE ppfc_metrics PkgConfig::POLYCLIPPING nanoflann::nanoflann ppfc_warnings)
