@@ -19,8 +19,9 @@ add_library(ppfc_toolpath
   infill.cpp
   gcode.cpp
   gcode_place.cpp
+  region_metrics.cpp
 )
 target_include_directories(ppfc_toolpath PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_toolpath
-  PUBLIC ppfc_surface ppfc_yaml Eigen3::Eigen
-  PRIVATE ppfc_metrics PkgConfig::POLYCLIPPING nanoflann::nanoflann ppfc_warnings)
+  PUBLIC ppfc_surface ppfc_yaml ppfc_metrics Eigen3::Eigen
+  PRIVATE PkgConfig::POLYCLIPPING nanoflann::nanoflann ppfc_warnings)
