@@ -11,6 +11,10 @@
 namespace ppfc::app {
 namespace {
 
+// points of a piece closer than this are one (the offsets' and the
+// clipping's roughness, which would read as tiny corners)
+constexpr double kMinEdge = 10e-6;  // m
+
 void validate(const InfillSettings& s) {
   const auto positive = [](double v, const char* what) {
     if (!std::isfinite(v) || v <= 0.0) {
@@ -180,15 +184,20 @@ InfillPlan plan_infill(const PrintRegion& region, const SkinChart& chart, const 
       pieces.push_back({l, true, PieceKind::perimeter, static_cast<int>(k), 0});
     }
   }
-  Polygons area;
+  // the zigzag fills `area` and keeps its lines in `keep`: alone, both the
+  // region shrunk by half a bead; inside loops, the innermost loop's bead
+  // reached into by `overlap` bead widths, the lines on or inside that loop
+  Polygons area, keep;
   if (s.pattern == InfillPattern::zigzag) {
-    area = shrink_along_skin(region.loops, 0.5 * w, chart, s.offset);
+    area = keep = shrink_along_skin(region.loops, 0.5 * w, chart, s.offset);
   } else if (s.pattern == InfillPattern::contour_zigzag && !loops.empty()) {
-    area = shrink_along_skin(loops.back(), spacing - s.overlap * w, chart, s.offset);
+    keep = loops.back();
+    area = shrink_along_skin(keep, (0.5 - s.overlap) * w, chart, s.offset);
   }
-  const Polygons link_area = offset_planar(area, 0.25 * spacing, 1e-6);
+  // links stay in `keep` but for the skin offset's own roughness
+  const Polygons link_area = offset_planar(keep, 0.01 * w, 1e-7);
   if (!area.empty()) {
-    const ZigzagLines z = zigzag_lines(area, chart, s.angle, spacing, s.offset);
+    const ZigzagLines z = zigzag_lines(area, keep, chart, s.angle, spacing, s.offset);
     plan.levels.zigzag = z.lines;
     for (const Polyline2& c : chain_zigzag(z, link_area, 4.0 * spacing)) {
       pieces.push_back({c, false, PieceKind::infill, -1, 0});
@@ -200,9 +209,9 @@ InfillPlan plan_infill(const PrintRegion& region, const SkinChart& chart, const 
   // corners rounded, then on the skin
   plan.path.min_turn_radius = std::numeric_limits<double>::infinity();
   for (const Piece2& p : pieces) {
-    const RoundedCurve r =
-        round_corners(densified(p.xy, 2.0 * s.offset.sample_spacing, p.closed), p.closed,
-                      s.turn_radius, s.corner_angle, 0.25 * s.point_spacing);
+    const RoundedCurve r = round_corners(
+        densified(thinned(p.xy, kMinEdge, p.closed), 2.0 * s.offset.sample_spacing, p.closed),
+        p.closed, s.turn_radius, s.corner_angle, 0.25 * s.point_spacing, s.corner_deviation);
     plan.path.min_turn_radius = std::min(plan.path.min_turn_radius, r.min_radius);
     ToolpathPiece piece = piece_on_skin(r.curve, p.closed, chart, s.point_spacing, "infill");
     piece.kind = p.kind;

@@ -115,6 +115,15 @@ double polygons_area(const Polygons& area) {
   return sum;
 }
 
+Polygons intersection(const Polygons& a, const Polygons& b) {
+  ClipperLib::Clipper clipper;
+  clipper.AddPaths(to_paths(a), ClipperLib::ptSubject, true);
+  clipper.AddPaths(to_paths(b), ClipperLib::ptClip, true);
+  ClipperLib::Paths out;
+  clipper.Execute(ClipperLib::ctIntersection, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return from_paths(out);
+}
+
 double intersection_area(const Polygons& area, const Polyline2& polygon) {
   ClipperLib::Clipper clipper;
   clipper.AddPath(to_path(polygon), ClipperLib::ptSubject, true);
@@ -137,6 +146,25 @@ Polyline2 densified(const Polyline2& line, double max_edge, bool closed) {
   Polyline2 m(2, static_cast<Eigen::Index>(out.size()));
   for (std::size_t i = 0; i < out.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = out[i];
   return m;
+}
+
+Polyline2 thinned(const Polyline2& line, double min_edge, bool closed) {
+  std::vector<Eigen::Index> kept;
+  const Eigen::Index n = line.cols();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const bool last = i + 1 == n;
+    if (!kept.empty() && (line.col(i) - line.col(kept.back())).norm() < min_edge) {
+      if (!last || closed) continue;
+      if (kept.size() > 1) kept.pop_back();  // the open line's end stays where it is
+    }
+    kept.push_back(i);
+  }
+  if (closed && kept.size() > 1 && (line.col(kept.back()) - line.col(0)).norm() < min_edge)
+    kept.pop_back();
+  Polyline2 out(2, static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    out.col(static_cast<Eigen::Index>(k)) = line.col(kept[k]);
+  return out;
 }
 
 Eigen::Vector2d point_at_length(const Polyline2& line, double s) {

@@ -33,11 +33,16 @@ std::vector<Polyline2> clip_lines(const std::vector<Polyline2>& lines, const Pol
 bool inside(const Polygons& area, const Eigen::Vector2d& p);
 // the area's total (outer loops minus holes), m^2
 double polygons_area(const Polygons& area);
+// the area inside both (winding not zero in each), as outer loops and holes
+Polygons intersection(const Polygons& a, const Polygons& b);
 // the planar area of the polygon (either orientation) inside the area
 double intersection_area(const Polygons& area, const Polyline2& polygon);
 
 // points inserted so that no edge is longer than max_edge
 Polyline2 densified(const Polyline2& line, double max_edge, bool closed);
+// points left out so that no edge is shorter than min_edge (a cluster of
+// points closer than that becomes its first; an open line keeps its ends)
+Polyline2 thinned(const Polyline2& line, double min_edge, bool closed);
 // the point of the line at planar arc length s (clamped)
 Eigen::Vector2d point_at_length(const Polyline2& line, double s);
 

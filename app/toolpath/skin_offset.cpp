@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "metrics/polyline_distance.hpp"
 #include "ppfc/error.hpp"
 
 namespace ppfc::app {
@@ -86,12 +87,42 @@ std::optional<ChartPoint> walk_along_skin(const ChartPoint& p, const Eigen::Vect
   return at;
 }
 
+namespace {
+
+// A loop of the union that is a true part of the offset: each of its points
+// inside the area and (in space, on the skin) at least kTrueOffset of the
+// distance from the area's edge. A loop that shrank past its own width turns
+// inside out, and the winding number can leave slivers of it that are not.
+constexpr double kTrueOffset = 0.9;
+
+bool true_offset(const Polyline2& loop, const Polygons& area,
+                 const std::vector<PolylineDistance>& edges, double distance,
+                 const SkinChart& chart) {
+  for (Eigen::Index i = 0; i < loop.cols(); ++i) {
+    if (!inside(area, loop.col(i))) return false;
+    const std::optional<ChartPoint> p = chart.at(loop.col(i));
+    if (!p) return false;
+    for (const PolylineDistance& e : edges) {
+      if (e.closest(p->point).distance < kTrueOffset * distance) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 Polygons shrink_along_skin(const Polygons& loops, double distance, const SkinChart& chart,
                            const SkinOffsetSettings& settings) {
   Polygons raw;
+  std::vector<PolylineDistance> edges;
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const std::vector<CurvePoint> curve = on_skin(
         densified(loops[l], settings.sample_spacing, true), true, chart, static_cast<int>(l));
+    Eigen::Matrix3Xd edge(3, static_cast<Eigen::Index>(curve.size()) + 1);
+    for (std::size_t i = 0; i < curve.size(); ++i)
+      edge.col(static_cast<Eigen::Index>(i)) = curve[i].at.point;
+    edge.col(edge.cols() - 1) = curve.front().at.point;
+    edges.emplace_back(edge);
     std::vector<Eigen::Vector2d> moved;
     for (const CurvePoint& c : curve) {
       const Eigen::Vector3d& n = c.at.normal;
@@ -124,8 +155,13 @@ Polygons shrink_along_skin(const Polygons& loops, double distance, const SkinCha
   // the winding number keeps the true offset
   Polygons out;
   const double min_area = settings.sample_spacing * settings.sample_spacing;
-  for (const Polyline2& loop : union_positive(raw)) {
-    if (std::abs(signed_area(loop)) > min_area) out.push_back(loop);
+  // spikes of no width (where the raw offset doubles back on itself) opened away
+  const double spike = 0.01 * settings.sample_spacing;
+  const Polygons merged =
+      offset_planar(offset_planar(union_positive(raw), -spike, spike), spike, spike);
+  for (const Polyline2& loop : merged) {
+    if (std::abs(signed_area(loop)) > min_area && true_offset(loop, loops, edges, distance, chart))
+      out.push_back(loop);
   }
   return out;
 }

@@ -13,7 +13,11 @@
 // fan_step fills the corner (a round join); where it turns towards it, the
 // raw offset loops back on itself, and the loops' union where their winding
 // number is positive (Chen and McMains, 2005) keeps the true offset, as it
-// separates loops that pinch off and removes holes that close.
+// separates loops that pinch off and removes holes that close. Spikes of no
+// width that the union leaves are opened away, and so are loops that are not
+// part of the true offset (a loop that shrank past its own width turns inside
+// out, and slivers of it can keep a positive winding): each point of a loop
+// kept lies inside the area and at least 0.9 of the distance from its edge.
 
 #include "toolpath/polygons.hpp"
 #include "toolpath/skin_chart.hpp"

@@ -1,7 +1,9 @@
 #include "toolpath/toolpath.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "ppfc/error.hpp"
 
@@ -40,15 +42,33 @@ double Toolpath::travel_length() const {
   return sum;
 }
 
-ToolpathPiece piece_on_skin(const Polyline2& xy, bool closed, const SkinChart& chart,
-                            double spacing, const std::string& what) {
-  if (!(spacing > 0.0)) throw Error(what + ": the point spacing must be positive");
-  // the curve finely on the skin, and its length along the skin
-  Polyline2 fine = densified(xy, 0.1 * spacing, closed);
-  if (closed) {
-    fine.conservativeResize(2, fine.cols() + 1);
-    fine.col(fine.cols() - 1) = fine.col(0);
+namespace {
+
+constexpr double kKeptTurn = 20.0 * M_PI / 180.0;  // a vertex turning more is kept as it is
+
+// the vertices of the curve (closed: the first again at the end) where it
+// turns by more than kKeptTurn, its ends included, none nearer the last one
+// kept than `gap` (in the plane)
+std::vector<Eigen::Index> kept_vertices(const Polyline2& xy, double gap) {
+  std::vector<Eigen::Index> kept{0};
+  const Eigen::Index last = xy.cols() - 1;
+  for (Eigen::Index i = 1; i < last; ++i) {
+    const Eigen::Vector2d a = xy.col(i) - xy.col(i - 1), b = xy.col(i + 1) - xy.col(i);
+    const double turn = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    const bool apart =
+        (xy.col(i) - xy.col(kept.back())).norm() >= gap && (xy.col(last) - xy.col(i)).norm() >= gap;
+    if (std::abs(turn) > kKeptTurn && apart) kept.push_back(i);
   }
+  kept.push_back(last);
+  return kept;
+}
+
+// the span of xy from vertex i0 to i1 on the skin, evenly about `spacing`
+// apart along it, appended to the piece (without its first point unless the
+// piece is empty)
+void append_span(const Polyline2& xy, Eigen::Index i0, Eigen::Index i1, const SkinChart& chart,
+                 double spacing, const std::string& what, std::vector<ChartPoint>& out) {
+  const Polyline2 fine = densified(xy.middleCols(i0, i1 - i0 + 1), 0.1 * spacing, false);
   std::vector<double> s(static_cast<std::size_t>(fine.cols()), 0.0);
   Eigen::Vector3d last = Eigen::Vector3d::Zero();
   for (Eigen::Index i = 0; i < fine.cols(); ++i) {
@@ -57,14 +77,9 @@ ToolpathPiece piece_on_skin(const Polyline2& xy, bool closed, const SkinChart& c
     if (i > 0) s[i] = s[i - 1] + (p->point - last).norm();
     last = p->point;
   }
-  // even steps along it, each point put on the skin
   const int steps = std::max(1, static_cast<int>(std::lround(s.back() / spacing)));
-  ToolpathPiece piece;
-  piece.closed = closed;
-  piece.points.resize(3, steps + 1);
-  piece.normals.resize(3, steps + 1);
   std::size_t seg = 1;
-  for (int k = 0; k <= steps; ++k) {
+  for (int k = out.empty() ? 0 : 1; k <= steps; ++k) {
     const double target = s.back() * k / steps;
     while (seg + 1 < s.size() && s[seg] < target) ++seg;
     const double span = s[seg] - s[seg - 1];
@@ -72,8 +87,34 @@ ToolpathPiece piece_on_skin(const Polyline2& xy, bool closed, const SkinChart& c
     const Eigen::Vector2d q = fine.col(seg - 1) + t * (fine.col(seg) - fine.col(seg - 1));
     const std::optional<ChartPoint> p = chart.at(q);
     if (!p) off_skin(what, q);
-    piece.points.col(k) = p->point;
-    piece.normals.col(k) = p->normal;
+    out.push_back(*p);
+  }
+}
+
+}  // namespace
+
+ToolpathPiece piece_on_skin(const Polyline2& xy, bool closed, const SkinChart& chart,
+                            double spacing, const std::string& what) {
+  if (!(spacing > 0.0)) throw Error(what + ": the point spacing must be positive");
+  if (xy.cols() < 2) throw Error(what + ": a piece needs at least 2 points");
+  Polyline2 curve = xy;
+  if (closed) {
+    curve.conservativeResize(2, curve.cols() + 1);
+    curve.col(curve.cols() - 1) = curve.col(0);
+  }
+  // each stretch between the corners kept evenly resampled on the skin
+  const std::vector<Eigen::Index> kept = kept_vertices(curve, 0.05 * spacing);
+  std::vector<ChartPoint> points;
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    append_span(curve, kept[k - 1], kept[k], chart, spacing, what, points);
+  }
+  ToolpathPiece piece;
+  piece.closed = closed;
+  piece.points.resize(3, static_cast<Eigen::Index>(points.size()));
+  piece.normals.resize(3, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    piece.points.col(static_cast<Eigen::Index>(i)) = points[i].point;
+    piece.normals.col(static_cast<Eigen::Index>(i)) = points[i].normal;
   }
   return piece;
 }

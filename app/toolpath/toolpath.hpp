@@ -59,7 +59,9 @@ struct Toolpath {
 };
 
 // The curve over xy (skin frame plane, m) on the skin, with points spaced
-// evenly about `spacing` along it (the ends kept). Throws ppfc::Error naming
+// evenly about `spacing` along it between its ends and the vertices where it
+// turns by more than 20 degrees, which are kept (a tight corner is not cut
+// by the resampling). Throws ppfc::Error naming
 // `what` and the point where the curve leaves the skin.
 ToolpathPiece piece_on_skin(const Polyline2& xy, bool closed, const SkinChart& chart,
                             double spacing, const std::string& what);

@@ -7,6 +7,8 @@
 namespace ppfc::app {
 namespace {
 
+constexpr double kShortSide = 1e-6;  // m
+
 struct Corner {
   Eigen::Index vertex = 0;
   double turn = 0.0;  // signed, rad (positive: to the left)
@@ -30,14 +32,19 @@ void append_arc(std::vector<Eigen::Vector2d>& out, const Eigen::Vector2d& a,
 
 // the corners of an open curve, their cut-backs fitted into the sides
 std::vector<Corner> fitted_corners(const Polyline2& c, const std::vector<double>& s, double radius,
-                                   double corner_angle) {
+                                   double corner_angle, double max_deviation) {
   std::vector<Corner> corners;
   for (Eigen::Index i = 1; i + 1 < c.cols(); ++i) {
+    // a side shorter than kShortSide has no direction worth a corner
+    if (s[i] - s[i - 1] < kShortSide || s[i + 1] - s[i] < kShortSide) continue;
     const Eigen::Vector2d in = (c.col(i) - c.col(i - 1)).normalized();
     const Eigen::Vector2d out = (c.col(i + 1) - c.col(i)).normalized();
     const double turn = std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out));
     if (std::abs(turn) > corner_angle && std::abs(turn) < M_PI - 1e-6) {
-      corners.push_back({i, turn, radius * std::tan(0.5 * std::abs(turn)), s[i]});
+      // the arc passes r (1 / cos(turn / 2) - 1) inside the vertex
+      const double half = 0.5 * std::abs(turn);
+      const double r = std::min(radius, max_deviation / (1.0 / std::cos(half) - 1.0));
+      corners.push_back({i, turn, r * std::tan(half), s[i]});
     }
   }
   const std::size_t m = corners.size();
@@ -58,12 +65,13 @@ std::vector<Corner> fitted_corners(const Polyline2& c, const std::vector<double>
   return corners;
 }
 
-RoundedCurve round_open(const Polyline2& c, double radius, double corner_angle, double arc_step) {
+RoundedCurve round_open(const Polyline2& c, double radius, double corner_angle, double arc_step,
+                        double max_deviation) {
   RoundedCurve out;
   out.min_radius = std::numeric_limits<double>::infinity();
   std::vector<double> s(static_cast<std::size_t>(c.cols()), 0.0);
   for (Eigen::Index i = 1; i < c.cols(); ++i) s[i] = s[i - 1] + (c.col(i) - c.col(i - 1)).norm();
-  const std::vector<Corner> corners = fitted_corners(c, s, radius, corner_angle);
+  const std::vector<Corner> corners = fitted_corners(c, s, radius, corner_angle, max_deviation);
   out.corners = static_cast<int>(corners.size());
   // the curve again, each corner's stretch replaced by its arc
   std::vector<Eigen::Vector2d> pts;
@@ -75,6 +83,13 @@ RoundedCurve round_open(const Polyline2& c, double radius, double corner_angle, 
       const Eigen::Vector2d d_in = (c.col(i) - c.col(i - 1)).normalized();
       const double r = k.cut / std::tan(0.5 * std::abs(k.turn));
       out.min_radius = std::min(out.min_radius, r);
+      if (r < 1e-5)
+        std::fprintf(stderr,
+                     "DBG corner at %ld of %ld turn %g cut %g at %g total %g p %g %g prev %g %g "
+                     "next %g %g\n",
+                     (long)i, (long)c.cols(), k.turn, k.cut, k.at, s.back(), c(0, i) * 1e3,
+                     c(1, i) * 1e3, c(0, i - 1) * 1e3, c(1, i - 1) * 1e3, c(0, i + 1) * 1e3,
+                     c(1, i + 1) * 1e3);
       append_arc(pts, c.col(i) - k.cut * d_in, d_in, k.turn, r, arc_step);
       skip_until = k.at + k.cut;
       continue;
@@ -91,10 +106,10 @@ RoundedCurve round_open(const Polyline2& c, double radius, double corner_angle, 
 }  // namespace
 
 RoundedCurve round_corners(const Polyline2& curve, bool closed, double radius, double corner_angle,
-                           double arc_step) {
+                           double arc_step, double max_deviation) {
   const Eigen::Index n = curve.cols();
   if (n < 3) return {curve, std::numeric_limits<double>::infinity(), 0};
-  if (!closed) return round_open(curve, radius, corner_angle, arc_step);
+  if (!closed) return round_open(curve, radius, corner_angle, arc_step, max_deviation);
   // a loop opened at a vertex midway along its longest side between corners,
   // so that no corner is an end
   std::vector<double> s(static_cast<std::size_t>(n) + 1, 0.0);
@@ -122,7 +137,7 @@ RoundedCurve round_corners(const Polyline2& curve, bool closed, double radius, d
   while (start + 1 < n && s[start + 1] <= middle) ++start;
   Polyline2 open(2, n + 1);
   for (Eigen::Index k = 0; k <= n; ++k) open.col(k) = curve.col((start + k) % n);
-  RoundedCurve out = round_open(open, radius, corner_angle, arc_step);
+  RoundedCurve out = round_open(open, radius, corner_angle, arc_step, max_deviation);
   out.curve.conservativeResize(2, out.curve.cols() - 1);  // the start again
   return out;
 }

@@ -8,7 +8,13 @@
 // their radius: the result reports the smallest radius used. A zigzag's
 // U-turn between lines one spacing w apart fits exactly with radius w / 2
 // (the two cut-backs add up to the link between the lines whatever its
-// slant), and the path's curvature stays at or below 1 / radius.
+// slant), and the path's curvature stays at or below 1 / radius. A corner's
+// arc passes r (1 / cos(turn / 2) - 1) inside its vertex: where that would
+// exceed max_deviation, the corner takes the radius that passes exactly
+// max_deviation inside (a sharp turn gets a tight arc rather than cutting
+// the corner and leaving its outside bare).
+
+#include <limits>
 
 #include "toolpath/polygons.hpp"
 
@@ -21,6 +27,7 @@ struct RoundedCurve {
 };
 
 RoundedCurve round_corners(const Polyline2& curve, bool closed, double radius, double corner_angle,
-                           double arc_step);
+                           double arc_step,
+                           double max_deviation = std::numeric_limits<double>::infinity());
 
 }  // namespace ppfc::app

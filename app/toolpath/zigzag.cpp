@@ -23,6 +23,56 @@ std::vector<Polyline2> cut(const Polyline2& line, const Polygons& area, const Ei
   return pieces;
 }
 
+// the part of a line running along +t between lo <= t.x <= hi, each point further along t
+Polyline2 between(const Polyline2& line, const Eigen::Vector2d& t, double lo, double hi) {
+  std::vector<Eigen::Vector2d> pts;
+  for (Eigen::Index i = 0; i + 1 < line.cols(); ++i) {
+    const Eigen::Vector2d a = line.col(i), b = line.col(i + 1);
+    const double ta = t.dot(a), tb = t.dot(b);
+    if (tb <= ta || tb < lo || ta > hi) continue;
+    const Eigen::Vector2d from = ta < lo ? Eigen::Vector2d(a + (b - a) * (lo - ta) / (tb - ta)) : a;
+    const Eigen::Vector2d to = tb > hi ? Eigen::Vector2d(a + (b - a) * (hi - ta) / (tb - ta)) : b;
+    // kept monotone along t: a moved line can step back by a fraction of a micrometre
+    if (pts.empty()) pts.push_back(from);
+    if (t.dot(to) > t.dot(pts.back())) pts.push_back(to);
+  }
+  Polyline2 out(2, static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t i = 0; i < pts.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = pts[i];
+  return out;
+}
+
+// The line's pieces that cover its band: the stretches along t where the
+// band (the line moved half a spacing to either side along the skin) meets
+// the area to fill, so that a line reaches as far as any of the fill within
+// its half spacing (where the fill's edge runs slanted to the lines, its
+// centre reaches past that edge); then kept inside `keep`. Each along +t, in
+// order along t.
+std::vector<Polyline2> band_pieces(const Polyline2& line, const Polygons& fill,
+                                   const Polygons& keep, const Eigen::Vector2d& t,
+                                   const SkinChart& chart, double spacing,
+                                   const SkinOffsetSettings& offset) {
+  const Polyline2 left = line_along_skin(line, 0.5 * spacing, chart, offset);
+  const Polyline2 right = line_along_skin(line.rowwise().reverse(), 0.5 * spacing, chart, offset);
+  if (left.cols() < 2 || right.cols() < 2) return cut(line, keep, t);
+  Polyline2 band(2, left.cols() + right.cols());
+  band << right, left.rowwise().reverse();
+  std::vector<std::pair<double, double>> spans;
+  for (const Polyline2& p : intersection({band}, fill)) {
+    const Eigen::VectorXd along = t.transpose() * p;
+    spans.emplace_back(along.minCoeff(), along.maxCoeff());
+  }
+  std::sort(spans.begin(), spans.end());
+  std::vector<Polyline2> out;
+  for (std::size_t i = 0; i < spans.size();) {
+    double lo = spans[i].first, hi = spans[i].second;
+    for (++i; i < spans.size() && spans[i].first <= hi; ++i) hi = std::max(hi, spans[i].second);
+    const Polyline2 piece = between(line, t, lo, hi);
+    if (piece.cols() < 2) continue;
+    for (const Polyline2& q : cut(piece, keep, t)) out.push_back(q);
+  }
+  return out;
+}
+
 // the largest distance along the skin from the line to a corner of the area
 // on its left (0 when none is)
 double beyond(const Polyline2& line, const Polygons& area, const SkinChart& chart) {
@@ -53,8 +103,8 @@ double beyond(const Polyline2& line, const Polygons& area, const SkinChart& char
 
 }  // namespace
 
-ZigzagLines zigzag_lines(const Polygons& area, const SkinChart& chart, double angle, double spacing,
-                         const SkinOffsetSettings& offset) {
+ZigzagLines zigzag_lines(const Polygons& area, const Polygons& keep, const SkinChart& chart,
+                         double angle, double spacing, const SkinOffsetSettings& offset) {
   ZigzagLines out;
   if (area.empty()) return out;
   const Eigen::Vector2d t(std::cos(angle), std::sin(angle)), left(-t.y(), t.x());
@@ -94,7 +144,7 @@ ZigzagLines zigzag_lines(const Polygons& area, const SkinChart& chart, double an
   out.first_offset = 0.5 * (extent - (count - 1) * spacing);
   line = out.first_offset > 0.0 ? line_along_skin(base, out.first_offset, chart, offset) : base;
   for (int k = 0; k < count; ++k) {
-    out.lines.push_back(cut(line, area, t));
+    out.lines.push_back(band_pieces(line, area, keep, t, chart, spacing, offset));
     if (k + 1 < count) line = line_along_skin(line, spacing, chart, offset);
   }
   return out;

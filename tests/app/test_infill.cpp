@@ -1,11 +1,13 @@
 // The infill against independent geometry: on a cylinder the zigzag's lines
 // are generators one line spacing apart along the skin (R times their angle
 // apart), not in the plane; on a flat square the first loop is half a bead
-// inside the edge and the U-turns are arcs of half the spacing; a U-shaped
+// inside the edge, the lines reach into its bead by the overlap and the
+// corners are arcs that pass corner_deviation inside them; a U-shaped
 // outline needs two pieces and travel between them; short pieces are reported.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "toolpath/infill.hpp"
@@ -78,24 +80,39 @@ TEST(Infill, ContourZigzagOnAFlatSquare) {
       EXPECT_NEAR(inset, 0.4e-3, 1e-7);
     }
   }
-  // zigzag lines a spacing apart in y, the turns arcs of half of it
+  // zigzag lines a spacing apart in y
   const auto& lines = plan.levels.zigzag;
   for (std::size_t k = 0; k + 1 < lines.size(); ++k) {
     EXPECT_NEAR(lines[k + 1][0](1, 0) - lines[k][0](1, 0), s.line_spacing, 1e-8);
+  }
+  // each line reaches `overlap` bead widths into the loop's bead: its end
+  // (x, the zigzag runs along x) half a bead less the overlap inside the loop
+  const double reach = 0.005 - 0.4e-3 - (0.5 - s.overlap) * s.bead_width;
+  for (const auto& line : lines) {
+    ASSERT_EQ(line.size(), 1u);
+    EXPECT_NEAR(line[0].row(0).maxCoeff(), reach, 1e-7);
+    EXPECT_NEAR(line[0].row(0).minCoeff(), -reach, 1e-7);
   }
   ASSERT_EQ(plan.path.pieces.size(), 2u);
   EXPECT_EQ(plan.path.pieces[0].kind, PieceKind::perimeter);
   EXPECT_TRUE(plan.path.pieces[0].closed);
   EXPECT_EQ(plan.path.pieces[1].kind, PieceKind::infill);
-  EXPECT_NEAR(plan.path.min_turn_radius, 0.4e-3, 1e-6);
-  EXPECT_GT(min_radius(plan.path.pieces[1].points), 0.37e-3);
+  // every corner a right angle, its arc passing corner_deviation inside it:
+  // r (sqrt 2 - 1) = deviation
+  const double r = s.corner_deviation / (std::sqrt(2.0) - 1.0);
+  EXPECT_NEAR(plan.path.min_turn_radius, r, 1e-6);
+  EXPECT_GT(min_radius(plan.path.pieces[1].points), 0.9 * r);
+  EXPECT_GT(min_radius(plan.path.pieces[0].points), 0.9 * r);
   ASSERT_EQ(plan.path.travel.size(), 1u);
   EXPECT_GE(plan.path.travel[0].length(), 2.0 * s.travel_clearance);
-  // points along the skin about point_spacing apart
+  // points along the skin about point_spacing apart: evenly between the
+  // corners that are kept, never more than 1.5 spacings
   const Eigen::Matrix3Xd& p = plan.path.pieces[1].points;
-  for (Eigen::Index i = 1; i < p.cols(); ++i) {
-    EXPECT_NEAR((p.col(i) - p.col(i - 1)).norm(), s.point_spacing, 0.02 * s.point_spacing);
-  }
+  std::vector<double> steps;
+  for (Eigen::Index i = 1; i < p.cols(); ++i) steps.push_back((p.col(i) - p.col(i - 1)).norm());
+  std::sort(steps.begin(), steps.end());
+  EXPECT_NEAR(steps[steps.size() / 2], s.point_spacing, 0.02 * s.point_spacing);
+  EXPECT_LE(steps.back(), 1.5 * s.point_spacing);
 }
 
 TEST(Infill, AUShapedOutlineNeedsTwoPiecesAndTravelBetween) {
