@@ -14,7 +14,8 @@ metrics (machine_dependent in `ppfc-sim metrics --json`: wall time, real-time
 factor, solve times, overruns, timing_*) are not compared, nor is a run that
 cuts solves by the wall clock (faults/time_limit.yaml). A metric that only AFTER has is listed as new, not
 as a difference (a new model adds metrics); one that only BEFORE has is a
-difference. scenario_hash names the settings, so it changes whenever the
+difference. So is a scenario: one that only AFTER ran (a new shipped
+scenario) is listed as new. scenario_hash names the settings, so it changes whenever the
 schema gains a key: it is reported, not compared. Needs only Debian's python3
 and the built ppfc-sim (PPFC_SIM, else $PPFC_BUILD_DIR/app/ppfc-sim, else
 build/app/ppfc-sim).
@@ -90,6 +91,9 @@ def compare(before, after, rel):
             both = all(os.path.exists(r) for r in refused)
             print("%-28s %s" % (name, "refused in both" if both else "MISSING in both"))
             differences += 0 if both else 1
+            continue
+        if not os.path.exists(files[0]) and not os.path.exists(refused[0]) and os.path.exists(files[1]):
+            print("%-28s new (only AFTER has it)" % name)
             continue
         if not all(os.path.exists(f) for f in files):
             print("%-28s MISSING in one" % name)

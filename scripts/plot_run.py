@@ -19,7 +19,9 @@
   it landed against the intended path (the plan carried onto the true
   skin), coloured by the bead's placement error along the skin; right, that
   error and the true gap's error over time, beside the robot's own view of
-  its layer height.
+  its layer height. A print over a region (region.csv) adds its edge and the
+  area the bead covered; a print in pieces (pieces.csv) draws each piece
+  apart, never the links between them.
 
 Needs only Debian's python3-numpy and python3-matplotlib.
 """
@@ -103,6 +105,33 @@ def distance_to(path, points):
     return best
 
 
+def piece_starts(run_dir, n_points):
+    """a print in pieces (pieces.csv): True at each path point that starts a
+    piece (the segment before it is a link, never printed); None otherwise"""
+    f = os.path.join(run_dir, "pieces.csv")
+    if not os.path.exists(f):
+        return None
+    piece = read_csv(f)["piece"]
+    if len(piece) != n_points:
+        return None
+    return np.concatenate([[False], np.diff(piece) != 0])
+
+
+def broken(xy, starts):
+    """xy with a NaN row before each start, so that a line plot leaves the links out"""
+    if starts is None or not starts.any():
+        return xy
+    return np.insert(np.asarray(xy, dtype=float), np.nonzero(starts)[0], np.nan, axis=0)
+
+
+def printed_starts(starts, k_hat):
+    """for printed points by their segment k_hat: True where a new piece begins"""
+    if starts is None:
+        return None
+    piece = np.cumsum(starts)[np.clip(k_hat.astype(int), 0, len(starts) - 1)]
+    return np.concatenate([[False], np.diff(piece) != 0])
+
+
 def plan_view(origin, up):
     """points (m) to 2-D mm in the plane square to `up`, from origin"""
     z = up / np.linalg.norm(up)
@@ -142,7 +171,8 @@ def main(run_dir):
     achievable_csv = read_csv(os.path.join(run_dir, "achievable_path.csv"))
     achievable = np.stack([achievable_csv["x"], achievable_csv["y"], achievable_csv["z"]], 1)
     fig, (ax_t, ax) = plt.subplots(1, 2, figsize=(15, 7))
-    a2, q2 = plan(achievable), plan(p[ex])
+    starts = piece_starts(run_dir, len(points))
+    a2, q2 = broken(plan(achievable), starts), plan(p[ex])
     off = distance_to(achievable, p[ex]) * 1e3
     ax_t.plot(a2[:, 0], a2[:, 1], "-", color="0.3", lw=1.0, label="achievable tool path")
     lines = ax_t.scatter(q2[:, 0], q2[:, 1], c=off, s=1.5, cmap="viridis",
@@ -156,7 +186,8 @@ def main(run_dir):
         metrics["scenario"], metrics["outcome"], metrics["tracking_rms_mm"],
         metrics["tracking_max_mm"], metrics["path_coverage"]), fontsize=9)
     ax_t.legend(loc="best", fontsize=8)
-    d2, p2 = plan(desired), plan(printed)
+    d2 = broken(plan(desired), starts)
+    p2 = broken(plan(printed), printed_starts(starts, trace["k_hat"][ex]))
     ax.plot(d2[:, 0], d2[:, 1], "-", color="0.3", lw=1.0, label="desired tool path (registered frame)")
     ax.plot(p2[:, 0], p2[:, 1], "-", color="tab:red", lw=0.8, alpha=0.8, label="printed tool path")
     ax.set_aspect("equal")
@@ -170,8 +201,9 @@ def main(run_dir):
 
     fig = plt.figure(figsize=(8, 7))
     ax = fig.add_subplot(projection="3d")
-    ax.plot(*(desired.T * 1e3), color="0.3", lw=1.0, label="desired")
-    ax.plot(*(printed.T * 1e3), color="tab:red", lw=0.8, label="printed (registered)")
+    ax.plot(*(broken(desired, starts).T * 1e3), color="0.3", lw=1.0, label="desired")
+    ax.plot(*(broken(printed, printed_starts(starts, trace["k_hat"][ex])).T * 1e3),
+            color="tab:red", lw=0.8, label="printed (registered)")
     ax.set_xlabel("x mm")
     ax.set_ylabel("y mm")
     ax.set_zlabel("z mm")
@@ -290,6 +322,33 @@ def placement_along_skin(intended, normals, points, segments, window=5e-3):
     return along
 
 
+def plot_region(ax, run_dir, metrics, plan, dep, bead):
+    """a print over a region (region.csv): its edge, and the area the bead
+    covered (each deposit point a disc of the bead's width there: its volume
+    per mm over its gap); the title's tail"""
+    f = os.path.join(run_dir, "region.csv")
+    if not os.path.exists(f):
+        return ""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle
+    edge = read_csv(f)
+    loops = edge["loop"].astype(int)
+    for loop in np.unique(loops):
+        q = np.stack([edge["x"], edge["y"], edge["z"]], 1)[loops == loop]
+        e2 = plan(np.vstack([q, q[:1]]))
+        ax.plot(e2[:, 0], e2[:, 1], "-", color="tab:green", lw=1.2,
+                label="region's edge" if loop == 0 else None)
+    gap = np.maximum(dep["gap"], 1e-9)
+    width = np.clip(dep["volume_per_mm_mm3"] / (gap * 1e3), 0, None) if "volume_per_mm_mm3" in dep \
+        else np.full(len(gap), 0.8)
+    discs = [Circle((x, y), w / 2) for (x, y), w in zip(plan(bead), width) if w > 0]
+    ax.add_collection(PatchCollection(discs, facecolor="tab:cyan", edgecolor="none", alpha=0.15,
+                                      label="covered"))
+    return "\nregion coverage %.2f %%, overfill %.2f %%, line spacing rms error %.4f mm, %d pieces" % (
+        100 * metrics["region_coverage"], 100 * metrics["overfill_fraction"],
+        metrics["line_spacing_rms_error_mm"], metrics["pieces"])
+
+
 def plot_skin(run_dir, metrics, trace, h):
     intended_file = os.path.join(run_dir, "intended_path.csv")
     if not os.path.exists(intended_file) or "bead_placement_rms_mm" not in metrics:
@@ -308,7 +367,8 @@ def plot_skin(run_dir, metrics, trace, h):
     # plan view in a frame whose z is the intended path's mean outward normal
     plan = plan_view(intended[0], inormals.mean(axis=0))
     fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(15, 6.5))
-    i2, b2 = plan(intended), plan(bead)
+    i2, b2 = broken(plan(intended), piece_starts(run_dir, len(intended))), plan(bead)
+    region_title = plot_region(ax, run_dir, metrics, plan, dep, bead)
     ax.plot(i2[:, 0], i2[:, 1], "-", color="0.2", lw=1.0, label="intended path")
     dots = ax.scatter(b2[:, 0], b2[:, 1], c=placement, s=1.5, cmap="magma_r", vmin=0,
                       vmax=max(0.1, placement.max()), label="bead (where it landed)")
@@ -316,9 +376,10 @@ def plot_skin(run_dir, metrics, trace, h):
     ax.set_aspect("equal")
     ax.set_xlabel("mm")
     ax.set_ylabel("mm")
-    ax.set_title("%s (%s), skin frame: bead placement rms %.3f mm (max %.3f), on target %.1f %%" % (
+    ax.set_title("%s (%s), skin frame: bead placement rms %.3f mm (max %.3f), on target %.1f %%%s" % (
         metrics["scenario"], metrics["outcome"], metrics["bead_placement_rms_mm"],
-        metrics["bead_placement_max_mm"], 100 * metrics["bead_on_target"]), fontsize=9)
+        metrics["bead_placement_max_mm"], 100 * metrics["bead_on_target"], region_title),
+        fontsize=9)
     ax.legend(loc="best", fontsize=8)
     ax_t.plot(dep["t"], placement, lw=0.8, color="tab:purple", label="bead placement error")
     ax_t.plot(dep["t"], (dep["gap"] - h) * 1e3, lw=0.8, color="tab:orange",

@@ -23,6 +23,16 @@ void print_warnings(const World& w) {
   }
 }
 
+// what the plan of a print in pieces says (pieces merged or dropped, the
+// G-code's machine commands skipped), and its pieces
+void print_plan(const World& w) {
+  if (!w.region) return;
+  for (const std::string& note : w.region->notes) std::printf("%s\n", note.c_str());
+  std::printf("pieces: %d extruding, %.1f mm, travel %.1f mm planned between them\n",
+              w.region->pieces(), w.region->toolpath.extruding_length() * 1e3,
+              w.region->toolpath.travel_length() * 1e3);
+}
+
 // what the scan saw, and the normal noise its plane fits should leave: a
 // disk of radius r holds about pi r^2 / s^2 samples at spacing s, and a plane
 // fit to N samples of noise sz tilts by sz sqrt(12 / N) / (sqrt(3) r) per axis
@@ -49,6 +59,7 @@ void print_run(const std::string& name, const RunMetrics& m, const std::string& 
       m.speed_along_path_p50_mm_s, m.speed_along_path_max_mm_s, m.backtrack_mm,
       m.solve_time_mean_ms, m.solve_time_p99_ms);
   std::printf("%s\n", truth_text(m).c_str());
+  if (std::isfinite(m.region_coverage) || m.pieces > 1) std::printf("%s\n", region_text(m).c_str());
   std::printf("%s\n", step_timing_text(m).c_str());
   std::printf("results in %s\n", out.c_str());
   std::fflush(stdout);
@@ -85,6 +96,7 @@ struct RunCommand {
     const Scenario s = compose_scenario(scenario, flags.overlays, flags.sets);
     const World w = build_world(s);
     print_warnings(w);
+    print_plan(w);
     const RunOptions options{out, flags.quiet, false, {}};
     const auto report = [&](const RunResult& r) { print_run(s.name, r.metrics, out); };
     const RunResult result =
@@ -119,6 +131,7 @@ struct ValidateCommand {
     const World w = build_world(compose_scenario(scenario, flags.overlays, flags.sets));
     if (!flags.quiet) print_warnings(w);
     if (w.scan) print_scan(*w.scan, w.scenario.scan);
+    print_plan(w);
     std::printf("%s: valid; path of %d points, %.1f mm, normals vary by %.1f deg, %.0f mm^2\n",
                 scenario.c_str(), w.path.size(), w.path.total_length() * 1e3,
                 w.plan.max_normal_variation_deg, w.plan.area_mm2);

@@ -11,6 +11,7 @@ add_library(ppfc_metrics
   metrics.cpp
   bead.cpp
   skin_metrics.cpp
+  print_region.cpp
   metric_facts.cpp
   metric_tables.cpp
 )

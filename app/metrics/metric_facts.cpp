@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "metrics/print_region.hpp"
 #include "ppfc/error.hpp"
 
 namespace ppfc::app {
@@ -130,7 +131,12 @@ std::vector<MetricFacts> table() {
 }  // namespace
 
 const std::vector<MetricFacts>& metric_facts() {
-  static const std::vector<MetricFacts> facts = table();
+  static const std::vector<MetricFacts> facts = [] {
+    std::vector<MetricFacts> all = table();
+    const std::vector<MetricFacts> region = region_metric_facts();  // metrics/print_region.hpp
+    all.insert(all.end(), region.begin(), region.end());
+    return all;
+  }();
   return facts;
 }
 

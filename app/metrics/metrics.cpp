@@ -91,8 +91,9 @@ void position_metrics(const Eigen::Matrix3Xd& printed, const PolylineDistance& d
 
 // the printed points against the achievable path: tracking, speed, coverage
 void tracking_metrics(const Eigen::Matrix3Xd& printed, const std::vector<double>& t,
-                      const Eigen::Matrix3Xd& achievable, RunMetrics& out) {
-  const PolylineDistance reachable(achievable);
+                      const Eigen::Matrix3Xd& achievable, const std::vector<char>& gaps,
+                      RunMetrics& out) {
+  const PolylineDistance reachable(achievable, gaps);
   std::vector<double> off(static_cast<size_t>(printed.cols()));
   for (size_t i = 0; i < off.size(); ++i) off[i] = reachable.closest(printed.col(i)).distance;
   const SampleStats d = stats_in_mm(off);
@@ -100,7 +101,9 @@ void tracking_metrics(const Eigen::Matrix3Xd& printed, const std::vector<double>
   out.tracking_std_mm = d.std;
   out.tracking_max_mm = d.max;
 
-  const PathProgress progress = path_progress(t, printed, achievable);
+  PathProgressOptions options;
+  options.gaps = gaps;
+  const PathProgress progress = path_progress(t, printed, achievable, options);
   const SampleStats v = stats_in_mm(progress.speed);
   out.speed_along_path_p5_mm_s = v.p5;
   out.speed_along_path_p50_mm_s = v.p50;
@@ -117,11 +120,14 @@ void tracking_metrics(const Eigen::Matrix3Xd& printed, const std::vector<double>
 void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height, RunMetrics& out,
                            const Eigen::Matrix3Xd* achievable,
-                           const std::vector<Eigen::Vector3d>* printed_at_rest) {
+                           const std::vector<Eigen::Vector3d>* printed_at_rest,
+                           const std::vector<char>* gaps) {
   const TraceSamples samples = trace_samples(trace, path, target_height);
   out.solver_failures = samples.solver_failures;
   out.printed_points = static_cast<int>(samples.printed.size());
-  const PolylineDistance desired(desired_tool_path(path, target_height));
+  const std::vector<char> no_gaps;
+  const std::vector<char>& links = gaps ? *gaps : no_gaps;
+  const PolylineDistance desired(desired_tool_path(path, target_height), links);
   if (samples.printed.size() >= 3) {
     Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(samples.printed.size()));
     for (size_t i = 0; i < samples.printed.size(); ++i) p.col(i) = samples.printed[i];
@@ -131,7 +137,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
       if (printed_at_rest != nullptr && printed_at_rest->size() == samples.printed.size()) {
         for (size_t i = 0; i < printed_at_rest->size(); ++i) rest.col(i) = (*printed_at_rest)[i];
       }
-      tracking_metrics(rest, samples.printed_t, *achievable, out);
+      tracking_metrics(rest, samples.printed_t, *achievable, links, out);
     }
   }
   // the floor: what a perfect controller would score on the same measure
@@ -156,7 +162,9 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.solve_time_max_ms = t.max;
 }
 
-nlohmann::json to_json(const RunMetrics& m) {
+namespace {
+
+nlohmann::json core_json(const RunMetrics& m) {
   return {{"position_rms_mm", m.position_rms_mm},
           {"position_std_mm", m.position_std_mm},
           {"position_max_mm", m.position_max_mm},
@@ -217,6 +225,14 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"seed", m.seed},
           {"scenario", m.scenario},
           {"scenario_hash", m.scenario_hash}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const RunMetrics& m) {
+  nlohmann::json j = core_json(m);
+  add_region_json(m, j);  // metrics/print_region.hpp
+  return j;
 }
 
 std::string metric_text(const nlohmann::json& value) {

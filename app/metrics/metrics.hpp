@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/print_region.hpp"
 #include "metrics/skin_metrics.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/path.hpp"
@@ -25,7 +26,8 @@ SampleStats sample_stats(std::vector<double> values);
 // (along the skin), the part of the intended bead it covers, the true gap
 // against h_d and the nozzle axis against the true normal there. The runner
 // fills it in.
-struct RunMetrics : SkinMetrics {
+// PrintRegionMetrics (metrics/print_region.hpp): a print over a region, in pieces.
+struct RunMetrics : SkinMetrics, PrintRegionMetrics {
   // Table II: printed tool positions (while extruding) registered by ICP onto
   // the desired tool path, P_d offset by h_d along -N_d (where the nozzle
   // should be); distances to the polyline's segments
@@ -99,10 +101,14 @@ Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height);
 // rest, when it moves with the skin or with the robot's own view of it
 // (run/truth.hpp): the tracking, speed and coverage then come from them,
 // the Table II measure still from the trace's.
+// gaps (optional, one per path segment): the segments that are not printed
+// (the links of a print in pieces, run/region_plan.hpp); every measure
+// against the path leaves them out.
 void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height, RunMetrics& out,
                            const Eigen::Matrix3Xd* achievable = nullptr,
-                           const std::vector<Eigen::Vector3d>* printed_at_rest = nullptr);
+                           const std::vector<Eigen::Vector3d>* printed_at_rest = nullptr,
+                           const std::vector<char>* gaps = nullptr);
 
 nlohmann::json to_json(const RunMetrics& m);
 

@@ -10,11 +10,15 @@ namespace ppfc::app {
 
 namespace {
 
-// cumulative arc length at each vertex
-std::vector<double> vertex_arcs(const Eigen::Matrix3Xd& path) {
+bool gap(const std::vector<char>& gaps, Eigen::Index k) {
+  return !gaps.empty() && gaps[static_cast<size_t>(k)];
+}
+
+// cumulative arc length at each vertex (a gap adds none)
+std::vector<double> vertex_arcs(const Eigen::Matrix3Xd& path, const std::vector<char>& gaps) {
   std::vector<double> s(static_cast<size_t>(path.cols()), 0.0);
   for (Eigen::Index k = 1; k < path.cols(); ++k) {
-    s[k] = s[k - 1] + (path.col(k) - path.col(k - 1)).norm();
+    s[k] = s[k - 1] + (gap(gaps, k - 1) ? 0.0 : (path.col(k) - path.col(k - 1)).norm());
   }
   return s;
 }
@@ -26,10 +30,12 @@ std::vector<double> vertex_arcs(const Eigen::Matrix3Xd& path) {
 struct Place {
   double arc = 0.0;
   Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
+  Eigen::Index segment = 0;
 };
 
 Place place_near(const Eigen::Matrix3Xd& path, const std::vector<double>& s,
-                 const Eigen::Vector3d& p, double around, double window) {
+                 const std::vector<char>& gaps, const Eigen::Vector3d& p, double around,
+                 double window) {
   const auto first = std::lower_bound(s.begin(), s.end(), around - window);
   const auto last = std::upper_bound(s.begin(), s.end(), around + window);
   const Eigen::Index k0 = std::max<Eigen::Index>(0, (first - s.begin()) - 1);
@@ -41,6 +47,7 @@ Place place_near(const Eigen::Matrix3Xd& path, const std::vector<double>& s,
   double best_d = INFINITY;
   Place best{around, Eigen::Vector3d::Zero()};
   for (Eigen::Index k = k0; k < k1; ++k) {
+    if (gap(gaps, k)) continue;
     const Eigen::Vector3d a = path.col(k), ab = path.col(k + 1) - a;
     const double len2 = ab.squaredNorm();
     const double f = len2 > 0 ? std::clamp(ab.dot(p - a) / len2, 0.0, 1.0) : 0.0;
@@ -48,6 +55,7 @@ Place place_near(const Eigen::Matrix3Xd& path, const std::vector<double>& s,
     if (d >= best_d) continue;
     best_d = d;
     best.arc = s[k] + f * (s[k + 1] - s[k]);
+    best.segment = k;
     best.tangent = direction(k);
     if (f == 0.0 && k > 0) best.tangent = (best.tangent + direction(k - 1)).normalized();
     if (f == 1.0 && k + 2 < path.cols()) {
@@ -66,7 +74,7 @@ PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd&
     throw Error("path progress: one time per printed point");
   }
   PathProgress out;
-  const std::vector<double> s = vertex_arcs(path);
+  const std::vector<double> s = vertex_arcs(path, options.gaps);
   const double length = s.back();
   if (printed.cols() == 0 || !(length > 0)) return out;
 
@@ -74,14 +82,21 @@ PathProgress path_progress(const std::vector<double>& t, const Eigen::Matrix3Xd&
   // path is the tool's displacement along the path's direction there
   out.arc.resize(t.size());
   std::vector<Eigen::Vector3d> tangents(t.size());
+  std::vector<Eigen::Index> segments(t.size());
   double around = 0.0;
   for (Eigen::Index i = 0; i < printed.cols(); ++i) {
-    const Place place = place_near(path, s, printed.col(i), around, options.window);
+    const Place place = place_near(path, s, options.gaps, printed.col(i), around, options.window);
     around = place.arc;
     out.arc[i] = place.arc;
     tangents[i] = place.tangent;
+    segments[i] = place.segment;
   }
+  // gaps before each segment: two places with a gap between are two pieces
+  std::vector<int> gaps_before(static_cast<size_t>(path.cols()), 0);
+  for (Eigen::Index k = 1; k < path.cols(); ++k)
+    gaps_before[k] = gaps_before[k - 1] + (gap(options.gaps, k - 1) ? 1 : 0);
   for (size_t i = 1; i < out.arc.size(); ++i) {
+    if (gaps_before[segments[i]] != gaps_before[segments[i - 1]]) continue;
     const Eigen::Vector3d step =
         printed.col(static_cast<Eigen::Index>(i)) - printed.col(static_cast<Eigen::Index>(i - 1));
     const double along = step.dot(0.5 * (tangents[i - 1] + tangents[i]));

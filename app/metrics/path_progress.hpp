@@ -18,6 +18,10 @@ struct PathProgressOptions {
   double window = 3e-3;             // m
   double coverage_radius = 0.5e-3;  // m: a part of the path is printed with a point this close
   double coverage_step = 0.05e-3;   // m: the path is sampled this finely for coverage
+  // gaps[k] != 0: segment k is not part of the path (the link between two
+  // pieces of a print: it has no length along the path, no point's place is
+  // on it, and no speed is taken across it); empty: none
+  std::vector<char> gaps;
 };
 
 struct PathProgress {

@@ -34,9 +34,17 @@ Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& a, const Eigen::Vector
   return a + t * ab;
 }
 
-PolylineDistance::PolylineDistance(Eigen::Matrix3Xd vertices) : vertices_(std::move(vertices)) {
+PolylineDistance::PolylineDistance(Eigen::Matrix3Xd vertices)
+    : PolylineDistance(std::move(vertices), {}) {}
+
+PolylineDistance::PolylineDistance(Eigen::Matrix3Xd vertices, std::vector<char> gaps)
+    : vertices_(std::move(vertices)), gaps_(std::move(gaps)) {
   if (vertices_.cols() < 2) throw Error("polyline distance: needs at least 2 vertices");
+  if (!gaps_.empty() && static_cast<Eigen::Index>(gaps_.size()) != vertices_.cols() - 1) {
+    throw Error("polyline distance: one gap flag per segment");
+  }
   for (Eigen::Index k = 0; k + 1 < vertices_.cols(); ++k) {
+    if (!gaps_.empty() && gaps_[k]) continue;
     max_segment_ = std::max(max_segment_, (vertices_.col(k + 1) - vertices_.col(k)).norm());
   }
   index_ = std::make_unique<Index>(&vertices_);
@@ -45,10 +53,12 @@ PolylineDistance::PolylineDistance(Eigen::Matrix3Xd vertices) : vertices_(std::m
 PolylineDistance::~PolylineDistance() = default;
 PolylineDistance::PolylineDistance(PolylineDistance&& other) noexcept
     : vertices_(std::move(other.vertices_)),
+      gaps_(std::move(other.gaps_)),
       max_segment_(other.max_segment_),
       index_(std::make_unique<Index>(&vertices_)) {}
 PolylineDistance& PolylineDistance::operator=(PolylineDistance&& other) noexcept {
   vertices_ = std::move(other.vertices_);
+  gaps_ = std::move(other.gaps_);
   max_segment_ = other.max_segment_;
   index_ = std::make_unique<Index>(&vertices_);
   return *this;
@@ -77,7 +87,7 @@ PolylinePoint PolylineDistance::closest(const Eigen::Vector3d& p) const {
   best.distance = INFINITY;
   const Eigen::Index last = vertices_.cols() - 1;
   auto try_segment = [&](Eigen::Index k) {
-    if (k < 0 || k >= last) return;
+    if (k < 0 || k >= last || (!gaps_.empty() && gaps_[k])) return;
     const Eigen::Vector3d c = closest_on_segment(vertices_.col(k), vertices_.col(k + 1), p);
     const double d = (c - p).norm();
     if (d < best.distance) best = {c, static_cast<int>(k), d};

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 namespace ppfc::app {
 
@@ -18,6 +19,9 @@ struct PolylinePoint {
 class PolylineDistance {
  public:
   explicit PolylineDistance(Eigen::Matrix3Xd vertices);
+  // gaps[k] != 0: segment k (vertex k to k + 1) is not part of the polyline
+  // (a print in pieces: the link between two); empty: none is a gap
+  PolylineDistance(Eigen::Matrix3Xd vertices, std::vector<char> gaps);
   ~PolylineDistance();
   PolylineDistance(PolylineDistance&&) noexcept;
   PolylineDistance& operator=(PolylineDistance&&) noexcept;
@@ -30,6 +34,7 @@ class PolylineDistance {
  private:
   struct Index;
   Eigen::Matrix3Xd vertices_;
+  std::vector<char> gaps_;
   double max_segment_ = 0.0;
   std::unique_ptr<Index> index_;
 };

@@ -38,7 +38,7 @@ struct KindName {
 constexpr KindName kKindNames[] = {
     {StepKind::approach, "approach"},           {StepKind::ok, "ok"},
     {StepKind::fallback, "fallback"},           {StepKind::stopped, "stopped"},
-    {StepKind::path_complete, "path_complete"},
+    {StepKind::path_complete, "path_complete"}, {StepKind::travel, "travel"},
 };
 
 std::vector<std::string> split(const std::string& line) {

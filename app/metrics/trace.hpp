@@ -10,8 +10,9 @@
 
 namespace ppfc::app {
 
-// what a control step was: the approach, or the PPFC's step (ppfc::StepStatus)
-enum class StepKind { approach, ok, fallback, stopped, path_complete };
+// what a control step was: the approach, or the PPFC's step (ppfc::StepStatus),
+// or the travel between two pieces of a print (the extruder off)
+enum class StepKind { approach, ok, fallback, stopped, path_complete, travel };
 
 // what happened in it, one bit each
 enum StepEvent : std::uint32_t {

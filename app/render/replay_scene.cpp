@@ -9,6 +9,8 @@
 #include "run/robot.hpp"
 #include "sim/scene.hpp"
 #include "surface/mesh_io.hpp"
+#include "surface/skin.hpp"
+#include "toolpath/region.hpp"
 
 namespace ppfc::app {
 
@@ -16,6 +18,7 @@ namespace {
 
 constexpr int kMaxBeads = 20000;
 constexpr int kMaxPathLines = 6000;
+constexpr int kMaxEdgeLines = 1000;  // the print region's edge
 
 double degrees(double radians) { return radians * 180.0 / M_PI; }
 
@@ -99,7 +102,15 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
   }
   data_ = make_data(model_.get());
   scene_ = make_default_scene();
-  mjv_makeScene(model_.get(), scene_.get(), model_->ngeom + kMaxBeads + kMaxPathLines + 200);
+  mjv_makeScene(model_.get(), scene_.get(),
+                model_->ngeom + kMaxBeads + kMaxPathLines + kMaxEdgeLines + 200);
+  if (world.region && world.region->region) {
+    const Eigen::Isometry3d frame = skin_pose(world.scenario.skin);
+    for (const Eigen::Matrix3Xd& loop :
+         region_edge_on_skin(*world.region->region, SkinChart(*world.truth, frame), 0.5e-3)) {
+      region_edge_.push_back(frame * loop);
+    }
+  }
   mjv_defaultOption(&option_);
   option_.flags[mjVIS_RANGEFINDER] = 0;
 }
@@ -122,6 +133,7 @@ void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &c, mjCAT_ALL, scene_.get());
   scene_->flags[mjRND_SHADOW] = closeup ? 0 : 1;
   add_path(state.skin_offset);
+  add_region_edge(state.skin_offset);
   add_beads(state.beads, state.skin_offset, closeup);
 }
 
@@ -138,13 +150,38 @@ void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
   const int n = static_cast<int>(p.cols());
   const int stride = std::max(1, n / kMaxPathLines);
   const float rgba[4] = {0.1f, 0.1f, 0.12f, 1.0f};
+  const RegionPlan* pieces = replay_.world().region.get();
   for (int k = 0; k + stride < n; k += stride) {
+    // a print in pieces: no line over the links between them
+    bool link = false;
+    for (int j = k; pieces && j < k + stride; ++j) link = link || pieces->is_link(j);
+    if (link) continue;
     mjvGeom* g = next_geom();
     if (!g) return;
     mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
     const Eigen::Vector3d a = p.col(k), b = p.col(k + stride);
     mjv_makeConnector(g, mjGEOM_LINE, 2.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
     g->category = mjCAT_DECOR;
+  }
+}
+
+// the print region's edge as a green line on the true skin, just above it
+void ReplayScene::add_region_edge(const Eigen::Vector3d& skin_offset) {
+  const float rgba[4] = {0.1f, 0.75f, 0.2f, 1.0f};
+  const Eigen::Vector3d lift = 0.5e-3 * skin_pose(replay_.world().scenario.skin).linear().col(2);
+  int budget = kMaxEdgeLines;
+  for (const Eigen::Matrix3Xd& loop : region_edge_) {
+    const Eigen::Index n = loop.cols();
+    const Eigen::Index stride = std::max<Eigen::Index>(1, n / std::max(1, budget / 2));
+    for (Eigen::Index k = 0; k < n; k += stride) {
+      mjvGeom* g = next_geom();
+      if (!g || budget-- <= 0) return;
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+      const Eigen::Vector3d a = loop.col(k) + lift + skin_offset;
+      const Eigen::Vector3d b = loop.col(std::min(k + stride, n) % n) + lift + skin_offset;
+      mjv_makeConnector(g, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+      g->category = mjCAT_DECOR;
+    }
   }
 }
 

@@ -64,6 +64,7 @@ class ReplayScene {
 
  private:
   void add_path(const Eigen::Vector3d& skin_offset);
+  void add_region_edge(const Eigen::Vector3d& skin_offset);
   void add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup);
   mjvGeom* next_geom();
 
@@ -73,6 +74,8 @@ class ReplayScene {
   ScenePtr scene_;
   mjvOption option_{};
   int skin_body_ = -1, skin_mocap_ = -1;
+  // a print over a region: its edge on the true skin, a loop each (base frame)
+  std::vector<Eigen::Matrix3Xd> region_edge_;
 };
 
 // draws rows at corner (mjGRID_*) of viewport with the context's shadowed font

@@ -10,6 +10,10 @@ add_library(ppfc_run
   robot.cpp
   approach_phase.cpp
   print_phase.cpp
+  region_plan.cpp
+  travel_phase.cpp
+  print_sequence.cpp
+  region_outputs.cpp
   recorder.cpp
   outputs.cpp
   truth.cpp
@@ -17,5 +21,5 @@ add_library(ppfc_run
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_run
-  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc::controller
+  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_toolpath ppfc_sim ppfc_metrics ppfc::controller
   PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

@@ -44,19 +44,23 @@ Deviation deviation(const PolylineDistance& achievable, const Path& path,
 }  // namespace
 
 PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
-    : path_(w.path),
-      achievable_(w.achievable_tool_path),
-      max_deviation_(w.scenario.sim.max_path_deviation_mm * 1e-3),
-      max_gap_deviation_(w.scenario.sim.max_gap_deviation_mm * 1e-3),
-      lost_steps_limit_(lost_steps_limit(w.scenario)),
+    : PrintPhase(w.model, w.scenario, w.path, w.achievable_tool_path, std::move(hook)) {}
+
+PrintPhase::PrintPhase(const RobotModel& model, const Scenario& s, const Path& path,
+                       const Eigen::Matrix3Xd& achievable, PrintStepHook hook)
+    : path_(path),
+      achievable_(achievable),
+      max_deviation_(s.sim.max_path_deviation_mm * 1e-3),
+      max_gap_deviation_(s.sim.max_gap_deviation_mm * 1e-3),
+      lost_steps_limit_(lost_steps_limit(s)),
       hook_(std::move(hook)),
-      u0_(Eigen::VectorXd::Zero(w.model.dof())) {
-  if (w.scenario.controller.kind == ControllerKind::clik) {
-    clik_ = std::make_unique<ClikController>(w.model, w.path, clik_gains(w.scenario),
-                                             layer_height_controller(w.scenario));
+      u0_(Eigen::VectorXd::Zero(model.dof())) {
+  if (s.controller.kind == ControllerKind::clik) {
+    clik_ =
+        std::make_unique<ClikController>(model, path, clik_gains(s), layer_height_controller(s));
   } else {
-    ppfc_ = std::make_unique<PathFollowingController>(
-        w.model, w.path, controller_config(w.scenario), layer_height_controller(w.scenario));
+    ppfc_ = std::make_unique<PathFollowingController>(model, path, controller_config(s),
+                                                      layer_height_controller(s));
   }
 }
 

@@ -29,6 +29,10 @@ class PrintPhase {
  public:
   // hook (may be empty) sees every PPFC step, e.g. to record the OCP instances
   PrintPhase(const World& w, PrintStepHook hook);
+  // one piece of a print in pieces (run/print_sequence.hpp): its path and
+  // achievable tool path, the scenario's settings at the piece's speed
+  PrintPhase(const RobotModel& model, const Scenario& s, const Path& path,
+             const Eigen::Matrix3Xd& achievable, PrintStepHook hook);
 
   // the command for this control step; fills the row (segment, extrusion,
   // solve time, status) and counts the solves that did not converge

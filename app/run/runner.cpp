@@ -11,7 +11,9 @@
 #include "metrics/bead.hpp"
 #include "run/approach_phase.hpp"
 #include "run/outputs.hpp"
+#include "run/print_sequence.hpp"
 #include "run/rangefinder.hpp"
+#include "run/region_outputs.hpp"
 #include "run/robot.hpp"
 #include "run/truth.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -57,8 +59,9 @@ void finish_metrics(const World& w, const SimulatedRobot& robot, const Rangefind
   const double target = s.layer_height.target_mm * 1e-3;
   const std::vector<Eigen::Vector3d> at_rest =
       printed_at_rest(w, recorder.trace(), recorder.belief_offsets());
+  const std::vector<char> links = link_segments(w);  // a print in pieces: never printed
   compute_error_metrics(recorder.trace(), w.path, target, m, &w.achievable_tool_path,
-                        at_rest.empty() ? nullptr : &at_rest);
+                        at_rest.empty() ? nullptr : &at_rest, links.empty() ? nullptr : &links);
   m.sim_duration_s = robot.plant().time();
   m.wall_time_s = wall_s;
   m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
@@ -102,13 +105,15 @@ std::vector<BeadSample> bead_samples(const std::vector<DepositPoint>& deposit,
   return out;
 }
 
-// what the skin got (metrics/skin_metrics.hpp)
+// what the skin got (metrics/skin_metrics.hpp), and the region (run/region_outputs.hpp)
 void truth_metrics(const World& w, const std::vector<TraceRow>& trace,
                    const std::vector<DepositPoint>& deposit, RunMetrics& m) {
   const Scenario& s = w.scenario;
   const double width = s.extruder.bead_width_mm * 1e-3;
-  static_cast<SkinMetrics&>(m) = skin_metrics(bead_samples(deposit, trace, width), w.intended,
-                                              s.layer_height.target_mm * 1e-3, width);
+  const std::vector<BeadSample> bead = bead_samples(deposit, trace, width);
+  static_cast<SkinMetrics&>(m) =
+      skin_metrics(bead, w.intended, s.layer_height.target_mm * 1e-3, width);
+  region_metrics(w, trace, bead, m);
 }
 
 // When the rangefinder samples: at the control instants, where its period
@@ -191,10 +196,10 @@ Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin)
 
 // the approach ends when the gap has settled (printing turns true); the
 // print ends the run. The run's outcome when it ends here
-std::optional<std::string> next_phase(ApproachPhase& approach, PrintPhase& print,
+std::optional<std::string> next_phase(ApproachPhase& approach, PrintSequence& print,
                                       const SensorReading& reading, double t,
                                       const Eigen::Vector3d& tool, bool& printing) {
-  if (printing) return print.outcome(tool);
+  if (printing) return print.outcome(tool, t);
   printing = approach.settled(reading);
   if (!printing && approach.timed_out(t)) return "approach_failed";
   return std::nullopt;
@@ -214,7 +219,10 @@ void finish_run(const World& w, const SimulatedRobot& robot, const RangefinderMo
   m.bead_volume_cv = bead.cv;
   recorder.set_volumes(bead.per_row);
   truth_metrics(w, recorder.trace(), recorder.deposit(), m);
-  if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
+  if (!options.out_dir.empty()) {
+    write_region_outputs(options.out_dir, w);
+    write_run_outputs(options.out_dir, w, m, recorder.deposit());
+  }
   clock.lap(clock.post);
   set_timing(clock, recorder, m);
   if (!options.out_dir.empty()) write_metrics_json(options.out_dir, m);
@@ -234,7 +242,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
   SimulatedRobot robot(w);
   Plant& plant = robot.plant();
   ApproachPhase approach(w);
-  PrintPhase print(w, options.on_print_step);
+  PrintSequence print(w, options.on_print_step);
   RangefinderModel sensor(s.rangefinder, derive_seed(s.seed, 2));
   const double dt = s.controller.dt_ms * 1e-3;
   const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));

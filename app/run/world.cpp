@@ -184,19 +184,29 @@ void check_mount(const Scenario& s, const RobotModel& model, const Eigen::Vector
 
 // the print path on the skin the planner saw (the scan's or the exact one,
 // moved by `seen`), and the start over its first point
+// (a region or G-code: its pieces, run/region_plan.hpp; the wound found on
+// the exact skin, truth, too)
 struct Planned {
   PlannedPath plan;
   Path path;
   Eigen::VectorXd q_start;
+  std::shared_ptr<const RegionPlan> region;
 };
 
 Planned plan_seen(const Scenario& s, const RobotModel& model, const TriangleMesh& surface,
-                  const Eigen::Isometry3d& seen, const Eigen::Isometry3d& skin_frame) {
+                  const Eigen::Isometry3d& seen, const Eigen::Isometry3d& skin_frame,
+                  const SurfaceQuery& truth) {
   const SurfaceQuery perceived(surface.transformed(seen));
-  PlannedPath plan = plan_path(s.path, perceived, seen * skin_frame);
+  std::shared_ptr<const RegionPlan> region;
+  if (prints_pieces(s)) {
+    region = std::make_shared<const RegionPlan>(
+        plan_region(s, perceived, seen * skin_frame, truth, skin_frame));
+  }
+  PlannedPath plan =
+      region ? joined_path(*region) : plan_path(s.path, perceived, seen * skin_frame);
   Path path(plan.points, plan.normals);
   Eigen::VectorXd q_start = start_configuration(s, model, path);
-  return {std::move(plan), std::move(path), std::move(q_start)};
+  return {std::move(plan), std::move(path), std::move(q_start), std::move(region)};
 }
 
 }  // namespace
@@ -218,12 +228,12 @@ World build_world(const Scenario& s) {
   // robot carries its own errors where the approach starts: the skin is
   // perceived where the robot's kinematics put what its nozzle would touch
   Eigen::Isometry3d error = calibration, view = Eigen::Isometry3d::Identity();
-  Planned planned = plan_seen(s, model, surface, error, skin_frame);
+  Planned planned = plan_seen(s, model, surface, error, skin_frame, *truth);
   std::unique_ptr<SurfaceQuery> robot_skin;
   if (s.calibration.absorbs_robot_errors && robot_differs(s, errors)) {
     view = robot_belief(s, model, errors, planned.q_start);
     error = calibration * view;
-    planned = plan_seen(s, model, surface, error, skin_frame);
+    planned = plan_seen(s, model, surface, error, skin_frame, *truth);
     robot_skin = std::make_unique<SurfaceQuery>(true_skin.transformed(view));
   }
   const SurfaceQuery& seen = robot_skin ? *robot_skin : *truth;
@@ -247,7 +257,8 @@ World build_world(const Scenario& s) {
           std::move(errors),
           view,
           std::move(robot_skin),
-          std::move(warnings)};
+          std::move(warnings),
+          std::move(planned.region)};
 }
 
 }  // namespace ppfc::app

@@ -14,6 +14,7 @@
 #include "metrics/skin_metrics.hpp"
 #include "ppfc/path.hpp"
 #include "ppfc/robot_model.hpp"
+#include "run/region_plan.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/robot_errors.hpp"
 #include "surface/mesh.hpp"
@@ -59,6 +60,9 @@ struct World {
   const SurfaceQuery& skin_seen_by_robot() const { return robot_skin ? *robot_skin : *truth; }
   // what validate and run print before the run (a mount that misreads, ...)
   std::vector<std::string> warnings;
+  // a region or G-code printed in pieces (run/region_plan.hpp; path is then
+  // its pieces joined); null for today's single pattern
+  std::shared_ptr<const RegionPlan> region;
 };
 
 // Throws ppfc::Error (naming the scenario file) when the skin, the path or

@@ -9,6 +9,8 @@ add_library(ppfc_scenario
   scenario_loader.cpp
   schema.cpp
   schema_keys.cpp
+  schema_region.cpp
+  checks_region.cpp
   sweep_spec.cpp
   metric_limits.cpp
   overlay.cpp)

@@ -68,4 +68,11 @@ void require_order(const Blame& blame, const std::string& a, double va, const st
 // series-elastic joints (checks_elastic.cpp)
 void check_elasticity(const Blame& blame, const Scenario& s);
 
+// the print region, its infill and G-code (checks_region.cpp)
+void check_region(const Blame& blame, const Scenario& s);
+
+// key names an existing regular file (what: "URDF file")
+void require_file(const Blame& blame, const std::string& key, const std::string& path,
+                  const std::string& what);
+
 }  // namespace ppfc::app::detail

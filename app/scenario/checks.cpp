@@ -134,6 +134,7 @@ Extent pattern_extent(const PathSection& p) {
 
 void check_path(const Blame& blame, const Scenario& s) {
   const PathSection& p = s.path;
+  if (p.region != RegionKind::square || p.source == PathSource::gcode) return;  // checks_region
   const Extent e = pattern_extent(p);
   const std::string for_pattern = std::string(" for a ") + e.name;
   if (p.pattern != Pattern::figure_eight) {
@@ -198,16 +199,6 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-void require_file(const Blame& blame, const std::string& key, const std::string& path,
-                  const std::string& what) {
-  std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return;
-  const bool exists = fs::exists(path, ec);
-  std::string found = quote(path) + (exists ? " (not a regular file)" : " (no such file)");
-  if (!blame.was_set(key)) found += ", the default, relative to the scenario's folder";
-  blame.fail_found(key, "an existing " + what, found);
-}
-
 void check_files(const Blame& blame, const Scenario& s) {
   require_file(blame, "robot.urdf", s.robot.urdf, "URDF file");
   require_file(blame, "robot.mjcf", s.robot.mjcf, "MJCF file");
@@ -225,6 +216,16 @@ void check_files(const Blame& blame, const Scenario& s) {
 
 }  // namespace
 
+void require_file(const Blame& blame, const std::string& key, const std::string& path,
+                  const std::string& what) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return;
+  const bool exists = fs::exists(path, ec);
+  std::string found = quote(path) + (exists ? " (not a regular file)" : " (no such file)");
+  if (!blame.was_set(key)) found += ", the default, relative to the scenario's folder";
+  blame.fail_found(key, "an existing " + what, found);
+}
+
 void check_scenario(const Scenario& s, const Origins& origins, const SourceMark& fallback) {
   const Blame blame(s, origins, fallback);
   check_time_steps(blame, s);
@@ -233,6 +234,7 @@ void check_scenario(const Scenario& s, const Origins& origins, const SourceMark&
   check_patient(blame, s);
   check_generated_skin(blame, s);
   check_path(blame, s);
+  check_region(blame, s);
   check_files(blame, s);
   check_elasticity(blame, s);
 }

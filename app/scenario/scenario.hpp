@@ -84,6 +84,13 @@ inline const std::vector<std::pair<std::string, Pattern>>& pattern_names() {
   return names;
 }
 
+// What is printed (app/toolpath, docs/usage.md): today's pattern around
+// path.centre_mm, or a region on the skin filled with an infill in pieces
+// with travel between them; or the moves of a slicer's G-code file.
+enum class RegionKind { square, wound, outline };
+enum class InfillKind { zigzag, contour, contour_zigzag };
+enum class PathSource { pattern, gcode };
+
 struct PathSection {
   Pattern pattern = Pattern::raster;
   double area_mm2 = 800.0;        // covered area (raster: a square of this area)
@@ -92,6 +99,28 @@ struct PathSection {
   double speed_mm_s = defaults::kOcp.gains.pd_dot * 1e3;  // pdot_d
   std::array<double, 2> centre_mm = {0.0, 0.0};           // on the skin, from the skin frame's top
   double approach_clearance_mm = 10.0;  // the tool comes down from this far above point 0
+  // square: path.pattern over path.area_mm2, as it always was; wound: the
+  // skin deeper than wound_threshold_mm below a smooth fit of the skin
+  // around it, found on what the planner sees; outline: a closed polygon
+  // drawn in the skin frame's x-y (CSV x_mm,y_mm)
+  RegionKind region = RegionKind::square;
+  double wound_threshold_mm = 0.3;
+  std::string outline_file;
+  // the region's infill, line_spacing_mm apart along the skin, the outermost
+  // line half a bead (extruder.bead_width_mm) inside the edge
+  InfillKind infill = InfillKind::contour_zigzag;
+  int perimeters = 1;             // contour_zigzag: loops before the zigzag
+  double infill_angle_deg = 0.0;  // the zigzag's lines from the skin frame's x axis
+  // gcode: the extruding moves of gcode_file's first layer, its X0 Y0 at
+  // gcode_origin_mm (empty: centre_mm), wrapped down the skin frame's z
+  PathSource source = PathSource::pattern;
+  std::string gcode_file;
+  std::vector<double> gcode_origin_mm;
+  bool gcode_feed_rate = false;  // each piece's speed from the file's F (else speed_mm_s)
+  // between pieces the extruder stops and the nozzle lifts this far along the
+  // normal, moves, and comes down again
+  double travel_clearance_mm = 3.0;
+  double min_piece_length_mm = 2.0;  // shorter pieces are merged into a neighbour or dropped
 };
 
 // which controller prints: the paper's PPFC, or the classical baseline

@@ -28,7 +28,7 @@ std::vector<Key> make_schema() {
   using EN = EncoderSection;
   using EL = ElasticitySection;
   const IntBound at_least_one{1, 1000000};
-  return {
+  std::vector<Key> keys = {
       // top level
       text("name", field(&S::name), TextRule::name, "run name (default: the file's stem)"),
       seed_key("seed", field(&S::seed), "seed of every random choice (bumps, noise, dropouts)"),
@@ -302,6 +302,13 @@ std::vector<Key> make_schema() {
       real("extruder.response_ms", field(&S::extruder, &EX::response_ms), non_negative(), "ms",
            "speed_proportional: time constant of the flow's lag behind the measured speed"),
   };
+  // the print region's keys after the path's own (schema_region.cpp)
+  const auto after = std::find_if(keys.begin(), keys.end(), [](const Key& k) {
+    return k.path == "path.approach_clearance_mm";
+  });
+  const std::vector<Key> region = region_keys();
+  keys.insert(after + 1, region.begin(), region.end());
+  return keys;
 }
 
 }  // namespace

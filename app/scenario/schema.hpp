@@ -36,6 +36,9 @@ struct Key {
   std::function<std::string*(Scenario&)> file;
 };
 
+// the print region's keys of the path section (schema_region.cpp)
+std::vector<Key> region_keys();
+
 // all keys, in dump order (top-level keys first, then by section)
 const std::vector<Key>& schema();
 const Key* find_key(const std::string& path);

@@ -1,5 +1,6 @@
 #include "toolpath/region_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,47 +24,96 @@ int winding(const Polygons& loops, const Eigen::Vector2d& p) {
   return w;
 }
 
-bool covered(const std::vector<PolylineDistance>& beads, const Eigen::Vector3d& p, double half) {
-  for (const PolylineDistance& b : beads) {
-    if (b.closest(p).distance <= half) return true;
+// the grid of samples: each cell centre's skin point and its area on the skin
+struct SampleGrid {
+  Eigen::Vector2d lo;
+  double h = 0.0;
+  int nx = 0, ny = 0;
+  std::vector<Eigen::Vector3d> point;
+  std::vector<double> area;  // 0: no skin, or facing away
+};
+
+SampleGrid sample_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double h,
+                       const SkinChart& skin) {
+  SampleGrid g{lo,
+               h,
+               static_cast<int>(std::ceil((hi.x() - lo.x()) / h)),
+               static_cast<int>(std::ceil((hi.y() - lo.y()) / h)),
+               {},
+               {}};
+  g.point.resize(static_cast<std::size_t>(g.nx) * g.ny, Eigen::Vector3d::Zero());
+  g.area.resize(g.point.size(), 0.0);
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::optional<ChartPoint> p = skin.at(lo + h * Eigen::Vector2d(i + 0.5, j + 0.5));
+      if (!p || p->normal.z() <= 0.0) continue;
+      g.point[j * g.nx + i] = p->point;
+      g.area[j * g.nx + i] = h * h / p->normal.z();
+    }
   }
-  return false;
+  return g;
+}
+
+// marks the samples within half the width of segment k of the bead
+void stamp(const BeadLine& b, Eigen::Index k, const SampleGrid& g, std::vector<char>& bead) {
+  const Eigen::Vector3d a = b.points.col(k);
+  const Eigen::Index k1 = std::min<Eigen::Index>(k + 1, b.points.cols() - 1);
+  const Eigen::Vector3d ab = b.points.col(k1) - a;
+  const double wa = b.widths[k], wb = b.widths[k1];
+  const double reach = 0.5 * std::max(wa, wb);
+  if (reach <= 0.0) return;
+  const auto cell = [&](double v, double lo) {
+    return static_cast<int>(std::floor((v - lo) / g.h));
+  };
+  const int i0 = std::max(0, cell(std::min(a.x(), a.x() + ab.x()) - reach, g.lo.x()));
+  const int i1 = std::min(g.nx - 1, cell(std::max(a.x(), a.x() + ab.x()) + reach, g.lo.x()));
+  const int j0 = std::max(0, cell(std::min(a.y(), a.y() + ab.y()) - reach, g.lo.y()));
+  const int j1 = std::min(g.ny - 1, cell(std::max(a.y(), a.y() + ab.y()) + reach, g.lo.y()));
+  const double len2 = ab.squaredNorm();
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const int c = j * g.nx + i;
+      if (bead[c] || g.area[c] <= 0.0) continue;
+      const Eigen::Vector3d& p = g.point[c];
+      const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      if ((a + u * ab - p).norm() <= 0.5 * (wa + u * (wb - wa))) bead[c] = 1;
+    }
+  }
 }
 
 }  // namespace
 
-Coverage bead_coverage(const PrintRegion& region, const std::vector<Eigen::Matrix3Xd>& beads,
-                       const SkinChart& skin, double bead_width, double h) {
-  if (!(bead_width > 0.0) || !(h > 0.0))
-    throw Error("coverage: bead width and spacing must be > 0");
-  std::vector<PolylineDistance> lines;
-  for (const Eigen::Matrix3Xd& b : beads) {
-    if (b.cols() >= 2) lines.emplace_back(b);
-  }
-  // the grid over the region and the beads, a bead width around them, cell centres
+Coverage bead_coverage(const PrintRegion& region, const std::vector<BeadLine>& beads,
+                       const SkinChart& skin, double h) {
+  if (!(h > 0.0)) throw Error("coverage: the sample spacing must be > 0");
+  // the grid over the region and the beads, the widest bead around them
   Eigen::Vector2d lo = region.loops[0].rowwise().minCoeff();
   Eigen::Vector2d hi = region.loops[0].rowwise().maxCoeff();
-  for (const Eigen::Matrix3Xd& b : beads) {
-    if (b.cols() == 0) continue;
-    lo = lo.cwiseMin(b.topRows<2>().rowwise().minCoeff());
-    hi = hi.cwiseMax(b.topRows<2>().rowwise().maxCoeff());
+  double widest = 0.0;
+  for (const BeadLine& b : beads) {
+    if (static_cast<Eigen::Index>(b.widths.size()) != b.points.cols())
+      throw Error("coverage: a bead needs one width per point");
+    if (b.points.cols() == 0) continue;
+    lo = lo.cwiseMin(b.points.topRows<2>().rowwise().minCoeff());
+    hi = hi.cwiseMax(b.points.topRows<2>().rowwise().maxCoeff());
+    for (double w : b.widths) widest = std::max(widest, w);
   }
-  lo.array() -= bead_width;
-  hi.array() += bead_width;
-  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / h));
-  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / h));
+  lo.array() -= widest + h;
+  hi.array() += widest + h;
+  const SampleGrid g = sample_grid(lo, hi, h, skin);
+  std::vector<char> bead(g.point.size(), 0);
+  for (const BeadLine& b : beads) {
+    for (Eigen::Index k = 0; k < b.points.cols(); ++k) stamp(b, k, g, bead);
+  }
   Coverage c;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const Eigen::Vector2d xy = lo + h * Eigen::Vector2d(i + 0.5, j + 0.5);
-      const std::optional<ChartPoint> p = skin.at(xy);
-      if (!p || p->normal.z() <= 0.0) continue;
-      const double area = h * h / p->normal.z();
-      const bool in = winding(region.loops, xy) != 0;
-      const bool bead = covered(lines, p->point, 0.5 * bead_width);
-      if (in) c.region_area += area;
-      if (in && bead) c.covered_area += area;
-      if (!in && bead) c.overfill_area += area;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const int n = j * g.nx + i;
+      if (g.area[n] <= 0.0) continue;
+      const bool in = winding(region.loops, lo + h * Eigen::Vector2d(i + 0.5, j + 0.5)) != 0;
+      if (in) c.region_area += g.area[n];
+      if (in && bead[n]) c.covered_area += g.area[n];
+      if (!in && bead[n]) c.overfill_area += g.area[n];
     }
   }
   if (c.region_area > 0.0) {
@@ -71,6 +121,16 @@ Coverage bead_coverage(const PrintRegion& region, const std::vector<Eigen::Matri
     c.overfill_fraction = c.overfill_area / c.region_area;
   }
   return c;
+}
+
+Coverage bead_coverage(const PrintRegion& region, const std::vector<Eigen::Matrix3Xd>& beads,
+                       const SkinChart& skin, double bead_width, double h) {
+  if (!(bead_width > 0.0)) throw Error("coverage: the bead width must be > 0");
+  std::vector<BeadLine> lines;
+  for (const Eigen::Matrix3Xd& b : beads) {
+    lines.push_back({b, std::vector<double>(static_cast<std::size_t>(b.cols()), bead_width)});
+  }
+  return bead_coverage(region, lines, skin, h);
 }
 
 LineSpacing line_spacing(const std::vector<std::vector<Eigen::Matrix3Xd>>& levels,

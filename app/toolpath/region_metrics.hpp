@@ -5,11 +5,10 @@
 //
 // - coverage: the bead is every point of the skin within half a bead width
 //   (in space; along the skin that differs by w^3 k^2 / 24 on a skin of
-//   curvature k) of a bead centre line. The skin over the region and around
-//   it is sampled on a grid of the skin frame's plane, each sample weighted
-//   by its area on the skin (the cell's over the cosine of the skin's tilt):
-//   coverage is the covered share of the region's area, overfill the bead's
-//   area outside the region over the region's area.
+//   curvature k) of a bead centre line, the width the bead's own there. The skin over the region
+//   and around it is sampled on a grid of the skin frame's plane, each sample weighted by its area
+//   on the skin (the cell's over the cosine of the skin's tilt): coverage is the covered share of
+//   the region's area, overfill the bead's area outside the region over the region's area.
 // - line spacing: for each point of a line (not within end_margin of its
 //   ends), the distance along the skin to the foot of its perpendicular on
 //   the neighbouring line (the chord c between them lengthened to the arc
@@ -32,7 +31,21 @@ struct Coverage {
   double overfill_fraction = 0.0;
 };
 
-// beads: centre lines on the skin, skin frame (m)
+// a bead's centre line on the skin (skin frame, m) and its width at each
+// point (m; between points it changes linearly, 0: no bead there)
+struct BeadLine {
+  Eigen::Matrix3Xd points;
+  std::vector<double> widths;
+};
+
+// The skin over the region and the beads sampled on a grid of the skin
+// frame's plane (cell centres `sample_spacing` apart); a sample is covered
+// when it lies within half the bead's width there of a segment of a bead
+// (each segment marks the samples around it). Throws ppfc::Error on a
+// spacing <= 0 or widths that do not match their points.
+Coverage bead_coverage(const PrintRegion& region, const std::vector<BeadLine>& beads,
+                       const SkinChart& skin, double sample_spacing);
+// beads all bead_width wide
 Coverage bead_coverage(const PrintRegion& region, const std::vector<Eigen::Matrix3Xd>& beads,
                        const SkinChart& skin, double bead_width, double sample_spacing);
 

@@ -1,0 +1,74 @@
+#include "run/print_sequence.hpp"
+
+#include <numeric>
+
+namespace ppfc::app {
+
+PrintSequence::PrintSequence(const World& w, PrintStepHook hook) : w_(w) {
+  if (!w.region) {
+    pieces_.push_back(std::make_unique<PrintPhase>(w, std::move(hook)));
+    lengths_.push_back(w.path.total_length());
+    return;
+  }
+  const RegionPlan& r = *w.region;
+  const int n = r.pieces();
+  settings_.assign(static_cast<std::size_t>(n), w.scenario);
+  for (int i = 0; i < n; ++i) {
+    settings_[i].path.speed_mm_s = r.speeds[i];
+    achievable_.push_back(w.achievable_tool_path.middleCols(r.first_point[i], r.paths[i].size()));
+    lengths_.push_back(r.paths[i].total_length());
+  }
+  for (int i = 0; i < n; ++i) {
+    pieces_.push_back(
+        std::make_unique<PrintPhase>(w.model, settings_[i], r.paths[i], achievable_[i], hook));
+    if (i + 1 < n) {
+      travel_.push_back(
+          std::make_unique<TravelPhase>(w.model, w.scenario, r.paths[i], r.paths[i + 1]));
+    }
+  }
+}
+
+const Eigen::VectorXd& PrintSequence::step(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                           const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                           const SensorReading& reading, TraceRow& row,
+                                           RunMetrics& m) {
+  if (travelling_) {
+    const Eigen::VectorXd& command = travel_[piece_]->step(q, reading, row);
+    row.k_hat = w_.region->first_point[piece_ + 1] - 1;  // the link to the next piece
+    row.lambda = 0.0;
+    return command;
+  }
+  const Eigen::VectorXd& command = pieces_[piece_]->step(q, qd, reading, row, m);
+  if (w_.region) row.k_hat += w_.region->first_point[piece_];
+  return command;
+}
+
+std::optional<std::string> PrintSequence::outcome(const Eigen::Vector3d& p, double t) {
+  if (travelling_) {
+    if (travel_[piece_]->arrived()) {
+      travelling_ = false;
+      ++piece_;
+      return std::nullopt;
+    }
+    if (travel_[piece_]->timed_out(t)) return "approach_failed";
+    return std::nullopt;
+  }
+  std::optional<std::string> end = pieces_[piece_]->outcome(p);
+  if (end && *end == "completed" && piece_ + 1 < pieces_.size()) {
+    travelling_ = true;
+    return std::nullopt;
+  }
+  return end;
+}
+
+double PrintSequence::progress() const {
+  const double total = std::accumulate(lengths_.begin(), lengths_.end(), 0.0);
+  double done = std::accumulate(lengths_.begin(), lengths_.begin() + piece_, 0.0);
+  if (!travelling_)
+    done += pieces_[piece_]->progress() * lengths_[piece_];
+  else
+    done += lengths_[piece_];
+  return total > 0.0 ? done / total : 0.0;
+}
+
+}  // namespace ppfc::app
