@@ -31,7 +31,11 @@ TEST(Clik, FollowsTheCurvedPathOnTheKinematicPlant) {
   const test::CurvedPathCase c = test::calibrated_curved_path_case();
   ClikController clik(c.model, c.path, ClikGains{}, std::make_unique<LayerHeightController>());
   const double dt = ClikGains{}.dt;
-  Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(7);
+  ControlInput in(7);
+  ControlOutput out(7);
+  const ControlOutput* r = &out;
+  Eigen::VectorXd& q = in.q;
+  q = c.q_start;
   Kinematics kin(7);
   Rms plane, angle, gap;
   int steps = 0;
@@ -39,11 +43,11 @@ TEST(Clik, FollowsTheCurvedPathOnTheKinematicPlant) {
   for (; steps < 3000; ++steps) {
     forward_kinematics(c.model, q, kin);
     const std::optional<double> range = c.scene.range(kin.p, kin.n);
+    in.reading = {range.value_or(0.0), range.has_value()};
     long during;
-    const StepResult* r;
     {
       test::AllocationCounter counter;
-      r = &clik.step(q, qd, {range.value_or(0.0), range.has_value()});
+      clik.update(in, out);
       during = counter.count();
     }
     allocations += during;
@@ -55,8 +59,8 @@ TEST(Clik, FollowsTheCurvedPathOnTheKinematicPlant) {
       angle.add(std::acos(std::clamp(kin.n.dot(nd), -1.0, 1.0)));
       if (range) gap.add(*range - 0.8e-3);
     }
-    qd = r->qd_command;
-    q += dt * qd;
+    in.qd = r->qd_command;
+    q += dt * in.qd;
   }
   std::printf(
       "clik: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, gap "

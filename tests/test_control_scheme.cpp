@@ -92,13 +92,16 @@ TEST(ControlScheme, ProjectionRemovesMotionAlongTheToolAxis) {
   for (int trial = 0; trial < 50; ++trial) {
     controller->reset();
     // states around the start: the tool within a few mm of the path
-    Eigen::VectorXd q = c.q_start, qd(7), u(7);
+    ControlInput in(7);
+    ControlOutput r(7);
+    in.q = c.q_start;
     for (int j = 0; j < 7; ++j) {
-      q(j) += test::uniform(rng, -0.02, 0.02);
-      qd(j) = test::uniform(rng, -0.1, 0.1);
-      u(j) = test::uniform(rng, -1, 1);
+      in.q(j) += test::uniform(rng, -0.02, 0.02);
+      in.qd(j) = test::uniform(rng, -0.1, 0.1);
     }
-    const StepResult& r = controller->step(q, qd, u, {1.5e-3, true});
+    in.reading = {1.5e-3, true};
+    const Eigen::VectorXd& q = in.q;
+    controller->update(in, r);
     ASSERT_EQ(r.status, StepStatus::ok) << "trial " << trial;
     forward_kinematics(c.model, q, kin);
     const Eigen::Vector3d along = kin.J.topRows<3>() * r.qd_ppfc;
@@ -125,16 +128,19 @@ TEST(ControlScheme, TheTaskProjectionRemovesOnlyTheToolsVelocityAlongTheAxis) {
   Kinematics kin(c.model.dof());
   double paper_change = 0.0;
   for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd q = c.q_start, qd(7), u(7);
+    ControlInput in(7);
+    ControlOutput r(7);
+    in.q = c.q_start;
     for (int j = 0; j < 7; ++j) {
-      q(j) += test::uniform(rng, -0.02, 0.02);
-      qd(j) = test::uniform(rng, -0.1, 0.1);
-      u(j) = test::uniform(rng, -1, 1);
+      in.q(j) += test::uniform(rng, -0.02, 0.02);
+      in.qd(j) = test::uniform(rng, -0.1, 0.1);
     }
-    forward_kinematics(c.model, q, kin);
+    in.reading = {1.5e-3, true};
+    const Eigen::VectorXd& qd = in.qd;
+    forward_kinematics(c.model, in.q, kin);
     for (PathFollowingController* controller : {plus.get(), paper.get()}) {
       controller->reset();
-      const StepResult& r = controller->step(q, qd, u, {1.5e-3, true});
+      controller->update(in, r);
       ASSERT_EQ(r.status, StepStatus::ok) << "trial " << trial;
       // (b): qd_f before (c), from the measured velocity
       const Eigen::VectorXd qd_f = qd + controller->ocp().config().dt * r.u;
@@ -155,10 +161,11 @@ TEST(ControlScheme, TheTaskProjectionRemovesOnlyTheToolsVelocityAlongTheAxis) {
 }
 
 TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
-  // two steps from a moving state; after each, next_u0 against its definition
+  // two steps from a moving state; after each, the u_0 the controller keeps
+  // for the next OCP against its definition, and the next OCP uses it
   const test::CurvedPathCase c = test::curved_path_case();
   const double dt = ControllerConfig{}.ocp.dt;
-  Eigen::VectorXd qd = Eigen::VectorXd::Constant(7, 0.02);
+  const Eigen::VectorXd qd = Eigen::VectorXd::Constant(7, 0.02);
   for (IntegrationBase base :
        {IntegrationBase::measured_velocity, IntegrationBase::previous_command}) {
     for (PreviousInput input :
@@ -168,10 +175,16 @@ TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
       config.previous_input = input;
       auto controller = make_controller(c, config);
       Eigen::VectorXd u0 = Eigen::VectorXd::Zero(7), previous_f = Eigen::VectorXd::Zero(7);
-      Eigen::VectorXd q = c.q_start;
+      ControlInput in(7);
+      ControlOutput r(7);
+      in.q = c.q_start;
+      in.qd = qd;
+      in.reading = {1.5e-3, true};
       for (int step = 0; step < 2; ++step) {
-        const StepResult& r = controller->step(q, qd, u0, {1.5e-3, true});
+        controller->update(in, r);
         ASSERT_EQ(r.status, StepStatus::ok);
+        // the OCP compared u_1 with what the last step left (zero on the first)
+        EXPECT_EQ(controller->last_input().u0, u0) << "step " << step;
         const Eigen::VectorXd& from = base == IntegrationBase::measured_velocity ? qd : previous_f;
         Eigen::VectorXd expected;
         switch (input) {
@@ -185,20 +198,20 @@ TEST(ControlScheme, TheNextU0IsTheInputTheConfigurationNames) {
             expected = (r.qd_command - qd) / dt;
             break;
         }
-        EXPECT_TRUE(test::near_relative(r.next_u0, expected, 1e-12, 1e-12))
+        EXPECT_TRUE(test::near_relative(controller->next_u0(), expected, 1e-12, 1e-12))
             << "base " << static_cast<int>(base) << " input " << static_cast<int>(input) << " step "
             << step;
         // (b) integrated u_1 from that base before (c) projected it
         Kinematics kin(7);
-        forward_kinematics(c.model, q, kin);
+        forward_kinematics(c.model, in.q, kin);
         const Eigen::VectorXd a = kin.J.topRows<3>().transpose() * kin.n;
         const Eigen::VectorXd f = from + dt * r.u;
         EXPECT_TRUE(
             test::near_relative(r.qd_ppfc, f - a * (a.dot(f) / a.squaredNorm()), 1e-12, 1e-14))
             << "base " << static_cast<int>(base) << " step " << step;
-        u0 = r.next_u0;
+        u0 = controller->next_u0();
         previous_f = r.qd_ppfc;
-        q += dt * qd;
+        in.q += dt * qd;
       }
     }
   }
@@ -363,21 +376,23 @@ TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
   for (const ControllerConfig& config : {ControllerConfig{}, plus}) {
     auto controller = make_controller(c, config);
     const double dt = controller->ocp().config().dt;
-    Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(7), u = Eigen::VectorXd::Zero(7);
+    ControlInput in(7);
+    ControlOutput out(7);
+    in.q = c.q_start;
     long allocations = 0;
     int steps = 0;
     for (; steps < 1000; ++steps) {
+      in.reading = {1.0e-3, steps % 7 != 0};
       long during;
       {
         test::AllocationCounter counter;
-        const StepResult& r = controller->step(q, qd, u, {1.0e-3, steps % 7 != 0});
+        controller->update(in, out);
         during = counter.count();
-        u = r.next_u0;
-        qd = r.qd_command;
       }
       allocations += during;
       ASSERT_EQ(during, 0) << "step " << steps << " allocated";
-      q += dt * qd;
+      in.qd = out.qd_command;
+      in.q += dt * in.qd;
     }
     EXPECT_EQ(steps, 1000);
     EXPECT_EQ(allocations, 0);

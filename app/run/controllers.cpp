@@ -38,4 +38,13 @@ ClikGains clik_gains(const Scenario& s) {
   return g;
 }
 
+std::unique_ptr<Controller> path_controller(const Scenario& s, const RobotModel& model,
+                                            const Path& path) {
+  if (s.controller.kind == ControllerKind::clik) {
+    return std::make_unique<ClikController>(model, path, clik_gains(s), layer_height_controller(s));
+  }
+  return std::make_unique<PathFollowingController>(model, path, controller_config(s),
+                                                   layer_height_controller(s));
+}
+
 }  // namespace ppfc::app

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "ppfc/clik_controller.hpp"
+#include "ppfc/controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "scenario/scenario.hpp"
@@ -21,5 +22,9 @@ std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s
 
 // the baseline's gains as the scenario sets them, at path.speed_mm_s
 ClikGains clik_gains(const Scenario& s);
+
+// controller.kind's controller for the model along the path, with its layer-height law
+std::unique_ptr<Controller> path_controller(const Scenario& s, const RobotModel& model,
+                                            const Path& path);
 
 }  // namespace ppfc::app

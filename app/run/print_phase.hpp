@@ -17,17 +17,17 @@
 #include "metrics/metrics.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/trace.hpp"
-#include "ppfc/clik_controller.hpp"
-#include "ppfc/path_following_controller.hpp"
+#include "ppfc/controller.hpp"
 #include "run/world.hpp"
 
 namespace ppfc::app {
 
-using PrintStepHook = std::function<void(const PathFollowingController&, const StepResult&)>;
+using PrintStepHook = std::function<void(const Controller&, const ControlOutput&)>;
 
 class PrintPhase {
  public:
-  // hook (may be empty) sees every PPFC step, e.g. to record the OCP instances
+  // hook (may be empty) sees every step of the controller, e.g. to record
+  // the PPFC's OCP instances
   PrintPhase(const World& w, PrintStepHook hook);
 
   // the command for this control step; fills the row (segment, extrusion,
@@ -45,10 +45,10 @@ class PrintPhase {
   const PolylineDistance achievable_;
   const double max_deviation_, max_gap_deviation_;
   const int lost_steps_limit_;
-  std::unique_ptr<PathFollowingController> ppfc_;
-  std::unique_ptr<ClikController> clik_;
+  std::unique_ptr<Controller> controller_;  // controller.kind's
+  ControlInput input_;
+  ControlOutput output_;
   PrintStepHook hook_;
-  Eigen::VectorXd u0_;  // the next OCP's previous input
   StepStatus status_ = StepStatus::ok;
   SegmentLocation location_;
   int lost_steps_ = 0;

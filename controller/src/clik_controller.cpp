@@ -38,8 +38,7 @@ ClikController::ClikController(RobotModel model, Path path, ClikGains gains,
       pinv_(model_.dof(), 5),
       null_(model_.dof(), model_.dof()),
       centre_(0.5 * (model_.q_min() + model_.q_max())),
-      offset_(model_.dof()),
-      result_(model_.dof()) {
+      offset_(model_.dof()) {
   if (!external_) throw Error("clik: an external controller is required");
   if (!(gains_.k_p >= 0 && gains_.k_r >= 0 && gains_.k_c >= 0 && gains_.max_lag > 0 &&
         gains_.pd_dot > 0 && gains_.dt > 0)) {
@@ -51,7 +50,7 @@ ClikController::ClikController(RobotModel model, Path path, ClikGains gains,
   }
 }
 
-void ClikController::reset() {
+void ClikController::reset() noexcept {
   s_ref_ = 0.0;
   k0_ = 0;
   external_->reset();
@@ -83,22 +82,20 @@ void ClikController::task_inverse(const Eigen::Vector3d& b1, const Eigen::Vector
   pinv_.noalias() = task_.transpose() * ldlt.solve(Eigen::Matrix<double, 5, 5>::Identity());
 }
 
-const StepResult& ClikController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                       const Eigen::Ref<const Eigen::VectorXd>& /*qd*/,
-                                       const SensorReading& reading) noexcept {
+StepStatus ClikController::update(const ControlInput& in, ControlOutput& out) noexcept {
+  const Eigen::VectorXd& q = in.q;
   forward_kinematics(model_, q, kin_);
-  result_.location = path_.closest_segment(kin_.p, k0_);
-  k0_ = result_.location.k;
-  result_.command_limited = false;
-  result_.u.setZero();
-  result_.next_u0.setZero();
-  result_.solve = SolveStats{};
-  const bool complete = k0_ == path_.last_segment() && result_.location.lambda >= path_.length(k0_);
-  result_.status = complete ? StepStatus::path_complete : StepStatus::ok;
+  out.location = path_.closest_segment(kin_.p, k0_);
+  k0_ = out.location.k;
+  out.command_limited = false;
+  out.u.setZero();
+  out.solve = SolveStats{};
+  const bool complete = k0_ == path_.last_segment() && out.location.lambda >= path_.length(k0_);
+  out.status = complete ? StepStatus::path_complete : StepStatus::ok;
 
   // the reference one period on, unless the tool trails it too far
   const double tool_arc =
-      path_.arc_length(k0_) + std::clamp(result_.location.lambda, 0.0, path_.length(k0_));
+      path_.arc_length(k0_) + std::clamp(out.location.lambda, 0.0, path_.length(k0_));
   if (s_ref_ - tool_arc < gains_.max_lag) {
     s_ref_ = std::min(s_ref_ + gains_.pd_dot * gains_.dt, path_.total_length() + kOvershoot);
   }
@@ -109,7 +106,7 @@ const StepResult& ClikController::step(const Eigen::Ref<const Eigen::VectorXd>& 
   // the task: translation and rotation across the tool axis, and along it
   // the external controller's speed (so the null space cannot move the tool
   // along n)
-  result_.axial_speed = external_->axial_speed(reading);
+  out.axial_speed = external_->axial_speed(in.reading);
   Eigen::Vector3d b1, b2;
   basis_across(kin_.n, b1, b2);
   const Eigen::Vector3d m = path_.plane_normal(k_r);
@@ -120,26 +117,26 @@ const StepResult& ClikController::step(const Eigen::Ref<const Eigen::VectorXd>& 
   const Eigen::Vector3d w =
       gains_.k_r * kin_.n.cross(n_r) + gains_.pd_dot * c_k * path_.rotation_axis(k_r);
   Eigen::Matrix<double, 5, 1> xd;
-  xd << b1.dot(v), b2.dot(v), b1.dot(w), b2.dot(w), result_.axial_speed;
+  xd << b1.dot(v), b2.dot(v), b1.dot(w), b2.dot(w), out.axial_speed;
   if (complete) xd.head<4>().setZero();
   task_inverse(b1, b2);
   // (d)'s share: the axial column; the rest and the null space's pull
   // towards the middle of every joint's range is the task's
-  result_.qd_ec.noalias() = pinv_.col(4) * result_.axial_speed;
-  result_.qd_ppfc.noalias() = pinv_.leftCols<4>() * xd.head<4>();
+  out.qd_ec.noalias() = pinv_.col(4) * out.axial_speed;
+  out.qd_ppfc.noalias() = pinv_.leftCols<4>() * xd.head<4>();
   if (!complete) {
     null_.noalias() = -pinv_ * task_;
     null_.diagonal().array() += 1.0;
     offset_ = q - centre_;
-    result_.qd_ppfc.noalias() -= gains_.k_c * (null_ * offset_);
+    out.qd_ppfc.noalias() -= gains_.k_c * (null_ * offset_);
   }
-  result_.qd_command = result_.qd_ppfc + result_.qd_ec;
+  out.qd_command = out.qd_ppfc + out.qd_ec;
 
   // the same safety layer as the PPFC's
-  const bool scaled = scale_to_velocity_limits(model_, 1.0, result_.qd_command);
-  const bool clipped = clip_to_position_limits(model_, q, gains_.dt, result_.qd_command);
-  result_.command_limited = scaled || clipped;
-  return result_;
+  const bool scaled = scale_to_velocity_limits(model_, 1.0, out.qd_command);
+  const bool clipped = clip_to_position_limits(model_, q, gains_.dt, out.qd_command);
+  out.command_limited = scaled || clipped;
+  return out.status;
 }
 
 }  // namespace ppfc

@@ -38,6 +38,7 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
       ws_(ocp.dof(), ocp.horizon()),
       qp_(ocp.num_variables(), ocp.num_constraints()),
       constraint_rows_(ocp.num_constraints(), ocp.num_variables()),
+      problem_(ocp.dof(), ocp.horizon()),
       probe_(ocp.dof(), ocp.horizon()) {
   constraint_rows_.set(ocp.constraint_matrix());
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
@@ -232,9 +233,11 @@ bool SqpSolver::segments_changed(const OcpInput& in, const Eigen::Ref<const Eige
 
 // Algorithm 2 (docs/paper-notes.md: mu_p <- mu* after each inner solve, and a cap
 // on the outer iterations)
-const SolveStats& SqpSolver::solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::VectorXd> mu) {
   start_time_s_ = now_s();
   stats_ = SolveStats{};
+  problem_ = input;
+  OcpInput& in = problem_;
   at_mu_ = false;
   left_for_segments_ = false;
   posed_count_ = 0;

@@ -67,17 +67,20 @@ struct Errors {
 };
 
 // the kinematic loop: measure, step, integrate the command, until the path is done
-Errors drive(ppfc::PathFollowingController& controller, const Plane& truth, Eigen::VectorXd q,
-             int max_steps) {
+Errors drive(ppfc::PathFollowingController& controller, const Plane& truth,
+             const Eigen::VectorXd& q, int max_steps) {
   const double dt = controller.ocp().config().dt;
   const ppfc::Path& path = controller.ocp().path();
-  Eigen::VectorXd qd = Eigen::VectorXd::Zero(q.size()), u = Eigen::VectorXd::Zero(q.size());
-  ppfc::Kinematics kin(static_cast<int>(q.size()));
+  ppfc::ControlInput in(controller.dof());  // what the robot measures
+  ppfc::ControlOutput r(controller.dof());  // what the controller commands
+  in.q = q;
+  ppfc::Kinematics kin(controller.dof());
   Errors e;
   for (; e.steps < max_steps; ++e.steps) {
-    forward_kinematics(controller.ocp().model(), q, kin);
+    forward_kinematics(controller.ocp().model(), in.q, kin);
     const std::optional<double> gap = range(truth, kin.p, kin.n);
-    const ppfc::StepResult& r = controller.step(q, qd, u, {gap.value_or(0.0), gap.has_value()});
+    in.reading = {gap.value_or(0.0), gap.has_value()};
+    controller.update(in, r);
     if (r.status == ppfc::StepStatus::path_complete) {
       e.completed = true;
       break;
@@ -92,9 +95,8 @@ Errors drive(ppfc::PathFollowingController& controller, const Plane& truth, Eige
       e.gap_sq += h * h;
       ++e.samples;
     }
-    u = r.next_u0;
-    qd = r.qd_command;
-    q += dt * qd;
+    in.qd = r.qd_command;
+    in.q += dt * in.qd;
   }
   return e;
 }

@@ -28,6 +28,7 @@
 #include "kinematic_loop.hpp"
 #include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
+#include "ppfc/path_following_controller.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "reference_solvers.hpp"
 #include "run/runner.hpp"
@@ -56,8 +57,10 @@ InstanceSet record_scenario(const std::string& file, const std::vector<std::stri
                world.scenario.robot.tool_link, ""};
   app::RunOptions options;
   options.quiet = true;
-  options.on_print_step = [&](const PathFollowingController& controller, const StepResult& r) {
-    if (r.status != StepStatus::ok) return;
+  options.on_print_step = [&](const Controller& any, const ControlOutput& r) {
+    const auto* ppfc = dynamic_cast<const PathFollowingController*>(&any);
+    if (!ppfc || r.status != StepStatus::ok) return;
+    const PathFollowingController& controller = *ppfc;
     if (!set.ocp) set.ocp = std::make_unique<Ocp>(controller.ocp());
     set.instances.push_back({controller.last_input(), controller.warm_start(),
                              controller.solution(), controller.last_input().k_hat});
@@ -135,9 +138,8 @@ Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, SolverO
   for (int r = 0; r < repeat; ++r) {
     solver.clear_warm_start();
     for (size_t i = 0; i < instances.size(); ++i) {
-      OcpInput in = instances[i].input;
       mu = instances[i].warm_start;
-      const SolveStats& st = solver.solve(in, mu);
+      const SolveStats& st = solver.solve(instances[i].input, mu);
       t.us[i] = std::min(t.us[i], 1e6 * st.solve_time_s);
       if (effort && r == 0) {
         effort->resize(instances.size());
@@ -145,7 +147,8 @@ Timing time_ours(const Ocp& ocp, const std::vector<Instance>& instances, SolverO
       }
       if (result && r == 0) {
         result->mu.push_back(mu);
-        result->k_hat.push_back(in.k_hat);
+        result->k_hat.push_back(solver.problem().k_hat);
+        OcpInput in = instances[i].input;
         in.k_hat = instances[i].k_hat;
         result->cost[i] = ocp.cost(in, mu, ws);
       }

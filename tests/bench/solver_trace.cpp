@@ -147,9 +147,9 @@ void trace_solve(std::FILE* out, const Ocp& ocp, const OcpInput& in0,
 
   // SqpSolver::solve as the benchmark runs it
   SqpSolver real(ocp, o);
-  OcpInput in = in0;
   Eigen::VectorXd mu = mu0;
-  const SolveStats st = real.solve(in, mu);
+  const SolveStats st = real.solve(in0, mu);
+  const OcpInput& in = real.problem();
   OcpInput recorded = in0;
   recorded.k_hat = k_hat;
   std::fprintf(out,

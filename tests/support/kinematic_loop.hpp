@@ -95,7 +95,7 @@ inline CurvedPathCase calibrated_curved_path_case() {
 }
 
 struct LoopSample {
-  const StepResult& step;
+  const ControlOutput& step;
   const PathFollowingController& controller;
   const Eigen::VectorXd& q;
   const Eigen::VectorXd& qd;
@@ -108,22 +108,21 @@ inline int run_kinematic_loop(PathFollowingController& controller, const CurvedP
                               int max_steps,
                               const std::function<void(const LoopSample&)>& observe = {}) {
   const double dt = controller.ocp().config().dt;
-  Eigen::VectorXd q = c.q_start, qd = Eigen::VectorXd::Zero(q.size()),
-                  u = Eigen::VectorXd::Zero(q.size());
-  Kinematics kin(q.size());
+  ControlInput in(controller.dof());
+  ControlOutput out(controller.dof());
+  in.q = c.q_start;
+  Kinematics kin(controller.dof());
   int steps = 0;
   for (; steps < max_steps; ++steps) {
-    forward_kinematics(controller.ocp().model(), q, kin);
+    forward_kinematics(controller.ocp().model(), in.q, kin);
     const std::optional<double> gap = c.scene.range(kin.p, kin.n);
-    SensorReading reading;
-    reading.valid = gap.has_value();
-    reading.value = gap.value_or(0.0);
-    const StepResult& r = controller.step(q, qd, u, reading);
-    if (observe) observe({r, controller, q, qd, gap.value_or(std::nan(""))});
-    if (r.status == StepStatus::path_complete) break;
-    u = r.next_u0;
-    qd = r.qd_command;
-    q += dt * qd;
+    in.reading.valid = gap.has_value();
+    in.reading.value = gap.value_or(0.0);
+    controller.update(in, out);
+    if (observe) observe({out, controller, in.q, in.qd, gap.value_or(std::nan(""))});
+    if (out.status == StepStatus::path_complete) break;
+    in.qd = out.qd_command;
+    in.q += dt * in.qd;
   }
   return steps;
 }

@@ -12,8 +12,8 @@
 // scaled down as a whole where a joint would exceed a fraction of its
 // velocity limit, and clipped per joint so that no joint passes its position
 // limit within one control period (as the PPFC's safety layer does). The correction is orthogonal
-// to n, so it never fights the external controller. Like PathFollowingController::step, step() does
-// not allocate and does not throw.
+// to n, so it never fights the external controller. Like PathFollowingController::update, step()
+// does not allocate and does not throw.
 
 #include <memory>
 

@@ -19,14 +19,14 @@
 // space holds only the rotation about n and the arm's redundancy; it
 // centres the joints in their ranges. The same safety layer as the PPFC's
 // (velocity scaling, position-limit clip) bounds the command.
-// step() never allocates and never throws.
+// update() never allocates and never throws.
 
 #include <Eigen/Core>
 #include <memory>
 
+#include "ppfc/controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path.hpp"
-#include "ppfc/path_following_controller.hpp"
 #include "ppfc/robot_model.hpp"
 
 namespace ppfc {
@@ -40,21 +40,20 @@ struct ClikGains {
   double dt = 0.01;        // s
 };
 
-class ClikController {
+class ClikController final : public Controller {
  public:
   ClikController(RobotModel model, Path path, ClikGains gains,
                  std::unique_ptr<ExternalController> external);
 
   // the reference back at the path's start
-  void reset();
+  void reset() noexcept override;
 
-  // measured q and qd (qd unused: the task is kinematic), the latest reading;
-  // the result has the PPFC's layout (u and the solve stats stay zero)
-  const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& q,
-                         const Eigen::Ref<const Eigen::VectorXd>& qd,
-                         const SensorReading& reading) noexcept;
+  // from the measured q (qd unused: the task is kinematic) and the latest
+  // reading; u and the solve stats of the output stay zero
+  StepStatus update(const ControlInput& in, ControlOutput& out) noexcept override;
 
-  const Path& path() const { return path_; }
+  const Path& path() const override { return path_; }
+  int dof() const override { return model_.dof(); }
   const ClikGains& gains() const { return gains_; }
   // the reference's arc length along P_d, m
   double reference_arc() const { return s_ref_; }
@@ -73,7 +72,6 @@ class ClikController {
   Eigen::MatrixXd pinv_, null_;
   Eigen::VectorXd centre_;  // the middle of each joint's range
   Eigen::VectorXd offset_;  // q - centre_
-  StepResult result_;
   double s_ref_ = 0.0;
   int k0_ = 0;
 };

@@ -3,19 +3,12 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "ppfc/controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/ocp.hpp"
 #include "ppfc/sqp_solver.hpp"
 
 namespace ppfc {
-
-enum class StepStatus {
-  ok,             // mu* applied (solver converged or hit a cap with an improved, feasible mu)
-  fallback,       // solver failed: the previous solution, shifted and projected onto (14b,c)
-  stopped,        // nothing feasible: the PPFC part commands zero joint velocity
-  path_complete,  // the tool passed the end of the path: only the external controller acts
-};
-const char* to_string(StepStatus status);
 
 // where block (b) integrates u_1 from
 enum class IntegrationBase {
@@ -46,54 +39,42 @@ struct ControllerConfig {
   Projection projection = Projection::joint;
 };
 
-struct StepResult {
-  explicit StepResult(int dof);
-  Eigen::VectorXd qd_command;  // sent to the joint velocity interface: qd_f + qd_ec
-  Eigen::VectorXd qd_ppfc;     // (c): projected so that n^T J_p qd_f = 0
-  Eigen::VectorXd qd_ec;       // (d)
-  Eigen::VectorXd u;           // u_fb = u_1 of mu*
-  Eigen::VectorXd next_u0;     // the next call's u_prev, as ControllerConfig::previous_input says
-  StepStatus status = StepStatus::ok;
-  SolveStats solve;
-  SegmentLocation location;      // Algorithm 1 for the measured tool position
-  double axial_speed = 0.0;      // m/s, from the external controller
-  bool command_limited = false;  // the safety layer scaled or clipped the command
-};
-
 // The overall control scheme of Fig. 4: (a) the PPFC, (b) integration,
 // (c) projection, (d) the external controller. Configuration is fixed at
-// construction; step() runs once per control period, never allocates and
-// never throws.
-class PathFollowingController {
+// construction; update() runs once per control period, never allocates and
+// never throws. The controller keeps the previous input u_0 of its OCP
+// (ControllerConfig::previous_input says which), the segment Algorithm 1
+// starts from and the warm start.
+class PathFollowingController final : public Controller {
  public:
   PathFollowingController(RobotModel model, Path path, ControllerConfig config,
                           std::unique_ptr<ExternalController> external);
 
-  // start over at the path's first segment
-  void reset();
+  // start over at the path's first segment, with u_0 = 0 and no warm start
+  void reset() noexcept override;
 
-  // measured q, qd, the previous input u0 (StepResult::next_u0 of the last
-  // call, zero on the first) and the latest sensor reading
-  const StepResult& step(const Eigen::Ref<const Eigen::VectorXd>& q,
-                         const Eigen::Ref<const Eigen::VectorXd>& qd,
-                         const Eigen::Ref<const Eigen::VectorXd>& u_prev,
-                         const SensorReading& reading) noexcept;
+  // (a)-(d) for the measured q, qd and the latest sensor reading
+  StepStatus update(const ControlInput& in, ControlOutput& out) noexcept override;
 
+  const Path& path() const override { return ocp_.path(); }
+  int dof() const override { return ocp_.dof(); }
   const Ocp& ocp() const { return ocp_; }
   const ControllerConfig& config() const { return config_; }
-  const OcpInput& last_input() const { return input_; }
+  // the OCP the last update solved: its x0, u0, k0 and the segment sequence
+  // of Algorithm 2's last inner problem
+  const OcpInput& last_input() const { return solver_.problem(); }
+  // the u_0 the next update's OCP compares u_1 with
+  const Eigen::VectorXd& next_u0() const { return u0_; }
   // mu* of the last step, stage by stage, and the guess it started from
   const Eigen::VectorXd& solution() const { return mu_; }
   const Eigen::VectorXd& warm_start() const { return mu_shifted_; }
   const Kinematics& kinematics() const { return kin_; }
 
  private:
-  void solve_and_integrate(const Eigen::Ref<const Eigen::VectorXd>& q,
-                           const Eigen::Ref<const Eigen::VectorXd>& qd,
-                           const Eigen::Ref<const Eigen::VectorXd>& u_prev) noexcept;
+  void solve_and_integrate(const ControlInput& in, ControlOutput& out) noexcept;
   void shift_previous_solution();
-  void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q);
-  void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd) noexcept;
+  void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q, ControlOutput& out) noexcept;
+  void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd, const ControlOutput& out) noexcept;
   void project_off_axis() noexcept;
 
   const ControllerConfig config_;
@@ -102,8 +83,10 @@ class PathFollowingController {
   SqpSolver solver_;
   OcpInput input_;
   Kinematics kin_;
-  Eigen::VectorXd mu_, mu_shifted_, a_, base_, axial_;
-  StepResult result_;
+  // qd_f_: (c)'s joint velocity of the last step (ControlOutput::qd_ppfc),
+  // which IntegrationBase::previous_command integrates from; u0_: the next
+  // OCP's previous input
+  Eigen::VectorXd mu_, mu_shifted_, a_, base_, axial_, qd_f_, u0_;
   int k0_ = 0;
 };
 

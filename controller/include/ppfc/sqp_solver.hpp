@@ -71,9 +71,12 @@ class SqpSolver {
  public:
   SqpSolver(const Ocp& ocp, SolverOptions options);
 
-  // Algorithm 2: mu holds the initial guess and receives mu*; in.k_hat
-  // receives the segment sequence of the last inner problem.
-  const SolveStats& solve(OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+  // Algorithm 2 for x0, u0 and k0 of in (its k_hat is not read): mu holds
+  // the initial guess and receives mu*
+  const SolveStats& solve(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+  // the problem the last solve() posed: its input, with the segment
+  // sequence of its last inner problem
+  const OcpInput& problem() const { return problem_; }
 
   // step 4 of Algorithm 2 on its own: (14) for the fixed in.k_hat, from mu,
   // with its own clock and stats
@@ -121,7 +124,8 @@ class SqpSolver {
   Eigen::VectorXd grad_, step_, h_step_, trial_, analytic_gradient_, mu_prev_, lower_, upper_,
       shifted_lower_, shifted_upper_, constraint_values_, dual_residual_;
   Eigen::MatrixXd hessian_;
-  OcpInput probe_;  // the segment sequence of an SQP iterate, when segment_exit
+  OcpInput problem_;  // solve()'s input and the segment sequence it is at
+  OcpInput probe_;    // the segment sequence of an SQP iterate, when segment_exit
   // the segment sequences this solve's outer iterations posed, one per
   // column, the last one's last
   Eigen::MatrixXi k_posed_;
