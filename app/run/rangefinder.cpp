@@ -24,8 +24,8 @@ double RangefinderModel::gap_of_range(double range) const {
 
 void RangefinderModel::observe(double t, double true_range, double tolerance) {
   // take every sample due by t on the sensor's own clock
-  const double period = 1.0 / config_.rate_hz;
   while (sample_due(t, tolerance)) {
+    const double taken = sample_time(next_sample_);
     ++samples_;
     SensorReading r;
     const double range_mm = true_range * 1e3;
@@ -44,8 +44,8 @@ void RangefinderModel::observe(double t, double true_range, double tolerance) {
     // a lost sample repeats the last valid one for hold_ms, then reads invalid
     if (r.valid) {
       last_valid_ = r;
-      last_valid_time_ = next_sample_time_;
-    } else if (next_sample_time_ - last_valid_time_ <= config_.hold_ms * 1e-3 + 1e-12) {
+      last_valid_time_ = taken;
+    } else if (taken - last_valid_time_ <= config_.hold_ms * 1e-3 + 1e-12) {
       r = last_valid_;
     }
     // a faulty driver: NaN, yet flagged valid (drawn only when enabled, so
@@ -56,11 +56,11 @@ void RangefinderModel::observe(double t, double true_range, double tolerance) {
       ++nan_samples_;
     }
     if (!r.valid) ++invalid_samples_;
-    pending_.push_back({next_sample_time_ + config_.latency_ms * 1e-3, r});
-    next_sample_time_ += period;
+    pending_.push_back({taken + config_.latency_ms * 1e-3, r});
+    ++next_sample_;
   }
-  // deliver what is due
-  while (!pending_.empty() && pending_.front().time <= t + 1e-12) {
+  // deliver what is due by t (at t or after, to the clock's rounding)
+  while (!pending_.empty() && due(pending_.front().time, t, kDueTolerance)) {
     delivered_ = pending_.front().reading;
     pending_.pop_front();
   }

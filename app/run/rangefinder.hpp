@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 
@@ -32,14 +33,22 @@ class RangefinderModel {
 
   // feed the true range along the beam (m) at time t (s); negative means no
   // surface hit. Call at least at the sensor rate; samples are taken on the
-  // sensor's clock, those due by t + tolerance.
+  // sensor's clock (sample n at n / rate_hz, counted, never summed), those
+  // due by t + tolerance, and delivered latency_ms after their time, at the
+  // first call at or after it. The caller's clock may be a sum of steps (the
+  // plant's is: MuJoCo adds its step to its time, 7e-9 s off after 600 s of
+  // 1 ms steps), so every due time also allows kClockRounding * t.
   void observe(double t, double true_range, double tolerance = kDueTolerance);
 
   // whether a sample falls due by t + tolerance (observe would take it)
   bool sample_due(double t, double tolerance = kDueTolerance) const {
-    return next_sample_time_ <= t + tolerance;
+    return due(sample_time(next_sample_), t, tolerance);
   }
   static constexpr double kDueTolerance = 1e-12;  // s
+  // s per s of the caller's clock: above a summed clock's rounding for a run
+  // of hours (at most steps * ulp(t) / 2: 4e-8 s after 600 s of 1 ms steps,
+  // 6e-7 allowed), far below any physics step
+  static constexpr double kClockRounding = 1e-9;
 
   // the latest reading delivered (the gap at the nozzle, from the mount)
   const SensorReading& reading() const { return delivered_; }
@@ -57,9 +66,15 @@ class RangefinderModel {
     SensorReading reading;
   };
   RangefinderSection config_;
+  // the time of sample n on the sensor's clock
+  double sample_time(std::int64_t n) const { return static_cast<double>(n) / config_.rate_hz; }
+  // whether time `at` has come by t + tolerance on the caller's clock
+  static bool due(double at, double t, double tolerance) {
+    return at <= t + tolerance + kClockRounding * std::abs(t);
+  }
   double beam_z_ = 1.0;  // d_z of the unit beam direction
   Random random_;
-  double next_sample_time_ = 0.0;
+  std::int64_t next_sample_ = 0;
   SensorReading last_valid_;
   double last_valid_time_ = -1e300;
   std::deque<Sample> pending_;  // taken, not delivered yet

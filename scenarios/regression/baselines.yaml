@@ -1,11 +1,17 @@
 # Baselines of the regression gate (ppfc-sim check). Rewritten on purpose by
-# scripts/rebaseline.sh on 2026-12-16. The skin-frame truth metrics (bead_*, true_*) and
-# the lab_raster entry were added on 2026-12-18 with their values from that day's run,
-# lab_raster again when the preset gained the robot's own errors; the older values are as
-# written then. On 2026-12-18 every tolerance was recomputed, values kept, by its metric's
-# rule (app/metrics/metric_facts.cpp): 5 % of the value with a floor far below it, a path's
-# part within 0.005, no change for safety counts. Edit a tolerance by hand when it needs a
-# reason.
+# scripts/rebaseline.sh on 2026-12-24. Each tolerance is its metric's rule
+# (app/metrics/metric_facts.cpp): 5 % of the value with a floor far below it,
+# a path's part within 0.005, no change for safety counts. Edit a tolerance by
+# hand when it needs a reason.
+# Why on 2026-12-24: the rangefinder's clock no longer drifts by rounding
+# (run/rangefinder.hpp: sample n at n / rate_hz, due times that allow the
+# plant clock's rounding). Before, from about 12 s of a run a sample fell due
+# 1e-12 s after the control instant that should take it and was taken, or
+# delivered, one step late. Of this gate it moved noisy_sensor (50 Hz, 20 ms
+# latency: layer height rms +0.09 %) and lab_raster (200 Hz, 5 ms latency:
+# tracking rms -1.5 %, angle rms +1.9 %); the other entries end before 12 s
+# and did not move. Their values are this day's run, as before the fix: they
+# had moved within their tolerances since 2026-12-16.
 scenarios:
   raster:
     file: raster.yaml
@@ -13,16 +19,16 @@ scenarios:
       bead_placement_rms_mm: {value: 0.4282830723197231, tolerance: 0.021414153615986156}
       bead_on_target: {value: 0.9693326271186478, tolerance: 0.04846663135593239}
       true_gap_rms_error_mm: {value: 0.005043823106329794, tolerance: 0.00025219115531648973}
-      position_rms_mm: {value: 0.1999497107591573, tolerance: 0.009997485537957866}
-      tracking_rms_mm: {value: 0.2412037395688248, tolerance: 0.01206018697844124}
-      tracking_max_mm: {value: 0.6823536459164833, tolerance: 0.03411768229582417}
-      angle_rms_deg: {value: 0.29574896655745225, tolerance: 0.014787448327872613}
-      angle_max_deg: {value: 0.8039701185584325, tolerance: 0.040198505927921624}
-      layer_height_rms_error_mm: {value: 0.005041357426982634, tolerance: 0.0002520678713491317}
-      layer_height_max_error_mm: {value: 0.020125898009921702, tolerance: 0.001006294900496085}
+      position_rms_mm: {value: 0.199925488412778, tolerance: 0.0099962744206389}
+      tracking_rms_mm: {value: 0.24128922737939978, tolerance: 0.01206446136896999}
+      tracking_max_mm: {value: 0.6821855653492184, tolerance: 0.03410927826746092}
+      angle_rms_deg: {value: 0.2953448903231682, tolerance: 0.01476724451615841}
+      angle_max_deg: {value: 0.8017632895662349, tolerance: 0.04008816447831175}
+      layer_height_rms_error_mm: {value: 0.005043823106331927, tolerance: 0.00025219115531659636}
+      layer_height_max_error_mm: {value: 0.020125896936163755, tolerance: 0.0010062948468081878}
       path_completion: {value: 0.9964503080983678, tolerance: 0.005}
       path_coverage: {value: 0.9964503080983678, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 5.974170263059763, tolerance: 0.2987085131529882}
+      speed_along_path_max_mm_s: {value: 5.9726406964813465, tolerance: 0.29863203482406736}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 11.999999999998789, tolerance: 0.5999999999999395}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -35,16 +41,16 @@ scenarios:
       bead_placement_rms_mm: {value: 0.478281924231561, tolerance: 0.023914096211578053}
       bead_on_target: {value: 0.8986979166666886, tolerance: 0.04493489583333443}
       true_gap_rms_error_mm: {value: 0.00497205014900073, tolerance: 0.0002486025074500365}
-      position_rms_mm: {value: 0.2983519335057731, tolerance: 0.014917596675288657}
-      tracking_rms_mm: {value: 0.47390763920465856, tolerance: 0.02369538196023293}
-      tracking_max_mm: {value: 0.9337634662358664, tolerance: 0.04668817331179332}
-      angle_rms_deg: {value: 0.42652936761978344, tolerance: 0.021326468380989172}
-      angle_max_deg: {value: 0.8413097940972402, tolerance: 0.042065489704862014}
-      layer_height_rms_error_mm: {value: 0.004979005829409937, tolerance: 0.0002489502914704969}
-      layer_height_max_error_mm: {value: 0.020013645396293522, tolerance: 0.0010006822698146762}
-      path_completion: {value: 0.7499776834870431, tolerance: 0.005}
-      path_coverage: {value: 0.7499776834870431, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 5.166209605057784, tolerance: 0.2583104802528892}
+      position_rms_mm: {value: 0.29740907800695776, tolerance: 0.014870453900347889}
+      tracking_rms_mm: {value: 0.47384342659291895, tolerance: 0.023692171329645947}
+      tracking_max_mm: {value: 0.9215615907327308, tolerance: 0.04607807953663654}
+      angle_rms_deg: {value: 0.4260905497602106, tolerance: 0.02130452748801053}
+      angle_max_deg: {value: 0.8409573869365169, tolerance: 0.04204786934682585}
+      layer_height_rms_error_mm: {value: 0.004972050148994734, tolerance: 0.0002486025074497367}
+      layer_height_max_error_mm: {value: 0.020013644147300537, tolerance: 0.001000682207365027}
+      path_completion: {value: 0.751640274278804, tolerance: 0.005}
+      path_coverage: {value: 0.751640274278804, tolerance: 0.005}
+      speed_along_path_max_mm_s: {value: 5.164022492937478, tolerance: 0.2582011246468739}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 11.019999999999332, tolerance: 0.5509999999999666}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -57,16 +63,16 @@ scenarios:
       bead_placement_rms_mm: {value: 0.5660754819181117, tolerance: 0.02830377409590559}
       bead_on_target: {value: 0.7839488636363942, tolerance: 0.03919744318181971}
       true_gap_rms_error_mm: {value: 0.0075520494386395265, tolerance: 0.00037760247193197635}
-      position_rms_mm: {value: 0.28877700428589803, tolerance: 0.014438850214294903}
-      tracking_rms_mm: {value: 0.36911057838622013, tolerance: 0.018455528919311008}
-      tracking_max_mm: {value: 0.7514342855915496, tolerance: 0.03757171427957748}
-      angle_rms_deg: {value: 0.37034028622076237, tolerance: 0.01851701431103812}
-      angle_max_deg: {value: 0.7725690964074241, tolerance: 0.03862845482037121}
-      layer_height_rms_error_mm: {value: 0.007555100983379689, tolerance: 0.00037775504916898444}
-      layer_height_max_error_mm: {value: 0.020044631978268748, tolerance: 0.0010022315989134374}
-      path_completion: {value: 0.8893157491618712, tolerance: 0.005}
-      path_coverage: {value: 0.8908814093594501, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 6.160880699037692, tolerance: 0.30804403495188465}
+      position_rms_mm: {value: 0.2887995626789979, tolerance: 0.014439978133949897}
+      tracking_rms_mm: {value: 0.3689180333601794, tolerance: 0.01844590166800897}
+      tracking_max_mm: {value: 0.7514063695937714, tolerance: 0.03757031847968857}
+      angle_rms_deg: {value: 0.3701365282783535, tolerance: 0.01850682641391768}
+      angle_max_deg: {value: 0.7724659275060032, tolerance: 0.03862329637530016}
+      layer_height_rms_error_mm: {value: 0.007552049438630251, tolerance: 0.0003776024719315126}
+      layer_height_max_error_mm: {value: 0.020044631283660748, tolerance: 0.0010022315641830374}
+      path_completion: {value: 0.8908116066412225, tolerance: 0.005}
+      path_coverage: {value: 0.8923772668388014, tolerance: 0.005}
+      speed_along_path_max_mm_s: {value: 6.163862462507739, tolerance: 0.30819312312538694}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 10.079999999999853, tolerance: 0.5039999999999927}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -76,19 +82,19 @@ scenarios:
   noisy_sensor:
     file: noisy_sensor.yaml
     metrics:
-      bead_placement_rms_mm: {value: 0.4309425893125417, tolerance: 0.021547129465627087}
-      bead_on_target: {value: 0.9676906779661043, tolerance: 0.048384533898305215}
-      true_gap_rms_error_mm: {value: 0.006939811912085616, tolerance: 0.00034699059560428083}
-      position_rms_mm: {value: 0.2001534012173718, tolerance: 0.010007670060868591}
-      tracking_rms_mm: {value: 0.24079303988624215, tolerance: 0.012039651994312109}
-      tracking_max_mm: {value: 0.6921079674736644, tolerance: 0.034605398373683226}
-      angle_rms_deg: {value: 0.29547057987155595, tolerance: 0.014773528993577797}
-      angle_max_deg: {value: 0.8020103247120097, tolerance: 0.040100516235600486}
-      layer_height_rms_error_mm: {value: 0.006949906359828182, tolerance: 0.0003474953179914091}
-      layer_height_max_error_mm: {value: 0.018028159738327287, tolerance: 0.0009014079869163644}
+      bead_placement_rms_mm: {value: 0.4309426001858528, tolerance: 0.02154713000929264}
+      bead_on_target: {value: 0.9678495762711893, tolerance: 0.048392478813559466}
+      true_gap_rms_error_mm: {value: 0.006945800878314514, tolerance: 0.00034729004391572576}
+      position_rms_mm: {value: 0.19975492497930789, tolerance: 0.009987746248965396}
+      tracking_rms_mm: {value: 0.24235018182247303, tolerance: 0.012117509091123652}
+      tracking_max_mm: {value: 0.6819733795662312, tolerance: 0.03409866897831156}
+      angle_rms_deg: {value: 0.29525119268986577, tolerance: 0.01476255963449329}
+      angle_max_deg: {value: 0.7912842194033154, tolerance: 0.03956421097016577}
+      layer_height_rms_error_mm: {value: 0.0069458008783148915, tolerance: 0.0003472900439157446}
+      layer_height_max_error_mm: {value: 0.018179841663320206, tolerance: 0.0009089920831660104}
       path_completion: {value: 1.0000000000000007, tolerance: 0.005}
       path_coverage: {value: 1.0000000000000007, tolerance: 0.005}
-      speed_along_path_max_mm_s: {value: 5.988189990031859, tolerance: 0.29940949950159296}
+      speed_along_path_max_mm_s: {value: 5.989119119863301, tolerance: 0.29945595599316505}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 12.149999999998705, tolerance: 0.6074999999999353}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -102,17 +108,17 @@ scenarios:
       bead_placement_rms_mm: {value: 0.33825626710898987, tolerance: 0.016912813355449495}
       bead_on_target: {value: 0.6065677966101515, tolerance: 0.030328389830507577}
       true_gap_rms_error_mm: {value: 0.004673763471156798, tolerance: 0.00023368817355783988}
-      position_rms_mm: {value: 0.11901663333833122, tolerance: 0.005950831666916561}
-      tracking_rms_mm: {value: 0.00526292583730196, tolerance: 0.000263146291865098}
-      tracking_max_mm: {value: 0.015143680156515574, tolerance: 0.0007571840078257788}
-      angle_rms_deg: {value: 0.08648187245084363, tolerance: 0.004324093622542181}
-      angle_max_deg: {value: 0.21224112752974067, tolerance: 0.010612056376487034}
-      layer_height_rms_error_mm: {value: 0.004673872984049601, tolerance: 0.00023369364920248006}
-      layer_height_max_error_mm: {value: 0.012084549083259101, tolerance: 0.0006042274541629551}
+      position_rms_mm: {value: 0.11901663386254545, tolerance: 0.005950831693127273}
+      tracking_rms_mm: {value: 0.005262996357698823, tolerance: 0.00026314981788494115}
+      tracking_max_mm: {value: 0.015149297816787989, tolerance: 0.0007574648908393994}
+      angle_rms_deg: {value: 0.08648291500419589, tolerance: 0.004324145750209794}
+      angle_max_deg: {value: 0.212226380566019, tolerance: 0.010611319028300951}
+      layer_height_rms_error_mm: {value: 0.004673763471165276, tolerance: 0.0002336881735582638}
+      layer_height_max_error_mm: {value: 0.01208403728405669, tolerance: 0.0006042018642028346}
       path_completion: {value: 1.0000000000000007, tolerance: 0.005}
       path_coverage: {value: 1.0000000000000007, tolerance: 0.005}
-      speed_along_path_p5_mm_s: {value: 5.917784255090306, tolerance: 0.29588921275451535}
-      speed_along_path_max_mm_s: {value: 6.433532277010044, tolerance: 0.3216766138505022}
+      speed_along_path_p5_mm_s: {value: 5.917829857025873, tolerance: 0.2958914928512936}
+      speed_along_path_max_mm_s: {value: 6.434026333688848, tolerance: 0.32170131668444246}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 5.0600000000000245, tolerance: 0.2530000000000012}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -126,17 +132,17 @@ scenarios:
       bead_placement_rms_mm: {value: 0.3273822149601316, tolerance: 0.01636911074800658}
       bead_on_target: {value: 0.6287499999999948, tolerance: 0.03143749999999974}
       true_gap_rms_error_mm: {value: 0.003794330229480132, tolerance: 0.0001897165114740066}
-      position_rms_mm: {value: 0.07367963745916595, tolerance: 0.0036839818729582975}
-      tracking_rms_mm: {value: 0.005489202367562835, tolerance: 0.00027446011837814173}
-      tracking_max_mm: {value: 0.015625303629987382, tolerance: 0.0007812651814993691}
-      angle_rms_deg: {value: 0.07183656129828567, tolerance: 0.0035918280649142836}
-      angle_max_deg: {value: 0.24445926164523263, tolerance: 0.012222963082261631}
-      layer_height_rms_error_mm: {value: 0.0037945428353288544, tolerance: 0.00018972714176644274}
-      layer_height_max_error_mm: {value: 0.01129320613070951, tolerance: 0.0005646603065354755}
+      position_rms_mm: {value: 0.07367955985285086, tolerance: 0.0036839779926425434}
+      tracking_rms_mm: {value: 0.005488914001336346, tolerance: 0.0002744457000668173}
+      tracking_max_mm: {value: 0.01562622284380838, tolerance: 0.000781311142190419}
+      angle_rms_deg: {value: 0.071836215566955, tolerance: 0.0035918107783477504}
+      angle_max_deg: {value: 0.24448160207128847, tolerance: 0.012224080103564424}
+      layer_height_rms_error_mm: {value: 0.003794330229488709, tolerance: 0.00018971651147443546}
+      layer_height_max_error_mm: {value: 0.011291516828410009, tolerance: 0.0005645758414205004}
       path_completion: {value: 0.998357967730763, tolerance: 0.005}
       path_coverage: {value: 0.9999999999999934, tolerance: 0.005}
-      speed_along_path_p5_mm_s: {value: 5.978214691086448, tolerance: 0.29891073455432243}
-      speed_along_path_max_mm_s: {value: 6.348765105332043, tolerance: 0.3174382552666022}
+      speed_along_path_p5_mm_s: {value: 5.978045092131847, tolerance: 0.29890225460659237}
+      speed_along_path_max_mm_s: {value: 6.3490268544748325, tolerance: 0.31745134272374165}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 5.190000000000068, tolerance: 0.2595000000000034}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -150,17 +156,17 @@ scenarios:
       bead_placement_rms_mm: {value: 0.3341894091459332, tolerance: 0.01670947045729666}
       bead_on_target: {value: 0.644744318181822, tolerance: 0.0322372159090911}
       true_gap_rms_error_mm: {value: 0.0031881526953473965, tolerance: 0.00015940763476736983}
-      position_rms_mm: {value: 0.1548605589551687, tolerance: 0.0077430279477584355}
-      tracking_rms_mm: {value: 0.005356141300419737, tolerance: 0.00026780706502098686}
-      tracking_max_mm: {value: 0.020717239484525043, tolerance: 0.0010358619742262523}
-      angle_rms_deg: {value: 0.053292289159219866, tolerance: 0.0026646144579609934}
-      angle_max_deg: {value: 0.2549122094327993, tolerance: 0.012745610471639966}
-      layer_height_rms_error_mm: {value: 0.0031846987613921313, tolerance: 0.00015923493806960657}
-      layer_height_max_error_mm: {value: 0.008884397206193627, tolerance: 0.0004442198603096814}
+      position_rms_mm: {value: 0.15486049583285932, tolerance: 0.007743024791642967}
+      tracking_rms_mm: {value: 0.005358140507007281, tolerance: 0.00026790702535036407}
+      tracking_max_mm: {value: 0.020747609364869576, tolerance: 0.0010373804682434788}
+      angle_rms_deg: {value: 0.05329087702514803, tolerance: 0.0026645438512574015}
+      angle_max_deg: {value: 0.2549060280702528, tolerance: 0.01274530140351264}
+      layer_height_rms_error_mm: {value: 0.0031881526953464194, tolerance: 0.00015940763476732098}
+      layer_height_max_error_mm: {value: 0.00888517164406499, tolerance: 0.0004442585822032495}
       path_completion: {value: 0.9999999999999998, tolerance: 0.005}
       path_coverage: {value: 0.9999999999999998, tolerance: 0.005}
-      speed_along_path_p5_mm_s: {value: 5.957145100560961, tolerance: 0.29785725502804805}
-      speed_along_path_max_mm_s: {value: 6.204952447221734, tolerance: 0.3102476223610867}
+      speed_along_path_p5_mm_s: {value: 5.957168525223471, tolerance: 0.2978584262611736}
+      speed_along_path_max_mm_s: {value: 6.2051831608862065, tolerance: 0.31025915804431037}
       backtrack_mm: {value: 0, tolerance: 0.05}
       sim_duration_s: {value: 5.790000000000268, tolerance: 0.2895000000000134}
       joint_limit_violations: {value: 0, tolerance: 0}
@@ -171,13 +177,13 @@ scenarios:
     file: raster.yaml
     overlays: [../realism/lab.yaml]
     metrics:
-      bead_placement_rms_mm: {value: 0.5077213163797012, tolerance: 0.02538606581898506}
-      bead_on_target: {value: 0.9742974005057349, tolerance: 0.048714870025286745}
-      true_gap_rms_error_mm: {value: 0.06979807821428964, tolerance: 0.003489903910714482}
-      true_angle_rms_deg: {value: 1.3027835341322123, tolerance: 0.06513917670661061}
-      tracking_rms_mm: {value: 0.3114601125239288, tolerance: 0.015573005626196441}
-      angle_rms_deg: {value: 0.31439165300271843, tolerance: 0.015719582650135924}
-      layer_height_rms_error_mm: {value: 0.0697752970643183, tolerance: 0.003488764853215915}
+      bead_placement_rms_mm: {value: 0.5030696972093339, tolerance: 0.025153484860466698}
+      bead_on_target: {value: 0.9781646237549, tolerance: 0.048908231187745003}
+      true_gap_rms_error_mm: {value: 0.06988204168146087, tolerance: 0.0034941020840730435}
+      true_angle_rms_deg: {value: 1.3038396477306164, tolerance: 0.06519198238653083}
+      tracking_rms_mm: {value: 0.30680445284489144, tolerance: 0.015340222642244572}
+      angle_rms_deg: {value: 0.32047843666978226, tolerance: 0.016023921833489115}
+      layer_height_rms_error_mm: {value: 0.0698604662877343, tolerance: 0.0034930233143867155}
       path_completion: {value: 1.0000000000000002, tolerance: 0.005}
       joint_limit_violations: {value: 0, tolerance: 0}
       velocity_limit_violations: {value: 0, tolerance: 0}
