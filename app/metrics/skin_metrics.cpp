@@ -139,10 +139,35 @@ struct Capsule {
 using detail::Cloud;
 using Tree = detail::CloudTree;
 
+// the intended path's arc length at each of its points
+std::vector<double> arc_lengths(const IntendedPath& intended) {
+  std::vector<double> arc(static_cast<std::size_t>(intended.points.cols()), 0.0);
+  for (std::size_t k = 1; k < arc.size(); ++k) {
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    arc[k] = arc[k - 1] + (intended.points.col(i) - intended.points.col(i - 1)).norm();
+  }
+  return arc;
+}
+
+// an interval of the intended path's arc length (m)
+struct ArcSpan {
+  double lo = -INFINITY, hi = INFINITY;
+  bool overlaps(const ArcSpan& o) const { return lo <= o.hi && hi >= o.lo; }
+};
+
+// the arc of the intended segment a sample was laid for (its segment, clamped
+// to the path's), or the whole path for a sample that names none
+ArcSpan laid_for(const BeadSample& s, const std::vector<double>& arc) {
+  if (s.segment < 0) return {};
+  const std::size_t k = std::min<std::size_t>(s.segment, arc.size() - 2);
+  return {arc[k], arc[k + 1]};
+}
+
 // the scratch of the queries around one piece of the strip at a time: the
 // vertices near it, the capsules they belong to (each once), and the capsule
 // that covered the last sample (tried first: neighbouring samples share it)
 struct FootprintQuery {
+  ArcSpan window;  // of the intended stretch being sampled: capsules laid for it only
   std::vector<std::pair<unsigned, double>> near;
   std::vector<int> capsules;
   std::vector<int> listed;  // per capsule, the gather it was last listed in
@@ -155,7 +180,9 @@ struct FootprintQuery {
 // samples of nonzero width (the vertices) to find the capsules near a point.
 class Footprint {
  public:
-  Footprint(const std::vector<BeadSample>& bead, double join_distance) {
+  // arc: the intended path's arc length at each point (arc_lengths)
+  Footprint(const std::vector<BeadSample>& bead, double join_distance,
+            const std::vector<double>& arc) {
     // the vertices: the samples of nonzero width; one is joined to the next
     // when they are consecutive in the bead and closer than join_distance
     std::vector<size_t> kept;
@@ -176,9 +203,12 @@ class Footprint {
         vertex_capsules_[v][1] = vertex_capsules_[v + 1][0] = static_cast<int>(capsules_.size());
         capsules_.push_back(
             Capsule::segment(here.point, there.point, 0.5 * here.width, 0.5 * there.width));
+        const ArcSpan a = laid_for(here, arc), b = laid_for(there, arc);
+        spans_.push_back({std::min(a.lo, b.lo), std::max(a.hi, b.hi)});
       } else if (vertex_capsules_[v][0] < 0) {
         vertex_capsules_[v][1] = static_cast<int>(capsules_.size());
         capsules_.push_back(Capsule::disc(here.point, 0.5 * here.width));
+        spans_.push_back(laid_for(here, arc));
       }
     }
     // a point a capsule covers is within its largest radius of a point of its
@@ -195,7 +225,8 @@ class Footprint {
   bool empty() const { return points_.cols() == 0; }
   double reach() const { return reach_; }
 
-  // the capsules with a vertex within radius of p, into query.capsules
+  // the capsules with a vertex within radius of p that were laid for
+  // query.window, into query.capsules
   void gather(const Eigen::Vector3d& p, double radius, FootprintQuery& query) const {
     nanoflann::SearchParams params;
     params.sorted = false;
@@ -207,9 +238,10 @@ class Footprint {
       for (int c : vertex_capsules_[v]) {
         if (c < 0 || query.listed[c] == query.gathers) continue;
         query.listed[c] = query.gathers;
-        query.capsules.push_back(c);
+        if (spans_[c].overlaps(query.window)) query.capsules.push_back(c);
       }
     }
+    if (query.last >= 0 && !spans_[query.last].overlaps(query.window)) query.last = -1;
   }
 
   // whether q is covered: by the last sample's capsule, or one gathered
@@ -227,6 +259,7 @@ class Footprint {
  private:
   Eigen::Matrix3Xd points_;
   std::vector<Capsule> capsules_;
+  std::vector<ArcSpan> spans_;  // per capsule, the arc of the segments it was laid for
   std::vector<std::array<int, 2>> vertex_capsules_;  // the capsules before and after a vertex
   double reach_ = 0.0;
   Cloud cloud_{nullptr};
@@ -259,7 +292,8 @@ double bead_on_target(const std::vector<BeadSample>& bead, const IntendedPath& i
   if (!(sampling.step > 0) || sampling.lateral_bins < 1) {
     throw Error("skin metrics: bead_on_target needs a step > 0 and at least one lateral bin");
   }
-  const Footprint footprint(bead, sampling.join_distance);
+  const std::vector<double> arc = arc_lengths(intended);
+  const Footprint footprint(bead, sampling.join_distance, arc);
   if (footprint.empty()) return 0.0;
   const int bins = sampling.lateral_bins;
   // every bead vertex whose capsules can cover a lateral sample of a piece
@@ -276,6 +310,8 @@ double bead_on_target(const std::vector<BeadSample>& bead, const IntendedPath& i
     const int pieces = std::max(1, static_cast<int>(std::ceil(len / sampling.step - 1e-9)));
     const double piece_area = len / pieces * intended_width / bins;
     intended_area += len * intended_width;
+    // the bead laid for this stretch: within kCorrespondence of arc of it
+    query.window = {arc[k] - kCorrespondence, arc[k + 1] + kCorrespondence};
     for (int i = 0; i < pieces; ++i) {
       // the piece's midpoint, then the centres of the bins across the strip
       const Eigen::Vector3d p = a + (i + 0.5) / pieces * ab;
@@ -301,11 +337,7 @@ SkinMetrics skin_metrics(const std::vector<BeadSample>& bead, const IntendedPath
 
   // per sample, at the intended polyline's closest point (near its segment when it names one)
   const PolylineDistance polyline(intended.points);
-  std::vector<double> arc(static_cast<std::size_t>(intended.points.cols()), 0.0);
-  for (std::size_t k = 1; k < arc.size(); ++k) {
-    const Eigen::Index i = static_cast<Eigen::Index>(k);
-    arc[k] = arc[k - 1] + (intended.points.col(i) - intended.points.col(i - 1)).norm();
-  }
+  const std::vector<double> arc = arc_lengths(intended);
   std::vector<double> placement, gap_error, angle;
   for (const BeadSample& s : bead) {
     const IntendedPoint c = s.segment >= 0 ? closest_near(intended, arc, s.segment, s.point)

@@ -75,7 +75,11 @@ SkinMetrics skin_metrics(const std::vector<BeadSample>& bead, const IntendedPath
                          double target_gap, double intended_width);
 
 // The fraction of the intended bead's area (intended_width wide, see
-// BeadOnTargetSampling) that the deposited bead covers. The deposited bead
+// BeadOnTargetSampling) that the deposited bead laid for it covers: each
+// segment of the intended path counts only the capsules whose samples name
+// a segment within kCorrespondence of arc of it (or name none), so that a
+// bead on a neighbouring raster line, or on the other pass of a crossing, is
+// not on target (placement's rule, closest_near). The deposited bead
 // is the union of the discs centred on its centreline whose radius is half
 // the bead's local width: the centreline joins consecutive samples of nonzero width
 // closer than join_distance, the width interpolated linearly between them.

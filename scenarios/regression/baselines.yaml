@@ -12,12 +12,16 @@
 # tracking rms -1.5 %, angle rms +1.9 %); the other entries end before 12 s
 # and did not move. Their values are this day's run, as before the fix: they
 # had moved within their tolerances since 2026-12-16.
+# And bead_on_target now measures each stretch of the intended bead against
+# the bead laid for it (metrics/skin_metrics.hpp): a neighbouring line's or a
+# crossing's bead no longer counts. It moved raster -0.01 %, spiral -1.9 %,
+# figure_eight -3.8 %, plus_figure_eight -2.3 %, lab_raster -0.2 %.
 scenarios:
   raster:
     file: raster.yaml
     metrics:
       bead_placement_rms_mm: {value: 0.4282830723197231, tolerance: 0.021414153615986156}
-      bead_on_target: {value: 0.9693326271186478, tolerance: 0.04846663135593239}
+      bead_on_target: {value: 0.9692266949152578, tolerance: 0.04846133474576289}
       true_gap_rms_error_mm: {value: 0.005043823106329794, tolerance: 0.00025219115531648973}
       position_rms_mm: {value: 0.199925488412778, tolerance: 0.0099962744206389}
       tracking_rms_mm: {value: 0.24128922737939978, tolerance: 0.01206446136896999}
@@ -39,7 +43,7 @@ scenarios:
     file: spiral.yaml
     metrics:
       bead_placement_rms_mm: {value: 0.478281924231561, tolerance: 0.023914096211578053}
-      bead_on_target: {value: 0.8986979166666886, tolerance: 0.04493489583333443}
+      bead_on_target: {value: 0.8819791666666849, tolerance: 0.04409895833333424}
       true_gap_rms_error_mm: {value: 0.00497205014900073, tolerance: 0.0002486025074500365}
       position_rms_mm: {value: 0.29740907800695776, tolerance: 0.014870453900347889}
       tracking_rms_mm: {value: 0.47384342659291895, tolerance: 0.023692171329645947}
@@ -61,7 +65,7 @@ scenarios:
     file: figure_eight.yaml
     metrics:
       bead_placement_rms_mm: {value: 0.5660754819181117, tolerance: 0.02830377409590559}
-      bead_on_target: {value: 0.7839488636363942, tolerance: 0.03919744318181971}
+      bead_on_target: {value: 0.7539299242424528, tolerance: 0.03769649621212264}
       true_gap_rms_error_mm: {value: 0.0075520494386395265, tolerance: 0.00037760247193197635}
       position_rms_mm: {value: 0.2887995626789979, tolerance: 0.014439978133949897}
       tracking_rms_mm: {value: 0.3689180333601794, tolerance: 0.01844590166800897}
@@ -154,7 +158,7 @@ scenarios:
     overlays: [../tuned/plus.yaml]
     metrics:
       bead_placement_rms_mm: {value: 0.3341894091459332, tolerance: 0.01670947045729666}
-      bead_on_target: {value: 0.644744318181822, tolerance: 0.0322372159090911}
+      bead_on_target: {value: 0.6299715909090914, tolerance: 0.03149857954545457}
       true_gap_rms_error_mm: {value: 0.0031881526953473965, tolerance: 0.00015940763476736983}
       position_rms_mm: {value: 0.15486049583285932, tolerance: 0.007743024791642967}
       tracking_rms_mm: {value: 0.005358140507007281, tolerance: 0.00026790702535036407}
@@ -178,7 +182,7 @@ scenarios:
     overlays: [../realism/lab.yaml]
     metrics:
       bead_placement_rms_mm: {value: 0.5030696972093339, tolerance: 0.025153484860466698}
-      bead_on_target: {value: 0.9781646237549, tolerance: 0.048908231187745003}
+      bead_on_target: {value: 0.9763560200797218, tolerance: 0.04881780100398609}
       true_gap_rms_error_mm: {value: 0.06988204168146087, tolerance: 0.0034941020840730435}
       true_angle_rms_deg: {value: 1.3038396477306164, tolerance: 0.06519198238653083}
       tracking_rms_mm: {value: 0.30680445284489144, tolerance: 0.015340222642244572}
