@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_write.hpp"
@@ -52,8 +53,26 @@ std::string shards_text(const Study& s, const std::vector<int>& shards) {
   return (shards.size() == 1 ? "shard " : "shards ") + joined(names, ", ");
 }
 
-// a folder as given, read: its record and its complete rows
-Folder read_folder(const std::string& dir) {
+// refuses a folder that a sweep is still writing (its lock held), naming
+// its shards when its record says them, and the process to wait for
+void check_not_written(const std::string& dir, const FolderReadLock& lock) {
+  if (!lock.busy()) return;
+  std::string what = dir;
+  try {
+    const StudyRecord record = read_record(dir);
+    what = shards_text(record.study, record.shards) + " in " + dir;
+  } catch (const Error&) {
+    // no record yet: the folder alone names it
+  }
+  throw Error("merge: " + what + " is still being written by process " + lock.writer() +
+              " (a sweep holds its lock, " + lock.file() +
+              "); wait for it to finish, then merge again");
+}
+
+// a folder as given, read under `lock` (no sweep writes it meanwhile): its
+// record and its complete rows
+Folder read_folder(const std::string& dir, const FolderReadLock& lock) {
+  check_not_written(dir, lock);
   try {
     return {dir, read_record(dir), read_trials(fs::path(dir) / kTrialsFile)};
   } catch (const Error& e) {
@@ -225,7 +244,14 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
                           bool partial) {
   if (dirs.empty()) throw Error("merge: no shard folders given");
   std::vector<Folder> folders;
-  for (const std::string& d : dirs) folders.push_back(read_folder(d));
+  {
+    // each folder read under its read lock, all held until every one is read
+    std::vector<std::unique_ptr<FolderReadLock>> reading;
+    for (const std::string& d : dirs) {
+      reading.push_back(std::make_unique<FolderReadLock>(d));
+      folders.push_back(read_folder(d, *reading.back()));
+    }
+  }
   check_one_study(folders);
   check_no_shard_twice(folders);
   std::vector<std::string> header;

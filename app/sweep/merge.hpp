@@ -8,6 +8,8 @@
 // is not of its folder's shards, a trial that differs between folders (timing
 // columns aside), and, unless partial, a shard missing or a shard that did
 // not finish; --out may be a merged folder again, never a sweep's own folder.
+// Each folder is read under its read lock (common/folder_lock.hpp): one that
+// a sweep still writes is refused, naming the process to wait for.
 
 #include <string>
 #include <vector>

@@ -5,12 +5,14 @@
 // (tests/app/test_sweep.cpp: a complete set merges to the unsharded sweep.)
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "common/folder_lock.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/sweep_spec.hpp"
 #include "sweep/merge.hpp"
@@ -233,6 +235,34 @@ TEST(Merge, AnOldRecordResumesAsBeforeAndThenMerges) {
   EXPECT_EQ(read_json(s0 / "sweep.json").at("spec_hash"), load_sweep(file.string()).spec_hash);
   EXPECT_EQ(merge_sweeps({s0.string()}, (dir / "merged").string(), true).missing_shards,
             std::vector<int>{1});
+}
+
+// a shard whose sweep still runs (its folder's lock held, here by this
+// process) is refused as still being written, naming the process to wait for
+TEST(Merge, AShardStillBeingWrittenNamesItsProcess) {
+  const fs::path dir = test::fresh_dir("merge", "running");
+  const fs::path file = write_sweep(dir, 2);
+  const fs::path s0 = dir / "s0", s1 = dir / "s1", out = dir / "merged";
+  ASSERT_EQ(run_shard(file, s0, 0, 2).runs, 1);
+  ASSERT_EQ(run_shard(file, s1, 1, 2).runs, 1);
+  // shard 1's sweep is back at work on its folder: its row not written yet
+  const std::string rows = test::read_text(s1 / "trials.csv");
+  std::ofstream(s1 / "trials.csv", std::ios::trunc) << rows.substr(0, rows.find('\n') + 1);
+  {
+    const FolderLock running(s1.string());
+    EXPECT_EQ(merge_error({s0, s1}, out),
+              "merge: shard 1/2 in " + s1.string() + " is still being written by process " +
+                  std::to_string(::getpid()) + " (a sweep holds its lock, " +
+                  (s1 / ".ppfc.lock").string() + "); wait for it to finish, then merge again");
+    // --partial does not take a folder that is being written either
+    EXPECT_NE(merge_error({s0, s1}, out, true).find("is still being written by process"),
+              std::string::npos);
+    EXPECT_FALSE(fs::exists(out));
+  }
+  // once it stopped: an unfinished shard, as before
+  EXPECT_NE(merge_error({s0, s1}, out).find("it did not finish, sweep --resume continues it"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace
