@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -199,6 +200,7 @@ TrialDraw draw_trial(const SweepSpec& spec, int trial) {
   TrialDraw d;
   d.trial = trial;
   d.seed = derive_seed(spec.seed, static_cast<std::uint64_t>(trial));
+  if (spec.trial_seeds == TrialSeeds::per_trial) d.scenario_seed = derive_seed(d.seed, 0);
   d.assignments = spec.set;
   Random random(d.seed);
   for (const SweepParameter& p : spec.parameters) {
@@ -217,6 +219,7 @@ Scenario base_scenario(const SweepSpec& spec) {
 
 Scenario trial_scenario(const SweepSpec& spec, const TrialDraw& draw) {
   Scenario s = base_scenario(spec);
+  if (draw.scenario_seed) s.seed = *draw.scenario_seed;
   const std::string where = spec.file;
   // file values of set: and of the draws resolve against the sweep file's folder
   const std::string dir = fs::path(spec.file).parent_path().string();
@@ -287,6 +290,36 @@ void dry_run(const SweepSpec& spec, const std::string& dir) {
 
 }  // namespace
 
+namespace {
+
+// trial_seeds: read, or implied (per_trial, unless set: gives a seed), and
+// checked against a seed in set: or among the parameters
+void read_trial_seeds(SweepSpec& spec, const MapEntry* given) {
+  const auto set_seed = std::find_if(spec.set.begin(), spec.set.end(),
+                                     [](const std::string& a) { return a.rfind("seed=", 0) == 0; });
+  const bool drawn = std::any_of(spec.parameters.begin(), spec.parameters.end(),
+                                 [](const SweepParameter& p) { return p.key == "seed"; });
+  if (!given) {
+    spec.trial_seeds = set_seed != spec.set.end() ? TrialSeeds::common : TrialSeeds::per_trial;
+    return;
+  }
+  spec.trial_seeds = read_choice(given->value, given->site, {"per_trial", "common"}) == "common"
+                         ? TrialSeeds::common
+                         : TrialSeeds::per_trial;
+  if (spec.trial_seeds == TrialSeeds::common && drawn) {
+    fail(given->key_mark, "trial_seeds",
+         "common keeps the base scenario's seed for every trial, but 'seed' is drawn per trial "
+         "(parameters); say trial_seeds: per_trial");
+  }
+  if (spec.trial_seeds == TrialSeeds::per_trial && set_seed != spec.set.end()) {
+    fail(given->key_mark, "trial_seeds",
+         "per_trial gives each trial a seed of its own, but set: gives every trial seed " +
+             set_seed->substr(5) + "; say trial_seeds: common");
+  }
+}
+
+}  // namespace
+
 SweepSpec load_sweep(const std::string& file) {
   const std::string text = read_yaml_text(file, "a sweep file");
   const YAML::Node root = parse_yaml_document(text, file);
@@ -301,10 +334,15 @@ SweepSpec load_sweep(const std::string& file) {
   if (!root.IsMap())
     fail(top.mark, "",
          "expected a map with base, seed, trials, set, parameters, found " + describe(root));
-  for (const MapEntry& e :
-       map_entries(root, top,
-                   {"name", "base", "overlays", "seed", "trials", "set", "parameters", "limits"}))
+  const std::vector<MapEntry> entries = map_entries(
+      root, top,
+      {"name", "base", "overlays", "seed", "trials", "set", "parameters", "limits", "trial_seeds"});
+  const MapEntry* trial_seeds = nullptr;
+  for (const MapEntry& e : entries) {
+    if (e.name == "trial_seeds") trial_seeds = &e;
     read_entry(spec, e, dir);
+  }
+  read_trial_seeds(spec, trial_seeds);
   if (spec.base.empty())
     fail(top.mark, "base", "expected the base scenario file ('base: ../nominal.yaml')");
   dry_run(spec, dir);

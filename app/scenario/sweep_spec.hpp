@@ -19,6 +19,7 @@
 //   limits:                        # optional: each trial's pass criteria
 //     tracking_max_mm: {max: 0.3}
 //     nozzle_contacts: {max: 0}
+//   trial_seeds: per_trial         # or common (see TrialSeeds)
 //
 // Distributions: uniform {min, max}; normal {mean, std}; integer {min, max}
 // (inclusive); choice {values: [...]} (YAML values; a file name resolves
@@ -31,6 +32,7 @@
 // file, line, column and key.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,19 @@
 #include "scenario/scenario_loader.hpp"
 
 namespace ppfc::app {
+
+// How the trials' scenarios are seeded (the scenario's seed: its sensor
+// noise, skin, scan, patient and robot draws):
+// - per_trial (the default): each trial a seed of its own, derive_seed(draw
+//   seed, 0), the draw seed being derive_seed(sweep seed, trial): the
+//   Monte-Carlo reading, every random draw of the scenario varies with the
+//   parameters. A drawn `seed` parameter is the trial's seed instead.
+// - common: every trial keeps the base scenario's seed (common random
+//   numbers): the trials differ only in the parameters drawn, the right
+//   reading for a parameter's effect. A drawn `seed` contradicts it, and so
+//   does a `seed` in set: with per_trial written out (both refused); a file
+//   that does not say which and sets `seed` is common.
+enum class TrialSeeds { per_trial, common };
 
 struct SweepParameter {
   enum class Kind { uniform, normal, integer, choice, ball };
@@ -59,6 +74,7 @@ struct SweepSpec {
   std::vector<std::string> overlays;
   std::uint64_t seed = 1;
   int trials = 100;
+  TrialSeeds trial_seeds = TrialSeeds::per_trial;
   std::vector<std::string> set;  // "key=value" applied to every trial
   std::vector<SweepParameter> parameters;
   std::vector<MetricLimit> limits;  // in the file's order
@@ -70,7 +86,9 @@ struct SweepSpec {
 // one trial's draw: its seed, the overrides, and the numbers for trials.csv
 struct TrialDraw {
   int trial = 0;
-  std::uint64_t seed = 0;                // the seed of the draw (sweep seed, trial)
+  std::uint64_t seed = 0;  // the seed of the draw (sweep seed, trial)
+  // the trial's scenario seed (per_trial), before set: and the draws
+  std::optional<std::uint64_t> scenario_seed;
   std::vector<std::string> assignments;  // "key=value", after SweepSpec::set
   std::vector<std::string> columns;      // "calibration.translation_mm[0]", ...
   std::vector<std::string> cells;        // their values as text

@@ -6,6 +6,9 @@ name: calibration
 base: ../nominal.yaml
 seed: 2026
 trials: 200
+# the same forearm and sensor noise in every trial (the base's seed, common
+# random numbers): the spread is the calibration error's alone
+trial_seeds: common
 set:
   path.area_mm2: 100
 parameters:

@@ -7,6 +7,9 @@ name: calibration_full
 base: ../nominal.yaml
 seed: 2027
 trials: 1000
+# the same forearm and sensor noise in every trial (the base's seed, common
+# random numbers): the spread is the calibration error's alone
+trial_seeds: common
 parameters:
   calibration.translation_mm: {distribution: ball, max: 3.0}
   calibration.rotation_deg: {distribution: ball, max: 2.0}

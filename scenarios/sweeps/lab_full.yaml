@@ -2,8 +2,8 @@
 # with every error source of scenarios/realism/lab.yaml (the scan, the
 # patient, the mounted rangefinder, the robot's kinematic errors, its
 # encoders, elastic joints and unknown load), each trial with its own seed
-# for every random draw of the preset (the scenario's seed is a parameter:
-# a sweep leaves the base's seed alone unless it draws one) and a calibration
+# for every random draw of the preset (the scenario's seed is a parameter,
+# which trial_seeds: per_trial takes as the trial's) and a calibration
 # error drawn uniform in direction and length up to 3 mm and 2 deg, as
 # calibration_full.yaml.
 # On 2 cores: see docs/realism.md ("What the models cost") for the wall time.
@@ -13,6 +13,8 @@ base: ../nominal.yaml
 overlays: [../realism/lab.yaml]
 seed: 2027
 trials: 1000
+# a seed per trial: the drawn seed below is each trial's own
+trial_seeds: per_trial
 parameters:
   calibration.translation_mm: {distribution: ball, max: 3.0}
   calibration.rotation_deg: {distribution: ball, max: 2.0}

@@ -6,6 +6,8 @@ name: plus_robustness
 base: ../nominal.yaml
 seed: 10
 trials: 60
+# a seed per trial: the drawn seed below (a forearm each) is each trial's own
+trial_seeds: per_trial
 overlays: [../tuned/plus.yaml]
 parameters:
   path.pattern: {distribution: choice, values: [raster, spiral, figure_eight]}

@@ -8,6 +8,8 @@ name: robustness
 base: ../nominal.yaml
 seed: 8
 trials: 60
+# a seed per trial: the drawn seed below is each trial's own
+trial_seeds: per_trial
 parameters:
   seed: {distribution: integer, min: 1, max: 1000000}
   path.pattern: {distribution: choice, values: [raster, spiral, figure_eight]}
