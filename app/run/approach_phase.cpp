@@ -1,5 +1,6 @@
 #include "run/approach_phase.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "run/controllers.hpp"
@@ -13,6 +14,7 @@ constexpr int kSettleReadings = 20;                  // control periods it must 
 constexpr double kApproachTimeout = 10.0;            // s
 constexpr double kLateralTolerance = 0.02e-3;        // m off the line over point 0
 constexpr double kAxisTolerance = 0.1 * M_PI / 180;  // rad from n_d,0
+constexpr double kNoiseDeviations = 4.0;             // of the encoders' error, SettleTolerances
 
 ApproachGains approach_gains(const Scenario& s) {
   ApproachGains g;
@@ -20,11 +22,35 @@ ApproachGains approach_gains(const Scenario& s) {
   return g;
 }
 
+// the skew matrix of v: skew(v) x = v x x
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
 }  // namespace
+
+SettleTolerances settle_tolerances(const RobotModel& model,
+                                   const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   const Eigen::Vector3d& normal, const EncoderSection& encoder) {
+  const double variance = encoder.noise_std_rad * encoder.noise_std_rad +
+                          encoder.resolution_rad * encoder.resolution_rad / 12.0;
+  Kinematics kin(model.dof());
+  forward_kinematics(model, q, kin);
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - normal * normal.transpose();
+  const Eigen::Matrix3Xd lateral = across * kin.J.topRows<3>();
+  const Eigen::Matrix3Xd turn = skew(kin.n) * kin.J.bottomRows<3>();
+  const double lateral_std = std::sqrt(variance * lateral.squaredNorm());
+  const double axis_std = std::sqrt(variance * turn.squaredNorm());
+  return {std::max(kLateralTolerance, kNoiseDeviations * lateral_std),
+          std::max(kAxisTolerance, kNoiseDeviations * axis_std)};
+}
 
 ApproachPhase::ApproachPhase(const World& w)
     : path_(w.path),
       target_(w.scenario.layer_height.target_mm * 1e-3),
+      tolerances_(settle_tolerances(w.model, w.q_start, w.path.normal(0), w.scenario.encoder)),
       controller_(w.model, w.path.point(0), w.path.normal(0), layer_height_controller(w.scenario),
                   approach_gains(w.scenario)) {}
 
@@ -35,7 +61,7 @@ const Eigen::VectorXd& ApproachPhase::step(const Eigen::Ref<const Eigen::VectorX
   row.lambda = path_.segment_coordinate(0, p);
   row.status.kind = StepKind::approach;
   if (a.command_limited) row.status.events |= kCommandLimited;
-  aligned_ = a.lateral_error < kLateralTolerance && a.axis_error < kAxisTolerance;
+  aligned_ = a.lateral_error < tolerances_.lateral && a.axis_error < tolerances_.axis;
   return a.qd_command;
 }
 
