@@ -8,9 +8,11 @@ timing_*) depend on the machine and its load; the same set as ppfc-sim merge
 ignores, machine_dependent in `ppfc-sim metrics --json` (--sim, else PPFC_SIM,
 else $PPFC_BUILD_DIR/app/ppfc-sim, else build/app/ppfc-sim). Every other
 column must be the same, in the same order, with the same rows in the same
-order. Prints one line, "LABEL: N and M rows, K columns compared: identical"
-(or DIFFERENT, with the first difference), and exits 0 if identical, 1 if not,
-2 if a file or ppfc-sim cannot be read.
+order; a column that only ACTUAL has is listed as new, not compared (a new
+metric adds a column), one that only EXPECTED has is a difference. Prints one
+line, "LABEL: N and M rows, K columns compared: identical" (with "; new: ..."
+when ACTUAL has new columns, or DIFFERENT with the first difference), and
+exits 0 if identical, 1 if not, 2 if a file or ppfc-sim cannot be read.
 """
 import argparse
 import csv
@@ -28,9 +30,11 @@ def read(path):
 
 
 def first_difference(header_a, rows_a, header_b, rows_b, timing):
-    """None if the two files agree outside the timing columns, else why not."""
+    """None if the two files agree outside the timing columns and the columns
+    only the second has, else why not."""
+    new = set(header_b) - set(header_a)
     cols_a = [c for c in header_a if c not in timing]
-    cols_b = [c for c in header_b if c not in timing]
+    cols_b = [c for c in header_b if c not in timing and c not in new]
     if cols_a != cols_b:
         return "the columns differ: %s" % sorted(set(cols_a) ^ set(cols_b))
     if len(rows_a) != len(rows_b):
@@ -63,9 +67,11 @@ def main():
         return 2
     why = first_difference(header_a, rows_a, header_b, rows_b, timing)
     compared = sum(c not in timing for c in header_a)
-    print("%s: %d and %d rows, %d columns compared: %s"
+    new = [c for c in header_b if c not in header_a]
+    print("%s: %d and %d rows, %d columns compared: %s%s"
           % (a.label, len(rows_a), len(rows_b), compared,
-             "identical" if why is None else "DIFFERENT (%s)" % why))
+             "identical" if why is None else "DIFFERENT (%s)" % why,
+             "; new: " + ", ".join(new) if new else ""))
     return 0 if why is None else 1
 
 

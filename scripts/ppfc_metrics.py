@@ -2,7 +2,7 @@
 
 The scripts that compare or print metrics read each metric's unit, direction,
 gate tolerance, machine dependence and text from here instead of a list of
-their own (app/metrics/metric_facts.cpp is the one table). The binary is
+their own (app/metrics/metric_list.hpp is the one table). The binary is
 PPFC_SIM, else $PPFC_BUILD_DIR/app/ppfc-sim, else build/app/ppfc-sim in this
 checkout; a script may pass its own path (an option) first.
 """

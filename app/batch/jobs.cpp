@@ -30,9 +30,9 @@ JobResult run_one(const Job& job, const fs::path& dir) {
       fs::create_directories(dir / job.run_dir);
       options.out_dir = (dir / job.run_dir).string();
     }
-    result.metrics = to_json(run_world(build_world(job.scenario), options).metrics);
+    result.metrics = run_world(build_world(job.scenario), options).metrics;
   } catch (const std::exception& e) {
-    result.metrics = nullptr;
+    result.metrics.reset();
     result.error = e.what();
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -14,11 +14,11 @@
 
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "metrics/metrics.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -49,9 +49,12 @@ struct Job {
 std::string job_hash(const Job& job);
 
 struct JobResult {
-  nlohmann::json metrics;  // the run's metrics (to_json); null when it did not run
-  std::string error;       // why not
-  double seconds = 0;      // the run's wall time
+  std::optional<RunMetrics> metrics;  // the run's metrics; none when it did not run
+  std::string error;                  // why not
+  double seconds = 0;                 // the run's wall time
+
+  // the run completed its path
+  bool completed() const { return metrics && metrics->outcome == Outcome::completed; }
 };
 
 // called as each job finishes, from one thread at a time

@@ -9,7 +9,6 @@
 
 #include "common/atomic_write.hpp"
 #include "common/folder_lock.hpp"
-#include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -37,17 +36,6 @@ void check_identity(const StudyFolder& f) {
   if (f.continues ? f.continues(before) : before == f.identity) return;
   throw Error(f.out_dir + " holds another " + f.kind + " (" + file.string() + " differs: " +
               before.dump() + "); --restart starts it over, or choose another --out");
-}
-
-// a cell read back as to_json typed the metric (its type in a default run's metrics)
-json cell_value(const std::string& cell, const json& kind) {
-  if (cell.empty()) return nullptr;
-  if (kind.is_string()) return cell;
-  if (kind.is_number_float()) return std::strtod(cell.c_str(), nullptr);
-  if (kind.is_number_unsigned()) return std::strtoull(cell.c_str(), nullptr, 10);
-  if (kind.is_number_integer()) return std::strtoll(cell.c_str(), nullptr, 10);
-  const json parsed = json::parse(cell, nullptr, false);
-  return parsed.is_discarded() ? json(cell) : parsed;
 }
 
 // rows handed in any order, from any thread, appended to a file in the order
@@ -100,7 +88,7 @@ std::vector<bool> keep_rows(const std::vector<Job>& jobs, const CsvTable& t, std
                   " (an input was edited since); --restart runs the study again, or choose "
                   "another --out");
     }
-    results[it->second] = result_of_cells(t.header, row);
+    results[it->second] = result_of_cells(row, labels, file.string() + ":" + std::to_string(k + 2));
     kept[it->second] = true;
   }
   return kept;
@@ -133,48 +121,29 @@ CsvTable open_study_table(const StudyFolder& f) {
   return t;
 }
 
-std::vector<std::string> metric_columns() {
-  std::vector<std::string> out;
-  const json metrics = to_json(RunMetrics{});
-  for (const auto& [key, value] : metrics.items()) {
-    if (key == "seed" || key == "scenario") continue;  // a table's labels have them
-    out.push_back(key);
-  }
-  return out;
-}
-
-std::vector<std::string> metric_cells(const JobResult& r, const std::string& hash) {
+std::vector<std::string> result_cells(const JobResult& r, const std::string& hash) {
+  if (r.metrics) return metric_cells(*r.metrics);
   std::vector<std::string> cells;
   for (const std::string& column : metric_columns()) {
-    if (r.metrics.is_object()) {
-      const auto it = r.metrics.find(column);
-      cells.push_back(it == r.metrics.end() ? "" : metric_text(*it));
-    } else {
-      cells.push_back(column == "outcome"         ? kErrorPrefix + r.error
-                      : column == "scenario_hash" ? hash
-                                                  : "");
-    }
+    cells.push_back(column == "outcome"         ? kErrorPrefix + r.error
+                    : column == "scenario_hash" ? hash
+                                                : "");
   }
   return cells;
 }
 
-JobResult result_of_cells(const std::vector<std::string>& header,
-                          const std::vector<std::string>& row) {
-  static const json kinds = to_json(RunMetrics{});
+JobResult result_of_cells(const std::vector<std::string>& row, std::size_t labels,
+                          const std::string& where) {
+  static const std::size_t outcome =
+      std::find(metric_columns().begin(), metric_columns().end(), "outcome") -
+      metric_columns().begin();
   JobResult r;
-  const auto outcome = std::find(header.begin(), header.end(), "outcome") - header.begin();
-  const std::string& o = row.at(outcome);
+  const std::string& o = row.at(labels + outcome);
   if (o.rfind(kErrorPrefix, 0) == 0) {
-    r.metrics = nullptr;
     r.error = o.substr(std::string(kErrorPrefix).size());
     return r;
   }
-  r.metrics = json::object();
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    const auto kind = kinds.find(header[c]);
-    if (kind == kinds.end() || header[c] == "seed" || header[c] == "scenario") continue;
-    r.metrics[header[c]] = cell_value(row[c], *kind);
-  }
+  r.metrics = metrics_from_cells(row, labels, where);
   return r;
 }
 
@@ -201,10 +170,8 @@ std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOption
     OrderedRows rows(file);
     run_jobs(jobs, pending, dir.string(), o.threads, [&](std::size_t i, const JobResult& r) {
       std::vector<std::string> cells = jobs[i].labels;
-      for (std::string& c : metric_cells(r, job_hash(jobs[i]))) cells.push_back(c);
-      const double seconds = r.seconds;
-      results[i] = result_of_cells(folder.header, cells);
-      results[i].seconds = seconds;
+      for (std::string& c : result_cells(r, job_hash(jobs[i]))) cells.push_back(c);
+      results[i] = r;
       rows.add(position[i], csv_row(cells));
       if (o.on_done) o.on_done(i, results[i]);
     });
@@ -214,7 +181,7 @@ std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOption
   outcome.runs = static_cast<int>(pending.size());
   outcome.skipped = static_cast<int>(jobs.size() - pending.size());
   for (const JobResult& r : results) {
-    outcome.failures += !r.metrics.is_object() || r.metrics.value("outcome", "") != "completed";
+    outcome.failures += !r.completed();
   }
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -28,6 +28,7 @@
 
 #include "batch/jobs.hpp"
 #include "common/csv.hpp"
+#include "metrics/metric_cells.hpp"
 
 namespace ppfc::app {
 
@@ -50,18 +51,16 @@ struct StudyFolder {
 // The caller holds the folder's FolderLock. Throws ppfc::Error (exit 2).
 CsvTable open_study_table(const StudyFolder& folder);
 
-// the columns after a table's labels: every metric of a run's metrics.json
-// but seed and scenario, in its (sorted) order
-std::vector<std::string> metric_columns();
-
-// a run's metrics as cells of those columns; a job that did not run has
+// a job's result as cells of metric_columns() (metrics/metric_cells.hpp),
+// the columns after a table's labels; a job that did not run has
 // "error: <why>" as its outcome, its scenario's hash and nothing else
-std::vector<std::string> metric_cells(const JobResult& result, const std::string& scenario_hash);
+std::vector<std::string> result_cells(const JobResult& result, const std::string& scenario_hash);
 
-// the metrics a row's cells say, as to_json gives them (the inverse of
-// metric_cells: numbers written with 17 digits read back to the same double)
-JobResult result_of_cells(const std::vector<std::string>& header,
-                          const std::vector<std::string>& row);
+// the result a row's cells say from column `labels` on (the inverse of
+// result_cells: numbers written with 17 digits read back to the same double).
+// Throws ppfc::Error naming `where` ("compare.csv:3") and the column.
+JobResult result_of_cells(const std::vector<std::string>& row, std::size_t labels,
+                          const std::string& where);
 
 struct StudyOptions {
   StudyFolder folder;  // header: the label columns; metric_columns() follow
@@ -74,7 +73,7 @@ struct StudyOptions {
 struct StudyOutcome {
   int runs = 0;      // by this call
   int skipped = 0;   // kept from an earlier call (--resume)
-  int failures = 0;  // jobs whose outcome is not "completed", of all
+  int failures = 0;  // jobs that did not complete their path (or did not run), of all
   double wall_time_s = 0;
 };
 

@@ -37,9 +37,8 @@ const MetricFacts& gated_metric(const std::string& name, const Site& key_site) {
 }
 
 BaselineMetric read_metric(const MapEntry& m) {
-  gated_metric(m.name, {m.key_mark, m.site.key, m.site.base_dir});
   BaselineMetric x;
-  x.metric = m.name;
+  x.metric = gated_metric(m.name, {m.key_mark, m.site.key, m.site.base_dir}).id;
   bool has_value = false, has_tolerance = false;
   for (const MapEntry& f : map_entries(m.value, m.site, {"value", "tolerance"})) {
     if (f.name == "value") {
@@ -121,8 +120,8 @@ std::string baselines_text(const std::vector<BaselineEntry>& entries, const std:
     if (!e.overlays.empty()) y << "    overlays: [" << join(e.overlays_as_written, ", ") << "]\n";
     y << "    metrics:\n";
     for (const BaselineMetric& x : e.metrics) {
-      const double tolerance = gate_tolerance(*find_metric(x.metric), x.value);
-      y << "      " << x.metric << ": {value: " << format_number(x.value)
+      const double tolerance = gate_tolerance(metric(x.metric), x.value);
+      y << "      " << metric(x.metric).name << ": {value: " << format_number(x.value)
         << ", tolerance: " << format_number(tolerance) << "}\n";
     }
   }

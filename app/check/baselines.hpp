@@ -18,10 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "metrics/metric_list.hpp"
+
 namespace ppfc::app {
 
 struct BaselineMetric {
-  std::string metric;
+  MetricId metric = MetricId::tracking_rms_mm;
   double value = 0, tolerance = 0;
 };
 

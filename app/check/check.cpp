@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "batch/jobs.hpp"
@@ -42,13 +41,15 @@ std::vector<BaselineEntry> selected(const std::vector<BaselineEntry>& entries,
 }
 
 // one metric against its baseline
-CheckRow judge(const std::string& scenario, const BaselineMetric& x, const nlohmann::json& now) {
-  CheckRow row{scenario, x.metric, x.value, std::nan(""), x.tolerance, false, "FAILED: no result"};
-  if (!now.contains(x.metric)) return row;
-  row.now = now.at(x.metric).get<double>();
+CheckRow judge(const std::string& scenario, const BaselineMetric& x, const JobResult& run) {
+  const MetricFacts& facts = metric(x.metric);
+  CheckRow row{scenario, facts.name,         x.value, std::nan(""), x.tolerance,
+               false,    "FAILED: no result"};
+  if (!run.metrics) return row;
+  row.now = metric_value(*run.metrics, x.metric);
   const double change = row.now - x.value;
   row.pass = std::abs(change) <= x.tolerance * (1 + 1e-12) + 1e-15;
-  const Better better = find_metric(x.metric)->better;
+  const Better better = facts.better;
   const bool improved = better == Better::higher ? change > 0 : change < 0;
   row.verdict = row.pass                    ? "ok"
                 : better == Better::neither ? "CHANGED"
@@ -59,13 +60,14 @@ CheckRow judge(const std::string& scenario, const BaselineMetric& x, const nlohm
 
 // the entry's run, its outcome and every metric judged
 std::vector<CheckRow> judge_entry(const BaselineEntry& e, const JobResult& run) {
-  const nlohmann::json now = run.metrics.is_object() ? run.metrics : nlohmann::json::object();
   std::string failure = run.error;
-  const std::string outcome = now.value("outcome", "");
-  if (failure.empty() && outcome != "completed") failure = "the run ended with " + outcome;
+  if (failure.empty() && !run.completed()) {
+    failure = run.metrics ? std::string("the run ended with ") + outcome_text(run.metrics->outcome)
+                          : std::string("the run did not run");
+  }
   std::vector<CheckRow> rows{
       {e.name, "outcome", 0, 0, 0, failure.empty(), failure.empty() ? "ok" : "FAILED: " + failure}};
-  for (const BaselineMetric& x : e.metrics) rows.push_back(judge(e.name, x, now));
+  for (const BaselineMetric& x : e.metrics) rows.push_back(judge(e.name, x, run));
   return rows;
 }
 
@@ -192,7 +194,9 @@ void rewrite_baselines(const std::string& baselines_file, const CheckResult& res
   for (BaselineEntry& e : entries) {
     for (BaselineMetric& x : e.metrics) {
       for (const CheckRow& r : result.rows) {
-        if (r.scenario == e.name && r.metric == x.metric && std::isfinite(r.now)) x.value = r.now;
+        if (r.scenario == e.name && r.metric == metric(x.metric).name && std::isfinite(r.now)) {
+          x.value = r.now;
+        }
       }
     }
   }

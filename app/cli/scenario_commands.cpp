@@ -39,7 +39,8 @@ void print_scan(const SkinScan& scan, const ScanSection& s) {
 // what run prints of a finished run
 void print_run(const std::string& name, const RunMetrics& m, const std::string& out) {
   std::printf("%s: %s, path %.1f %% printed (coverage %.1f %%), %.1fx real time\n", name.c_str(),
-              m.outcome.c_str(), 100 * m.path_completion, 100 * m.path_coverage, m.realtime_factor);
+              outcome_text(m.outcome), 100 * m.path_completion, 100 * m.path_coverage,
+              m.realtime_factor);
   std::printf(
       "what the robot believes: tracking rms %.4f mm (max %.4f), position rms %.4f mm (floor "
       "%.4f), angle rms %.4f deg, layer height rms %.4f mm (max %.4f), speed along the path "

@@ -13,7 +13,6 @@ namespace ppfc::app {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 // a row with a job's outcome
 RunRow with_result(RunRow row, const JobResult& r) {
@@ -75,32 +74,18 @@ std::vector<std::string> scenario_stems(const std::vector<std::string>& files,
 
 std::string run_line(const RunRow& r, double seconds) {
   char text[400];
-  if (!r.metrics.is_object()) {
+  if (!r.metrics) {
     std::snprintf(text, sizeof text, "%s: error: %s", r.run_dir.c_str(), r.error.c_str());
     return text;
   }
-  const json& m = r.metrics;
-  // the bead's placement on the skin, where metrics.json has it
-  std::string bead;
-  if (m.contains("bead_placement_rms_mm") && m["bead_placement_rms_mm"].is_number()) {
-    char part[64];
-    std::snprintf(part, sizeof part, ", bead placement rms %.4f mm",
-                  m["bead_placement_rms_mm"].get<double>());
-    bead += part;
-  }
-  if (m.contains("bead_on_target") && m["bead_on_target"].is_number()) {
-    char part[64];
-    std::snprintf(part, sizeof part, ", on target %.1f %%",
-                  100 * m["bead_on_target"].get<double>());
-    bead += part;
-  }
+  const RunMetrics& m = *r.metrics;
   std::snprintf(text, sizeof text,
                 "%s: %s, tracking rms %.4f mm (max %.4f), angle rms %.4f deg, layer height rms "
-                "%.4f mm, bead volume cv %.3f%s, %.1f s",
-                r.run_dir.c_str(), m.value("outcome", "").c_str(), m.value("tracking_rms_mm", 0.0),
-                m.value("tracking_max_mm", 0.0), m.value("angle_rms_deg", 0.0),
-                m.value("layer_height_rms_error_mm", 0.0), m.value("bead_volume_cv", 0.0),
-                bead.c_str(), seconds);
+                "%.4f mm, bead volume cv %.3f, bead placement rms %.4f mm, on target %.1f %%, "
+                "%.1f s",
+                r.run_dir.c_str(), outcome_text(m.outcome), m.tracking_rms_mm, m.tracking_max_mm,
+                m.angle_rms_deg, m.layer_height_rms_error_mm, m.bead_volume_cv,
+                m.bead_placement_rms_mm, 100 * m.bead_on_target, seconds);
   return text;
 }
 

@@ -72,7 +72,7 @@ std::vector<std::string> scenario_stems(const std::vector<std::string>& files,
                                         const std::string& command);
 
 // the progress line of a finished run: "runs/...: completed, tracking rms
-// ..., 1.2 s", with the bead's placement where metrics.json has it
+// ..., bead placement rms ..., on target ..., 1.2 s"
 std::string run_line(const RunRow& row, double seconds);
 
 }  // namespace ppfc::app

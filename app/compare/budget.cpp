@@ -118,8 +118,9 @@ std::vector<std::string> budget_columns() {
 BatchReport budget_report() {
   return {"ppfc-sim budget",
           {"scenario", "controller", "source"},
-          {"bead_placement_rms_mm", "bead_on_target", "true_gap_rms_error_mm", "true_angle_rms_deg",
-           "tracking_rms_mm", "layer_height_rms_error_mm"},
+          {MetricId::bead_placement_rms_mm, MetricId::bead_on_target,
+           MetricId::true_gap_rms_error_mm, MetricId::true_angle_rms_deg, MetricId::tracking_rms_mm,
+           MetricId::layer_height_rms_error_mm},
           {"source"},
           {"scenario", "controller"},
           kBudgetPng};

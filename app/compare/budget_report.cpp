@@ -1,5 +1,6 @@
 #include "compare/budget_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -10,11 +11,9 @@ namespace ppfc::app {
 
 namespace {
 
-bool any_row_has(const std::vector<RunRow>& rows, const std::string& key) {
-  for (const RunRow& r : rows) {
-    if (r.metrics.is_object() && r.metrics.contains(key) && r.metrics[key].is_number()) return true;
-  }
-  return false;
+bool any_row_ran(const std::vector<RunRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const RunRow& r) { return r.metrics.has_value(); });
 }
 
 std::string signed_text(double v) { return (v >= 0 ? "+" : "") + number_text(v); }
@@ -22,17 +21,17 @@ std::string signed_text(double v) { return (v >= 0 ? "+" : "") + number_text(v);
 // below an attributed table: the dominant source, and the sources' increments
 // (how much worse than none each source's mean is) against all's
 void attribution(std::ostringstream& md, const RunGroups& g, const BudgetMetric& metric) {
-  const MetricFacts& facts = app::metric(metric.key);
+  const MetricFacts& facts = app::metric(metric.id);
   for (const std::string& s : g.scenarios) {
     for (const std::string& c : g.controllers) {
       md << "- " << s << ", " << c << ": ";
-      const double none = mean_of(g.values(s, c, kSourceNone, metric.key));
+      const double none = mean_of(g.values(s, c, kSourceNone, metric.id));
       if (!std::isfinite(none)) {
         md << "no value for none\n";
         continue;
       }
       const auto increment = [&](const std::string& source) {
-        const double m = mean_of(g.values(s, c, source, metric.key));
+        const double m = mean_of(g.values(s, c, source, metric.id));
         return facts.better == Better::higher  ? none - m
                : facts.better == Better::lower ? m - none
                                                : std::abs(m - none);
@@ -63,10 +62,10 @@ void attribution(std::ostringstream& md, const RunGroups& g, const BudgetMetric&
 
 void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const RunGroups& g,
                   const BudgetMetric& metric) {
-  const MetricFacts& facts = app::metric(metric.key);
+  const MetricFacts& facts = app::metric(metric.id);
   md << "## " << metric_title(facts) << (metric.attributed ? "" : ", the robot's view") << "\n\n";
-  if (!any_row_has(rows, metric.key)) {
-    md << "`" << metric.key << "` is not in these runs' metrics.json.\n\n";
+  if (!any_row_ran(rows)) {
+    md << "`" << facts.name << "` is not in these runs' metrics.json.\n\n";
     return;
   }
   md << "| scenario | source |";
@@ -78,7 +77,7 @@ void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const
     for (const std::string& source : g.sources) {
       md << "| " << s << " | " << source << " |";
       for (const std::string& c : g.controllers) {
-        md << ' ' << mean_and_worst(g.values(s, c, source, metric.key), facts.better) << " |";
+        md << ' ' << mean_and_worst(g.values(s, c, source, metric.id), facts.better) << " |";
       }
       md << "\n";
     }
@@ -92,12 +91,13 @@ void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const
 }  // namespace
 
 const std::vector<BudgetMetric>& budget_metrics() {
+  using M = MetricId;
   static const std::vector<BudgetMetric> m = {
-      {"bead_placement_rms_mm"}, {"bead_placement_max_mm"},
-      {"bead_on_target"},        {"true_gap_rms_error_mm"},
-      {"true_gap_max_error_mm"}, {"true_angle_rms_deg"},
-      {"true_angle_max_deg"},    {"tracking_rms_mm", false},
-      {"angle_rms_deg", false},  {"layer_height_rms_error_mm", false},
+      {M::bead_placement_rms_mm}, {M::bead_placement_max_mm},
+      {M::bead_on_target},        {M::true_gap_rms_error_mm},
+      {M::true_gap_max_error_mm}, {M::true_angle_rms_deg},
+      {M::true_angle_max_deg},    {M::tracking_rms_mm, false},
+      {M::angle_rms_deg, false},  {M::layer_height_rms_error_mm, false},
   };
   return m;
 }
@@ -120,9 +120,9 @@ std::string budget_markdown(const std::vector<RunRow>& rows,
     const std::vector<const RunRow*>& runs = g.by_controller.at(c);
     md << "- " << c << ": " << outcome_counts(runs);
     const char* separator = "; ";
-    for (const char* key :
-         {"nozzle_contacts", "joint_limit_violations", "velocity_limit_violations"}) {
-      md << separator << app::metric(key).label << ' ' << metric_total(runs, key);
+    for (const MetricId id : {MetricId::nozzle_contacts, MetricId::joint_limit_violations,
+                              MetricId::velocity_limit_violations}) {
+      md << separator << app::metric(id).label << ' ' << metric_total(runs, id);
       separator = ", ";
     }
     md << "\n";

@@ -12,7 +12,7 @@ namespace ppfc::app {
 // one table of budget.md; its title and which seed is the worst come from
 // the metric registry (metrics/metric_facts.hpp)
 struct BudgetMetric {
-  std::string key;  // in metrics.json
+  MetricId id;
   // below the table, per controller: the dominant source and whether the
   // sources' increments add up to all's (the skin-frame truth metrics); the
   // others are the robot's view, for contrast
@@ -30,7 +30,7 @@ const std::vector<BudgetMetric>& budget_metrics();
 // increment over none (among those other than none and all) and the
 // root-sum-square of those increments beside all's; then per controller the
 // runs completed and the totals of nozzle contacts and limit violations.
-// A metric no row has gets a line saying so instead of its table.
+// Without a row that ran, a metric gets a line saying so instead of its table.
 std::string budget_markdown(const std::vector<RunRow>& rows,
                             const std::vector<BudgetMetric>& metrics, const std::string& preset);
 

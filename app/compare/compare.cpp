@@ -140,13 +140,14 @@ std::vector<std::string> compare_columns() {
 }
 
 BatchReport compare_report() {
-  return {"ppfc-sim compare",
-          {"scenario", "controller"},
-          {"tracking_rms_mm", "angle_rms_deg", "layer_height_rms_error_mm", "path_coverage",
-           "bead_placement_rms_mm", "true_gap_rms_error_mm"},
-          {"scenario"},
-          {"controller"},
-          kComparePng};
+  return {
+      "ppfc-sim compare",
+      {"scenario", "controller"},
+      {MetricId::tracking_rms_mm, MetricId::angle_rms_deg, MetricId::layer_height_rms_error_mm,
+       MetricId::path_coverage, MetricId::bead_placement_rms_mm, MetricId::true_gap_rms_error_mm},
+      {"scenario"},
+      {"controller"},
+      kComparePng};
 }
 
 }  // namespace ppfc::app

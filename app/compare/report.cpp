@@ -13,56 +13,42 @@ namespace {
 // a column of compare.md: a metric of the registry, which gives its title
 // and which seed is the worst
 struct Column {
-  const char* key;
-  bool mean_only = false;     // not the controller's doing (a floor): the mean alone
-  bool when_present = false;  // only when a row has the metric
+  MetricId id;
+  bool mean_only = false;  // not the controller's doing (a floor): the mean alone
 };
 
 const std::vector<Column>& columns() {
+  using M = MetricId;
   static const std::vector<Column> c = {
-      {"tracking_rms_mm"},
-      {"tracking_max_mm"},
-      {"position_rms_mm"},
-      {"position_floor_rms_mm", true},
-      {"angle_rms_deg"},
-      {"layer_height_rms_error_mm"},
-      {"bead_placement_rms_mm", false, true},
-      {"bead_on_target", false, true},
-      {"true_gap_rms_error_mm", false, true},
-      {"speed_along_path_p5_mm_s"},
-      {"speed_along_path_p95_mm_s"},
-      {"backtrack_mm"},
-      {"path_coverage"},
-      {"bead_volume_cv"},
-      {"solve_time_p99_ms"},
+      {M::tracking_rms_mm},
+      {M::tracking_max_mm},
+      {M::position_rms_mm},
+      {M::position_floor_rms_mm, true},
+      {M::angle_rms_deg},
+      {M::layer_height_rms_error_mm},
+      {M::bead_placement_rms_mm},
+      {M::bead_on_target},
+      {M::true_gap_rms_error_mm},
+      {M::speed_along_path_p5_mm_s},
+      {M::speed_along_path_p95_mm_s},
+      {M::backtrack_mm},
+      {M::path_coverage},
+      {M::bead_volume_cv},
+      {M::solve_time_p99_ms},
   };
   return c;
 }
 
 // the mean of a metric over a group's seeds, NaN without a value
-double mean(const RunGroups& g, const std::string& s, const std::string& c,
-            const std::string& key) {
-  return mean_of(g.values(s, c, "", key));
-}
-
-// the columns of compare.md for these rows
-std::vector<Column> shown_columns(const std::vector<RunRow>& rows) {
-  std::vector<Column> out;
-  for (const Column& c : columns()) {
-    bool present = !c.when_present;
-    for (const RunRow& r : rows) {
-      present = present || (r.metrics.is_object() && r.metrics.contains(c.key));
-    }
-    if (present) out.push_back(c);
-  }
-  return out;
+double mean(const RunGroups& g, const std::string& s, const std::string& c, MetricId id) {
+  return mean_of(g.values(s, c, "", id));
 }
 
 // a row per scenario and controller, a cell per column
-void table(std::ostringstream& md, const std::vector<RunRow>& rows, const RunGroups& g) {
+void table(std::ostringstream& md, const RunGroups& g) {
   md << "| scenario | controller |";
-  const std::vector<Column> shown = shown_columns(rows);
-  for (const Column& c : shown) md << ' ' << metric_title(metric(c.key)) << " |";
+  const std::vector<Column>& shown = columns();
+  for (const Column& c : shown) md << ' ' << metric_title(metric(c.id)) << " |";
   md << " outcomes |\n|---|---|";
   for (std::size_t i = 0; i < shown.size(); ++i) md << "---|";
   md << "---|\n";
@@ -72,10 +58,10 @@ void table(std::ostringstream& md, const std::vector<RunRow>& rows, const RunGro
       if (!group) continue;
       md << "| " << s << " | " << c << " |";
       for (const Column& column : shown) {
-        const std::vector<double> v = metric_values(*group, column.key);
+        const std::vector<double> v = metric_values(*group, column.id);
         md << ' '
            << (column.mean_only ? number_text(mean_of(v))
-                                : mean_and_worst(v, metric(column.key).better))
+                                : mean_and_worst(v, metric(column.id).better))
            << " |";
       }
       md << ' ' << outcome_counts(*group) << " |\n";
@@ -89,7 +75,7 @@ std::string best_of(const RunGroups& g, const std::string& s, const MetricFacts&
   std::string best, others;
   double best_value = std::nan("");
   for (const std::string& c : g.controllers) {
-    const double v = mean(g, s, c, m.name);
+    const double v = mean(g, s, c, m.id);
     if (!std::isfinite(v)) continue;
     if (m.better != Better::neither && (best.empty() || is_better(m.better, v, best_value))) {
       if (!best.empty()) others += ", " + best + " " + number_text(best_value);
@@ -108,8 +94,7 @@ std::string best_of(const RunGroups& g, const std::string& s, const MetricFacts&
   return text;
 }
 
-void best_lines(std::ostringstream& md, const RunGroups& g,
-                const std::vector<std::string>& judged) {
+void best_lines(std::ostringstream& md, const RunGroups& g, const std::vector<MetricId>& judged) {
   md << "\nBest (the mean over the seeds, lower or higher as `ppfc-sim metrics` says):\n\n";
   for (const std::string& s : g.scenarios) {
     md << "- " << s << ":";
@@ -123,16 +108,16 @@ void best_lines(std::ostringstream& md, const RunGroups& g,
 
 // the baseline against each PPFC, metric by metric (none neither way better)
 void baseline_lines(std::ostringstream& md, const RunGroups& g,
-                    const std::vector<std::string>& judged) {
+                    const std::vector<MetricId>& judged) {
   md << "\nCLIK against each PPFC (the better mean wins):\n\n";
   for (const std::string& s : g.scenarios) {
     if (!g.find(s, "clik")) continue;
     for (const std::string& c : g.controllers) {
       if (c == "clik" || !g.find(s, c)) continue;
       std::string wins, losses;
-      for (const std::string& key : judged) {
-        const MetricFacts& m = metric(key);
-        const double b = mean(g, s, "clik", key), v = mean(g, s, c, key);
+      for (const MetricId id : judged) {
+        const MetricFacts& m = metric(id);
+        const double b = mean(g, s, "clik", id), v = mean(g, s, c, id);
         if (!is_better(m.better, b, v) && !is_better(m.better, v, b)) continue;
         std::string& list = is_better(m.better, b, v) ? wins : losses;
         list += (list.empty() ? "" : ", ") + m.label + " (" + number_text(b) + " against " +
@@ -147,20 +132,20 @@ void baseline_lines(std::ostringstream& md, const RunGroups& g,
 
 }  // namespace
 
-const std::vector<std::string>& compare_judged() {
-  static const std::vector<std::string> judged = {"tracking_rms_mm", "angle_rms_deg",
-                                                  "layer_height_rms_error_mm", "path_completion"};
+const std::vector<MetricId>& compare_judged() {
+  static const std::vector<MetricId> judged = {MetricId::tracking_rms_mm, MetricId::angle_rms_deg,
+                                               MetricId::layer_height_rms_error_mm,
+                                               MetricId::path_completion};
   return judged;
 }
 
-std::string compare_markdown(const std::vector<RunRow>& rows,
-                             const std::vector<std::string>& judged) {
+std::string compare_markdown(const std::vector<RunRow>& rows, const std::vector<MetricId>& judged) {
   const RunGroups g(rows);
   std::ostringstream md;
   md << "# ppfc-sim compare\n\n"
      << "Each cell: the mean over the seeds, and the worst seed in brackets (the largest, or the "
      << "smallest where higher is better; both ends where neither is).\n\n";
-  table(md, rows, g);
+  table(md, g);
   best_lines(md, g, judged);
   if (g.has_controller("clik")) baseline_lines(md, g, judged);
   return md.str();

@@ -5,9 +5,7 @@
 #include <cstdio>
 #include <map>
 
-#include "batch/study_table.hpp"
-#include "common/csv.hpp"
-#include "metrics/metrics.hpp"
+#include "metrics/metric_cells.hpp"
 
 namespace ppfc::app {
 
@@ -45,22 +43,18 @@ std::vector<std::string> label_cells(const RunRow& row, const std::vector<std::s
   return cells;
 }
 
-std::vector<double> metric_values(const std::vector<const RunRow*>& group, const std::string& key) {
+std::vector<double> metric_values(const std::vector<const RunRow*>& group, MetricId id) {
   std::vector<double> out;
   for (const RunRow* r : group) {
-    if (r->metrics.is_object() && r->metrics.contains(key) && r->metrics[key].is_number()) {
-      out.push_back(r->metrics[key].get<double>());
-    }
+    if (r->metrics) out.push_back(metric_value(*r->metrics, id));
   }
   return out;
 }
 
-long long metric_total(const std::vector<const RunRow*>& group, const std::string& key) {
+long long metric_total(const std::vector<const RunRow*>& group, MetricId id) {
   long long sum = 0;
   for (const RunRow* r : group) {
-    if (r->metrics.is_object() && r->metrics.contains(key) && r->metrics[key].is_number()) {
-      sum += r->metrics[key].get<long long>();
-    }
+    if (r->metrics) sum += static_cast<long long>(metric_value(*r->metrics, id));
   }
   return sum;
 }
@@ -115,17 +109,17 @@ const std::vector<const RunRow*>* RunGroups::find(const std::string& scenario,
 }
 
 std::vector<double> RunGroups::values(const std::string& scenario, const std::string& controller,
-                                      const std::string& source, const std::string& key) const {
+                                      const std::string& source, MetricId id) const {
   const std::vector<const RunRow*>* group = find(scenario, controller, source);
-  return group ? metric_values(*group, key) : std::vector<double>{};
+  return group ? metric_values(*group, id) : std::vector<double>{};
 }
 
 std::string outcome_counts(const std::vector<const RunRow*>& group) {
   std::map<std::string, int> counts;
   int completed = 0;
   for (const RunRow* r : group) {
-    std::string o = r->metrics.is_object() ? r->metrics.value("outcome", "") : "error";
-    if (o == "completed") {
+    const std::string o = r->metrics ? outcome_text(r->metrics->outcome) : "error";
+    if (r->metrics && r->metrics->outcome == Outcome::completed) {
       ++completed;
     } else {
       ++counts[o];

@@ -3,15 +3,16 @@
 // The runs of ppfc-sim compare and ppfc-sim budget as their tables see them:
 // one row per run (its labels, folder and metrics.json), the CSV of the rows,
 // and the statistics over a group of rows that compare.md and budget.md
-// print (every number in them comes from the CSV's cells).
+// print.
 
 #include <map>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "metrics/metric_facts.hpp"
+#include "metrics/metrics.hpp"
 
 namespace ppfc::app {
 
@@ -20,9 +21,9 @@ struct RunRow {
   std::string controller;
   std::string source;  // budget's error source ("" in compare)
   int seed = 0;
-  std::string run_dir;     // relative to the batch's folder
-  nlohmann::json metrics;  // the run's metrics.json; null when it did not run
-  std::string error;       // why not
+  std::string run_dir;                // relative to the batch's folder
+  std::optional<RunMetrics> metrics;  // the run's; none when it did not run
+  std::string error;                  // why not
 };
 
 // label columns, then every metric of metrics.json but seed and scenario, in
@@ -33,11 +34,11 @@ std::vector<std::string> run_columns(const std::vector<std::string>& labels);
 // seed, run_dir)
 std::vector<std::string> label_cells(const RunRow& row, const std::vector<std::string>& labels);
 
-// the values of one metric over the rows that have it as a number
-std::vector<double> metric_values(const std::vector<const RunRow*>& group, const std::string& key);
+// the values of one metric over the rows that ran
+std::vector<double> metric_values(const std::vector<const RunRow*>& group, MetricId id);
 
-// the sum of one integer metric (limit violations, contacts) over the rows
-long long metric_total(const std::vector<const RunRow*>& group, const std::string& key);
+// the sum of one integer metric (limit violations, contacts) over the rows that ran
+long long metric_total(const std::vector<const RunRow*>& group, MetricId id);
 
 double mean_of(const std::vector<double>& v);  // NaN when empty
 
@@ -64,7 +65,7 @@ struct RunGroups {
                                          const std::string& source = "") const;
   // one metric's values over a group (none without the group)
   std::vector<double> values(const std::string& scenario, const std::string& controller,
-                             const std::string& source, const std::string& key) const;
+                             const std::string& source, MetricId id) const;
 };
 
 // "5/5 completed", "3/5 completed, 2 lost_path"

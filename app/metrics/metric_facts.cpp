@@ -9,123 +9,16 @@ namespace ppfc::app {
 
 namespace {
 
-// what a family of metrics measures (its rms, std and max alike), as the
-// metric tables of README.md and docs/usage.md say it
-const char* const kRegistered =
-    "Table II's measure: printed tool positions registered (ICP) onto `P_d - h_d N_d`";
-const char* const kFloor =
-    "the same for a perfect controller's tool path: the calibration error's floor";
-const char* const kTracking = "printed tool positions against the achievable path, no registration";
-const char* const kSpeed = "tool displacement along the achievable path per control period";
-const char* const kAngle = "tool axis against the interpolated desired normal (7)";
-const char* const kLayer = "true gap minus `h_d`, in the robot's view";
-const char* const kPlacement = "deposit points against the intended path, along the skin";
-const char* const kTrueGap = "the true gap under the nozzle against `h_d`, on the moving skin";
-const char* const kTrueAngle = "nozzle axis against the true skin's normal at the intended point";
-const char* const kSolve = "OCP solve times (wall clock)";
-const char* const kStepParts =
-    "wall time of a control step by part (solver, controllers, physics, sensor, recorder, after "
-    "the loop); `timing_step_us` is their sum";
-
-// a length or distance error, mm: 5 %, with a floor (0.1 um) far below 20 %
-// of the smallest such error a baseline holds (PPFC+'s 3 um layer height)
-MetricFacts length(const char* name, const char* label, const char* what) {
-  return {name, "mm", Better::lower, false, {0.05, 1e-4}, label, what};
-}
-// an angle error, deg: 5 %, floor 0.001 deg (PPFC+'s smallest is 0.05 deg)
-MetricFacts angle(const char* name, const char* label, const char* what) {
-  return {name, "deg", Better::lower, false, {0.05, 1e-3}, label, what};
-}
-// a speed along the path, mm/s: neither way is better
-MetricFacts speed(const char* name, const char* label) {
-  return {name, "mm/s", Better::neither, false, {0.05, 1e-2}, label, kSpeed};
-}
-// a ratio of 0 to about 1
-MetricFacts ratio(const char* name, Better better, const char* label, const char* what) {
-  return {name, "1", better, false, {0.05, 1e-4}, label, what};
-}
-// a part of the path: 0.005 of it (a 0.5 mm point of a short path), at least
-// 0.75 of it printed in every baseline
-MetricFacts path_part(const char* name, const char* label, const char* what) {
-  return {name, "1", Better::higher, false, {0.0, 5e-3}, label, what};
-}
-// what must not happen: any change of the count fails
-MetricFacts event(const char* name, const char* label, const char* what) {
-  return {name, "count", Better::lower, false, {0.0, 0.0}, label, what};
-}
-// a count that may move a little (a run's length, its iterations)
-MetricFacts count(const char* name, Better better, const char* label, const char* what) {
-  return {name, "count", better, false, {0.05, 0.0}, label, what};
-}
-// a wall-clock timing: never compared
-MetricFacts clock(const char* name, const char* unit, const char* label, const char* what) {
-  return {name, unit, Better::lower, true, {}, label, what};
-}
-
-// clang-format off
+// the registry's entries, one per line of the metric list, in its order
 std::vector<MetricFacts> table() {
   return {
-      length("position_rms_mm", "position rms", kRegistered),
-      length("position_std_mm", "position std", kRegistered),
-      length("position_max_mm", "position max", kRegistered),
-      length("position_floor_rms_mm", "position floor rms", kFloor),
-      length("position_floor_max_mm", "position floor max", kFloor),
-      length("tracking_rms_mm", "tracking rms", kTracking),
-      length("tracking_std_mm", "tracking std", kTracking),
-      length("tracking_max_mm", "tracking max", kTracking),
-      speed("speed_along_path_p5_mm_s", "speed along path p5"),
-      speed("speed_along_path_p50_mm_s", "speed along path p50"),
-      speed("speed_along_path_p95_mm_s", "speed along path p95"),
-      speed("speed_along_path_max_mm_s", "speed along path max"),
-      speed("speed_along_path_min_mm_s", "speed along path min"),
-      // zero in every baseline: a floor of the path's 0.05 mm, below which
-      // a backwards step is the sensor's noise
-      {"backtrack_mm", "mm", Better::lower, false, {0.05, 0.05}, "backtrack", "how far the tool's place along the path went back, in all"},
-      path_part("path_coverage", "path coverage", "part of the path's length with a printed position within 0.5 mm"),
-      angle("angle_rms_deg", "angle rms", kAngle),
-      angle("angle_std_deg", "angle std", kAngle),
-      angle("angle_max_deg", "angle max", kAngle),
-      length("layer_height_rms_error_mm", "layer height rms error", kLayer),
-      length("layer_height_max_error_mm", "layer height max error", kLayer),
-      ratio("bead_volume_cv", Better::lower, "bead volume cv", "std / mean of the bead's volume per mm over 1 mm bins"),
-      length("bead_placement_rms_mm", "bead placement rms", kPlacement),
-      length("bead_placement_max_mm", "bead placement max", kPlacement),
-      ratio("bead_on_target", Better::higher, "bead on target", "part of the intended bead the deposited bead covers"),
-      length("true_gap_rms_error_mm", "true gap rms error", kTrueGap),
-      length("true_gap_max_error_mm", "true gap max error", kTrueGap),
-      angle("true_angle_rms_deg", "true angle rms", kTrueAngle),
-      angle("true_angle_max_deg", "true angle max", kTrueAngle),
-      clock("solve_time_mean_ms", "ms", "solve time mean", kSolve),
-      clock("solve_time_std_ms", "ms", "solve time std", kSolve),
-      clock("solve_time_p99_ms", "ms", "solve time p99", kSolve),
-      clock("solve_time_max_ms", "ms", "solve time max", kSolve),
-      event("solver_failures", "solver failures", "control steps whose solve fell back or stopped"),
-      clock("solve_overruns", "count", "solve overruns", "solves slower than `controller.time_limit_ms` (wall clock)"),
-      count("solves_not_converged", Better::lower, "solves not converged", "solves cut by an iteration or time cap, stalled or failed"),
-      count("printed_points", Better::neither, "printed points", "control steps while extruding"),
-      count("icp_iterations", Better::neither, "ICP iterations", "iterations of the position metrics' registration"),
-      path_part("path_completion", "path completion", "path coverage up to the farthest point reached: a skipped part never counts"),
-      {"sim_duration_s", "s", Better::neither, false, {0.05, 0.01}, "sim duration", "simulated time to the loop's end"},  // floor: a control step
-      clock("wall_time_s", "s", "wall time", "wall time to the loop's end"),
-      {"realtime_factor", "1", Better::higher, true, {}, "real-time factor", "`sim_duration_s` over `wall_time_s`"},
-      clock("timing_solver_us", "us", "solver per step", kStepParts),
-      clock("timing_controller_us", "us", "controllers per step", kStepParts),
-      clock("timing_physics_us", "us", "physics per step", kStepParts),
-      clock("timing_sensor_us", "us", "sensor per step", kStepParts),
-      clock("timing_record_us", "us", "recorder per step", kStepParts),
-      clock("timing_post_us", "us", "after the loop per step", kStepParts),
-      clock("timing_step_us", "us", "control step", kStepParts),
-      event("joint_limit_violations", "joint limit violations", "joint-samples of the physics steps outside the Panda's joint range"),
-      event("velocity_limit_violations", "velocity limit violations", "joint-samples of the physics steps over the Panda's velocity limit"),
-      count("acceleration_limit_exceedances", Better::lower, "acceleration limit exceedances", "joint-samples of the control steps over the Panda's acceleration limit"),
-      count("command_rate_limited_samples", Better::lower, "rate-limited samples", "joint-samples of the command the interface's rate limiter changed"),
-      event("nozzle_contacts", "nozzle contacts", "times the nozzle touched the skin"),
-      count("torque_clipping_steps", Better::lower, "torque clips", "joint torques clipped at the Panda's limits"),
-      count("sensor_nan_readings", Better::neither, "sensor NaN readings", "rangefinder samples that arrived as NaN flagged valid"),
-      count("sensor_invalid_readings", Better::neither, "sensor invalid readings", "rangefinder samples dropped, out of range or without a hit"),
+#define PPFC_METRIC_FACTS(owner, member, type, unit, better, machine, relative, floor, label, \
+                          description)                                                        \
+  {MetricId::member, #member, unit, Better::better, machine, {relative, floor}, label, description},
+      PPFC_METRICS(PPFC_METRIC_FACTS)
+#undef PPFC_METRIC_FACTS
   };
 }
-// clang-format on
 
 }  // namespace
 
@@ -140,6 +33,8 @@ const MetricFacts* find_metric(const std::string& name) {
                                [&](const MetricFacts& m) { return m.name == name; });
   return it == facts.end() ? nullptr : &*it;
 }
+
+const MetricFacts& metric(MetricId id) { return metric_facts()[static_cast<std::size_t>(id)]; }
 
 const MetricFacts& metric(const std::string& name) {
   const MetricFacts* m = find_metric(name);

@@ -4,7 +4,9 @@
 // metrics.json beside its value. Its name, unit, which way is better,
 // whether it depends on the machine, the tolerance the regression gate
 // allows it, and the text tables show (a short label and what it measures).
-// One entry per metric, read by everything that compares or prints metrics:
+// One entry per metric of the metric list (metrics/metric_list.hpp, which
+// also makes the members of RunMetrics), read by everything that compares or
+// prints metrics:
 // the gate (app/check), compare and budget (app/compare), merge and the
 // sweep's summary (app/sweep), `ppfc-sim metrics` and through its --json the
 // Python scripts; README.md's and docs/usage.md's metric tables are
@@ -12,6 +14,8 @@
 
 #include <string>
 #include <vector>
+
+#include "metrics/metric_list.hpp"
 
 namespace ppfc::app {
 
@@ -24,6 +28,7 @@ struct GateTolerance {
 };
 
 struct MetricFacts {
+  MetricId id;
   std::string name;  // the key of metrics.json
   std::string unit;  // "mm", "deg", "mm/s", "ms", "us", "s", "1" (a ratio), "count"
   Better better = Better::lower;
@@ -43,6 +48,9 @@ const MetricFacts* find_metric(const std::string& name);
 
 // the entry of name; a ppfc::Error naming it when it is none
 const MetricFacts& metric(const std::string& name);
+
+// the entry of id
+const MetricFacts& metric(MetricId id);
 
 // name is a metric that depends on the machine (false for any other name)
 bool depends_on_machine(const std::string& name);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "metrics/path_progress.hpp"
 #include "metrics/registration.hpp"
@@ -154,81 +153,6 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.solve_time_std_ms = t.std;
   out.solve_time_p99_ms = t.p99;
   out.solve_time_max_ms = t.max;
-}
-
-nlohmann::json to_json(const RunMetrics& m) {
-  return {{"position_rms_mm", m.position_rms_mm},
-          {"position_std_mm", m.position_std_mm},
-          {"position_max_mm", m.position_max_mm},
-          {"position_floor_rms_mm", m.position_floor_rms_mm},
-          {"position_floor_max_mm", m.position_floor_max_mm},
-          {"tracking_rms_mm", m.tracking_rms_mm},
-          {"tracking_std_mm", m.tracking_std_mm},
-          {"tracking_max_mm", m.tracking_max_mm},
-          {"speed_along_path_p5_mm_s", m.speed_along_path_p5_mm_s},
-          {"speed_along_path_p50_mm_s", m.speed_along_path_p50_mm_s},
-          {"speed_along_path_p95_mm_s", m.speed_along_path_p95_mm_s},
-          {"speed_along_path_max_mm_s", m.speed_along_path_max_mm_s},
-          {"speed_along_path_min_mm_s", m.speed_along_path_min_mm_s},
-          {"backtrack_mm", m.backtrack_mm},
-          {"path_coverage", m.path_coverage},
-          {"angle_rms_deg", m.angle_rms_deg},
-          {"angle_std_deg", m.angle_std_deg},
-          {"angle_max_deg", m.angle_max_deg},
-          {"layer_height_rms_error_mm", m.layer_height_rms_error_mm},
-          {"layer_height_max_error_mm", m.layer_height_max_error_mm},
-          {"bead_volume_cv", m.bead_volume_cv},
-          {"bead_placement_rms_mm", m.bead_placement_rms_mm},
-          {"bead_placement_max_mm", m.bead_placement_max_mm},
-          {"bead_on_target", m.bead_on_target},
-          {"true_gap_rms_error_mm", m.true_gap_rms_error_mm},
-          {"true_gap_max_error_mm", m.true_gap_max_error_mm},
-          {"true_angle_rms_deg", m.true_angle_rms_deg},
-          {"true_angle_max_deg", m.true_angle_max_deg},
-          {"solve_time_mean_ms", m.solve_time_mean_ms},
-          {"solve_time_std_ms", m.solve_time_std_ms},
-          {"solve_time_p99_ms", m.solve_time_p99_ms},
-          {"solve_time_max_ms", m.solve_time_max_ms},
-          {"solver_failures", m.solver_failures},
-          {"solve_overruns", m.solve_overruns},
-          {"solves_not_converged", m.solves_not_converged},
-          {"printed_points", m.printed_points},
-          {"icp_iterations", m.icp_iterations},
-          {"path_completion", m.path_completion},
-          {"sim_duration_s", m.sim_duration_s},
-          {"wall_time_s", m.wall_time_s},
-          {"realtime_factor", m.realtime_factor},
-          {"timing_solver_us", m.timing_solver_us},
-          {"timing_controller_us", m.timing_controller_us},
-          {"timing_physics_us", m.timing_physics_us},
-          {"timing_sensor_us", m.timing_sensor_us},
-          {"timing_record_us", m.timing_record_us},
-          {"timing_post_us", m.timing_post_us},
-          {"timing_step_us", m.timing_step_us},
-          {"joint_limit_violations", m.joint_limit_violations},
-          {"velocity_limit_violations", m.velocity_limit_violations},
-          {"acceleration_limit_exceedances", m.acceleration_limit_exceedances},
-          {"command_rate_limited_samples", m.command_rate_limited_samples},
-          {"nozzle_contacts", m.nozzle_contacts},
-          {"torque_clipping_steps", m.torque_clipping_steps},
-          {"sensor_nan_readings", m.sensor_nan_readings},
-          {"sensor_invalid_readings", m.sensor_invalid_readings},
-          {"outcome", m.outcome},
-          {"seed", m.seed},
-          {"scenario", m.scenario},
-          {"scenario_hash", m.scenario_hash}};
-}
-
-std::string metric_text(const nlohmann::json& value) {
-  if (value.is_null()) return "";
-  if (value.is_string()) return value.get<std::string>();
-  if (value.is_number_float()) {
-    std::ostringstream s;
-    s.precision(17);
-    s << value.get<double>();
-    return s.str();
-  }
-  return value.dump();
 }
 
 std::string truth_text(const RunMetrics& m) {

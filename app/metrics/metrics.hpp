@@ -1,9 +1,12 @@
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "metrics/metric_list.hpp"
+#include "metrics/outcome.hpp"
 #include "metrics/skin_metrics.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/path.hpp"
@@ -18,73 +21,59 @@ struct SampleStats {
 };
 SampleStats sample_stats(std::vector<double> values);
 
-// The metrics of one run (metrics.json). Errors in mm and deg, times in ms and s.
+// The metrics of one run (metrics.json). Errors in mm and deg, times in ms
+// and s. Each metric is a member generated from metrics/metric_list.hpp,
+// which says its unit, its direction and what it measures; the comments here
+// say how the runner measures the families.
+//
 // Its base, SkinMetrics, is what the skin got, in the skin's own frame
 // (metrics/skin_metrics.hpp), from the true nozzle on the skin as it is at
 // each instant: where the bead landed against where the planner meant it
 // (along the skin), the part of the intended bead it covers, the true gap
 // against h_d and the nozzle axis against the true normal there. The runner
 // fills it in.
+//
+// - position_*: Table II: printed tool positions (while extruding)
+//   registered by ICP onto the desired tool path, P_d offset by h_d along
+//   -N_d (where the nozzle should be); distances to the polyline's segments.
+// - position_floor_*: the part of that error no controller can remove: the
+//   perceived path carried along N_d onto the true skin and lifted by h_d
+//   (what a perfect PPFC with a perfect layer-height controller prints),
+//   registered the same way. A calibration error along the normal of a
+//   curved skin bends the printed path non-rigidly, so this is not zero.
+// - tracking_*: the controller's own tracking error: printed tool positions
+//   to that achievable path, without registration.
+// - speed_along_path_*, backtrack_mm, path_coverage, path_completion: along
+//   that path while extruding (metrics/path_progress.hpp).
+// - angle_*: tool axis vs the interpolated desired normal (7), while extruding.
+// - layer_height_*: true gap minus h_d, while extruding.
+// - bead_volume_cv (metrics/bead.hpp, extruder.*): the runner fills it in.
+// - timing_*_us: wall time per control step, us, by part (the runner's
+//   clock): the OCP solves, the controllers' other work, the plant (physics,
+//   joint loop and command stream), the rangefinder and the true gap, the
+//   recorder (trace row and its online checks), and, spread over the steps,
+//   what follows the loop (metrics, bead, output files); timing_step_us is
+//   their sum.
+// the fields of metrics.json that are not metrics, X(member, type, initial
+// value): how the run ended, its scenario's seed, name and hash
+#define PPFC_RUN_RECORD(X)                \
+  X(outcome, Outcome, Outcome::completed) \
+  X(seed, std::uint64_t, 0)               \
+  X(scenario, std::string, )              \
+  X(scenario_hash, std::string, )
+
 struct RunMetrics : SkinMetrics {
-  // Table II: printed tool positions (while extruding) registered by ICP onto
-  // the desired tool path, P_d offset by h_d along -N_d (where the nozzle
-  // should be); distances to the polyline's segments
-  double position_rms_mm = 0, position_std_mm = 0, position_max_mm = 0;
-  // The part of that error no controller can remove: the perceived path
-  // carried along N_d onto the true skin and lifted by h_d (what a perfect
-  // PPFC with a perfect layer-height controller prints), registered the same
-  // way. A calibration error along the normal of a curved skin bends the
-  // printed path non-rigidly, so this is not zero.
-  double position_floor_rms_mm = 0, position_floor_max_mm = 0;
-  // the controller's own tracking error: printed tool positions to that
-  // achievable path, without registration
-  double tracking_rms_mm = 0, tracking_std_mm = 0, tracking_max_mm = 0;
-  // along that path while extruding (metrics/path_progress.hpp): speed
-  // percentiles, the distance travelled backwards, and the fraction of the
-  // path with a printed tool position within 0.5 mm
-  double speed_along_path_p5_mm_s = 0, speed_along_path_p50_mm_s = 0, speed_along_path_p95_mm_s = 0,
-         speed_along_path_max_mm_s = 0, speed_along_path_min_mm_s = 0;
-  double backtrack_mm = 0;
-  double path_coverage = 0;
-  // tool axis vs the interpolated desired normal (7), while extruding
-  double angle_rms_deg = 0, angle_std_deg = 0, angle_max_deg = 0;
-  // true gap minus h_d, while extruding
-  double layer_height_rms_error_mm = 0, layer_height_max_error_mm = 0;
-  // the bead's volume per mm over 1 mm bins of the printed path, std / mean
-  // (metrics/bead.hpp, extruder.*): the runner fills it in
-  double bead_volume_cv = 0;
-  double solve_time_mean_ms = 0, solve_time_std_ms = 0, solve_time_p99_ms = 0,
-         solve_time_max_ms = 0;
-  int solver_failures = 0;       // steps that fell back or stopped
-  int solve_overruns = 0;        // solves slower than controller.time_limit_ms
-  int solves_not_converged = 0;  // cut by an iteration or time cap, stalled or failed
-  int printed_points = 0;        // trace rows while extruding
-  int icp_iterations = 0;
-  // 0 to 1: the printed part of the path (as path_coverage) from its start
-  // up to the farthest point the tool reached; a skipped part never counts
-  double path_completion = 0;
-  double sim_duration_s = 0, wall_time_s = 0, realtime_factor = 0;
-  // wall time per control step, us, by part (the runner's clock): the OCP
-  // solves, the controllers' other work, the plant (physics, joint loop and
-  // command stream), the rangefinder and the true gap, the recorder (trace
-  // row and its online checks), and, spread over the steps, what follows the
-  // loop (metrics, bead, output files); timing_step_us is their sum
-  double timing_solver_us = 0, timing_controller_us = 0, timing_physics_us = 0,
-         timing_sensor_us = 0, timing_record_us = 0, timing_post_us = 0, timing_step_us = 0;
-  int joint_limit_violations = 0, velocity_limit_violations = 0;
-  int acceleration_limit_exceedances = 0;
-  long command_rate_limited_samples = 0;  // joint-samples the interface's limiter changed
-  int nozzle_contacts = 0;
-  int torque_clipping_steps = 0;
-  int sensor_invalid_readings = 0;    // samples dropped, out of range or without a hit
-  int sensor_nan_readings = 0;        // samples that arrived as NaN flagged valid
-  std::string outcome = "completed";  // or why the run stopped
+  PPFC_METRIC_MEMBERS(run)
+#define PPFC_RUN_RECORD_MEMBER(member, type, initial) type member{initial};
+  PPFC_RUN_RECORD(PPFC_RUN_RECORD_MEMBER)
+#undef PPFC_RUN_RECORD_MEMBER
   // the ICP transform of the position metrics: desired tool path -> printed
   // (not in metrics.json; the runner writes it to registration.json)
   Eigen::Matrix4d registration = Eigen::Matrix4d::Identity();
-  std::uint64_t seed = 0;
-  std::string scenario, scenario_hash;
 };
+
+// a metric's value as a number (the metric list's type converted)
+double metric_value(const RunMetrics& m, MetricId id);
 
 // P_d - h N_d: where the nozzle tip should be along the path
 Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height);
@@ -104,11 +93,15 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            const Eigen::Matrix3Xd* achievable = nullptr,
                            const std::vector<Eigen::Vector3d>* printed_at_rest = nullptr);
 
+// metrics.json's object: every metric and every field of PPFC_RUN_RECORD
+// (the outcome as its text)
 nlohmann::json to_json(const RunMetrics& m);
 
-// one metrics.json value as a CSV cell: strings as they are, doubles with
-// 17 digits (they read back equal), null (a NaN) empty, the rest as JSON
-std::string metric_text(const nlohmann::json& value);
+// the inverse of to_json: every key of the list, and only those, of the type
+// the list gives (null for a double is NaN, as JSON writes it). Throws
+// ppfc::Error naming `where` (a file), the key, what was expected and what
+// was found: a missing key, an unknown one or a value of another type.
+RunMetrics metrics_from_json(const nlohmann::json& j, const std::string& where);
 
 // what the skin got, as one line without a newline, to read beside the
 // robot's view: "what the skin got: bead placement rms 0.478 mm (max 1.648),

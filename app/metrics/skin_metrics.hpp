@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "metrics/metric_list.hpp"
+
 namespace ppfc::app {
 
 // the place on the patient where the planner meant to print: the planned path
@@ -39,13 +41,13 @@ struct BeadSample {
 // for a neighbouring raster line's; one that does not, against the whole path. An empty bead gives
 // all zeros, bead_on_target included (nothing is covered).
 struct SkinMetrics {
-  // from each sample's point to the intended polyline's closest point, along
-  // the skin (the part along the intended normal there removed)
-  double bead_placement_rms_mm = 0, bead_placement_max_mm = 0;
-  double bead_on_target = 0;                                    // 0 to 1, see bead_on_target
-  double true_gap_rms_error_mm = 0, true_gap_max_error_mm = 0;  // |gap - target|
-  // the nozzle axis against the inward intended normal at that closest point
-  double true_angle_rms_deg = 0, true_angle_max_deg = 0;
+  // bead_placement_{rms,max}_mm: from each sample's point to the intended
+  // polyline's closest point, along the skin (the part along the intended
+  // normal there removed); bead_on_target: 0 to 1, see bead_on_target;
+  // true_gap_{rms,max}_error_mm: |gap - target|; true_angle_{rms,max}_deg:
+  // the nozzle axis against the inward intended normal at that closest point.
+  // The members are the metric list's of owner skin (metrics/metric_list.hpp).
+  PPFC_METRIC_MEMBERS(skin)
 };
 
 // How bead_on_target samples the intended bead (a strip of the intended width

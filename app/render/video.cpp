@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/progress.hpp"
+#include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
 #include "render/encoder.hpp"
 #include "render/offscreen.hpp"
@@ -70,20 +71,21 @@ View frame_view(const VideoOptions& o, const View& fixed, const Replay& r, const
 TextRows tile_label(const VideoTile& tile) {
   TextRows rows = {{"controller", tile.label}};
   std::ifstream in(fs::path(tile.run_dir) / "metrics.json");
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (!m.is_object()) return rows.push_back({"metrics", "none (no metrics.json)"}), rows;
-  const auto mm = [&](const char* key) {
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) return rows.push_back({"metrics", "none (no metrics.json)"}), rows;
+  const RunMetrics m = metrics_from_json(j, (fs::path(tile.run_dir) / "metrics.json").string());
+  const auto mm = [](double v) {
     char text[64];
-    std::snprintf(text, sizeof text, "%.3f mm", m.value(key, std::nan("")));
+    std::snprintf(text, sizeof text, "%.3f mm", v);
     return std::string(text);
   };
   char completion[32];
-  std::snprintf(completion, sizeof completion, "%.1f %%", 100.0 * m.value("path_completion", 0.0));
-  rows.insert(rows.end(), {{"outcome", m.value("outcome", "?")},
-                           {"final: tracking rms", mm("tracking_rms_mm")},
-                           {"position rms", mm("position_rms_mm")},
-                           {"layer rms", mm("layer_height_rms_error_mm")},
-                           {"bead placement rms", mm("bead_placement_rms_mm")},
+  std::snprintf(completion, sizeof completion, "%.1f %%", 100.0 * m.path_completion);
+  rows.insert(rows.end(), {{"outcome", outcome_text(m.outcome)},
+                           {"final: tracking rms", mm(m.tracking_rms_mm)},
+                           {"position rms", mm(m.position_rms_mm)},
+                           {"layer rms", mm(m.layer_height_rms_error_mm)},
+                           {"bead placement rms", mm(m.bead_placement_rms_mm)},
                            {"completion", completion}});
   return rows;
 }

@@ -30,7 +30,8 @@ std::string joined(const std::vector<std::string>& labels, const std::vector<std
 }
 
 // the bars of one metric: a category's series side by side, a whisker of one std on each
-Panel metric_panel(const Table& runs, const BatchReport& r, const std::string& metric) {
+Panel metric_panel(const Table& runs, const BatchReport& r, MetricId id) {
+  const std::string& metric = app::metric(id).name;
   Panel p;
   p.title = metric_label(metric);
   const std::vector<std::string> categories = distinct(runs, r.categories);
@@ -73,10 +74,11 @@ Panel metric_panel(const Table& runs, const BatchReport& r, const std::string& m
 
 }  // namespace
 
-std::vector<std::string> shown_metrics(const Table& runs, const BatchReport& r) {
-  std::vector<std::string> out;
-  for (const std::string& m : r.metrics) {
-    if (runs.has(m) && !column_numbers(runs, m).empty()) out.push_back(m);
+std::vector<MetricId> shown_metrics(const Table& runs, const BatchReport& r) {
+  std::vector<MetricId> out;
+  for (const MetricId id : r.metrics) {
+    const std::string& m = metric(id).name;
+    if (runs.has(m) && !column_numbers(runs, m).empty()) out.push_back(id);
   }
   return out;
 }
@@ -85,18 +87,18 @@ Table batch_summary_table(const Table& runs, const BatchReport& r) {
   Table t{r.by, {}};
   t.header.push_back("runs");
   t.header.push_back("completed");
-  const std::vector<std::string> metrics = shown_metrics(runs, r);
-  for (const std::string& m : metrics) t.header.push_back(metric_label(m));
+  const std::vector<MetricId> metrics = shown_metrics(runs, r);
+  for (const MetricId m : metrics) t.header.push_back(metric_title(metric(m)));
   const std::size_t outcome = runs.column("outcome");
   for (const RowGroup& g : group_rows(runs, r.by)) {
     std::vector<std::string> row = g.labels;
     const long completed = std::count_if(g.rows.begin(), g.rows.end(), [&](std::size_t i) {
-      return runs.rows[i][outcome] == "completed";
+      return runs.rows[i][outcome] == outcome_text(Outcome::completed);
     });
     row.push_back(std::to_string(g.rows.size()));
     row.push_back(std::to_string(completed));
-    for (const std::string& m : metrics)
-      row.push_back(mean_spread_text(column_stats(runs, m, g.rows)));
+    for (const MetricId m : metrics)
+      row.push_back(mean_spread_text(column_stats(runs, metric(m).name, g.rows)));
     t.rows.push_back(row);
   }
   return t;
@@ -110,7 +112,7 @@ Chart batch_chart(const Table& runs, const BatchReport& r) {
   c.columns = many ? 1 : 2;
   c.panel_width = many ? 1400 : 760;
   c.panel_height = 420;
-  for (const std::string& m : shown_metrics(runs, r)) c.panels.push_back(metric_panel(runs, r, m));
+  for (const MetricId m : shown_metrics(runs, r)) c.panels.push_back(metric_panel(runs, r, m));
   return c;
 }
 

@@ -17,15 +17,15 @@
 namespace ppfc::app {
 
 struct BatchReport {
-  std::string title;                 // "ppfc-sim compare"
-  std::vector<std::string> by;       // the group columns of the table
-  std::vector<std::string> metrics;  // the metrics shown (those the table has a value of)
+  std::string title;              // "ppfc-sim compare"
+  std::vector<std::string> by;    // the group columns of the table
+  std::vector<MetricId> metrics;  // the metrics shown (those the table has a value of)
   std::vector<std::string> categories, series;  // the picture's: columns of `by`
   std::string png;                              // the picture's name in the folder
 };
 
 // the metrics of report that some row has a value of
-std::vector<std::string> shown_metrics(const Table& runs, const BatchReport& report);
+std::vector<MetricId> shown_metrics(const Table& runs, const BatchReport& report);
 
 // one row per group: its labels, its runs, those completed, "mean ± std" of each metric
 Table batch_summary_table(const Table& runs, const BatchReport& report);

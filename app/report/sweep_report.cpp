@@ -12,23 +12,24 @@ namespace {
 constexpr int kBins = 20;
 
 // the error metrics a sweep's histograms show after its limits'
-const std::vector<std::string>& metrics_of_interest() {
-  static const std::vector<std::string> m = {"position_rms_mm",
-                                             "position_floor_rms_mm",
-                                             "tracking_rms_mm",
-                                             "angle_rms_deg",
-                                             "layer_height_rms_error_mm",
-                                             "layer_height_max_error_mm",
-                                             "speed_along_path_max_mm_s",
-                                             "backtrack_mm",
-                                             "path_coverage",
-                                             "bead_placement_rms_mm",
-                                             "bead_on_target",
-                                             "true_gap_rms_error_mm"};
+const std::vector<MetricId>& metrics_of_interest() {
+  using M = MetricId;
+  static const std::vector<MetricId> m = {M::position_rms_mm,
+                                          M::position_floor_rms_mm,
+                                          M::tracking_rms_mm,
+                                          M::angle_rms_deg,
+                                          M::layer_height_rms_error_mm,
+                                          M::layer_height_max_error_mm,
+                                          M::speed_along_path_max_mm_s,
+                                          M::backtrack_mm,
+                                          M::path_coverage,
+                                          M::bead_placement_rms_mm,
+                                          M::bead_on_target,
+                                          M::true_gap_rms_error_mm};
   return m;
 }
 
-const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, const std::string& metric) {
+const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
   const auto it = std::find_if(limits.begin(), limits.end(),
                                [&](const MetricLimit& l) { return l.metric == metric; });
   return it == limits.end() ? nullptr : &*it;
@@ -52,8 +53,8 @@ std::vector<Line> limit_lines(const MetricLimit& l, double top) {
   return out;
 }
 
-Panel histogram_panel(const Table& trials, const std::string& metric, const MetricLimit* limit,
-                      bool any_limits) {
+Panel histogram_panel(const Table& trials, MetricId id, const MetricLimit* limit, bool any_limits) {
+  const std::string& metric = app::metric(id).name;
   Panel p;
   p.title = metric_label(metric);
   const std::vector<double> v = column_numbers(trials, metric);
@@ -76,22 +77,24 @@ Panel histogram_panel(const Table& trials, const std::string& metric, const Metr
 
 }  // namespace
 
-std::vector<std::string> sweep_metrics(const Table& trials,
-                                       const std::vector<MetricLimit>& limits) {
-  std::vector<std::string> out;
+std::vector<MetricId> sweep_metrics(const Table& trials, const std::vector<MetricLimit>& limits) {
+  std::vector<MetricId> out;
   for (const MetricLimit& l : limits) out.push_back(l.metric);
-  for (const std::string& m : metrics_of_interest()) {
-    if (trials.has(m) && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  for (const MetricId m : metrics_of_interest()) {
+    if (trials.has(metric(m).name) && std::find(out.begin(), out.end(), m) == out.end()) {
+      out.push_back(m);
+    }
   }
   return out;
 }
 
 Table sweep_summary_table(const Table& trials, const std::vector<MetricLimit>& limits) {
   Table t{{"metric", "trials", "mean", "std", "p5", "p50", "p95", "max", "limit", "beyond it"}, {}};
-  for (const std::string& m : sweep_metrics(trials, limits)) {
+  for (const MetricId id : sweep_metrics(trials, limits)) {
+    const std::string& m = metric(id).name;
     const std::vector<double> v = trials.has(m) ? column_numbers(trials, m) : std::vector<double>{};
     const SampleStats s = sample_stats(v);
-    const MetricLimit* l = limit_of(limits, m);
+    const MetricLimit* l = limit_of(limits, id);
     const auto stat = [&](double x) { return s.count ? stat_text(x) : std::string("-"); };
     const long beyond =
         l ? std::count_if(v.begin(), v.end(), [&](double x) { return breaks(*l, x); }) : 0;
@@ -109,8 +112,8 @@ Chart sweep_chart(const Table& trials, const std::vector<MetricLimit>& limits,
   c.columns = 3;
   c.panel_width = 600;
   c.panel_height = 400;
-  for (const std::string& m : sweep_metrics(trials, limits)) {
-    if (!trials.has(m)) continue;
+  for (const MetricId m : sweep_metrics(trials, limits)) {
+    if (!trials.has(metric(m).name)) continue;
     c.panels.push_back(histogram_panel(trials, m, limit_of(limits, m), !limits.empty()));
   }
   return c;
@@ -122,7 +125,7 @@ void write_sweep_report(const fs::path& dir, const std::string& name,
   int failed = 0;
   if (trials.has("outcome")) {
     const std::size_t c = trials.column("outcome");
-    for (const auto& row : trials.rows) failed += row[c] != "completed";
+    for (const auto& row : trials.rows) failed += row[c] != outcome_text(Outcome::completed);
   }
   const std::string counts =
       std::to_string(trials.rows.size()) + " trials, " + std::to_string(failed) + " not completed";

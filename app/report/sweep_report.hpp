@@ -19,7 +19,7 @@ inline constexpr const char* kSweepPng = "sweep.png";
 
 // the metrics shown: the limits' in their order, then the error metrics of
 // interest that the table has
-std::vector<std::string> sweep_metrics(const Table& trials, const std::vector<MetricLimit>& limits);
+std::vector<MetricId> sweep_metrics(const Table& trials, const std::vector<MetricLimit>& limits);
 
 // one row per metric: trials with a value, mean, std, p5, p50, p95, max,
 // the limit and the trials beyond it

@@ -84,15 +84,15 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
   return r.qd_command;
 }
 
-std::optional<std::string> PrintPhase::outcome(const Eigen::Vector3d& p) {
+std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p) {
   progress_ = std::max(progress_, completion(path_, location_));
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
   const bool far = d.across > max_deviation_ || d.along_normal > max_gap_deviation_;
   lost_steps_ = far ? lost_steps_ + 1 : 0;
-  if (status_ == StepStatus::path_complete) return "completed";
-  if (lost_steps_ >= lost_steps_limit_) return "lost_path";
-  if (status_ == StepStatus::stopped) return "controller_stopped";
+  if (status_ == StepStatus::path_complete) return Outcome::completed;
+  if (lost_steps_ >= lost_steps_limit_) return Outcome::lost_path;
+  if (status_ == StepStatus::stopped) return Outcome::controller_stopped;
   return std::nullopt;
 }
 

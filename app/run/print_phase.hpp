@@ -36,7 +36,7 @@ class PrintPhase {
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
                               const SensorReading& reading, TraceRow& row, RunMetrics& m);
   // after step, with the tool at p: the run's outcome if this step ends it
-  std::optional<std::string> outcome(const Eigen::Vector3d& p);
+  std::optional<Outcome> outcome(const Eigen::Vector3d& p);
   // how far along the path Algorithm 1 got, 0 to 1 (for the progress line)
   double progress() const { return progress_; }
 

@@ -25,7 +25,7 @@ RunMetrics started_metrics(const Scenario& s) {
   m.seed = s.seed;
   m.scenario = s.name;
   m.scenario_hash = scenario_hash(s);
-  m.outcome = "time_limit";
+  m.outcome = Outcome::time_limit;
   return m;
 }
 
@@ -191,12 +191,12 @@ Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin)
 
 // the approach ends when the gap has settled (printing turns true); the
 // print ends the run. The run's outcome when it ends here
-std::optional<std::string> next_phase(ApproachPhase& approach, PrintPhase& print,
-                                      const SensorReading& reading, double t,
-                                      const Eigen::Vector3d& tool, bool& printing) {
+std::optional<Outcome> next_phase(ApproachPhase& approach, PrintPhase& print,
+                                  const SensorReading& reading, double t,
+                                  const Eigen::Vector3d& tool, bool& printing) {
   if (printing) return print.outcome(tool);
   printing = approach.settled(reading);
-  if (!printing && approach.timed_out(t)) return "approach_failed";
+  if (!printing && approach.timed_out(t)) return Outcome::approach_failed;
   return std::nullopt;
 }
 
@@ -224,7 +224,7 @@ void finish_run(const World& w, const SimulatedRobot& robot, const RangefinderMo
 
 }  // namespace
 
-int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
+int exit_code(const RunMetrics& m) { return m.outcome == Outcome::completed ? 0 : 1; }
 
 RunResult run_world(const World& w, const RunOptions& options) { return run_world(w, options, {}); }
 
@@ -251,7 +251,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
 
   while (plant.time() <= s.sim.time_limit_s) {
     if (!plant.healthy()) {
-      m.outcome = "diverged";
+      m.outcome = Outcome::diverged;
       break;
     }
     // the sensor at the control instant, then the phase's controller
@@ -271,7 +271,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, sight.nozzle, m);
     if (observer) observer(recorder.trace(), recorder.deposit());
-    if (const std::optional<std::string> end =
+    if (const std::optional<Outcome> end =
             next_phase(approach, print, reading, t, kin.p, printing)) {
       m.outcome = *end;
       break;

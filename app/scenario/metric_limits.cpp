@@ -1,35 +1,25 @@
 #include "scenario/metric_limits.hpp"
 
-#include <algorithm>
 #include <map>
-#include <nlohmann/json.hpp>
 
-#include "metrics/metrics.hpp"
+#include "metrics/metric_facts.hpp"
 #include "yaml/document.hpp"
 
 namespace ppfc::app {
 
 using namespace detail;
 
-std::vector<std::string> numeric_metrics() {
-  std::vector<std::string> out;
-  const nlohmann::json metrics = to_json(RunMetrics{});
-  for (const auto& [name, value] : metrics.items()) {
-    if (value.is_number() && name != "seed") out.push_back(name);
-  }
-  return out;
-}
-
-void check_metric(const std::string& name, const Site& key_site) {
-  const std::vector<std::string> known = numeric_metrics();
-  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+MetricId read_metric_name(const std::string& name, const Site& key_site) {
+  if (const MetricFacts* m = find_metric(name)) return m->id;
+  std::vector<std::string> known;
+  for (const MetricFacts& m : metric_facts()) known.push_back(m.name);
   const std::string hint = closest(name, known);
   fail(key_site.mark, key_site.key,
        "expected a numeric metric of metrics.json" +
            (hint.empty() ? std::string() : ", did you mean '" + hint + "'?"));
 }
 
-MetricLimit read_limit(const std::string& metric, const YAML::Node& node, const Site& site) {
+MetricLimit read_limit(MetricId metric, const YAML::Node& node, const Site& site) {
   std::map<std::string, MapEntry> f;
   for (const MapEntry& e : map_entries(node, site, {"min", "max"})) f.emplace(e.name, e);
   MetricLimit l;

@@ -14,25 +14,25 @@
 #include <string>
 #include <vector>
 
+#include "metrics/metric_list.hpp"
 #include "yaml/values.hpp"
 
 namespace ppfc::app {
 
 struct MetricLimit {
-  std::string metric;
+  MetricId metric = MetricId::tracking_rms_mm;
   bool has_min = false, has_max = false;
   double min = 0, max = 0;
 };
 
-// the numeric metrics of metrics.json, in its order ("seed" aside)
-std::vector<std::string> numeric_metrics();
-
-// name is a numeric metric of metrics.json; else a ScenarioError at key_site
-// naming the closest one
-void check_metric(const std::string& name, const detail::Site& key_site);
+// the metric a study file names (a sweep's or a tune's limits, a tune's
+// objective), looked up in the registry (metrics/metric_facts.hpp) when the
+// file is read; a name that is none is a ScenarioError at key_site (file,
+// line, column, key) naming the closest one
+MetricId read_metric_name(const std::string& name, const detail::Site& key_site);
 
 // one entry of a limits: map, {max: X} and/or {min: X} (min <= max)
-MetricLimit read_limit(const std::string& metric, const YAML::Node& node, const detail::Site& site);
+MetricLimit read_limit(MetricId metric, const YAML::Node& node, const detail::Site& site);
 
 // v lies outside the limit
 bool breaks(const MetricLimit& limit, double v);

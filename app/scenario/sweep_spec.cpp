@@ -127,8 +127,8 @@ std::vector<MetricLimit> read_limits(const YAML::Node& node, const Site& site) {
   std::vector<MetricLimit> out;
   if (node.IsNull()) return out;
   for (const MapEntry& l : map_entries(node, site, {})) {
-    check_metric(l.name, {l.key_mark, l.site.key, site.base_dir});
-    out.push_back(read_limit(l.name, l.value, l.site));
+    const MetricId metric = read_metric_name(l.name, {l.key_mark, l.site.key, site.base_dir});
+    out.push_back(read_limit(metric, l.value, l.site));
   }
   return out;
 }

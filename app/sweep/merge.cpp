@@ -203,7 +203,8 @@ void check_out(const fs::path& out, const std::vector<Folder>& folders) {
 }
 
 void write_merged(const fs::path& dir, const std::vector<std::string>& header, const Rows& rows,
-                  const MergeOutcome& m, const json& record) {
+                  const MergeOutcome& m, const json& record,
+                  const std::vector<MetricLimit>& limits) {
   TrialsFile merged;
   merged.header = header;
   std::string text = csv_row(header) + "\n";
@@ -216,7 +217,7 @@ void write_merged(const fs::path& dir, const std::vector<std::string>& header, c
   summary["missing"] = {{"shards", m.missing_shards}, {"trials", m.missing_trials}};
   write_file_atomically((dir / kSummaryFile).string(), summary.dump(2) + "\n");
   write_file_atomically((dir / kStudyFile).string(), record.dump(2) + "\n");
-  write_sweep_report(dir, record.value("name", ""), recorded_limits(record));
+  write_sweep_report(dir, m.study.name, limits);
 }
 
 }  // namespace
@@ -241,7 +242,8 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   for (const std::string& d : dirs) from.push_back(fs::absolute(d).lexically_normal().string());
   write_merged(
       out_dir, header, rows, m,
-      merged_record(folders.front().record, m.shards, m.missing_shards, m.missing_trials, from));
+      merged_record(folders.front().record, m.shards, m.missing_shards, m.missing_trials, from),
+      folders.front().record.limits);
   return m;
 }
 

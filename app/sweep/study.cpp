@@ -1,8 +1,10 @@
 #include "sweep/study.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <fstream>
 
+#include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sweep/trials_file.hpp"
@@ -125,7 +127,7 @@ json shard_record(const SweepSpec& spec, int index, int count) {
   if (spec.limits.empty()) return record;
   json& limits = record["limits"] = json::array();
   for (const MetricLimit& l : spec.limits) {
-    json j = {{"metric", l.metric}};
+    json j = {{"metric", metric(l.metric).name}};
     if (l.has_min) j["min"] = l.min;
     if (l.has_max) j["max"] = l.max;
     limits.push_back(j);
@@ -133,15 +135,32 @@ json shard_record(const SweepSpec& spec, int index, int count) {
   return record;
 }
 
-std::vector<MetricLimit> recorded_limits(const json& record) {
+std::vector<MetricLimit> recorded_limits(const json& record, const fs::path& file) {
   std::vector<MetricLimit> out;
-  if (!record.contains("limits") || !record["limits"].is_array()) return out;
-  for (const json& j : record["limits"]) {
+  if (!record.contains("limits")) return out;
+  const auto is_limit = [](const json& j) {
+    return j.is_object() && j.contains("metric") && j["metric"].is_string() &&
+           (j.contains("min") || j.contains("max")) &&
+           (!j.contains("min") || j["min"].is_number()) &&
+           (!j.contains("max") || j["max"].is_number());
+  };
+  const auto all_limits = [&](const json& v) {
+    return v.is_array() && std::all_of(v.begin(), v.end(), is_limit);
+  };
+  const json& limits =
+      field(record, "limits", all_limits, "a list of {metric, min and/or max}", file);
+  for (const json& j : limits) {
+    const std::string name = j["metric"].get<std::string>();
+    const MetricFacts* facts = find_metric(name);
+    if (!facts) {
+      throw Error(file.string() +
+                  ": key 'limits': expected a metric of `ppfc-sim metrics`, found '" + name + "'");
+    }
     MetricLimit l;
-    l.metric = j.value("metric", "");
-    if ((l.has_min = j.contains("min") && j["min"].is_number())) l.min = j["min"].get<double>();
-    if ((l.has_max = j.contains("max") && j["max"].is_number())) l.max = j["max"].get<double>();
-    if (!l.metric.empty() && (l.has_min || l.has_max)) out.push_back(l);
+    l.metric = facts->id;
+    if ((l.has_min = j.contains("min"))) l.min = j["min"].get<double>();
+    if ((l.has_max = j.contains("max"))) l.max = j["max"].get<double>();
+    out.push_back(l);
   }
   return out;
 }
@@ -175,6 +194,7 @@ StudyRecord read_record(const fs::path& dir) {
       field(
           r.json, "merged", [](const json& v) { return v.is_boolean(); }, "true or false", file)
           .get<bool>();
+  r.limits = recorded_limits(r.json, file);
   if (r.merged) {
     r.shards = merged_shards(r.json, r.study.shard_count, file);
   } else {

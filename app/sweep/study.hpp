@@ -33,15 +33,19 @@ struct StudyRecord {
   Study study;
   std::vector<int> shards;  // whose trials the folder holds: a sweep's own, or a merge's
   bool merged = false;
-  nlohmann::json json;  // the record as read
+  std::vector<MetricLimit> limits;  // the sweep's, which its merged folders keep
+  nlohmann::json json;              // the record as read
 };
 
 // sweep.json of the folder that runs shard index/count of spec
 nlohmann::json shard_record(const SweepSpec& spec, int index, int count);
 
 // the limits a record holds (a sweep's, which its merged folders keep); none
-// when it has no "limits"
-std::vector<MetricLimit> recorded_limits(const nlohmann::json& record);
+// when it has no "limits". Throws ppfc::Error naming file and the key: an
+// entry that is not {metric, min and/or max}, or a metric this ppfc-sim does
+// not know.
+std::vector<MetricLimit> recorded_limits(const nlohmann::json& record,
+                                         const std::filesystem::path& file);
 
 // whether a folder whose sweep.json says before may be resumed as now; a
 // record written before sweep.json held the study (no spec_hash) is compared

@@ -35,7 +35,7 @@ json summarize(const TrialsFile& t) {
   int failures = 0;
   if (table.has("outcome")) {
     const std::size_t outcome = table.column("outcome");
-    for (const auto& row : t.rows) failures += row[outcome] != "completed";
+    for (const auto& row : t.rows) failures += row[outcome] != outcome_text(Outcome::completed);
   }
   json metrics = json::object();
   for (const std::string& column : metric_columns()) {

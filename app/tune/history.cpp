@@ -5,6 +5,7 @@
 #include "batch/study_table.hpp"
 #include "common/csv.hpp"
 #include "common/text.hpp"
+#include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -73,9 +74,10 @@ json spec_identity(const TuneSpec& spec) {
   for (const TuneParameter& p : spec.parameters)
     params.push_back({{"key", p.key}, {"min", p.min}, {"max", p.max}, {"log", p.log}});
   for (const ObjectiveTerm& t : spec.objective)
-    objective.push_back({{"metric", t.metric}, {"weight", t.weight}, {"scale", t.scale}});
+    objective.push_back(
+        {{"metric", metric(t.metric).name}, {"weight", t.weight}, {"scale", t.scale}});
   for (const MetricLimit& l : spec.limits) {
-    json j = {{"metric", l.metric}};
+    json j = {{"metric", metric(l.metric).name}};
     if (l.has_min) j["min"] = l.min;
     if (l.has_max) j["max"] = l.max;
     limits.push_back(j);
@@ -101,7 +103,7 @@ json spec_identity(const TuneSpec& spec) {
                    {"parameters", params},
                    {"objective", objective},
                    {"limits", limits},
-                   {"outcome", spec.required_outcome},
+                   {"outcome", spec.required_outcome ? outcome_text(*spec.required_outcome) : ""},
                    {"aggregate", spec.aggregate == Aggregate::mean ? "mean" : "max"},
                    {"algorithm", algorithm_name(spec.algorithm)},
                    {"initial_step", spec.initial_step},

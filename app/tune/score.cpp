@@ -12,24 +12,17 @@ using nlohmann::json;
 
 constexpr double kRunErrorViolation = 10.0;  // a run that could not run at all
 
-// a metric of one run's metrics.json as a number (NaN when missing or null)
-double metric_value(const json& metrics, const std::string& name) {
-  const auto it = metrics.find(name);
-  if (it == metrics.end() || !it->is_number()) return std::numeric_limits<double>::quiet_NaN();
-  return it->get<double>();
-}
-
 // how far v is beyond a bound, relative to the bound (absolute when it is 0)
 double excess(double v, double bound) { return (v - bound) / (bound != 0 ? std::abs(bound) : 1.0); }
 
 // the limits one run breaks, as a violation (0: none)
-double run_violation(const TuneSpec& spec, const json& run) {
-  if (!run.contains("metrics")) return kRunErrorViolation;
-  const json& m = run.at("metrics");
+double run_violation(const TuneSpec& spec, const TuneRun& run) {
+  if (!run.metrics) return kRunErrorViolation;
+  const RunMetrics& m = *run.metrics;
   double violation = 0;
-  if (!spec.required_outcome.empty() && m.value("outcome", "") != spec.required_outcome) {
+  if (spec.required_outcome && m.outcome != *spec.required_outcome) {
     // partly printed runs are less bad: a slope for the optimiser
-    const double completion = metric_value(m, "path_completion");
+    const double completion = m.path_completion;
     violation += 1.0 + (std::isfinite(completion) ? 1.0 - std::clamp(completion, 0.0, 1.0) : 1.0);
   }
   for (const MetricLimit& l : spec.limits) {
@@ -46,19 +39,19 @@ double run_violation(const TuneSpec& spec, const json& run) {
 
 // one recorded metric over the runs: the objective's by the aggregate, a
 // limit's by its worst run
-double aggregated(const TuneSpec& spec, const json& runs, const std::string& name) {
+double aggregated(const TuneSpec& spec, const std::vector<TuneRun>& runs, MetricId id) {
   const bool in_objective = std::any_of(spec.objective.begin(), spec.objective.end(),
-                                        [&](const ObjectiveTerm& t) { return t.metric == name; });
+                                        [&](const ObjectiveTerm& t) { return t.metric == id; });
   bool worst_is_min = false;
   for (const MetricLimit& l : spec.limits) {
-    if (l.metric == name) worst_is_min = l.has_min && !l.has_max;
+    if (l.metric == id) worst_is_min = l.has_min && !l.has_max;
   }
   double sum = 0, max = -std::numeric_limits<double>::infinity(),
          min = std::numeric_limits<double>::infinity();
   int count = 0;
-  for (const json& run : runs) {
-    if (!run.contains("metrics")) return std::numeric_limits<double>::quiet_NaN();
-    const double v = metric_value(run.at("metrics"), name);
+  for (const TuneRun& run : runs) {
+    if (!run.metrics) return std::numeric_limits<double>::quiet_NaN();
+    const double v = metric_value(*run.metrics, id);
     if (!std::isfinite(v)) return std::numeric_limits<double>::quiet_NaN();
     sum += v;
     max = std::max(max, v);
@@ -69,20 +62,19 @@ double aggregated(const TuneSpec& spec, const json& runs, const std::string& nam
   if (in_objective) return spec.aggregate == Aggregate::mean ? sum / count : max;
   return worst_is_min ? min : max;
 }
+
 }  // namespace
 
-Evaluation score_runs(const TuneSpec& spec, const json& runs) {
+Evaluation score_runs(const TuneSpec& spec, const std::vector<TuneRun>& runs) {
   Evaluation e;
   int not_completed = 0;
-  for (const json& run : runs) {
+  for (const TuneRun& run : runs) {
     e.violation += run_violation(spec, run);
-    if (!run.contains("metrics") || run["metrics"].value("outcome", "") != "completed")
-      ++not_completed;
+    if (!run.metrics || run.metrics->outcome != Outcome::completed) ++not_completed;
   }
-  for (const std::string& name : recorded_metrics(spec)) {
-    e.recorded.push_back(name == "runs_not_completed" ? not_completed
-                                                      : aggregated(spec, runs, name));
-  }
+  for (const MetricId id : recorded_metric_ids(spec))
+    e.recorded.push_back(aggregated(spec, runs, id));
+  e.recorded.push_back(not_completed);  // runs_not_completed
   double objective = 0;
   for (std::size_t i = 0; i < spec.objective.size(); ++i) {
     objective += spec.objective[i].weight * e.recorded[i] / spec.objective[i].scale;
@@ -91,6 +83,20 @@ Evaluation score_runs(const TuneSpec& spec, const json& runs) {
   e.feasible = e.violation == 0 && !runs.empty();
   e.objective = e.feasible ? objective : infeasible_objective(e.violation);
   return e;
+}
+
+json runs_json(const std::vector<TuneRun>& runs) {
+  json out = json::array();
+  for (const TuneRun& r : runs) {
+    json j = {{"scenario", r.scenario}, {"seed", r.seed}};
+    if (r.metrics) {
+      j["metrics"] = to_json(*r.metrics);
+    } else {
+      j["error"] = r.error;
+    }
+    out.push_back(j);
+  }
+  return out;
 }
 
 }  // namespace ppfc::app

@@ -83,7 +83,7 @@ class TuneFolder {
     PointResult p = evaluator(x);
     fresh_seconds_ += seconds_since(t0);
     ++fresh_;
-    last_runs_ = std::move(p.runs);
+    last_runs_ = runs_json(p.runs);
     return p.evaluation;
   }
 
@@ -105,7 +105,7 @@ class TuneFolder {
 
   // the best point's runs when it came from an earlier call that left none
   void complete_best_runs(const PointEvaluator& evaluator, const std::vector<double>& x) {
-    if (best_runs_.is_null()) best_runs_ = evaluator(x).runs;
+    if (best_runs_.is_null()) best_runs_ = runs_json(evaluator(x).runs);
   }
 
   void write_results(int evaluations) const {
@@ -168,7 +168,7 @@ PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& valu
   // every (scenario, seed) run as a job of the batch engine; a scenario the
   // values do not make (a check between keys) is a run that could not run
   std::vector<Job> list;
-  std::vector<json> runs;
+  PointResult p;
   for (const std::string& file : spec.scenarios) {
     for (std::uint64_t seed : spec.seeds) {
       Job job;
@@ -178,19 +178,14 @@ PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& valu
         job.error = e.what();
       }
       list.push_back(std::move(job));
-      runs.push_back({{"scenario", file}, {"seed", seed}});
+      p.runs.push_back({file, seed, std::nullopt, ""});
     }
   }
   const std::vector<JobResult> results = run_all_jobs(list, jobs);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (results[i].metrics.is_object()) {
-      runs[i]["metrics"] = results[i].metrics;
-    } else {
-      runs[i]["error"] = results[i].error;
-    }
+  for (std::size_t i = 0; i < p.runs.size(); ++i) {
+    p.runs[i].metrics = results[i].metrics;
+    p.runs[i].error = results[i].error;
   }
-  PointResult p;
-  p.runs = json(runs);
   p.evaluation = score_runs(spec, p.runs);
   return p;
 }

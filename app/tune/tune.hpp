@@ -47,8 +47,7 @@ struct TuneRunOptions {
 // one evaluation: its score and the runs it is made of
 struct PointResult {
   Evaluation evaluation;
-  // one entry per run: {"scenario", "seed", "metrics": metrics.json's} or {.., "error"}
-  nlohmann::json runs = nlohmann::json::array();
+  std::vector<TuneRun> runs;  // one per (scenario, seed)
 };
 using PointEvaluator = std::function<PointResult(const std::vector<double>& values)>;
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/paths.hpp"
-#include "metrics/metrics.hpp"
+#include "metrics/metric_facts.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/schema.hpp"
@@ -96,13 +96,23 @@ TuneParameter read_parameter(const std::string& path, const YAML::Node& node, co
   return p;
 }
 
-ObjectiveTerm read_term(const std::string& metric, const YAML::Node& node, const Site& site) {
+ObjectiveTerm read_term(MetricId metric, const YAML::Node& node, const Site& site) {
   const Fields f(node, site, {"weight", "scale"});
   ObjectiveTerm t;
   t.metric = metric;
   if (f.has("weight")) t.weight = read_number(f.node("weight"), f.site("weight"), any_number());
   if (f.has("scale")) t.scale = read_number(f.node("scale"), f.site("scale"), positive());
   return t;
+}
+
+// limits.outcome: how every run must end
+Outcome read_outcome(const YAML::Node& value, const Site& site) {
+  const std::string text = read_string(value, site);
+  const std::optional<Outcome> o = parse_outcome(text);
+  if (!o)
+    fail(site.mark, site.key,
+         "expected an outcome (" + outcome_names() + "), found " + quote(text));
+  return *o;
 }
 
 std::string resolve_scenario(const YAML::Node& item, const Site& site) {
@@ -211,13 +221,11 @@ void read_terms(TuneSpec& spec, const MapEntry& top_entry, const std::string& di
     if (name == "parameters") {
       spec.parameters.push_back(read_parameter(e.name, e.value, e.site, key_site));
     } else if (name == "objective") {
-      check_metric(e.name, key_site);
-      spec.objective.push_back(read_term(e.name, e.value, e.site));
+      spec.objective.push_back(read_term(read_metric_name(e.name, key_site), e.value, e.site));
     } else if (e.name == "outcome") {
-      spec.required_outcome = read_string(e.value, e.site);
+      spec.required_outcome = read_outcome(e.value, e.site);
     } else {
-      check_metric(e.name, key_site);
-      spec.limits.push_back(read_limit(e.name, e.value, e.site));
+      spec.limits.push_back(read_limit(read_metric_name(e.name, key_site), e.value, e.site));
     }
   }
 }
@@ -325,12 +333,18 @@ Scenario tune_scenario(const TuneSpec& spec, const std::string& scenario_file, s
   return s;
 }
 
-std::vector<std::string> recorded_metrics(const TuneSpec& spec) {
-  std::vector<std::string> out;
+std::vector<MetricId> recorded_metric_ids(const TuneSpec& spec) {
+  std::vector<MetricId> out;
   for (const ObjectiveTerm& t : spec.objective) out.push_back(t.metric);
   for (const MetricLimit& l : spec.limits) {
     if (std::find(out.begin(), out.end(), l.metric) == out.end()) out.push_back(l.metric);
   }
+  return out;
+}
+
+std::vector<std::string> recorded_metrics(const TuneSpec& spec) {
+  std::vector<std::string> out;
+  for (const MetricId id : recorded_metric_ids(spec)) out.push_back(metric(id).name);
   out.push_back("runs_not_completed");
   return out;
 }

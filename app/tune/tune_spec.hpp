@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/outcome.hpp"
 #include "scenario/metric_limits.hpp"
 #include "scenario/scenario.hpp"
 #include "tune/optimizer.hpp"
@@ -46,7 +47,7 @@ struct TuneParameter {
 };
 
 struct ObjectiveTerm {
-  std::string metric;  // a numeric metric of metrics.json
+  MetricId metric = MetricId::tracking_rms_mm;
   double weight = 1, scale = 1;
 };
 
@@ -67,7 +68,7 @@ struct TuneSpec {
   std::vector<TuneParameter> parameters;
   std::vector<ObjectiveTerm> objective;
   std::vector<MetricLimit> limits;
-  std::string required_outcome;  // limits.outcome ("" = any)
+  std::optional<Outcome> required_outcome;  // limits.outcome (none: any)
   Aggregate aggregate = Aggregate::mean;
   Algorithm algorithm = Algorithm::bobyqa;
   int max_evaluations = 40;
@@ -93,9 +94,12 @@ Bounds tune_bounds(const TuneSpec& spec);
 Scenario tune_scenario(const TuneSpec& spec, const std::string& scenario_file, std::uint64_t seed,
                        const std::vector<double>& values);
 
-// the metrics an evaluation records (history.csv's columns after the
-// objective): the objective's, then the limits' that are not among them,
-// then runs_not_completed
+// the metrics an evaluation records: the objective's, then the limits' that
+// are not among them
+std::vector<MetricId> recorded_metric_ids(const TuneSpec& spec);
+
+// history.csv's columns after the objective: the names of
+// recorded_metric_ids, then runs_not_completed
 std::vector<std::string> recorded_metrics(const TuneSpec& spec);
 
 // tuned.yaml's body: the set: keys and the parameters at these values as a

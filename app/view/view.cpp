@@ -141,7 +141,7 @@ RunResult run_viewed(const World& world, RunOptions options, const ViewOptions& 
   std::thread run([&] {
     try {
       result = run_world(world, options, offer);
-      feed.finish(result.trace, result.deposit, result.metrics.outcome);
+      feed.finish(result.trace, result.deposit, outcome_text(result.metrics.outcome));
       if (finished) finished(result);
     } catch (...) {
       failure = std::current_exception();

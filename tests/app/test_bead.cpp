@@ -117,8 +117,8 @@ TEST(BeadVolume, SpeedProportionalHeadLaysAMoreEvenBeadInClosedLoop) {
       run_world(build_world(load_scenario(file, {"extruder.mode=speed_proportional"})),
                 {"", true, false, {}})
           .metrics;
-  ASSERT_EQ(flow.outcome, "completed");
-  ASSERT_EQ(proportional.outcome, "completed");
+  ASSERT_EQ(flow.outcome, Outcome::completed);
+  ASSERT_EQ(proportional.outcome, Outcome::completed);
   // the same motion: only the bead differs
   EXPECT_EQ(flow.tracking_rms_mm, proportional.tracking_rms_mm);
   EXPECT_GT(flow.bead_volume_cv, 0.0);

@@ -96,8 +96,10 @@ BudgetOptions options(const fs::path& dir, const fs::path& preset) {
   o.seeds = 2;
   o.out_dir = (dir / "out").string();
   o.data_dir = PPFC_SOURCE_DIR;
-  // metrics every run has today, both attributed, and one no run has yet
-  o.metrics = {{"tracking_rms_mm"}, {"layer_height_rms_error_mm"}, {"bead_placement_rms_mm"}};
+  // metrics of the robot's view and one of the skin's, all attributed
+  o.metrics = {{MetricId::tracking_rms_mm},
+               {MetricId::layer_height_rms_error_mm},
+               {MetricId::bead_placement_rms_mm}};
   return o;
 }
 

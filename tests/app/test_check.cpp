@@ -14,6 +14,7 @@
 
 #include "check/baselines.hpp"
 #include "check/check.hpp"
+#include "metrics/metric_facts.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "temp_files.hpp"
 #include "yaml/values.hpp"
@@ -45,7 +46,7 @@ void scale_baseline(const fs::path& file, const std::string& entry, const std::s
   double value = std::nan("");
   for (const BaselineEntry& e : read_baselines(file.string())) {
     for (const BaselineMetric& m : e.metrics) {
-      if (e.name == entry && m.metric == metric) value = m.value;
+      if (e.name == entry && app::metric(m.metric).name == metric) value = m.value;
     }
   }
   ASSERT_TRUE(std::isfinite(value)) << entry << "." << metric;
@@ -98,7 +99,7 @@ TEST(RegressionGate, NoShippedToleranceHidesATwentyPercentChange) {
   for (const BaselineEntry& e : read_baselines(kBaselines)) {
     for (const BaselineMetric& m : e.metrics) {
       if (m.value == 0) continue;
-      EXPECT_LT(m.tolerance, 0.2 * std::abs(m.value)) << e.name << "." << m.metric;
+      EXPECT_LT(m.tolerance, 0.2 * std::abs(m.value)) << e.name << "." << metric(m.metric).name;
       ++checked;
     }
   }

@@ -89,7 +89,7 @@ RunResult* ClosedLoop::result_ = nullptr;
 
 TEST_F(ClosedLoop, ShortScenarioPrintsTheWholePathSafely) {
   const RunMetrics& m = result_->metrics;
-  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.outcome, Outcome::completed);
   EXPECT_GT(m.path_completion, 0.99);
   EXPECT_EQ(m.joint_limit_violations, 0);
   EXPECT_EQ(m.velocity_limit_violations, 0);
@@ -279,7 +279,7 @@ TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
   // another seed is another skin (and sensor noise): other numbers
   const Scenario other = load_scenario(kShort, {"seed=2"});
   const RunResult c = run_world(build_world(other), {"", true, false, {}});
-  EXPECT_EQ(c.metrics.outcome, "completed");
+  EXPECT_EQ(c.metrics.outcome, Outcome::completed);
   EXPECT_NE(c.metrics.position_floor_rms_mm, a.position_floor_rms_mm);
   EXPECT_NE(c.metrics.layer_height_rms_error_mm, a.layer_height_rms_error_mm);
 }
@@ -290,7 +290,7 @@ TEST(Baseline, ClikPrintsTheShortScenarioWithTheSameOutputs) {
   const Scenario s = load_scenario(kShort, {"controller.kind=clik"});
   const RunResult r = run_world(build_world(s), {dir.string(), true, false, {}});
   const RunMetrics& m = r.metrics;
-  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.outcome, Outcome::completed);
   EXPECT_EQ(m.joint_limit_violations, 0);
   EXPECT_EQ(m.velocity_limit_violations, 0);
   EXPECT_EQ(m.nozzle_contacts, 0);
@@ -315,7 +315,7 @@ TEST(Baseline, PlusMeetsItsLimitsOnTheShortScenario) {
   apply_overlay(s, std::string(PPFC_SOURCE_DIR) + "/scenarios/tuned/plus.yaml");
   ASSERT_EQ(s.controller.projection, Projection::task);
   const RunMetrics m = run_world(build_world(s), {"", true, false, {}}).metrics;
-  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.outcome, Outcome::completed);
   EXPECT_EQ(m.joint_limit_violations + m.velocity_limit_violations + m.nozzle_contacts, 0);
   // measured: tracking 0.0053 / 0.0151 mm, angle 0.086 deg, layer 0.0047 mm,
   // speed p5 / p95 5.92 / 6.25 mm/s (the paper's Table I: 0.241 / 0.682,

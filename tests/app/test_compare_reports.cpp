@@ -2,11 +2,10 @@
 // which seed is the worst come from the metric registry, compare's best
 // controller and CLIK's wins follow each metric's direction (none for a
 // metric neither way better), budget's increments too, and compare's
-// skin-frame columns appear when the runs have them.
+// skin-frame columns are there.
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -17,33 +16,37 @@
 namespace ppfc::app {
 namespace {
 
-using nlohmann::json;
-
-// a run's row with the metrics given, as the tables see it
-RunRow row(const std::string& controller, const std::string& source, int seed, json metrics) {
+// a run's row with the metrics given (every other one 0), as the tables see it
+RunRow row(const std::string& controller, const std::string& source, int seed,
+           const RunMetrics& metrics) {
   RunRow r;
   r.scenario = "arm";
   r.controller = controller;
   r.source = source;
   r.seed = seed;
   r.run_dir = "runs/arm/" + controller + "/" + source + "/seed_" + std::to_string(seed);
-  metrics["outcome"] = "completed";
-  r.metrics = std::move(metrics);
+  r.metrics = metrics;
   return r;
+}
+
+RunMetrics on_target(double v) {
+  RunMetrics m;
+  m.bead_on_target = v;
+  return m;
 }
 
 TEST(Budget, HigherIsBetterMetricsTakeTheSmallestSeedAndTheDropAsIncrement) {
   const std::vector<RunRow> rows = {
-      row("paper", "none", 1, {{"bead_on_target", 0.9}}),
-      row("paper", "none", 2, {{"bead_on_target", 0.7}}),
-      row("paper", "calibration", 1, {{"bead_on_target", 0.5}}),
-      row("paper", "calibration", 2, {{"bead_on_target", 0.3}}),
-      row("paper", "patient", 1, {{"bead_on_target", 0.6}}),
-      row("paper", "patient", 2, {{"bead_on_target", 0.6}}),
-      row("paper", "all", 1, {{"bead_on_target", 0.2}}),
-      row("paper", "all", 2, {{"bead_on_target", 0.1}}),
+      row("paper", "none", 1, on_target(0.9)),
+      row("paper", "none", 2, on_target(0.7)),
+      row("paper", "calibration", 1, on_target(0.5)),
+      row("paper", "calibration", 2, on_target(0.3)),
+      row("paper", "patient", 1, on_target(0.6)),
+      row("paper", "patient", 2, on_target(0.6)),
+      row("paper", "all", 1, on_target(0.2)),
+      row("paper", "all", 2, on_target(0.1)),
   };
-  const std::string md = budget_markdown(rows, {{"bead_on_target"}}, "lab.yaml");
+  const std::string md = budget_markdown(rows, {{MetricId::bead_on_target}}, "lab.yaml");
   EXPECT_NE(md.find("| arm | none | 0.8 (min 0.7) |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| arm | all | 0.15 (min 0.1) |\n"), std::string::npos) << md;
   // drops 0.4 (calibration) and 0.2 (patient): sqrt(0.2) = 0.4472; all's 0.65
@@ -54,46 +57,52 @@ TEST(Budget, HigherIsBetterMetricsTakeTheSmallestSeedAndTheDropAsIncrement) {
   EXPECT_NE(md.find("- paper: 8/8 completed; nozzle contacts 0"), std::string::npos) << md;
 }
 
-TEST(Compare, SkinFrameColumnsAppearWhenTheRunsHaveThem) {
-  const json robot = {{"tracking_rms_mm", 0.1}, {"angle_rms_deg", 0.2}};
-  json truth = robot;
-  truth["bead_placement_rms_mm"] = 0.25;
-  truth["bead_on_target"] = 0.875;
-  truth["true_gap_rms_error_mm"] = 0.03;
-
-  const std::string today = compare_markdown({row("paper", "", 1, robot)});
-  EXPECT_EQ(today.find("bead placement"), std::string::npos) << today;
-  EXPECT_EQ(today.find("true gap"), std::string::npos) << today;
+TEST(Compare, SkinFrameColumnsAreThere) {
+  RunMetrics truth;
+  truth.tracking_rms_mm = 0.1;
+  truth.angle_rms_deg = 0.2;
+  truth.layer_height_rms_error_mm = 0.0125;
+  truth.bead_placement_rms_mm = 0.25;
+  truth.bead_on_target = 0.875;
+  truth.true_gap_rms_error_mm = 0.03;
   const std::string md = compare_markdown({row("paper", "", 1, truth)});
   EXPECT_NE(md.find("| layer height rms error (mm) | bead placement rms (mm) | bead on target | "
                     "true gap rms error (mm) |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| n/a | 0.25 | 0.875 | 0.03 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.0125 | 0.25 | 0.875 | 0.03 |"), std::string::npos) << md;
 
   const std::string line = run_line(row("paper", "none", 1, truth), 1.0);
-  EXPECT_NE(line.find(", bead placement rms 0.2500 mm, on target 87.5 %, 1.0 s"), std::string::npos)
+  EXPECT_NE(line.find(": completed, tracking rms 0.1000 mm (max 0.0000), angle rms 0.2000 deg, "
+                      "layer height rms 0.0125 mm, bead volume cv 0.000, bead placement rms "
+                      "0.2500 mm, on target 87.5 %, 1.0 s"),
+            std::string::npos)
       << line;
-  EXPECT_EQ(run_line(row("paper", "none", 1, robot), 1.0).find("bead placement"),
-            std::string::npos);
+  RunRow failed = row("paper", "none", 1, truth);
+  failed.metrics.reset();
+  failed.error = "the scene did not load";
+  EXPECT_EQ(run_line(failed, 1.0), failed.run_dir + ": error: the scene did not load");
 }
 
 TEST(CompareReport, EachMetricIsJudgedByItsDirection) {
   // paper tracks better (lower), clik prints more of the path (higher), and
   // their speeds differ, neither way better
   const auto metrics = [](double tracking, double completion, double coverage, double speed) {
-    return json{{"tracking_rms_mm", tracking},
-                {"path_completion", completion},
-                {"path_coverage", coverage},
-                {"speed_along_path_p5_mm_s", speed},
-                {"speed_along_path_p50_mm_s", speed}};
+    RunMetrics m;
+    m.tracking_rms_mm = tracking;
+    m.path_completion = completion;
+    m.path_coverage = coverage;
+    m.speed_along_path_p5_mm_s = speed;
+    m.speed_along_path_p50_mm_s = speed;
+    return m;
   };
   const std::vector<RunRow> rows = {row("paper", "", 1, metrics(0.1, 0.8, 0.7, 5.0)),
                                     row("paper", "", 2, metrics(0.3, 0.6, 0.5, 6.0)),
                                     row("clik", "", 1, metrics(0.5, 0.9, 0.9, 7.0)),
                                     row("clik", "", 2, metrics(0.7, 1.0, 0.8, 8.0))};
-  const std::string md =
-      compare_markdown(rows, {"tracking_rms_mm", "path_completion", "speed_along_path_p50_mm_s"});
+  const std::string md = compare_markdown(
+      rows,
+      {MetricId::tracking_rms_mm, MetricId::path_completion, MetricId::speed_along_path_p50_mm_s});
 
   // the worst seed: the largest tracking, the smallest coverage, both ends of a speed
   EXPECT_NE(md.find("| arm | paper | 0.2 (max 0.3) |"), std::string::npos) << md;

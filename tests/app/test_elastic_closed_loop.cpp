@@ -23,8 +23,8 @@ TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
       {"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7", "elasticity.measured=link"});
   std::printf("tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm\n", rigid.tracking_rms_mm,
               stiff.tracking_rms_mm);
-  EXPECT_EQ(rigid.outcome, "completed");
-  EXPECT_EQ(stiff.outcome, "completed");
+  EXPECT_EQ(rigid.outcome, Outcome::completed);
+  EXPECT_EQ(stiff.outcome, Outcome::completed);
   // measured: 0.240378 and 0.240439 mm
   EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1e-3);
   EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 1e-4);
@@ -37,7 +37,7 @@ TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
   // bead the skin gets matches the rigid plant's to that
   const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
   const RunMetrics stiff = short_run({"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7"});
-  EXPECT_EQ(stiff.outcome, "completed");
+  EXPECT_EQ(stiff.outcome, Outcome::completed);
   const double sag_mm = 30.0 / 1e7 * 800.0;  // joint 2's gravity torque over k, at 0.8 m
   std::printf("bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm\n",
               rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm);

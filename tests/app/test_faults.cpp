@@ -60,7 +60,7 @@ int count(const std::string& text, const std::string& what) {
 
 TEST(Faults, DropoutsHoldTheLayerHeightAndTheRunCompletes) {
   const FaultRun r = run_fault("dropouts");
-  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.outcome, Outcome::completed);
   EXPECT_EQ(r.exit, 0);
   // 30 % of the 100 Hz samples, one per trace row (measured 360 of 1224),
   // within five binomial standard deviations
@@ -77,7 +77,7 @@ TEST(Faults, DropoutsHoldTheLayerHeightAndTheRunCompletes) {
 
 TEST(Faults, NanReadingsAreRefusedAndCounted) {
   const FaultRun r = run_fault("nan_sensor");
-  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.outcome, Outcome::completed);
   // 20 % of the 100 Hz samples, one per trace row, within five binomial
   // standard deviations
   const double rows = count(r.trace, "\n") - 1;
@@ -89,7 +89,7 @@ TEST(Faults, NanReadingsAreRefusedAndCounted) {
 
 TEST(Faults, ASensorThatSeesNothingStopsTheApproachCleanly) {
   const FaultRun r = run_fault("out_of_range");
-  EXPECT_EQ(r.metrics.outcome, "approach_failed");
+  EXPECT_EQ(r.metrics.outcome, Outcome::approach_failed);
   EXPECT_EQ(r.exit, 1);
   EXPECT_EQ(r.metrics.printed_points, 0);
   EXPECT_EQ(r.metrics.nozzle_contacts, 0);
@@ -98,7 +98,7 @@ TEST(Faults, ASensorThatSeesNothingStopsTheApproachCleanly) {
 
 TEST(Faults, ASolverCappedAtOneIterationKeepsControl) {
   const FaultRun r = run_fault("solver_cap");
-  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.outcome, Outcome::completed);
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
   EXPECT_LT(r.metrics.tracking_rms_mm, 0.5);
@@ -112,15 +112,15 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
   // slower and may reach the scenario's time limit first, or cut so many
   // solves that the tool strays 2 mm and the run ends as lost_path): safety
   // does not
-  EXPECT_TRUE(r.metrics.outcome == "completed" || r.metrics.outcome == "time_limit" ||
-              r.metrics.outcome == "lost_path")
+  EXPECT_TRUE(r.metrics.outcome == Outcome::completed || r.metrics.outcome == Outcome::time_limit ||
+              r.metrics.outcome == Outcome::lost_path)
       << r.metrics.outcome;
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
   // a run whose solves get almost no time may stray and touch the skin
   // before it is stopped as lost_path (one of six runs beside two other
   // runs did stray); one that printed the path touches nothing
-  if (r.metrics.outcome == "completed") {
+  if (r.metrics.outcome == Outcome::completed) {
     EXPECT_EQ(r.metrics.nozzle_contacts, 0);
   }
   // most printing steps were cut (all of them on a slow machine)
@@ -130,7 +130,7 @@ TEST(Faults, ARealTimeCutKeepsControlWithTheShiftedSolution) {
 
 TEST(Faults, AJointAtItsLimitIsHeldThereAndNeverPassesIt) {
   const FaultRun r = run_fault("joint_limit");
-  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.outcome, Outcome::completed);
   // the true robot's limit: no physics step beyond it, although joint 7
   // starts at it (an approach that did not clip its command would take it
   // 0.3 mrad past)
@@ -141,7 +141,7 @@ TEST(Faults, AJointAtItsLimitIsHeldThereAndNeverPassesIt) {
 
 TEST(Faults, ARunThatLosesThePathIsStopped) {
   const FaultRun r = run_fault("lost_path");
-  EXPECT_EQ(r.metrics.outcome, "lost_path");
+  EXPECT_EQ(r.metrics.outcome, Outcome::lost_path);
   EXPECT_EQ(r.exit, 1);
   EXPECT_GT(r.metrics.path_completion, 0.0);
   EXPECT_LT(r.metrics.path_completion, 1.0);
@@ -151,7 +151,7 @@ TEST(Faults, ARunThatLosesThePathIsStopped) {
 TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {
   // a tool that leaves its path never ends a run as "completed"
   const FaultRun r = run_fault("unstable");
-  EXPECT_EQ(r.metrics.outcome, "lost_path");
+  EXPECT_EQ(r.metrics.outcome, Outcome::lost_path);
   EXPECT_EQ(r.exit, 1);
   EXPECT_LT(r.metrics.path_completion, 0.2);
   EXPECT_GT(r.metrics.tracking_max_mm, 2.0);

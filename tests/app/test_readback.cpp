@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "check/check.hpp"
 #include "common/csv.hpp"
 #include "compare/compare.hpp"
+#include "metrics/metric_cells.hpp"
 #include "metrics/metric_facts.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
@@ -58,17 +60,17 @@ TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
     options.out_dir = again.string();
     options.quiet = true;
     const RunResult r = run_world(build_world(s), options);
-    const nlohmann::json metrics = to_json(r.metrics);
+    const std::vector<std::string> cells = metric_cells(r.metrics);
     int compared = 0;
     for (const MetricFacts& m : metric_facts()) {
       if (m.machine_dependent) continue;
-      const std::string cell = row[column(m.name)];
-      EXPECT_EQ(cell, metric_text(metrics.at(m.name)))
-          << row[column("controller")] << " " << m.name;
+      const std::size_t k = std::find(metric_columns().begin(), metric_columns().end(), m.name) -
+                            metric_columns().begin();
+      EXPECT_EQ(row[column(m.name)], cells.at(k)) << row[column("controller")] << " " << m.name;
       ++compared;
     }
     EXPECT_GT(compared, 40);
-    EXPECT_EQ(row[column("outcome")], r.metrics.outcome);
+    EXPECT_EQ(row[column("outcome")], outcome_text(r.metrics.outcome));
   }
 }
 

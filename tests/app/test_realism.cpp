@@ -97,8 +97,8 @@ TEST(Realism, ADriftAcrossTheLinesMovesTheBeadByTheDriftItself) {
       run(scenario(kNominal, with(kNoCalibration, {"patient.drift_mm_per_min=[0,0.4,0]"}), true),
           drift_dir)
           .metrics;
-  ASSERT_EQ(still.outcome, "completed");
-  ASSERT_EQ(drift.outcome, "completed");
+  ASSERT_EQ(still.outcome, Outcome::completed);
+  ASSERT_EQ(drift.outcome, Outcome::completed);
   const std::vector<double> t = read_columns(drift_dir / "deposit.csv").at("t");
   double sum = 0;
   for (double time : t) sum += std::pow(0.4 / 60.0 * time, 2);
@@ -119,7 +119,7 @@ TEST(Realism, ABreathingSkinIsFollowedWithTheLayerLoopsLag) {
   const Scenario s =
       scenario(kShort, with(kNoCalibration, {"patient.breathing_amplitude_mm=[0,0,0.5]"}), true);
   const RunMetrics m = run(s, fresh_dir("breathing")).metrics;
-  ASSERT_EQ(m.outcome, "completed");
+  ASSERT_EQ(m.outcome, Outcome::completed);
   const double w = 2 * M_PI / s.patient.breathing_period_s, k = s.layer_height.gain;
   const double lag_rms = 0.5 * w / std::sqrt(k * k + w * w) / std::sqrt(2.0);
   RecordProperty("predicted_true_gap_rms_mm", std::to_string(lag_rms));
@@ -184,8 +184,8 @@ TEST(Realism, AParallelMountBesideTheNozzleHoldsTheGapOnAFlatSkin) {
   const RunMetrics beside =
       run(scenario(kShort, with(flat, {"rangefinder.offset_mm=[0,15,0]"}), true), dir / "beside")
           .metrics;
-  ASSERT_EQ(tip.outcome, "completed");
-  ASSERT_EQ(beside.outcome, "completed");
+  ASSERT_EQ(tip.outcome, Outcome::completed);
+  ASSERT_EQ(beside.outcome, Outcome::completed);
   RecordProperty("tip_true_gap_rms_mm", std::to_string(tip.true_gap_rms_error_mm));
   RecordProperty("beside_true_gap_rms_mm", std::to_string(beside.true_gap_rms_error_mm));
   EXPECT_LT(tip.true_gap_rms_error_mm, 0.01);
@@ -216,7 +216,7 @@ TEST(Realism, AParallelMountBesideTheNozzleMisreadsTheForearmByItsDrop) {
                                                     "rangefinder.offset_mm=[0,15,0]"}),
                               true);
   const RunResult r = run(s, dir, true);
-  ASSERT_EQ(r.metrics.outcome, "completed");
+  ASSERT_EQ(r.metrics.outcome, Outcome::completed);
   const RobotModel model = RobotModel::from_urdf_file(s.robot.urdf, "panda_link0", "panda_tool");
   Kinematics kin(model.dof());
   const Eigen::Isometry3d skin = skin_pose(s.skin);
@@ -342,7 +342,7 @@ TEST(Realism, TheLabPresetPrintsSafelyWithEveryController) {
     apply_overlay(s, kLab);
     validate_scenario(s, "test");
     const RunMetrics m = run(s, fresh_dir(std::string("lab_") + controller)).metrics;
-    EXPECT_EQ(m.outcome, "completed") << controller;
+    EXPECT_EQ(m.outcome, Outcome::completed) << controller;
     EXPECT_EQ(m.nozzle_contacts, 0) << controller;
     EXPECT_EQ(m.joint_limit_violations, 0) << controller;
     EXPECT_EQ(m.velocity_limit_violations, 0) << controller;

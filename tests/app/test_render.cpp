@@ -37,7 +37,7 @@ TEST(Render, BothCamerasOfAFinishedRun) {
   const fs::path dir = test::fresh_dir("render", "run");
   const Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
   ASSERT_EQ(run_world(build_world(s), {dir.string(), true, false, {}}).metrics.outcome,
-            "completed");
+            Outcome::completed);
 
   RenderOptions o;
   o.width = 320;

@@ -167,7 +167,7 @@ TEST(RobotErrors, AJointOffsetMovesTheBeadByTheKinematicsOwnDifference) {
       build_world(plus_without_calibration({"robot_error.joint_offset_rad=[0,0,0,0.002,0,0,0]",
                                             "calibration.absorbs_robot_errors=false"})),
       options);
-  ASSERT_EQ(r.metrics.outcome, "completed");
+  ASSERT_EQ(r.metrics.outcome, Outcome::completed);
   const RobotModel model = test::panda_model();
   Kinematics at(model.dof()), off(model.dof());
   VectorXd offset = VectorXd::Zero(7);
@@ -222,7 +222,7 @@ TEST(RobotErrors, QuantisedEncodersAreReadAsMultiplesOfTheirResolution) {
   options.quiet = true;
   options.keep_trace = true;
   const RunResult r = run_world(build_world(s), options);
-  ASSERT_EQ(r.metrics.outcome, "completed");
+  ASSERT_EQ(r.metrics.outcome, Outcome::completed);
   double worst = 0;
   for (const TraceRow& row : r.trace) {
     for (Eigen::Index j = 0; j < row.q.size(); ++j) {

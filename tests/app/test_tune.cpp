@@ -299,7 +299,7 @@ TEST(TuneSpec, TheShippedTuneFilesLoad) {
   EXPECT_EQ(spec.parameters.size(), 6u);
   EXPECT_EQ(spec.scenarios.size(), 2u);
   EXPECT_EQ(spec.seeds.size(), 2u);
-  EXPECT_EQ(spec.required_outcome, "completed");
+  EXPECT_EQ(spec.required_outcome, Outcome::completed);
   // the start is the first scenario's value: nominal.yaml's k_d (the paper's 80000)
   const Bounds b = tune_bounds(spec);
   EXPECT_EQ(spec.parameters[0].key, "controller.k_d");
@@ -312,15 +312,13 @@ TEST(TuneSpec, TheShippedTuneFilesLoad) {
 
 // ---- the score of an evaluation's runs
 
-nlohmann::json fake_run(double tracking, int contacts, const std::string& outcome,
-                        double completion) {
-  return {{"scenario", "s"},
-          {"seed", 1},
-          {"metrics",
-           {{"tracking_rms_mm", tracking},
-            {"nozzle_contacts", contacts},
-            {"outcome", outcome},
-            {"path_completion", completion}}}};
+TuneRun fake_run(double tracking, int contacts, Outcome outcome, double completion) {
+  RunMetrics m;
+  m.tracking_rms_mm = tracking;
+  m.nozzle_contacts = contacts;
+  m.outcome = outcome;
+  m.path_completion = completion;
+  return {"s", 1, m, ""};
 }
 
 TEST(TuneScore, TheObjectiveAggregatesAndEveryRunMustKeepTheLimits) {
@@ -330,8 +328,8 @@ TEST(TuneScore, TheObjectiveAggregatesAndEveryRunMustKeepTheLimits) {
                                        "  layer_height.gain: {min: 1, max: 8}\n" +
                                            std::string(kObjective))
                                 .string());
-  const nlohmann::json good = nlohmann::json::array(
-      {fake_run(0.1, 0, "completed", 1.0), fake_run(0.3, 0, "completed", 1.0)});
+  const std::vector<TuneRun> good = {fake_run(0.1, 0, Outcome::completed, 1.0),
+                                     fake_run(0.3, 0, Outcome::completed, 1.0)};
   Evaluation e = score_runs(spec, good);
   EXPECT_TRUE(e.feasible);
   EXPECT_NEAR(e.objective, 0.2 / 0.05, 1e-12);  // the mean over its scale
@@ -341,8 +339,8 @@ TEST(TuneScore, TheObjectiveAggregatesAndEveryRunMustKeepTheLimits) {
   EXPECT_NEAR(score_runs(spec, good).objective, 0.3 / 0.05, 1e-12);
 
   // one run touching the skin twice: infeasible, by 2 contacts over the bound 0
-  const nlohmann::json touched = nlohmann::json::array(
-      {fake_run(0.1, 0, "completed", 1.0), fake_run(0.1, 2, "completed", 1.0)});
+  const std::vector<TuneRun> touched = {fake_run(0.1, 0, Outcome::completed, 1.0),
+                                        fake_run(0.1, 2, Outcome::completed, 1.0)};
   e = score_runs(spec, touched);
   EXPECT_FALSE(e.feasible);
   EXPECT_DOUBLE_EQ(e.violation, 2.0);
@@ -350,15 +348,12 @@ TEST(TuneScore, TheObjectiveAggregatesAndEveryRunMustKeepTheLimits) {
   EXPECT_EQ(e.recorded[1], 2.0);  // the worst run's contacts
 
   // a lost path: 1 + the part not printed, so printing more is less bad
-  const double lost_early =
-      score_runs(spec, nlohmann::json::array({fake_run(0.1, 0, "lost_path", 0.2)})).objective;
-  const double lost_late =
-      score_runs(spec, nlohmann::json::array({fake_run(0.1, 0, "lost_path", 0.9)})).objective;
+  const double lost_early = score_runs(spec, {fake_run(0.1, 0, Outcome::lost_path, 0.2)}).objective;
+  const double lost_late = score_runs(spec, {fake_run(0.1, 0, Outcome::lost_path, 0.9)}).objective;
   EXPECT_DOUBLE_EQ(lost_late, infeasible_objective(1.1));
   EXPECT_GT(lost_early, lost_late);
   // a run that could not run at all
-  e = score_runs(
-      spec, nlohmann::json::array({{{"scenario", "s"}, {"seed", 1}, {"error", "unreachable"}}}));
+  e = score_runs(spec, {TuneRun{"s", 1, std::nullopt, "unreachable"}});
   EXPECT_FALSE(e.feasible);
   EXPECT_EQ(e.recorded[2], 1.0);
 }
@@ -383,7 +378,7 @@ struct ToyEvaluator {
     PointResult p;
     p.evaluation = toy(x);
     p.evaluation.recorded = {p.evaluation.objective, 0.0, 0.0};
-    p.runs = nlohmann::json::array({{{"scenario", "toy"}, {"seed", 1}}});
+    p.runs = {TuneRun{"toy", 1, std::nullopt, "a toy: no run"}};
     return p;
   }
 };

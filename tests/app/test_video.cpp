@@ -95,7 +95,7 @@ int bead_pixels(const std::vector<unsigned char>& rgb, int width, int height) {
 void run_scenario(const fs::path& dir, const std::string& file = kShort,
                   const std::vector<std::string>& sets = {}) {
   const World w = build_world(compose_scenario(file, {}, sets));
-  ASSERT_EQ(run_world(w, {dir.string(), true, false, {}}).metrics.outcome, "completed");
+  ASSERT_EQ(run_world(w, {dir.string(), true, false, {}}).metrics.outcome, Outcome::completed);
 }
 
 double run_duration(const fs::path& dir) {

@@ -69,7 +69,7 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 double short_run(const fs::path& dir) {
   const RunResult r =
       run_world(build_world(load_scenario(kScenario, kSets)), {dir.string(), true, true, {}});
-  EXPECT_EQ(r.metrics.outcome, "completed");
+  EXPECT_EQ(r.metrics.outcome, app::Outcome::completed);
   return r.trace.back().t;
 }
 

@@ -63,8 +63,8 @@ InstanceSet record_scenario(const std::string& file, const std::vector<std::stri
                              controller.solution(), controller.last_input().k_hat});
   };
   const app::RunResult run = app::run_world(world, options);
-  std::fprintf(stderr, "%s: %s, %zu instances\n", file.c_str(), run.metrics.outcome.c_str(),
-               set.instances.size());
+  std::fprintf(stderr, "%s: %s, %zu instances\n", file.c_str(),
+               app::outcome_text(run.metrics.outcome), set.instances.size());
   if (!set.ocp) throw std::runtime_error(file + ": the run solved no OCP");
   metrics = run.metrics;
   return set;
