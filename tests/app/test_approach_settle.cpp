@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "metrics/outcome.hpp"
 #include "run/approach_phase.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
@@ -109,16 +110,16 @@ TEST(ApproachSettle, SettlesAndPrintsWithEncoderNoiseUpToFiveTimesTenToTheMinusF
       const RunResult r = run_noisy(noise, plus);
       const std::string what =
           std::string(plus ? "PPFC+" : "paper") + ", noise " + std::to_string(noise) + " rad";
-      EXPECT_NE(r.metrics.outcome, "approach_failed") << what;
+      EXPECT_NE(r.metrics.outcome, Outcome::approach_failed) << what;
       EXPECT_LT(approach_time(r), 10.0) << what;
       // PPFC+ prints the path; the paper's controller, fed the noisy
       // velocity (sqrt(2) sigma / 1 ms), loses it (docs/realism.md)
       if (plus) {
-        EXPECT_EQ(r.metrics.outcome, "completed") << what;
+        EXPECT_EQ(r.metrics.outcome, Outcome::completed) << what;
         EXPECT_GT(r.metrics.path_coverage, 0.95) << what;
       }
       std::printf("%s: %s after an approach of %.2f s, tracking rms %.4f mm\n", what.c_str(),
-                  r.metrics.outcome.c_str(), approach_time(r), r.metrics.tracking_rms_mm);
+                  outcome_text(r.metrics.outcome), approach_time(r), r.metrics.tracking_rms_mm);
     }
   }
 }
