@@ -23,6 +23,7 @@ LAYERS = [
     ["sim", "metrics"],            # the MuJoCo plant; the metrics of a trace
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
+    ["deposit"],                   # the bead as a surface over the skin; layers; the fill error
     ["run"],                       # one closed-loop run
     ["render"],                    # pictures of a run; the off-screen context
     ["report"],                    # the studies' summary.md and pictures

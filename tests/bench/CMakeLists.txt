@@ -34,3 +34,7 @@ target_link_libraries(ppfc-bench-surface PRIVATE ppfc_surface ppfc_warnings)
 add_executable(ppfc-bench-interface bench_interface.cpp)
 target_link_libraries(ppfc-bench-interface PRIVATE ppfc::testbed ppfc_warnings)
 target_compile_definitions(ppfc-bench-interface PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# the deposited surface: a step's deposit and the queries of skin plus bead
+add_executable(ppfc-bench-deposit bench_deposit.cpp)
+target_link_libraries(ppfc-bench-deposit PRIVATE ppfc_deposit ppfc_warnings)

@@ -1,0 +1,68 @@
+#include "deposit/fill_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+// the slope of the reference at node (i, j) along one axis: central
+// differences, one-sided at the grid's edge or beside a NaN
+double slope(const std::vector<double>& f, const GridGeometry& g, int i, int j, int di, int dj) {
+  const int n = di != 0 ? g.nx : g.ny, at = di != 0 ? i : j;
+  const auto value = [&](int step) {
+    const int a = at + step;
+    if (a < 0 || a >= n) return std::nan("");
+    return f[g.index(i + step * di, j + step * dj)];
+  };
+  const double here = value(0), ahead = value(1), behind = value(-1);
+  if (std::isfinite(ahead) && std::isfinite(behind)) return (ahead - behind) / (2.0 * g.spacing);
+  if (std::isfinite(ahead)) return (ahead - here) / g.spacing;
+  if (std::isfinite(behind)) return (here - behind) / g.spacing;
+  return 0.0;
+}
+
+}  // namespace
+
+FillError fill_error(const DepositedSurface& surface, const std::vector<double>& reference,
+                     const NodeMask& region, const FillTolerances& tol) {
+  const GridGeometry& g = surface.grid();
+  if (reference.size() != g.size() || region.size() != g.size()) {
+    throw Error("fill_error: the reference and the region need one value per grid node (" +
+                std::to_string(g.size()) + "), got " + std::to_string(reference.size()) + " and " +
+                std::to_string(region.size()));
+  }
+  FillError out;
+  double squares = 0.0, under = 0.0, over = 0.0, within = 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = g.index(i, j);
+      const double ref = reference[k], top = surface.top()[k];
+      if (!region[k] || !std::isfinite(ref) || !std::isfinite(top)) continue;
+      const double sx = slope(reference, g, i, j, 1, 0), sy = slope(reference, g, i, j, 0, 1);
+      const double stretch = std::sqrt(1.0 + sx * sx + sy * sy);  // 1 / cos(slope)
+      const double area = g.node_area() * stretch;
+      const double e = (top - ref) / stretch;
+      out.area += area;
+      squares += e * e * area;
+      out.max = std::max(out.max, std::abs(e));
+      if (e < -tol.band) under += area;
+      if (e > tol.band) over += area;
+      if (std::abs(e) <= tol.within) within += area;
+      out.deposited_volume += surface.bead()[k] * g.node_area();
+      out.wound_volume += std::max(0.0, ref - surface.skin()[k]) * g.node_area();
+    }
+  }
+  if (out.area <= 0.0) return FillError{};
+  out.rms = std::sqrt(squares / out.area);
+  out.under_fraction = under / out.area;
+  out.over_fraction = over / out.area;
+  out.within_fraction = within / out.area;
+  out.volume_ratio = out.wound_volume > 0.0 ? out.deposited_volume / out.wound_volume : 0.0;
+  return out;
+}
+
+}  // namespace ppfc::app

@@ -1,0 +1,181 @@
+// A wound sliced into layers against its analytic depth (a bowl gets more
+// layers at its centre than at its edge), the outlines of the layers'
+// regions against the analytic circles, and the fill error of analytic
+// surfaces against their closed forms.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "deposit/contours.hpp"
+#include "deposit/fill_error.hpp"
+#include "deposit/layers.hpp"
+#include "ppfc/error.hpp"
+
+namespace ppfc::app {
+namespace {
+
+constexpr double kMm = 1e-3;
+
+// the generated forearm's wound: D (1 - r^2 / R^2)^3 inside r < R (surface/skin.hpp)
+struct Bowl {
+  double depth = 1.0 * kMm, radius = 12.0 * kMm;
+  double at(const Eigen::Vector2d& xy) const {
+    const double q = 1.0 - xy.squaredNorm() / (radius * radius);
+    return q > 0.0 ? depth * q * q * q : 0.0;
+  }
+  // the radius where the depth is d
+  double radius_at(double d) const { return radius * std::sqrt(1.0 - std::cbrt(d / depth)); }
+};
+
+GridGeometry bowl_grid(double spacing = 0.1 * kMm) {
+  return grid_over(Eigen::Isometry3d::Identity(), Eigen::Vector2d(-14, -14) * kMm,
+                   Eigen::Vector2d(14, 14) * kMm, spacing);
+}
+
+// slice by slice: slice s holds min(h, d - (s - 1) h) of the depth, printed when over f h
+int layers_by_slices(double d, double h, double f) {
+  int n = 0;
+  for (int s = 1; d - (s - 1) * h > 0.0; ++s) {
+    if (std::min(h, d - (s - 1) * h) > f * h) ++n;
+  }
+  return n;
+}
+
+TEST(Layers, ABowlGetsMoreLayersAtItsCentreThanAtItsEdge) {
+  const Bowl bowl;
+  const GridGeometry grid = bowl_grid();
+  const std::vector<double> depth = sample_nodes(grid, [&](auto& xy) { return bowl.at(xy); });
+  const LayerSlicing slicing{0.2 * kMm, 0.5};
+  const LayerPlan plan = slice_layers(depth, slicing);
+  EXPECT_EQ(plan.count, 5);  // round(1.0 / 0.2)
+  const auto count_at = [&](double x, double y) {
+    GridCell c;
+    grid.locate({x, y}, c);
+    return plan.layers_at[grid.index(c.i, c.j)];
+  };
+  EXPECT_EQ(count_at(0.0, 0.0), 5);
+  EXPECT_EQ(count_at(8 * kMm, 0.0), 1);  // 0.17 mm deep
+  EXPECT_EQ(count_at(13 * kMm, 0.0), 0);
+  // every node against its slices
+  for (std::size_t k = 0; k < depth.size(); ++k) {
+    ASSERT_EQ(plan.layers_at[k], layers_by_slices(depth[k], slicing.height, slicing.min_fraction))
+        << "node " << k << ", " << depth[k] << " m deep";
+  }
+  // layer k's region is the disc where the depth is over (count - k + 1/2) h
+  for (int layer = 1; layer <= plan.count; ++layer) {
+    const NodeMask region = plan.region(layer);
+    double area = 0.0;
+    for (std::uint8_t in : region) area += in * grid.node_area();
+    const double r = bowl.radius_at(plan.region_level(layer));
+    EXPECT_NEAR(area, M_PI * r * r, 2 * M_PI * r * grid.spacing) << "layer " << layer;
+  }
+  EXPECT_NEAR(plan.region_level(1), 0.9 * kMm, 1e-15);
+  EXPECT_NEAR(plan.top_depth(1), 0.8 * kMm, 1e-15);
+  EXPECT_EQ(plan.top_depth(plan.count), 0.0);
+}
+
+TEST(Layers, ALayersOutlineIsTheBowlsCircleAtItsLevel) {
+  const Bowl bowl;
+  const GridGeometry grid = bowl_grid();
+  const std::vector<double> depth = sample_nodes(grid, [&](auto& xy) { return bowl.at(xy); });
+  const LayerPlan plan = slice_layers(depth, {0.2 * kMm, 0.5});
+  for (int layer : {1, 3, 5}) {
+    const std::vector<Eigen::Matrix2Xd> loops =
+        contour_loops(grid, depth, plan.region_level(layer));
+    ASSERT_EQ(loops.size(), 1u) << "layer " << layer;
+    const double r = bowl.radius_at(plan.region_level(layer));
+    EXPECT_NEAR(loop_area(loops[0]), M_PI * r * r, 0.005 * M_PI * r * r) << "layer " << layer;
+    for (Eigen::Index k = 0; k < loops[0].cols(); ++k) {
+      ASSERT_NEAR(loops[0].col(k).norm(), r, 0.01 * kMm) << "layer " << layer << ", point " << k;
+    }
+  }
+}
+
+TEST(Layers, AnAnnulusHasAnOuterEdgeAndAHole) {
+  const GridGeometry grid = bowl_grid(0.2 * kMm);
+  // a ring 2 mm deep between radii 4 and 9 mm
+  const std::vector<double> ring = sample_nodes(grid, [](const Eigen::Vector2d& xy) {
+    const double r = xy.norm();
+    return r > 4 * kMm && r < 9 * kMm ? 2 * kMm : 0.0;
+  });
+  const std::vector<Eigen::Matrix2Xd> loops = contour_loops(grid, ring, 1 * kMm);
+  ASSERT_EQ(loops.size(), 2u);
+  double outer = 0.0, hole = 0.0;
+  for (const auto& l : loops) (loop_area(l) > 0 ? outer : hole) = loop_area(l);
+  EXPECT_NEAR(outer, M_PI * 81 * kMm * kMm, 0.02 * M_PI * 81 * kMm * kMm);
+  EXPECT_NEAR(hole, -M_PI * 16 * kMm * kMm, 0.04 * M_PI * 16 * kMm * kMm);
+}
+
+TEST(Layers, RefuseABadHeightOrFraction) {
+  const std::vector<double> depth(4, 1e-3);
+  EXPECT_THROW(slice_layers(depth, {0.0, 0.5}), Error);
+  EXPECT_THROW(slice_layers(depth, {0.2e-3, 1.0}), Error);
+  EXPECT_THROW(wound_depth(depth, std::vector<double>(3, 0.0)), Error);
+}
+
+// ------------------------------------------------------------ fill error
+
+// the skin a flat-bottomed hollow D deep under a reference plane of slope
+// `slope` along x, and a bead that ends at reference + c + a sin(2 pi x / L)
+struct Analytic {
+  double slope = 0.0, hollow = 1.0 * kMm, offset = 0.0, amplitude = 0.0, period = 4 * kMm;
+};
+
+FillError measure(const Analytic& s, double spacing = 0.02 * kMm) {
+  // two whole periods along x, nodes [0, 8 mm)
+  const GridGeometry grid = grid_over(Eigen::Isometry3d::Identity(), Eigen::Vector2d(-1, -1) * kMm,
+                                      Eigen::Vector2d(9, 3) * kMm, spacing);
+  const auto ref = [&](const Eigen::Vector2d& xy) { return s.slope * xy.x(); };
+  const std::vector<double> reference = sample_nodes(grid, ref);
+  DepositedSurface surface(grid, sample_nodes(grid, [&](auto& xy) { return ref(xy) - s.hollow; }));
+  surface.set_bead(sample_nodes(grid, [&](const Eigen::Vector2d& xy) {
+    return s.hollow + s.offset + s.amplitude * std::sin(2 * M_PI * xy.x() / s.period);
+  }));
+  NodeMask region(grid.size(), 0);
+  for (int j = 0; j < grid.ny; ++j) {
+    for (int i = 0; i < grid.nx; ++i) {
+      const Eigen::Vector2d xy = grid.node(i, j);
+      region[grid.index(i, j)] =
+          xy.x() > -1e-9 && xy.x() < 8 * kMm - 1e-9 && xy.y() > -1e-9 && xy.y() < 2 * kMm - 1e-9;
+    }
+  }
+  return fill_error(surface, reference, region);
+}
+
+// the part of a period where sin < s
+double below(double s) { return (M_PI + 2 * std::asin(s)) / (2 * M_PI); }
+
+TEST(FillError, AWavyTopAgainstItsClosedForm) {
+  Analytic s;
+  s.offset = 0.05 * kMm;
+  s.amplitude = 0.2 * kMm;
+  const FillError e = measure(s);
+  const double spacing_share = 2.0 / 200;  // one node of a period's 200 either side of each edge
+  EXPECT_NEAR(e.rms, std::sqrt(s.offset * s.offset + 0.5 * s.amplitude * s.amplitude), 1e-7);
+  EXPECT_NEAR(e.max, s.offset + s.amplitude, 1e-9);
+  // c + a sin < -0.1 mm: sin < -0.75; > 0.1 mm: sin > 0.25; within 0.15 mm: sin <= 0.5
+  EXPECT_NEAR(e.under_fraction, below(-0.75), spacing_share);
+  EXPECT_NEAR(e.over_fraction, 1.0 - below(0.25), spacing_share);
+  EXPECT_NEAR(e.within_fraction, below(0.5), spacing_share);
+  EXPECT_NEAR(e.volume_ratio, (s.hollow + s.offset) / s.hollow, 1e-9);
+  EXPECT_NEAR(e.area, 8 * kMm * 2 * kMm, 1e-12);
+}
+
+TEST(FillError, ASlopedReferenceMeasuresAlongItsNormal) {
+  Analytic s;
+  s.slope = 0.3;
+  s.offset = -0.12 * kMm;  // hollow by 0.12 mm measured upright
+  const FillError e = measure(s);
+  const double cosine = 1.0 / std::sqrt(1.0 + s.slope * s.slope);
+  EXPECT_NEAR(e.rms, 0.12 * kMm * cosine, 1e-12);
+  EXPECT_NEAR(e.max, 0.12 * kMm * cosine, 1e-12);
+  EXPECT_NEAR(e.under_fraction, 1.0, 1e-12);  // 0.115 mm below along the normal
+  EXPECT_EQ(e.over_fraction, 0.0);
+  EXPECT_NEAR(e.within_fraction, 1.0, 1e-12);
+  EXPECT_NEAR(e.area, 16 * kMm * kMm / cosine, 1e-12);
+  EXPECT_NEAR(e.volume_ratio, (1.0 - 0.12), 1e-9);
+}
+
+}  // namespace
+}  // namespace ppfc::app
