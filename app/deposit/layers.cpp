@@ -16,6 +16,13 @@ NodeMask LayerPlan::region(int layer) const {
   return out;
 }
 
+std::vector<double> LayerPlan::region_field(int layer) const {
+  std::vector<double> out(depth.size());
+  const double level = region_level(layer);
+  for (std::size_t k = 0; k < depth.size(); ++k) out[k] = depth[k] - level;
+  return out;
+}
+
 std::vector<double> wound_depth(const std::vector<double>& reference,
                                 const std::vector<double>& skin) {
   if (reference.size() != skin.size()) {

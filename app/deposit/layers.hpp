@@ -13,6 +13,9 @@
 // k (1 first) is slice count - k + 1, printed where n >= count - k + 1,
 // that is where D > (count - k + min_fraction) h. A bowl gets more layers at
 // its centre than at its edge, and the last layer covers the whole wound.
+// A layer's region as a field, D less that level, is positive exactly on the
+// region's nodes; its zero contour between the nodes is the region's edge
+// (the outline an infill fills: toolpath's grid contours).
 
 #include <Eigen/Core>
 #include <vector>
@@ -34,6 +37,8 @@ struct LayerPlan {
 
   // the nodes layer k (1..count) prints
   NodeMask region(int layer) const;
+  // depth less region_level(k) at every node: positive on layer k's region
+  std::vector<double> region_field(int layer) const;
   // the depth layer k's region is bounded by: the region is depth > this
   double region_level(int layer) const {
     return (count - layer + slicing.min_fraction) * slicing.height;

@@ -1,13 +1,12 @@
 // A wound sliced into layers against its analytic depth (a bowl gets more
-// layers at its centre than at its edge), the outlines of the layers'
-// regions against the analytic circles, and the fill error of analytic
-// surfaces against their closed forms.
+// layers at its centre than at its edge, each layer's edge on the analytic
+// circle), and the fill error of analytic surfaces against their closed
+// forms.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "deposit/contours.hpp"
 #include "deposit/fill_error.hpp"
 #include "deposit/layers.hpp"
 #include "ppfc/error.hpp"
@@ -75,36 +74,31 @@ TEST(Layers, ABowlGetsMoreLayersAtItsCentreThanAtItsEdge) {
   EXPECT_EQ(plan.top_depth(plan.count), 0.0);
 }
 
-TEST(Layers, ALayersOutlineIsTheBowlsCircleAtItsLevel) {
+TEST(Layers, ALayersFieldCrossesZeroOnTheBowlsCircleAtItsLevel) {
   const Bowl bowl;
   const GridGeometry grid = bowl_grid();
   const std::vector<double> depth = sample_nodes(grid, [&](auto& xy) { return bowl.at(xy); });
   const LayerPlan plan = slice_layers(depth, {0.2 * kMm, 0.5});
-  for (int layer : {1, 3, 5}) {
-    const std::vector<Eigen::Matrix2Xd> loops =
-        contour_loops(grid, depth, plan.region_level(layer));
-    ASSERT_EQ(loops.size(), 1u) << "layer " << layer;
-    const double r = bowl.radius_at(plan.region_level(layer));
-    EXPECT_NEAR(loop_area(loops[0]), M_PI * r * r, 0.005 * M_PI * r * r) << "layer " << layer;
-    for (Eigen::Index k = 0; k < loops[0].cols(); ++k) {
-      ASSERT_NEAR(loops[0].col(k).norm(), r, 0.01 * kMm) << "layer " << layer << ", point " << k;
+  for (int layer = 1; layer <= plan.count; ++layer) {
+    const std::vector<double> field = plan.region_field(layer);
+    const NodeMask region = plan.region(layer);
+    for (std::size_t k = 0; k < field.size(); ++k) {
+      ASSERT_EQ(field[k] > 0.0, region[k] == 1) << "layer " << layer << ", node " << k;
     }
+    // along the row through the centre, the zero crossing between two nodes
+    // (by linear interpolation, as a contour places it) at the analytic radius
+    const double r = bowl.radius_at(plan.region_level(layer));
+    const int j = grid.ny / 2;
+    int crossings = 0;
+    for (int i = grid.nx / 2; i + 1 < grid.nx; ++i) {
+      const double a = field[grid.index(i, j)], b = field[grid.index(i + 1, j)];
+      if ((a > 0.0) == (b > 0.0)) continue;
+      const double x = grid.node(i, j).x() + a / (a - b) * grid.spacing;
+      EXPECT_NEAR(x, r, 0.005 * kMm) << "layer " << layer;
+      ++crossings;
+    }
+    EXPECT_EQ(crossings, 1) << "layer " << layer;
   }
-}
-
-TEST(Layers, AnAnnulusHasAnOuterEdgeAndAHole) {
-  const GridGeometry grid = bowl_grid(0.2 * kMm);
-  // a ring 2 mm deep between radii 4 and 9 mm
-  const std::vector<double> ring = sample_nodes(grid, [](const Eigen::Vector2d& xy) {
-    const double r = xy.norm();
-    return r > 4 * kMm && r < 9 * kMm ? 2 * kMm : 0.0;
-  });
-  const std::vector<Eigen::Matrix2Xd> loops = contour_loops(grid, ring, 1 * kMm);
-  ASSERT_EQ(loops.size(), 2u);
-  double outer = 0.0, hole = 0.0;
-  for (const auto& l : loops) (loop_area(l) > 0 ? outer : hole) = loop_area(l);
-  EXPECT_NEAR(outer, M_PI * 81 * kMm * kMm, 0.02 * M_PI * 81 * kMm * kMm);
-  EXPECT_NEAR(hole, -M_PI * 16 * kMm * kMm, 0.04 * M_PI * 16 * kMm * kMm);
 }
 
 TEST(Layers, RefuseABadHeightOrFraction) {
