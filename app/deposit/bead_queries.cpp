@@ -55,9 +55,9 @@ void clip(double o, double d, double lo, double hi, double& t0, double& t1) {
 }  // namespace
 
 std::optional<BeadHit> DepositedSurface::bead_ray(const Eigen::Vector3d& origin,
-                                                  const Eigen::Vector3d& dir,
-                                                  double max_distance) const noexcept {
-  if (volume_ == 0.0) return std::nullopt;
+                                                  const Eigen::Vector3d& dir, double max_distance,
+                                                  Top top) const noexcept {
+  if (empty(top)) return std::nullopt;
   const Eigen::Vector3d o = grid_.to_local(origin), d = grid_.direction_to_local(dir);
   double t0 = 0.0, t1 = max_distance;
   const double span_x = (grid_.nx - 1) * grid_.spacing, span_y = (grid_.ny - 1) * grid_.spacing;
@@ -65,7 +65,7 @@ std::optional<BeadHit> DepositedSurface::bead_ray(const Eigen::Vector3d& origin,
   clip(o.y(), d.y(), grid_.origin.y(), grid_.origin.y() + span_y, t0, t1);
   clip(o.z(), d.z(), min_top_, max_top_, t0, t1);
   if (!(t0 <= t1)) return std::nullopt;
-  return march(o, d, t0, t1);
+  return march(this->top(top), o, d, t0, t1);
 }
 
 namespace {
@@ -111,7 +111,8 @@ struct CellTest {
 
 // The cells o + t d passes over from t0 to t1 (a 2-D DDA), each tested for
 // the ray's crossing of the top; the first crossing counts if it is on bead.
-std::optional<BeadHit> DepositedSurface::march(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+std::optional<BeadHit> DepositedSurface::march(const std::vector<double>& top,
+                                               const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                                double t0, double t1) const noexcept {
   const double h = grid_.spacing;
   const Eigen::Vector3d start = o + t0 * d;
@@ -135,8 +136,8 @@ std::optional<BeadHit> DepositedSurface::march(const Eigen::Vector3d& o, const E
     const double t_exit = std::min({next_x, next_y, t1});
     double distance = 0.0;
     Eigen::Vector3d normal;
-    if (test.cross(grid_, top_, i, j, o, d, t, t_exit, distance, normal)) {
-      if (!cell_has_bead(i, j)) return std::nullopt;  // bare skin first
+    if (test.cross(grid_, top, i, j, o, d, t, t_exit, distance, normal)) {
+      if (!cell_has_bead(top, i, j)) return std::nullopt;  // bare skin first
       return BeadHit{distance, grid_.to_rest(o + distance * d), grid_.frame.linear() * normal};
     }
     if (t_exit >= t1) return std::nullopt;
@@ -153,16 +154,19 @@ std::optional<BeadHit> DepositedSurface::march(const Eigen::Vector3d& o, const E
   }
 }
 
-bool DepositedSurface::below_bead_top(const Eigen::Vector3d& p) const noexcept {
-  if (volume_ == 0.0) return false;
+bool DepositedSurface::below_bead_top(const Eigen::Vector3d& p, Top top) const noexcept {
+  if (empty(top)) return false;
+  const std::vector<double>& heights = this->top(top);
   const Eigen::Vector3d q = grid_.to_local(p);
   GridCell cell;
-  if (!grid_.locate(q.head<2>(), cell) || !cell_has_bead(cell.i, cell.j)) return false;
-  return q.z() < interpolate_cell(grid_, top_, cell);
+  if (!grid_.locate(q.head<2>(), cell) || !cell_has_bead(heights, cell.i, cell.j)) return false;
+  return q.z() < interpolate_cell(grid_, heights, cell);
 }
 
-double DepositedSurface::bead_clearance(const Eigen::Vector3d& p, double limit) const noexcept {
-  if (volume_ == 0.0 || !(limit > 0.0)) return std::max(limit, 0.0);
+double DepositedSurface::bead_clearance(const Eigen::Vector3d& p, double limit,
+                                        Top top) const noexcept {
+  if (empty(top) || !(limit > 0.0)) return std::max(limit, 0.0);
+  const std::vector<double>& heights = this->top(top);
   const Eigen::Vector3d q = grid_.to_local(p);
   if (q.z() - max_top_ >= limit) return limit;
   const double h = grid_.spacing;
@@ -172,22 +176,33 @@ double DepositedSurface::bead_clearance(const Eigen::Vector3d& p, double limit) 
   const auto last = [&](double x, double origin, int n) {
     return std::clamp(static_cast<int>(std::floor((x + limit - origin) / h)), 0, n - 2);
   };
+  // the blocks under the footprint: none with bead, or all far enough below
+  const int i0 = first(q.x(), grid_.origin.x(), grid_.nx),
+            i1 = last(q.x(), grid_.origin.x(), grid_.nx) + 1;
+  const int j0 = first(q.y(), grid_.origin.y(), grid_.ny),
+            j1 = last(q.y(), grid_.origin.y(), grid_.ny) + 1;
+  double highest = -INFINITY;
+  for (int bj = j0 / kBlock; bj <= j1 / kBlock; ++bj) {
+    for (int bi = i0 / kBlock; bi <= i1 / kBlock; ++bi) {
+      const std::size_t b = static_cast<std::size_t>(bj) * blocks_x_ + bi;
+      if (block_bead_[b]) highest = std::max(highest, block_top_[b]);
+    }
+  }
+  if (q.z() - highest >= limit) return limit;
   double best2 = limit * limit;
   // each cell's box: its square times its corners' height range holds its top
-  for (int j = first(q.y(), grid_.origin.y(), grid_.ny);
-       j <= last(q.y(), grid_.origin.y(), grid_.ny); ++j) {
+  for (int j = j0; j < j1; ++j) {
     const double y0 = grid_.origin.y() + j * h;
     const double dy = std::max({y0 - q.y(), 0.0, q.y() - y0 - h});
-    for (int i = first(q.x(), grid_.origin.x(), grid_.nx);
-         i <= last(q.x(), grid_.origin.x(), grid_.nx); ++i) {
-      if (!cell_has_bead(i, j)) continue;
+    for (int i = i0; i < i1; ++i) {
+      if (!cell_has_bead(heights, i, j)) continue;
       const double x0 = grid_.origin.x() + i * h;
       const double dx = std::max({x0 - q.x(), 0.0, q.x() - x0 - h});
       const std::size_t k = grid_.index(i, j);
-      const double lo =
-          std::min({top_[k], top_[k + 1], top_[k + grid_.nx], top_[k + grid_.nx + 1]});
-      const double hi =
-          std::max({top_[k], top_[k + 1], top_[k + grid_.nx], top_[k + grid_.nx + 1]});
+      const double a = heights[k], b = heights[k + 1], c = heights[k + grid_.nx],
+                   d = heights[k + grid_.nx + 1];
+      const double lo = std::min(std::min(a, b), std::min(c, d));
+      const double hi = std::max(std::max(a, b), std::max(c, d));
       const double dz = std::max({lo - q.z(), 0.0, q.z() - hi});
       best2 = std::min(best2, dx * dx + dy * dy + dz * dz);
     }

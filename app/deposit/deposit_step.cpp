@@ -95,13 +95,9 @@ int DepositedSurface::gather(const Tip& a, const Tip& b, double reach, bool disc
       const double level =
           t.z() - (axis.x() * (node.x() - t.x()) + axis.y() * (node.y() - t.y())) / axis.z();
       const std::size_t k = grid_.index(i, j);
-      if (base_layer_[k] != layer_) {
-        base_layer_[k] = layer_;
-        base_[k] = top_[k];
-      }
-      const double room = level - base_[k], cap = std::min(phi * room, level - top_[k]);
+      const double room = level - below_[k], cap = std::min(phi * room, level - top_[k]);
       if (!(room > 0.0 && cap > 0.0)) continue;  // full, or no skin here
-      candidates_[n++] = {k, lat - 0.5 * h, phi * room / h, cap};
+      candidates_[n++] = {k, block_of(i, j), lat - 0.5 * h, phi * room / h, cap};
       room_ += cap;
     }
   }
@@ -175,6 +171,7 @@ double DepositedSurface::apply(double x, int n) noexcept {
     bead_[k.node] += add;
     top_[k.node] += add;
     max_top_ = std::max(max_top_, top_[k.node]);
+    raise_block(k.block, top_[k.node]);
     placed += add;
   }
   return placed;

@@ -41,15 +41,27 @@ DepositedSurface::DepositedSurface(const GridGeometry& grid, std::vector<double>
     max_top_ = std::max(max_top_, z);
   }
   if (!(min_top_ <= max_top_)) min_top_ = max_top_ = 0.0;
-  base_ = top_;
-  base_layer_.assign(grid_.size(), 0);
+  blocks_x_ = (grid_.nx + kBlock - 1) / kBlock;
+  blocks_y_ = (grid_.ny + kBlock - 1) / kBlock;
+  block_top_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, -INFINITY);
+  block_bead_.assign(block_top_.size(), 0);
+  for (int j = 0; j < grid_.ny; ++j) {
+    for (int i = 0; i < grid_.nx; ++i) {
+      const double z = skin_[grid_.index(i, j)];
+      if (std::isfinite(z)) block_top_[block_of(i, j)] = std::max(block_top_[block_of(i, j)], z);
+    }
+  }
+  below_ = top_;
   // the largest node box a step's segment (at most widest_bead long) can visit
   const int side = static_cast<int>(std::ceil(2.0 * config_.widest_bead / grid_.spacing)) + 9;
   candidates_.resize(static_cast<std::size_t>(side) * side);
   breakpoints_.resize(2 * candidates_.size());
 }
 
-void DepositedSurface::begin_layer() noexcept { ++layer_; }
+void DepositedSurface::begin_layer() noexcept {
+  std::copy(top_.begin(), top_.end(), below_.begin());
+  below_volume_ = volume_;
+}
 
 void DepositedSurface::begin_stroke() noexcept {
   has_previous_ = false;
@@ -63,12 +75,12 @@ void DepositedSurface::end_stroke() noexcept {
   last_half_width_ = 0.0;
 }
 
-double DepositedSurface::top_height(const Eigen::Vector2d& xy) const {
-  return interpolate(grid_, top_, xy);
+double DepositedSurface::top_height(const Eigen::Vector2d& xy, Top top) const {
+  return interpolate(grid_, this->top(top), xy);
 }
 
-double DepositedSurface::bead_thickness(const Eigen::Vector2d& xy) const {
-  return interpolate(grid_, bead_, xy);
+double DepositedSurface::bead_thickness(const Eigen::Vector2d& xy, Top top) const {
+  return top_height(xy, top) - interpolate(grid_, skin_, xy);
 }
 
 double DepositedSurface::integrated_volume() const {
@@ -81,22 +93,25 @@ void DepositedSurface::set_bead(const std::vector<double>& thickness) {
   require(thickness.size() == grid_.size(), "one bead thickness per grid node",
           static_cast<double>(thickness.size()));
   volume_ = 0.0;
-  ++layer_;  // what is laid next fills from this surface
-  for (std::size_t k = 0; k < bead_.size(); ++k) {
-    require(std::isfinite(thickness[k]) && thickness[k] >= 0.0,
-            "a bead thickness must be finite and >= 0 (m)", thickness[k]);
-    if (!std::isfinite(skin_[k])) continue;
-    bead_[k] = thickness[k];
-    top_[k] = skin_[k] + bead_[k];
-    max_top_ = std::max(max_top_, top_[k]);
-    volume_ += bead_[k] * grid_.node_area();
+  for (int j = 0; j < grid_.ny; ++j) {
+    for (int i = 0; i < grid_.nx; ++i) {
+      const std::size_t k = grid_.index(i, j);
+      require(std::isfinite(thickness[k]) && thickness[k] >= 0.0,
+              "a bead thickness must be finite and >= 0 (m)", thickness[k]);
+      if (!std::isfinite(skin_[k])) continue;
+      bead_[k] = thickness[k];
+      top_[k] = skin_[k] + bead_[k];
+      max_top_ = std::max(max_top_, top_[k]);
+      volume_ += bead_[k] * grid_.node_area();
+      if (bead_[k] > 0.0) raise_block(block_of(i, j), top_[k]);
+    }
   }
+  begin_layer();  // what is laid next fills from this surface
 }
 
-bool DepositedSurface::cell_has_bead(int i, int j) const {
-  const std::size_t k = grid_.index(i, j);
-  return bead_[k] > 0.0 || bead_[k + 1] > 0.0 || bead_[k + grid_.nx] > 0.0 ||
-         bead_[k + grid_.nx + 1] > 0.0;
+bool DepositedSurface::cell_has_bead(const std::vector<double>& top, int i, int j) const {
+  const std::size_t k = grid_.index(i, j), a = k + 1, b = k + grid_.nx, c = b + 1;
+  return top[k] > skin_[k] || top[a] > skin_[a] || top[b] > skin_[b] || top[c] > skin_[c];
 }
 
 std::vector<double> skin_heights_below(const SurfaceQuery& skin, const GridGeometry& grid) {

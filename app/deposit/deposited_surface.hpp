@@ -30,11 +30,22 @@
 // silently lost). A stroke that prints over its own bead in one layer is
 // held under the nozzle's plane but not otherwise modelled.
 //
-// Queries see skin plus bead. The bead's own queries (bead_ray,
-// below_bead_top, bead_clearance) answer for the bead only, and a caller
-// combines them with its own query of the skin (deposit/skin_and_bead.hpp
-// with a SurfaceQuery, the plant's rays with MuJoCo's), so that where
-// there is no bead the skin's exact answer is the answer, bit for bit.
+// Queries see skin plus bead, through one of two tops. `current` is
+// everything laid so far: the fill, the pictures, a rescan between layers.
+// `layer_below` is the top as it was when the current layer began, the
+// surface the layer is laid on: the rangefinder, the true gap and the
+// nozzle's contacts see it, because the bead lands under and behind the
+// nozzle, after a co-axial beam has seen the spot, the true gap of layer 2
+// is measured to layer 1's top, and the nozzle rides on the plane of the
+// bead it is laying. (A beam offset sideways onto a line of the same layer
+// does not see that line.) In the first layer it is the bare skin, so a
+// single-layer print's queries are the skin's.
+//
+// The bead's own queries (bead_ray, below_bead_top, bead_clearance) answer
+// for the bead only, and a caller combines them with its own query of the
+// skin (deposit/skin_and_bead.hpp with a SurfaceQuery, the plant's rays with
+// MuJoCo's), so that where there is no bead the skin's exact answer is the
+// answer, bit for bit.
 //
 // Cost: a step's deposit visits the nodes within the widest bead of the
 // step's segment; a query visits the cells along the ray between the
@@ -66,6 +77,9 @@ struct DepositStep {
   double half_width = 0.0;  // m: the farthest node it filled from the segment
 };
 
+// which top a query sees (above)
+enum class Top { current, layer_below };
+
 // a crossing of the top surface over bead
 struct BeadHit {
   double distance = 0.0;                              // along the ray, m
@@ -81,7 +95,8 @@ class DepositedSurface {
   DepositedSurface(const GridGeometry& grid, std::vector<double> skin_heights,
                    const DepositConfig& config = {});
 
-  // a new layer: its beads fill from the surface as it is now
+  // a new layer: its beads fill from the surface as it is now, which
+  // becomes the layer_below top
   void begin_layer() noexcept;
   // the extruder starts a line: the next deposit has no segment behind it
   void begin_stroke() noexcept;
@@ -96,20 +111,20 @@ class DepositedSurface {
 
   // heights (local z) at local xy: the top surface, the bead's thickness;
   // NaN outside the grid
-  double top_height(const Eigen::Vector2d& xy) const;
-  double bead_thickness(const Eigen::Vector2d& xy) const;
+  double top_height(const Eigen::Vector2d& xy, Top top = Top::current) const;
+  double bead_thickness(const Eigen::Vector2d& xy, Top top = Top::current) const;
 
   // the first crossing of the top surface by origin + t dir, 0 <= t <= max
   // (dir unit, rest coordinates), if it lies on a cell with bead; none when
   // the ray first meets bare skin, or nothing. A ray that starts below the
   // top finds where it comes out.
   std::optional<BeadHit> bead_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-                                  double max_distance) const noexcept;
+                                  double max_distance, Top top) const noexcept;
   // whether p (rest) lies under the top surface on a cell with bead
-  bool below_bead_top(const Eigen::Vector3d& p) const noexcept;
+  bool below_bead_top(const Eigen::Vector3d& p, Top top) const noexcept;
   // a lower bound (exact up to a cell's height range) on the distance from p
   // (rest) to the top surface over cells with bead, at most `limit`
-  double bead_clearance(const Eigen::Vector3d& p, double limit) const noexcept;
+  double bead_clearance(const Eigen::Vector3d& p, double limit, Top top) const noexcept;
 
   // m^3 placed so far (the running sum), and the field's integral of the
   // bead's thickness, computed afresh
@@ -117,13 +132,16 @@ class DepositedSurface {
   double integrated_volume() const;
   double pending_volume() const { return pending_; }
   double spilled_volume() const { return spilled_; }
-  bool empty() const { return volume_ == 0.0; }
+  // no bead in that top
+  bool empty(Top top) const { return (top == Top::current ? volume_ : below_volume_) == 0.0; }
 
   const GridGeometry& grid() const { return grid_; }
   const DepositConfig& config() const { return config_; }
   const std::vector<double>& skin() const { return skin_; }
   const std::vector<double>& bead() const { return bead_; }
-  const std::vector<double>& top() const { return top_; }
+  const std::vector<double>& top(Top top = Top::current) const {
+    return top == Top::current ? top_ : below_;
+  }
 
   // Sets the bead's thickness at every node (m, >= 0; NaN skin: ignored), as
   // a deposit would leave it: for references and tests
@@ -131,30 +149,41 @@ class DepositedSurface {
 
  private:
   static constexpr int kBuckets = 128;  // classes of half-width in a step's solve
+  static constexpr int kBlock = 8;      // nodes per side of a block
   // a node a step may fill: once the half-width x passes x0 it adds
   // slope (x - x0), up to cap (m of thickness)
   struct Candidate {
-    std::size_t node;
+    std::size_t node, block;
     double x0, slope, cap;
   };
   struct Tip {
     Eigen::Vector3d point, axis;  // local
   };
-  bool cell_has_bead(int i, int j) const;
+  bool cell_has_bead(const std::vector<double>& top, int i, int j) const;
+  std::size_t block_of(int i, int j) const {
+    return static_cast<std::size_t>(j / kBlock) * blocks_x_ + i / kBlock;
+  }
+  void raise_block(std::size_t block, double top) {
+    block_top_[block] = std::max(block_top_[block], top);
+    block_bead_[block] = 1;
+  }
   int gather(const Tip& a, const Tip& b, double reach, bool disc) noexcept;
   double half_width_for(double needed, double reach, int candidates) noexcept;
   double apply(double half_width, int candidates) noexcept;
-  std::optional<BeadHit> march(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0,
-                               double t1) const noexcept;
+  std::optional<BeadHit> march(const std::vector<double>& top, const Eigen::Vector3d& o,
+                               const Eigen::Vector3d& d, double t0, double t1) const noexcept;
 
   GridGeometry grid_;
   DepositConfig config_;
   std::vector<double> skin_, bead_, top_;
   double min_top_ = 0.0, max_top_ = 0.0;  // over the nodes with skin
-  // per node: the top when the current layer first reached it
-  std::vector<double> base_;
-  std::vector<int> base_layer_;
-  int layer_ = 0;
+  // per block of kBlock x kBlock nodes: the highest top, whether any bead
+  int blocks_x_ = 0, blocks_y_ = 0;
+  std::vector<double> block_top_;
+  std::vector<std::uint8_t> block_bead_;
+  // per node: the top when the current layer began (Top::layer_below), and its bead's volume
+  std::vector<double> below_;
+  double below_volume_ = 0.0;
   // the stroke
   bool has_previous_ = false;
   Tip previous_;

@@ -4,7 +4,8 @@
 // the nozzle's contacts, a ray): the skin's exact mesh queries
 // (surface/surface_query.hpp) combined with the deposited surface's bead
 // queries. Where there is no bead the answer is the skin's alone, bit for
-// bit. All in rest coordinates (the skin at its rest place).
+// bit. All in rest coordinates (the skin at its rest place), against the top
+// `top` (the closed loop's: Top::layer_below, deposit/deposited_surface.hpp).
 
 #include <Eigen/Core>
 #include <optional>
@@ -18,7 +19,7 @@ namespace ppfc::app {
 // the first surface the axis meets, negative when the tip is inside (minus
 // the distance back along the axis to where it comes out of the top), NaN
 // when the axis meets neither. Without bead: run/truth.hpp's signed_gap.
-double skin_and_bead_gap(const SurfaceQuery& skin, const DepositedSurface& bead,
+double skin_and_bead_gap(const SurfaceQuery& skin, const DepositedSurface& bead, Top top,
                          const Eigen::Vector3d& tip, const Eigen::Vector3d& axis);
 
 // the first surface origin + t dir meets, 0 <= t <= max_distance: its
@@ -28,7 +29,7 @@ struct SurfaceCrossing {
   bool on_bead = false;
 };
 std::optional<SurfaceCrossing> skin_and_bead_ray(const SurfaceQuery& skin,
-                                                 const DepositedSurface& bead,
+                                                 const DepositedSurface& bead, Top top,
                                                  const Eigen::Vector3d& origin,
                                                  const Eigen::Vector3d& dir, double max_distance);
 
@@ -41,7 +42,7 @@ struct NozzleContact {
   bool touching = false;
   double clearance = 0.0;  // m, 0 when touching
 };
-NozzleContact nozzle_contact(const SurfaceQuery& skin, const DepositedSurface& bead,
+NozzleContact nozzle_contact(const SurfaceQuery& skin, const DepositedSurface& bead, Top top,
                              const Eigen::Vector3d& tip, double radius);
 
 }  // namespace ppfc::app

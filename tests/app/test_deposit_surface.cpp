@@ -127,7 +127,7 @@ TEST(DepositedSurface, ARayOnAFlatLayerHitsAtTheLayersHeight) {
   for (int l = 0; l < 6; ++l) {
     const Eigen::Vector2d xy(0.3 * kMm * l - 1 * kMm, -2 * kMm + l * spacing);
     const Eigen::Vector3d origin = w.grid.to_rest(Eigen::Vector3d(xy.x(), xy.y(), 10 * kMm));
-    const auto hit = skin_and_bead_ray(w.skin, w.surface, origin, -up, 0.1);
+    const auto hit = skin_and_bead_ray(w.skin, w.surface, Top::current, origin, -up, 0.1);
     ASSERT_TRUE(hit) << l;
     EXPECT_TRUE(hit->on_bead);
     EXPECT_NEAR(hit->distance, 10 * kMm - h, 1e-12) << l;
@@ -138,7 +138,7 @@ TEST(DepositedSurface, ARayOnAFlatLayerHitsAtTheLayersHeight) {
       w.frame.linear() * Eigen::Vector3d(std::sin(tilt), 0, -std::cos(tilt));
   const Eigen::Vector3d origin =
       w.grid.to_rest(Eigen::Vector3d(-(10 * kMm - h) * std::tan(tilt), 0.0, 10 * kMm));
-  const auto slanted = w.surface.bead_ray(origin, dir, 0.1);
+  const auto slanted = w.surface.bead_ray(origin, dir, 0.1, Top::current);
   ASSERT_TRUE(slanted);
   EXPECT_NEAR(slanted->distance, (10 * kMm - h) / std::cos(tilt), 1e-12);
   EXPECT_NEAR((slanted->normal - up).norm(), 0.0, 1e-9);
@@ -153,7 +153,7 @@ TEST(DepositedSurface, ARayOnAFlatLayerHitsAtTheLayersHeight) {
   // off the layer the skin's own ray is the answer, bit for bit
   const Eigen::Vector3d bare = w.grid.to_rest(Eigen::Vector3d(0.0, 7 * kMm, 10 * kMm));
   const auto skin_only = w.skin.ray(bare, -up, 0.1);
-  const auto both = skin_and_bead_ray(w.skin, w.surface, bare, -up, 0.1);
+  const auto both = skin_and_bead_ray(w.skin, w.surface, Top::current, bare, -up, 0.1);
   ASSERT_TRUE(skin_only && both);
   EXPECT_FALSE(both->on_bead);
   EXPECT_EQ(both->distance, skin_only->distance);
@@ -186,14 +186,18 @@ TEST(DepositedSurface, TheGapIsNegativeInsideTheBead) {
   FlatWorld w;
   const double h = 0.8 * kMm;
   print_raster(w.surface, 5, 0.8 * kMm, h);
+  w.surface.begin_layer();  // layer 2 is laid on it
   const Eigen::Vector3d down = -w.frame.linear().col(2);
   const auto at = [&](double y, double z) { return w.grid.to_rest(Eigen::Vector3d(0.0, y, z)); };
   // in the layer, above it, in the skin under it, and over bare skin
-  EXPECT_NEAR(skin_and_bead_gap(w.skin, w.surface, at(0.0, 0.3 * kMm), down), -0.5 * kMm, 1e-12);
-  EXPECT_NEAR(skin_and_bead_gap(w.skin, w.surface, at(0.0, 1.5 * kMm), down), 0.7 * kMm, 1e-12);
-  EXPECT_NEAR(skin_and_bead_gap(w.skin, w.surface, at(0.0, -0.2 * kMm), down), -1.0 * kMm, 1e-12);
+  EXPECT_NEAR(skin_and_bead_gap(w.skin, w.surface, Top::layer_below, at(0.0, 0.3 * kMm), down),
+              -0.5 * kMm, 1e-12);
+  EXPECT_NEAR(skin_and_bead_gap(w.skin, w.surface, Top::layer_below, at(0.0, 1.5 * kMm), down),
+              0.7 * kMm, 1e-12);
+  EXPECT_NEAR(skin_and_bead_gap(w.skin, w.surface, Top::layer_below, at(0.0, -0.2 * kMm), down),
+              -1.0 * kMm, 1e-12);
   const Eigen::Vector3d bare = at(8 * kMm, 0.5 * kMm);
-  EXPECT_EQ(skin_and_bead_gap(w.skin, w.surface, bare, down),
+  EXPECT_EQ(skin_and_bead_gap(w.skin, w.surface, Top::layer_below, bare, down),
             w.skin.ray(bare, down, 1.0)->distance);
 }
 
@@ -201,17 +205,24 @@ TEST(DepositedSurface, TheNozzleTouchesTheBeadWithinItsRadius) {
   FlatWorld w;
   const double h = 0.8 * kMm, radius = 0.2 * kMm;
   print_raster(w.surface, 5, 0.8 * kMm, h);
+  w.surface.begin_layer();  // layer 2 is laid on it
   const auto at = [&](double y, double z) { return w.grid.to_rest(Eigen::Vector3d(0.0, y, z)); };
-  const NozzleContact clear = nozzle_contact(w.skin, w.surface, at(0.0, h + 0.3 * kMm), radius);
+  const NozzleContact clear =
+      nozzle_contact(w.skin, w.surface, Top::layer_below, at(0.0, h + 0.3 * kMm), radius);
   EXPECT_FALSE(clear.touching);
   EXPECT_NEAR(clear.clearance, 0.1 * kMm, 1e-12);  // the flat top's exact distance less the radius
-  EXPECT_TRUE(nozzle_contact(w.skin, w.surface, at(0.0, h + 0.1 * kMm), radius).touching);
-  EXPECT_TRUE(nozzle_contact(w.skin, w.surface, at(0.0, 0.5 * kMm), radius).touching);
+  EXPECT_TRUE(
+      nozzle_contact(w.skin, w.surface, Top::layer_below, at(0.0, h + 0.1 * kMm), radius).touching);
+  EXPECT_TRUE(
+      nozzle_contact(w.skin, w.surface, Top::layer_below, at(0.0, 0.5 * kMm), radius).touching);
   // beside the layer, at the bead's edge height: the edge's wall is within reach
   const double edge = -2 * kMm - 0.4 * kMm;
-  EXPECT_TRUE(nozzle_contact(w.skin, w.surface, at(edge - 0.15 * kMm, 0.5 * kMm), radius).touching);
+  EXPECT_TRUE(
+      nozzle_contact(w.skin, w.surface, Top::layer_below, at(edge - 0.15 * kMm, 0.5 * kMm), radius)
+          .touching);
   // over bare skin: the skin's own answer
-  const NozzleContact bare = nozzle_contact(w.skin, w.surface, at(8 * kMm, 0.5 * kMm), radius);
+  const NozzleContact bare =
+      nozzle_contact(w.skin, w.surface, Top::layer_below, at(8 * kMm, 0.5 * kMm), radius);
   EXPECT_FALSE(bare.touching);
   EXPECT_NEAR(bare.clearance, 0.3 * kMm, 1e-12);
 }
@@ -234,7 +245,7 @@ TEST(DepositedSurface, TheBeadsClearanceNeverExceedsTheDistanceToItsTop) {
   std::uniform_real_distribution<double> x(-4.5e-3, 4.5e-3), y(-3.5e-3, 1.5e-3), z(0.85e-3, 2e-3);
   for (int k = 0; k < 40; ++k) {
     const Eigen::Vector3d q(x(rng), y(rng), z(rng));
-    const double bound = w.surface.bead_clearance(w.grid.to_rest(q), 1.5e-3);
+    const double bound = w.surface.bead_clearance(w.grid.to_rest(q), 1.5e-3, Top::current);
     const double distance = sampled(q);
     EXPECT_LE(bound, distance + 1e-12) << "seed 7, point " << k;
     EXPECT_GT(bound, distance - 0.15e-3) << "seed 7, point " << k;  // within about a cell

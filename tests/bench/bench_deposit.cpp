@@ -2,13 +2,13 @@
 // the field (the skin under every node), a control step's deposit, and the
 // queries a control step makes of skin plus bead (the rangefinder's ray, the
 // true gap, the nozzle's contact), over a layer printed on the skin and a
-// second one printed on it.
+// second one printed on it. Times are the thread's CPU time per call.
 //
 //   build/tests/bench/ppfc-bench-deposit [cell_mm]
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 #include "deposit/deposited_surface.hpp"
@@ -17,12 +17,18 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using namespace ppfc::app;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+// the thread's CPU time (s): on a machine other jobs share, what this one spent
+struct Clock {
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
+
+double seconds_since(double start) { return Clock::now() - start; }
 
 struct Tip {
   Eigen::Vector3d point, axis;  // rest coordinates
@@ -65,7 +71,7 @@ void layer(DepositedSurface& s, const SurfaceQuery& skin, int number) {
   double sink = 0.0;
   start = Clock::now();
   for (const Tip& t : tips) {
-    const auto hit = s.bead_ray(t.point - 10e-3 * t.axis, t.axis, 0.05);
+    const auto hit = s.bead_ray(t.point - 10e-3 * t.axis, t.axis, 0.05, Top::layer_below);
     if (hit) sink += hit->distance;
   }
   const double ray = seconds_since(start) / tips.size();
@@ -73,13 +79,14 @@ void layer(DepositedSurface& s, const SurfaceQuery& skin, int number) {
   for (const Tip& t : tips) sink += skin.ray(t.point - 10e-3 * t.axis, t.axis, 0.05)->distance;
   const double skin_ray = seconds_since(start) / tips.size();
   start = Clock::now();
-  for (const Tip& t : tips) sink += skin_and_bead_gap(skin, s, t.point, t.axis);
+  for (const Tip& t : tips) sink += skin_and_bead_gap(skin, s, Top::layer_below, t.point, t.axis);
   const double gap = seconds_since(start) / tips.size();
   start = Clock::now();
-  for (const Tip& t : tips) sink += s.bead_clearance(t.point, 0.8e-3);
+  for (const Tip& t : tips) sink += s.bead_clearance(t.point, 0.5e-3, Top::layer_below);
   const double clearance = seconds_since(start) / tips.size();
   start = Clock::now();
-  for (const Tip& t : tips) sink += nozzle_contact(skin, s, t.point, 0.2e-3).clearance;
+  for (const Tip& t : tips)
+    sink += nozzle_contact(skin, s, Top::layer_below, t.point, 0.2e-3).clearance;
   const double contact = seconds_since(start) / tips.size();
   std::printf(
       "layer %d (%zu steps, %.1f mm^3): deposit %.2f us, bead_ray %.2f us (the skin's ray %.2f "
