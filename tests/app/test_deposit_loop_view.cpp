@@ -2,12 +2,14 @@
 // below, never the bead being laid. Two layers on a flat skin: in layer 1
 // the gap and the contacts are the bare skin's, bit for bit, while the bead
 // rises to the nozzle's plane under it; in layer 2 the gap is measured to
-// layer 1's top, and the layers stack exactly.
+// layer 1's top, and the layers stack exactly. A control step's deposit and
+// queries allocate nothing.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "allocation_counter.hpp"
 #include "deposit/skin_and_bead.hpp"
 #include "deposit_test_support.hpp"
 
@@ -98,6 +100,48 @@ TEST(DepositLoopView, TheLoopSeesTheLayerBelowNotTheBeadBeingLaid) {
   };
   EXPECT_LT(worst_over(1.5 * kMm), 1e-9 * h);
   EXPECT_LT(worst_over(2.0 * kMm), 0.11 * h);
+}
+
+TEST(DepositLoopView, AControlStepsDepositAndQueriesAllocateNothing) {
+  if (!ppfc::test::kAllocationCounting)
+    GTEST_SKIP() << "no allocation counting under the sanitizer";
+  const Eigen::Isometry3d frame = test_frame();
+  const SurfaceQuery skin(flat_skin(frame, 20 * kMm));
+  const GridGeometry grid =
+      grid_over(frame, Eigen::Vector2d(-10, -10) * kMm, Eigen::Vector2d(10, 10) * kMm, 0.1 * kMm);
+  DepositedSurface s(grid, skin_heights_below(skin, grid));
+  const Eigen::Vector3d down = -frame.linear().col(2);
+  print_layer(s, 0.8 * kMm, [](const Step&) {});
+  long allocations = 0;
+  int steps = 0;
+  double sink = 0.0;
+  s.begin_layer();
+  print_layer(s, 1.6 * kMm, [&](const Step& step) {
+    ppfc::test::AllocationCounter counter;
+    // what one step asks after its deposit: the ray, the gap, the contact, on both tops
+    for (Top top : {Top::layer_below, Top::current}) {
+      const auto hit = skin_and_bead_ray(skin, s, top, step.tip - 5 * kMm * down, down, 0.05);
+      sink += hit ? hit->distance : 0.0;
+      sink += skin_and_bead_gap(skin, s, top, step.tip, down);
+      sink += nozzle_contact(skin, s, top, step.tip, kRadius).clearance;
+    }
+    allocations += counter.count();
+    ++steps;
+  });
+  // and the deposits themselves, a layer of them
+  s.begin_layer();
+  {
+    ppfc::test::AllocationCounter counter;
+    print_layer(s, 2.4 * kMm, [](const Step&) {});
+    allocations += counter.count();
+  }
+  EXPECT_GT(steps, 700);
+  EXPECT_EQ(allocations, 0) << sink;
+  // the counter itself works
+  ppfc::test::AllocationCounter counter;
+  std::vector<double>* v = new std::vector<double>(100);
+  EXPECT_GE(counter.count(), 1);
+  delete v;
 }
 
 }  // namespace
