@@ -7,26 +7,6 @@
 
 namespace ppfc::app {
 
-namespace {
-
-// the slope of the reference at node (i, j) along one axis: central
-// differences, one-sided at the grid's edge or beside a NaN
-double slope(const std::vector<double>& f, const GridGeometry& g, int i, int j, int di, int dj) {
-  const int n = di != 0 ? g.nx : g.ny, at = di != 0 ? i : j;
-  const auto value = [&](int step) {
-    const int a = at + step;
-    if (a < 0 || a >= n) return std::nan("");
-    return f[g.index(i + step * di, j + step * dj)];
-  };
-  const double here = value(0), ahead = value(1), behind = value(-1);
-  if (std::isfinite(ahead) && std::isfinite(behind)) return (ahead - behind) / (2.0 * g.spacing);
-  if (std::isfinite(ahead)) return (ahead - here) / g.spacing;
-  if (std::isfinite(behind)) return (here - behind) / g.spacing;
-  return 0.0;
-}
-
-}  // namespace
-
 FillError fill_error(const DepositedSurface& surface, const std::vector<double>& reference,
                      const NodeMask& region, const FillTolerances& tol) {
   const GridGeometry& g = surface.grid();
@@ -42,7 +22,8 @@ FillError fill_error(const DepositedSurface& surface, const std::vector<double>&
       const std::size_t k = g.index(i, j);
       const double ref = reference[k], top = surface.top()[k];
       if (!region[k] || !std::isfinite(ref) || !std::isfinite(top)) continue;
-      const double sx = slope(reference, g, i, j, 1, 0), sy = slope(reference, g, i, j, 0, 1);
+      const double sx = node_slope(g, reference, i, j, 1, 0);
+      const double sy = node_slope(g, reference, i, j, 0, 1);
       const double stretch = std::sqrt(1.0 + sx * sx + sy * sy);  // 1 / cos(slope)
       const double area = g.node_area() * stretch;
       const double e = (top - ref) / stretch;

@@ -63,6 +63,20 @@ double interpolate(const GridGeometry& grid, const std::vector<double>& values,
   return interpolate_cell(grid, values, c);
 }
 
+double node_slope(const GridGeometry& g, const std::vector<double>& f, int i, int j, int di,
+                  int dj) {
+  const auto at = [&](int step) {
+    const int a = i + step * di, b = j + step * dj;
+    if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) return std::numeric_limits<double>::quiet_NaN();
+    return f[g.index(a, b)];
+  };
+  const double here = at(0), ahead = at(1), behind = at(-1);
+  if (std::isfinite(ahead) && std::isfinite(behind)) return (ahead - behind) / (2.0 * g.spacing);
+  if (std::isfinite(ahead)) return (ahead - here) / g.spacing;
+  if (std::isfinite(behind)) return (here - behind) / g.spacing;
+  return 0.0;
+}
+
 std::vector<double> sample_nodes(const GridGeometry& grid,
                                  const std::function<double(const Eigen::Vector2d&)>& f) {
   std::vector<double> out(grid.size());

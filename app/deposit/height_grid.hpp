@@ -64,6 +64,12 @@ double interpolate(const GridGeometry& grid, const std::vector<double>& values,
 double interpolate_cell(const GridGeometry& grid, const std::vector<double>& values,
                         const GridCell& cell);
 
+// the slope of node values at node (i, j) along x (di = 1) or y (dj = 1):
+// central differences, one-sided at the grid's edge or beside a NaN, 0
+// with neither neighbour
+double node_slope(const GridGeometry& grid, const std::vector<double>& values, int i, int j, int di,
+                  int dj);
+
 // f(local xy) at every node, in index order
 std::vector<double> sample_nodes(const GridGeometry& grid,
                                  const std::function<double(const Eigen::Vector2d&)>& f);
