@@ -7,6 +7,7 @@ add_library(ppfc_deposit
   height_grid.cpp
   deposited_surface.cpp
   deposit_step.cpp
+  stroke_tips.cpp
   bead_queries.cpp
   skin_and_bead.cpp
   fill_error.cpp

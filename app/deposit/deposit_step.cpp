@@ -12,8 +12,6 @@ namespace ppfc::app {
 
 namespace {
 
-constexpr double kTent = 2.0;  // spacings: the half-width of a node's share along the path
-
 // the part of a unit tent of half-width w centred at 0 that lies below u
 double tent_below(double u, double w) {
   const double t = std::clamp(u / w, -1.0, 1.0);
@@ -54,10 +52,14 @@ bool row_span(const GridGeometry& g, const std::array<Eigen::Vector2d, 4>& corne
 // half-width x grows, the band covers (x - |lat|) / spacing + 1/2 of the
 // cell across the path (clamped to [0, 1]), so the node gains
 // phi R (x - x0) / spacing from x0 = |lat| - spacing / 2, up to min(phi R, C).
-// A disc instead (a nozzle that hardly moved): the nodes within reach of b,
-// lat their distance from it, phi 1. Returns how many candidates it found;
-// room_ sums their caps.
-int DepositedSurface::gather(const Tip& a, const Tip& b, double reach, bool disc) noexcept {
+// Footprint::full_band: the same nodes, each with phi 1 (filled to the
+// plane). Footprint::disc (a nozzle that hardly moved): the nodes within
+// reach of b, lat their distance from it, phi 1. Returns how many
+// candidates it found; room_ sums their caps.
+int DepositedSurface::gather(long segment, double reach, Footprint footprint) noexcept {
+  const bool disc = footprint == Footprint::disc;
+  const StrokeTips::Tip& a = tips_.at(segment - 1);
+  const StrokeTips::Tip& b = tips_.at(segment);
   room_ = 0.0;
   const double h = grid_.spacing;
   const Eigen::Vector2d pa = a.point.head<2>(), pb = b.point.head<2>(), ab = pb - pa;
@@ -87,13 +89,14 @@ int DepositedSurface::gather(const Tip& a, const Tip& b, double reach, bool disc
       const Eigen::Vector2d node = grid_.node(i, j), q = node - pa;
       const double s = disc ? length : q.dot(along);
       const double lat = disc ? (node - pb).norm() : std::abs(q.dot(across));
-      const double phi = disc ? 1.0 : tent_below(s, kTent * h) - tent_below(s - length, kTent * h);
-      if (!(phi > 0.0) || lat > reach) continue;
-      const double f = disc ? 1.0 : std::clamp(s / length, 0.0, 1.0);
-      const Eigen::Vector3d t = a.point + f * (b.point - a.point);
-      const Eigen::Vector3d axis = a.axis + f * (b.axis - a.axis);
-      const double level =
-          t.z() - (axis.x() * (node.x() - t.x()) + axis.y() * (node.y() - t.y())) / axis.z();
+      const double share = tent_below(s, kTent * h) - tent_below(s - length, kTent * h);
+      const double phi = footprint == Footprint::shares ? share : 1.0;
+      if (!(disc || share > 0.0) || lat > reach) continue;
+      // the nozzle's plane as it passed over the node (disc: the tip's)
+      const StrokeTips::Tip t = disc ? b : tips_.at_arc(a.arc + s, segment);
+      const double level = t.point.z() - (t.axis.x() * (node.x() - t.point.x()) +
+                                          t.axis.y() * (node.y() - t.point.y())) /
+                                             t.axis.z();
       const std::size_t k = grid_.index(i, j);
       const double room = level - below_[k], cap = std::min(phi * room, level - top_[k]);
       if (!(room > 0.0 && cap > 0.0)) continue;  // full, or no skin here
@@ -177,53 +180,89 @@ double DepositedSurface::apply(double x, int n) noexcept {
   return placed;
 }
 
-DepositStep DepositedSurface::deposit(const Eigen::Vector3d& tip, const Eigen::Vector3d& axis,
-                                      double volume) noexcept {
-  DepositStep step;
-  if (std::isfinite(volume) && volume > 0.0) pending_ += volume;
-  const Tip now{grid_.to_local(tip), grid_.direction_to_local(axis)};
-  if (!now.point.allFinite() || !now.axis.allFinite() || now.axis.z() > -config_.min_axis_down) {
-    has_previous_ = false;  // no plane to flatten a bead: the material waits
-    return step;
-  }
-  // a jump longer than the widest bead starts a new line
-  const bool joined =
-      has_previous_ && (now.point - previous_.point).head<2>().norm() <= config_.widest_bead;
-  const Tip from = joined ? previous_ : now;
-  previous_ = now;
-  has_previous_ = true;
-  if (pending_ <= 0.0) return step;
-  // look near the last bead's edge first, as far as the widest if there is not
-  // room, and round the tip if the band along the path has none
+// Lays segment i of the stroke (from tip i - 1 to tip i) with the volume
+// delivered over it and what waits: the band with its shares, near the last
+// bead's edge first and as far as the widest if there is not room; where the
+// shares leave too little (the nozzle lays over its own bead, or the floor
+// drops from under the shares) the band filled to the nozzle's plane; round
+// the tip if that has none either. What finds no room waits. Returns the
+// volume laid (m^3).
+double DepositedSurface::lay_segment(long i) noexcept {
+  tips_.laid(i);
+  carry_ += tips_.at(i).volume;
+  if (carry_ <= 0.0) return 0.0;
   const double widest = 0.5 * config_.widest_bead, area = grid_.node_area();
   double reach = last_half_width_ > 0.0
                      ? std::min(widest, 1.25 * last_half_width_ + 2.0 * grid_.spacing)
                      : widest;
-  int n = gather(from, now, reach, false);
-  bool disc = false;
-  if (room_ * area < pending_ && reach < widest) {
+  Footprint footprint = Footprint::shares;
+  int n = gather(i, reach, footprint);
+  if (room_ * area < carry_ && reach < widest) {
     reach = widest;
-    n = gather(from, now, reach, false);
+    n = gather(i, reach, footprint);
   }
-  if (room_ * area < pending_) {
-    const double band = room_;
-    n = gather(from, now, reach, true);
-    disc = room_ > band;
-    if (!disc) n = gather(from, now, reach, false);
+  Footprint best = footprint;
+  double most = room_;
+  for (Footprint next : {Footprint::full_band, Footprint::disc}) {
+    if (room_ * area >= carry_) break;
+    footprint = next;
+    n = gather(i, reach, footprint);
+    if (room_ > most) {
+      most = room_;
+      best = footprint;
+    }
   }
-  if (n == 0) return step;  // no room here: the material waits
-  const double x = half_width_for(pending_ / area, reach, n);
-  const double placed = apply(x, n) * area;
-  if (placed >= pending_ * (1.0 - 1e-9)) {
-    volume_ += pending_;  // all of it (the nodes' sum equals it up to rounding)
-    step.placed = pending_;
-    pending_ = 0.0;
-  } else {
-    volume_ += placed;
-    step.placed = placed;
-    pending_ -= placed;
+  if (footprint != best) {
+    footprint = best;
+    n = gather(i, reach, footprint);
   }
-  if (!disc) last_half_width_ = std::max(0.0, x);
+  if (n == 0) return 0.0;
+  const double x = half_width_for(carry_ / area, reach, n);
+  double placed = apply(x, n) * area;
+  if (placed >= carry_ * (1.0 - 1e-9)) placed = carry_;  // all of it, up to rounding
+  volume_ += placed;
+  carry_ = placed == carry_ ? 0.0 : carry_ - placed;
+  if (footprint != Footprint::disc) last_half_width_ = std::max(0.0, x);
+  return placed;
+}
+
+double DepositedSurface::lay_stroke() noexcept {
+  double placed = 0.0;
+  for (long i = tips_.next_segment(); i < tips_.end(); ++i) placed += lay_segment(i);
+  return placed;
+}
+
+DepositStep DepositedSurface::deposit(const Eigen::Vector3d& tip, const Eigen::Vector3d& axis,
+                                      double volume) noexcept {
+  DepositStep step;
+  const double delivered = std::isfinite(volume) && volume > 0.0 ? volume : 0.0;
+  const Eigen::Vector3d point = grid_.to_local(tip), down = grid_.direction_to_local(axis);
+  const bool flattens = point.allFinite() && down.allFinite() && down.z() <= -config_.min_axis_down;
+  // no plane to flatten a bead, or a jump longer than the widest bead: the
+  // line so far is laid and the next starts afresh
+  if (!tips_.empty() &&
+      (!flattens || (point - tips_.last().point).head<2>().norm() > config_.widest_bead)) {
+    step.placed = lay_stroke();
+    tips_.clear();
+  }
+  if (!flattens || tips_.empty()) {
+    carry_ += delivered;  // it waits for a segment to lay it along
+    if (flattens) tips_.push(point, down, 0.0);
+    return step;
+  }
+  // a nozzle standing still for longer than the history holds: lay the oldest
+  while (tips_.full() && tips_.next_segment() < tips_.end()) {
+    step.placed += lay_segment(tips_.next_segment());
+    tips_.forget(kTent * grid_.spacing);
+  }
+  tips_.push(point, down, delivered);
+  // every segment the nozzle has gone a tent's half-width past
+  const double lead = kTent * grid_.spacing;
+  while (tips_.next_segment() < tips_.end() &&
+         tips_.at(tips_.next_segment()).arc + lead <= tips_.last().arc) {
+    step.placed += lay_segment(tips_.next_segment());
+  }
+  tips_.forget(lead);
   step.half_width = last_half_width_;
   return step;
 }

@@ -64,14 +64,16 @@ void DepositedSurface::begin_layer() noexcept {
 }
 
 void DepositedSurface::begin_stroke() noexcept {
-  has_previous_ = false;
+  lay_stroke();
+  tips_.clear();
   last_half_width_ = 0.0;
 }
 
 void DepositedSurface::end_stroke() noexcept {
-  spilled_ += pending_;
-  pending_ = 0.0;
-  has_previous_ = false;
+  lay_stroke();
+  tips_.clear();
+  spilled_ += carry_;
+  carry_ = 0.0;
   last_half_width_ = 0.0;
 }
 

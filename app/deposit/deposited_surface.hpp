@@ -9,26 +9,32 @@
 // through its tip square to its axis. A step's bead is a band of half-width
 // x about the segment the tip swept (seen down the grid's z), filled from
 // the surface as it was when the layer began (begin_layer) up to that
-// plane, and never above the plane. A node stands for its cell: the band
-// covers the part of the cell across the path that lies within x of it, and
-// the step the part along the path that it swept, so that a line's steps
-// fill each cell once and lines side by side share their edge cells. x is
-// the one half-width that places the step's volume (a piecewise-linear
-// equation solved exactly). On a flat skin under a nozzle square to it at
-// gap g this is the project's bead model (metrics/bead.hpp,
-// run/runner.cpp's bead_samples): a rectangle g high and A / g wide, A = Q / v
-// the volume per length. Slic3r's rounded rectangle, A = (w - h) h + pi h^2 / 4,
-// has the same height and area with rounded free sides; we keep the
-// rectangle because beads side by side at a spacing of A / g then tile a
-// flat layer exactly g thick, as the layered fill assumes, where rounded
-// sides laid beside each other would leave a groove or pile up, and because
-// the squeezed bead fills any hollow under it. Volume is conserved by
-// construction: what a step delivers goes into the field, or waits under the
-// nozzle (pending) while there is no room within the widest bead (a nozzle
-// that stops: what it delivers spreads along the path when it moves on), and
-// what still waits when the extruder stops is spilled (counted, never
-// silently lost). A stroke that prints over its own bead in one layer is
-// held under the nozzle's plane but not otherwise modelled.
+// plane, and never above it. A node stands for its cell: the band covers
+// the part of the cell across the path that lies within x of it, and along
+// the path the node takes from each step the part of a tent two spacings
+// either side of it that the step swept, so that a line's steps fill each
+// cell once, lines side by side share their edge cells, and lines at any
+// angle to the grid tile a flat layer. x is the one half-width that places
+// the step's volume (a piecewise-linear equation solved exactly). Each
+// node is filled to the plane of the tip that passed over it: a step's
+// segment is laid once the nozzle has gone the tent's half-width (0.2 mm)
+// past it (deposit/stroke_tips.hpp), so the current top lags the nozzle by
+// that much, and a nozzle that climbs or drops with the floor lays each
+// node at its own height. On a flat skin under a nozzle square to it at gap
+// g this is the project's bead model (metrics/bead.hpp, run/runner.cpp's
+// bead_samples): a rectangle g high and A / g wide, A = Q / v the volume
+// per length. Slic3r's rounded rectangle, A = (w - h) h + pi h^2 / 4, has
+// the same height and area with rounded free sides; we keep the rectangle
+// because beads side by side at a spacing of A / g then tile a flat layer
+// exactly g thick, as the layered fill assumes, where rounded sides laid
+// beside each other would leave a groove or pile up, and because the
+// squeezed bead fills any hollow under it. Where the shares find too little
+// room (the nozzle lays over its own bead) the band is filled to the plane
+// nearest the path first, and a nozzle that stands still lays a disc round
+// its tip. Volume is conserved by construction: what a step delivers goes
+// into the field, or waits (pending) while there is no room within the
+// widest bead, and what still waits when the extruder stops is spilled
+// (counted, never silently lost).
 //
 // Queries see skin plus bead, through one of two tops. `current` is
 // everything laid so far: the fill, the pictures, a rescan between layers.
@@ -47,9 +53,12 @@
 // MuJoCo's), so that where there is no bead the skin's exact answer is the
 // answer, bit for bit.
 //
-// Cost: a step's deposit visits the nodes within the widest bead of the
-// step's segment; a query visits the cells along the ray between the
-// field's highest and lowest top. Neither allocates nor throws.
+// Cost: a step's deposit visits the nodes its band reaches (a little beyond
+// the last bead's edge); a ray visits the cells it passes over between the
+// field's highest and lowest top; a clearance the cells within its limit,
+// unless the blocks there all lie far enough below. None allocates or
+// throws (ppfc-bench-deposit times them: about 2 us a deposit and under
+// 1.5 us a query on the nominal forearm at 0.1 mm).
 
 #include <Eigen/Core>
 #include <array>
@@ -57,6 +66,7 @@
 #include <vector>
 
 #include "deposit/height_grid.hpp"
+#include "deposit/stroke_tips.hpp"
 #include "surface/surface_query.hpp"
 
 namespace ppfc::app {
@@ -71,10 +81,10 @@ struct DepositConfig {
   double min_axis_down = 0.2;
 };
 
-// what one deposit step did
+// what one deposit call did
 struct DepositStep {
-  double placed = 0.0;      // m^3 into the field (the pending volume included)
-  double half_width = 0.0;  // m: the farthest node it filled from the segment
+  double placed = 0.0;      // m^3 laid into the field (segments the nozzle has gone past)
+  double half_width = 0.0;  // m: the last band's half-width
 };
 
 // which top a query sees (above)
@@ -98,7 +108,8 @@ class DepositedSurface {
   // a new layer: its beads fill from the surface as it is now, which
   // becomes the layer_below top
   void begin_layer() noexcept;
-  // the extruder starts a line: the next deposit has no segment behind it
+  // the extruder starts a line: the last one is laid, and the next deposit
+  // has no segment behind it
   void begin_stroke() noexcept;
   // One control step of extrusion: `volume` m^3 delivered over the step that
   // ends with the nozzle's tip at `tip` with unit `axis` (from the nozzle
@@ -106,7 +117,7 @@ class DepositedSurface {
   // from the previous tip of the stroke to this one, seen down the grid's z.
   DepositStep deposit(const Eigen::Vector3d& tip, const Eigen::Vector3d& axis,
                       double volume) noexcept;
-  // the extruder stops: what still waits is spilled
+  // the extruder stops: the rest of the line is laid, what still waits is spilled
   void end_stroke() noexcept;
 
   // heights (local z) at local xy: the top surface, the bead's thickness;
@@ -130,7 +141,7 @@ class DepositedSurface {
   // bead's thickness, computed afresh
   double volume() const { return volume_; }
   double integrated_volume() const;
-  double pending_volume() const { return pending_; }
+  double pending_volume() const { return carry_ + tips_.queued_volume(); }
   double spilled_volume() const { return spilled_; }
   // no bead in that top
   bool empty(Top top) const { return (top == Top::current ? volume_ : below_volume_) == 0.0; }
@@ -156,9 +167,8 @@ class DepositedSurface {
     std::size_t node, block;
     double x0, slope, cap;
   };
-  struct Tip {
-    Eigen::Vector3d point, axis;  // local
-  };
+  static constexpr double kTent = 2.0;  // spacings: a node's share's half-width along the path
+  static constexpr int kTips = 256;     // the stroke's tips kept
   bool cell_has_bead(const std::vector<double>& top, int i, int j) const;
   std::size_t block_of(int i, int j) const {
     return static_cast<std::size_t>(j / kBlock) * blocks_x_ + i / kBlock;
@@ -167,9 +177,13 @@ class DepositedSurface {
     block_top_[block] = std::max(block_top_[block], top);
     block_bead_[block] = 1;
   }
-  int gather(const Tip& a, const Tip& b, double reach, bool disc) noexcept;
+  // how a step's nodes are taken (deposit_step.cpp)
+  enum class Footprint { shares, full_band, disc };
+  int gather(long segment, double reach, Footprint footprint) noexcept;
   double half_width_for(double needed, double reach, int candidates) noexcept;
   double apply(double half_width, int candidates) noexcept;
+  double lay_segment(long segment) noexcept;
+  double lay_stroke() noexcept;
   std::optional<BeadHit> march(const std::vector<double>& top, const Eigen::Vector3d& o,
                                const Eigen::Vector3d& d, double t0, double t1) const noexcept;
 
@@ -184,11 +198,11 @@ class DepositedSurface {
   // per node: the top when the current layer began (Top::layer_below), and its bead's volume
   std::vector<double> below_;
   double below_volume_ = 0.0;
-  // the stroke
-  bool has_previous_ = false;
-  Tip previous_;
+  // the stroke: its tips, what waits to be laid beyond their segments, the last half-width
+  StrokeTips tips_{kTips};
+  double carry_ = 0.0;
   double last_half_width_ = 0.0;
-  double pending_ = 0.0, spilled_ = 0.0, volume_ = 0.0;
+  double spilled_ = 0.0, volume_ = 0.0;
   // a step's scratch, sized once
   std::vector<Candidate> candidates_;
   double room_ = 0.0;                                   // m: the candidates' caps summed

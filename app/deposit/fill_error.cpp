@@ -29,7 +29,10 @@ FillError fill_error(const DepositedSurface& surface, const std::vector<double>&
       const double e = (top - ref) / stretch;
       out.area += area;
       squares += e * e * area;
-      out.max = std::max(out.max, std::abs(e));
+      if (std::abs(e) > out.max) {
+        out.max = std::abs(e);
+        out.max_at = g.node(i, j);
+      }
       if (e < -tol.band) under += area;
       if (e > tol.band) over += area;
       if (std::abs(e) <= tol.within) within += area;

@@ -11,6 +11,7 @@
 // (the node's square over that cosine). Volumes are the heights' integrals
 // over the grid's plane, exact volumes between graphs.
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "deposit/deposited_surface.hpp"
@@ -24,7 +25,8 @@ struct FillTolerances {
 };
 
 struct FillError {
-  double rms = 0.0, max = 0.0;   // m: the error's rms over the region's area, its largest |.|
+  double rms = 0.0, max = 0.0;  // m: the error's rms over the region's area, its largest |.|
+  Eigen::Vector2d max_at = Eigen::Vector2d::Zero();  // where the largest is (local xy, m)
   double under_fraction = 0.0;   // of the region's area more than band below the reference
   double over_fraction = 0.0;    // ... more than band above it
   double within_fraction = 0.0;  // ... within +- within of it
