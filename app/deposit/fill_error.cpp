@@ -49,4 +49,30 @@ FillError fill_error(const DepositedSurface& surface, const std::vector<double>&
   return out;
 }
 
+LayerOutcome layer_outcome(const DepositedSurface& surface, const std::vector<double>& top_before,
+                           const NodeMask& region, double target) {
+  const std::vector<double>& top = surface.top();
+  if (top_before.size() != top.size() || region.size() != top.size()) {
+    throw Error("layer_outcome: the top before and the region need one value per grid node (" +
+                std::to_string(top.size()) + "), got " + std::to_string(top_before.size()) +
+                " and " + std::to_string(region.size()));
+  }
+  LayerOutcome out;
+  double sum = 0.0, squares = 0.0;
+  int covered = 0;
+  for (std::size_t k = 0; k < top.size(); ++k) {
+    const double added = top[k] - top_before[k];
+    if (!region[k] || !std::isfinite(added)) continue;
+    ++out.nodes;
+    sum += added;
+    squares += (added - target) * (added - target);
+    covered += added > 0.5 * target;
+  }
+  if (out.nodes == 0) return out;
+  out.thickness_mean = sum / out.nodes;
+  out.thickness_rms_error = std::sqrt(squares / out.nodes);
+  out.coverage = static_cast<double>(covered) / out.nodes;
+  return out;
+}
+
 }  // namespace ppfc::app

@@ -45,4 +45,18 @@ struct FillError {
 FillError fill_error(const DepositedSurface& surface, const std::vector<double>& reference,
                      const NodeMask& region, const FillTolerances& tolerances = {});
 
+// What one layer laid over its region (layers.csv): the thickness it added
+// at each node of the region (the top after it less the top before it,
+// along the grid's z), its mean and rms error against the target, and the
+// part of the region's nodes it covered with more than half the target.
+struct LayerOutcome {
+  double thickness_mean = 0.0;       // m
+  double thickness_rms_error = 0.0;  // m, against the target
+  double coverage = 0.0;             // 0 to 1
+  int nodes = 0;                     // of the region, with skin
+};
+// Throws ppfc::Error when the sizes do not match the grid; an empty region gives zeros.
+LayerOutcome layer_outcome(const DepositedSurface& surface, const std::vector<double>& top_before,
+                           const NodeMask& region, double target);
+
 }  // namespace ppfc::app

@@ -23,6 +23,16 @@ std::vector<double> LayerPlan::region_field(int layer) const {
   return out;
 }
 
+std::vector<double> LayerPlan::planned_thickness(int done) const {
+  std::vector<double> out(layers_at.size(), 0.0);
+  const int d = std::clamp(done, 0, count);
+  // a node of n layers prints layers count - n + 1 .. count
+  for (std::size_t k = 0; k < layers_at.size(); ++k) {
+    out[k] = std::max(0, d - (count - layers_at[k])) * slicing.height;
+  }
+  return out;
+}
+
 std::vector<double> wound_depth(const std::vector<double>& reference,
                                 const std::vector<double>& skin) {
   if (reference.size() != skin.size()) {

@@ -45,6 +45,10 @@ struct LayerPlan {
   }
   // how far under the reference layer k's nominal top lies (its slice's top)
   double top_depth(int layer) const { return (count - layer) * slicing.height; }
+  // the bead the first `done` layers lay as planned, per node (m): a layer
+  // height for each of them that prints there (what a planner that does not
+  // rescan assumes the next layer is printed on)
+  std::vector<double> planned_thickness(int done) const;
 };
 
 // the wound's depth at each node: the reference over the skin where it is

@@ -101,6 +101,55 @@ TEST(Layers, ALayersFieldCrossesZeroOnTheBowlsCircleAtItsLevel) {
   }
 }
 
+TEST(Layers, ThePlannedBeadIsTheLayersDoneSoFar) {
+  const Bowl bowl;
+  const GridGeometry grid = bowl_grid(0.2 * kMm);
+  const std::vector<double> depth = sample_nodes(grid, [&](auto& xy) { return bowl.at(xy); });
+  const double h = 0.2 * kMm;
+  const LayerPlan plan = slice_layers(depth, {h, 0.5});
+  // layer by layer, from the regions: h wherever each layer done prints
+  std::vector<double> summed(depth.size(), 0.0);
+  for (int done = 0; done <= plan.count; ++done) {
+    if (done > 0) {
+      const NodeMask region = plan.region(done);
+      for (std::size_t k = 0; k < summed.size(); ++k) summed[k] += region[k] * h;
+    }
+    const std::vector<double> planned = plan.planned_thickness(done);
+    for (std::size_t k = 0; k < summed.size(); ++k) {
+      ASSERT_NEAR(planned[k], summed[k], 1e-15) << done << " layers done, node " << k;
+    }
+  }
+  // all done: each node's count of layers, which ends within half a layer of the reference
+  const std::vector<double> all = plan.planned_thickness(plan.count);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    ASSERT_LE(std::abs(all[k] - depth[k]), 0.5 * h + 1e-15) << "node " << k;
+  }
+}
+
+TEST(Layers, ALayersOutcomeAgainstWhatWasLaid) {
+  const GridGeometry grid = bowl_grid(0.2 * kMm);
+  DepositedSurface s(grid, std::vector<double>(grid.size(), 0.0));
+  const std::vector<double> before = s.top();
+  const double h = 0.2 * kMm;
+  // a square of 49 x 49 nodes, its 24 left columns laid h thick, the other 25 a quarter of that
+  NodeMask square(grid.size(), 0);
+  std::vector<double> bead(grid.size(), 0.0);
+  for (int j = 0; j < grid.ny; ++j) {
+    for (int i = 0; i < grid.nx; ++i) {
+      const Eigen::Vector2d xy = grid.node(i, j);
+      if (std::abs(xy.x()) > 4.9 * kMm || std::abs(xy.y()) > 4.9 * kMm) continue;
+      square[grid.index(i, j)] = 1;
+      bead[grid.index(i, j)] = xy.x() < -0.1 * kMm ? h : 0.25 * h;
+    }
+  }
+  s.set_bead(bead);
+  const LayerOutcome o = layer_outcome(s, before, square, h);
+  EXPECT_EQ(o.nodes, 49 * 49);
+  EXPECT_NEAR(o.thickness_mean, (24 * h + 25 * 0.25 * h) / 49, 1e-15);
+  EXPECT_NEAR(o.thickness_rms_error, std::sqrt(25 * 0.75 * 0.75 / 49.0) * h, 1e-15);
+  EXPECT_NEAR(o.coverage, 24.0 / 49, 1e-12);
+}
+
 TEST(Layers, RefuseABadHeightOrFraction) {
   const std::vector<double> depth(4, 1e-3);
   EXPECT_THROW(slice_layers(depth, {0.0, 0.5}), Error);

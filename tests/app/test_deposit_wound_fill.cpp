@@ -68,6 +68,7 @@ void print_layer(DepositedSurface& s, const std::vector<double>& region, IdealPr
 
 struct Filled {
   FillError error;
+  std::vector<LayerOutcome> outcomes;
   int layers = 0, layers_at_edge = 0;
   double volume = 0.0, spilled = 0.0, delivered = 0.0;
 };
@@ -87,10 +88,14 @@ Filled fill_wound(double height) {
   const LayerPlan plan = slice_layers(depth, {height, 0.5});
   IdealPrint p;
   p.height = height;
-  for (int layer = 1; layer <= plan.count; ++layer) print_layer(s, plan.region_field(layer), p);
+  Filled f;
+  for (int layer = 1; layer <= plan.count; ++layer) {
+    const std::vector<double> before = s.top();
+    print_layer(s, plan.region_field(layer), p);
+    f.outcomes.push_back(layer_outcome(s, before, plan.region(layer), height));
+  }
   NodeMask wound(depth.size(), 0);
   for (std::size_t k = 0; k < depth.size(); ++k) wound[k] = depth[k] > 0.0;
-  Filled f;
   f.error = fill_error(s, reference, wound);
   f.layers = plan.count;
   GridCell edge;
@@ -119,6 +124,17 @@ TEST(WoundFill, AnIdealNozzleFillsTheNominalWoundFlush) {
   EXPECT_GE(f.error.volume_ratio, 0.95);
   EXPECT_LE(f.error.volume_ratio, 1.05);
   EXPECT_GE(f.error.within_fraction, 0.95);
+  // each layer about a layer thick over its region, and nearly all of it
+  // covered (the region's edge, which the lines cross, takes the rest)
+  for (std::size_t k = 0; k < f.outcomes.size(); ++k) {
+    const LayerOutcome& o = f.outcomes[k];
+    std::printf("layer %zu: %d nodes, thickness %.4f mm (rms error %.4f mm), coverage %.4f\n",
+                k + 1, o.nodes, o.thickness_mean / kMm, o.thickness_rms_error / kMm, o.coverage);
+    EXPECT_GT(o.thickness_mean, 0.9 * 0.2 * kMm) << "layer " << k + 1;
+    EXPECT_LT(o.thickness_mean, 1.05 * 0.2 * kMm) << "layer " << k + 1;
+    EXPECT_LT(o.thickness_rms_error, 0.25 * 0.2 * kMm) << "layer " << k + 1;
+    EXPECT_GE(o.coverage, 0.94) << "layer " << k + 1;
+  }
 }
 
 }  // namespace
