@@ -24,6 +24,7 @@ LAYERS = [
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
     ["toolpath"],                  # print regions, infill, pieces and travel, G-code (SI, skin frame)
+    ["deposit"],                   # the bead as a surface over the skin; layers; the fill error
     ["run"],                       # one closed-loop run
     ["render"],                    # pictures of a run; the off-screen context
     ["report"],                    # the studies' summary.md and pictures

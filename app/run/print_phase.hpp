@@ -17,17 +17,17 @@
 #include "metrics/metrics.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/trace.hpp"
-#include "ppfc/clik_controller.hpp"
-#include "ppfc/path_following_controller.hpp"
+#include "ppfc/controller.hpp"
 #include "run/world.hpp"
 
 namespace ppfc::app {
 
-using PrintStepHook = std::function<void(const PathFollowingController&, const StepResult&)>;
+using PrintStepHook = std::function<void(const Controller&, const ControlOutput&)>;
 
 class PrintPhase {
  public:
-  // hook (may be empty) sees every PPFC step, e.g. to record the OCP instances
+  // hook (may be empty) sees every step of the controller, e.g. to record
+  // the PPFC's OCP instances
   PrintPhase(const World& w, PrintStepHook hook);
   // one piece of a print in pieces (run/print_sequence.hpp): its path and
   // achievable tool path, the scenario's settings at the piece's speed
@@ -40,7 +40,7 @@ class PrintPhase {
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
                               const SensorReading& reading, TraceRow& row, RunMetrics& m);
   // after step, with the tool at p: the run's outcome if this step ends it
-  std::optional<std::string> outcome(const Eigen::Vector3d& p);
+  std::optional<Outcome> outcome(const Eigen::Vector3d& p);
   // how far along the path Algorithm 1 got, 0 to 1 (for the progress line)
   double progress() const { return progress_; }
 
@@ -49,10 +49,10 @@ class PrintPhase {
   const PolylineDistance achievable_;
   const double max_deviation_, max_gap_deviation_;
   const int lost_steps_limit_;
-  std::unique_ptr<PathFollowingController> ppfc_;
-  std::unique_ptr<ClikController> clik_;
+  std::unique_ptr<Controller> controller_;  // controller.kind's
+  ControlInput input_;
+  ControlOutput output_;
   PrintStepHook hook_;
-  Eigen::VectorXd u0_;  // the next OCP's previous input
   StepStatus status_ = StepStatus::ok;
   SegmentLocation location_;
   int lost_steps_ = 0;

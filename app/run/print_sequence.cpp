@@ -43,18 +43,18 @@ const Eigen::VectorXd& PrintSequence::step(const Eigen::Ref<const Eigen::VectorX
   return command;
 }
 
-std::optional<std::string> PrintSequence::outcome(const Eigen::Vector3d& p, double t) {
+std::optional<Outcome> PrintSequence::outcome(const Eigen::Vector3d& p, double t) {
   if (travelling_) {
     if (travel_[piece_]->arrived()) {
       travelling_ = false;
       ++piece_;
       return std::nullopt;
     }
-    if (travel_[piece_]->timed_out(t)) return "approach_failed";
+    if (travel_[piece_]->timed_out(t)) return Outcome::approach_failed;
     return std::nullopt;
   }
-  std::optional<std::string> end = pieces_[piece_]->outcome(p);
-  if (end && *end == "completed" && piece_ + 1 < pieces_.size()) {
+  std::optional<Outcome> end = pieces_[piece_]->outcome(p);
+  if (end && *end == Outcome::completed && piece_ + 1 < pieces_.size()) {
     travelling_ = true;
     return std::nullopt;
   }

@@ -30,7 +30,7 @@ class PrintSequence {
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
                               const SensorReading& reading, TraceRow& row, RunMetrics& m);
   // after step, with the tool at p at time t: the run's outcome if this step ends it
-  std::optional<std::string> outcome(const Eigen::Vector3d& p, double t);
+  std::optional<Outcome> outcome(const Eigen::Vector3d& p, double t);
   // the part of the extruding length done, 0 to 1
   double progress() const;
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/atomic_write.hpp"
+#include "metrics/print_region.hpp"
 #include "surface/skin.hpp"
 #include "toolpath/region_metrics.hpp"
 

@@ -34,7 +34,7 @@
 
 namespace ppfc::app {
 
-// the metrics of PrintRegionMetrics (NaN for the region's without a region)
+// the region metrics of metrics/print_region.hpp (NaN without a region)
 void region_metrics(const World& w, const std::vector<TraceRow>& trace,
                     const std::vector<BeadSample>& bead, RunMetrics& m);
 
