@@ -29,6 +29,14 @@ void print_warnings(const World& w) {
 void print_plan(const World& w) {
   if (!w.region) return;
   for (const std::string& note : w.region->notes) std::printf("%s\n", note.c_str());
+  if (w.region->region) {
+    std::printf("region: %.1f mm^2, perimeter %.1f mm on the skin the planner saw",
+                w.region->measure.area * 1e6, w.region->measure.perimeter * 1e3);
+    if (w.region->exact_region) {
+      std::printf("; its edge %.3f mm rms from the exact skin's", w.region->edge_rms * 1e3);
+    }
+    std::printf("\n");
+  }
   std::printf("pieces: %d extruding, %.1f mm, travel %.1f mm planned between them\n",
               w.region->pieces(), w.region->toolpath.extruding_length() * 1e3,
               w.region->toolpath.travel_length() * 1e3);
