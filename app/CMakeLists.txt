@@ -16,20 +16,22 @@ add_subdirectory(surface)
 add_subdirectory(run)
 add_subdirectory(render)
 add_subdirectory(report)
-add_subdirectory(batch)
+add_subdirectory(study)
 add_subdirectory(sweep)
 add_subdirectory(check)
 add_subdirectory(view)
 add_subdirectory(compare)
+add_subdirectory(budget)
 add_subdirectory(tune)
 
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_batch ppfc_sweep ppfc_check ppfc_render ppfc_report ppfc_view ppfc_compare ppfc_tune)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_study ppfc_sweep ppfc_check ppfc_render ppfc_report ppfc_view ppfc_compare ppfc_budget ppfc_tune)
 
 add_executable(ppfc-sim main.cpp cli/scenario_commands.cpp cli/sweep_commands.cpp
-                        cli/batch_commands.cpp cli/video_cli.cpp cli/view_cli.cpp)
+                        cli/check_command.cpp cli/compare_command.cpp cli/budget_command.cpp
+                        cli/tune_command.cpp cli/study_cli.cpp cli/video_cli.cpp cli/view_cli.cpp)
 target_include_directories(ppfc-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppfc-sim PRIVATE ppfc::testbed CLI11::CLI11 ppfc_warnings)
 

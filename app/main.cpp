@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
     }
   });
   std::vector<Command> commands = scenario_commands(app);
-  for (auto* group : {&sweep_commands, &batch_commands}) {
+  for (auto* group :
+       {&sweep_commands, &check_commands, &compare_commands, &budget_commands, &tune_commands}) {
     for (Command& c : (*group)(app)) commands.push_back(std::move(c));
   }
   // bad options are bad input (exit 2) like every other; --help is not

@@ -24,10 +24,12 @@ LAYERS = [
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
     ["run"],                       # one closed-loop run
-    ["render"],                    # pictures of a run; the off-screen context
-    ["report"],                    # the studies' summary.md and pictures
-    ["batch"],                     # the batch engine: jobs on all cores, a study's table and resume
-    ["sweep", "check", "compare", "tune"],  # many runs, the gate, controllers side by side, tuning
+    ["render"],                    # pictures of a run; the off-screen context and the PNG writer
+    ["report"],                    # plain tables, their Markdown and pictures of 2-D figures
+    ["study"],                     # the study engine: jobs on all cores, typed rows, the journal
+    ["sweep", "check", "compare", "tune"],  # one folder per subcommand: sweep (and merge), the
+                                   # gate, controllers side by side, tuning
+    ["budget"],                    # the error budget: compare's runs once per error source
     ["view"],                      # a print in a window (GLFW), replayed or live: on render and run
     ["cli"],                       # app/cli: one struct per subcommand
     ["main"],                      # app/main.cpp: the command line

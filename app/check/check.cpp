@@ -6,12 +6,12 @@
 #include <ctime>
 #include <sstream>
 
-#include "batch/jobs.hpp"
 #include "check/baselines.hpp"
 #include "common/atomic_write.hpp"
 #include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "study/jobs.hpp"
 #include "yaml/values.hpp"
 
 namespace ppfc::app {
@@ -119,7 +119,7 @@ CheckResult run_check(const std::string& baselines_file, const CheckOptions& o) 
     jobs.push_back({compose_scenario(e.file, overlays, o.sets), "", {}, ""});
   }
 
-  // the entries as jobs of the batch engine, each judged as it finishes
+  // the entries as jobs of the study engine, each judged as it finishes
   std::vector<std::vector<CheckRow>> per(entries.size());
   int done = 0;
   run_all_jobs(jobs, o.jobs, [&](std::size_t i, const JobResult& run) {

@@ -48,7 +48,7 @@ std::string check_table(const CheckResult& result);
 
 // into dir: check.csv (scenario, metric, baseline, now, tolerance, pass,
 // verdict; numbers in full), summary.md (check_table's text) and check.png
-// (report/check_report.hpp)
+// (check/check_report.hpp)
 void write_check_files(const CheckResult& result, const std::string& dir);
 
 // JUnit XML: one test suite, one test case per scenario and metric

@@ -2,10 +2,11 @@
 #include <filesystem>
 
 #include "check/check.hpp"
+#include "check/check_report.hpp"
 #include "common/atomic_write.hpp"
 #include "common/csv.hpp"
 #include "common/text.hpp"
-#include "report/check_report.hpp"
+#include "report/table.hpp"
 
 namespace ppfc::app {
 
@@ -38,7 +39,7 @@ void write_check_files(const CheckResult& result, const std::string& dir) {
   // the verdict: the table's last line
   const std::size_t last = table.rfind('\n', table.size() - 2);
   const std::string verdict = table.substr(last + 1, table.size() - last - 2);
-  write_check_report(dir, t, table, verdict);
+  write_check_report(dir, result, table, verdict);
 }
 
 }  // namespace ppfc::app

@@ -1,20 +1,16 @@
 #pragma once
 
-// The subcommands of ppfc-sim (app/main.cpp), one struct each, in three
-// files: the scenario's own (run, validate, render, keys), the studies over
-// one sweep or baselines file (sweep, merge, check) and the studies over
-// several scenarios (compare, budget, tune). Each group registers its
-// subcommands on the application and hands back what runs each.
+// The subcommands of ppfc-sim (app/main.cpp), one struct each, in a file per
+// subcommand folder: the scenario's own (run, validate, render, view, keys,
+// metrics), sweep and merge, check, compare, budget and tune. Each file
+// registers its subcommands on the application and hands back what runs
+// each.
 
 #include <CLI/CLI.hpp>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
-
-#include "report/table.hpp"
 
 namespace ppfc::app::cli {
 
@@ -39,16 +35,18 @@ inline void add_scenario_flags(CLI::App* c, ScenarioFlags& f) {
   c->add_flag("--quiet", f.quiet, "no progress on stderr");
 }
 
-// a study's summary.md as the study wrote it (report/table.hpp), unless quiet
-inline void print_summary(const std::string& dir, bool quiet) {
+// a study's summary.md as the study wrote it (its text, from memory), unless quiet
+inline void print_summary(const std::string& summary, bool quiet) {
   if (quiet) return;
-  std::ifstream in(std::filesystem::path(dir) / kSummaryMd);
-  std::cout << '\n' << in.rdbuf() << std::flush;
+  std::cout << '\n' << summary << std::flush;
 }
 
 std::vector<Command> scenario_commands(
-    CLI::App& app);                                  // run, render, validate, view, keys, metrics
-std::vector<Command> sweep_commands(CLI::App& app);  // sweep, merge, check
-std::vector<Command> batch_commands(CLI::App& app);  // compare, budget, tune
+    CLI::App& app);                                    // run, render, validate, view, keys, metrics
+std::vector<Command> sweep_commands(CLI::App& app);    // sweep, merge
+std::vector<Command> check_commands(CLI::App& app);    // check
+std::vector<Command> compare_commands(CLI::App& app);  // compare
+std::vector<Command> budget_commands(CLI::App& app);   // budget
+std::vector<Command> tune_commands(CLI::App& app);     // tune
 
 }  // namespace ppfc::app::cli

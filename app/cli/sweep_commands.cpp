@@ -1,18 +1,14 @@
 #include <cstdint>
 #include <cstdio>
-#include <iostream>
 #include <memory>
 #include <tuple>
 
-#include "check/check.hpp"
 #include "cli/command.hpp"
-#include "common/data_dir.hpp"
-#include "report/check_report.hpp"
-#include "report/sweep_report.hpp"
 #include "report/table.hpp"
 #include "sweep/merge.hpp"
 #include "sweep/study.hpp"
 #include "sweep/sweep.hpp"
+#include "sweep/sweep_report.hpp"
 
 namespace ppfc::app::cli {
 
@@ -63,7 +59,7 @@ struct SweepCommand {
                 spec.name.c_str(), r.runs, r.skipped, r.failures, out.c_str(), r.wall_time_s);
     std::printf("summary in %s/%s, histograms in %s/%s\n", out.c_str(), kSummaryMd, out.c_str(),
                 kSweepPng);
-    print_summary(out, flags.quiet);
+    print_summary(r.summary, flags.quiet);
     return r.failures == 0 ? 0 : 1;
   }
 };
@@ -98,63 +94,13 @@ struct MergeCommand {
   }
 };
 
-// ppfc-sim check: the regression gate
-struct CheckCommand {
-  std::string baselines;  // empty: the data folder's
-  std::string junit, out;
-  CheckOptions o;
-  ScenarioFlags flags;
-  bool rewrite = false;
-
-  CLI::App* add(CLI::App& app) {
-    CLI::App* c = app.add_subcommand("check", "the regression gate on the error metrics");
-    c->add_option(
-        "baselines", baselines,
-        "baselines file (default: the data folder's scenarios/regression/baselines.yaml)");
-    c->add_option("--only", o.only, "run only these scenarios of the file, comma separated")
-        ->delimiter(',');
-    c->add_option("--junit", junit, "write JUnit XML for CI dashboards");
-    c->add_option("--out", out, "write check.csv, summary.md and check.png into this folder");
-    c->add_option("--jobs", o.jobs, "parallel scenarios (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
-    c->add_flag("--rewrite", rewrite,
-                "replace the baselines with this run's values (scripts/rebaseline.sh)");
-    add_scenario_flags(c, flags);
-    return c;
-  }
-
-  int operator()() {
-    const std::string file =
-        baselines.empty() ? data_dir() + "/scenarios/regression/baselines.yaml" : baselines;
-    o.overlays = flags.overlays;
-    o.sets = flags.sets;
-    if (!flags.quiet) {
-      o.on_scenario = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    }
-    const CheckResult r = run_check(file, o);
-    std::cout << check_table(r);
-    if (!junit.empty()) write_junit(r, junit);
-    if (!out.empty()) {
-      write_check_files(r, out);
-      std::printf("%s/%s, %s/%s, %s/%s\n", out.c_str(), kCheckCsv, out.c_str(), kSummaryMd,
-                  out.c_str(), kCheckPng);
-    }
-    if (!rewrite) return r.passed ? 0 : 1;
-    rewrite_baselines(file, r);
-    std::printf("rewrote %s\n", file.c_str());
-    return 0;
-  }
-};
-
 }  // namespace
 
 std::vector<Command> sweep_commands(CLI::App& app) {
   const auto sweep = std::make_shared<SweepCommand>();
   const auto merge = std::make_shared<MergeCommand>();
-  const auto check = std::make_shared<CheckCommand>();
   return {{sweep->add(app), [sweep] { return (*sweep)(); }},
-          {merge->add(app), [merge] { return (*merge)(); }},
-          {check->add(app), [check] { return (*check)(); }}};
+          {merge->add(app), [merge] { return (*merge)(); }}};
 }
 
 }  // namespace ppfc::app::cli

@@ -34,21 +34,6 @@ VideoOptions VideoCli::checked() const {
   return o;
 }
 
-void render_compare_videos(const CompareOptions& compare, VideoOptions options, bool quiet) {
-  const std::filesystem::path out(compare.out_dir), dir = out / "videos";
-  std::filesystem::create_directories(dir);
-  options.quiet = quiet;
-  for (const CompareGroup& g : compare_groups(compare)) {
-    std::vector<VideoTile> tiles;
-    for (std::size_t k = 0; k < g.run_dirs.size(); ++k) {
-      tiles.push_back({(out / g.run_dirs[k]).string(), g.controllers[k]});
-    }
-    const std::string file = (dir / (g.name + ".mp4")).string();
-    render_side_by_side(tiles, file, options);
-    print_rendered({file});
-  }
-}
-
 void print_rendered(const std::vector<std::string>& files) {
   for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
 }

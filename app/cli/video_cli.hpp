@@ -2,13 +2,13 @@
 
 // ppfc-sim's command-line pieces for pictures and videos: the render
 // command, and --video with its options (--fps, --speed, --camera, --size),
-// shared by render, run and compare.
+// shared by render, run and compare (whose videos are
+// compare/compare_videos.hpp's).
 
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
-#include "compare/compare.hpp"
 #include "render/encoder.hpp"
 #include "render/render.hpp"
 #include "render/video.hpp"
@@ -43,10 +43,6 @@ struct RenderCommand {
   CLI::App* add(CLI::App& app);
   int operator()() const;
 };
-
-// the side-by-side video of each scenario and seed of a finished compare,
-// into DIR/videos/<scenario stem>_seed_<k>.mp4
-void render_compare_videos(const CompareOptions& compare, VideoOptions options, bool quiet);
 
 // the files written, one line each
 void print_rendered(const std::vector<std::string>& files);

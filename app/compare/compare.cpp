@@ -4,10 +4,8 @@
 
 #include "common/atomic_write.hpp"
 #include "common/paths.hpp"
-#include "compare/report.hpp"
+#include "compare/compare_markdown.hpp"
 #include "ppfc/error.hpp"
-#include "report/batch_report.hpp"
-#include "report/table.hpp"
 
 namespace ppfc::app {
 
@@ -16,6 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kBuiltIn = "paper, plus, clik";
+const std::vector<std::string> kCompareLabels = {"scenario", "controller", "seed", "run_dir"};
 
 bool is_yaml(const std::string& name) {
   const std::string ext = fs::path(name).extension().string();
@@ -30,8 +29,8 @@ RunSpec controller_spec(const std::string& scenario_file, const CompareControlle
   spec.job.layers.push_back({"", {}, {"controller.kind=" + c.kind}, "--controllers " + c.name});
   if (!c.overlay.empty()) spec.job.layers.push_back({c.overlay, {}, {}, c.overlay});
   spec.job.seed = static_cast<std::uint64_t>(seed);
-  spec.row.controller = c.name;
-  spec.row.seed = seed;
+  spec.labels.controller = c.name;
+  spec.labels.seed = seed;
   return spec;
 }
 
@@ -101,8 +100,8 @@ std::vector<RunSpec> compare_specs(const CompareOptions& o) {
         RunSpec spec = controller_spec(o.scenarios[f], c, seed);
         spec.job.overlays = o.overlays;
         spec.job.sets = o.sets;
-        spec.row.scenario = stems[f];
-        spec.row.run_dir = compare_run_dir(stems[f], c.name, seed);
+        spec.labels.scenario = stems[f];
+        spec.labels.run_dir = compare_run_dir(stems[f], c.name, seed);
         specs.push_back(std::move(spec));
       }
     }
@@ -115,31 +114,18 @@ std::vector<RunSpec> compare_specs(const CompareOptions& o) {
 CompareOutcome run_compare(const CompareOptions& o) {
   if (o.scenarios.empty()) throw Error("compare: expected at least one scenario file");
   if (o.seeds < 1) throw Error("--seeds: expected at least 1, found " + std::to_string(o.seeds));
-  BatchOptions batch;
-  batch.out_dir = o.out_dir;
-  batch.table = kCompareCsv;
-  batch.kind = "comparison";
-  batch.labels = {"scenario", "controller", "seed", "run_dir"};
-  batch.jobs = o.jobs;
-  batch.resume = o.resume;
-  batch.restart = o.restart;
-  batch.on_run = o.on_run;
-  // the end of the study: its Markdown from the table's rows
-  batch.write_tables = [&](const std::vector<RunRow>& rows) {
+  ControllerRunsOptions runs = runs_options(o, kCompareCsv, "comparison", kCompareLabels);
+  // the end of the study: its Markdown and its picture from the rows
+  runs.write_tables = [&](const StudyRows& rows) {
     write_file_atomically((fs::path(o.out_dir) / kCompareMd).string(), compare_markdown(rows));
-    write_batch_report(o.out_dir, read_csv_table(fs::path(o.out_dir) / kCompareCsv),
-                       compare_report());
+    return write_group_report(o.out_dir, rows, compare_report());
   };
-  CompareOutcome outcome;
-  run_batch(compare_specs(o), batch, outcome);
-  return outcome;
+  return run_controller_study(compare_specs(o), runs);
 }
 
-std::vector<std::string> compare_columns() {
-  return run_columns({"scenario", "controller", "seed", "run_dir"});
-}
+std::vector<std::string> compare_columns() { return study_header(kCompareLabels); }
 
-BatchReport compare_report() {
+GroupReport compare_report() {
   return {
       "ppfc-sim compare",
       {"scenario", "controller"},

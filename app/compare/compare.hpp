@@ -4,20 +4,21 @@
 // on all cores, each run's folder kept under DIR/runs/<scenario stem>/
 // <controller>/seed_<k>/, and their tables: compare.csv (one row per run),
 // compare.md (one row per scenario and controller over the seeds, and which
-// controller is best where), summary.md and compare.png (compare_report()).
+// controller is best where), summary.md and compare.png (compare_report()),
+// all from the study's typed rows (study/study_row.hpp).
 //
 // Controllers: paper (the scenario as given, controller.kind=ppfc), clik
 // (controller.kind=clik), plus (the PPFC with scenarios/tuned/plus.yaml laid
 // over it), or the path of any overlay .yaml (named by its stem). The runs
-// themselves are compare/batch.hpp's (jobs of the batch engine), shared with
-// ppfc-sim budget.
+// themselves are compare/controller_runs.hpp's (a study of the study
+// engine), shared with ppfc-sim budget (app/budget/).
 
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "compare/batch.hpp"
-#include "report/batch_report.hpp"
+#include "compare/controller_runs.hpp"
+#include "compare/group_report.hpp"
 
 namespace ppfc::app {
 
@@ -45,10 +46,10 @@ std::vector<CompareController> resolve_controllers(const std::vector<std::string
 
 struct CompareOptions : ControllerStudyOptions {};
 
-using CompareOutcome = BatchOutcome;
+using CompareOutcome = StudyOutcome;
 
 // every run, compare.csv appended as each finishes, then compare.md, summary.md
-// and compare.png. Throws
+// (its text in the outcome's summary) and compare.png. Throws
 // ScenarioError (a scenario or overlay that does not load) or ppfc::Error
 // before anything runs.
 CompareOutcome run_compare(const CompareOptions& options);
@@ -68,8 +69,8 @@ std::vector<CompareGroup> compare_groups(const CompareOptions& options);
 // metric of metrics.json but seed and scenario, in its (sorted) order
 std::vector<std::string> compare_columns();
 
-// summary.md and compare.png (report/batch_report.hpp): per scenario and
+// summary.md and compare.png (compare/group_report.hpp): per scenario and
 // controller the mean and spread over the seeds of the errors
-BatchReport compare_report();
+GroupReport compare_report();
 
 }  // namespace ppfc::app

@@ -96,6 +96,7 @@ inline constexpr const char* kStepParts =
   X(run,  angle_std_deg,                  double, "deg",   lower,   false, 0.05, 1e-3, "angle std",               metric_text::kAngle) \
   X(run,  angle_max_deg,                  double, "deg",   lower,   false, 0.05, 1e-3, "angle max",               metric_text::kAngle) \
   X(run,  layer_height_rms_error_mm,      double, "mm",    lower,   false, 0.05, 1e-4, "layer height rms error",  metric_text::kLayer) \
+  X(run,  layer_height_p95_error_mm,      double, "mm",    lower,   false, 0.05, 1e-4, "layer height p95 error",  metric_text::kLayer) \
   X(run,  layer_height_max_error_mm,      double, "mm",    lower,   false, 0.05, 1e-4, "layer height max error",  metric_text::kLayer) \
   X(run,  bead_volume_cv,                 double, "1",     lower,   false, 0.05, 1e-4, "bead volume cv",          "std / mean of the bead's volume per mm over 1 mm bins") \
   X(skin, bead_placement_rms_mm,          double, "mm",    lower,   false, 0.05, 1e-4, "bead placement rms",      metric_text::kPlacement) \

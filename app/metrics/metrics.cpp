@@ -145,9 +145,12 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.angle_max_deg = a.max;
   out.layer_height_rms_error_mm = sample_stats(samples.gaps_mm).rms;
   out.layer_height_max_error_mm = 0;
-  for (double x : samples.gaps_mm) {
-    out.layer_height_max_error_mm = std::max(out.layer_height_max_error_mm, std::abs(x));
+  std::vector<double> gap_errors_mm(samples.gaps_mm.size());
+  for (std::size_t i = 0; i < gap_errors_mm.size(); ++i) {
+    gap_errors_mm[i] = std::abs(samples.gaps_mm[i]);
+    out.layer_height_max_error_mm = std::max(out.layer_height_max_error_mm, gap_errors_mm[i]);
   }
+  out.layer_height_p95_error_mm = sample_stats(gap_errors_mm).p95;
   const SampleStats t = sample_stats(samples.solves_ms);
   out.solve_time_mean_ms = t.mean;
   out.solve_time_std_ms = t.std;

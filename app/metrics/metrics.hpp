@@ -46,7 +46,8 @@ SampleStats sample_stats(std::vector<double> values);
 // - speed_along_path_*, backtrack_mm, path_coverage, path_completion: along
 //   that path while extruding (metrics/path_progress.hpp).
 // - angle_*: tool axis vs the interpolated desired normal (7), while extruding.
-// - layer_height_*: true gap minus h_d, while extruding.
+// - layer_height_*: true gap minus h_d, while extruding (p95: the 95th
+//   percentile of its size, linear between the closest ranks).
 // - bead_volume_cv (metrics/bead.hpp, extruder.*): the runner fills it in.
 // - timing_*_us: wall time per control step, us, by part (the runner's
 //   clock): the OCP solves, the controllers' other work, the plant (physics,

@@ -1,6 +1,6 @@
 # ppfc_sweep: Monte-Carlo sweeps over scenario keys, their studies, shards and merging
-add_library(ppfc_sweep trials_file.cpp study.cpp sweep.cpp merge.cpp)
+add_library(ppfc_sweep trials_file.cpp study.cpp sweep.cpp merge.cpp sweep_report.cpp)
 target_include_directories(ppfc_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_sweep
-  PUBLIC ppfc_batch ppfc_run ppfc_scenario ppfc_common nlohmann_json::nlohmann_json ppfc_report
+  PUBLIC ppfc_study ppfc_run ppfc_scenario ppfc_common nlohmann_json::nlohmann_json ppfc_report
   PRIVATE Threads::Threads ppfc_warnings)

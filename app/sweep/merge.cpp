@@ -11,7 +11,8 @@
 #include "common/folder_lock.hpp"
 #include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
-#include "report/sweep_report.hpp"
+#include "study/study_row.hpp"
+#include "sweep/sweep_report.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -212,12 +213,14 @@ void write_merged(const fs::path& dir, const std::vector<std::string>& header, c
     text += csv_row(row) + "\n";
     merged.rows.push_back(row);
   }
+  // the rows typed (merge_sweeps checked each cell): what the summary and the report are made of
+  const StudyRows trials = study_rows(merged, dir / kTrialsFile);
   write_file_atomically((dir / kTrialsFile).string(), text);
-  json summary = summarize(merged);
+  json summary = summarize(trials);
   summary["missing"] = {{"shards", m.missing_shards}, {"trials", m.missing_trials}};
   write_file_atomically((dir / kSummaryFile).string(), summary.dump(2) + "\n");
   write_file_atomically((dir / kStudyFile).string(), record.dump(2) + "\n");
-  write_sweep_report(dir, m.study.name, limits);
+  write_sweep_report(dir, trials, m.study.name, limits);
 }
 
 }  // namespace
@@ -229,6 +232,14 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   for (const std::string& d : dirs) folders.push_back(read_folder(d));
   check_one_study(folders);
   check_no_shard_twice(folders);
+  // each row's cells what their columns hold, before anything is written
+  for (const Folder& f : folders) {
+    try {
+      study_rows(f.trials, fs::path(f.dir) / kTrialsFile);
+    } catch (const Error& e) {
+      throw Error(std::string("merge: ") + e.what());
+    }
+  }
   std::vector<std::string> header;
   const Rows rows = collect_rows(folders, header);
   const MergeOutcome m = what_is_missing(folders, rows);

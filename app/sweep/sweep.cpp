@@ -4,11 +4,12 @@
 #include <filesystem>
 #include <optional>
 
-#include "batch/study_table.hpp"
+#include "common/atomic_write.hpp"
 #include "common/progress.hpp"
 #include "ppfc/error.hpp"
-#include "report/sweep_report.hpp"
+#include "study/study.hpp"
 #include "sweep/study.hpp"
+#include "sweep/sweep_report.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -17,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// one trial as a job of the batch engine: its scenario (or why it has none),
+// one trial as a job of the study engine: its scenario (or why it has none),
 // its labels (trial, seed, the values drawn) and, with --keep-runs, its folder
 Job trial_job(const SweepSpec& spec, int trial, bool keep_runs) {
   const TrialDraw draw = draw_trial(spec, trial);
@@ -72,7 +73,7 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
 
   StudyOptions study;
   study.folder.out_dir = o.out_dir;
-  study.folder.table = kTrialsFile;
+  study.folder.journal = kTrialsFile;
   study.folder.kind = "sweep";
   study.folder.header = {"trial", "seed"};
   for (const std::string& c : parameter_columns(spec)) study.folder.header.push_back(c);
@@ -89,15 +90,15 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
   study.on_start = [&](std::size_t pending) {
     progress.emplace("ppfc-sim sweep " + spec.name, static_cast<double>(pending), o.quiet);
   };
-  study.on_done = [&](std::size_t, const JobResult&) { progress->update(++finished); };
+  study.on_done = [&](std::size_t, const StudyRow&) { progress->update(++finished); };
   StudyOutcome done;
-  run_study(jobs, study, done);
+  const StudyRows trials = run_study(jobs, study, done);
   progress->finish();
 
-  // summary.json over the whole file: the end of the study
-  write_summary((fs::path(o.out_dir) / kTrialsFile).string(),
-                (fs::path(o.out_dir) / kSummaryFile).string());
-  write_sweep_report(o.out_dir, spec.name, spec.limits);
+  // the end of the study, from every trial's row
+  write_file_atomically((fs::path(o.out_dir) / kSummaryFile).string(),
+                        summarize(trials).dump(2) + "\n");
+  done.summary = write_sweep_report(o.out_dir, trials, spec.name, spec.limits);
   return done;
 }
 

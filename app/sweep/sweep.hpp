@@ -5,7 +5,7 @@
 // order), summary.json over the finished rows, and sweep.json, the study and
 // shard the folder holds (sweep/study.hpp). sweep/merge.hpp joins shards.
 //
-// The trials are jobs of the batch engine (batch/study_table.hpp), whose
+// The trials are jobs of the study engine (study/study.hpp), whose
 // folder rule it follows: a lock file refuses a second process writing into
 // the folder, --resume continues it after a crash without redoing the trials
 // whose rows are complete (a half-written last row is dropped) if its
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "scenario/sweep_spec.hpp"
+#include "study/study.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -34,7 +35,8 @@ struct SweepOptions {
 };
 
 // runs: trials run by this call; skipped: already in trials.csv (resume);
-// failures: rows whose outcome is not "completed", in the whole file
+// failures: trials that did not complete their path, of all; summary:
+// summary.md's text
 using SweepOutcome = StudyOutcome;
 
 SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& options);

@@ -1,19 +1,15 @@
 #pragma once
 
-// trials.csv, the table of a sweep: one row per trial (its number, its seed,
-// the values drawn for it, then every metric of its run), and summary.json
-// over its rows. Written as trials finish, read back to resume or merge.
+// trials.csv, the journal of a sweep: one row per trial (its number, its
+// seed, the values drawn for it, then every metric of its run), read back to
+// resume or merge; and summary.json over the trials' typed rows.
 
-#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <utility>
-#include <vector>
 
-#include "batch/study_table.hpp"
 #include "common/csv.hpp"
-#include "metrics/metrics.hpp"
+#include "study/study_row.hpp"
 
 namespace ppfc::app {
 
@@ -28,10 +24,7 @@ TrialsFile read_trials(const std::filesystem::path& file);
 
 // summary.json's content: the trial, failure and completed counts, and of
 // each metric its label and unit (the metric registry) and the count, mean,
-// std, p5, p50, p95 and max over the rows
-nlohmann::json summarize(const TrialsFile& t);
-
-// summary.json of a trials.csv
-void write_summary(const std::string& trials_csv, const std::string& summary_json);
+// std, p5, p50, p95 and max over the trials that ran
+nlohmann::json summarize(const StudyRows& trials);
 
 }  // namespace ppfc::app

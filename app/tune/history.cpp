@@ -2,12 +2,12 @@
 
 #include <cstdlib>
 
-#include "batch/study_table.hpp"
 #include "common/csv.hpp"
 #include "common/text.hpp"
 #include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "study/study.hpp"
 
 namespace ppfc::app {
 
@@ -119,14 +119,14 @@ json spec_identity(const TuneSpec& spec) {
 HistoryCache open_history(const TuneSpec& spec, const fs::path& dir, bool resume, bool restart) {
   StudyFolder folder;
   folder.out_dir = dir.string();
-  folder.table = kHistoryFile;
+  folder.journal = kHistoryFile;
   folder.kind = "tune";
   folder.header = history_header(spec);
   folder.identity_file = kTuneSpecFile;
   folder.identity = spec_identity(spec);
   folder.resume = resume;
   folder.restart = restart;
-  return history_records(open_study_table(folder), spec.parameters.size(), dir / kHistoryFile);
+  return history_records(open_journal(folder), spec.parameters.size(), dir / kHistoryFile);
 }
 
 }  // namespace ppfc::app

@@ -5,8 +5,8 @@
 // appended as each finishes, and tune_spec.json beside it: what made the
 // history (everything of the tune file but its evaluation budget, with each
 // scenario's hash at the first point, so that an edited scenario, overlay or
-// set: counts). The folder follows the batch engine's rule
-// (batch/study_table.hpp): refused without --resume or --restart; --restart
+// set: counts). The folder follows the study engine's rule
+// (study/study.hpp): refused without --resume or --restart; --restart
 // starts it over; --resume keeps the complete rows (a half-written last row
 // is dropped) when tune_spec.json is this tune's, and the optimiser replays
 // them.

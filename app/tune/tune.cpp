@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "batch/jobs.hpp"
 #include "common/atomic_write.hpp"
 #include "common/folder_lock.hpp"
 #include "common/text.hpp"
 #include "ppfc/error.hpp"
-#include "report/tune_report.hpp"
+#include "study/jobs.hpp"
 #include "tune/history.hpp"
+#include "tune/tune_report.hpp"
 
 namespace ppfc::app {
 
@@ -129,6 +129,13 @@ class TuneFolder {
   double per_evaluation_s() const { return fresh_ > 0 ? fresh_seconds_ / fresh_ : 0.0; }
   double wall_time_s() const { return seconds_since(start_); }
 
+  // every evaluation so far, replayed or fresh, as the report reads them
+  TuneHistory history() const {
+    TuneHistory h{{}, recorded_metrics(spec_), seen_};
+    for (const TuneParameter& p : spec_.parameters) h.parameters.push_back(p.key);
+    return h;
+  }
+
  private:
   void print_progress(int index, const HistoryRecord& r) const {
     std::fprintf(stderr,
@@ -165,7 +172,7 @@ TuneOptions optimizer_options(const TuneSpec& spec, int budget) {
 }  // namespace
 
 PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& values, int jobs) {
-  // every (scenario, seed) run as a job of the batch engine; a scenario the
+  // every (scenario, seed) run as a job of the study engine; a scenario the
   // values do not make (a check between keys) is a run that could not run
   std::vector<Job> list;
   PointResult p;
@@ -227,7 +234,7 @@ TuneOutcome tune_folder(const TuneSpec& spec, const Bounds& bounds, const PointE
     outcome.best_objective = result.history[result.best].evaluation.objective;
     outcome.best_feasible = result.history[result.best].evaluation.feasible;
   }
-  write_tune_report(dir, spec.name);
+  outcome.summary = write_tune_report(dir, spec.name, folder.history());
   outcome.wall_time_s = folder.wall_time_s();
   outcome.wall_time_per_evaluation_s = folder.per_evaluation_s();
   return outcome;

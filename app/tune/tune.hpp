@@ -11,8 +11,8 @@
 // DIR/tune.json     best objective and point, evaluation count, wall time,
 //                   the best point's runs and their metrics
 // DIR/tune_spec.json  what the history was made by (refuses another tune)
-// DIR/summary.md, DIR/tune.png  the history's summary and picture
-//                   (report/tune_report.hpp), when the tune ends
+// DIR/summary.md, DIR/tune.png  the evaluations' summary and picture
+//                   (tune/tune_report.hpp), when the tune ends
 //
 // --resume replays the complete rows of history.csv (the optimiser is
 // deterministic, so it asks for the same points in the same order; a point
@@ -60,9 +60,10 @@ struct TuneOutcome {
   std::string stop;
   double wall_time_s = 0;
   double wall_time_per_evaluation_s = 0;  // of the evaluations this call ran
+  std::string summary;                    // summary.md's text (the command prints it)
 };
 
-// every (scenario, seed) run at these parameter values, jobs of the batch
+// every (scenario, seed) run at these parameter values, jobs of the study
 // engine on `jobs` threads
 PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& values, int jobs);
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "compare/budget.hpp"
+#include "budget/budget.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -123,7 +123,7 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
   const fs::path dir = fresh_dir("table");
   const fs::path preset = write(dir / "preset.yaml", kPreset);
   const BudgetOptions o = options(dir, preset);
-  const BatchOutcome first = run_budget(o);
+  const StudyOutcome first = run_budget(o);
   EXPECT_EQ(first.runs, 20);  // 1 scenario x 2 controllers x 5 sources x 2 seeds
   EXPECT_EQ(first.skipped, 0);
   EXPECT_EQ(first.failures, 0);
@@ -259,7 +259,7 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
   const std::string csv = read(out / kBudgetCsv);
   BudgetOptions again = o;
   again.resume = true;
-  const BatchOutcome second = run_budget(again);
+  const StudyOutcome second = run_budget(again);
   EXPECT_EQ(second.runs, 0);
   EXPECT_EQ(second.skipped, 20);
   EXPECT_EQ(read(out / kBudgetCsv), csv);

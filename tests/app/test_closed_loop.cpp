@@ -151,6 +151,7 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   };
 
   double angle_sq = 0, gap_sq = 0, gap_max = 0;
+  std::vector<double> gap_sizes;  // |true gap - h_d|, mm
   int printed = 0, last_k = 0;
   const auto& t = trace.numbers.at("t");
   for (size_t i = 0; i < t.size(); ++i) {
@@ -168,6 +169,7 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
     const double gap_error = (trace.numbers.at("h_true")[i] - 0.8e-3) * 1e3;
     gap_sq += gap_error * gap_error;
     gap_max = std::max(gap_max, std::abs(gap_error));
+    gap_sizes.push_back(std::abs(gap_error));
   }
   ASSERT_GT(printed, 0);
   EXPECT_EQ(metrics.at("printed_points").get<int>(), printed);
@@ -176,6 +178,15 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   EXPECT_NEAR(metrics.at("layer_height_rms_error_mm").get<double>(), std::sqrt(gap_sq / printed),
               1e-9);
   EXPECT_NEAR(metrics.at("layer_height_max_error_mm").get<double>(), gap_max, 1e-9);
+  // its 95th percentile as numpy's default (linear) takes it: the rank 0.95 (n - 1) of the
+  // sorted sizes, between its two neighbours
+  std::sort(gap_sizes.begin(), gap_sizes.end());
+  const double rank = 0.95 * (gap_sizes.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(rank));
+  const double p95 = gap_sizes[below] + (rank - below) * (gap_sizes[below + 1] - gap_sizes[below]);
+  EXPECT_NEAR(metrics.at("layer_height_p95_error_mm").get<double>(), p95, 1e-9);
+  EXPECT_GT(p95, 0.2 * gap_max);  // a percentile of a real spread, neither 0 nor the max
+  EXPECT_LT(p95, gap_max);
   EXPECT_EQ(last_k, points - 2);  // the path was completed
   EXPECT_EQ(metrics.at("scenario").get<std::string>(), "short");
   EXPECT_EQ(metrics.at("seed").get<std::uint64_t>(), 1u);

@@ -9,24 +9,26 @@
 #include <string>
 #include <vector>
 
-#include "compare/batch.hpp"
-#include "compare/budget_report.hpp"
-#include "compare/report.hpp"
+#include "budget/budget_markdown.hpp"
+#include "compare/compare_markdown.hpp"
+#include "compare/controller_runs.hpp"
 
 namespace ppfc::app {
 namespace {
 
 // a run's row with the metrics given (every other one 0), as the tables see it
-RunRow row(const std::string& controller, const std::string& source, int seed,
-           const RunMetrics& metrics) {
-  RunRow r;
-  r.scenario = "arm";
-  r.controller = controller;
-  r.source = source;
-  r.seed = seed;
-  r.run_dir = "runs/arm/" + controller + "/" + source + "/seed_" + std::to_string(seed);
+StudyRow row(const std::string& controller, const std::string& source, int seed,
+             const RunMetrics& metrics) {
+  StudyRow r;
+  r.labels = {"arm", controller, source, std::to_string(seed),
+              "runs/arm/" + controller + "/" + source + "/seed_" + std::to_string(seed)};
   r.metrics = metrics;
   return r;
+}
+
+// the rows as a study of scenario, controller, source, seed and run_dir
+StudyRows study(std::vector<StudyRow> rows) {
+  return {{"scenario", "controller", "source", "seed", "run_dir"}, std::move(rows)};
 }
 
 RunMetrics on_target(double v) {
@@ -36,7 +38,7 @@ RunMetrics on_target(double v) {
 }
 
 TEST(Budget, HigherIsBetterMetricsTakeTheSmallestSeedAndTheDropAsIncrement) {
-  const std::vector<RunRow> rows = {
+  const StudyRows rows = study({
       row("paper", "none", 1, on_target(0.9)),
       row("paper", "none", 2, on_target(0.7)),
       row("paper", "calibration", 1, on_target(0.5)),
@@ -45,7 +47,7 @@ TEST(Budget, HigherIsBetterMetricsTakeTheSmallestSeedAndTheDropAsIncrement) {
       row("paper", "patient", 2, on_target(0.6)),
       row("paper", "all", 1, on_target(0.2)),
       row("paper", "all", 2, on_target(0.1)),
-  };
+  });
   const std::string md = budget_markdown(rows, {{MetricId::bead_on_target}}, "lab.yaml");
   EXPECT_NE(md.find("| arm | none | 0.8 (min 0.7) |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| arm | all | 0.15 (min 0.1) |\n"), std::string::npos) << md;
@@ -65,23 +67,25 @@ TEST(Compare, SkinFrameColumnsAreThere) {
   truth.bead_placement_rms_mm = 0.25;
   truth.bead_on_target = 0.875;
   truth.true_gap_rms_error_mm = 0.03;
-  const std::string md = compare_markdown({row("paper", "", 1, truth)});
+  const std::string md = compare_markdown(study({row("paper", "", 1, truth)}));
   EXPECT_NE(md.find("| layer height rms error (mm) | bead placement rms (mm) | bead on target | "
                     "true gap rms error (mm) |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| 0.0125 | 0.25 | 0.875 | 0.03 |"), std::string::npos) << md;
 
-  const std::string line = run_line(row("paper", "none", 1, truth), 1.0);
+  StudyRow timed = row("paper", "none", 1, truth);
+  timed.seconds = 1.0;
+  const std::string line = run_line("runs/arm/paper/none/seed_1", timed);
   EXPECT_NE(line.find(": completed, tracking rms 0.1000 mm (max 0.0000), angle rms 0.2000 deg, "
                       "layer height rms 0.0125 mm, bead volume cv 0.000, bead placement rms "
                       "0.2500 mm, on target 87.5 %, 1.0 s"),
             std::string::npos)
       << line;
-  RunRow failed = row("paper", "none", 1, truth);
+  StudyRow failed = row("paper", "none", 1, truth);
   failed.metrics.reset();
   failed.error = "the scene did not load";
-  EXPECT_EQ(run_line(failed, 1.0), failed.run_dir + ": error: the scene did not load");
+  EXPECT_EQ(run_line("runs/x", failed), "runs/x: error: the scene did not load");
 }
 
 TEST(CompareReport, EachMetricIsJudgedByItsDirection) {
@@ -96,10 +100,10 @@ TEST(CompareReport, EachMetricIsJudgedByItsDirection) {
     m.speed_along_path_p50_mm_s = speed;
     return m;
   };
-  const std::vector<RunRow> rows = {row("paper", "", 1, metrics(0.1, 0.8, 0.7, 5.0)),
-                                    row("paper", "", 2, metrics(0.3, 0.6, 0.5, 6.0)),
-                                    row("clik", "", 1, metrics(0.5, 0.9, 0.9, 7.0)),
-                                    row("clik", "", 2, metrics(0.7, 1.0, 0.8, 8.0))};
+  const StudyRows rows = study({row("paper", "", 1, metrics(0.1, 0.8, 0.7, 5.0)),
+                                row("paper", "", 2, metrics(0.3, 0.6, 0.5, 6.0)),
+                                row("clik", "", 1, metrics(0.5, 0.9, 0.9, 7.0)),
+                                row("clik", "", 2, metrics(0.7, 1.0, 0.8, 8.0))});
   const std::string md = compare_markdown(
       rows,
       {MetricId::tracking_rms_mm, MetricId::path_completion, MetricId::speed_along_path_p50_mm_s});

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "metrics/metric_facts.hpp"
@@ -90,7 +91,7 @@ TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
   EXPECT_NE(readme.out.find("| `position_{rms,std,max}_mm` | mm | Table II's measure"),
             std::string::npos)
       << readme.out;
-  EXPECT_NE(readme.out.find("| `layer_height_{rms,max}_error_mm` | mm |"), std::string::npos);
+  EXPECT_NE(readme.out.find("| `layer_height_{rms,p95,max}_error_mm` | mm |"), std::string::npos);
   EXPECT_NE(readme.out.find("| `speed_along_path_{p5,p50,p95,max,min}_mm_s` | mm/s |"),
             std::string::npos);
   EXPECT_NE(readme.out.find("| `backtrack_mm` | mm |"), std::string::npos);
@@ -115,9 +116,15 @@ TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
 }
 
 TEST(MetricRegistry, SweepSummaryGivesEachMetricItsLabelAndUnit) {
-  TrialsFile t;
-  t.header = {"trial", "seed", "tracking_rms_mm", "path_completion", "outcome"};
-  t.rows = {{"0", "1", "0.25", "1", "completed"}, {"1", "2", "0.75", "0.5", "lost_path"}};
+  StudyRows t{{"trial", "seed"}, {}};
+  for (const auto& [tracking, completion, outcome] :
+       {std::tuple{0.25, 1.0, Outcome::completed}, std::tuple{0.75, 0.5, Outcome::lost_path}}) {
+    RunMetrics m;
+    m.tracking_rms_mm = tracking;
+    m.path_completion = completion;
+    m.outcome = outcome;
+    t.rows.push_back({{std::to_string(t.rows.size()), "1"}, m, "", "", 0});
+  }
   const json summary = summarize(t);
   EXPECT_EQ(summary.at("failures").get<int>(), 1);
   const json& tracking = summary.at("metrics").at("tracking_rms_mm");

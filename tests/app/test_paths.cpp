@@ -12,11 +12,11 @@
 #include <fstream>
 #include <string>
 
-#include "batch/jobs.hpp"
 #include "check/baselines.hpp"
 #include "compare/compare.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/sweep_spec.hpp"
+#include "study/jobs.hpp"
 #include "temp_files.hpp"
 #include "tune/tune_spec.hpp"
 

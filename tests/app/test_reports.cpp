@@ -1,10 +1,12 @@
-// What every study writes beside its CSV: summary.md, whose numbers are the
-// CSV's, and a picture of the asked size with real content; the sweep's
-// limit drawn at the pixel column its value maps to.
+// What every study writes beside its journal: summary.md, made from the
+// study's typed rows, whose numbers are the journal's (the CSV read back
+// independently), and a picture of the asked size with real content; the
+// sweep's limit drawn at the pixel column its value maps to.
 
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,14 +15,15 @@
 #include <sstream>
 
 #include "check/check.hpp"
+#include "check/check_report.hpp"
+#include "common/csv.hpp"
 #include "compare/compare.hpp"
-#include "report/check_report.hpp"
-#include "report/sweep_report.hpp"
-#include "report/tune_report.hpp"
 #include "scenario/sweep_spec.hpp"
 #include "sweep/sweep.hpp"
+#include "sweep/sweep_report.hpp"
 #include "temp_files.hpp"
 #include "tune/tune.hpp"
+#include "tune/tune_report.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -28,6 +31,23 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir(const std::string& name) { return test::fresh_dir("reports", name); }
+
+// a study's journal as this test reads it back (common/csv's reader), its columns by name
+struct Csv : CsvTable {
+  fs::path file;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << file << " has no column " << name;
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+Csv read_journal(const fs::path& file) {
+  Csv c;
+  static_cast<CsvTable&>(c) = read_csv(file);
+  c.file = file;
+  return c;
+}
 
 // a PNG's pixels, rows top-down
 struct Image {
@@ -107,7 +127,7 @@ std::string metric_key(const std::string& label) {
 
 // the numbers of one CSV column over its rows (empty cells left out); the
 // column by its key, or by the label a summary prints for it
-std::vector<double> csv_numbers(const Table& t, const std::string& column,
+std::vector<double> csv_numbers(const Csv& t, const std::string& column,
                                 const std::vector<std::size_t>& rows = {}) {
   std::vector<double> out;
   const std::size_t c = t.column(metric_key(column));
@@ -157,10 +177,10 @@ TEST(SweepReport, SummaryHoldsTheCsvsNumbersAndTheLimitIsDrawnAtItsValue) {
   run_sweep(spec, o);
 
   // every row of summary.md against trials.csv
-  const Table trials = read_csv_table(dir / "out" / "trials.csv");
+  const Csv trials = read_journal(dir / "out" / "trials.csv");
   ASSERT_EQ(trials.rows.size(), 4u);
   const auto rows = md_table(dir / "out" / kSummaryMd, "metric");
-  ASSERT_EQ(rows.size(), 1 + sweep_metrics(trials, spec.limits).size());
+  ASSERT_EQ(rows.size(), 1 + sweep_metrics(spec.limits).size());
   EXPECT_EQ(rows[1][0], "tracking rms (mm)");  // the limits' metrics first
   EXPECT_EQ(rows[2][0], "path coverage");
   for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -177,7 +197,7 @@ TEST(SweepReport, SummaryHoldsTheCsvsNumbersAndTheLimitIsDrawnAtItsValue) {
   EXPECT_EQ(rows[3][8], "-");
 
   // the picture: its size, and the limit's line in the column its value maps to
-  const Chart chart = sweep_chart(trials, spec.limits, "probe");
+  const Chart chart = sweep_chart(study_rows(trials, trials.file), spec.limits, "probe");
   const fs::path png = dir / "out" / kSweepPng;
   expect_picture(png, chart_size(chart));
   const std::vector<PanelAxes> axes = write_chart(chart, dir / "again.png");
@@ -207,7 +227,7 @@ TEST(CompareReport, SummaryHoldsEachGroupsMeanAndStdOfTheCsv) {
   o.out_dir = dir.string();
   o.data_dir = PPFC_SOURCE_DIR;
   run_compare(o);
-  const Table runs = read_csv_table(dir / kCompareCsv);
+  const Csv runs = read_journal(dir / kCompareCsv);
   ASSERT_EQ(runs.rows.size(), 4u);
   const auto rows = md_table(dir / kSummaryMd, "scenario");
   ASSERT_EQ(rows.size(), 3u);  // header, paper, clik
@@ -227,7 +247,8 @@ TEST(CompareReport, SummaryHoldsEachGroupsMeanAndStdOfTheCsv) {
       expect_printed(cell.substr(pm + 4), population_std(v));
     }
   }
-  expect_picture(dir / kComparePng, chart_size(batch_chart(runs, compare_report())));
+  expect_picture(dir / kComparePng,
+                 chart_size(group_chart(study_rows(runs, runs.file), compare_report())));
 }
 
 TEST(TuneReport, SummaryHoldsTheHistorysFirstBestAndRange) {
@@ -254,7 +275,7 @@ TEST(TuneReport, SummaryHoldsTheHistorysFirstBestAndRange) {
   o.max_evaluations = 12;
   o.quiet = true;
   tune_folder(spec, tune_bounds(spec), bowl, o);
-  const Table history = read_csv_table(dir / "out" / kHistoryFile);
+  const Csv history = read_journal(dir / "out" / kHistoryFile);
   ASSERT_EQ(history.rows.size(), 12u);
   std::vector<std::size_t> feasible;
   for (std::size_t r = 0; r < history.rows.size(); ++r) {
@@ -274,7 +295,10 @@ TEST(TuneReport, SummaryHoldsTheHistorysFirstBestAndRange) {
     }
   }
   EXPECT_TRUE(objective_seen);
-  expect_picture(dir / "out" / kTunePng, chart_size(tune_chart(history, "toy")));
+  // the picture's size: one panel for the objective and one per parameter
+  TuneHistory h{{"controller.k_d", "controller.k_a"}, recorded_metrics(spec), {}};
+  h.records.resize(history.rows.size());
+  expect_picture(dir / "out" / kTunePng, chart_size(tune_chart(h, "toy")));
 }
 
 TEST(CheckReport, FilesHoldTheTableTheTerminalShowsAndTheBandIsDrawnAtOne) {
@@ -291,7 +315,7 @@ TEST(CheckReport, FilesHoldTheTableTheTerminalShowsAndTheBandIsDrawnAtOne) {
   const std::string summary = test::read_text(dir / kSummaryMd);
   EXPECT_NE(summary.find(check_table(result)), std::string::npos) << summary;
   EXPECT_NE(summary.find("REGRESSION: 6 checks, 2 failed"), std::string::npos) << summary;
-  const Table checks = read_csv_table(dir / kCheckCsv);
+  const Csv checks = read_journal(dir / kCheckCsv);
   ASSERT_EQ(checks.rows.size(), result.rows.size());
   for (std::size_t r = 0; r < checks.rows.size(); ++r) {
     EXPECT_EQ(checks.rows[r][1], result.rows[r].metric);
@@ -303,7 +327,7 @@ TEST(CheckReport, FilesHoldTheTableTheTerminalShowsAndTheBandIsDrawnAtOne) {
   EXPECT_EQ(tolerance_fraction(0, 0, 0), 0);
   EXPECT_TRUE(std::isinf(tolerance_fraction(0, 1, 0)));
 
-  const Chart chart = check_chart(checks, "check");
+  const Chart chart = check_chart(result, "check");
   ASSERT_EQ(chart.panels.size(), 2u);  // tracking, angle
   expect_picture(dir / kCheckPng, chart_size(chart));
   const std::vector<PanelAxes> axes = write_chart(chart, dir / "again.png");

@@ -1,12 +1,12 @@
 #pragma once
 
-// compare.csv and compare.md from the runs of ppfc-sim compare. Titles and
-// which way is better come from the metric registry (metrics/metric_facts.hpp).
+// compare.md from the rows of ppfc-sim compare. Titles and which way is
+// better come from the metric registry (metrics/metric_facts.hpp).
 
 #include <string>
 #include <vector>
 
-#include "compare/rows.hpp"
+#include "compare/run_groups.hpp"
 
 namespace ppfc::app {
 
@@ -20,7 +20,7 @@ const std::vector<MetricId>& compare_judged();
 // controller on each judged metric by its direction (none for a metric
 // neither way better), and, with clik among the controllers, where CLIK is
 // better or worse than each other controller
-std::string compare_markdown(const std::vector<RunRow>& rows,
+std::string compare_markdown(const StudyRows& rows,
                              const std::vector<MetricId>& judged = compare_judged());
 
 }  // namespace ppfc::app

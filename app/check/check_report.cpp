@@ -1,4 +1,4 @@
-#include "report/check_report.hpp"
+#include "check/check_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,32 +12,22 @@ namespace {
 
 constexpr double kShown = 2.0;  // fractions beyond +-2 are drawn at the edge
 
-double cell_at(const Table& t, std::size_t row, const std::string& column) {
-  double v = std::nan("");
-  cell_number(t.rows[row][t.column(column)], v);
-  return v;
-}
-
 // the bars of one metric, one per entry in the order of `entries`
-Panel metric_panel(const Table& t, const std::string& metric,
+Panel metric_panel(const CheckResult& result, const std::string& metric,
                    const std::vector<std::string>& entries) {
   Panel p;
   p.title = metric_label(metric);
   p.x_range = {-0.5, entries.size() - 0.5};
   p.y_range = {-kShown, kShown};  // ticks at -2, -1, 0, 1, 2
-  const std::size_t scenario = t.column("scenario"), name = t.column("metric");
   int beyond = 0;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.rows[r][name] != metric) continue;
-    const std::size_t e =
-        std::find(entries.begin(), entries.end(), t.rows[r][scenario]) - entries.begin();
-    const double f = tolerance_fraction(cell_at(t, r, "baseline"), cell_at(t, r, "now"),
-                                        cell_at(t, r, "tolerance"));
+  for (const CheckRow& r : result.rows) {
+    if (r.metric != metric) continue;
+    const std::size_t e = std::find(entries.begin(), entries.end(), r.scenario) - entries.begin();
+    const double f = tolerance_fraction(r.baseline, r.now, r.tolerance);
     if (std::isnan(f)) continue;
     beyond += std::abs(f) > kShown;
-    const bool pass = t.rows[r][t.column("pass")] == "1";
-    p.bars.push_back(
-        {e - 0.35, e + 0.35, 0, std::clamp(f, -kShown, kShown), pass ? kBarColour : kLimitColour});
+    p.bars.push_back({e - 0.35, e + 0.35, 0, std::clamp(f, -kShown, kShown),
+                      r.pass ? kBarColour : kLimitColour});
   }
   for (std::size_t e = 0; e < entries.size(); ++e)
     p.categories.push_back({1.0 * e, std::to_string(e + 1)});
@@ -58,15 +48,14 @@ double tolerance_fraction(double baseline, double now, double tolerance) {
   return change / tolerance;
 }
 
-Chart check_chart(const Table& t, const std::string& title) {
+Chart check_chart(const CheckResult& result, const std::string& title) {
   std::vector<std::string> entries, metrics;
-  const std::size_t scenario = t.column("scenario"), metric = t.column("metric");
-  for (const auto& row : t.rows) {
-    if (std::find(entries.begin(), entries.end(), row[scenario]) == entries.end())
-      entries.push_back(row[scenario]);
-    if (row[metric] != "outcome" &&
-        std::find(metrics.begin(), metrics.end(), row[metric]) == metrics.end())
-      metrics.push_back(row[metric]);
+  for (const CheckRow& r : result.rows) {
+    if (std::find(entries.begin(), entries.end(), r.scenario) == entries.end())
+      entries.push_back(r.scenario);
+    if (r.metric != "outcome" &&
+        std::find(metrics.begin(), metrics.end(), r.metric) == metrics.end())
+      metrics.push_back(r.metric);
   }
   Chart c;
   c.title = title;
@@ -75,14 +64,14 @@ Chart check_chart(const Table& t, const std::string& title) {
   c.columns = 4;
   c.panel_width = 520;
   c.panel_height = 340;
-  for (const std::string& m : metrics) c.panels.push_back(metric_panel(t, m, entries));
+  for (const std::string& m : metrics) c.panels.push_back(metric_panel(result, m, entries));
   return c;
 }
 
-void write_check_report(const fs::path& dir, const Table& checks, const std::string& table_text,
-                        const std::string& verdict) {
+void write_check_report(const fs::path& dir, const CheckResult& result,
+                        const std::string& table_text, const std::string& verdict) {
   write_summary_md(dir, "ppfc-sim check", verdict, "```\n" + table_text + "```\n");
-  write_chart(check_chart(checks, "check"), dir / kCheckPng);
+  write_chart(check_chart(result, "check"), dir / kCheckPng);
 }
 
 }  // namespace ppfc::app

@@ -1,7 +1,6 @@
-#include "batch/study_table.hpp"
+#include "study/study.hpp"
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -18,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr const char* kErrorPrefix = "error: ";
 
 std::string joined(const std::vector<std::string>& cells, std::size_t count) {
   std::string out;
@@ -65,9 +62,9 @@ class OrderedRows {
   std::size_t next_ = 0;
 };
 
-// the kept rows' results, refusing a row of no job or of an edited input
+// the kept rows, refusing a row of no job or of an edited input
 std::vector<bool> keep_rows(const std::vector<Job>& jobs, const CsvTable& t, std::size_t labels,
-                            const fs::path& file, std::vector<JobResult>& results) {
+                            const fs::path& file, std::vector<StudyRow>& rows) {
   std::map<std::vector<std::string>, std::size_t> job_of;
   for (std::size_t i = 0; i < jobs.size(); ++i) job_of[jobs[i].labels] = i;
   const std::size_t hash_column =
@@ -75,7 +72,8 @@ std::vector<bool> keep_rows(const std::vector<Job>& jobs, const CsvTable& t, std
   std::vector<bool> kept(jobs.size(), false);
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const std::vector<std::string>& row = t.rows[k];
-    const std::string where = file.string() + ":" + std::to_string(k + 2) + ": ";
+    const std::string line = file.string() + ":" + std::to_string(k + 2);
+    const std::string where = line + ": ";
     const auto it = job_of.find({row.begin(), row.begin() + labels});
     if (it == job_of.end()) {
       throw Error(where + "a row of no job of this study (" + joined(row, labels) +
@@ -88,7 +86,7 @@ std::vector<bool> keep_rows(const std::vector<Job>& jobs, const CsvTable& t, std
                   " (an input was edited since); --restart runs the study again, or choose "
                   "another --out");
     }
-    results[it->second] = result_of_cells(row, labels, file.string() + ":" + std::to_string(k + 2));
+    rows[it->second] = row_of_cells(row, labels, line);
     kept[it->second] = true;
   }
   return kept;
@@ -96,8 +94,8 @@ std::vector<bool> keep_rows(const std::vector<Job>& jobs, const CsvTable& t, std
 
 }  // namespace
 
-CsvTable open_study_table(const StudyFolder& f) {
-  const fs::path dir(f.out_dir), file = dir / f.table;
+CsvTable open_journal(const StudyFolder& f) {
+  const fs::path dir(f.out_dir), file = dir / f.journal;
   CsvTable t;
   if (fs::exists(file) && fs::file_size(file) > 0 && !f.restart) {
     if (!f.resume) {
@@ -121,44 +119,32 @@ CsvTable open_study_table(const StudyFolder& f) {
   return t;
 }
 
-std::vector<std::string> result_cells(const JobResult& r, const std::string& hash) {
-  if (r.metrics) return metric_cells(*r.metrics);
-  std::vector<std::string> cells;
-  for (const std::string& column : metric_columns()) {
-    cells.push_back(column == "outcome"         ? kErrorPrefix + r.error
-                    : column == "scenario_hash" ? hash
-                                                : "");
-  }
-  return cells;
+namespace {
+
+// a job's row: its labels, its result and its scenario's hash
+StudyRow job_row(const Job& job, const JobResult& r) {
+  StudyRow row;
+  row.labels = job.labels;
+  row.metrics = r.metrics;
+  row.error = r.error;
+  row.scenario_hash = job_hash(job);
+  row.seconds = r.seconds;
+  return row;
 }
 
-JobResult result_of_cells(const std::vector<std::string>& row, std::size_t labels,
-                          const std::string& where) {
-  static const std::size_t outcome =
-      std::find(metric_columns().begin(), metric_columns().end(), "outcome") -
-      metric_columns().begin();
-  JobResult r;
-  const std::string& o = row.at(labels + outcome);
-  if (o.rfind(kErrorPrefix, 0) == 0) {
-    r.error = o.substr(std::string(kErrorPrefix).size());
-    return r;
-  }
-  r.metrics = metrics_from_cells(row, labels, where);
-  return r;
-}
+}  // namespace
 
-std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOptions& o,
-                                 StudyOutcome& outcome) {
+StudyRows run_study(const std::vector<Job>& jobs, const StudyOptions& o, StudyOutcome& outcome) {
   const auto start = std::chrono::steady_clock::now();
-  const fs::path dir(o.folder.out_dir), file = dir / o.folder.table;
+  const fs::path dir(o.folder.out_dir), file = dir / o.folder.journal;
   fs::create_directories(dir);
   FolderLock lock(dir.string());
   StudyFolder folder = o.folder;
-  for (const std::string& c : metric_columns()) folder.header.push_back(c);
-  const CsvTable table = open_study_table(folder);
+  folder.header = study_header(o.folder.header);
+  const CsvTable journal = open_journal(folder);
 
-  std::vector<JobResult> results(jobs.size());
-  const std::vector<bool> kept = keep_rows(jobs, table, o.folder.header.size(), file, results);
+  StudyRows rows{o.folder.header, std::vector<StudyRow>(jobs.size())};
+  const std::vector<bool> kept = keep_rows(jobs, journal, o.folder.header.size(), file, rows.rows);
   std::vector<std::size_t> pending, position(jobs.size());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (kept[i]) continue;
@@ -167,25 +153,21 @@ std::vector<JobResult> run_study(const std::vector<Job>& jobs, const StudyOption
   }
   if (o.on_start) o.on_start(pending.size());
   {
-    OrderedRows rows(file);
+    OrderedRows appended(file);
     run_jobs(jobs, pending, dir.string(), o.threads, [&](std::size_t i, const JobResult& r) {
-      std::vector<std::string> cells = jobs[i].labels;
-      for (std::string& c : result_cells(r, job_hash(jobs[i]))) cells.push_back(c);
-      results[i] = r;
-      rows.add(position[i], csv_row(cells));
-      if (o.on_done) o.on_done(i, results[i]);
+      rows.rows[i] = job_row(jobs[i], r);
+      appended.add(position[i], csv_row(row_cells(rows.rows[i])));
+      if (o.on_done) o.on_done(i, rows.rows[i]);
     });
   }
 
   outcome = StudyOutcome{};
   outcome.runs = static_cast<int>(pending.size());
   outcome.skipped = static_cast<int>(jobs.size() - pending.size());
-  for (const JobResult& r : results) {
-    outcome.failures += !r.completed();
-  }
+  outcome.failures = rows.failures();
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return results;
+  return rows;
 }
 
 }  // namespace ppfc::app

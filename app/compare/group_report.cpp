@@ -1,4 +1,4 @@
-#include "report/batch_report.hpp"
+#include "compare/group_report.hpp"
 
 #include <algorithm>
 
@@ -9,9 +9,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // the distinct values of some columns joined by " ", in the order they first appear
-std::vector<std::string> distinct(const Table& t, const std::vector<std::string>& columns) {
+std::vector<std::string> distinct(const StudyRows& rows, const std::vector<std::string>& columns) {
   std::vector<std::string> out;
-  for (const RowGroup& g : group_rows(t, columns)) {
+  for (const RowGroup& g : group_rows(rows, columns)) {
     std::string name;
     for (const std::string& l : g.labels) name += (name.empty() ? "" : " ") + l;
     out.push_back(name);
@@ -30,16 +30,15 @@ std::string joined(const std::vector<std::string>& labels, const std::vector<std
 }
 
 // the bars of one metric: a category's series side by side, a whisker of one std on each
-Panel metric_panel(const Table& runs, const BatchReport& r, MetricId id) {
-  const std::string& metric = app::metric(id).name;
+Panel metric_panel(const StudyRows& rows, const GroupReport& r, MetricId id) {
   Panel p;
-  p.title = metric_label(metric);
-  const std::vector<std::string> categories = distinct(runs, r.categories);
-  const std::vector<std::string> series = distinct(runs, r.series);
+  p.title = metric_title(metric(id));
+  const std::vector<std::string> categories = distinct(rows, r.categories);
+  const std::vector<std::string> series = distinct(rows, r.series);
   const double width = 0.8 / series.size();
   std::vector<double> extent = {0};
-  for (const RowGroup& g : group_rows(runs, r.by)) {
-    const SampleStats s = column_stats(runs, metric, g.rows);
+  for (const RowGroup& g : group_rows(rows, r.by)) {
+    const SampleStats s = sample_stats(metric_values(g.rows, id));
     if (s.count == 0) continue;
     const std::size_t c =
         std::find(categories.begin(), categories.end(), joined(g.labels, r.by, r.categories)) -
@@ -74,54 +73,54 @@ Panel metric_panel(const Table& runs, const BatchReport& r, MetricId id) {
 
 }  // namespace
 
-std::vector<MetricId> shown_metrics(const Table& runs, const BatchReport& r) {
+std::vector<MetricId> shown_metrics(const StudyRows& rows, const GroupReport& r) {
   std::vector<MetricId> out;
   for (const MetricId id : r.metrics) {
-    const std::string& m = metric(id).name;
-    if (runs.has(m) && !column_numbers(runs, m).empty()) out.push_back(id);
+    if (!metric_values(rows.rows, id).empty()) out.push_back(id);
   }
   return out;
 }
 
-Table batch_summary_table(const Table& runs, const BatchReport& r) {
+Table group_summary_table(const StudyRows& rows, const GroupReport& r) {
   Table t{r.by, {}};
   t.header.push_back("runs");
   t.header.push_back("completed");
-  const std::vector<MetricId> metrics = shown_metrics(runs, r);
+  const std::vector<MetricId> metrics = shown_metrics(rows, r);
   for (const MetricId m : metrics) t.header.push_back(metric_title(metric(m)));
-  const std::size_t outcome = runs.column("outcome");
-  for (const RowGroup& g : group_rows(runs, r.by)) {
+  for (const RowGroup& g : group_rows(rows, r.by)) {
     std::vector<std::string> row = g.labels;
-    const long completed = std::count_if(g.rows.begin(), g.rows.end(), [&](std::size_t i) {
-      return runs.rows[i][outcome] == outcome_text(Outcome::completed);
-    });
+    const long completed = std::count_if(g.rows.begin(), g.rows.end(),
+                                         [](const StudyRow* x) { return x->completed(); });
     row.push_back(std::to_string(g.rows.size()));
     row.push_back(std::to_string(completed));
-    for (const MetricId m : metrics)
-      row.push_back(mean_spread_text(column_stats(runs, metric(m).name, g.rows)));
+    for (const MetricId m : metrics) {
+      row.push_back(mean_spread_text(sample_stats(metric_values(g.rows, m))));
+    }
     t.rows.push_back(row);
   }
   return t;
 }
 
-Chart batch_chart(const Table& runs, const BatchReport& r) {
+Chart group_chart(const StudyRows& rows, const GroupReport& r) {
   Chart c;
   c.title = r.title;
   // many categories (budget's sources): one wide panel a row, their names whole
-  const bool many = distinct(runs, r.categories).size() > 4;
+  const bool many = distinct(rows, r.categories).size() > 4;
   c.columns = many ? 1 : 2;
   c.panel_width = many ? 1400 : 760;
   c.panel_height = 420;
-  for (const MetricId m : shown_metrics(runs, r)) c.panels.push_back(metric_panel(runs, r, m));
+  for (const MetricId m : shown_metrics(rows, r)) c.panels.push_back(metric_panel(rows, r, m));
   return c;
 }
 
-void write_batch_report(const fs::path& dir, const Table& runs, const BatchReport& r) {
-  const std::string text = std::to_string(runs.rows.size()) +
+std::string write_group_report(const fs::path& dir, const StudyRows& rows, const GroupReport& r) {
+  const std::string text = std::to_string(rows.rows.size()) +
                            " runs. Each cell: the mean over the group's runs with a value, ± "
                            "their standard deviation.";
-  write_summary_md(dir, r.title, text, markdown_table(batch_summary_table(runs, r)));
-  write_chart(batch_chart(runs, r), dir / r.png);
+  const std::string summary =
+      write_summary_md(dir, r.title, text, markdown_table(group_summary_table(rows, r)));
+  write_chart(group_chart(rows, r), dir / r.png);
+  return summary;
 }
 
 }  // namespace ppfc::app

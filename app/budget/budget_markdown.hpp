@@ -1,11 +1,11 @@
 #pragma once
 
-// budget.csv and budget.md from the runs of ppfc-sim budget.
+// budget.md from the rows of ppfc-sim budget.
 
 #include <string>
 #include <vector>
 
-#include "compare/rows.hpp"
+#include "compare/run_groups.hpp"
 
 namespace ppfc::app {
 
@@ -31,7 +31,7 @@ const std::vector<BudgetMetric>& budget_metrics();
 // root-sum-square of those increments beside all's; then per controller the
 // runs completed and the totals of nozzle contacts and limit violations.
 // Without a row that ran, a metric gets a line saying so instead of its table.
-std::string budget_markdown(const std::vector<RunRow>& rows,
-                            const std::vector<BudgetMetric>& metrics, const std::string& preset);
+std::string budget_markdown(const StudyRows& rows, const std::vector<BudgetMetric>& metrics,
+                            const std::string& preset);
 
 }  // namespace ppfc::app

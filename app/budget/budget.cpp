@@ -1,12 +1,10 @@
-#include "compare/budget.hpp"
+#include "budget/budget.hpp"
 
 #include <filesystem>
 
 #include "common/atomic_write.hpp"
 #include "compare/compare.hpp"
 #include "ppfc/error.hpp"
-#include "report/batch_report.hpp"
-#include "report/table.hpp"
 #include "scenario/overlay.hpp"
 
 namespace ppfc::app {
@@ -14,6 +12,9 @@ namespace ppfc::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+const std::vector<std::string> kBudgetLabels = {"scenario", "controller", "seed", "source",
+                                                "run_dir"};
 
 const std::vector<std::string>& zero_calibration_sets() {
   static const std::vector<std::string> sets = {"calibration.translation_mm=[0, 0, 0]",
@@ -32,7 +33,7 @@ RunSpec budget_spec(const std::string& file, const CompareController& c, const B
     defining.insert(defining.end(), zero_calibration_sets().begin(), zero_calibration_sets().end());
   }
   if (!source.sections.empty()) spec.job.layers.push_back({preset, source.sections, {}, preset});
-  spec.row.source = source.name;
+  spec.labels.source = source.name;
   return spec;
 }
 
@@ -73,9 +74,9 @@ std::vector<RunSpec> budget_specs(const BudgetOptions& o) {
           RunSpec spec = budget_spec(o.scenarios[f], c, source, o.preset, seed);
           spec.job.overlays = o.overlays;
           spec.job.sets = o.sets;
-          spec.row.scenario = stems[f];
-          spec.row.run_dir = "runs/" + stems[f] + "/" + c.name + "/" + source.name + "/seed_" +
-                             std::to_string(seed);
+          spec.labels.scenario = stems[f];
+          spec.labels.run_dir = "runs/" + stems[f] + "/" + c.name + "/" + source.name + "/seed_" +
+                                std::to_string(seed);
           specs.push_back(std::move(spec));
         }
       }
@@ -86,36 +87,23 @@ std::vector<RunSpec> budget_specs(const BudgetOptions& o) {
 
 }  // namespace
 
-BatchOutcome run_budget(const BudgetOptions& o) {
+StudyOutcome run_budget(const BudgetOptions& o) {
   if (o.scenarios.empty()) throw Error("budget: expected at least one scenario file");
   if (o.seeds < 1) throw Error("--seeds: expected at least 1, found " + std::to_string(o.seeds));
   if (o.preset.empty()) throw Error("--preset: expected an overlay file with the error models");
-  BatchOptions batch;
-  batch.out_dir = o.out_dir;
-  batch.table = kBudgetCsv;
-  batch.kind = "budget";
-  batch.labels = {"scenario", "controller", "seed", "source", "run_dir"};
-  batch.jobs = o.jobs;
-  batch.resume = o.resume;
-  batch.restart = o.restart;
-  batch.on_run = o.on_run;
-  // the end of the study: its Markdown from the table's rows
-  batch.write_tables = [&](const std::vector<RunRow>& rows) {
+  ControllerRunsOptions runs = runs_options(o, kBudgetCsv, "budget", kBudgetLabels);
+  // the end of the study: its Markdown and its picture from the rows
+  runs.write_tables = [&](const StudyRows& rows) {
     write_file_atomically((fs::path(o.out_dir) / kBudgetMd).string(),
                           budget_markdown(rows, o.metrics, o.preset));
-    write_batch_report(o.out_dir, read_csv_table(fs::path(o.out_dir) / kBudgetCsv),
-                       budget_report());
+    return write_group_report(o.out_dir, rows, budget_report());
   };
-  BatchOutcome outcome;
-  run_batch(budget_specs(o), batch, outcome);
-  return outcome;
+  return run_controller_study(budget_specs(o), runs);
 }
 
-std::vector<std::string> budget_columns() {
-  return run_columns({"scenario", "controller", "seed", "source", "run_dir"});
-}
+std::vector<std::string> budget_columns() { return study_header(kBudgetLabels); }
 
-BatchReport budget_report() {
+GroupReport budget_report() {
   return {"ppfc-sim budget",
           {"scenario", "controller", "source"},
           {MetricId::bead_placement_rms_mm, MetricId::bead_on_target,

@@ -1,19 +1,19 @@
-#include "compare/budget_report.hpp"
+#include "budget/budget_markdown.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "compare/budget.hpp"
+#include "budget/budget.hpp"
 #include "metrics/metric_facts.hpp"
 
 namespace ppfc::app {
 
 namespace {
 
-bool any_row_ran(const std::vector<RunRow>& rows) {
-  return std::any_of(rows.begin(), rows.end(),
-                     [](const RunRow& r) { return r.metrics.has_value(); });
+bool any_row_ran(const StudyRows& rows) {
+  return std::any_of(rows.rows.begin(), rows.rows.end(),
+                     [](const StudyRow& r) { return r.metrics.has_value(); });
 }
 
 std::string signed_text(double v) { return (v >= 0 ? "+" : "") + number_text(v); }
@@ -60,7 +60,7 @@ void attribution(std::ostringstream& md, const RunGroups& g, const BudgetMetric&
   }
 }
 
-void metric_table(std::ostringstream& md, const std::vector<RunRow>& rows, const RunGroups& g,
+void metric_table(std::ostringstream& md, const StudyRows& rows, const RunGroups& g,
                   const BudgetMetric& metric) {
   const MetricFacts& facts = app::metric(metric.id);
   md << "## " << metric_title(facts) << (metric.attributed ? "" : ", the robot's view") << "\n\n";
@@ -102,8 +102,8 @@ const std::vector<BudgetMetric>& budget_metrics() {
   return m;
 }
 
-std::string budget_markdown(const std::vector<RunRow>& rows,
-                            const std::vector<BudgetMetric>& metrics, const std::string& preset) {
+std::string budget_markdown(const StudyRows& rows, const std::vector<BudgetMetric>& metrics,
+                            const std::string& preset) {
   const RunGroups g(rows);
   std::ostringstream md;
   md << "# ppfc-sim budget\n\n"
@@ -117,7 +117,7 @@ std::string budget_markdown(const std::vector<RunRow>& rows,
 
   md << "## Runs\n\n";
   for (const std::string& c : g.controllers) {
-    const std::vector<const RunRow*>& runs = g.by_controller.at(c);
+    const std::vector<const StudyRow*>& runs = g.by_controller.at(c);
     md << "- " << c << ": " << outcome_counts(runs);
     const char* separator = "; ";
     for (const MetricId id : {MetricId::nozzle_contacts, MetricId::joint_limit_violations,

@@ -1,6 +1,6 @@
 #pragma once
 
-// The batch engine, its first half: jobs and their runs. Every subcommand
+// The study engine, its first half: jobs and their runs. Every subcommand
 // that runs many scenarios (sweep, compare, budget, tune's evaluations,
 // check's entries) turns its input into jobs and hands them here.
 //

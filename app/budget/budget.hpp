@@ -13,18 +13,19 @@
 // A run's scenario: the file (controller.kind, the zeroed calibration), then
 // the controller's overlay, then the source's sections of the preset, then
 // seed=k, then the command line's --overlay and --set. The runs are
-// compare's (compare/batch.hpp, jobs of the batch engine): on all cores, kept
-// under DIR/runs/<scenario stem>/<controller>/<source>/seed_<k>/, resumed by
-// scenario_hash. Tables: budget.csv (one row per run), budget.md
-// (compare/budget_report.hpp), summary.md and budget.png (budget_report()).
+// compare's (compare/controller_runs.hpp, a study of the study engine): on
+// all cores, kept under DIR/runs/<scenario stem>/<controller>/<source>/seed_<k>/,
+// resumed by scenario_hash. Its journal: budget.csv (one row per run); its
+// tables, from the typed rows: budget.md (budget/budget_markdown.hpp),
+// summary.md and budget.png (budget_report()).
 
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "compare/batch.hpp"
-#include "compare/budget_report.hpp"
-#include "report/batch_report.hpp"
+#include "budget/budget_markdown.hpp"
+#include "compare/controller_runs.hpp"
+#include "compare/group_report.hpp"
 
 namespace ppfc::app {
 
@@ -52,18 +53,19 @@ struct BudgetOptions : ControllerStudyOptions {
   std::vector<BudgetMetric> metrics = budget_metrics();  // the tables of budget.md
 };
 
-// every run, then budget.csv, budget.md, summary.md and budget.png. Throws
+// every run, then budget.csv, budget.md, summary.md (its text in the
+// outcome's summary) and budget.png. Throws
 // ScenarioError (a scenario, overlay or preset that does not load) or
 // ppfc::Error before anything runs.
-BatchOutcome run_budget(const BudgetOptions& options);
+StudyOutcome run_budget(const BudgetOptions& options);
 
 // budget.csv's columns: scenario, controller, seed, source, run_dir, then
 // every metric of metrics.json but seed and scenario, in its (sorted) order
 std::vector<std::string> budget_columns();
 
-// summary.md and budget.png (report/batch_report.hpp): per scenario,
+// summary.md and budget.png (compare/group_report.hpp): per scenario,
 // controller and source the mean and spread over the seeds of the
 // skin-frame truth metrics and of the robot's view
-BatchReport budget_report();
+GroupReport budget_report();
 
 }  // namespace ppfc::app

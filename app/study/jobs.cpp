@@ -1,4 +1,4 @@
-#include "batch/jobs.hpp"
+#include "study/jobs.hpp"
 
 #include <chrono>
 #include <filesystem>

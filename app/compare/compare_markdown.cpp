@@ -1,9 +1,8 @@
-#include "compare/report.hpp"
+#include "compare/compare_markdown.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "compare/compare.hpp"
 #include "metrics/metric_facts.hpp"
 
 namespace ppfc::app {
@@ -54,7 +53,7 @@ void table(std::ostringstream& md, const RunGroups& g) {
   md << "---|\n";
   for (const std::string& s : g.scenarios) {
     for (const std::string& c : g.controllers) {
-      const std::vector<const RunRow*>* group = g.find(s, c);
+      const std::vector<const StudyRow*>* group = g.find(s, c);
       if (!group) continue;
       md << "| " << s << " | " << c << " |";
       for (const Column& column : shown) {
@@ -139,7 +138,7 @@ const std::vector<MetricId>& compare_judged() {
   return judged;
 }
 
-std::string compare_markdown(const std::vector<RunRow>& rows, const std::vector<MetricId>& judged) {
+std::string compare_markdown(const StudyRows& rows, const std::vector<MetricId>& judged) {
   const RunGroups g(rows);
   std::ostringstream md;
   md << "# ppfc-sim compare\n\n"

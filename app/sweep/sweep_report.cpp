@@ -1,4 +1,4 @@
-#include "report/sweep_report.hpp"
+#include "sweep/sweep_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -53,11 +53,11 @@ std::vector<Line> limit_lines(const MetricLimit& l, double top) {
   return out;
 }
 
-Panel histogram_panel(const Table& trials, MetricId id, const MetricLimit* limit, bool any_limits) {
-  const std::string& metric = app::metric(id).name;
+Panel histogram_panel(const StudyRows& trials, MetricId id, const MetricLimit* limit,
+                      bool any_limits) {
   Panel p;
-  p.title = metric_label(metric);
-  const std::vector<double> v = column_numbers(trials, metric);
+  p.title = metric_title(metric(id));
+  const std::vector<double> v = metric_values(trials.rows, id);
   std::vector<double> extent = v;
   if (limit && limit->has_min) extent.push_back(limit->min);
   if (limit && limit->has_max) extent.push_back(limit->max);
@@ -77,65 +77,56 @@ Panel histogram_panel(const Table& trials, MetricId id, const MetricLimit* limit
 
 }  // namespace
 
-std::vector<MetricId> sweep_metrics(const Table& trials, const std::vector<MetricLimit>& limits) {
+std::vector<MetricId> sweep_metrics(const std::vector<MetricLimit>& limits) {
   std::vector<MetricId> out;
   for (const MetricLimit& l : limits) out.push_back(l.metric);
   for (const MetricId m : metrics_of_interest()) {
-    if (trials.has(metric(m).name) && std::find(out.begin(), out.end(), m) == out.end()) {
-      out.push_back(m);
-    }
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
   }
   return out;
 }
 
-Table sweep_summary_table(const Table& trials, const std::vector<MetricLimit>& limits) {
+Table sweep_summary_table(const StudyRows& trials, const std::vector<MetricLimit>& limits) {
   Table t{{"metric", "trials", "mean", "std", "p5", "p50", "p95", "max", "limit", "beyond it"}, {}};
-  for (const MetricId id : sweep_metrics(trials, limits)) {
-    const std::string& m = metric(id).name;
-    const std::vector<double> v = trials.has(m) ? column_numbers(trials, m) : std::vector<double>{};
+  for (const MetricId id : sweep_metrics(limits)) {
+    const std::vector<double> v = metric_values(trials.rows, id);
     const SampleStats s = sample_stats(v);
     const MetricLimit* l = limit_of(limits, id);
     const auto stat = [&](double x) { return s.count ? stat_text(x) : std::string("-"); };
     const long beyond =
         l ? std::count_if(v.begin(), v.end(), [&](double x) { return breaks(*l, x); }) : 0;
-    t.rows.push_back({metric_label(m), std::to_string(s.count), stat(s.mean), stat(s.std),
+    t.rows.push_back({metric_title(metric(id)), std::to_string(s.count), stat(s.mean), stat(s.std),
                       stat(s.p5), stat(s.p50), stat(s.p95), stat(s.max), l ? limit_text(*l) : "-",
                       l ? std::to_string(beyond) : "-"});
   }
   return t;
 }
 
-Chart sweep_chart(const Table& trials, const std::vector<MetricLimit>& limits,
+Chart sweep_chart(const StudyRows& trials, const std::vector<MetricLimit>& limits,
                   const std::string& title) {
   Chart c;
   c.title = title;
   c.columns = 3;
   c.panel_width = 600;
   c.panel_height = 400;
-  for (const MetricId m : sweep_metrics(trials, limits)) {
-    if (!trials.has(metric(m).name)) continue;
+  for (const MetricId m : sweep_metrics(limits)) {
     c.panels.push_back(histogram_panel(trials, m, limit_of(limits, m), !limits.empty()));
   }
   return c;
 }
 
-void write_sweep_report(const fs::path& dir, const std::string& name,
-                        const std::vector<MetricLimit>& limits) {
-  const Table trials = read_csv_table(dir / "trials.csv");
-  int failed = 0;
-  if (trials.has("outcome")) {
-    const std::size_t c = trials.column("outcome");
-    for (const auto& row : trials.rows) failed += row[c] != outcome_text(Outcome::completed);
-  }
-  const std::string counts =
-      std::to_string(trials.rows.size()) + " trials, " + std::to_string(failed) + " not completed";
+std::string write_sweep_report(const fs::path& dir, const StudyRows& trials,
+                               const std::string& name, const std::vector<MetricLimit>& limits) {
+  const std::string counts = std::to_string(trials.rows.size()) + " trials, " +
+                             std::to_string(trials.failures()) + " not completed";
   const std::string text = counts +
                            ". Over the trials with a value: mean, std, percentiles and max; " +
                            (limits.empty() ? "the sweep file has no limits."
                                            : "the trials beyond each limit of the sweep file.");
-  write_summary_md(dir, "ppfc-sim sweep " + name, text,
-                   markdown_table(sweep_summary_table(trials, limits)));
+  const std::string summary = write_summary_md(dir, "ppfc-sim sweep " + name, text,
+                                               markdown_table(sweep_summary_table(trials, limits)));
   write_chart(sweep_chart(trials, limits, "sweep " + name + ": " + counts), dir / kSweepPng);
+  return summary;
 }
 
 }  // namespace ppfc::app
