@@ -72,6 +72,22 @@ add_test(NAME include_layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/
 add_test(NAME include_layers_refuse_an_upward_include
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 
+# a metric's name in code is checked by the compiler (metrics/metric_list.hpp): the same file
+# builds with the right names, and fails naming what is misspelt with a typo in a member or in a
+# MetricId
+foreach(variant right member_typo id_typo)
+  add_library(metric_name_${variant} OBJECT EXCLUDE_FROM_ALL metric_names/metric_name.cpp)
+  target_link_libraries(metric_name_${variant} PRIVATE ppfc_metrics)
+  add_test(NAME metric_name_${variant}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target metric_name_${variant})
+endforeach()
+target_compile_definitions(metric_name_member_typo PRIVATE PPFC_MEMBER_TYPO)
+target_compile_definitions(metric_name_id_typo PRIVATE PPFC_ID_TYPO)
+set_tests_properties(metric_name_member_typo PROPERTIES PASS_REGULAR_EXPRESSION
+  "has no member named [^ ]*tracking_rms[^_a-z]")
+set_tests_properties(metric_name_id_typo PROPERTIES PASS_REGULAR_EXPRESSION
+  "tracking_rms[^_a-z][^ ]* is not a member of [^ ]*ppfc::app::MetricId")
+
 # the metric tables of README.md and docs/usage.md are the registry's (ppfc-sim metrics
 # --markdown); scripts/metric_tables.py rewrites them. Without ppfc-sim the scripts that read
 # the registry say what to build.

@@ -152,8 +152,9 @@ std::string check_table(const CheckResult& result) {
   out << line;
   for (const CheckRow& r : result.rows) {
     if (r.metric == "outcome") {
+      const char* completed = outcome_text(Outcome::completed);
       std::snprintf(line, sizeof line, "%-24s %-28s %12s %12s %10s  %s\n", r.scenario.c_str(),
-                    "outcome", "completed", r.pass ? "completed" : "-", "", r.verdict.c_str());
+                    "outcome", completed, r.pass ? completed : "-", "", r.verdict.c_str());
     } else {
       std::snprintf(line, sizeof line, "%-24s %-28s %12s %12s %10s  %s\n", r.scenario.c_str(),
                     r.metric.c_str(), number(r.baseline).c_str(), number(r.now).c_str(),
