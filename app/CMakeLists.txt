@@ -13,6 +13,7 @@ add_subdirectory(sim)
 add_subdirectory(metrics)
 add_subdirectory(scenario)
 add_subdirectory(surface)
+add_subdirectory(folder)
 add_subdirectory(run)
 add_subdirectory(render)
 add_subdirectory(report)
@@ -26,7 +27,7 @@ add_subdirectory(tune)
 # everything the testbed is made of, for the executable and the tests
 add_library(ppfc_testbed INTERFACE)
 add_library(ppfc::testbed ALIAS ppfc_testbed)
-target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_run ppfc_batch ppfc_sweep ppfc_check ppfc_render ppfc_report ppfc_view ppfc_compare ppfc_tune)
+target_link_libraries(ppfc_testbed INTERFACE ppfc_common ppfc_yaml ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_folder ppfc_run ppfc_batch ppfc_sweep ppfc_check ppfc_render ppfc_report ppfc_view ppfc_compare ppfc_tune)
 
 add_executable(ppfc-sim main.cpp cli/scenario_commands.cpp cli/sweep_commands.cpp
                         cli/batch_commands.cpp cli/video_cli.cpp cli/view_cli.cpp)

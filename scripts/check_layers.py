@@ -23,6 +23,7 @@ LAYERS = [
     ["sim", "metrics"],            # the MuJoCo plant; the metrics of a trace
     ["scenario"],                  # the scenario schema, loader and checks
     ["surface"],                   # skins, meshes, paths on them
+    ["folder"],                    # the run folder: its one writer and its one reader
     ["run"],                       # one closed-loop run
     ["render"],                    # pictures of a run; the off-screen context
     ["report"],                    # the studies' summary.md and pictures

@@ -3,26 +3,31 @@
 
     scripts/plot_run.py RUN_DIR
 
+Every curve is read from the folder as the run wrote it (docs/usage.md,
+"Outputs of a run"); nothing here computes path geometry of its own.
+
 - path_plan.png: left, the printed tool path against the achievable one (what
   a perfect controller prints through the calibration error, no
-  registration), coloured by the distance between them (the tracking
-  metrics); right, the printed path registered onto the desired tool path
-  (P_d lifted by h_d), the paper's Fig. 6 and Table II measure;
+  registration), coloured by the distance between them (printed.csv's
+  tracked_* and tracking_mm, the tracking metrics' samples); right, the
+  printed path registered onto the desired tool path (P_d lifted by h_d,
+  path.csv's tool_*), the paper's Fig. 6 and Table II measure;
 - path_3d.png: the same registered paths in 3-D;
 - speed_along_path.png: the tool's speed along the achievable path while
-  extruding, against pdot_d (places along the path found as the metrics do);
+  extruding (printed.csv's speed_mm_s), against pdot_d;
 - angle_error.png: tool axis against the desired normal along the path
-  (Fig. 7);
+  (Fig. 7; printed.csv's angle_deg over path_arc_mm);
 - layer_height.png: measured and true gap over time, with h_d;
 - solve_time.png: histogram of the OCP solve times;
 - skin.png: what the skin got, in the skin's own frame: left, the bead where
   it landed against the intended path (the plan carried onto the true
-  skin), coloured by the bead's placement error along the skin; right, that
-  error and the true gap's error over time, beside the robot's own view of
-  its layer height.
+  skin), coloured by the bead's placement error along the skin
+  (deposit.csv's placement_mm); right, that error and the true gap's error
+  over time, beside the robot's own view of its layer height.
 
 Needs only Debian's python3-numpy and python3-matplotlib.
 """
+import csv
 import json
 import os
 import sys
@@ -35,72 +40,23 @@ import numpy as np  # noqa: E402
 
 
 def read_csv(path):
-    """Columns of a CSV with a header, numbers as float arrays, text kept."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        rows = [line.rstrip("\n").split(",") for line in f if line.strip()]
+    """Columns of a run folder's CSV (one dialect: standard CSV with a header),
+    numbers as float arrays, text kept."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, rows = rows[0], rows[1:]
     cols = {}
     for i, name in enumerate(header):
-        values = [r[i] if i < len(r) else "" for r in rows]
+        values = [r[i] for r in rows]
         try:
-            cols[name] = np.array([float(v) if v not in ("", "nan") else np.nan for v in values])
+            cols[name] = np.array([float(v) if v != "" else np.nan for v in values])
         except ValueError:
             cols[name] = np.array(values)
     return cols
 
 
-def rotation_angle_deg(a, b):
-    cross = np.linalg.norm(np.cross(a, b), axis=1)
-    return np.degrees(np.arctan2(cross, np.sum(a * b, axis=1)))
-
-
-def slerp_normals(normals, points, k, lam):
-    """(7): n_d,k turned towards n_d,k+1 by the fraction lambda / dp_k."""
-    a, b = normals[k], normals[k + 1]
-    length = np.linalg.norm(points[k + 1] - points[k], axis=1)
-    axis = np.cross(a, b)
-    s = np.linalg.norm(axis, axis=1)
-    theta = np.arctan2(s, np.sum(a * b, axis=1))
-    r = np.where(s[:, None] > 1e-12, axis / np.maximum(s, 1e-300)[:, None], 0.0)
-    phi = theta * np.clip(lam, 0, length) / length
-    c, si = np.cos(phi)[:, None], np.sin(phi)[:, None]
-    return a * c + np.cross(r, a) * si + r * np.sum(r * a, axis=1)[:, None] * (1 - c)
-
-
-def places_along(path, points, window=3e-3):
-    """arc length (m) of each point's closest point on the polyline, searched
-    within `window` of the previous point's, and the path's direction there
-    (the mean of both segments' at a vertex), as metrics/path_progress.hpp"""
-    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
-    s0 = np.concatenate([[0.0], np.cumsum(seg)])
-    dirs = np.diff(path, axis=0) / np.maximum(seg, 1e-30)[:, None]
-    out, tangents, around = np.empty(len(points)), np.zeros((len(points), 3)), 0.0
-    for i, p in enumerate(points):
-        ks = np.nonzero((s0[1:] >= around - window) & (s0[:-1] <= around + window))[0]
-        a, b = path[ks], path[ks + 1]
-        d = b - a
-        f = np.clip(np.sum((p - a) * d, 1) / np.maximum(np.sum(d * d, 1), 1e-30), 0, 1)
-        dist = np.linalg.norm(a + f[:, None] * d - p, axis=1)
-        j = np.argmin(dist)
-        k = ks[j]
-        around = s0[k] + f[j] * seg[k]
-        tangent = dirs[k].copy()
-        if f[j] <= 0 and k > 0:
-            tangent += dirs[k - 1]
-        elif f[j] >= 1 and k + 1 < len(dirs):
-            tangent += dirs[k + 1]
-        out[i], tangents[i] = around, tangent / np.linalg.norm(tangent)
-    return out, tangents
-
-
-def distance_to(path, points):
-    """distance (m) from each point to the polyline's closest segment"""
-    best = np.full(len(points), np.inf)
-    for k in range(len(path) - 1):
-        a, d = path[k], path[k + 1] - path[k]
-        f = np.clip((points - a) @ d / max(d @ d, 1e-30), 0, 1)
-        best = np.minimum(best, np.linalg.norm(a + f[:, None] * d - points, axis=1))
-    return best
+def xyz(cols, x="x", y="y", z="z"):
+    return np.stack([cols[x], cols[y], cols[z]], 1)
 
 
 def plan_view(origin, up):
@@ -116,34 +72,30 @@ def plan_view(origin, up):
 
 def main(run_dir):
     trace = read_csv(os.path.join(run_dir, "trace.csv"))
+    printed = read_csv(os.path.join(run_dir, "printed.csv"))
     path = read_csv(os.path.join(run_dir, "path.csv"))
     with open(os.path.join(run_dir, "metrics.json")) as f:
         metrics = json.load(f)
-    with open(os.path.join(run_dir, "registration.json")) as f:
-        reg = json.load(f)
-    T = np.array(reg["desired_to_printed"])
-    h = reg["target_height_m"]
-
-    points = np.stack([path["x"], path["y"], path["z"]], 1)
-    normals = np.stack([path["nx"], path["ny"], path["nz"]], 1)
-    desired = points - h * normals
+    with open(os.path.join(run_dir, "run.json")) as f:
+        run = json.load(f)
+    h = run["target_height_m"]
     ex = trace["extruding"] == 1
-    p = np.stack([trace["px"], trace["py"], trace["pz"]], 1)
-    n = np.stack([trace["nx"], trace["ny"], trace["nz"]], 1)
-    # the printed path in the desired path's frame (inverse of the ICP transform)
-    R, t = T[:3, :3], T[:3, 3]
-    printed = (p[ex] - t) @ R
+
+    normals = xyz(path, "nx", "ny", "nz")
+    desired = xyz(path, "tool_x", "tool_y", "tool_z")
+    tracked = xyz(printed, "tracked_x", "tracked_y", "tracked_z")
+    # the printed path in the desired path's frame (the ICP's inverse)
+    registered = xyz(printed, "registered_x", "registered_y", "registered_z")
     title = "%s: position rms %.3f mm (floor %.3f), tracking rms %.3f mm" % (
         metrics["scenario"], metrics["position_rms_mm"], metrics["position_floor_rms_mm"],
         metrics["tracking_rms_mm"])
 
     # plan view in a frame whose z is the mean normal
     plan = plan_view(desired[0], -normals.mean(axis=0))
-    achievable_csv = read_csv(os.path.join(run_dir, "achievable_path.csv"))
-    achievable = np.stack([achievable_csv["x"], achievable_csv["y"], achievable_csv["z"]], 1)
+    achievable = xyz(read_csv(os.path.join(run_dir, "achievable_path.csv")))
     fig, (ax_t, ax) = plt.subplots(1, 2, figsize=(15, 7))
-    a2, q2 = plan(achievable), plan(p[ex])
-    off = distance_to(achievable, p[ex]) * 1e3
+    a2, q2 = plan(achievable), plan(tracked)
+    off = printed["tracking_mm"]
     ax_t.plot(a2[:, 0], a2[:, 1], "-", color="0.3", lw=1.0, label="achievable tool path")
     lines = ax_t.scatter(q2[:, 0], q2[:, 1], c=off, s=1.5, cmap="viridis",
                          vmin=0, vmax=max(1.0, off.max() if len(off) else 1.0),
@@ -156,7 +108,7 @@ def main(run_dir):
         metrics["scenario"], metrics["outcome"], metrics["tracking_rms_mm"],
         metrics["tracking_max_mm"], metrics["path_coverage"]), fontsize=9)
     ax_t.legend(loc="best", fontsize=8)
-    d2, p2 = plan(desired), plan(printed)
+    d2, p2 = plan(desired), plan(registered)
     ax.plot(d2[:, 0], d2[:, 1], "-", color="0.3", lw=1.0, label="desired tool path (registered frame)")
     ax.plot(p2[:, 0], p2[:, 1], "-", color="tab:red", lw=0.8, alpha=0.8, label="printed tool path")
     ax.set_aspect("equal")
@@ -171,7 +123,7 @@ def main(run_dir):
     fig = plt.figure(figsize=(8, 7))
     ax = fig.add_subplot(projection="3d")
     ax.plot(*(desired.T * 1e3), color="0.3", lw=1.0, label="desired")
-    ax.plot(*(printed.T * 1e3), color="tab:red", lw=0.8, label="printed (registered)")
+    ax.plot(*(registered.T * 1e3), color="tab:red", lw=0.8, label="printed (registered)")
     ax.set_xlabel("x mm")
     ax.set_ylabel("y mm")
     ax.set_zlabel("z mm")
@@ -182,13 +134,8 @@ def main(run_dir):
     plt.close(fig)
 
     # angle between the tool axis and (7) along the path
-    k = trace["k_hat"][ex].astype(int)
-    lam = trace["lambda"][ex]
-    nd = slerp_normals(normals, points, k, lam)
-    angle = rotation_angle_deg(n[ex], nd)
-    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
-    arc = np.concatenate([[0.0], np.cumsum(seg)])
-    s = (arc[k] + np.clip(lam, 0, seg[k])) * 1e3
+    s = printed["path_arc_mm"]
+    angle = printed["angle_deg"]
     fig, ax = plt.subplots(figsize=(10, 4))
     ax.plot(s, angle, lw=0.8)
     ax.set_xlabel("arc length along the path, mm")
@@ -219,19 +166,14 @@ def main(run_dir):
     plt.close(fig)
 
     # speed along the achievable path while extruding
-    if ex.sum() >= 2:
-        _, tangents = places_along(achievable, p[ex])
-        te = trace["t"][ex]
-        along = np.sum(np.diff(p[ex], axis=0) * 0.5 * (tangents[1:] + tangents[:-1]), axis=1)
-        speed = along / np.diff(te) * 1e3
-        with open(os.path.join(run_dir, "scenario.yaml")) as f:
-            pd = next((float(line.split(":")[1].split("#")[0]) for line in f
-                       if line.strip().startswith("speed_mm_s:")), None)
+    if len(printed["t"]) >= 2:
+        te = printed["t"]
+        speed = printed["speed_mm_s"][1:]
+        pd = run["path_speed_m_s"] * 1e3
         fig, ax = plt.subplots(figsize=(10, 4))
         ax.plot(te[1:], speed, lw=0.8, color="tab:blue", label="speed along the path")
-        if pd is not None:
-            ax.axhline(pd, color="k", lw=0.8, ls="--", label="pdot_d")
-            ax.axhline(2 * pd, color="tab:red", lw=0.8, ls=":", label="2 pdot_d")
+        ax.axhline(pd, color="k", lw=0.8, ls="--", label="pdot_d")
+        ax.axhline(2 * pd, color="tab:red", lw=0.8, ls=":", label="2 pdot_d")
         ax.axhline(0, color="0.5", lw=0.5)
         ax.set_xlabel("t, s")
         ax.set_ylabel("mm/s")
@@ -265,46 +207,15 @@ def main(run_dir):
           "layer_height.png solve_time.png skin.png" % run_dir)
 
 
-def placement_along_skin(intended, normals, points, segments, window=5e-3):
-    """each point's distance to the intended polyline, among the segments
-    within `window` of arc of the one the robot was following, with the part
-    along the skin's normal there removed (as bead_placement_rms_mm measures
-    it)"""
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(intended, axis=0), axis=1))])
-    k = np.clip(segments, 0, len(intended) - 2)
-    lo, hi = arc[k] - window, arc[k + 1] + window
-    best = np.full(len(points), np.inf)
-    along = np.zeros(len(points))
-    for j in range(len(intended) - 1):
-        a, d = intended[j], intended[j + 1] - intended[j]
-        f = np.clip((points - a) @ d / max(d @ d, 1e-30), 0, 1)
-        off = points - (a + f[:, None] * d)
-        dist = np.linalg.norm(off, axis=1)
-        nrm = (1 - f)[:, None] * normals[j] + f[:, None] * normals[j + 1]
-        nrm /= np.linalg.norm(nrm, axis=1)[:, None]
-        tangential = np.linalg.norm(off - np.sum(off * nrm, axis=1)[:, None] * nrm, axis=1)
-        near = (arc[j + 1] >= lo) & (arc[j] <= hi)
-        closer = near & (dist < best)
-        best[closer] = dist[closer]
-        along[closer] = tangential[closer]
-    return along
-
-
 def plot_skin(run_dir, metrics, trace, h):
-    intended_file = os.path.join(run_dir, "intended_path.csv")
-    if not os.path.exists(intended_file) or "bead_placement_rms_mm" not in metrics:
-        return
-    ic = read_csv(intended_file)
+    ic = read_csv(os.path.join(run_dir, "intended_path.csv"))
     dep = read_csv(os.path.join(run_dir, "deposit.csv"))
-    intended = np.stack([ic["x"], ic["y"], ic["z"]], 1)
-    inormals = np.stack([ic["nx"], ic["ny"], ic["nz"]], 1)
-    bead = np.stack([dep["x"], dep["y"], dep["z"]], 1)
+    intended = xyz(ic)
+    inormals = xyz(ic, "nx", "ny", "nz")
+    bead = xyz(dep)
     if len(bead) < 2:
         return
-    # each bead point's trace row (the same instants), for the segment it was printing
-    rows = np.searchsorted(trace["t"], dep["t"] - 1e-9)
-    segments = trace["k_hat"][np.clip(rows, 0, len(trace["t"]) - 1)].astype(int)
-    placement = placement_along_skin(intended, inormals, bead, segments) * 1e3
+    placement = dep["placement_mm"]
     # plan view in a frame whose z is the intended path's mean outward normal
     plan = plan_view(intended[0], inormals.mean(axis=0))
     fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(15, 6.5))

@@ -7,8 +7,6 @@
 
 namespace ppfc::app {
 
-namespace {
-
 std::string csv_cell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
@@ -18,8 +16,6 @@ std::string csv_cell(const std::string& text) {
   }
   return out + "\"";
 }
-
-}  // namespace
 
 std::string csv_row(const std::vector<std::string>& cells) {
   std::string out;

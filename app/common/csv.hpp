@@ -14,6 +14,10 @@
 
 namespace ppfc::app {
 
+// one cell as written: quoted (quotes doubled, line breaks made spaces)
+// where it holds a comma, a quote or a line break, else as it is
+std::string csv_cell(const std::string& text);
+
 // one CSV line (no newline), cells quoted where they need it
 std::string csv_row(const std::vector<std::string>& cells);
 

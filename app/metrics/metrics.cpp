@@ -51,12 +51,20 @@ struct TraceSamples {
   std::vector<Eigen::Vector3d> printed;
   std::vector<double> printed_t, angles_deg, gaps_mm, solves_ms;
   int solver_failures = 0;
+  std::vector<PrintedSample> samples;  // the printing rows', as far as the trace gives them
 };
+
+// Algorithm 1's place along the path, m: the arc to (k, lambda), lambda clamped to the segment
+double arc_to(const Path& path, int k, double lambda) {
+  k = std::clamp(k, 0, path.last_segment());
+  return path.arc_length(k) + std::clamp(lambda, 0.0, path.length(k));
+}
 
 TraceSamples trace_samples(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height) {
   TraceSamples out;
-  for (const TraceRow& r : trace) {
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const TraceRow& r = trace[i];
     if (r.solve_us > 0) out.solves_ms.push_back(r.solve_us * 1e-3);
     if (r.status.kind == StepKind::fallback || r.status.kind == StepKind::stopped) {
       ++out.solver_failures;
@@ -66,7 +74,16 @@ TraceSamples trace_samples(const std::vector<TraceRow>& trace, const Path& path,
     out.printed_t.push_back(r.t);
     const Eigen::Vector3d nd = path.interpolated_normal(r.k_hat, r.lambda);
     out.angles_deg.push_back(std::acos(std::clamp(r.n.dot(nd), -1.0, 1.0)) * 180.0 / M_PI);
-    if (std::isfinite(r.h_true)) out.gaps_mm.push_back((r.h_true - target_height) * 1e3);
+    const double gap_mm = (r.h_true - target_height) * 1e3;
+    if (std::isfinite(r.h_true)) out.gaps_mm.push_back(gap_mm);
+    PrintedSample sample;
+    sample.row = i;
+    sample.t = r.t;
+    sample.tracked = r.p;
+    sample.path_arc_mm = arc_to(path, r.k_hat, r.lambda) * 1e3;
+    sample.angle_deg = out.angles_deg.back();
+    sample.layer_error_mm = std::isfinite(r.h_true) ? gap_mm : std::nan("");
+    out.samples.push_back(sample);
   }
   return out;
 }
@@ -79,8 +96,12 @@ SampleStats stats_in_mm(const std::vector<double>& metres) {
 
 // Table II: ICP of the printed points onto the desired tool path (Section V)
 void position_metrics(const Eigen::Matrix3Xd& printed, const PolylineDistance& desired,
-                      RunMetrics& out) {
+                      RunMetrics& out, std::vector<PrintedSample>& samples) {
   const Registration reg = register_printed_path(printed, desired);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    samples[i].registered = reg.registered.col(static_cast<Eigen::Index>(i));
+    samples[i].position_mm = reg.distances[i] * 1e3;
+  }
   const SampleStats s = stats_in_mm(reg.distances);
   out.position_rms_mm = s.rms;
   out.position_std_mm = s.std;
@@ -91,16 +112,27 @@ void position_metrics(const Eigen::Matrix3Xd& printed, const PolylineDistance& d
 
 // the printed points against the achievable path: tracking, speed, coverage
 void tracking_metrics(const Eigen::Matrix3Xd& printed, const std::vector<double>& t,
-                      const Eigen::Matrix3Xd& achievable, RunMetrics& out) {
+                      const Eigen::Matrix3Xd& achievable, RunMetrics& out,
+                      std::vector<PrintedSample>& samples) {
   const PolylineDistance reachable(achievable);
   std::vector<double> off(static_cast<size_t>(printed.cols()));
   for (size_t i = 0; i < off.size(); ++i) off[i] = reachable.closest(printed.col(i)).distance;
+  const PathProgress progress = path_progress(t, printed, achievable);
+  const bool placed = progress.arc.size() == samples.size();
+  for (size_t i = 0, speed = 0; i < samples.size(); ++i) {
+    samples[i].tracked = printed.col(static_cast<Eigen::Index>(i));
+    samples[i].tracking_mm = off[i] * 1e3;
+    if (!placed) continue;
+    samples[i].arc_mm = progress.arc[i] * 1e3;
+    // path_progress gives a speed for each step forward in time
+    const bool later = i > 0 && t[i] > t[i - 1];
+    samples[i].speed_mm_s = later ? progress.speed[speed++] * 1e3 : std::nan("");
+  }
   const SampleStats d = stats_in_mm(off);
   out.tracking_rms_mm = d.rms;
   out.tracking_std_mm = d.std;
   out.tracking_max_mm = d.max;
 
-  const PathProgress progress = path_progress(t, printed, achievable);
   const SampleStats v = stats_in_mm(progress.speed);
   out.speed_along_path_p5_mm_s = v.p5;
   out.speed_along_path_p50_mm_s = v.p50;
@@ -117,21 +149,22 @@ void tracking_metrics(const Eigen::Matrix3Xd& printed, const std::vector<double>
 void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height, RunMetrics& out,
                            const Eigen::Matrix3Xd* achievable,
-                           const std::vector<Eigen::Vector3d>* printed_at_rest) {
-  const TraceSamples samples = trace_samples(trace, path, target_height);
+                           const std::vector<Eigen::Vector3d>* printed_at_rest,
+                           std::vector<PrintedSample>* printed_samples) {
+  TraceSamples samples = trace_samples(trace, path, target_height);
   out.solver_failures = samples.solver_failures;
   out.printed_points = static_cast<int>(samples.printed.size());
   const PolylineDistance desired(desired_tool_path(path, target_height));
   if (samples.printed.size() >= 3) {
     Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(samples.printed.size()));
     for (size_t i = 0; i < samples.printed.size(); ++i) p.col(i) = samples.printed[i];
-    position_metrics(p, desired, out);
+    position_metrics(p, desired, out, samples.samples);
     if (achievable != nullptr) {
       Eigen::Matrix3Xd rest = p;
       if (printed_at_rest != nullptr && printed_at_rest->size() == samples.printed.size()) {
         for (size_t i = 0; i < printed_at_rest->size(); ++i) rest.col(i) = (*printed_at_rest)[i];
       }
-      tracking_metrics(rest, samples.printed_t, *achievable, out);
+      tracking_metrics(rest, samples.printed_t, *achievable, out, samples.samples);
     }
   }
   // the floor: what a perfect controller would score on the same measure
@@ -154,6 +187,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.solve_time_std_ms = t.std;
   out.solve_time_p99_ms = t.p99;
   out.solve_time_max_ms = t.max;
+  if (printed_samples != nullptr) *printed_samples = std::move(samples.samples);
 }
 
 nlohmann::json to_json(const RunMetrics& m) {

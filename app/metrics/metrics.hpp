@@ -99,10 +99,14 @@ Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height);
 // rest, when it moves with the skin or with the robot's own view of it
 // (run/truth.hpp): the tracking, speed and coverage then come from them,
 // the Table II measure still from the trace's.
+// printed_samples (optional) receives each printing row's samples, the
+// values these metrics are statistics of (with fewer than 3 printing rows,
+// or without achievable, those of the skipped measures stay 0).
 void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height, RunMetrics& out,
                            const Eigen::Matrix3Xd* achievable = nullptr,
-                           const std::vector<Eigen::Vector3d>* printed_at_rest = nullptr);
+                           const std::vector<Eigen::Vector3d>* printed_at_rest = nullptr,
+                           std::vector<PrintedSample>* printed_samples = nullptr);
 
 nlohmann::json to_json(const RunMetrics& m);
 

@@ -42,9 +42,11 @@ Registration register_printed_path(const Eigen::Matrix3Xd& printed, const Polyli
   // converged: the last correspondences are those of the final x already
   if (!out.converged) {
     for (Eigen::Index i = 0; i < n; ++i) {
-      out.distances[i] = desired.closest(x * printed.col(i)).distance;
+      moved.col(i) = x * printed.col(i);
+      out.distances[i] = desired.closest(moved.col(i)).distance;
     }
   }
+  out.registered = std::move(moved);
   return out;
 }
 

@@ -13,6 +13,9 @@ struct Registration {
   // that registers it onto the printed path P
   Eigen::Isometry3d desired_to_printed = Eigen::Isometry3d::Identity();
   std::vector<double> distances;  // each printed point to the registered polyline, m
+  // each printed point in the desired path's frame (dT_r's inverse applied):
+  // where its distance is measured from
+  Eigen::Matrix3Xd registered;
   int iterations = 0;
   bool converged = false;
 };

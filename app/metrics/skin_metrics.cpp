@@ -294,7 +294,8 @@ double bead_on_target(const std::vector<BeadSample>& bead, const IntendedPath& i
 }
 
 SkinMetrics skin_metrics(const std::vector<BeadSample>& bead, const IntendedPath& intended,
-                         double target_gap, double intended_width) {
+                         double target_gap, double intended_width,
+                         std::vector<SkinSample>* samples) {
   check_inputs(intended, intended_width);
   SkinMetrics m;
   if (bead.empty()) return m;
@@ -313,6 +314,12 @@ SkinMetrics skin_metrics(const std::vector<BeadSample>& bead, const IntendedPath
     placement.push_back(bead_placement(s.point, c));
     gap_error.push_back(true_gap_error(s.gap, target_gap));
     angle.push_back(true_angle(s.axis, c));
+  }
+  if (samples != nullptr) {
+    samples->resize(bead.size());
+    for (std::size_t i = 0; i < bead.size(); ++i) {
+      (*samples)[i] = {placement[i] * 1e3, angle[i] * (180.0 / M_PI)};
+    }
   }
   const SampleStats p = stats_scaled(std::move(placement), 1e3);
   const SampleStats g = stats_scaled(std::move(gap_error), 1e3);

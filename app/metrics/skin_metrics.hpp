@@ -70,9 +70,15 @@ struct BeadOnTargetSampling {
 // Every measure (skin_metrics.cpp: one function each, its definition above
 // it). Throws ppfc::Error for an intended path of fewer than 2 points,
 // normals that do not match its points, or a width <= 0.
+// samples (optional) receives each bead sample's placement (mm) and true
+// angle (deg), the values the rms and max above are taken over.
 inline constexpr double kCorrespondence = 5e-3;  // m of arc either side of a sample's segment
+struct SkinSample {
+  double placement_mm = 0, true_angle_deg = 0;
+};
 SkinMetrics skin_metrics(const std::vector<BeadSample>& bead, const IntendedPath& intended,
-                         double target_gap, double intended_width);
+                         double target_gap, double intended_width,
+                         std::vector<SkinSample>* samples = nullptr);
 
 // The fraction of the intended bead's area (intended_width wide, see
 // BeadOnTargetSampling) that the deposited bead covers. The deposited bead

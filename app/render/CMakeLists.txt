@@ -7,5 +7,5 @@ add_library(ppfc_render image.cpp replay.cpp replay_scene.cpp offscreen.cpp rend
   encoder.cpp video.cpp)
 target_include_directories(ppfc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_render
-  PUBLIC ppfc_run ppfc_sim
+  PUBLIC ppfc_folder ppfc_sim
   PRIVATE PkgConfig::OSMESA PNG::PNG mujoco::mujoco nlohmann_json::nlohmann_json ppfc_warnings)

@@ -1,40 +1,37 @@
 #pragma once
 
-// A finished run loaded for replay: its world rebuilt from scenario.yaml
-// (the skin regenerated from its seed), its trace and its deposit, and the
-// state of the print at any sim time t, read from them: the arm's pose, the
-// skin where the patient's motion had it, how much bead was down, and what
-// the overlay reports (the progress along the path, the tracking and the
-// layer errors at that step). Nothing here draws; replay_scene.hpp does.
+// A run loaded for replay: a finished run's folder (folder/run_folder.hpp),
+// or a run in progress fed its rows as they come, and the state of the print
+// at any sim time t, read from them: the arm's pose, the skin where the
+// patient's motion had it, how much bead was down, and what the overlay
+// reports (the progress along the path, the tracking and the layer errors at
+// that step). Nothing here builds the run's world or draws; replay_scene.hpp
+// draws.
 
 #include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
-#include <memory>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "folder/run_folder.hpp"
 #include "metrics/trace.hpp"
-#include "run/recorder.hpp"
-#include "run/world.hpp"
 
 namespace ppfc::app {
-
-class MovingAchievablePath;
 
 // the print at one sim time: the last trace row at or before it
 struct ReplayState {
   double t = 0.0;  // s, the row's time
   std::size_t row = 0;
-  Eigen::VectorXd q;                                      // the joints
+  Eigen::VectorXd q;                                      // the joints, as the controller read them
   Eigen::Vector3d tool = Eigen::Vector3d::Zero();         // the nozzle (forward kinematics)
   Eigen::Vector3d skin_offset = Eigen::Vector3d::Zero();  // the skin's displacement then
   std::size_t beads = 0;                                  // deposit points down by then
   bool extruding = false;
-  // fraction of the path's length up to Algorithm 1's place (k_hat, lambda)
-  double progress = 0.0;
-  // mm: the nozzle's distance to the achievable tool path where the skin
-  // was then (what tracking_rms_mm averages over the printing rows)
+  double progress = 0.0;  // fraction of the path's length Algorithm 1 had reached
+  // mm: the row's tracking error (printed.csv's tracking_mm; NaN while not printing)
   double tracking_mm = 0.0;
   // mm: the true gap less h_d, and the rangefinder's reading less h_d
   // (NaN without a hit or a valid reading)
@@ -42,21 +39,23 @@ struct ReplayState {
   double measured_error_mm = 0.0;
 };
 
+// a printing row's tracking error in mm, for a run in progress (its folder's
+// printed.csv is written when it ends)
+using TrackingOf = std::function<double(const TraceRow&)>;
+
 class Replay {
  public:
-  // Loads run_dir (a ppfc-sim run folder: scenario.yaml, trace.csv,
-  // deposit.csv). Throws ppfc::Error naming the missing or bad file.
+  // Loads run_dir (load_run). Throws ppfc::Error naming the missing or bad file.
   explicit Replay(const std::filesystem::path& run_dir);
-  // a run in progress in world (which outlives this), with no rows yet: the
-  // run's rows and deposit points are appended as they are recorded
-  // (ppfc-sim run --view); at() needs at least one row
-  explicit Replay(const World& world);
-  ~Replay();
-  Replay(const Replay&) = delete;
-  Replay& operator=(const Replay&) = delete;
+  // a run in progress with this set-up, no rows yet: its rows and deposit
+  // points are appended as they are recorded (ppfc-sim run --view); at()
+  // needs at least one row
+  Replay(RunSetup setup, TrackingOf tracking);
 
   const std::filesystem::path& dir() const { return dir_; }
-  const World& world() const { return *world_; }
+  const RunSetup& setup() const { return setup_; }
+  // metrics.json of a finished run (null for a run in progress)
+  const nlohmann::json& metrics() const { return metrics_; }
   const std::vector<TraceRow>& trace() const { return trace_; }
   const std::vector<DepositPoint>& deposit() const { return deposit_; }
   double duration() const { return trace_.empty() ? 0.0 : trace_.back().t; }
@@ -79,11 +78,12 @@ class Replay {
 
  private:
   std::filesystem::path dir_;
-  std::unique_ptr<const World> own_world_;  // null for a run in progress
-  const World* world_;
+  RunSetup setup_;
+  nlohmann::json metrics_;
   std::vector<TraceRow> trace_;
   std::vector<DepositPoint> deposit_;
-  std::unique_ptr<MovingAchievablePath> achievable_;
+  std::vector<double> tracking_mm_;  // per row
+  TrackingOf tracking_;
   double target_mm_ = 0.8, scale_mm_ = 0.05;
 };
 

@@ -6,9 +6,7 @@
 
 #include "ppfc/error.hpp"
 #include "render/image.hpp"
-#include "run/robot.hpp"
 #include "sim/scene.hpp"
-#include "surface/mesh_io.hpp"
 
 namespace ppfc::app {
 
@@ -54,7 +52,7 @@ const std::vector<std::string>& view_names() {
 }
 
 View make_view(const std::string& name, const Replay& replay, const ReplayState& state) {
-  const Eigen::Matrix3Xd& path = replay.world().path.points();
+  const Eigen::Matrix3Xd& path = replay.setup().path_points;
   const Eigen::Vector3d lo = path.rowwise().minCoeff(), hi = path.rowwise().maxCoeff();
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double extent = std::max((hi - lo).norm(), 0.01);
@@ -82,9 +80,13 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
 
 ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video)
     : replay_(replay) {
-  const World& world = replay.world();
-  model_ =
-      load_scene(world.scenario.robot.mjcf, to_binary_stl(world.true_skin), scene_layout(world));
+  // the run's scene: its MJCF and the skin's mesh, the rangefinder where the run put it
+  const RunSetup& setup = replay.setup();
+  SceneLayout layout;
+  layout.movable_skin = setup.scene.movable_skin;
+  layout.rangefinder_offset = setup.scene.rangefinder_offset;
+  layout.rangefinder_direction = setup.scene.rangefinder_direction;
+  model_ = load_scene(setup.scene.mjcf, setup.skin_stl, layout);
   skin_body_ = mj_name2id(model_.get(), mjOBJ_BODY, kSkinName);
   skin_mocap_ = skin_body_ >= 0 ? model_->body_mocapid[skin_body_] : -1;
   model_->vis.global.offwidth = width;
@@ -133,7 +135,7 @@ mjvGeom* ReplayScene::next_geom() {
 // the intended path as a thin dark line on the true skin (where the plan
 // meant to print, World::intended), just above the bead
 void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
-  const IntendedPath& intended = replay_.world().intended;
+  const IntendedPath& intended = replay_.setup().intended;
   const Eigen::Matrix3Xd p = (intended.points + 0.5e-3 * intended.normals).colwise() + skin_offset;
   const int n = static_cast<int>(p.cols());
   const int stride = std::max(1, n / kMaxPathLines);
@@ -203,10 +205,9 @@ void ReplayScene::draw_legend(const mjrRect& viewport, const mjrContext& context
 
 void ReplayScene::draw_overlay(const mjrRect& viewport, const ReplayState& state,
                                const mjrContext& context, const TextRows& extra) const {
-  const Scenario& s = replay_.world().scenario;
   TextRows rows = {
-      {"scenario", s.name},
-      {"seed", std::to_string(s.seed)},
+      {"scenario", replay_.setup().scenario},
+      {"seed", std::to_string(replay_.setup().seed)},
       {"time", fixed("%.2f s", state.t) + " of " + fixed("%.2f s", replay_.duration())},
       {"progress", fixed("%.1f %% of the path", 100.0 * state.progress)},
       {"tracking", state.extruding ? fixed("%.3f mm", state.tracking_mm) : "- (not printing)"},

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -67,11 +66,9 @@ View frame_view(const VideoOptions& o, const View& fixed, const Replay& r, const
 }
 
 // a tile's label: its controller and the final metrics of its metrics.json
-TextRows tile_label(const VideoTile& tile) {
+TextRows tile_label(const VideoTile& tile, const Replay& replay) {
   TextRows rows = {{"controller", tile.label}};
-  std::ifstream in(fs::path(tile.run_dir) / "metrics.json");
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (!m.is_object()) return rows.push_back({"metrics", "none (no metrics.json)"}), rows;
+  const nlohmann::json& m = replay.metrics();
   const auto mm = [&](const char* key) {
     char text[64];
     std::snprintf(text, sizeof text, "%.3f mm", m.value(key, std::nan("")));
@@ -119,7 +116,7 @@ int render_side_by_side(const std::vector<VideoTile>& tiles, const std::string& 
   double duration = 0.0;
   for (const VideoTile& t : tiles) {
     runs.push_back(std::make_unique<Tile>(t.run_dir, canvas));
-    if (n > 1) runs.back()->label = tile_label(t);
+    if (n > 1) runs.back()->label = tile_label(t, runs.back()->replay);
     duration = std::max(duration, runs.back()->replay.duration());
   }
   // the same colour scale in every tile, the widest

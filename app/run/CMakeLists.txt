@@ -17,5 +17,5 @@ add_library(ppfc_run
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_run
-  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc::controller
+  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_sim ppfc_metrics ppfc_folder ppfc::controller
   PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

@@ -1,26 +1,21 @@
 #pragma once
 
-// The end of a run: the metrics its trace determines, and its files
-// (path.csv, achievable_path.csv, deposit.csv, scenario.yaml,
-// registration.json, metrics.json; trace.csv is written as the run goes).
+// What a run hands its folder (folder/run_folder.hpp) besides its record:
+// its set-up, taken from the world it was built from.
 
-#include <string>
-#include <vector>
+#include <functional>
 
-#include "metrics/metrics.hpp"
-#include "run/recorder.hpp"
+#include "folder/run_folder.hpp"
 #include "run/world.hpp"
 
 namespace ppfc::app {
 
-// deposit.csv as write_run_outputs writes it; throws ppfc::Error naming the line
-std::vector<DepositPoint> read_deposit_csv(const std::string& file);
+// the path, the achievable and intended paths, the skin's mesh and the
+// scene of w, as the folder writes them (and a live window draws them)
+RunSetup run_setup(const World& w);
 
-// every file but trace.csv into dir, each written atomically
-void write_run_outputs(const std::string& dir, const World& w, const RunMetrics& m,
-                       const std::vector<DepositPoint>& deposit);
-
-// metrics.json alone (the last file write_run_outputs writes)
-void write_metrics_json(const std::string& dir, const RunMetrics& m);
+// a printing row's tracking error (mm) as tracking_rms_mm measures it
+// (printed.csv's tracking_mm), for a window that shows a run in progress
+std::function<double(const TraceRow&)> tracking_of(const World& w);
 
 }  // namespace ppfc::app

@@ -62,30 +62,30 @@ PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
 
 const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                         const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                        const SensorReading& reading, TraceRow& row,
-                                        RunMetrics& m) {
+                                        const SensorReading& reading, TraceRow& row) {
   const StepResult& r = clik_ ? clik_->step(q, qd, reading) : ppfc_->step(q, qd, u0_, reading);
   if (hook_ && ppfc_) hook_(*ppfc_, r);
   u0_ = r.next_u0;
   status_ = r.status;
   location_ = r.location;
+  progress_ = std::max(progress_, completion(path_, location_));
   const bool complete = r.status == StepStatus::path_complete;
   row.k_hat = r.location.k;
   row.lambda = r.location.lambda;
   row.extruding = !complete;
   row.solve_us = complete ? 0.0 : r.solve.solve_time_s * 1e6;
   row.status.kind = step_kind(r.status);
+  row.progress = progress_;
   // a solve cut short by a cap, stalled at a kink or failed is an event
   if (!complete && r.solve.status != SolveStatus::converged) {
     row.status.events |= solve_event(r.solve.status);
-    ++m.solves_not_converged;
+    ++solves_not_converged_;
   }
   if (r.command_limited) row.status.events |= kCommandLimited;
   return r.qd_command;
 }
 
 std::optional<std::string> PrintPhase::outcome(const Eigen::Vector3d& p) {
-  progress_ = std::max(progress_, completion(path_, location_));
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
   const bool far = d.across > max_deviation_ || d.along_normal > max_gap_deviation_;

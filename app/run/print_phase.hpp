@@ -14,7 +14,6 @@
 #include <optional>
 #include <string>
 
-#include "metrics/metrics.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/clik_controller.hpp"
@@ -31,14 +30,16 @@ class PrintPhase {
   PrintPhase(const World& w, PrintStepHook hook);
 
   // the command for this control step; fills the row (segment, extrusion,
-  // solve time, status) and counts the solves that did not converge
+  // solve time, status, progress) and counts the solves that did not converge
   const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
-                              const SensorReading& reading, TraceRow& row, RunMetrics& m);
+                              const SensorReading& reading, TraceRow& row);
   // after step, with the tool at p: the run's outcome if this step ends it
   std::optional<std::string> outcome(const Eigen::Vector3d& p);
   // how far along the path Algorithm 1 got, 0 to 1 (for the progress line)
   double progress() const { return progress_; }
+  // solves cut by an iteration or time cap, stalled or failed
+  int solves_not_converged() const { return solves_not_converged_; }
 
  private:
   const Path& path_;
@@ -53,6 +54,7 @@ class PrintPhase {
   SegmentLocation location_;
   int lost_steps_ = 0;
   double progress_ = 0.0;
+  int solves_not_converged_ = 0;
 };
 
 }  // namespace ppfc::app

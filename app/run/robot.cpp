@@ -147,18 +147,22 @@ void SimulatedRobot::command(const Eigen::VectorXd& qd) {
   }
 }
 
-long SimulatedRobot::rate_limited_samples() const {
-  return kinematic_ ? stream_.limited_samples() : joints_.stream().limited_samples();
+RobotCounts SimulatedRobot::counts() const {
+  RobotCounts c = counts_;
+  c.torque_clipping_steps = joints_.clip_counts().torque;
+  c.command_rate_limited_samples =
+      kinematic_ ? stream_.limited_samples() : joints_.stream().limited_samples();
+  return c;
 }
 
 // the true robot's limits, not the margin the controller keeps
-void SimulatedRobot::count_violations(RunMetrics& m) {
+void SimulatedRobot::count_violations() {
   const auto q = plant_.q(), qd = plant_.qd();
   const bool velocity_limits = plant_.velocity_limits().size() == plant_.dof();
   for (int j = 0; j < plant_.dof(); ++j) {
-    if (q(j) < plant_.q_min()(j) || q(j) > plant_.q_max()(j)) ++m.joint_limit_violations;
+    if (q(j) < plant_.q_min()(j) || q(j) > plant_.q_max()(j)) ++counts_.joint_limit_violations;
     if (velocity_limits && std::abs(qd(j)) > plant_.velocity_limits()(j)) {
-      ++m.velocity_limit_violations;
+      ++counts_.velocity_limit_violations;
     }
   }
 }
@@ -178,8 +182,7 @@ Eigen::Vector3d SimulatedRobot::skin_offset() const {
   return offset_;
 }
 
-void SimulatedRobot::advance(int substeps, double gap, RunMetrics& m,
-                             const std::function<void()>& after_step) {
+void SimulatedRobot::advance(int substeps, double gap, const std::function<void()>& after_step) {
   for (int i = 0; i < substeps; ++i) {
     if (kinematic_) {
       step_kinematic(plant_, stream_);
@@ -188,36 +191,40 @@ void SimulatedRobot::advance(int substeps, double gap, RunMetrics& m,
     } else {
       step_robot(plant_, joints_);
     }
-    count_violations(m);
+    count_violations();
     if (!encoders_.exact()) encoders_.sample(read_side());
     after_step();
-    // nozzle contact: the tip within its radius of the skin, or inside it,
-    // the tip taken to the skin's rest place (the skin only translates).
-    // The distance to the skin is 1-Lipschitz in the tip's position, so a tip
-    // that moved less than the clearance found at the last query is still
-    // clear, and still outside (to get in it would have crossed the skin):
-    // the answer of a query, without one (about one in ten steps while
-    // printing). A moving skin adds at most its speed bound times the time
-    // since the query to how far the tip moved against it.
-    if (std::isfinite(gap) && gap < kContactCheckGap) {
-      const Eigen::Vector3d tip = plant_.tool_pose().translation();
-      const double moved =
-          (tip - clear_tip_).norm() + motion_.speed_bound() * (plant_.time() - clear_time_);
-      if (in_contact_ || !(moved < clearance_)) {
-        const Eigen::Vector3d at_rest = tip - skin_offset();
-        const SurfaceHit c = truth_.closest(at_rest);
-        const bool touching = c.distance < kNozzleRadius || c.normal.dot(at_rest - c.point) < 0;
-        if (touching && !in_contact_) ++m.nozzle_contacts;
-        in_contact_ = touching;
-        clear_tip_ = tip;
-        clear_time_ = plant_.time();
-        clearance_ = touching ? 0.0 : c.distance - kNozzleRadius;
-      }
-    } else {
-      in_contact_ = false;
-      clearance_ = 0.0;
-    }
+    check_contact(gap);
   }
+}
+
+// Nozzle contact: the tip within its radius of the skin, or inside it, the
+// tip taken to the skin's rest place (the skin only translates). The
+// distance to the skin is 1-Lipschitz in the tip's position, so a tip that
+// moved less than the clearance found at the last query is still clear, and
+// still outside (to get in it would have crossed the skin): the answer of a
+// query, without one (about one in ten steps while printing). A moving skin
+// adds at most its speed bound times the time since the query to how far the
+// tip moved against it. gap (the true gap at the control instant, NaN
+// without a hit) decides whether contacts are checked at all.
+void SimulatedRobot::check_contact(double gap) {
+  if (!(std::isfinite(gap) && gap < kContactCheckGap)) {
+    in_contact_ = false;
+    clearance_ = 0.0;
+    return;
+  }
+  const Eigen::Vector3d tip = plant_.tool_pose().translation();
+  const double moved =
+      (tip - clear_tip_).norm() + motion_.speed_bound() * (plant_.time() - clear_time_);
+  if (!in_contact_ && moved < clearance_) return;
+  const Eigen::Vector3d at_rest = tip - skin_offset();
+  const SurfaceHit c = truth_.closest(at_rest);
+  const bool touching = c.distance < kNozzleRadius || c.normal.dot(at_rest - c.point) < 0;
+  if (touching && !in_contact_) ++counts_.nozzle_contacts;
+  in_contact_ = touching;
+  clear_tip_ = tip;
+  clear_time_ = plant_.time();
+  clearance_ = touching ? 0.0 : c.distance - kNozzleRadius;
 }
 
 }  // namespace ppfc::app

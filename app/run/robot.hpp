@@ -11,7 +11,6 @@
 #include <functional>
 #include <memory>
 
-#include "metrics/metrics.hpp"
 #include "run/encoders.hpp"
 #include "run/world.hpp"
 #include "sim/command_stream.hpp"
@@ -35,6 +34,16 @@ Eigen::Isometry3d robot_belief(const Scenario& s, const RobotModel& model,
 // the plant differs from the controller's model where it stands (its
 // kinematics, or joints that sag): robot_belief is not the identity
 bool robot_differs(const Scenario& s, const RobotErrors& errors);
+
+// what the true robot did wrong, counted between control instants: the
+// physics steps with a joint beyond its limits (each joint counted), and
+// the nozzle's contacts with the skin; and what its joint velocity
+// interface changed: torques clipped, command samples rate-limited
+struct RobotCounts {
+  int joint_limit_violations = 0, velocity_limit_violations = 0;
+  int nozzle_contacts = 0;
+  long torque_clipping_steps = 0, command_rate_limited_samples = 0;
+};
 
 class SimulatedRobot {
  public:
@@ -64,13 +73,14 @@ class SimulatedRobot {
   // control instant, NaN without a hit) decides whether contacts are
   // checked; after_step runs after each physics step (the rangefinder's
   // samples that fall between control instants)
-  void advance(int substeps, double gap, RunMetrics& m, const std::function<void()>& after_step);
+  void advance(int substeps, double gap, const std::function<void()>& after_step);
 
-  long torque_clips() const { return joints_.clip_counts().torque; }
-  long rate_limited_samples() const;
+  // what it counted so far
+  RobotCounts counts() const;
 
  private:
-  void count_violations(RunMetrics& m);
+  void count_violations();
+  void check_contact(double gap);
   Eigen::VectorXd read_side() const;
 
   const SurfaceQuery& truth_;
@@ -86,6 +96,7 @@ class SimulatedRobot {
   std::unique_ptr<UnknownPayload> payload_;  // robot_error.payload_mass_kg > 0
   const bool measures_motor_;                // elasticity.measured
   bool exact_ = true;
+  RobotCounts counts_;
   bool in_contact_ = false;
   // where (world frame) and when the tip was last found clear of the skin, and by how much more
   // than the nozzle's radius (0: query at the next step)

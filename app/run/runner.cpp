@@ -20,53 +20,69 @@ namespace ppfc::app {
 
 namespace {
 
-RunMetrics started_metrics(const Scenario& s) {
-  RunMetrics m;
-  m.seed = s.seed;
-  m.scenario = s.name;
-  m.scenario_hash = scenario_hash(s);
-  m.outcome = "time_limit";
-  return m;
+// the run's parts, each counting what it sees: built before the loop, read after it
+struct RunParts {
+  explicit RunParts(const World& w, const RunOptions& options)
+      : robot(w),
+        approach(w),
+        print(w, options.on_print_step),
+        sensor(w.scenario.rangefinder, derive_seed(w.scenario.seed, 2)),
+        folder(options.out_dir.empty()
+                   ? nullptr
+                   : std::make_unique<RunFolderWriter>(options.out_dir, robot.plant().dof())),
+        recorder(folder.get(), robot.plant().acceleration_limits(),
+                 w.scenario.controller.dt_ms * 1e-3) {}
+  SimulatedRobot robot;
+  ApproachPhase approach;
+  PrintPhase print;
+  RangefinderModel sensor;
+  std::unique_ptr<RunFolderWriter> folder;  // null: no files
+  StepRecorder recorder;
+};
+
+// what the run's parts counted, once the loop is over
+void add_counts(const RunParts& parts, RunMetrics& m) {
+  const RobotCounts robot = parts.robot.counts();
+  m.joint_limit_violations = robot.joint_limit_violations;
+  m.velocity_limit_violations = robot.velocity_limit_violations;
+  m.nozzle_contacts = robot.nozzle_contacts;
+  m.torque_clipping_steps = static_cast<int>(robot.torque_clipping_steps);
+  m.command_rate_limited_samples = robot.command_rate_limited_samples;
+  m.acceleration_limit_exceedances = parts.recorder.acceleration_exceedances();
+  m.solves_not_converged = parts.print.solves_not_converged();
+  m.sensor_invalid_readings = parts.sensor.invalid_samples();
+  m.sensor_nan_readings = parts.sensor.nan_samples();
 }
 
-// with a moving skin: each printing row's tool taken back to the skin's rest
-// place, so that the achievable path at rest measures it as the path where
-// the skin was at that instant
-// or, for a robot that is not its own model, where its own kinematics saw the
-// skin: moved by how far its forward kinematics put the nozzle from the
-// plant's (belief, one per trace row); empty when neither applies
-std::vector<Eigen::Vector3d> printed_at_rest(const World& w, const std::vector<TraceRow>& trace,
-                                             const std::vector<Eigen::Vector3d>& belief) {
+// the printing rows' tool positions in the achievable path's frame
+// (tracked_point), the path carried with the skin only where a row needs it
+std::vector<Eigen::Vector3d> tracked_points(const World& w, const std::vector<TraceRow>& trace) {
+  std::unique_ptr<MovingAchievablePath> moving;
   std::vector<Eigen::Vector3d> out;
-  if (!w.skin_motion.moving() && belief.empty()) return out;
-  const MovingAchievablePath moving(w.path, w.achievable_tool_path, w.skin_seen_by_robot(),
-                                    w.scenario.layer_height.target_mm * 1e-3);
-  for (std::size_t i = 0; i < trace.size(); ++i) {
-    if (!trace[i].extruding) continue;
-    Eigen::Vector3d seen = w.skin_motion.displacement(trace[i].t);
-    if (i < belief.size()) seen += belief[i];
-    out.push_back(moving.to_rest(trace[i].p, seen));
+  for (const TraceRow& r : trace) {
+    if (!r.extruding) continue;
+    if ((r.skin_offset + r.belief).isZero(0.0)) {
+      out.push_back(r.p);
+      continue;
+    }
+    if (!moving) {
+      moving = std::make_unique<MovingAchievablePath>(w.path, w.achievable_tool_path,
+                                                      w.skin_seen_by_robot(),
+                                                      w.scenario.layer_height.target_mm * 1e-3);
+    }
+    out.push_back(tracked_point(*moving, r));
   }
   return out;
 }
 
-// what the trace determines, and what the robot and the sensor counted
-void finish_metrics(const World& w, const SimulatedRobot& robot, const RangefinderModel& sensor,
-                    const StepRecorder& recorder, double wall_s, RunMetrics& m) {
+// what the trace determines (metrics.hpp), with each printing row's samples
+void trace_metrics(const World& w, const std::vector<TraceRow>& trace, RunMetrics& m,
+                   std::vector<PrintedSample>& printed) {
   const Scenario& s = w.scenario;
-  const double target = s.layer_height.target_mm * 1e-3;
-  const std::vector<Eigen::Vector3d> at_rest =
-      printed_at_rest(w, recorder.trace(), recorder.belief_offsets());
-  compute_error_metrics(recorder.trace(), w.path, target, m, &w.achievable_tool_path,
-                        at_rest.empty() ? nullptr : &at_rest);
-  m.sim_duration_s = robot.plant().time();
-  m.wall_time_s = wall_s;
-  m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
-  m.torque_clipping_steps = static_cast<int>(robot.torque_clips());
-  m.command_rate_limited_samples = robot.rate_limited_samples();
-  m.sensor_invalid_readings = sensor.invalid_samples();
-  m.sensor_nan_readings = sensor.nan_samples();
-  for (const TraceRow& r : recorder.trace()) {
+  const std::vector<Eigen::Vector3d> tracked = tracked_points(w, trace);
+  compute_error_metrics(trace, w.path, s.layer_height.target_mm * 1e-3, m, &w.achievable_tool_path,
+                        &tracked, &printed);
+  for (const TraceRow& r : trace) {
     m.solve_overruns += r.solve_us > s.controller.time_limit_ms * 1e3;
   }
 }
@@ -102,13 +118,22 @@ std::vector<BeadSample> bead_samples(const std::vector<DepositPoint>& deposit,
   return out;
 }
 
-// what the skin got (metrics/skin_metrics.hpp)
-void truth_metrics(const World& w, const std::vector<TraceRow>& trace,
-                   const std::vector<DepositPoint>& deposit, RunMetrics& m) {
+// the bead's volumes, then what the skin got (metrics/skin_metrics.hpp),
+// each deposit point's samples kept with it
+void bead_metrics(const World& w, StepRecorder& recorder, RunMetrics& m) {
   const Scenario& s = w.scenario;
+  const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(s));
+  m.bead_volume_cv = bead.cv;
+  recorder.set_volumes(bead.per_row);
   const double width = s.extruder.bead_width_mm * 1e-3;
-  static_cast<SkinMetrics&>(m) = skin_metrics(bead_samples(deposit, trace, width), w.intended,
-                                              s.layer_height.target_mm * 1e-3, width);
+  std::vector<SkinSample> samples;
+  static_cast<SkinMetrics&>(m) =
+      skin_metrics(bead_samples(recorder.deposit(), recorder.trace(), width), w.intended,
+                   s.layer_height.target_mm * 1e-3, width, &samples);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    recorder.deposit()[i].placement_mm = samples[i].placement_mm;
+    recorder.deposit()[i].true_angle_deg = samples[i].true_angle_deg;
+  }
 }
 
 // When the rangefinder samples: at the control instants, where its period
@@ -170,56 +195,61 @@ void sample_rangefinder(SimulatedRobot& robot, const RangefinderTiming& timing,
 
 // at a control instant: the true nozzle on the skin as it is now, where the
 // robot believes the skin is, and the gap the controller's kinematics give
-struct Sight {
-  NozzleTruth nozzle;
-  Eigen::Vector3d belief;
-  double gap;
-};
-
 Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin) {
-  const Eigen::Vector3d skin = robot.skin_offset();
+  Sight sight;
+  sight.skin_offset = robot.skin_offset();
   const Eigen::Isometry3d nozzle_pose = robot.plant().tool_pose();
-  const NozzleTruth nozzle = nozzle_truth(*w.truth, nozzle_pose, skin);
+  sight.nozzle_position = nozzle_pose.translation();
+  sight.nozzle = nozzle_truth(*w.truth, nozzle_pose, sight.skin_offset);
   // a robot that is not its own model sees the skin moved by its own error
   // at the nozzle (beyond the one the registration absorbed, robot_view)
-  const Eigen::Vector3d belief =
-      robot.exact() ? Eigen::Vector3d::Zero()
-                    : Eigen::Vector3d(kin.p - w.robot_view * nozzle_pose.translation());
-  const double gap_now = signed_gap(w.skin_seen_by_robot(), kin.p - skin - belief, kin.n);
-  return {nozzle, belief, gap_now};
+  if (!robot.exact()) sight.belief = kin.p - w.robot_view * sight.nozzle_position;
+  sight.gap = signed_gap(w.skin_seen_by_robot(), kin.p - sight.skin_offset - sight.belief, kin.n);
+  return sight;
 }
 
 // the approach ends when the gap has settled (printing turns true); the
 // print ends the run. The run's outcome when it ends here
-std::optional<std::string> next_phase(ApproachPhase& approach, PrintPhase& print,
-                                      const SensorReading& reading, double t,
+std::optional<std::string> next_phase(RunParts& parts, const SensorReading& reading, double t,
                                       const Eigen::Vector3d& tool, bool& printing) {
-  if (printing) return print.outcome(tool);
-  printing = approach.settled(reading);
-  if (!printing && approach.timed_out(t)) return "approach_failed";
+  if (printing) return parts.print.outcome(tool);
+  printing = parts.approach.settled(reading);
+  if (!printing && parts.approach.timed_out(t)) return "approach_failed";
   return std::nullopt;
 }
 
-// after the loop: the metrics, the bead's volumes, the run's files and the
-// timing (metrics.json again with it: the other files are written once)
-void finish_run(const World& w, const SimulatedRobot& robot, const RangefinderModel& sensor,
-                std::chrono::steady_clock::time_point wall_start, const RunOptions& options,
-                StepClock& clock, StepRecorder& recorder, RunResult& result) {
-  RunMetrics& m = result.metrics;
+// After the loop: the metrics, assembled once from the trace, the bead and
+// what the parts counted; then the run's files, metrics.json last, with the
+// timing of all but that last write
+RunResult finish_run(const World& w, RunParts& parts, const std::string& outcome,
+                     std::chrono::steady_clock::time_point wall_start, const RunOptions& options,
+                     StepClock& clock) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   clock.restart();
-  finish_metrics(w, robot, sensor, recorder, wall_s, m);
-  const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(w.scenario));
-  m.bead_volume_cv = bead.cv;
-  recorder.set_volumes(bead.per_row);
-  truth_metrics(w, recorder.trace(), recorder.deposit(), m);
-  if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
+  RunResult result;
+  RunMetrics& m = result.metrics;
+  m.seed = w.scenario.seed;
+  m.scenario = w.scenario.name;
+  m.scenario_hash = scenario_hash(w.scenario);
+  m.outcome = outcome;
+  std::vector<PrintedSample> printed;
+  trace_metrics(w, parts.recorder.trace(), m, printed);
+  bead_metrics(w, parts.recorder, m);
+  add_counts(parts, m);
+  m.sim_duration_s = parts.robot.plant().time();
+  m.wall_time_s = wall_s;
+  m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
+  if (parts.folder) {
+    parts.folder->write_files(run_setup(w), parts.recorder.deposit(), printed, m.registration,
+                              w.scenario);
+  }
   clock.lap(clock.post);
-  set_timing(clock, recorder, m);
-  if (!options.out_dir.empty()) write_metrics_json(options.out_dir, m);
-  if (options.keep_trace) result.trace = recorder.trace();
-  result.deposit = recorder.deposit();
+  set_timing(clock, parts.recorder, m);
+  if (parts.folder) parts.folder->write_metrics(m);
+  if (options.keep_trace) result.trace = parts.recorder.trace();
+  result.deposit = parts.recorder.deposit();
+  return result;
 }
 
 }  // namespace
@@ -231,27 +261,23 @@ RunResult run_world(const World& w, const RunOptions& options) { return run_worl
 RunResult run_world(const World& w, const RunOptions& options, const RecordObserver& observer) {
   const Scenario& s = w.scenario;
   const auto wall_start = std::chrono::steady_clock::now();
-  SimulatedRobot robot(w);
+  RunParts parts(w, options);
+  SimulatedRobot& robot = parts.robot;
   Plant& plant = robot.plant();
-  ApproachPhase approach(w);
-  PrintPhase print(w, options.on_print_step);
-  RangefinderModel sensor(s.rangefinder, derive_seed(s.seed, 2));
-  const double dt = s.controller.dt_ms * 1e-3;
-  const int substeps = static_cast<int>(std::lround(dt / plant.timestep()));
-  StepRecorder recorder(options.out_dir, plant.dof(), plant.acceleration_limits(), dt);
-  RunResult result{started_metrics(s), {}, {}};
-  RunMetrics& m = result.metrics;
+  StepRecorder& recorder = parts.recorder;
+  const int substeps = static_cast<int>(std::lround(s.controller.dt_ms * 1e-3 / plant.timestep()));
+  std::string outcome = "time_limit";
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
   Kinematics kin(plant.dof());
   bool printing = false;
   StepClock clock;
   const RangefinderTiming timing = rangefinder_timing(s, plant.timestep());
-  const auto sense = [&] { sample_rangefinder(robot, timing, sensor); };
+  const auto sense = [&] { sample_rangefinder(robot, timing, parts.sensor); };
   const std::function<void()> between = timing.every_step ? sense : std::function<void()>([] {});
 
   while (plant.time() <= s.sim.time_limit_s) {
     if (!plant.healthy()) {
-      m.outcome = "diverged";
+      outcome = "diverged";
       break;
     }
     // the sensor at the control instant, then the phase's controller
@@ -259,34 +285,31 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     const Eigen::VectorXd q = robot.measured_q(), qd = robot.measured_qd();
     forward_kinematics(w.model, q, kin);
     sense();
-    const SensorReading& reading = sensor.reading();
+    const SensorReading& reading = parts.sensor.reading();
     const Sight sight = look_at_skin(w, robot, kin);
     clock.lap(clock.sensor);
-    TraceRow row = recorder.start_row(t, q, qd, kin, reading, sight.gap);
-    if (!robot.exact()) recorder.add_belief_offset(sight.belief);
+    TraceRow row = recorder.start_row(t, q, qd, kin, reading, sight);
     clock.lap(clock.record);
-    const Eigen::VectorXd& command =
-        printing ? print.step(q, qd, reading, row, m) : approach.step(q, kin.p, reading, row);
+    const Eigen::VectorXd& command = printing ? parts.print.step(q, qd, reading, row)
+                                              : parts.approach.step(q, kin.p, reading, row);
     clock.lap(clock.controller);
     const double gap = row.h_true;
-    recorder.record(std::move(row), reading, sight.nozzle, m);
+    recorder.record(std::move(row), reading, sight.nozzle);
     if (observer) observer(recorder.trace(), recorder.deposit());
-    if (const std::optional<std::string> end =
-            next_phase(approach, print, reading, t, kin.p, printing)) {
-      m.outcome = *end;
+    if (const std::optional<std::string> end = next_phase(parts, reading, t, kin.p, printing)) {
+      outcome = *end;
       break;
     }
-    progress.update(printing ? print.progress() : 0.0);
+    progress.update(printing ? parts.print.progress() : 0.0);
     clock.lap(clock.record);
     robot.command(command);
-    robot.advance(substeps, gap, m, between);
+    robot.advance(substeps, gap, between);
     clock.lap(clock.physics);
   }
   progress.finish();
   recorder.finish();
   clock.lap(clock.record);
-  finish_run(w, robot, sensor, wall_start, options, clock, recorder, result);
-  return result;
+  return finish_run(w, parts, outcome, wall_start, options, clock);
 }
 
 }  // namespace ppfc::app

@@ -76,4 +76,8 @@ Eigen::Vector3d MovingAchievablePath::to_rest(const Eigen::Vector3d& p,
   return p - move;
 }
 
+Eigen::Vector3d tracked_point(const MovingAchievablePath& path, const TraceRow& row) {
+  return path.to_rest(row.p, row.skin_offset + row.belief);
+}
+
 }  // namespace ppfc::app

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "metrics/polyline_distance.hpp"
+#include "metrics/trace.hpp"
 #include "ppfc/path.hpp"
 #include "surface/surface_query.hpp"
 
@@ -60,5 +61,11 @@ class MovingAchievablePath {
   const SurfaceQuery& skin_;
   double target_gap_;
 };
+
+// The tool position the tracking metrics measure at a row: its p taken back
+// by the skin's motion and by the robot's own view of its nozzle (the row's
+// skin_offset and belief) to the achievable path's frame, the path at rest;
+// p itself on a skin at rest for a robot that is its own model
+Eigen::Vector3d tracked_point(const MovingAchievablePath& path, const TraceRow& row);
 
 }  // namespace ppfc::app

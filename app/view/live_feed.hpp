@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "metrics/trace.hpp"
-#include "run/recorder.hpp"
 
 namespace ppfc::app {
 

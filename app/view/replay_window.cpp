@@ -23,7 +23,7 @@ int preset_index(const std::string& name) {
 }
 
 std::string title(const Replay& replay) {
-  return "ppfc-sim: " + replay.world().scenario.name +
+  return "ppfc-sim: " + replay.setup().scenario +
          (replay.dir().empty() ? " (live)" : " (" + replay.dir().string() + ")");
 }
 

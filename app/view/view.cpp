@@ -8,6 +8,7 @@
 
 #include "ppfc/error.hpp"
 #include "render/replay.hpp"
+#include "run/outputs.hpp"
 #include "view/live_feed.hpp"
 #include "view/playback.hpp"
 #include "view/replay_window.hpp"
@@ -126,7 +127,7 @@ void view_run(const std::string& run_dir, const ViewOptions& o) {
 
 RunResult run_viewed(const World& world, RunOptions options, const ViewOptions& view,
                      const std::function<void(const RunResult&)>& finished) {
-  Replay live(world);
+  Replay live(run_setup(world), tracking_of(world));
   LiveFeed feed;
   auto window =
       std::make_unique<ReplayWindow>(live, view.camera, view.look, view.width, view.height);

@@ -124,7 +124,8 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   const nlohmann::json metrics = read_json(*dir_ / "metrics.json");
   const Csv trace = read_csv(*dir_ / "trace.csv");
   const Csv path = read_csv(*dir_ / "path.csv");
-  ASSERT_EQ(trace.header.size(), 28u);
+  // t, 7 q, 7 qd, p, n, k_hat to solve_us (6), true_p, belief, skin_d, progress, status
+  ASSERT_EQ(trace.header.size(), 38u);
   EXPECT_EQ(trace.header.front(), "t");
   EXPECT_EQ(trace.header.back(), "status");
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <random>
 
+#include "folder/run_files.hpp"
 #include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
 #include "metrics/path_progress.hpp"
@@ -200,15 +201,18 @@ TEST(Metrics, AgreeWithABruteForceComputationFromTheCsvFiles) {
   // write and read back the CSV files, then recompute without the library's helpers
   const std::string dir = test::fresh_dir("metrics", "csv_files").string();
   {
-    std::ofstream t(dir + "/trace.csv");
-    t << trace_header(7) << "\n";
-    for (const TraceRow& r : trace) write_trace_row(t, r);
-    std::ofstream p(dir + "/path.csv");
-    write_path_csv(p, path.points(), path.normals());
+    RunFolderWriter folder(dir, 7);
+    for (const TraceRow& r : trace) folder.append(r);
+    RunSetup setup;
+    setup.path_points = path.points();
+    setup.path_normals = path.normals();
+    setup.desired_tool_path = desired_tool_path(path, 0.8e-3);
+    std::ofstream(dir + "/path.csv") << path_csv(setup);
   }
-  const std::vector<TraceRow> rows = read_trace(dir + "/trace.csv");
-  Eigen::Matrix3Xd points, normals;
-  read_path_csv(dir + "/path.csv", points, normals);
+  const std::vector<TraceRow> rows = read_trace(CsvFile(dir + "/trace.csv"), 7);
+  RunSetup reread_setup;
+  read_path_csv(CsvFile(dir + "/path.csv"), reread_setup);
+  const Eigen::Matrix3Xd points = reread_setup.path_points, normals = reread_setup.path_normals;
   ASSERT_EQ(rows.size(), trace.size());
   for (size_t k = 0; k < rows.size(); ++k) {
     ASSERT_EQ(rows[k].status.kind, trace[k].status.kind) << k;

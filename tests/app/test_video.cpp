@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "folder/run_folder.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/error.hpp"
 #include "render/video.hpp"
@@ -98,9 +99,7 @@ void run_scenario(const fs::path& dir, const std::string& file = kShort,
   ASSERT_EQ(run_world(w, {dir.string(), true, false, {}}).metrics.outcome, "completed");
 }
 
-double run_duration(const fs::path& dir) {
-  return read_trace((dir / "trace.csv").string()).back().t;
-}
+double run_duration(const fs::path& dir) { return load_run(dir).record.trace.back().t; }
 
 TEST(Video, OfARunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
   ASSERT_TRUE(have_program("ffprobe")) << "ffprobe is missing: scripts/setup.sh installs ffmpeg";

@@ -1,0 +1,125 @@
+#pragma once
+
+// A run folder (ppfc-sim run --out DIR): its one writer and its one reader.
+// Lengths are in metres, in the robot's base frame, unless a column's name
+// says otherwise (_mm, _deg, _us, ...); docs/usage.md has every column.
+//
+//   trace.csv            one row per control step, written as the run goes
+//                        (columns: trace_columns): the joint angles and
+//                        velocities the controller read (measured: encoders,
+//                        the side elasticity.measured names, joint offsets
+//                        removed), the tool pose its forward kinematics give,
+//                        the plant's own nozzle (true_p*), how far the robot's
+//                        own view puts it (belief_*), the skin's displacement
+//                        from its rest place (skin_d*), the gaps and the step
+//   printed.csv          one row per printing step: the samples the robot-view
+//                        metrics are statistics of, the tool position in
+//                        achievable_path.csv's frame (tracked_*) among them
+//   path.csv             P_d, N_d, and the desired tool path P_d - h_d N_d (tool_*)
+//   achievable_path.csv  the tool path a perfect controller prints, at rest
+//   intended_path.csv    where the plan meant to print, in the skin's frame
+//   deposit.csv          the bead where it landed (skin frame), with the truth
+//                        metrics' samples (placement_mm, true_angle_deg)
+//   skin.stl             the true skin at rest, base frame (binary STL, float)
+//   run.json             the run's constants and its scene (what the pictures
+//                        compile), and a line on each file
+//   registration.json    the ICP transform of the position metrics and h_d
+//   scenario.yaml        the resolved scenario
+//   metrics.json         the metrics, written last: a folder with it is finished
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/folder_lock.hpp"
+#include "folder/csv_file.hpp"
+#include "metrics/metrics.hpp"
+#include "metrics/trace.hpp"
+#include "scenario/scenario.hpp"
+
+namespace ppfc::app {
+
+// what the pictures of a run compile (run.json's "scene"): the MJCF with the
+// skin of skin.stl in the base frame, the skin a mocap body when it moved,
+// and the rangefinder where the run put it (tool frame)
+struct RunScene {
+  std::string mjcf;  // absolute
+  bool movable_skin = false;
+  Eigen::Vector3d rangefinder_offset = Eigen::Vector3d::Zero();      // m
+  Eigen::Vector3d rangefinder_direction = Eigen::Vector3d::UnitZ();  // unit
+};
+
+// what a run is set up with, fixed before its loop starts
+struct RunSetup {
+  std::string scenario;  // its name
+  std::uint64_t seed = 0;
+  int dof = 0;
+  double target_height = 0.0;  // h_d, m
+  double path_speed = 0.0;     // pdot_d, m/s
+  RunScene scene;
+  std::string skin_stl;                        // skin.stl's bytes
+  Eigen::Matrix3Xd path_points, path_normals;  // P_d, N_d
+  Eigen::Matrix3Xd desired_tool_path;          // P_d - h_d N_d
+  Eigen::Matrix3Xd achievable;                 // World::achievable_tool_path
+  IntendedPath intended;
+};
+
+// what the run did: its rows, its bead, the metrics' samples and transform
+struct RunRecord {
+  std::vector<TraceRow> trace;
+  std::vector<DepositPoint> deposit;
+  std::vector<PrintedSample> printed;
+  Eigen::Matrix4d registration = Eigen::Matrix4d::Identity();  // desired -> printed
+};
+
+// a finished run folder, read back
+struct RunFolder {
+  std::filesystem::path dir;
+  RunSetup setup;
+  RunRecord record;
+  nlohmann::json metrics;  // metrics.json
+};
+
+// trace.csv's header for dof joints
+std::vector<std::string> trace_columns(int dof);
+
+class RunFolderWriter {
+ public:
+  // locks dir against a second writer (common/folder_lock.hpp) and starts
+  // trace.csv; throws ppfc::Error when the folder is another process's
+  RunFolderWriter(const std::string& dir, int dof);
+  ~RunFolderWriter();
+  RunFolderWriter(const RunFolderWriter&) = delete;
+  RunFolderWriter& operator=(const RunFolderWriter&) = delete;
+
+  // one row of trace.csv; allocates nothing
+  void append(const TraceRow& row);
+  // closes trace.csv (a run cut short keeps it)
+  void close_trace();
+  // every other file but metrics.json, each written atomically
+  void write_files(const RunSetup& setup, const std::vector<DepositPoint>& deposit,
+                   const std::vector<PrintedSample>& printed, const Eigen::Matrix4d& registration,
+                   const Scenario& scenario);
+  // metrics.json, last: a folder with it is finished
+  void write_metrics(const RunMetrics& metrics);
+
+ private:
+  void write(const char* name, const std::string& text) const;
+
+  std::string dir_;
+  std::unique_ptr<FolderLock> lock_;
+  std::ofstream trace_;
+  CsvLine line_;
+};
+
+// Reads a finished run folder (metrics.json there). Throws ppfc::Error
+// naming the folder and the missing file, or the file, line and column of
+// a bad cell.
+RunFolder load_run(const std::filesystem::path& dir);
+
+}  // namespace ppfc::app
