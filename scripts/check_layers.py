@@ -21,8 +21,8 @@ LAYERS = [
     ["common"],                    # app/common: utilities
     ["yaml"],                      # app/yaml: hostile YAML, read safely
     ["sim", "metrics"],            # the MuJoCo plant; the metrics of a trace
+    ["surface"],                   # skins, meshes, paths on them, with their parameters
     ["scenario"],                  # the scenario schema, loader and checks
-    ["surface"],                   # skins, meshes, paths on them
     ["folder"],                    # the run folder: its one writer and its one reader
     ["run"],                       # one closed-loop run
     ["render"],                    # pictures of a run; the off-screen context
@@ -78,22 +78,30 @@ def broken_includes(root):
     return out
 
 
-def self_test(root):
-    # a copy with scenario/ including run/ (an upward include) must fail, naming it
+def refuses(root, victim, include, folder):
+    """a copy of the tree with victim including `include` (upward) must fail, naming both"""
     with tempfile.TemporaryDirectory() as tmp:
         for top in ("controller", "app"):
             shutil.copytree(os.path.join(root, top), os.path.join(tmp, top))
-        victim = os.path.join(tmp, "app", "scenario", "checks.cpp")
-        with open(victim, "a") as f:
-            f.write('#include "run/runner.hpp"\n')
+        with open(os.path.join(tmp, victim), "a") as f:
+            f.write('#include "%s"\n' % include)
         r = subprocess.run([sys.executable, os.path.abspath(__file__), tmp],
                            stdout=subprocess.PIPE, text=True)
         print(r.stdout, end="")
-        if r.returncode == 1 and "app/scenario/checks.cpp:" in r.stdout and "'run/'" in r.stdout:
-            print("self-test: the upward include was refused")
-            return 0
-        print("self-test: the upward include was NOT refused (exit %d)" % r.returncode)
-        return 1
+        if r.returncode == 1 and victim + ":" in r.stdout and "'%s/'" % folder in r.stdout:
+            print("self-test: %s including %s was refused" % (victim, include))
+            return True
+        print("self-test: %s including %s was NOT refused (exit %d)" % (victim, include,
+                                                                       r.returncode))
+        return False
+
+
+def self_test(root):
+    # scenario/ including run/, and surface/ including scenario/ (the geometry
+    # has its own parameters and sits below the schema)
+    ok = refuses(root, "app/scenario/checks.cpp", "run/runner.hpp", "run")
+    ok = refuses(root, "app/surface/skin.cpp", "scenario/scenario.hpp", "scenario") and ok
+    return 0 if ok else 1
 
 
 def main():

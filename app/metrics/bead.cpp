@@ -77,4 +77,19 @@ BeadVolume bead_volume(const std::vector<TraceRow>& trace, const ExtruderSetting
   return out;
 }
 
+std::vector<BeadSample> bead_samples(const std::vector<DepositPoint>& deposit,
+                                     const std::vector<TraceRow>& trace, double nominal_width) {
+  std::vector<BeadSample> out;
+  out.reserve(deposit.size());
+  for (const DepositPoint& d : deposit) {
+    const double volume = d.volume_per_mm * 1e-6;  // mm^3/mm -> m^2
+    const double width = d.gap > 0 && std::isfinite(volume)
+                             ? std::min(volume / d.gap, kWidestBead * nominal_width)
+                             : 0.0;
+    const int segment = d.row < trace.size() ? trace[d.row].k_hat : -1;
+    out.push_back({d.t, d.point, d.axis, d.gap, width, segment});
+  }
+  return out;
+}
+
 }  // namespace ppfc::app

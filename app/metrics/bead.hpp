@@ -11,6 +11,7 @@
 
 #include <vector>
 
+#include "metrics/skin_metrics.hpp"
 #include "metrics/trace.hpp"
 
 namespace ppfc::app {
@@ -43,5 +44,15 @@ struct BeadVolume {
 };
 
 BeadVolume bead_volume(const std::vector<TraceRow>& trace, const ExtruderSettings& settings);
+
+// Where the bead landed and how wide it is, as skin_metrics measures it: the
+// true nozzle's deposit points with the width the bead's volume per mm
+// spreads to at the true gap (conservation of volume: width = (Q / v) /
+// gap), at most kWidestBead times the nominal width (m), and none where the
+// nozzle is in the skin; each measured against the plan's segment the robot
+// was following (its row's k_hat)
+inline constexpr double kWidestBead = 3.0;
+std::vector<BeadSample> bead_samples(const std::vector<DepositPoint>& deposit,
+                                     const std::vector<TraceRow>& trace, double nominal_width);
 
 }  // namespace ppfc::app

@@ -99,4 +99,10 @@ TraceStatus parse_status(const std::string& text) {
   return out;
 }
 
+int solve_overruns(const std::vector<TraceRow>& trace, double limit) {
+  int n = 0;
+  for (const TraceRow& r : trace) n += r.solve_us > limit * 1e6;
+  return n;
+}
+
 }  // namespace ppfc::app

@@ -84,6 +84,9 @@ struct DepositPoint {
   double placement_mm = 0.0, true_angle_deg = 0.0;
 };
 
+// the rows whose solve took longer than limit (s)
+int solve_overruns(const std::vector<TraceRow>& trace, double limit);
+
 // One printing control step as the robot-view metrics measure it
 // (metrics.hpp): their samples, in the metrics' units
 struct PrintedSample {

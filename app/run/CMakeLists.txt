@@ -7,6 +7,7 @@ add_library(ppfc_run
   ik.cpp
   world.cpp
   controllers.cpp
+  run_config.cpp
   robot.cpp
   approach_phase.cpp
   print_phase.cpp

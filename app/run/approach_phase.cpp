@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "run/controllers.hpp"
+#include "run/run_config.hpp"
+#include "run/world.hpp"
 
 namespace ppfc::app {
 
@@ -14,19 +15,14 @@ constexpr double kApproachTimeout = 10.0;            // s
 constexpr double kLateralTolerance = 0.02e-3;        // m off the line over point 0
 constexpr double kAxisTolerance = 0.1 * M_PI / 180;  // rad from n_d,0
 
-ApproachGains approach_gains(const Scenario& s) {
-  ApproachGains g;
-  g.dt = s.controller.dt_ms * 1e-3;
-  return g;
-}
-
 }  // namespace
 
 ApproachPhase::ApproachPhase(const World& w)
     : path_(w.path),
-      target_(w.scenario.layer_height.target_mm * 1e-3),
-      controller_(w.model, w.path.point(0), w.path.normal(0), layer_height_controller(w.scenario),
-                  approach_gains(w.scenario)) {}
+      target_(w.config.layer_height.target),
+      controller_(w.model, w.path.point(0), w.path.normal(0),
+                  std::make_unique<LayerHeightController>(w.config.layer_height),
+                  w.config.approach) {}
 
 const Eigen::VectorXd& ApproachPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const Eigen::Vector3d& p, const SensorReading& reading,

@@ -10,9 +10,11 @@
 
 #include "metrics/trace.hpp"
 #include "ppfc/approach_controller.hpp"
-#include "run/world.hpp"
+#include "ppfc/path.hpp"
 
 namespace ppfc::app {
+
+struct World;
 
 class ApproachPhase {
  public:

@@ -1,30 +1,31 @@
 #include "run/controllers.hpp"
 
+#include "scenario/units.hpp"
+
 namespace ppfc::app {
 
 ControllerConfig controller_config(const Scenario& s) {
   ControllerConfig c;
   const ControllerSection& k = s.controller;
   c.ocp.horizon = k.horizon;
-  c.ocp.dt = k.dt_ms * 1e-3;
-  c.ocp.gains = {k.k_u, k.k_du, k.k_qd, k.k_d, k.k_a, k.k_v, s.path.speed_mm_s * 1e-3};
+  c.ocp.dt = from_ms(k.dt_ms);
+  c.ocp.gains = {k.k_u, k.k_du, k.k_qd, k.k_d, k.k_a, k.k_v, from_mm(s.path.speed_mm_s)};
   c.ocp.alignment = k.alignment;
   c.ocp.terminal_weight = k.terminal_weight;
   c.solver.max_outer_iterations = k.max_outer_iterations;
   c.solver.max_sqp_iterations = k.max_sqp_iterations;
   c.solver.segments_each_step = k.segments_each_step;
   // without enforcement the iteration caps alone bound a solve (reproducible)
-  c.solver.time_limit_s = k.enforce_time_limit ? k.time_limit_ms * 1e-3 : 3600.0;
+  c.solver.time_limit_s = k.enforce_time_limit ? from_ms(k.time_limit_ms) : 3600.0;
   c.integration = k.integration;
   c.previous_input = k.previous_input;
   c.projection = k.projection;
   return c;
 }
 
-std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s) {
+LayerHeightGains layer_height_gains(const Scenario& s) {
   const LayerHeightSection& lh = s.layer_height;
-  return std::make_unique<LayerHeightController>(
-      LayerHeightGains{lh.target_mm * 1e-3, lh.gain, lh.max_speed_mm_s * 1e-3});
+  return {from_mm(lh.target_mm), lh.gain, from_mm(lh.max_speed_mm_s)};
 }
 
 ClikGains clik_gains(const Scenario& s) {
@@ -32,9 +33,9 @@ ClikGains clik_gains(const Scenario& s) {
   g.k_p = s.clik.k_p;
   g.k_r = s.clik.k_r;
   g.k_c = s.clik.k_c;
-  g.max_lag = s.clik.max_lag_mm * 1e-3;
-  g.pd_dot = s.path.speed_mm_s * 1e-3;
-  g.dt = s.controller.dt_ms * 1e-3;
+  g.max_lag = from_mm(s.clik.max_lag_mm);
+  g.pd_dot = from_mm(s.path.speed_mm_s);
+  g.dt = from_ms(s.controller.dt_ms);
   return g;
 }
 

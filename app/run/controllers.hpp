@@ -1,10 +1,9 @@
 #pragma once
 
 // The scenario's controller settings in the controller library's own terms:
-// the one place where ControllerSection and LayerHeightSection (mm, ms) meet
-// ControllerConfig and LayerHeightGains (SI).
-
-#include <memory>
+// where ControllerSection, ClikSection and LayerHeightSection (mm, ms) meet
+// ControllerConfig, ClikGains and LayerHeightGains (SI), for the run model
+// (run/run_config.hpp).
 
 #include "ppfc/clik_controller.hpp"
 #include "ppfc/external_controller.hpp"
@@ -17,7 +16,7 @@ namespace ppfc::app {
 ControllerConfig controller_config(const Scenario& s);
 
 // the layer-height law (22) as the scenario sets it
-std::unique_ptr<LayerHeightController> layer_height_controller(const Scenario& s);
+LayerHeightGains layer_height_gains(const Scenario& s);
 
 // the baseline's gains as the scenario sets them, at path.speed_mm_s
 ClikGains clik_gains(const Scenario& s);

@@ -4,10 +4,10 @@
 
 namespace ppfc::app {
 
-JointEncoders::JointEncoders(const EncoderSection& e, Eigen::VectorXd offsets, double physics_step,
+JointEncoders::JointEncoders(const EncoderConfig& e, Eigen::VectorXd offsets, double physics_step,
                              std::uint64_t seed)
-    : resolution_(e.resolution_rad),
-      noise_(e.noise_std_rad),
+    : resolution_(e.resolution),
+      noise_(e.noise_std),
       offsets_(std::move(offsets)),
       dt_(physics_step),
       random_(seed) {

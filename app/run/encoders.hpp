@@ -16,13 +16,18 @@
 #include <cstdint>
 
 #include "common/random.hpp"
-#include "scenario/scenario.hpp"
 
 namespace ppfc::app {
 
+// encoder.*: the angles' quantisation and noise, rad (0: exact)
+struct EncoderConfig {
+  double resolution = 0.0;
+  double noise_std = 0.0;
+};
+
 class JointEncoders {
  public:
-  JointEncoders(const EncoderSection& encoder, Eigen::VectorXd offsets, double physics_step,
+  JointEncoders(const EncoderConfig& encoder, Eigen::VectorXd offsets, double physics_step,
                 std::uint64_t seed);
 
   // no offset, noise or quantisation: the controller reads the plant's own

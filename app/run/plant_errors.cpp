@@ -4,13 +4,11 @@
 
 #include "common/random.hpp"
 #include "ppfc/error.hpp"
+#include "scenario/units.hpp"
 
 namespace ppfc::app {
 
 namespace {
-
-constexpr double kMm = 1e-3;
-constexpr double kDeg = M_PI / 180.0;
 
 // a list of the section: empty, or one entry per joint
 template <class T>
@@ -58,11 +56,11 @@ RobotErrors plant_errors(const RobotErrorSection& s, int dof, std::uint64_t seed
       if (s.link_offset_std_mm > 0) offset(a) += s.link_offset_std_mm * offsets.normal();
       if (s.link_rotation_std_deg > 0) rotation(a) += s.link_rotation_std_deg * turns.normal();
     }
-    e.link_offset[j] = offset * kMm;
-    if (!rotation.isZero(0.0)) e.link_rotation[j] = turn(rotation * kDeg);
+    e.link_offset[j] = from_mm(offset);
+    if (!rotation.isZero(0.0)) e.link_rotation[j] = turn(from_deg(rotation));
   }
   e.payload_mass = s.payload_mass_kg;
-  e.payload_com = vec(s.payload_com_mm) * kMm;
+  e.payload_com = from_mm(vec(s.payload_com_mm));
   return e;
 }
 

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "run/controllers.hpp"
+#include "run/run_config.hpp"
+#include "run/world.hpp"
 
 namespace ppfc::app {
 
 namespace {
-
-// control periods beyond the deviation that end the run: more than max_s
-int lost_steps_limit(const Scenario& s) {
-  return 1 + static_cast<int>(
-                 std::floor(s.sim.max_path_deviation_s / (s.controller.dt_ms * 1e-3) + 1e-9));
-}
 
 // arc length reached along the path, 0 to 1
 double completion(const Path& path, const SegmentLocation& loc) {
@@ -46,17 +41,16 @@ Deviation deviation(const PolylineDistance& achievable, const Path& path,
 PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
     : path_(w.path),
       achievable_(w.achievable_tool_path),
-      max_deviation_(w.scenario.sim.max_path_deviation_mm * 1e-3),
-      max_gap_deviation_(w.scenario.sim.max_gap_deviation_mm * 1e-3),
-      lost_steps_limit_(lost_steps_limit(w.scenario)),
+      limits_(w.config.print),
       hook_(std::move(hook)),
       u0_(Eigen::VectorXd::Zero(w.model.dof())) {
-  if (w.scenario.controller.kind == ControllerKind::clik) {
-    clik_ = std::make_unique<ClikController>(w.model, w.path, clik_gains(w.scenario),
-                                             layer_height_controller(w.scenario));
+  const RunConfig& c = w.config;
+  if (c.kind == ControllerKind::clik) {
+    clik_ = std::make_unique<ClikController>(
+        w.model, w.path, c.clik, std::make_unique<LayerHeightController>(c.layer_height));
   } else {
     ppfc_ = std::make_unique<PathFollowingController>(
-        w.model, w.path, controller_config(w.scenario), layer_height_controller(w.scenario));
+        w.model, w.path, c.ppfc, std::make_unique<LayerHeightController>(c.layer_height));
   }
 }
 
@@ -88,10 +82,10 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
 std::optional<std::string> PrintPhase::outcome(const Eigen::Vector3d& p) {
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
-  const bool far = d.across > max_deviation_ || d.along_normal > max_gap_deviation_;
+  const bool far = d.across > limits_.max_deviation || d.along_normal > limits_.max_gap_deviation;
   lost_steps_ = far ? lost_steps_ + 1 : 0;
   if (status_ == StepStatus::path_complete) return "completed";
-  if (lost_steps_ >= lost_steps_limit_) return "lost_path";
+  if (lost_steps_ >= limits_.lost_steps) return "lost_path";
   if (status_ == StepStatus::stopped) return "controller_stopped";
   return std::nullopt;
 }

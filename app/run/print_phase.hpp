@@ -17,10 +17,19 @@
 #include "metrics/polyline_distance.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/clik_controller.hpp"
+#include "ppfc/path.hpp"
 #include "ppfc/path_following_controller.hpp"
-#include "run/world.hpp"
 
 namespace ppfc::app {
+
+struct World;
+
+// when the print has lost its path (sim.max_path_deviation_*, max_gap_deviation_mm)
+struct PrintLimits {
+  double max_deviation = 2e-3;       // m across the achievable path (along the skin)
+  double max_gap_deviation = 10e-3;  // m along its normal
+  int lost_steps = 21;               // control periods beyond either that end the run
+};
 
 using PrintStepHook = std::function<void(const PathFollowingController&, const StepResult&)>;
 
@@ -44,8 +53,7 @@ class PrintPhase {
  private:
   const Path& path_;
   const PolylineDistance achievable_;
-  const double max_deviation_, max_gap_deviation_;
-  const int lost_steps_limit_;
+  const PrintLimits limits_;
   std::unique_ptr<PathFollowingController> ppfc_;
   std::unique_ptr<ClikController> clik_;
   PrintStepHook hook_;

@@ -6,46 +6,47 @@
 
 namespace ppfc::app {
 
-Eigen::Vector3d beam_direction(const RangefinderSection& config) {
-  const Vec3& d = config.direction;
-  if (d == Vec3{0.0, 0.0, 1.0}) return Eigen::Vector3d::UnitZ();
-  return Eigen::Vector3d(d[0], d[1], d[2]).normalized();
-}
+namespace {
 
-RangefinderModel::RangefinderModel(const RangefinderSection& config, std::uint64_t seed)
-    : config_(config), beam_z_(beam_direction(config).z()), random_(seed) {
-  if (!(config_.rate_hz > 0)) throw Error("rangefinder: rate_hz must be positive");
+// the readout's unit, mm, in m and back
+constexpr double kReadoutPerMetre = 1e3, kMetresPerReadout = 1e-3;
+
+}  // namespace
+
+RangefinderModel::RangefinderModel(const RangefinderConfig& config, std::uint64_t seed)
+    : config_(config), beam_z_(config.direction.z()), random_(seed) {
+  if (!(config_.rate > 0)) throw Error("rangefinder: rate_hz must be positive");
   if (!(beam_z_ > 0)) throw Error("rangefinder: the beam must point towards the skin");
 }
 
 double RangefinderModel::gap_of_range(double range) const {
-  return range * beam_z_ + config_.offset_mm[2] * 1e-3;
+  return range * beam_z_ + config_.offset.z();
 }
 
 void RangefinderModel::observe(double t, double true_range, double tolerance) {
   // take every sample due by t on the sensor's own clock
-  const double period = 1.0 / config_.rate_hz;
+  const double period = 1.0 / config_.rate;
+  const RangefinderConfig::Readout& device = config_.readout;
   while (sample_due(t, tolerance)) {
     ++samples_;
     SensorReading r;
-    const double range_mm = true_range * 1e3;
+    const double range_mm = true_range * kReadoutPerMetre;
     const bool in_range =
-        true_range >= 0 && range_mm >= config_.min_range_mm && range_mm <= config_.max_range_mm;
+        true_range >= 0 && range_mm >= device.min_range_mm && range_mm <= device.max_range_mm;
     if (in_range && !random_.bernoulli(config_.dropout_prob)) {
-      double measured =
-          range_mm + config_.surface_bias_mm + config_.noise_std_mm * random_.normal();
-      if (config_.resolution_mm > 0) {
-        measured = config_.resolution_mm * std::round(measured / config_.resolution_mm);
+      double measured = range_mm + device.surface_bias_mm + device.noise_std_mm * random_.normal();
+      if (device.resolution_mm > 0) {
+        measured = device.resolution_mm * std::round(measured / device.resolution_mm);
       }
       // the gap at the nozzle, from the mount's geometry
-      r.value = (measured * beam_z_ + config_.offset_mm[2]) * 1e-3;
+      r.value = (measured * beam_z_ + device.mount_z_mm) * kMetresPerReadout;
       r.valid = std::isfinite(r.value);
     }
     // a lost sample repeats the last valid one for hold_ms, then reads invalid
     if (r.valid) {
       last_valid_ = r;
       last_valid_time_ = next_sample_time_;
-    } else if (next_sample_time_ - last_valid_time_ <= config_.hold_ms * 1e-3 + 1e-12) {
+    } else if (next_sample_time_ - last_valid_time_ <= config_.hold + 1e-12) {
       r = last_valid_;
     }
     // a faulty driver: NaN, yet flagged valid (drawn only when enabled, so
@@ -56,7 +57,7 @@ void RangefinderModel::observe(double t, double true_range, double tolerance) {
       ++nan_samples_;
     }
     if (!r.valid) ++invalid_samples_;
-    pending_.push_back({next_sample_time_ + config_.latency_ms * 1e-3, r});
+    pending_.push_back({next_sample_time_ + config_.latency, r});
     next_sample_time_ += period;
   }
   // deliver what is due

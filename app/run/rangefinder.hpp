@@ -10,8 +10,31 @@
 
 namespace ppfc::app {
 
-// rangefinder.direction as a unit vector (tool frame); exactly z by default
-Eigen::Vector3d beam_direction(const RangefinderSection& config);
+// The rangefinder's settings (rangefinder.*), in SI but for its readout: the
+// device reports ranges in its own unit, mm, and its noise, resolution, bias
+// and window are the datasheet's in that unit; the reading it delivers is SI.
+struct RangefinderConfig {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();      // m, the sensor from the tip, tool frame
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // its beam, tool frame, unit
+  double spot_diameter = 0.0;                            // m (0: a ray)
+  double rate = 100.0;                                   // Hz
+  double latency = 0.0;                                  // s
+  double hold = 0.0;  // s: a lost sample repeats the last valid reading this long
+  double min_range = 0.0, max_range = 0.05;  // m
+  double dropout_prob = 0.0;
+  double nan_prob = 0.0;  // a sample arrives as NaN, flagged valid (a faulty driver)
+  // the device's readout, mm: the range window, the noise, the resolution,
+  // the bias on skin, and the mount's offset along the nozzle (the head's
+  // integrator adds it to the range's part along the nozzle)
+  struct Readout {
+    double min_range_mm = 0.0, max_range_mm = 50.0;
+    double noise_std_mm = 0.005, resolution_mm = 0.001, surface_bias_mm = 0.0;
+    double mount_z_mm = 0.0;
+  } readout;
+};
+
+// rangefinder.* as the model's settings (run/run_config.cpp, with the run's)
+RangefinderConfig rangefinder_config(const RangefinderSection& section);
 
 // The distance sensor beside the nozzle (an Acuity AR-100 in the paper) as
 // the controller sees it: sampled at rate_hz, delivered latency_ms late, with
@@ -28,7 +51,7 @@ Eigen::Vector3d beam_direction(const RangefinderSection& config);
 // the systematic error of the mount.
 class RangefinderModel {
  public:
-  RangefinderModel(const RangefinderSection& config, std::uint64_t seed);
+  RangefinderModel(const RangefinderConfig& config, std::uint64_t seed);
 
   // feed the true range along the beam (m) at time t (s); negative means no
   // surface hit. Call at least at the sensor rate; samples are taken on the
@@ -56,7 +79,7 @@ class RangefinderModel {
     double time;
     SensorReading reading;
   };
-  RangefinderSection config_;
+  RangefinderConfig config_;
   double beam_z_ = 1.0;  // d_z of the unit beam direction
   Random random_;
   double next_sample_time_ = 0.0;

@@ -5,9 +5,10 @@
 #include "common/random.hpp"
 #include "ppfc/error.hpp"
 #include "run/rangefinder.hpp"
+#include "run/run_config.hpp"
+#include "run/world.hpp"
 #include "sim/robot_errors.hpp"
 #include "sim/scene.hpp"
-#include "surface/mesh_io.hpp"
 
 namespace ppfc::app {
 
@@ -27,31 +28,20 @@ void apply_plant_errors(mjModel& m, const RobotErrors& errors) {
   apply_robot_errors(m, bodies, m.site_bodyid[nozzle], errors);
 }
 
-// the scene's model with the scenario's elasticity, physics step and errors
-ModelPtr robot_scene(const Scenario& s, const std::string& skin_stl, SceneLayout layout,
-                     const RobotErrors& errors) {
-  const ElasticitySection& e = s.elasticity;
-  layout.elasticity = {e.stiffness_nm_rad, e.damping_nms_rad, e.motor_inertia_kgm2};
-  ModelPtr model = load_scene(s.robot.mjcf, skin_stl, layout);
-  model->opt.timestep = s.sim.timestep_ms * 1e-3;
-  apply_plant_errors(*model, errors);
-  return model;
-}
-
-// the scene: the true skin (a mocap body when the patient moves), the
-// rangefinder on its mount in the tool frame, the joints' elasticity, the
-// scenario's physics step, the robot's own errors
+// the run's plant: a copy of its scene (the true skin, the rangefinder on
+// its mount, the joints' elasticity, the physics step, the robot's own
+// errors), at rest where the controller reads q_start
 Plant make_plant(const World& w) {
-  const Scenario& s = w.scenario;
-  Plant plant(robot_scene(s, to_binary_stl(w.true_skin), scene_layout(w), w.robot_errors));
+  const RunConfig& c = w.config;
+  Plant plant(copy_model(*w.scene));
   if (plant.dof() != w.model.dof()) {
-    throw Error(s.robot.mjcf + ": the plant has " + std::to_string(plant.dof()) +
-                " joints, the chain of " + s.robot.urdf + " " + std::to_string(w.model.dof()));
+    throw Error(c.robot.mjcf + ": the plant has " + std::to_string(plant.dof()) +
+                " joints, the chain of " + c.robot.urdf + " " + std::to_string(w.model.dof()));
   }
-  plant.set_friction_enabled(s.sim.friction);
+  plant.set_friction_enabled(c.robot.friction);
   // farther than the sensor's maximum range is out of range whatever it hits
   // (RangefinderModel), so the ray need not look beyond it
-  plant.set_range_limit(s.rangefinder.max_range_mm * 1e-3);
+  plant.set_range_limit(c.rangefinder.max_range);
   // the plant where the controller reads q_start: its angles are the reading plus the offsets
   plant.reset(w.q_start + w.robot_errors.joint_offset);
   return plant;
@@ -59,32 +49,39 @@ Plant make_plant(const World& w) {
 
 }  // namespace
 
-SceneLayout scene_layout(const World& w) {
-  const RangefinderSection& r = w.scenario.rangefinder;
+SceneLayout scene_layout(const RangefinderConfig& rangefinder, bool movable_skin) {
   SceneLayout layout;
-  layout.movable_skin = w.skin_motion.moving();
-  layout.rangefinder_offset =
-      Eigen::Vector3d(r.offset_mm[0], r.offset_mm[1], r.offset_mm[2]) * 1e-3;
-  layout.rangefinder_direction = beam_direction(r);
+  layout.movable_skin = movable_skin;
+  layout.rangefinder_offset = rangefinder.offset;
+  layout.rangefinder_direction = rangefinder.direction;
   return layout;
 }
 
-bool robot_differs(const Scenario& s, const RobotErrors& errors) {
+ModelPtr plant_scene(const RobotConfig& robot, SceneLayout layout, const std::string& skin_stl,
+                     const RobotErrors& errors) {
+  layout.elasticity = robot.elasticity;
+  ModelPtr model = load_scene(robot.mjcf, skin_stl, layout);
+  model->opt.timestep = robot.timestep;
+  apply_plant_errors(*model, errors);
+  return model;
+}
+
+bool robot_differs(const RobotConfig& robot, const RobotErrors& errors) {
   if (errors.kinematic()) return true;
-  for (double k : s.elasticity.stiffness_nm_rad) {
+  for (double k : robot.elasticity.stiffness) {
     if (k > 0) return true;
   }
   return false;
 }
 
-Eigen::Isometry3d robot_belief(const Scenario& s, const RobotModel& model,
-                               const RobotErrors& errors, const Eigen::VectorXd& q) {
-  Plant plant(robot_scene(s, "", SceneLayout{}, errors));
+Eigen::Isometry3d robot_belief(const RobotConfig& robot, const mjModel& scene,
+                               const RobotModel& model, const RobotErrors& errors,
+                               const Eigen::VectorXd& q) {
+  Plant plant(copy_model(scene));
   plant.reset(q + errors.joint_offset);
   // what the controller reads there, through its own kinematics
   const Eigen::VectorXd read =
-      (s.elasticity.measured == MeasuredSide::motor ? Eigen::VectorXd(plant.motor_q())
-                                                    : Eigen::VectorXd(plant.q())) -
+      (robot.measures_motor ? Eigen::VectorXd(plant.motor_q()) : Eigen::VectorXd(plant.q())) -
       errors.joint_offset;
   Kinematics kin(model.dof());
   forward_kinematics(model, read, kin);
@@ -97,17 +94,17 @@ Eigen::Isometry3d robot_belief(const Scenario& s, const RobotModel& model,
 SimulatedRobot::SimulatedRobot(const World& w)
     : truth_(*w.truth),
       motion_(w.skin_motion),
-      spot_diameter_(w.scenario.rangefinder.spot_diameter_mm * 1e-3),
+      spot_diameter_(w.config.rangefinder.spot_diameter),
       plant_(make_plant(w)),
-      kinematic_(w.scenario.sim.plant == PlantKind::kinematic),
-      joints_(joint_controller_config(
-          plant_, w.scenario.sim.joint_bandwidth_hz, w.scenario.sim.joint_damping_ratio,
-          w.scenario.controller.dt_ms * 1e-3, w.scenario.sim.command_latency_ms * 1e-3,
-          w.scenario.sim.friction_compensation)),
+      kinematic_(w.config.robot.plant == PlantKind::kinematic),
+      joints_(joint_controller_config(plant_, w.config.robot.joint_bandwidth_hz,
+                                      w.config.robot.joint_damping_ratio,
+                                      w.config.robot.control_period, w.config.robot.command_latency,
+                                      w.config.robot.friction_compensation)),
       stream_(plant_.dof(), joints_.config().stream),
-      encoders_(w.scenario.encoder, w.robot_errors.joint_offset, plant_.timestep(),
+      encoders_(w.config.encoders, w.robot_errors.joint_offset, plant_.timestep(),
                 derive_seed(w.scenario.seed, 6)),
-      measures_motor_(w.scenario.elasticity.measured == MeasuredSide::motor) {
+      measures_motor_(w.config.robot.measures_motor) {
   if (w.robot_errors.payload_mass > 0) {
     const int nozzle = mj_name2id(plant_.model(), mjOBJ_SITE, kToolSite);
     payload_ =

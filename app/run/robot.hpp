@@ -11,29 +11,57 @@
 #include <functional>
 #include <memory>
 
+#include "ppfc/robot_model.hpp"
 #include "run/encoders.hpp"
-#include "run/world.hpp"
+#include "run/rangefinder.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/command_stream.hpp"
 #include "sim/joint_controller.hpp"
 #include "sim/plant.hpp"
 #include "sim/robot_errors.hpp"
 #include "sim/scene.hpp"
+#include "surface/skin_motion.hpp"
+#include "surface/surface_query.hpp"
 
 namespace ppfc::app {
 
-// where the scene puts the skin and the rangefinder for a world
-SceneLayout scene_layout(const World& w);
+struct World;
+
+// the plant and its joint velocity interface (sim.*, elasticity.*), SI
+struct RobotConfig {
+  std::string mjcf, urdf;  // the scene, and the chain the controller models (for messages)
+  double timestep = 1e-3;  // s: the physics step, the interface's sample period
+  PlantKind plant = PlantKind::mujoco;
+  bool friction = true;  // Gaz et al.'s joint friction in the plant
+  // the interface's computed-torque loop (sim/joint_controller.hpp)
+  double joint_bandwidth_hz = 10.0, joint_damping_ratio = 1.0, friction_compensation = 0.8;
+  double command_latency = 0.0;  // s
+  double control_period = 0.01;  // s, the controller's
+  JointElasticity elasticity;    // series-elastic joints (sim/elastic_joints.hpp)
+  bool measures_motor = true;    // the controller reads the motor side
+};
+
+// where the scene puts the skin (a mocap body when it moves) and the rangefinder
+SceneLayout scene_layout(const RangefinderConfig& rangefinder, bool movable_skin);
+
+// The scene the plant runs, compiled once per run (World::scene) and copied
+// into each plant: robot.mjcf with skin_stl as the skin (none when empty),
+// the rangefinder on its mount, the joints' elasticity, the physics step and
+// the robot's own errors
+ModelPtr plant_scene(const RobotConfig& robot, SceneLayout layout, const std::string& skin_stl,
+                     const RobotErrors& errors);
 
 // The robot's own view of where its nozzle is, against where it is, at rest
-// where the controller reads q (the arm alone, with its errors and elastic
+// where the controller reads q (the arm of scene, with its errors and elastic
 // joints at static equilibrium): the transform that takes the nozzle's true
 // pose to the one the controller's forward kinematics gives
-Eigen::Isometry3d robot_belief(const Scenario& s, const RobotModel& model,
-                               const RobotErrors& errors, const Eigen::VectorXd& q);
+Eigen::Isometry3d robot_belief(const RobotConfig& robot, const mjModel& scene,
+                               const RobotModel& model, const RobotErrors& errors,
+                               const Eigen::VectorXd& q);
 
 // the plant differs from the controller's model where it stands (its
 // kinematics, or joints that sag): robot_belief is not the identity
-bool robot_differs(const Scenario& s, const RobotErrors& errors);
+bool robot_differs(const RobotConfig& robot, const RobotErrors& errors);
 
 // what the true robot did wrong, counted between control instants: the
 // physics steps with a joint beyond its limits (each joint counted), and

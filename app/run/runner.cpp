@@ -26,12 +26,11 @@ struct RunParts {
       : robot(w),
         approach(w),
         print(w, options.on_print_step),
-        sensor(w.scenario.rangefinder, derive_seed(w.scenario.seed, 2)),
+        sensor(w.config.rangefinder, derive_seed(w.scenario.seed, 2)),
         folder(options.out_dir.empty()
                    ? nullptr
                    : std::make_unique<RunFolderWriter>(options.out_dir, robot.plant().dof())),
-        recorder(folder.get(), robot.plant().acceleration_limits(),
-                 w.scenario.controller.dt_ms * 1e-3) {}
+        recorder(folder.get(), robot.plant().acceleration_limits(), w.config.control_period) {}
   SimulatedRobot robot;
   ApproachPhase approach;
   PrintPhase print;
@@ -66,9 +65,8 @@ std::vector<Eigen::Vector3d> tracked_points(const World& w, const std::vector<Tr
       continue;
     }
     if (!moving) {
-      moving = std::make_unique<MovingAchievablePath>(w.path, w.achievable_tool_path,
-                                                      w.skin_seen_by_robot(),
-                                                      w.scenario.layer_height.target_mm * 1e-3);
+      moving = std::make_unique<MovingAchievablePath>(
+          w.path, w.achievable_tool_path, w.skin_seen_by_robot(), w.config.layer_height.target);
     }
     out.push_back(tracked_point(*moving, r));
   }
@@ -78,58 +76,23 @@ std::vector<Eigen::Vector3d> tracked_points(const World& w, const std::vector<Tr
 // what the trace determines (metrics.hpp), with each printing row's samples
 void trace_metrics(const World& w, const std::vector<TraceRow>& trace, RunMetrics& m,
                    std::vector<PrintedSample>& printed) {
-  const Scenario& s = w.scenario;
   const std::vector<Eigen::Vector3d> tracked = tracked_points(w, trace);
-  compute_error_metrics(trace, w.path, s.layer_height.target_mm * 1e-3, m, &w.achievable_tool_path,
+  compute_error_metrics(trace, w.path, w.config.layer_height.target, m, &w.achievable_tool_path,
                         &tracked, &printed);
-  for (const TraceRow& r : trace) {
-    m.solve_overruns += r.solve_us > s.controller.time_limit_ms * 1e3;
-  }
-}
-
-// the print head of extruder.* in the bead model's terms (SI)
-ExtruderSettings extruder_settings(const Scenario& s) {
-  ExtruderSettings e;
-  e.mode = s.extruder.mode == ExtruderMode::speed_proportional ? FlowMode::speed_proportional
-                                                               : FlowMode::constant_flow;
-  e.area = s.extruder.bead_width_mm * 1e-3 * s.layer_height.target_mm * 1e-3;
-  e.path_speed = s.path.speed_mm_s * 1e-3;
-  e.response = s.extruder.response_ms * 1e-3;
-  return e;
-}
-
-// Where the bead landed and how wide it is: the true nozzle's deposit
-// points with the width the bead's volume per mm spreads to at the true gap
-// (conservation of volume: width = (Q / v) / gap), at most kWidestBead times
-// the nominal width, and none where the nozzle is in the skin; each
-// measured against the plan's segment the robot was following (its row's k_hat)
-std::vector<BeadSample> bead_samples(const std::vector<DepositPoint>& deposit,
-                                     const std::vector<TraceRow>& trace, double nominal) {
-  constexpr double kWidestBead = 3.0;
-  std::vector<BeadSample> out;
-  out.reserve(deposit.size());
-  for (const DepositPoint& d : deposit) {
-    const double volume = d.volume_per_mm * 1e-6;  // mm^3/mm -> m^2
-    const double width =
-        d.gap > 0 && std::isfinite(volume) ? std::min(volume / d.gap, kWidestBead * nominal) : 0.0;
-    const int segment = d.row < trace.size() ? trace[d.row].k_hat : -1;
-    out.push_back({d.t, d.point, d.axis, d.gap, width, segment});
-  }
-  return out;
+  m.solve_overruns = solve_overruns(trace, w.config.solve_time_limit);
 }
 
 // the bead's volumes, then what the skin got (metrics/skin_metrics.hpp),
 // each deposit point's samples kept with it
 void bead_metrics(const World& w, StepRecorder& recorder, RunMetrics& m) {
-  const Scenario& s = w.scenario;
-  const BeadVolume bead = bead_volume(recorder.trace(), extruder_settings(s));
+  const RunConfig& c = w.config;
+  const BeadVolume bead = bead_volume(recorder.trace(), c.extruder);
   m.bead_volume_cv = bead.cv;
   recorder.set_volumes(bead.per_row);
-  const double width = s.extruder.bead_width_mm * 1e-3;
   std::vector<SkinSample> samples;
   static_cast<SkinMetrics&>(m) =
-      skin_metrics(bead_samples(recorder.deposit(), recorder.trace(), width), w.intended,
-                   s.layer_height.target_mm * 1e-3, width, &samples);
+      skin_metrics(bead_samples(recorder.deposit(), recorder.trace(), c.bead_width), w.intended,
+                   c.layer_height.target, c.bead_width, &samples);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     recorder.deposit()[i].placement_mm = samples[i].placement_mm;
     recorder.deposit()[i].true_angle_deg = samples[i].true_angle_deg;
@@ -145,8 +108,8 @@ struct RangefinderTiming {
   double tolerance = RangefinderModel::kDueTolerance;  // s
 };
 
-RangefinderTiming rangefinder_timing(const Scenario& s, double physics_step) {
-  const double periods = 1e3 / s.rangefinder.rate_hz / s.controller.dt_ms;
+RangefinderTiming rangefinder_timing(const RunConfig& c, double physics_step) {
+  const double periods = 1.0 / c.rangefinder.rate / c.control_period;
   if (std::abs(periods - std::round(periods)) < 1e-9 && std::round(periods) >= 1) return {};
   return {true, 0.5 * physics_step};
 }
@@ -265,17 +228,17 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
   SimulatedRobot& robot = parts.robot;
   Plant& plant = robot.plant();
   StepRecorder& recorder = parts.recorder;
-  const int substeps = static_cast<int>(std::lround(s.controller.dt_ms * 1e-3 / plant.timestep()));
+  const int substeps = static_cast<int>(std::lround(w.config.control_period / plant.timestep()));
   std::string outcome = "time_limit";
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
   Kinematics kin(plant.dof());
   bool printing = false;
   StepClock clock;
-  const RangefinderTiming timing = rangefinder_timing(s, plant.timestep());
+  const RangefinderTiming timing = rangefinder_timing(w.config, plant.timestep());
   const auto sense = [&] { sample_rangefinder(robot, timing, parts.sensor); };
   const std::function<void()> between = timing.every_step ? sense : std::function<void()>([] {});
 
-  while (plant.time() <= s.sim.time_limit_s) {
+  while (plant.time() <= w.config.time_limit) {
     if (!plant.healthy()) {
       outcome = "diverged";
       break;

@@ -9,6 +9,8 @@
 #include "run/plant_errors.hpp"
 #include "run/rangefinder.hpp"
 #include "run/robot.hpp"
+#include "run/run_config.hpp"
+#include "surface/mesh_io.hpp"
 #include "surface/skin.hpp"
 
 namespace ppfc::app {
@@ -47,11 +49,11 @@ RobotModel robot_model(const Scenario& s) {
 // the start: the tool over point 0 at the clearance, its axis along n_d,0;
 // and every point of the path reachable, followed from there (about a
 // hundred of them, evenly spaced, suffice at sub-millimetre spacing)
-Eigen::VectorXd start_configuration(const Scenario& s, const RobotModel& model, const Path& path) {
+Eigen::VectorXd start_configuration(const Scenario& s, const RunConfig& c, const RobotModel& model,
+                                    const Path& path) {
   const Eigen::VectorXd seed =
       Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), model.dof());
-  const Eigen::Vector3d start =
-      path.point(0) - s.path.approach_clearance_mm * 1e-3 * path.normal(0);
+  const Eigen::Vector3d start = path.point(0) - c.approach_clearance * path.normal(0);
   const IkResult ik = solve_tool_ik(model, start, path.normal(0), seed);
   if (!ik.converged) {
     fail(s, "the arm cannot reach the approach pose above path point 0 (" +
@@ -75,10 +77,10 @@ Eigen::VectorXd start_configuration(const Scenario& s, const RobotModel& model, 
 
 // the tool path a perfect controller prints through the calibration error:
 // each p_d,k carried along n_d,k onto the true skin, lifted by h_d
-Eigen::Matrix3Xd achievable_tool_path(const Scenario& s, const SurfaceQuery& truth,
-                                      const Path& path) {
+Eigen::Matrix3Xd achievable_tool_path(const Scenario& s, const RunConfig& c,
+                                      const SurfaceQuery& truth, const Path& path) {
   constexpr double kLookBack = 0.05;  // m: the true skin may lie above the perceived one
-  const double target = s.layer_height.target_mm * 1e-3;
+  const double target = c.layer_height.target;
   Eigen::Matrix3Xd achievable(3, path.size());
   for (int k = 0; k < path.size(); ++k) {
     const std::optional<SurfaceHit> hit =
@@ -133,16 +135,15 @@ std::string mm(double metres) {
 // first point), its beam must meet the skin from outside, within its range.
 // Refused otherwise. A mount that will misread the gap there, or that sees
 // nothing where the approach starts, is a warning.
-void check_mount(const Scenario& s, const RobotModel& model, const Eigen::Vector3d& approach_end,
-                 const Eigen::VectorXd& q_start, const SurfaceQuery& truth,
-                 std::vector<std::string>& warnings) {
-  const RangefinderSection& r = s.rangefinder;
+void check_mount(const Scenario& s, const RunConfig& c, const RobotModel& model,
+                 const Eigen::Vector3d& approach_end, const Eigen::VectorXd& q_start,
+                 const SurfaceQuery& truth, std::vector<std::string>& warnings) {
+  const RangefinderConfig& r = c.rangefinder;
   Kinematics kin(model.dof());
   forward_kinematics(model, q_start, kin);
-  const Eigen::Vector3d offset =
-      Eigen::Vector3d(r.offset_mm[0], r.offset_mm[1], r.offset_mm[2]) * 1e-3;
-  const Eigen::Vector3d beam = kin.R * beam_direction(r);
-  const double h_d = s.layer_height.target_mm * 1e-3;
+  const Eigen::Vector3d offset = r.offset;
+  const Eigen::Vector3d beam = kin.R * r.direction;
+  const double h_d = c.layer_height.target;
   const std::string keys = "keys 'rangefinder.offset_mm' and 'rangefinder.direction': ";
   const std::string where = "with the nozzle at layer_height.target_mm over the first path point";
   const Eigen::Vector3d sensor = approach_end + kin.R * offset;
@@ -152,26 +153,25 @@ void check_mount(const Scenario& s, const RobotModel& model, const Eigen::Vector
                 " (offset z runs along the nozzle towards the skin: a sensor above the tip has "
                 "a negative z)");
   }
-  const std::optional<SurfaceHit> hit = truth.ray(sensor, beam, r.max_range_mm * 1e-3);
+  const std::optional<SurfaceHit> hit = truth.ray(sensor, beam, r.max_range);
   if (!hit) {
-    fail(s, keys + "the beam meets no skin within rangefinder.max_range_mm (" +
-                mm(r.max_range_mm * 1e-3) + ") " + where);
+    fail(s, keys + "the beam meets no skin within rangefinder.max_range_mm (" + mm(r.max_range) +
+                ") " + where);
   }
-  if (hit->distance < r.min_range_mm * 1e-3) {
+  if (hit->distance < r.min_range) {
     fail(s, keys + "the beam meets the skin " + mm(hit->distance) + " away " + where +
-                ", nearer than rangefinder.min_range_mm (" + mm(r.min_range_mm * 1e-3) + ")");
+                ", nearer than rangefinder.min_range_mm (" + mm(r.min_range) + ")");
   }
   const double range = hit->distance;
-  const std::optional<SurfaceHit> start =
-      truth.ray(kin.p + kin.R * offset, beam, r.max_range_mm * 1e-3);
-  if (!start || start->distance < r.min_range_mm * 1e-3) {
+  const std::optional<SurfaceHit> start = truth.ray(kin.p + kin.R * offset, beam, r.max_range);
+  if (!start || start->distance < r.min_range) {
     warnings.push_back(
         "rangefinder: where the approach starts (path.approach_clearance_mm over "
         "the first path point) the beam sees no skin within its range: the "
         "approach will find no gap to settle on");
   }
   // the gap the mount reads there, and where it will hold the nozzle
-  const double reading = range * beam_direction(r).z() + offset.z();
+  const double reading = range * r.direction.z() + offset.z();
   if (std::abs(reading - h_d) > 0.1e-3) {
     const double held = 2 * h_d - reading;
     warnings.push_back("rangefinder: with the nozzle " + mm(h_d) +
@@ -190,18 +190,20 @@ struct Planned {
   Eigen::VectorXd q_start;
 };
 
-Planned plan_seen(const Scenario& s, const RobotModel& model, const TriangleMesh& surface,
-                  const Eigen::Isometry3d& seen, const Eigen::Isometry3d& skin_frame) {
+Planned plan_seen(const Scenario& s, const RunConfig& c, const RobotModel& model,
+                  const TriangleMesh& surface, const Eigen::Isometry3d& seen,
+                  const Eigen::Isometry3d& skin_frame) {
   const SurfaceQuery perceived(surface.transformed(seen));
   PlannedPath plan = plan_path(s.path, perceived, seen * skin_frame);
   Path path(plan.points, plan.normals);
-  Eigen::VectorXd q_start = start_configuration(s, model, path);
+  Eigen::VectorXd q_start = start_configuration(s, c, model, path);
   return {std::move(plan), std::move(path), std::move(q_start)};
 }
 
 }  // namespace
 
 World build_world(const Scenario& s) {
+  RunConfig config = run_config(s);
   RobotModel model = robot_model(s);
   // the true skin in the robot base frame, and what the camera saw of it
   const Eigen::Isometry3d skin_frame = skin_pose(s.skin);
@@ -214,27 +216,33 @@ World build_world(const Scenario& s) {
   const TriangleMesh& surface = scan ? scan->surface : true_skin;
   RobotErrors errors =
       plant_errors(s.robot_error, model.dof(), derive_seed(s.seed, 5), s.source_file);
-  // the print path on the perceived skin. A registration made with this
-  // robot carries its own errors where the approach starts: the skin is
-  // perceived where the robot's kinematics put what its nozzle would touch
+  SkinMotion motion(s.patient, skin_frame.linear(), derive_seed(s.seed, 4));
+  // the print path on the perceived skin
   Eigen::Isometry3d error = calibration, view = Eigen::Isometry3d::Identity();
-  Planned planned = plan_seen(s, model, surface, error, skin_frame);
+  Planned planned = plan_seen(s, config, model, surface, error, skin_frame);
+  // the plant's scene, compiled once for the run. A registration made with
+  // this robot carries its own errors where the approach starts: the skin is
+  // perceived where the robot's kinematics put what its nozzle would touch
+  std::string skin_stl = to_binary_stl(true_skin);
+  ModelPtr scene = plant_scene(config.robot, scene_layout(config.rangefinder, motion.moving()),
+                               skin_stl, errors);
   std::unique_ptr<SurfaceQuery> robot_skin;
-  if (s.calibration.absorbs_robot_errors && robot_differs(s, errors)) {
-    view = robot_belief(s, model, errors, planned.q_start);
+  if (s.calibration.absorbs_robot_errors && robot_differs(config.robot, errors)) {
+    view = robot_belief(config.robot, *scene, model, errors, planned.q_start);
     error = calibration * view;
-    planned = plan_seen(s, model, surface, error, skin_frame);
+    planned = plan_seen(s, config, model, surface, error, skin_frame);
     robot_skin = std::make_unique<SurfaceQuery>(true_skin.transformed(view));
   }
   const SurfaceQuery& seen = robot_skin ? *robot_skin : *truth;
-  Eigen::Matrix3Xd achievable = achievable_tool_path(s, seen, planned.path);
+  Eigen::Matrix3Xd achievable = achievable_tool_path(s, config, seen, planned.path);
   std::vector<std::string> warnings;
-  check_mount(s, model, achievable.col(0), planned.q_start, seen, warnings);
+  check_mount(s, config, model, achievable.col(0), planned.q_start, seen, warnings);
   IntendedPath intended = intended_path(planned.path, error, *truth);
-  SkinMotion motion(s.patient, skin_frame.linear(), derive_seed(s.seed, 4));
   return {s,
+          std::move(config),
           std::move(model),
           std::move(true_skin),
+          std::move(skin_stl),
           std::move(truth),
           error,
           std::move(planned.plan),
@@ -247,7 +255,8 @@ World build_world(const Scenario& s) {
           std::move(errors),
           view,
           std::move(robot_skin),
-          std::move(warnings)};
+          std::move(warnings),
+          std::move(scene)};
 }
 
 }  // namespace ppfc::app

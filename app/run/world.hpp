@@ -14,7 +14,9 @@
 #include "metrics/skin_metrics.hpp"
 #include "ppfc/path.hpp"
 #include "ppfc/robot_model.hpp"
+#include "run/run_config.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/mujoco_handles.hpp"
 #include "sim/robot_errors.hpp"
 #include "surface/mesh.hpp"
 #include "surface/path_planner.hpp"
@@ -26,8 +28,11 @@ namespace ppfc::app {
 
 struct World {
   Scenario scenario;
+  // every part's settings in SI (run/run_config.hpp)
+  RunConfig config;
   RobotModel model;
   TriangleMesh true_skin;               // robot base frame
+  std::string skin_stl;                 // its binary STL, as the scene and the run folder hold it
   std::unique_ptr<SurfaceQuery> truth;  // what physics and the rangefinder see
   // perceived = calibration_error * true: the registration's error, and the
   // robot's own where the registration absorbs it
@@ -59,6 +64,8 @@ struct World {
   const SurfaceQuery& skin_seen_by_robot() const { return robot_skin ? *robot_skin : *truth; }
   // what validate and run print before the run (a mount that misreads, ...)
   std::vector<std::string> warnings;
+  // the plant's scene (robot::plant_scene), compiled once: each plant is a copy
+  ModelPtr scene;
 };
 
 // Throws ppfc::Error (naming the scenario file) when the skin, the path or

@@ -1,4 +1,5 @@
-# ppfc_scenario: the scenario schema, its YAML loader, checks and dump (the
+# ppfc_scenario: the scenario schema, its YAML loader, checks and dump (its
+# geometry's sections are ppfc_surface's parameters; the
 # checks of series-elastic joints compile the scene: ppfc_sim; the limits on
 # metrics name the metrics of ppfc_metrics)
 add_library(ppfc_scenario
@@ -14,5 +15,5 @@ add_library(ppfc_scenario
   overlay.cpp)
 target_include_directories(ppfc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_scenario
-  PUBLIC ppfc::controller ppfc_yaml ppfc_common
+  PUBLIC ppfc::controller ppfc_yaml ppfc_common ppfc_surface
   PRIVATE yaml-cpp ppfc_sim ppfc_metrics ppfc_warnings)

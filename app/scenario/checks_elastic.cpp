@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "scenario/blame.hpp"
@@ -91,6 +94,34 @@ auto on_the_scene(const Blame& blame, const Scenario& s, F&& f) {
   }
 }
 
+// What the checks read from the compiled scene, compiled once per process
+// for each MJCF and elasticity (a composed scenario is checked after each of
+// its layers, a study checks every trial, with the same scene): its motors,
+// and the modes of its elastic joints
+template <class Key, class Value, class F>
+Value remembered(const Key& key, F&& compute) {
+  static std::mutex mutex;
+  static std::map<Key, Value> values;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = values.find(key); it != values.end()) return it->second;
+  return values.emplace(key, compute()).first->second;
+}
+
+int scene_motors(const std::string& mjcf) {
+  return remembered<std::string, int>(mjcf, [&] { return load_model(mjcf)->nu; });
+}
+
+ElasticModes scene_modes(const std::string& mjcf, const JointElasticity& joints) {
+  using Key =
+      std::tuple<std::string, std::vector<double>, std::vector<double>, std::vector<double>>;
+  return remembered<Key, ElasticModes>(
+      Key{mjcf, joints.stiffness, joints.damping, joints.motor_inertia}, [&] {
+        SceneLayout layout;
+        layout.elasticity = joints;
+        return elastic_modes(*load_scene(mjcf, "", layout), kElasticPoses);
+      });
+}
+
 }  // namespace
 
 // series-elastic joints (sim/elastic_joints.hpp): on the dynamic plant only,
@@ -111,16 +142,13 @@ void check_elasticity(const Blame& blame, const Scenario& s) {
   }
   const JointElasticity joints{e.stiffness_nm_rad, e.damping_nms_rad, e.motor_inertia_kgm2};
   if (joints.rigid() || s.sim.plant == PlantKind::kinematic) return;
-  const int n = on_the_scene(blame, s, [&] { return load_model(s.robot.mjcf)->nu; });
+  const int n = on_the_scene(blame, s, [&] { return scene_motors(s.robot.mjcf); });
   check_per_joint(blame, "elasticity.stiffness_nm_rad", e.stiffness_nm_rad, n);
   check_per_joint(blame, "elasticity.damping_nms_rad", e.damping_nms_rad, n);
   check_per_joint(blame, "elasticity.motor_inertia_kgm2", e.motor_inertia_kgm2, n);
   if (!springs) return;  // rigid motors in series: check_time_steps' loop
-  SceneLayout layout;
-  layout.elasticity = joints;
-  const ElasticModes modes = on_the_scene(blame, s, [&] {
-    return elastic_modes(*load_scene(s.robot.mjcf, "", layout), kElasticPoses);
-  });
+  const ElasticModes modes =
+      on_the_scene(blame, s, [&] { return scene_modes(s.robot.mjcf, joints); });
   check_spring_rate(blame, s, modes);
   check_motor_loop(blame, s, modes);
 }

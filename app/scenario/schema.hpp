@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -51,6 +52,14 @@ struct Field {
 
 template <class S, class T>
 Field<T> field(S Scenario::*section, T S::*member) {
+  return {[=](Scenario& s) -> T& { return (s.*section).*member; },
+          [=](const Scenario& s) -> const T& { return (s.*section).*member; }};
+}
+
+// a member of a section's base (its geometry's parameters, surface/params.hpp)
+template <class S, class B, class T>
+Field<T> field(S Scenario::*section, T B::*member) {
+  static_assert(std::is_base_of_v<B, S>, "a member of the section or of its base");
   return {[=](Scenario& s) -> T& { return (s.*section).*member; },
           [=](const Scenario& s) -> const T& { return (s.*section).*member; }};
 }

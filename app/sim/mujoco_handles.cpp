@@ -56,6 +56,12 @@ void VfsDeleter::operator()(mjVFS* v) const {
   delete v;
 }
 
+ModelPtr copy_model(const mjModel& model) {
+  ModelPtr copy(mj_copyModel(nullptr, &model));
+  if (!copy) throw Error("MuJoCo could not copy the model");
+  return copy;
+}
+
 DataPtr make_data(const mjModel* model) {
   DataPtr data(mj_makeData(model));
   if (!data) throw Error("MuJoCo could not allocate mjData");

@@ -36,6 +36,11 @@ using VfsPtr = std::unique_ptr<mjVFS, VfsDeleter>;
 // mjData for model; throws ppfc::Error if MuJoCo cannot allocate it
 DataPtr make_data(const mjModel* model);
 
+// a copy of a compiled model (mj_copyModel), the same to the last bit: one
+// compile shared by the plants and the renderer of a run; throws
+// ppfc::Error if MuJoCo cannot allocate it
+ModelPtr copy_model(const mjModel& model);
+
 // an empty scene / context, zeroed with mjv_defaultScene / mjr_defaultContext,
 // for mjv_makeScene / mjr_makeContext to fill
 ScenePtr make_default_scene();

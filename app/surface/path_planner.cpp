@@ -85,7 +85,7 @@ double bisect_spacing(const ProjectedCurve& curve, const Eigen::Vector3d& p, dou
   return hi;
 }
 
-double pattern_area_mm2(const PathSection& path, const Eigen::Matrix3Xd& planar_mm,
+double pattern_area_mm2(const PathPatternParams& path, const Eigen::Matrix3Xd& planar_mm,
                         double length_m) {
   if (path.pattern != Pattern::figure_eight) return length_m / kMm * path.line_spacing_mm;
   const Eigen::Vector3d extent = planar_mm.rowwise().maxCoeff() - planar_mm.rowwise().minCoeff();
@@ -170,7 +170,7 @@ void check_normals_turn_smoothly(const std::vector<SurfaceHit>& hits) {
 
 }  // namespace
 
-PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
+PlannedPath plan_path(const PathPatternParams& path, const SurfaceQuery& perceived,
                       const Eigen::Isometry3d& frame) {
   if (!frame.matrix().allFinite()) throw Error("path: the perceived skin frame is not finite");
   const PlanarPattern pattern(path);

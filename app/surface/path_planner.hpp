@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "scenario/scenario.hpp"
+#include "surface/params.hpp"
 #include "surface/surface_query.hpp"
 
 namespace ppfc::app {
@@ -35,7 +35,7 @@ std::optional<SurfaceHit> surface_below(const SurfaceQuery& surface,
 // point is a ray hit, so it lies on the surface. Throws ppfc::Error naming
 // the point whose ray misses the mesh, a bad parameter, or a path with fewer
 // than 2 points.
-PlannedPath plan_path(const PathSection& path, const SurfaceQuery& perceived,
+PlannedPath plan_path(const PathPatternParams& path, const SurfaceQuery& perceived,
                       const Eigen::Isometry3d& perceived_skin_frame);
 
 // the largest angle between any two of the unit vectors, degrees

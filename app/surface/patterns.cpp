@@ -30,7 +30,7 @@ std::string pattern_name(Pattern pattern) {
   return "unknown";
 }
 
-PlanarPattern::PlanarPattern(const PathSection& path)
+PlanarPattern::PlanarPattern(const PathPatternParams& path)
     : pattern_(path.pattern),
       centre_(path.centre_mm[0], path.centre_mm[1]),
       spacing_(path.line_spacing_mm) {

@@ -1,12 +1,12 @@
 #pragma once
 
 // The print patterns as planar curves c(t), t in [0, t_end], in the skin
-// frame's xy plane, millimetres, around PathSection::centre_mm.
+// frame's xy plane, millimetres, around PathPatternParams::centre_mm.
 
 #include <Eigen/Core>
 #include <string>
 
-#include "scenario/scenario.hpp"
+#include "surface/params.hpp"
 
 namespace ppfc::app {
 
@@ -16,7 +16,7 @@ class PlanarPattern {
  public:
   // throws ppfc::Error on non-finite or non-positive sizes, or an area too
   // small for the line spacing
-  explicit PlanarPattern(const PathSection& path);
+  explicit PlanarPattern(const PathPatternParams& path);
 
   Eigen::Vector2d at(double t) const;
   double t_end() const { return t_end_; }

@@ -30,7 +30,7 @@ constexpr double kEdgeInset = 1e-6;  // spacings
   throw Error(s.str());
 }
 
-void validate_scan(const ScanSection& scan) {
+void validate_scan(const ScanParams& scan) {
   for (double c : scan.camera_mm) {
     if (!std::isfinite(c)) fail("camera_mm", "finite", c);
   }
@@ -145,7 +145,7 @@ struct GridSamples {
 };
 
 // every node viewed and given its noise draw in grid order
-GridSamples sample_grid(const ScanSection& scan, const SurfaceQuery& truth,
+GridSamples sample_grid(const ScanParams& scan, const SurfaceQuery& truth,
                         const Eigen::Isometry3d& frame, const ScanGrid& g,
                         const Eigen::Vector3d& camera, std::uint64_t seed) {
   GridSamples s;
@@ -310,7 +310,7 @@ std::string no_surface_reason(const GridSamples& s, int nodes) {
   return "it views the skin further than max_incidence_deg from its normal everywhere";
 }
 
-Error no_surface_error(const ScanSection& scan, const GridSamples& s, int nodes) {
+Error no_surface_error(const ScanParams& scan, const GridSamples& s, int nodes) {
   std::ostringstream m;
   m.precision(6);
   m << "scan: the camera at (" << scan.camera_mm[0] << ", " << scan.camera_mm[1] << ", "
@@ -324,7 +324,7 @@ Error no_surface_error(const ScanSection& scan, const GridSamples& s, int nodes)
 
 }  // namespace
 
-SkinScan scan_skin(const ScanSection& scan, const SurfaceQuery& truth,
+SkinScan scan_skin(const ScanParams& scan, const SurfaceQuery& truth,
                    const Eigen::Isometry3d& skin_frame, std::uint64_t seed) {
   validate_scan(scan);
   if (!skin_frame.matrix().allFinite()) throw Error("scan: the skin frame is not finite");

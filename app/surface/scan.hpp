@@ -33,8 +33,8 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
-#include "scenario/scenario.hpp"
 #include "surface/mesh.hpp"
+#include "surface/params.hpp"
 #include "surface/surface_query.hpp"
 
 namespace ppfc::app {
@@ -53,7 +53,7 @@ struct SkinScan {
 // Throws ppfc::Error naming the key for bad settings, and saying why when
 // the scan sees no surface to rebuild (the camera inside or under the skin,
 // every view grazing, samples that form no grid cell).
-SkinScan scan_skin(const ScanSection& scan, const SurfaceQuery& truth,
+SkinScan scan_skin(const ScanParams& scan, const SurfaceQuery& truth,
                    const Eigen::Isometry3d& skin_frame, std::uint64_t seed);
 
 }  // namespace ppfc::app

@@ -30,7 +30,7 @@ void require_non_negative(double value, const char* key) {
   }
 }
 
-void validate_skin(const SkinSection& skin) {
+void validate_skin(const SkinParams& skin) {
   require_positive(skin.length_mm, "length_mm");
   require_positive(skin.semi_axis_y_mm, "semi_axis_y_mm");
   require_positive(skin.semi_axis_z_mm, "semi_axis_z_mm");
@@ -57,7 +57,7 @@ double unit_interval(std::mt19937_64& engine) {
   return static_cast<double>(engine() >> 11) * 0x1.0p-53;
 }
 
-SkinShape::SkinShape(const SkinSection& skin, std::uint64_t seed) : skin_(skin) {
+SkinShape::SkinShape(const SkinParams& skin, std::uint64_t seed) : skin_(skin) {
   validate_skin(skin_);
   // bump centres on the upper part, a width away from the ends
   std::mt19937_64 engine(seed);
@@ -223,7 +223,7 @@ void add_cap(MeshBuilder& b, const SkinGrid& g, const std::vector<int>& bottom, 
 
 }  // namespace
 
-TriangleMesh generate_skin(const SkinSection& skin, std::uint64_t seed) {
+TriangleMesh generate_skin(const SkinParams& skin, std::uint64_t seed) {
   const SkinShape shape(skin, seed);
   const SkinGrid grid{
       grid_count(skin.length_mm, skin.resolution_mm),
@@ -246,7 +246,7 @@ TriangleMesh generate_skin(const SkinSection& skin, std::uint64_t seed) {
   return mesh;
 }
 
-TriangleMesh skin_mesh(const SkinSection& skin, std::uint64_t seed) {
+TriangleMesh skin_mesh(const SkinParams& skin, std::uint64_t seed) {
   if (skin.source == SkinSource::mesh) return load_mesh(skin.mesh, skin.mesh_scale);
   return generate_skin(skin, seed);
 }
@@ -258,7 +258,7 @@ Eigen::Matrix3d rotation_zyx_deg(const Vec3& rpy) {
       .toRotationMatrix();
 }
 
-Eigen::Isometry3d skin_pose(const SkinSection& skin) {
+Eigen::Isometry3d skin_pose(const SkinParams& skin) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = rotation_zyx_deg(skin.orientation_deg);
   t.translation() =
@@ -266,7 +266,7 @@ Eigen::Isometry3d skin_pose(const SkinSection& skin) {
   return t;
 }
 
-Eigen::Isometry3d calibration_error(const CalibrationSection& calibration,
+Eigen::Isometry3d calibration_error(const CalibrationErrorParams& calibration,
                                     const Eigen::Vector3d& pivot) {
   const Eigen::Matrix3d r = rotation_zyx_deg(calibration.rotation_deg);
   const Eigen::Vector3d t(calibration.translation_mm[0], calibration.translation_mm[1],

@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include "scenario/scenario.hpp"
 #include "surface/mesh.hpp"
+#include "surface/params.hpp"
 
 namespace ppfc::app {
 
@@ -27,7 +27,7 @@ double unit_interval(std::mt19937_64& engine);
 class SkinShape {
  public:
   // throws ppfc::Error on dimensions that are not positive and finite
-  SkinShape(const SkinSection& skin, std::uint64_t seed);
+  SkinShape(const SkinParams& skin, std::uint64_t seed);
 
   // h and its gradient (dh/dx, dh/dy)
   double displacement(double x, double y) const;
@@ -38,10 +38,10 @@ class SkinShape {
   // the unit outward normal dS/dtheta x dS/dx, from the analytic derivatives
   Eigen::Vector3d normal(double x, double theta) const;
 
-  const SkinSection& section() const { return skin_; }
+  const SkinParams& section() const { return skin_; }
 
  private:
-  SkinSection skin_;
+  SkinParams skin_;
   std::vector<Eigen::Vector2d> bumps_;  // (x, y) mm
 };
 
@@ -49,22 +49,22 @@ class SkinShape {
 // the elliptic cylinder down to its mid-height (z = 0) with analytic
 // normals, closed by two end caps and a flat bottom (their own vertices, so
 // the edges stay sharp). Bit-for-bit the same for the same seed.
-TriangleMesh generate_skin(const SkinSection& skin, std::uint64_t seed);
+TriangleMesh generate_skin(const SkinParams& skin, std::uint64_t seed);
 
 // generate_skin, or load_mesh(skin.mesh, skin.mesh_scale) for source: mesh
 // (the path already resolved by whoever read the scenario)
-TriangleMesh skin_mesh(const SkinSection& skin, std::uint64_t seed);
+TriangleMesh skin_mesh(const SkinParams& skin, std::uint64_t seed);
 
 // Rz(yaw) Ry(pitch) Rx(roll), angles in degrees
 Eigen::Matrix3d rotation_zyx_deg(const Vec3& roll_pitch_yaw_deg);
 
 // the skin frame in the robot base frame (position in mm, result in m)
-Eigen::Isometry3d skin_pose(const SkinSection& skin);
+Eigen::Isometry3d skin_pose(const SkinParams& skin);
 
 // perceived = T * true: the rotation (rx, ry, rz applied z y x) about pivot
 // (a point of the true skin under the path centre, base frame, m), so that
 // it moves the pivot nowhere, followed by translation_mm
-Eigen::Isometry3d calibration_error(const CalibrationSection& calibration,
+Eigen::Isometry3d calibration_error(const CalibrationErrorParams& calibration,
                                     const Eigen::Vector3d& pivot);
 
 }  // namespace ppfc::app

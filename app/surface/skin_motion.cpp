@@ -14,7 +14,7 @@ Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-SkinMotion::SkinMotion(const PatientSection& p, const Eigen::Matrix3d& skin_rotation,
+SkinMotion::SkinMotion(const PatientMotionParams& p, const Eigen::Matrix3d& skin_rotation,
                        std::uint64_t seed)
     : rotation_(skin_rotation),
       drift_(vec(p.drift_mm_per_min) * kMm / 60.0),

@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scenario/scenario.hpp"
+#include "surface/params.hpp"
 
 namespace ppfc::app {
 
@@ -28,7 +28,7 @@ class SkinMotion {
   static constexpr int kTremorLines = 48;
 
   // skin_rotation: the skin frame's orientation in the robot base frame
-  SkinMotion(const PatientSection& patient, const Eigen::Matrix3d& skin_rotation,
+  SkinMotion(const PatientMotionParams& patient, const Eigen::Matrix3d& skin_rotation,
              std::uint64_t seed);
 
   // false when every part is zero: the skin stays where it is

@@ -29,25 +29,25 @@ using ppfc::test::error_of;
 
 // the nominal set-up: true skin, its pose, the perceived (miscalibrated) skin
 struct Scene {
-  SkinSection skin;
+  SkinParams skin;
   Eigen::Isometry3d true_frame;
   Eigen::Isometry3d perceived_frame;
   SurfaceQuery perceived;
 
-  static Scene nominal(const PathSection& path) {
-    const SkinSection skin;
+  static Scene nominal(const PathPatternParams& path) {
+    const SkinParams skin;
     const TriangleMesh local = generate_skin(skin, 1);
     const Eigen::Isometry3d pose = skin_pose(skin);
     const SurfaceQuery truth(local.transformed(pose));
     const Eigen::Vector2d centre(path.centre_mm[0], path.centre_mm[1]);
     const Eigen::Vector3d pivot = surface_below(truth, pose, centre).value().point;
-    const Eigen::Isometry3d perceived = calibration_error(CalibrationSection(), pivot) * pose;
+    const Eigen::Isometry3d perceived = calibration_error(CalibrationErrorParams(), pivot) * pose;
     return Scene{skin, pose, perceived, SurfaceQuery(local.transformed(perceived))};
   }
 };
 
-PathSection path_of(Pattern pattern) {
-  PathSection path;
+PathPatternParams path_of(Pattern pattern) {
+  PathPatternParams path;
   path.pattern = pattern;
   return path;
 }
@@ -97,7 +97,7 @@ bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Ei
 class EachPattern : public ::testing::TestWithParam<Pattern> {};
 
 TEST_P(EachPattern, SpacedOnTheSurfaceWithInwardNormalsCoveringTheArea) {
-  const PathSection path = path_of(GetParam());
+  const PathPatternParams path = path_of(GetParam());
   const Scene scene = Scene::nominal(path);
   const PlannedPath p = plan_path(path, scene.perceived, scene.perceived_frame);
   const int n = static_cast<int>(p.points.cols());
@@ -153,7 +153,7 @@ double chord_turn(double s, double radius) {
 }
 
 TEST(PathPlanner, RasterTurnsNoSharperThanItsSemicircles) {
-  const PathSection path = path_of(Pattern::raster);
+  const PathPatternParams path = path_of(Pattern::raster);
   const Scene scene = Scene::nominal(path);
   const PlannedPath p = plan_path(path, scene.perceived, scene.perceived_frame);
   const Eigen::Matrix2Xd xy = planar_mm(p, scene.perceived_frame);
@@ -175,7 +175,7 @@ TEST(PathPlanner, RasterTurnsNoSharperThanItsSemicircles) {
 }
 
 TEST(PathPlanner, FigureEightCrossesItself) {
-  const PathSection path = path_of(Pattern::figure_eight);
+  const PathPatternParams path = path_of(Pattern::figure_eight);
   const Scene scene = Scene::nominal(path);
   const Eigen::Matrix2Xd xy =
       planar_mm(plan_path(path, scene.perceived, scene.perceived_frame), scene.perceived_frame);
@@ -189,7 +189,7 @@ TEST(PathPlanner, FigureEightCrossesItself) {
 }
 
 TEST(PathPlanner, NominalRasterNormalsVaryByMoreThan30Degrees) {
-  const PathSection path;  // raster, 800 mm^2, lines 2 mm apart
+  const PathPatternParams path;  // raster, 800 mm^2, lines 2 mm apart
   const Scene scene = Scene::nominal(path);
   const PlannedPath p = plan_path(path, scene.perceived, scene.perceived_frame);
   EXPECT_GT(p.max_normal_variation_deg, 30.0);
@@ -199,19 +199,19 @@ TEST(PathPlanner, NominalRasterNormalsVaryByMoreThan30Degrees) {
 }
 
 TEST(PathPlanner, ErrorsNameThePointOrTheParameter) {
-  PathSection path;
+  PathPatternParams path;
   const Scene scene = Scene::nominal(path);
   path.centre_mm = {50.0, 0.0};  // runs off the end of the arm
   const std::string off =
       error_of([&] { plan_path(path, scene.perceived, scene.perceived_frame); });
   EXPECT_NE(off.find("path point "), std::string::npos) << off;
   EXPECT_NE(off.find("leaves the mesh"), std::string::npos) << off;
-  path = PathSection();
+  path = PathPatternParams();
   path.area_mm2 = std::nan("");
   EXPECT_NE(
       error_of([&] { plan_path(path, scene.perceived, scene.perceived_frame); }).find("area_mm2"),
       std::string::npos);
-  path = PathSection();
+  path = PathPatternParams();
   path.pattern = Pattern::figure_eight;
   path.point_spacing_mm = 500.0;
   EXPECT_NE(error_of([&] {

@@ -39,7 +39,7 @@ TEST(Rangefinder, NoiseResolutionAndOffset) {
   cfg.resolution_mm = 0.001;
   cfg.offset_mm = {0, 0, -20.0};  // 20 mm behind the nozzle tip along the axis
   cfg.rate_hz = 1000;
-  RangefinderModel sensor(cfg, 7);
+  RangefinderModel sensor(rangefinder_config(cfg), 7);
   double sum = 0, sum_sq = 0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
@@ -63,7 +63,7 @@ TEST(Rangefinder, RateLatencyRangeAndDropouts) {
   cfg.rate_hz = 100;
   cfg.latency_ms = 20;
   cfg.max_range_mm = 10;
-  RangefinderModel sensor(cfg, 1);
+  RangefinderModel sensor(rangefinder_config(cfg), 1);
   // a ramp observed at 1 kHz: readings change every 10 ms and lag by 20 ms
   for (int i = 0; i <= 100; ++i) sensor.observe(i * 1e-3, 1e-3 + i * 1e-5);
   // at t = 0.1 s the newest delivered sample was taken at 0.08 s
@@ -76,7 +76,7 @@ TEST(Rangefinder, RateLatencyRangeAndDropouts) {
 
   cfg.latency_ms = 0;
   cfg.dropout_prob = 0.25;
-  RangefinderModel lossy(cfg, 3);
+  RangefinderModel lossy(rangefinder_config(cfg), 3);
   int invalid = 0;
   for (int i = 0; i < 4000; ++i) {
     lossy.observe(i * 0.01, 1e-3);
@@ -101,9 +101,9 @@ TEST(Rangefinder, AMountBesideTheNozzleReadsTheGapFromItsGeometry) {
   RangefinderSection cfg = exact_sensor(1000);
   cfg.offset_mm = {0, 15, -20};
   cfg.direction = {0, -15, 20.8};
-  RangefinderModel sensor(cfg, 1);
+  RangefinderModel sensor(rangefinder_config(cfg), 1);
   const double range = std::sqrt(15.0 * 15.0 + 20.8 * 20.8) * 1e-3;
-  EXPECT_NEAR(beam_direction(cfg).norm(), 1.0, 1e-15);
+  EXPECT_NEAR(rangefinder_config(cfg).direction.norm(), 1.0, 1e-15);
   EXPECT_NEAR(sensor.gap_of_range(range), 0.8e-3, 1e-15);
   sensor.observe(0.0, range);
   EXPECT_NEAR(sensor.reading().value, 0.8e-3, 1e-15);
@@ -113,14 +113,14 @@ TEST(Rangefinder, AMountBesideTheNozzleReadsTheGapFromItsGeometry) {
               1e-15);
   // the tip sensor's reading is the range itself, bit for bit
   RangefinderSection tip;
-  EXPECT_EQ(beam_direction(tip), Eigen::Vector3d::UnitZ());
-  EXPECT_EQ(RangefinderModel(tip, 1).gap_of_range(0.8e-3), 0.8e-3);
+  EXPECT_EQ(rangefinder_config(tip).direction, Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(RangefinderModel(rangefinder_config(tip), 1).gap_of_range(0.8e-3), 0.8e-3);
 }
 
 TEST(Rangefinder, ASurfaceBiasShiftsEveryRange) {
   RangefinderSection cfg = exact_sensor(100);
   cfg.surface_bias_mm = 0.04;
-  RangefinderModel sensor(cfg, 1);
+  RangefinderModel sensor(rangefinder_config(cfg), 1);
   sensor.observe(0.0, 0.8e-3);
   EXPECT_NEAR(sensor.reading().value, 0.84e-3, 1e-15);
 }
@@ -130,7 +130,7 @@ TEST(Rangefinder, ALostSampleRepeatsTheLastValidOneForTheHoldTime) {
   // valid one, the sixth is invalid
   RangefinderSection cfg = exact_sensor(1000);
   cfg.hold_ms = 5;
-  RangefinderModel sensor(cfg, 1);
+  RangefinderModel sensor(rangefinder_config(cfg), 1);
   sensor.observe(0.0, 0.9e-3);
   const double held = sensor.reading().value;
   EXPECT_NEAR(held, 0.9e-3, 1e-18);
@@ -145,7 +145,7 @@ TEST(Rangefinder, ALostSampleRepeatsTheLastValidOneForTheHoldTime) {
   EXPECT_NEAR(sensor.reading().value, 1.0e-3, 1e-18);
   // without a hold a lost sample is invalid at once
   cfg.hold_ms = 0;
-  RangefinderModel plain(cfg, 1);
+  RangefinderModel plain(rangefinder_config(cfg), 1);
   plain.observe(0.0, 0.9e-3);
   plain.observe(1e-3, -1);
   EXPECT_FALSE(plain.reading().valid);

@@ -38,13 +38,13 @@ double power_at(const std::vector<double>& x, double f, double rate) {
 }
 
 TEST(SkinMotion, AtRestByDefault) {
-  const SkinMotion still(PatientSection{}, Eigen::Matrix3d::Identity(), 1);
+  const SkinMotion still(PatientMotionParams{}, Eigen::Matrix3d::Identity(), 1);
   EXPECT_FALSE(still.moving());
   for (double t : {0.0, 1.0, 100.0}) EXPECT_EQ(still.displacement(t), Eigen::Vector3d::Zero());
 }
 
 TEST(SkinMotion, DriftAndBreathingInTheSkinFrame) {
-  PatientSection p;
+  PatientMotionParams p;
   p.drift_mm_per_min = {0.0, 0.6, 0.0};
   p.breathing_amplitude_mm = {0.0, 0.0, 0.5};
   p.breathing_period_s = 4.0;
@@ -63,7 +63,7 @@ TEST(SkinMotion, DriftAndBreathingInTheSkinFrame) {
 }
 
 TEST(SkinMotion, TremorHasItsRmsAndItsBand) {
-  PatientSection p;
+  PatientMotionParams p;
   p.tremor_rms_mm = {0.03, 0.0, 0.01};
   p.tremor_band_hz = {6.0, 12.0};
   const SkinMotion motion(p, Eigen::Matrix3d::Identity(), 7);
@@ -85,7 +85,7 @@ TEST(SkinMotion, TremorHasItsRmsAndItsBand) {
 }
 
 TEST(SkinMotion, SeededAndEachAxisItsOwn) {
-  PatientSection p;
+  PatientMotionParams p;
   p.tremor_rms_mm = {0.0, 0.02, 0.0};
   const SkinMotion a(p, Eigen::Matrix3d::Identity(), 3);
   const SkinMotion b(p, Eigen::Matrix3d::Identity(), 3);

@@ -57,7 +57,8 @@ TEST(SkinTiles, ASkinWithARefusedTileLoadsWithItMerged) {
   const std::string skin = to_binary_stl(w.true_skin);
   const std::size_t split = split_stl_into_tiles(skin, kSkinTileFaces).size();
   ModelPtr model;
-  ASSERT_NO_THROW(model = load_scene(w.scenario.robot.mjcf, skin, scene_layout(w)));
+  ASSERT_NO_THROW(model = load_scene(w.config.robot.mjcf, skin,
+                                     scene_layout(w.config.rangefinder, w.skin_motion.moving())));
   const int body = mj_name2id(model.get(), mjOBJ_BODY, kSkinName);
   int geoms = 0;
   for (int g = 0; g < model->ngeom; ++g) geoms += model->geom_bodyid[g] == body;

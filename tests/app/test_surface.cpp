@@ -36,8 +36,8 @@ void write_bytes(const std::string& file, const std::string& bytes) {
 
 using ppfc::test::error_of;
 
-SkinSection coarse_skin(double resolution_mm = 2.0) {
-  SkinSection skin;
+SkinParams coarse_skin(double resolution_mm = 2.0) {
+  SkinParams skin;
   skin.resolution_mm = resolution_mm;
   return skin;
 }
@@ -78,7 +78,7 @@ TEST(Skin, UnitIntervalIsPortableAndInRange) {
 }
 
 TEST(Skin, NormalsAreUnitAndOutward) {
-  const SkinSection skin = coarse_skin();
+  const SkinParams skin = coarse_skin();
   const TriangleMesh m = generate_skin(skin, 3);
   for (int v = 0; v < m.vertex_count(); ++v) ASSERT_NEAR(m.normals.col(v).norm(), 1.0, 1e-12) << v;
   // each face points away from a point inside the body, and so do its vertex normals
@@ -96,7 +96,7 @@ TEST(Skin, NormalsAreUnitAndOutward) {
 }
 
 TEST(Skin, AnalyticNormalsMatchCentralDifferences) {
-  const SkinSection skin;  // 6 bumps and the wound
+  const SkinParams skin;  // 6 bumps and the wound
   const unsigned seed = 11;
   const SkinShape shape(skin, seed);
   std::mt19937 rng(seed);
@@ -134,7 +134,7 @@ TEST(Skin, AnalyticVertexNormalsAgreeWithTheTriangles) {
 }
 
 TEST(Skin, ClosedBodyEnclosesTheHalfCylinder) {
-  SkinSection skin = coarse_skin(1.0);
+  SkinParams skin = coarse_skin(1.0);
   skin.bumps = 0;
   skin.wound_depth_mm = 0.0;
   const TriangleMesh m = generate_skin(skin, 1);
@@ -153,10 +153,10 @@ TEST(Skin, ClosedBodyEnclosesTheHalfCylinder) {
 }
 
 TEST(Skin, RejectsBadDimensions) {
-  SkinSection skin;
+  SkinParams skin;
   skin.length_mm = -1.0;
   EXPECT_NE(error_of([&] { generate_skin(skin, 1); }).find("length_mm"), std::string::npos);
-  skin = SkinSection();
+  skin = SkinParams();
   skin.resolution_mm = std::nan("");
   EXPECT_NE(error_of([&] { generate_skin(skin, 1); }).find("resolution_mm"), std::string::npos);
 }
@@ -285,7 +285,7 @@ TEST(MeshValidation, NamesWhatIsWrong) {
 // ---------------------------------------------------------------- poses
 
 TEST(Poses, SkinPoseAndCalibrationConventions) {
-  SkinSection skin;
+  SkinParams skin;
   skin.position_mm = {450.0, 10.0, 150.0};
   skin.orientation_deg = {0.0, 0.0, 90.0};
   const Eigen::Isometry3d pose = skin_pose(skin);
@@ -303,14 +303,14 @@ TEST(Poses, SkinPoseAndCalibrationConventions) {
 
 TEST(Poses, CalibrationRotationKeepsThePivotFixed) {
   const Eigen::Vector3d pivot(0.45, 0.02, 0.185);
-  CalibrationSection rotation_only;
+  CalibrationErrorParams rotation_only;
   rotation_only.translation_mm = {0.0, 0.0, 0.0};
   rotation_only.rotation_deg = {3.0, -2.0, 5.0};
   const Eigen::Isometry3d t = calibration_error(rotation_only, pivot);
   EXPECT_LT((t * pivot - pivot).norm(), 1e-15);
   EXPECT_TRUE(near_relative(t.linear(), rotation_zyx_deg(rotation_only.rotation_deg), 0.0, 1e-15));
   // the nominal error moves the pivot by its translation only
-  const CalibrationSection nominal;
+  const CalibrationErrorParams nominal;
   const Eigen::Vector3d moved = calibration_error(nominal, pivot) * pivot - pivot;
   EXPECT_TRUE(near_relative(moved, Eigen::Vector3d(0.3e-3, 0.2e-3, -1.97e-3), 0.0, 1e-15));
 }

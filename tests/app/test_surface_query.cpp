@@ -24,8 +24,8 @@ namespace {
 
 using ppfc::test::uniform;
 
-SkinSection coarse_skin(double resolution_mm = 2.0) {
-  SkinSection skin;
+SkinParams coarse_skin(double resolution_mm = 2.0) {
+  SkinParams skin;
   skin.resolution_mm = resolution_mm;
   return skin;
 }

@@ -20,7 +20,7 @@ double seconds_since(Clock::time_point start) {
 
 void bench(double resolution_mm) {
   using namespace ppfc::app;
-  SkinSection skin;
+  SkinParams skin;
   skin.resolution_mm = resolution_mm;
   const Eigen::Isometry3d pose = skin_pose(skin);
   auto start = Clock::now();
@@ -64,7 +64,7 @@ void bench(double resolution_mm) {
   for (const Eigen::Vector3d& p : points) sink += query.closest(p).distance;
   const double closest_near = seconds_since(start) / n;
   start = Clock::now();
-  const PlannedPath path = plan_path(PathSection(), query, pose);
+  const PlannedPath path = plan_path(PathPatternParams(), query, pose);
   const double plan = seconds_since(start);
   // coherent queries, as a rangefinder and the metrics make them: along the
   // path, 1 mm above it, looking down the tool axis
