@@ -30,12 +30,12 @@ constexpr std::uint64_t kSkinSeed = 1;
 
 // the true skin in the robot base frame, as run/world.cpp builds it
 struct Skin {
-  explicit Skin(const SkinSection& s = SkinSection{})
+  explicit Skin(const SkinParams& s = SkinParams{})
       : section(s),
         frame(skin_pose(s)),
         truth(std::make_unique<SurfaceQuery>(generate_skin(s, kSkinSeed).transformed(frame))) {}
 
-  SkinSection section;
+  SkinParams section;
   Eigen::Isometry3d frame;
   std::unique_ptr<SurfaceQuery> truth;
 };
@@ -45,17 +45,17 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) / kDeg;
 }
 
-Eigen::Vector3d camera_of(const ScanSection& scan) {
+Eigen::Vector3d camera_of(const ScanParams& scan) {
   return kMm * Eigen::Vector3d(scan.camera_mm[0], scan.camera_mm[1], scan.camera_mm[2]);
 }
 
 // the angle between the reversed camera ray to p and the normal n, degrees
-double incidence_deg(const ScanSection& scan, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+double incidence_deg(const ScanParams& scan, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
   return angle_deg(camera_of(scan) - p, n);
 }
 
-ScanSection noise_free(double radius_mm = 1.0) {
-  ScanSection scan;
+ScanParams noise_free(double radius_mm = 1.0) {
+  ScanParams scan;
   scan.enabled = true;
   scan.normal_radius_mm = radius_mm;
   return scan;
@@ -123,7 +123,7 @@ Disk grid_disk(double r) {
 
 TEST(Scan, PlaneProjectionMovesPointsInwardAsTheHeaderSays) {
   // an elliptic cylinder: curvature radius a^2 / b across the top, none along it
-  SkinSection section;
+  SkinParams section;
   section.bumps = 0;
   section.wound_depth_mm = 0.0;
   const Skin skin(section);
@@ -152,10 +152,10 @@ TEST(Scan, PlaneProjectionMovesPointsInwardAsTheHeaderSays) {
 
 TEST(Scan, NoiseFreeScanPlansTheExactSkinsPath) {
   const Skin skin;
-  const ScanSection scan = noise_free(1.0);  // the four grid neighbours
+  const ScanParams scan = noise_free(1.0);  // the four grid neighbours
   const SkinScan s = scan_skin(scan, *skin.truth, skin.frame, 3);
-  const PlannedPath exact = plan_path(PathSection{}, *skin.truth, skin.frame);
-  const PlannedPath scanned = plan_path(PathSection{}, SurfaceQuery(s.surface), skin.frame);
+  const PlannedPath exact = plan_path(PathPatternParams{}, *skin.truth, skin.frame);
+  const PlannedPath scanned = plan_path(PathPatternParams{}, SurfaceQuery(s.surface), skin.frame);
   const PolylineDistance polyline(exact.points);
   double worst_mm = 0.0, worst_deg = 0.0;
   for (int k = 0; k < scanned.points.cols(); ++k) {
@@ -187,7 +187,7 @@ struct NormalErrors {
 };
 
 // over the vertices under the nominal raster (|x|, |y| < 14 mm in the skin frame)
-NormalErrors normal_errors(const Skin& skin, const ScanSection& scan, std::uint64_t seed) {
+NormalErrors normal_errors(const Skin& skin, const ScanParams& scan, std::uint64_t seed) {
   const SkinScan s = scan_skin(scan, *skin.truth, skin.frame, seed);
   const double n = grid_disk(scan.normal_radius_mm / scan.spacing_mm).count;
   const double width = std::sqrt(3.0) * scan.normal_radius_mm;
@@ -219,7 +219,7 @@ std::string tag(double sz, double r) {
 void expect_plane_fit_estimate(const Skin& skin, const std::string& name, double r, double sz,
                                double free_share) {
   const NormalErrors free = normal_errors(skin, noise_free(r), 3);
-  ScanSection scan = noise_free(r);
+  ScanParams scan = noise_free(r);
   scan.noise_std_mm = sz;
   const NormalErrors e = normal_errors(skin, scan, 11);
   const std::string at = name + "_" + tag(sz, r);
@@ -239,7 +239,7 @@ TEST(Scan, NormalErrorsAgreeWithThePlaneFitEstimate) {
   // a flat, smooth top (curvature radius a^2 / b = 750 mm), so that the
   // error is the noise's alone: on the forearm a 5 mm fit has a curvature
   // error of its own as large as the noise's (below)
-  SkinSection flat;
+  SkinParams flat;
   flat.semi_axis_y_mm = 150.0;
   flat.bumps = 0;
   flat.wound_depth_mm = 0.0;
@@ -258,7 +258,7 @@ TEST(Scan, CurvedForearmHasANormalErrorOfItsOwnAtLargeRadii) {
   // at r = 2.5 mm the noise dominates, and the estimate holds on the forearm too
   for (double sz : {0.1, 0.3}) expect_plane_fit_estimate(skin, "forearm", 2.5, sz, 0.3);
   // at r = 5 mm the skin's own error exceeds the noise's at sz 0.1 mm
-  ScanSection wide = noise_free(5.0);
+  ScanParams wide = noise_free(5.0);
   const NormalErrors free = normal_errors(skin, wide, 3);
   wide.noise_std_mm = 0.1;
   const NormalErrors e = normal_errors(skin, wide, 11);
@@ -277,7 +277,7 @@ struct ViewCounts {
 
 // every 1 mm node over the nominal forearm's 120 x 70 mm (those on its edge
 // 1e-6 mm inside), counted from the truth directly
-ViewCounts count_views(const Skin& skin, const ScanSection& scan) {
+ViewCounts count_views(const Skin& skin, const ScanParams& scan) {
   ViewCounts c;
   const Eigen::Vector3d camera = camera_of(scan);
   const auto inside = [](double v, double half) {
@@ -305,7 +305,7 @@ ViewCounts count_views(const Skin& skin, const ScanSection& scan) {
   return c;
 }
 
-void expect_no_grazing_vertex(const Skin& skin, const ScanSection& scan, const std::string& name) {
+void expect_no_grazing_vertex(const Skin& skin, const ScanParams& scan, const std::string& name) {
   const ViewCounts expected = count_views(skin, scan);
   const SkinScan s = scan_skin(scan, *skin.truth, skin.frame, 3);
   ::testing::Test::RecordProperty(name + "_grazing", s.grazing);
@@ -334,11 +334,11 @@ void expect_no_grazing_vertex(const Skin& skin, const ScanSection& scan, const s
 TEST(Scan, GrazingViewsGiveNoSamples) {
   const Skin skin;
   // from above with a narrow limit: the forearm's flanks graze
-  ScanSection narrow = noise_free();
+  ScanParams narrow = noise_free();
   narrow.max_incidence_deg = 30.0;
   expect_no_grazing_vertex(skin, narrow, "above_30deg");
   // low from the side: the far flank is hidden, the top grazes
-  ScanSection side = noise_free();
+  ScanParams side = noise_free();
   side.camera_mm = {450.0, 400.0, 200.0};
   expect_no_grazing_vertex(skin, side, "side");
 }
@@ -347,7 +347,7 @@ TEST(Scan, GrazingViewsGiveNoSamples) {
 
 TEST(Scan, SameSeedSameMeshBitForBitOtherSeedDiffers) {
   const Skin skin;
-  ScanSection scan = noise_free(2.5);
+  ScanParams scan = noise_free(2.5);
   scan.noise_std_mm = 0.1;
   const SkinScan a = scan_skin(scan, *skin.truth, skin.frame, 7);
   const SkinScan b = scan_skin(scan, *skin.truth, skin.frame, 7);
@@ -368,20 +368,20 @@ TEST(Scan, SameSeedSameMeshBitForBitOtherSeedDiffers) {
 
 TEST(Scan, ACameraThatSeesNoSkinIsRefusedWithTheReason) {
   const Skin skin;  // the forearm from z = 150 mm (its flat bottom) to about 180 mm
-  ScanSection inside = noise_free();
+  ScanParams inside = noise_free();
   inside.camera_mm = {450.0, 0.0, 160.0};
   const std::string a = error_of([&] { scan_skin(inside, *skin.truth, skin.frame, 3); });
   EXPECT_NE(a.find("saw no surface to rebuild"), std::string::npos) << a;
   EXPECT_NE(a.find("faces away from it: the camera is inside"), std::string::npos) << a;
 
-  ScanSection under = noise_free();
+  ScanParams under = noise_free();
   under.camera_mm = {450.0, 0.0, 50.0};
   const std::string b = error_of([&] { scan_skin(under, *skin.truth, skin.frame, 3); });
   EXPECT_NE(b.find("saw no surface to rebuild"), std::string::npos) << b;
   EXPECT_NE(b.find("another part of the skin is in front"), std::string::npos) << b;
 
   // settings the plane fit cannot work with
-  ScanSection small = noise_free();
+  ScanParams small = noise_free();
   small.normal_radius_mm = 0.5;
   const std::string c = error_of([&] { scan_skin(small, *skin.truth, skin.frame, 3); });
   EXPECT_NE(c.find("normal_radius_mm"), std::string::npos) << c;
