@@ -84,7 +84,8 @@ void RunFolderWriter::write(const char* name, const std::string& text) const {
 RunFolder load_run(const fs::path& dir) {
   RunFolder f;
   f.dir = dir;
-  f.metrics = read_json(required(dir, run_files::kMetrics));
+  const fs::path metrics = required(dir, run_files::kMetrics);
+  f.metrics = metrics_from_json(read_json(metrics), metrics.string());
   read_run_json(read_json(required(dir, run_files::kRun)), required(dir, run_files::kRun).string(),
                 f.setup);
   f.setup.skin_stl = read_bytes(required(dir, run_files::kSkin));

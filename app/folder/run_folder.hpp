@@ -82,7 +82,7 @@ struct RunFolder {
   std::filesystem::path dir;
   RunSetup setup;
   RunRecord record;
-  nlohmann::json metrics;  // metrics.json
+  RunMetrics metrics;  // metrics.json (metrics_from_json)
 };
 
 // trace.csv's header for dof joints

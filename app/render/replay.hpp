@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,8 +54,8 @@ class Replay {
 
   const std::filesystem::path& dir() const { return dir_; }
   const RunSetup& setup() const { return setup_; }
-  // metrics.json of a finished run (null for a run in progress)
-  const nlohmann::json& metrics() const { return metrics_; }
+  // metrics.json of a finished run (none for a run in progress)
+  const std::optional<RunMetrics>& metrics() const { return metrics_; }
   const std::vector<TraceRow>& trace() const { return trace_; }
   const std::vector<DepositPoint>& deposit() const { return deposit_; }
   double duration() const { return trace_.empty() ? 0.0 : trace_.back().t; }
@@ -79,7 +79,7 @@ class Replay {
  private:
   std::filesystem::path dir_;
   RunSetup setup_;
-  nlohmann::json metrics_;
+  std::optional<RunMetrics> metrics_;
   std::vector<TraceRow> trace_;
   std::vector<DepositPoint> deposit_;
   std::vector<double> tracking_mm_;  // per row

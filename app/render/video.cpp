@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "common/progress.hpp"
+#include "metrics/metrics.hpp"
 #include "ppfc/error.hpp"
 #include "render/encoder.hpp"
 #include "render/offscreen.hpp"
@@ -68,19 +68,20 @@ View frame_view(const VideoOptions& o, const View& fixed, const Replay& r, const
 // a tile's label: its controller and the final metrics of its metrics.json
 TextRows tile_label(const VideoTile& tile, const Replay& replay) {
   TextRows rows = {{"controller", tile.label}};
-  const nlohmann::json& m = replay.metrics();
-  const auto mm = [&](const char* key) {
+  if (!replay.metrics()) return rows.push_back({"metrics", "none (no metrics.json)"}), rows;
+  const RunMetrics& m = *replay.metrics();
+  const auto mm = [](double v) {
     char text[64];
-    std::snprintf(text, sizeof text, "%.3f mm", m.value(key, std::nan("")));
+    std::snprintf(text, sizeof text, "%.3f mm", v);
     return std::string(text);
   };
   char completion[32];
-  std::snprintf(completion, sizeof completion, "%.1f %%", 100.0 * m.value("path_completion", 0.0));
-  rows.insert(rows.end(), {{"outcome", m.value("outcome", "?")},
-                           {"final: tracking rms", mm("tracking_rms_mm")},
-                           {"position rms", mm("position_rms_mm")},
-                           {"layer rms", mm("layer_height_rms_error_mm")},
-                           {"bead placement rms", mm("bead_placement_rms_mm")},
+  std::snprintf(completion, sizeof completion, "%.1f %%", 100.0 * m.path_completion);
+  rows.insert(rows.end(), {{"outcome", outcome_text(m.outcome)},
+                           {"final: tracking rms", mm(m.tracking_rms_mm)},
+                           {"position rms", mm(m.position_rms_mm)},
+                           {"layer rms", mm(m.layer_height_rms_error_mm)},
+                           {"bead placement rms", mm(m.bead_placement_rms_mm)},
                            {"completion", completion}});
   return rows;
 }

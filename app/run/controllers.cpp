@@ -39,4 +39,15 @@ ClikGains clik_gains(const Scenario& s) {
   return g;
 }
 
+std::unique_ptr<Controller> path_controller(ControllerKind kind, const ControllerConfig& ppfc,
+                                            const ClikGains& clik,
+                                            const LayerHeightGains& layer_height,
+                                            const RobotModel& model, const Path& path) {
+  auto law = std::make_unique<LayerHeightController>(layer_height);
+  if (kind == ControllerKind::clik) {
+    return std::make_unique<ClikController>(model, path, clik, std::move(law));
+  }
+  return std::make_unique<PathFollowingController>(model, path, ppfc, std::move(law));
+}
+
 }  // namespace ppfc::app

@@ -6,6 +6,7 @@
 // (run/run_config.hpp).
 
 #include "ppfc/clik_controller.hpp"
+#include "ppfc/controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "scenario/scenario.hpp"
@@ -20,5 +21,11 @@ LayerHeightGains layer_height_gains(const Scenario& s);
 
 // the baseline's gains as the scenario sets them, at path.speed_mm_s
 ClikGains clik_gains(const Scenario& s);
+
+// the controller of kind, for the model along the path, with the layer-height law (22)
+std::unique_ptr<Controller> path_controller(ControllerKind kind, const ControllerConfig& ppfc,
+                                            const ClikGains& clik,
+                                            const LayerHeightGains& layer_height,
+                                            const RobotModel& model, const Path& path);
 
 }  // namespace ppfc::app

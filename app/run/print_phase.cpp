@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "run/controllers.hpp"
 #include "run/run_config.hpp"
 #include "run/world.hpp"
 
@@ -42,24 +43,21 @@ PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
     : path_(w.path),
       achievable_(w.achievable_tool_path),
       limits_(w.config.print),
-      hook_(std::move(hook)),
-      u0_(Eigen::VectorXd::Zero(w.model.dof())) {
-  const RunConfig& c = w.config;
-  if (c.kind == ControllerKind::clik) {
-    clik_ = std::make_unique<ClikController>(
-        w.model, w.path, c.clik, std::make_unique<LayerHeightController>(c.layer_height));
-  } else {
-    ppfc_ = std::make_unique<PathFollowingController>(
-        w.model, w.path, c.ppfc, std::make_unique<LayerHeightController>(c.layer_height));
-  }
-}
+      controller_(path_controller(w.config.kind, w.config.ppfc, w.config.clik,
+                                  w.config.layer_height, w.model, w.path)),
+      input_(w.model.dof()),
+      output_(w.model.dof()),
+      hook_(std::move(hook)) {}
 
 const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                         const Eigen::Ref<const Eigen::VectorXd>& qd,
                                         const SensorReading& reading, TraceRow& row) {
-  const StepResult& r = clik_ ? clik_->step(q, qd, reading) : ppfc_->step(q, qd, u0_, reading);
-  if (hook_ && ppfc_) hook_(*ppfc_, r);
-  u0_ = r.next_u0;
+  input_.q = q;
+  input_.qd = qd;
+  input_.reading = reading;
+  controller_->update(input_, output_);
+  if (hook_) hook_(*controller_, output_);
+  const ControlOutput& r = output_;
   status_ = r.status;
   location_ = r.location;
   progress_ = std::max(progress_, completion(path_, location_));
@@ -79,14 +77,14 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
   return r.qd_command;
 }
 
-std::optional<std::string> PrintPhase::outcome(const Eigen::Vector3d& p) {
+std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p) {
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
   const bool far = d.across > limits_.max_deviation || d.along_normal > limits_.max_gap_deviation;
   lost_steps_ = far ? lost_steps_ + 1 : 0;
-  if (status_ == StepStatus::path_complete) return "completed";
-  if (lost_steps_ >= limits_.lost_steps) return "lost_path";
-  if (status_ == StepStatus::stopped) return "controller_stopped";
+  if (status_ == StepStatus::path_complete) return Outcome::completed;
+  if (lost_steps_ >= limits_.lost_steps) return Outcome::lost_path;
+  if (status_ == StepStatus::stopped) return Outcome::controller_stopped;
   return std::nullopt;
 }
 

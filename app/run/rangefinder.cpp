@@ -3,15 +3,9 @@
 #include <cmath>
 
 #include "ppfc/error.hpp"
+#include "scenario/units.hpp"
 
 namespace ppfc::app {
-
-namespace {
-
-// the readout's unit, mm, in m and back
-constexpr double kReadoutPerMetre = 1e3, kMetresPerReadout = 1e-3;
-
-}  // namespace
 
 RangefinderModel::RangefinderModel(const RangefinderConfig& config, std::uint64_t seed)
     : config_(config), beam_z_(config.direction.z()), random_(seed) {
@@ -25,12 +19,12 @@ double RangefinderModel::gap_of_range(double range) const {
 
 void RangefinderModel::observe(double t, double true_range, double tolerance) {
   // take every sample due by t on the sensor's own clock
-  const double period = 1.0 / config_.rate;
   const RangefinderConfig::Readout& device = config_.readout;
   while (sample_due(t, tolerance)) {
+    const double taken = sample_time(next_sample_);
     ++samples_;
     SensorReading r;
-    const double range_mm = true_range * kReadoutPerMetre;
+    const double range_mm = to_mm(true_range);
     const bool in_range =
         true_range >= 0 && range_mm >= device.min_range_mm && range_mm <= device.max_range_mm;
     if (in_range && !random_.bernoulli(config_.dropout_prob)) {
@@ -39,14 +33,14 @@ void RangefinderModel::observe(double t, double true_range, double tolerance) {
         measured = device.resolution_mm * std::round(measured / device.resolution_mm);
       }
       // the gap at the nozzle, from the mount's geometry
-      r.value = (measured * beam_z_ + device.mount_z_mm) * kMetresPerReadout;
+      r.value = from_mm(measured * beam_z_ + device.mount_z_mm);
       r.valid = std::isfinite(r.value);
     }
     // a lost sample repeats the last valid one for hold_ms, then reads invalid
     if (r.valid) {
       last_valid_ = r;
-      last_valid_time_ = next_sample_time_;
-    } else if (next_sample_time_ - last_valid_time_ <= config_.hold + 1e-12) {
+      last_valid_time_ = taken;
+    } else if (taken - last_valid_time_ <= config_.hold + 1e-12) {
       r = last_valid_;
     }
     // a faulty driver: NaN, yet flagged valid (drawn only when enabled, so
@@ -57,11 +51,11 @@ void RangefinderModel::observe(double t, double true_range, double tolerance) {
       ++nan_samples_;
     }
     if (!r.valid) ++invalid_samples_;
-    pending_.push_back({next_sample_time_ + config_.latency, r});
-    next_sample_time_ += period;
+    pending_.push_back({taken + config_.latency, r});
+    ++next_sample_;
   }
-  // deliver what is due
-  while (!pending_.empty() && pending_.front().time <= t + 1e-12) {
+  // deliver what is due by t (at t or after, to the clock's rounding)
+  while (!pending_.empty() && due(pending_.front().time, t, kDueTolerance)) {
     delivered_ = pending_.front().reading;
     pending_.pop_front();
   }

@@ -173,18 +173,18 @@ Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin)
 
 // the approach ends when the gap has settled (printing turns true); the
 // print ends the run. The run's outcome when it ends here
-std::optional<std::string> next_phase(RunParts& parts, const SensorReading& reading, double t,
-                                      const Eigen::Vector3d& tool, bool& printing) {
+std::optional<Outcome> next_phase(RunParts& parts, const SensorReading& reading, double t,
+                                  const Eigen::Vector3d& tool, bool& printing) {
   if (printing) return parts.print.outcome(tool);
   printing = parts.approach.settled(reading);
-  if (!printing && parts.approach.timed_out(t)) return "approach_failed";
+  if (!printing && parts.approach.timed_out(t)) return Outcome::approach_failed;
   return std::nullopt;
 }
 
 // After the loop: the metrics, assembled once from the trace, the bead and
 // what the parts counted; then the run's files, metrics.json last, with the
 // timing of all but that last write
-RunResult finish_run(const World& w, RunParts& parts, const std::string& outcome,
+RunResult finish_run(const World& w, RunParts& parts, Outcome outcome,
                      std::chrono::steady_clock::time_point wall_start, const RunOptions& options,
                      StepClock& clock) {
   const double wall_s =
@@ -217,7 +217,7 @@ RunResult finish_run(const World& w, RunParts& parts, const std::string& outcome
 
 }  // namespace
 
-int exit_code(const RunMetrics& m) { return m.outcome == "completed" ? 0 : 1; }
+int exit_code(const RunMetrics& m) { return m.outcome == Outcome::completed ? 0 : 1; }
 
 RunResult run_world(const World& w, const RunOptions& options) { return run_world(w, options, {}); }
 
@@ -229,7 +229,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
   Plant& plant = robot.plant();
   StepRecorder& recorder = parts.recorder;
   const int substeps = static_cast<int>(std::lround(w.config.control_period / plant.timestep()));
-  std::string outcome = "time_limit";
+  Outcome outcome = Outcome::time_limit;
   Progress progress("ppfc-sim " + s.name, 1.0, options.quiet);
   Kinematics kin(plant.dof());
   bool printing = false;
@@ -240,7 +240,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
 
   while (plant.time() <= w.config.time_limit) {
     if (!plant.healthy()) {
-      outcome = "diverged";
+      outcome = Outcome::diverged;
       break;
     }
     // the sensor at the control instant, then the phase's controller
@@ -259,7 +259,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, sight.nozzle);
     if (observer) observer(recorder.trace(), recorder.deposit());
-    if (const std::optional<std::string> end = next_phase(parts, reading, t, kin.p, printing)) {
+    if (const std::optional<Outcome> end = next_phase(parts, reading, t, kin.p, printing)) {
       outcome = *end;
       break;
     }

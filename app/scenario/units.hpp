@@ -12,6 +12,7 @@
 namespace ppfc::app {
 
 inline constexpr double kMetresPerMm = 1e-3;
+inline constexpr double kMmPerMetre = 1e3;
 inline constexpr double kSecondsPerMs = 1e-3;
 inline constexpr double kRadiansPerDeg = M_PI / 180.0;
 
@@ -20,6 +21,8 @@ inline Eigen::Vector3d from_mm(const Eigen::Vector3d& mm) { return mm * kMetresP
 inline Eigen::Vector3d from_mm(const Vec3& mm) {
   return from_mm(Eigen::Vector3d(mm[0], mm[1], mm[2]));
 }
+// a device that reports in mm (the rangefinder's readout) reads a length in m so
+inline double to_mm(double m) { return m * kMmPerMetre; }
 inline double from_ms(double ms) { return ms * kSecondsPerMs; }
 inline Eigen::Vector3d from_deg(const Eigen::Vector3d& deg) { return deg * kRadiansPerDeg; }
 

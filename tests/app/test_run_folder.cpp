@@ -246,7 +246,7 @@ TEST_P(RobotErrors, TheFolderReadsBackAsTheRunWroteIt) {
   EXPECT_EQ(f.setup.dof, 7);
   EXPECT_EQ(f.setup.scenario, "short");
   EXPECT_TRUE(f.setup.scene.movable_skin);
-  EXPECT_EQ(f.metrics.at("printed_points").get<int>(), static_cast<int>(f.record.printed.size()));
+  EXPECT_EQ(f.metrics.printed_points, static_cast<int>(f.record.printed.size()));
 }
 
 TEST_P(RobotErrors, EverySampledMetricIsTheStatisticOfItsColumn) {
