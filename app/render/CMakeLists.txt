@@ -11,5 +11,5 @@ target_link_libraries(ppfc_image PUBLIC PkgConfig::OSMESA PRIVATE PNG::PNG ppfc:
 add_library(ppfc_render replay.cpp replay_scene.cpp offscreen.cpp render.cpp encoder.cpp video.cpp)
 target_include_directories(ppfc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_render
-  PUBLIC ppfc_image ppfc_run ppfc_sim
+  PUBLIC ppfc_image ppfc_folder ppfc_sim
   PRIVATE PkgConfig::OSMESA mujoco::mujoco nlohmann_json::nlohmann_json ppfc_warnings)

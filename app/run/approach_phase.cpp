@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "run/controllers.hpp"
+#include "run/run_config.hpp"
+#include "run/world.hpp"
 
 namespace ppfc::app {
 
@@ -16,12 +17,6 @@ constexpr double kLateralTolerance = 0.02e-3;        // m off the line over poin
 constexpr double kAxisTolerance = 0.1 * M_PI / 180;  // rad from n_d,0
 constexpr double kNoiseDeviations = 4.0;             // of the encoders' error, SettleTolerances
 
-ApproachGains approach_gains(const Scenario& s) {
-  ApproachGains g;
-  g.dt = s.controller.dt_ms * 1e-3;
-  return g;
-}
-
 // the skew matrix of v: skew(v) x = v x x
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
@@ -33,9 +28,9 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 SettleTolerances settle_tolerances(const RobotModel& model,
                                    const Eigen::Ref<const Eigen::VectorXd>& q,
-                                   const Eigen::Vector3d& normal, const EncoderSection& encoder) {
-  const double variance = encoder.noise_std_rad * encoder.noise_std_rad +
-                          encoder.resolution_rad * encoder.resolution_rad / 12.0;
+                                   const Eigen::Vector3d& normal, const EncoderConfig& encoder) {
+  const double variance =
+      encoder.noise_std * encoder.noise_std + encoder.resolution * encoder.resolution / 12.0;
   Kinematics kin(model.dof());
   forward_kinematics(model, q, kin);
   const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - normal * normal.transpose();
@@ -49,10 +44,11 @@ SettleTolerances settle_tolerances(const RobotModel& model,
 
 ApproachPhase::ApproachPhase(const World& w)
     : path_(w.path),
-      target_(w.scenario.layer_height.target_mm * 1e-3),
-      tolerances_(settle_tolerances(w.model, w.q_start, w.path.normal(0), w.scenario.encoder)),
-      controller_(w.model, w.path.point(0), w.path.normal(0), layer_height_controller(w.scenario),
-                  approach_gains(w.scenario)) {}
+      target_(w.config.layer_height.target),
+      tolerances_(settle_tolerances(w.model, w.q_start, w.path.normal(0), w.config.encoders)),
+      controller_(w.model, w.path.point(0), w.path.normal(0),
+                  std::make_unique<LayerHeightController>(w.config.layer_height),
+                  w.config.approach) {}
 
 const Eigen::VectorXd& ApproachPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const Eigen::Vector3d& p, const SensorReading& reading,

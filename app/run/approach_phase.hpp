@@ -10,9 +10,13 @@
 
 #include "metrics/trace.hpp"
 #include "ppfc/approach_controller.hpp"
-#include "run/world.hpp"
+#include "ppfc/path.hpp"
+#include "ppfc/robot_model.hpp"
+#include "run/encoders.hpp"
 
 namespace ppfc::app {
+
+struct World;
 
 // How near the line over p_d,0 the tool must be, as the controller reads it,
 // to count as on it: 20 um off the line and 0.1 deg off n_d,0, or four
@@ -31,7 +35,7 @@ struct SettleTolerances {
 };
 SettleTolerances settle_tolerances(const RobotModel& model,
                                    const Eigen::Ref<const Eigen::VectorXd>& q,
-                                   const Eigen::Vector3d& normal, const EncoderSection& encoder);
+                                   const Eigen::Vector3d& normal, const EncoderConfig& encoder);
 
 class ApproachPhase {
  public:

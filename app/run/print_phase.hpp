@@ -14,13 +14,22 @@
 #include <optional>
 #include <string>
 
-#include "metrics/metrics.hpp"
+#include "metrics/outcome.hpp"
 #include "metrics/polyline_distance.hpp"
 #include "metrics/trace.hpp"
 #include "ppfc/controller.hpp"
-#include "run/world.hpp"
+#include "ppfc/path.hpp"
 
 namespace ppfc::app {
+
+struct World;
+
+// when the print has lost its path (sim.max_path_deviation_*, max_gap_deviation_mm)
+struct PrintLimits {
+  double max_deviation = 2e-3;       // m across the achievable path (along the skin)
+  double max_gap_deviation = 10e-3;  // m along its normal
+  int lost_steps = 21;               // control periods beyond either that end the run
+};
 
 using PrintStepHook = std::function<void(const Controller&, const ControlOutput&)>;
 
@@ -31,21 +40,22 @@ class PrintPhase {
   PrintPhase(const World& w, PrintStepHook hook);
 
   // the command for this control step; fills the row (segment, extrusion,
-  // solve time, status) and counts the solves that did not converge
+  // solve time, status, progress) and counts the solves that did not converge
   const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
-                              const SensorReading& reading, TraceRow& row, RunMetrics& m);
+                              const SensorReading& reading, TraceRow& row);
   // after step, with the tool at p: the run's outcome if this step ends it
   std::optional<Outcome> outcome(const Eigen::Vector3d& p);
   // how far along the path Algorithm 1 got, 0 to 1 (for the progress line)
   double progress() const { return progress_; }
+  // solves cut by an iteration or time cap, stalled or failed
+  int solves_not_converged() const { return solves_not_converged_; }
 
  private:
   const Path& path_;
   const PolylineDistance achievable_;
-  const double max_deviation_, max_gap_deviation_;
-  const int lost_steps_limit_;
-  std::unique_ptr<Controller> controller_;  // controller.kind's
+  const PrintLimits limits_;
+  std::unique_ptr<Controller> controller_;  // the run's kind
   ControlInput input_;
   ControlOutput output_;
   PrintStepHook hook_;
@@ -53,6 +63,7 @@ class PrintPhase {
   SegmentLocation location_;
   int lost_steps_ = 0;
   double progress_ = 0.0;
+  int solves_not_converged_ = 0;
 };
 
 }  // namespace ppfc::app

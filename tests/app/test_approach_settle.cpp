@@ -73,12 +73,12 @@ TEST(ApproachSettle, TheTolerancesAreFourStandardDeviationsOfTheEncodersError) {
   const World w = build_world(load_scenario(kShort));
   const Eigen::Vector3d n = w.path.normal(0);
   // exact encoders: the fixed 20 um and 0.1 deg, exactly
-  const SettleTolerances exact = settle_tolerances(w.model, w.q_start, n, EncoderSection{});
+  const SettleTolerances exact = settle_tolerances(w.model, w.q_start, n, EncoderConfig{});
   EXPECT_EQ(exact.lateral, 0.02e-3);
   EXPECT_EQ(exact.axis, 0.1 * M_PI / 180);
   // the lab's encoders (a 6e-6 rad resolution, 1.7e-6 rad rms): still those
-  EncoderSection lab;
-  lab.resolution_rad = 6e-6;
+  EncoderConfig lab;
+  lab.resolution = 6e-6;
   const SettleTolerances quantised = settle_tolerances(w.model, w.q_start, n, lab);
   EXPECT_EQ(quantised.lateral, exact.lateral);
   EXPECT_EQ(quantised.axis, exact.axis);
@@ -87,8 +87,8 @@ TEST(ApproachSettle, TheTolerancesAreFourStandardDeviationsOfTheEncodersError) {
   // reads (a 2-D Gaussian's exp(-8)); 5e-5 rad turns the axis by less than
   // 0.1 deg / 4, 1e-3 rad by more
   for (const double sigma : {5e-5, 1e-3}) {
-    EncoderSection noisy;
-    noisy.noise_std_rad = sigma;
+    EncoderConfig noisy;
+    noisy.noise_std = sigma;
     const SettleTolerances t = settle_tolerances(w.model, w.q_start, n, noisy);
     const NoiseError mc = monte_carlo(w.model, w.q_start, n, sigma, t);
     EXPECT_NEAR(t.lateral, std::max(exact.lateral, 4 * mc.lateral_rms), 0.02 * t.lateral) << sigma;

@@ -34,7 +34,7 @@ long step_of(const SensorReading& r) { return std::lround((r.value - 1e-3) / 1e-
 // latency of two periods, the one taken two instants before, for the whole of
 // a 600 s run (the time limit's default).
 void expect_every_sample_on_time(double latency_ms, int late_by) {
-  RangefinderModel sensor(exact_sensor(100.0, latency_ms), 1);
+  RangefinderModel sensor(rangefinder_config(exact_sensor(100.0, latency_ms)), 1);
   double t = 0.0;
   for (int k = 0; k < 60000; ++k) {
     sensor.observe(t, range_at(k));
@@ -60,7 +60,7 @@ TEST(RangefinderClock, EveryReadingArrivesAfterItsLatencyOverTenMinutesOfThePlan
 // the run loop reads it with half a step's tolerance): two samples per
 // control period, each of the step its time falls on, for 600 s
 TEST(RangefinderClock, TwoHundredHertzOffTheControlGridKeepsItsClockForTenMinutes) {
-  RangefinderModel sensor(exact_sensor(200.0), 1);
+  RangefinderModel sensor(rangefinder_config(exact_sensor(200.0)), 1);
   double t = 0.0;
   for (int step = 0; step < 600000; ++step) {
     sensor.observe(t, range_at(step), 0.5e-3);

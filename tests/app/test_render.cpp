@@ -58,8 +58,11 @@ TEST(Render, BothCamerasOfAFinishedRun) {
     render_run((dir / "nowhere").string(), {});
     ADD_FAILURE() << "rendered a folder that is not a run";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("scenario.yaml is missing"), std::string::npos)
+    // load_run names the folder and the file that makes a run finished
+    EXPECT_NE(std::string(e.what()).find("nowhere is not a finished ppfc-sim run"),
+              std::string::npos)
         << e.what();
+    EXPECT_NE(std::string(e.what()).find("metrics.json is missing"), std::string::npos) << e.what();
   }
 }
 
