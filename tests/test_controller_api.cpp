@@ -71,5 +71,50 @@ TEST(ControllerInterface, AResetStartsOverAsANewController) {
   }
 }
 
+TEST(ControllerMoves, AMovedControllerStepsAsOneThatNeverMoved) {
+  // into a std::vector, which moves its elements again each time it grows,
+  // and by move assignment: each steps as a controller built in place,
+  // bit for bit. (When the controller held its Ocp by value, the solver of
+  // a moved one still referred to the Ocp of the one it was moved from,
+  // freed by then: AddressSanitizer reported a heap-use-after-free here.)
+  const test::CurvedPathCase c = test::calibrated_curved_path_case();
+  auto make = [&] {
+    return PathFollowingController(c.model, c.path, uncapped(),
+                                   std::make_unique<LayerHeightController>());
+  };
+  PathFollowingController in_place = make();  // never moved (guaranteed elision)
+  const std::vector<Eigen::VectorXd> expected = commands(in_place, c, 200);
+  ASSERT_EQ(expected.size(), 200u);
+
+  std::vector<PathFollowingController> moved;
+  for (int i = 0; i < 5; ++i) moved.push_back(make());
+  PathFollowingController assigned = make();
+  assigned = std::move(moved.back());
+  moved.pop_back();
+  std::vector<PathFollowingController*> all = {&assigned};
+  for (PathFollowingController& controller : moved) all.push_back(&controller);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const std::vector<Eigen::VectorXd> got = commands(*all[k], c, 200);
+    ASSERT_EQ(got.size(), expected.size()) << "controller " << k;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_TRUE(got[i] == expected[i]) << "controller " << k << " step " << i;
+    }
+  }
+
+  // the same for the baseline, which refers to nothing of its own
+  auto make_clik = [&] {
+    return ClikController(c.model, c.path, ClikGains{}, std::make_unique<LayerHeightController>());
+  };
+  ClikController clik_in_place = make_clik();
+  const std::vector<Eigen::VectorXd> clik_expected = commands(clik_in_place, c, 200);
+  std::vector<ClikController> cliks;
+  for (int i = 0; i < 3; ++i) cliks.push_back(make_clik());
+  for (ClikController& clik : cliks) {
+    const std::vector<Eigen::VectorXd> got = commands(clik, c, 200);
+    ASSERT_EQ(got.size(), clik_expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(got[i] == clik_expected[i]);
+  }
+}
+
 }  // namespace
 }  // namespace ppfc

@@ -36,18 +36,18 @@ PathFollowingController::PathFollowingController(RobotModel model, Path path,
                                                  ControllerConfig config,
                                                  std::unique_ptr<ExternalController> external)
     : config_(config),
-      ocp_(std::move(model), std::move(path), config.ocp),
+      ocp_(std::make_unique<const Ocp>(std::move(model), std::move(path), config.ocp)),
       external_(std::move(external)),
-      solver_(ocp_, config.solver),
-      input_(ocp_.dof(), ocp_.horizon()),
-      kin_(ocp_.dof()),
-      mu_(Eigen::VectorXd::Zero(ocp_.num_variables())),
-      mu_shifted_(Eigen::VectorXd::Zero(ocp_.num_variables())),
-      a_(ocp_.dof()),
-      base_(Eigen::VectorXd::Zero(ocp_.dof())),
-      axial_(Eigen::VectorXd::Zero(ocp_.dof())),
-      qd_f_(Eigen::VectorXd::Zero(ocp_.dof())),
-      u0_(Eigen::VectorXd::Zero(ocp_.dof())) {
+      solver_(*ocp_, config.solver),
+      input_(ocp_->dof(), ocp_->horizon()),
+      kin_(ocp_->dof()),
+      mu_(Eigen::VectorXd::Zero(ocp_->num_variables())),
+      mu_shifted_(Eigen::VectorXd::Zero(ocp_->num_variables())),
+      a_(ocp_->dof()),
+      base_(Eigen::VectorXd::Zero(ocp_->dof())),
+      axial_(Eigen::VectorXd::Zero(ocp_->dof())),
+      qd_f_(Eigen::VectorXd::Zero(ocp_->dof())),
+      u0_(Eigen::VectorXd::Zero(ocp_->dof())) {
   if (!external_) throw Error("controller: an external controller is required");
 }
 
@@ -62,7 +62,7 @@ void PathFollowingController::reset() noexcept {
 
 // warm start: the previous mu* one stage later, its last stage repeated
 void PathFollowingController::shift_previous_solution() {
-  const int n = ocp_.dof(), nv = ocp_.num_variables();
+  const int n = ocp_->dof(), nv = ocp_->num_variables();
   mu_shifted_.head(nv - n) = mu_.tail(nv - n);
   mu_shifted_.tail(n) = mu_.tail(n);
   mu_ = mu_shifted_;
@@ -72,15 +72,15 @@ void PathFollowingController::shift_previous_solution() {
 // leave [q_min, q_max] within one period
 void PathFollowingController::limit_command(const Eigen::Ref<const Eigen::VectorXd>& q,
                                             ControlOutput& out) noexcept {
-  const bool scaled = scale_to_velocity_limits(ocp_.model(), 1.0, out.qd_command);
-  const bool clipped = clip_to_position_limits(ocp_.model(), q, ocp_.config().dt, out.qd_command);
+  const bool scaled = scale_to_velocity_limits(ocp_->model(), 1.0, out.qd_command);
+  const bool clipped = clip_to_position_limits(ocp_->model(), q, ocp_->config().dt, out.qd_command);
   out.command_limited = scaled || clipped;
 }
 
 // the u_0 of the next OCP; base_ holds the velocity (b) integrated from
 void PathFollowingController::set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd,
                                           const ControlOutput& out) noexcept {
-  const double dt = ocp_.config().dt;
+  const double dt = ocp_->config().dt;
   switch (config_.previous_input) {
     case PreviousInput::applied:
       u0_ = (qd_f_ - base_) / dt;
@@ -122,7 +122,7 @@ void PathFollowingController::solve_and_integrate(const ControlInput& in,
   input_.u0 = u0_;
   input_.k0 = k0_;
   if (config_.ocp.alignment == AlignmentNormal::reference) {
-    ocp_.set_reference_normals(input_, out.location);
+    ocp_->set_reference_normals(input_, out.location);
   }
   shift_previous_solution();
   out.solve = solver_.solve(input_, mu_);
@@ -140,23 +140,23 @@ void PathFollowingController::solve_and_integrate(const ControlInput& in,
     base_.setZero();
   } else {
     // (b): integrate u_1 over one period
-    out.u = mu_.head(ocp_.dof());
+    out.u = mu_.head(ocp_->dof());
     if (config_.integration == IntegrationBase::measured_velocity) {
       base_ = in.qd;
     } else {
       base_ = qd_f_;
     }
-    qd_f_ = base_ + ocp_.config().dt * out.u;
+    qd_f_ = base_ + ocp_->config().dt * out.u;
     project_off_axis();
   }
 }
 
 StepStatus PathFollowingController::update(const ControlInput& in, ControlOutput& out) noexcept {
-  const Path& path = ocp_.path();
+  const Path& path = ocp_->path();
   out.command_limited = false;
 
   // where the measured tool is: Algorithm 1 from the last k0
-  forward_kinematics(ocp_.model(), in.q, kin_);
+  forward_kinematics(ocp_->model(), in.q, kin_);
   out.location = path.closest_segment(kin_.p, k0_);
   k0_ = out.location.k;
   const bool complete = k0_ == path.last_segment() && out.location.lambda >= path.length(k0_);

@@ -33,7 +33,7 @@ const char* to_string(SolveStatus status) {
 }
 
 SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
-    : ocp_(ocp),
+    : ocp_(&ocp),
       options_(options),
       ws_(ocp.dof(), ocp.horizon()),
       qp_(ocp.num_variables(), ocp.num_constraints()),
@@ -59,16 +59,16 @@ bool SqpSolver::out_of_time() const { return now_s() - start_time_s_ > options_.
 double SqpSolver::cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                                     Eigen::MatrixXd* hessian) {
   if (options_.gradient == GradientMode::analytic) {
-    return ocp_.cost_gradient(in, mu, ws_, grad_, hessian);
+    return ocp_->cost_gradient(in, mu, ws_, grad_, hessian);
   }
   // the Gauss-Newton model still needs the Jacobians; only the gradient is numeric
-  if (hessian) ocp_.cost_gradient(in, mu, ws_, analytic_gradient_, hessian);
-  return ocp_.cost_gradient_fd(in, mu, ws_, grad_);
+  if (hessian) ocp_->cost_gradient(in, mu, ws_, analytic_gradient_, hessian);
+  return ocp_->cost_gradient_fd(in, mu, ws_, grad_);
 }
 
 double SqpSolver::constraint_violation(const OcpInput& in,
                                        const Eigen::Ref<const Eigen::VectorXd>& mu) {
-  ocp_.constraint_bounds(in, lower_, upper_);
+  ocp_->constraint_bounds(in, lower_, upper_);
   constraint_rows_.multiply(mu, constraint_values_);
   return std::max(
       {0.0, (lower_ - constraint_values_).maxCoeff(), (constraint_values_ - upper_).maxCoeff()});
@@ -76,13 +76,13 @@ double SqpSolver::constraint_violation(const OcpInput& in,
 
 bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   // min 0.5 ||d||^2 s.t. lower - A mu <= A d <= upper - A mu
-  ocp_.constraint_bounds(in, lower_, upper_);
+  ocp_->constraint_bounds(in, lower_, upper_);
   constraint_rows_.multiply(mu, constraint_values_);
   shifted_lower_ = lower_ - constraint_values_;
   shifted_upper_ = upper_ - constraint_values_;
   hessian_.setIdentity();
   grad_.setZero();
-  const QpStatus status = qp_.solve(hessian_, grad_, ocp_.constraint_matrix(), shifted_lower_,
+  const QpStatus status = qp_.solve(hessian_, grad_, ocp_->constraint_matrix(), shifted_lower_,
                                     shifted_upper_, options_.max_qp_iterations);
   qp_.clear_warm_start();
   if (status != QpStatus::optimal) return false;
@@ -111,7 +111,7 @@ SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen
   stats_ = SolveStats{};
   const SolveStatus status = sqp(in, mu, false);
   stats_.status = status;
-  if (usable(status)) stats_.cost = ocp_.cost(in, mu, ws_);
+  if (usable(status)) stats_.cost = ocp_->cost(in, mu, ws_);
   stats_.solve_time_s = now_s() - start_time_s_;
   return status;
 }
@@ -128,7 +128,7 @@ bool SqpSolver::posed_before(const Eigen::VectorXi& k_hat) const {
 
 SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit) {
   left_for_segments_ = false;
-  ocp_.constraint_bounds(in, lower_, upper_);
+  ocp_->constraint_bounds(in, lower_, upper_);
   bool feasible = constraint_violation(in, mu) <= 1e-12;
   double f = cost_and_gradient(in, mu, &hessian_);
   if (!std::isfinite(f)) return SolveStatus::failed;
@@ -187,7 +187,7 @@ QpStatus SqpSolver::step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse
   constraint_rows_.multiply(mu, constraint_values_);
   shifted_lower_ = lower_ - constraint_values_;
   shifted_upper_ = upper_ - constraint_values_;
-  const QpStatus status = qp_.solve(hessian_, grad_, ocp_.constraint_matrix(), shifted_lower_,
+  const QpStatus status = qp_.solve(hessian_, grad_, ocp_->constraint_matrix(), shifted_lower_,
                                     shifted_upper_, options_.max_qp_iterations, reuse);
   stats_.qp_iterations += qp_.iterations();
   if (status == QpStatus::optimal) step_ = qp_.x();
@@ -211,7 +211,7 @@ bool SqpSolver::line_search(const OcpInput& in, const Eigen::Ref<const Eigen::Ve
   const double slope = grad_.dot(step_);
   for (int trials = 0; trials < options_.max_line_search_steps; ++trials) {
     trial_ = mu + alpha * step_;
-    f_trial = ocp_.cost(in, trial_, ws_);
+    f_trial = ocp_->cost(in, trial_, ws_);
     if (!feasible || (std::isfinite(f_trial) && f_trial <= f + options_.armijo * alpha * slope)) {
       return true;
     }
@@ -227,7 +227,7 @@ bool SqpSolver::segments_changed(const OcpInput& in, const Eigen::Ref<const Eige
   probe_.q0 = in.q0;
   probe_.qd0 = in.qd0;
   probe_.u0 = in.u0;
-  ocp_.update_segments(probe_, mu, ws_);
+  ocp_->update_segments(probe_, mu, ws_);
   return probe_.k_hat != in.k_hat && !posed_before(probe_.k_hat);
 }
 
@@ -248,7 +248,7 @@ const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::Vect
     if (left_for_segments_) {
       in.k_hat = probe_.k_hat;
     } else {
-      ocp_.update_segments(in, mu, ws_);
+      ocp_->update_segments(in, mu, ws_);
     }
     if (outer > 0 && in.k_hat == k_posed_.col(posed_count_ - 1)) {
       status = SolveStatus::converged;
@@ -273,7 +273,7 @@ const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::Vect
   if (posed_count_ > 0) in.k_hat = k_posed_.col(posed_count_ - 1);
   stats_.status = status;
   if (usable(status)) {
-    stats_.cost = at_mu_ ? f_at_mu_ : ocp_.cost(in, mu, ws_);
+    stats_.cost = at_mu_ ? f_at_mu_ : ocp_->cost(in, mu, ws_);
     stats_.kkt_residual = kkt_residual(in, mu);
   }
   stats_.solve_time_s = now_s() - start_time_s_;

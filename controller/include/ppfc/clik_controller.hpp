@@ -63,9 +63,9 @@ class ClikController final : public Controller {
   void reference(double s, Eigen::Vector3d& p, Eigen::Vector3d& n, int& k) const;
   void task_inverse(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 
-  const RobotModel model_;
-  const Path path_;
-  const ClikGains gains_;
+  RobotModel model_;
+  Path path_;
+  ClikGains gains_;
   std::unique_ptr<ExternalController> external_;
   Kinematics kin_;
   Eigen::Matrix<double, 5, Eigen::Dynamic> task_;

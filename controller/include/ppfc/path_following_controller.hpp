@@ -44,11 +44,15 @@ struct ControllerConfig {
 // construction; update() runs once per control period, never allocates and
 // never throws. The controller keeps the previous input u_0 of its OCP
 // (ControllerConfig::previous_input says which), the segment Algorithm 1
-// starts from and the warm start.
+// starts from and the warm start. A controller is a value that can be moved
+// (into a std::vector, say), not copied (it owns its external controller):
+// its OCP lives on the heap, so the solver's reference to it survives a move.
 class PathFollowingController final : public Controller {
  public:
   PathFollowingController(RobotModel model, Path path, ControllerConfig config,
                           std::unique_ptr<ExternalController> external);
+  PathFollowingController(PathFollowingController&&) = default;
+  PathFollowingController& operator=(PathFollowingController&&) = default;
 
   // start over at the path's first segment, with u_0 = 0 and no warm start
   void reset() noexcept override;
@@ -56,9 +60,9 @@ class PathFollowingController final : public Controller {
   // (a)-(d) for the measured q, qd and the latest sensor reading
   StepStatus update(const ControlInput& in, ControlOutput& out) noexcept override;
 
-  const Path& path() const override { return ocp_.path(); }
-  int dof() const override { return ocp_.dof(); }
-  const Ocp& ocp() const { return ocp_; }
+  const Path& path() const override { return ocp_->path(); }
+  int dof() const override { return ocp_->dof(); }
+  const Ocp& ocp() const { return *ocp_; }
   const ControllerConfig& config() const { return config_; }
   // the OCP the last update solved: its x0, u0, k0 and the segment sequence
   // of Algorithm 2's last inner problem
@@ -77,8 +81,8 @@ class PathFollowingController final : public Controller {
   void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd, const ControlOutput& out) noexcept;
   void project_off_axis() noexcept;
 
-  const ControllerConfig config_;
-  const Ocp ocp_;
+  ControllerConfig config_;
+  std::unique_ptr<const Ocp> ocp_;  // never null; where solver_ refers to
   std::unique_ptr<ExternalController> external_;
   SqpSolver solver_;
   OcpInput input_;

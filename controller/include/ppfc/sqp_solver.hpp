@@ -66,7 +66,8 @@ struct SolveStats {
 
 // Algorithm 2 around an SQP whose QP subproblems (Gauss-Newton model of (3),
 // the exact linear constraints (14b,c)) are solved by QpSolver. Sized once for
-// one Ocp; solve() does not allocate.
+// one Ocp, which it refers to and which must outlive it (a move keeps that
+// reference); solve() does not allocate.
 class SqpSolver {
  public:
   SqpSolver(const Ocp& ocp, SolverOptions options);
@@ -90,7 +91,7 @@ class SqpSolver {
 
   const SolveStats& stats() const { return stats_; }
   const SolverOptions& options() const { return options_; }
-  const Ocp& ocp() const { return ocp_; }
+  const Ocp& ocp() const { return *ocp_; }
   void clear_warm_start() { qp_.clear_warm_start(); }
 
  private:
@@ -111,7 +112,7 @@ class SqpSolver {
   double kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
   bool out_of_time() const;
 
-  const Ocp& ocp_;
+  const Ocp* ocp_;  // never null
   SolverOptions options_;
   OcpWorkspace ws_;
   QpSolver qp_;
