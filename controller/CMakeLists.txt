@@ -6,6 +6,7 @@ add_library(ppfc_controller
   src/qp_solver.cpp
   src/qp_active_set.cpp
   src/sqp_solver.cpp
+  src/sqp_realtime.cpp
   src/joint_command.cpp
   src/external_controller.cpp
   src/path_following_controller.cpp

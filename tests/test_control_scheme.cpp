@@ -1,6 +1,7 @@
 // The control scheme of Fig. 4: projection (c), external controller (d),
-// the layer-height law (22), a kinematic closed loop, and no heap allocation
-// (the CLIK baseline and the approach: test_clik_approach.cpp).
+// the layer-height law (22) and a kinematic closed loop (no heap allocation
+// in any solve mode: test_solve_modes.cpp; the CLIK baseline and the
+// approach: test_clik_approach.cpp).
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,6 @@
 #include <limits>
 #include <optional>
 
-#include "allocation_counter.hpp"
 #include "kinematic_loop.hpp"
 #include "ppfc/approach_controller.hpp"
 #include "ppfc/clik_controller.hpp"
@@ -364,44 +364,6 @@ TEST(ControlScheme, SegmentsEachStepEndsOnItsOwnSegmentsInFewerIterations) {
   EXPECT_EQ(each.inconsistent, 0);
   EXPECT_EQ(listed.inconsistent, 0);
   EXPECT_LT(each.sqp_iterations, listed.sqp_iterations);
-}
-
-TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
-  if (!test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
-  const test::CurvedPathCase c = test::curved_path_case(0.04);
-  // the paper's scheme, and PPFC+'s task projection and reference alignment
-  ControllerConfig plus;
-  plus.projection = Projection::task;
-  plus.ocp.alignment = AlignmentNormal::reference;
-  for (const ControllerConfig& config : {ControllerConfig{}, plus}) {
-    auto controller = make_controller(c, config);
-    const double dt = controller->ocp().config().dt;
-    ControlInput in(7);
-    ControlOutput out(7);
-    in.q = c.q_start;
-    long allocations = 0;
-    int steps = 0;
-    for (; steps < 1000; ++steps) {
-      in.reading = {1.0e-3, steps % 7 != 0};
-      long during;
-      {
-        test::AllocationCounter counter;
-        controller->update(in, out);
-        during = counter.count();
-      }
-      allocations += during;
-      ASSERT_EQ(during, 0) << "step " << steps << " allocated";
-      in.qd = out.qd_command;
-      in.q += dt * in.qd;
-    }
-    EXPECT_EQ(steps, 1000);
-    EXPECT_EQ(allocations, 0);
-  }
-  // the counter itself works
-  test::AllocationCounter counter;
-  Eigen::VectorXd* v = new Eigen::VectorXd(100);
-  EXPECT_GE(counter.count(), 1);
-  delete v;
 }
 
 }  // namespace

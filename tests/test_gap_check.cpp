@@ -116,7 +116,7 @@ TEST(GapCheck, CertifiesAMinimumAndFlagsAPerturbedPoint) {
     Eigen::VectorXd moved = r.mu;
     for (Eigen::Index v = 0; v < moved.size(); ++v) moved(v) += v % 2 == 0 ? 0.05 : -0.05;
     SqpSolver solver(t.ocp, SolverOptions{});
-    ASSERT_TRUE(solver.project_feasible(t.input, moved)) << "seed " << seed;
+    ASSERT_EQ(solver.project_feasible(t.input, moved), QpStatus::optimal) << "seed " << seed;
     const bench::GapCase g =
         bench::check_gap(t.ocp, t.input, moved, r.mu, "IPOPT", std::abs(r.cost));
     std::printf("  moved: cost %.10f, stationarity %.1e, CCSAQ from it %.10f (%s) -> %s: %s\n",

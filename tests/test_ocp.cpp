@@ -246,5 +246,53 @@ TEST(OcpHessian, ExactWhenTheCostIsQuadratic) {
   EXPECT_TRUE(test::near_relative(H, fd, 1e-8, 1e-10));
 }
 
+TEST(OcpStateHessian, ExactWhenTheCostIsQuadratic) {
+  // the gradient's derivative by x0 = (q0, qd0): with only the quadratic
+  // terms (k_qd's on the velocities, the inputs') the model is exact, so
+  // central differences of the gradient in x0 give it
+  OcpConfig config;
+  config.gains.k_d = config.gains.k_a = config.gains.k_v = 0.0;
+  Instance t = random_instance(11, config);
+  OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+  const int nv = t.ocp.num_variables(), n = t.ocp.dof();
+  Eigen::VectorXd g(nv), gp(nv), gm(nv);
+  Eigen::MatrixXd H(nv, nv), M(nv, 2 * n), fd(nv, 2 * n);
+  t.ocp.cost_gradient(t.input, t.mu, ws, g, &H, &M);
+  for (int c = 0; c < 2 * n; ++c) {
+    OcpInput in = t.input;
+    double& x = c < n ? in.q0(c) : in.qd0(c - n);
+    x += 1e-4;
+    t.ocp.cost_gradient(in, t.mu, ws, gp);
+    x -= 2e-4;
+    t.ocp.cost_gradient(in, t.mu, ws, gm);
+    fd.col(c) = (gp - gm) / 2e-4;
+  }
+  EXPECT_GT(fd.rightCols(n).norm(), 1.0);  // k_qd's share is there to compare
+  EXPECT_TRUE(test::near_relative(M, fd, 1e-8, 1e-9));
+}
+
+TEST(OcpStateHessian, ItsVelocityColumnsAreTheFirstInputsShiftedOnToThePositions) {
+  // by (2), a change dqd0 = v moves every q_i and qd_i as u_1 = v / dt with
+  // dq0 = dt v / 2 does; so, the input terms aside, d grad / d qd0 equals
+  // H's u_1 columns / dt plus dt / 2 times d grad / d q0 (the same stage
+  // blocks through other maps: a check of both chain rules)
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    Instance t = random_instance(seed);
+    OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+    const int nv = t.ocp.num_variables(), n = t.ocp.dof();
+    const double dt = t.ocp.config().dt;
+    const CostGains& k = t.ocp.config().gains;
+    Eigen::VectorXd g(nv);
+    Eigen::MatrixXd H(nv, nv), M(nv, 2 * n);
+    t.ocp.cost_gradient(t.input, t.mu, ws, g, &H, &M);
+    // l_u's share of H's u_1 columns (docs/paper-notes.md: blocks (1,1) and (2,1))
+    Eigen::MatrixXd states = H.leftCols(n);
+    states.topRows(n).diagonal().array() -= 2.0 * (k.k_u + k.k_du) + 2.0 * k.k_du;
+    states.middleRows(n, n).diagonal().array() += 2.0 * k.k_du;
+    const Eigen::MatrixXd expected = states / dt + (0.5 * dt) * M.leftCols(n);
+    EXPECT_TRUE(test::near_relative(M.rightCols(n), expected, 1e-9, 1e-9)) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace ppfc

@@ -23,6 +23,9 @@ const char* const kPlacement = "deposit points against the intended path, along 
 const char* const kTrueGap = "the true gap under the nozzle against `h_d`, on the moving skin";
 const char* const kTrueAngle = "nozzle axis against the true skin's normal at the intended point";
 const char* const kSolve = "OCP solve times (wall clock)";
+const char* const kFeedback =
+    "the part of each OCP solve after the measurement (wall clock): rti's feedback phase, all of "
+    "the solve in the other modes";
 const char* const kStepParts =
     "wall time of a control step by part (solver, controllers, physics, sensor, recorder, after "
     "the loop); `timing_step_us` is their sum";
@@ -99,9 +102,13 @@ std::vector<MetricFacts> table() {
       clock("solve_time_std_ms", "ms", "solve time std", kSolve),
       clock("solve_time_p99_ms", "ms", "solve time p99", kSolve),
       clock("solve_time_max_ms", "ms", "solve time max", kSolve),
+      clock("feedback_time_mean_ms", "ms", "feedback time mean", kFeedback),
+      clock("feedback_time_p99_ms", "ms", "feedback time p99", kFeedback),
+      clock("feedback_time_max_ms", "ms", "feedback time max", kFeedback),
       event("solver_failures", "solver failures", "control steps whose solve fell back or stopped"),
       clock("solve_overruns", "count", "solve overruns", "solves slower than `controller.time_limit_ms` (wall clock)"),
       count("solves_not_converged", Better::lower, "solves not converged", "solves cut by an iteration or time cap, stalled or failed"),
+      event("qp_limit_steps", "QP bound fallbacks", "control steps whose QP hit `controller.realtime_qp_iterations` (rti, deadline) and fell back"),
       count("printed_points", Better::neither, "printed points", "control steps while extruding"),
       count("icp_iterations", Better::neither, "ICP iterations", "iterations of the position metrics' registration"),
       path_part("path_completion", "path completion", "path coverage up to the farthest point reached: a skipped part never counts"),

@@ -49,8 +49,8 @@ namespace {
 // the printing rows' samples, and the counts over every row
 struct TraceSamples {
   std::vector<Eigen::Vector3d> printed;
-  std::vector<double> printed_t, angles_deg, gaps_mm, solves_ms;
-  int solver_failures = 0;
+  std::vector<double> printed_t, angles_deg, gaps_mm, solves_ms, feedbacks_ms;
+  int solver_failures = 0, qp_limit_steps = 0;
 };
 
 TraceSamples trace_samples(const std::vector<TraceRow>& trace, const Path& path,
@@ -58,6 +58,8 @@ TraceSamples trace_samples(const std::vector<TraceRow>& trace, const Path& path,
   TraceSamples out;
   for (const TraceRow& r : trace) {
     if (r.solve_us > 0) out.solves_ms.push_back(r.solve_us * 1e-3);
+    if (r.solve_us > 0) out.feedbacks_ms.push_back(r.feedback_us * 1e-3);
+    out.qp_limit_steps += r.status.has(kQpLimit);
     if (r.status.kind == StepKind::fallback || r.status.kind == StepKind::stopped) {
       ++out.solver_failures;
     }
@@ -120,6 +122,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            const std::vector<Eigen::Vector3d>* printed_at_rest) {
   const TraceSamples samples = trace_samples(trace, path, target_height);
   out.solver_failures = samples.solver_failures;
+  out.qp_limit_steps = samples.qp_limit_steps;
   out.printed_points = static_cast<int>(samples.printed.size());
   const PolylineDistance desired(desired_tool_path(path, target_height));
   if (samples.printed.size() >= 3) {
@@ -154,6 +157,10 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.solve_time_std_ms = t.std;
   out.solve_time_p99_ms = t.p99;
   out.solve_time_max_ms = t.max;
+  const SampleStats f = sample_stats(samples.feedbacks_ms);
+  out.feedback_time_mean_ms = f.mean;
+  out.feedback_time_p99_ms = f.p99;
+  out.feedback_time_max_ms = f.max;
 }
 
 nlohmann::json to_json(const RunMetrics& m) {
@@ -189,9 +196,13 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"solve_time_std_ms", m.solve_time_std_ms},
           {"solve_time_p99_ms", m.solve_time_p99_ms},
           {"solve_time_max_ms", m.solve_time_max_ms},
+          {"feedback_time_mean_ms", m.feedback_time_mean_ms},
+          {"feedback_time_p99_ms", m.feedback_time_p99_ms},
+          {"feedback_time_max_ms", m.feedback_time_max_ms},
           {"solver_failures", m.solver_failures},
           {"solve_overruns", m.solve_overruns},
           {"solves_not_converged", m.solves_not_converged},
+          {"qp_limit_steps", m.qp_limit_steps},
           {"printed_points", m.printed_points},
           {"icp_iterations", m.icp_iterations},
           {"path_completion", m.path_completion},

@@ -55,9 +55,13 @@ struct RunMetrics : SkinMetrics {
   double bead_volume_cv = 0;
   double solve_time_mean_ms = 0, solve_time_std_ms = 0, solve_time_p99_ms = 0,
          solve_time_max_ms = 0;
+  // the part of each solve after the measurement (in rti its feedback
+  // phase; in the other modes all of it)
+  double feedback_time_mean_ms = 0, feedback_time_p99_ms = 0, feedback_time_max_ms = 0;
   int solver_failures = 0;       // steps that fell back or stopped
   int solve_overruns = 0;        // solves slower than controller.time_limit_ms
   int solves_not_converged = 0;  // cut by an iteration or time cap, stalled or failed
+  int qp_limit_steps = 0;        // steps whose QP hit controller.realtime_qp_iterations
   int printed_points = 0;        // trace rows while extruding
   int icp_iterations = 0;
   // 0 to 1: the printed part of the path (as path_coverage) from its start

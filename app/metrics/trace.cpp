@@ -14,7 +14,7 @@ namespace ppfc::app {
 namespace {
 
 // the columns besides the joints': t, p, n, and k_hat to status
-constexpr int kOtherColumns = 1 + 3 + 3 + 7;
+constexpr int kOtherColumns = 1 + 3 + 3 + 8;
 
 // the events in the order the status column lists them
 struct EventName {
@@ -30,6 +30,7 @@ constexpr EventName kEventNames[] = {
     {kCommandLimited, "command_limited"},
     {kSensorInvalid, "sensor_invalid"},
     {kSensorNan, "sensor_nan"},
+    {kQpLimit, "qp_limit"},
 };
 struct KindName {
   StepKind kind;
@@ -91,6 +92,10 @@ std::uint32_t solve_event(SolveStatus status) {
       return kInfeasible;
     case SolveStatus::failed:
       return kFailed;
+    case SolveStatus::real_time:
+      return 0;
+    case SolveStatus::qp_limit:
+      return kQpLimit;
   }
   return kFailed;
 }
@@ -132,7 +137,7 @@ std::string trace_header(int dof) {
   h << "t";
   for (int j = 1; j <= dof; ++j) h << ",q" << j;
   for (int j = 1; j <= dof; ++j) h << ",qd" << j;
-  h << ",px,py,pz,nx,ny,nz,k_hat,lambda,h_measured,h_true,extruding,solve_us,status";
+  h << ",px,py,pz,nx,ny,nz,k_hat,lambda,h_measured,h_true,extruding,solve_us,feedback_us,status";
   return h.str();
 }
 
@@ -161,6 +166,7 @@ void write_trace_row(std::ostream& out, const TraceRow& r) {
   *p++ = ',';
   *p++ = r.extruding ? '1' : '0';
   put(r.solve_us);
+  put(r.feedback_us);
   *p++ = ',';
   out.write(buffer.data(), p - buffer.data());
   out << status_text(r.status) << '\n';
@@ -200,6 +206,7 @@ std::vector<TraceRow> read_trace(const std::string& file) {
     r.h_true = num(i++);
     r.extruding = num(i++) != 0.0;
     r.solve_us = num(i++);
+    r.feedback_us = num(i++);
     try {
       r.status = parse_status(c[i]);
     } catch (const Error& e) {

@@ -23,6 +23,7 @@ enum StepEvent : std::uint32_t {
   kCommandLimited = 1u << 5,  // the safety layer scaled or clipped the command
   kSensorInvalid = 1u << 6,   // the rangefinder's reading was invalid
   kSensorNan = 1u << 7,       // it arrived as NaN, flagged valid
+  kQpLimit = 1u << 8,         // the solve's QP hit its bound of iterations (rti, deadline)
 };
 
 struct TraceStatus {
@@ -52,12 +53,13 @@ struct TraceRow {
   double h_measured = 0.0;  // m, the rangefinder's reading as the controller got it; NaN if invalid
   double h_true = 0.0;      // m, the true gap along the tool axis; NaN without a hit
   bool extruding = false;
-  double solve_us = 0.0;  // 0 when no OCP was solved
+  double solve_us = 0.0;     // 0 when no OCP was solved
+  double feedback_us = 0.0;  // the part of it after the measurement (all of it but in rti)
   TraceStatus status;
 };
 
 // the header for dof joints, exactly: t,q1..qn,qd1..qn,px,py,pz,nx,ny,nz,k_hat,lambda,
-// h_measured,h_true,extruding,solve_us,status
+// h_measured,h_true,extruding,solve_us,feedback_us,status
 std::string trace_header(int dof);
 void write_trace_row(std::ostream& out, const TraceRow& row);
 

@@ -15,6 +15,9 @@ ControllerConfig controller_config(const Scenario& s) {
   c.solver.segments_each_step = k.segments_each_step;
   // without enforcement the iteration caps alone bound a solve (reproducible)
   c.solver.time_limit_s = k.enforce_time_limit ? k.time_limit_ms * 1e-3 : 3600.0;
+  c.solver.mode = k.solve_mode;
+  c.solver.deadline_s = k.deadline_us * 1e-6;
+  c.solver.realtime_qp_iterations = k.realtime_qp_iterations;
   c.integration = k.integration;
   c.previous_input = k.previous_input;
   c.projection = k.projection;

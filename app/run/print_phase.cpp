@@ -71,9 +71,11 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
   row.lambda = r.location.lambda;
   row.extruding = !complete;
   row.solve_us = complete ? 0.0 : r.solve.solve_time_s * 1e6;
+  row.feedback_us = complete ? 0.0 : r.solve.feedback_time_s * 1e6;
   row.status.kind = step_kind(r.status);
-  // a solve cut short by a cap, stalled at a kink or failed is an event
-  if (!complete && r.solve.status != SolveStatus::converged) {
+  // a solve cut short by a cap, stalled at a kink or failed is an event (a
+  // real-time iteration's one step is what the mode asks for)
+  if (!complete && !as_intended(r.solve.status)) {
     row.status.events |= solve_event(r.solve.status);
     ++m.solves_not_converged;
   }

@@ -118,6 +118,14 @@ struct ControllerSection {  // Table I
   // with its seed must always give the same metrics. The iteration caps
   // bound the work either way; solves slower than time_limit_ms are counted.
   bool enforce_time_limit = false;
+  // how much of Algorithm 2 a step runs (docs/controllers.md, "Solve modes"):
+  // converged (the paper's), rti (one real-time iteration, prepared before
+  // the measurement) or deadline (iterations until deadline_us); rti and
+  // deadline bound each QP by realtime_qp_iterations. deadline cuts by the
+  // wall clock, so its results depend on the machine.
+  SolveMode solve_mode = defaults::kSolver.mode;
+  double deadline_us = defaults::kSolver.deadline_s * 1e6;
+  int realtime_qp_iterations = defaults::kSolver.realtime_qp_iterations;
   // the choices the paper leaves open (docs/closed-loop.md): what (b)
   // integrates from, and the u_0 of the next OCP
   IntegrationBase integration = defaults::kController.integration;

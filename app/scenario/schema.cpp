@@ -157,6 +157,18 @@ std::vector<Key> make_schema() {
            "solver time limit per control step"),
       flag("controller.enforce_time_limit", field(&S::controller, &CT::enforce_time_limit),
            "cut solves at time_limit_ms (wall clock: results then depend on the machine)"),
+      choice("controller.solve_mode", field(&S::controller, &CT::solve_mode),
+             {{"converged", SolveMode::converged},
+              {"rti", SolveMode::rti},
+              {"deadline", SolveMode::deadline}},
+             "Algorithm 2 to its tolerances, one real-time iteration prepared before the "
+             "measurement, or iterations until deadline_us (wall clock)"),
+      real("controller.deadline_us", field(&S::controller, &CT::deadline_us), positive(), "us",
+           "solve_mode deadline: a solve returns its last accepted iterate by then"),
+      integer("controller.realtime_qp_iterations",
+              field(&S::controller, &CT::realtime_qp_iterations), at_least_one,
+              "solve_mode rti and deadline: the bound on a QP's active-set iterations (a step "
+              "whose QP hits it falls back)"),
       choice("controller.integration", field(&S::controller, &CT::integration),
              {{"measured_velocity", IntegrationBase::measured_velocity},
               {"previous_command", IntegrationBase::previous_command}},

@@ -53,6 +53,7 @@ OcpWorkspace::OcpWorkspace(int dof, int horizon)
       grad_q(dof, horizon),
       grad_qd(dof, horizon),
       hess_stage(2 * dof, 2 * dof),
+      state_stage(2 * dof, 2 * dof),
       jac_align(3, dof),
       row_v(2 * dof),
       jp_e(dof),
@@ -301,17 +302,32 @@ void add_stage_hessian(const Eigen::MatrixXd& stage, int n, int i, double dt,
   }
 }
 
+// the same block's share of the gradient's derivative by x0: q_i moves by
+// dq0 + i dt dqd0 and qd_i by dqd0 (2), so stage i's state gradient moves by
+// H_i T_i dx0, T_i = [I, i dt I; 0, I], and block j of the gradient by
+// (a_ij [I 0] + dt [0 I]) H_i T_i dx0, j <= i
+void add_state_hessian(OcpWorkspace& ws, int n, int i, double dt, Eigen::MatrixXd& out) {
+  ws.state_stage.leftCols(n) = ws.hess_stage.leftCols(n);
+  ws.state_stage.rightCols(n) = (i * dt) * ws.hess_stage.leftCols(n) + ws.hess_stage.rightCols(n);
+  for (int j = 1; j <= i; ++j) {
+    out.middleRows((j - 1) * n, n) += position_coefficient(dt, i, j) * ws.state_stage.topRows(n) +
+                                      dt * ws.state_stage.bottomRows(n);
+  }
+}
+
 }  // namespace
 
 double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                           OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient,
-                          Eigen::MatrixXd* hessian) const {
+                          Eigen::MatrixXd* hessian, Eigen::MatrixXd* state_hessian) const {
   const CostGains& g = config_.gains;
   const int n = dof(), hp = horizon();
   const double dt = config_.dt;
   predict(in, mu, ws);
   gradient.setZero();
   if (hessian) hessian->setZero();
+  if (!hessian) state_hessian = nullptr;
+  if (state_hessian) state_hessian->setZero();
 
   double total = 0.0;
   for (int i = 1; i <= hp; ++i) {
@@ -330,6 +346,7 @@ double Ocp::cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::Vect
       } else {
         add_stage_hessian<Eigen::Dynamic>(ws.hess_stage, n, i, dt, *hessian);
       }
+      if (state_hessian) add_state_hessian(ws, n, i, dt, *state_hessian);
     }
 
     // l_u (docs/paper-notes.md: factor 2 on k_du, blocks at u_{i-1} and u_i only)

@@ -1,6 +1,7 @@
 #include "ppfc/path_following_controller.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "ppfc/error.hpp"
@@ -40,7 +41,9 @@ PathFollowingController::PathFollowingController(RobotModel model, Path path,
       external_(std::move(external)),
       solver_(*ocp_, config.solver),
       input_(ocp_->dof(), ocp_->horizon()),
+      predicted_(ocp_->dof(), ocp_->horizon()),
       kin_(ocp_->dof()),
+      kin_predicted_(ocp_->dof()),
       mu_(Eigen::VectorXd::Zero(ocp_->num_variables())),
       mu_shifted_(Eigen::VectorXd::Zero(ocp_->num_variables())),
       a_(ocp_->dof()),
@@ -56,6 +59,7 @@ void PathFollowingController::reset() noexcept {
   mu_.setZero();
   qd_f_.setZero();
   u0_.setZero();
+  predict_ = false;
   solver_.clear_warm_start();
   external_->reset();
 }
@@ -112,26 +116,57 @@ void PathFollowingController::project_off_axis() noexcept {
   if (aa > 1e-12) qd_f_ -= a_ * (a_.dot(qd_f_) / aa);
 }
 
-// (a) and (b) of a step on the path: the OCP's mu*, or the fallback, and
-// the joint velocity it integrates to
-void PathFollowingController::solve_and_integrate(const ControlInput& in,
-                                                  ControlOutput& out) noexcept {
-  // (a): the OCP (14) from the measured state, warm-started by the shifted mu*
-  input_.q0 = in.q;
-  input_.qd0 = in.qd;
-  input_.u0 = u0_;
-  input_.k0 = k0_;
+// rti's preparation: the shifted mu* linearised at the x0 of `at`, with its
+// segment and reference normals from `where`
+void PathFollowingController::prepare_at(OcpInput& at, const SegmentLocation& where) noexcept {
+  const auto start = std::chrono::steady_clock::now();
+  at.k0 = where.k;
+  if (config_.ocp.alignment == AlignmentNormal::reference) ocp_->set_reference_normals(at, where);
+  shift_previous_solution();
+  solver_.prepare(at, mu_);
+  preparation_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// (a): the OCP (14) from the measured state, warm-started by the shifted mu*
+// (in rti, the step of the QP prepared at it)
+void PathFollowingController::solve(ControlOutput& out) noexcept {
+  if (config_.solver.mode == SolveMode::rti) {
+    if (!solver_.prepared()) prepare_at(input_, out.location);
+    out.solve = solver_.feedback(input_, mu_);
+    out.solve.preparation_time_s = preparation_s_;
+    out.solve.solve_time_s = preparation_s_ + out.solve.feedback_time_s;
+    return;
+  }
   if (config_.ocp.alignment == AlignmentNormal::reference) {
     ocp_->set_reference_normals(input_, out.location);
   }
   shift_previous_solution();
   out.solve = solver_.solve(input_, mu_);
+}
+
+// the shifted previous solution, projected onto the limits; in the real-time
+// modes, where the projection's QP is bounded too, as it is when the bound
+// cuts the projection short (the safety layer keeps the joints in range)
+void PathFollowingController::fall_back(ControlOutput& out) noexcept {
+  mu_ = mu_shifted_;
+  const QpStatus projected = solver_.project_feasible(input_, mu_);
+  const bool bounded = config_.solver.mode != SolveMode::converged;
+  out.status = projected == QpStatus::optimal || (bounded && projected == QpStatus::iteration_limit)
+                   ? StepStatus::fallback
+                   : StepStatus::stopped;
+}
+
+// (a) and (b) of a step on the path: the OCP's mu*, or the fallback, and
+// the joint velocity it integrates to
+void PathFollowingController::solve_and_integrate(const ControlInput& in,
+                                                  ControlOutput& out) noexcept {
+  input_.q0 = in.q;
+  input_.qd0 = in.qd;
+  input_.u0 = u0_;
+  input_.k0 = k0_;
+  solve(out);
   out.status = StepStatus::ok;
-  if (!usable(out.solve.status)) {
-    // fallback: the shifted previous solution, projected onto the limits
-    mu_ = mu_shifted_;
-    out.status = solver_.project_feasible(input_, mu_) ? StepStatus::fallback : StepStatus::stopped;
-  }
+  if (!usable(out.solve.status)) fall_back(out);
 
   if (out.status == StepStatus::stopped) {
     mu_.setZero();
@@ -151,7 +186,32 @@ void PathFollowingController::solve_and_integrate(const ControlInput& in,
   }
 }
 
+// rti: the next measurement as this command predicts it
+void PathFollowingController::predict_next(const ControlInput& in,
+                                           const ControlOutput& out) noexcept {
+  predict_ = config_.solver.mode == SolveMode::rti && out.status != StepStatus::path_complete &&
+             out.status != StepStatus::stopped;
+  if (!predict_) return;
+  predicted_.qd0 = out.qd_command;
+  predicted_.q0 = in.q + (0.5 * ocp_->config().dt) * (in.qd + out.qd_command);
+  predicted_.u0 = u0_;
+}
+
+void PathFollowingController::prepare() noexcept {
+  if (!predict_) return;
+  predict_ = false;
+  // Algorithm 1 for the predicted tool position
+  forward_kinematics(ocp_->model(), predicted_.q0, kin_predicted_);
+  prepare_at(predicted_, ocp_->path().closest_segment(kin_predicted_.p, k0_));
+}
+
 StepStatus PathFollowingController::update(const ControlInput& in, ControlOutput& out) noexcept {
+  const StepStatus status = feedback(in, out);
+  prepare();
+  return status;
+}
+
+StepStatus PathFollowingController::feedback(const ControlInput& in, ControlOutput& out) noexcept {
   const Path& path = ocp_->path();
   out.command_limited = false;
 
@@ -177,6 +237,7 @@ StepStatus PathFollowingController::update(const ControlInput& in, ControlOutput
   out.qd_command = qd_f_ + out.qd_ec;
   limit_command(in.q, out);
   set_next_u0(in.qd, out);
+  predict_next(in, out);
   return out.status;
 }
 

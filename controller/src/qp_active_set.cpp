@@ -50,7 +50,11 @@ void rotate_columns(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y
 // d = J^T n, primal direction z = J2 d2, dual direction r = R^{-1} d1
 void QpSolver::step_directions(const MatrixRef& A, int row, int side) {
   if (!factor_ready_) {
-    inverse_transposed_factor();
+    if (prepared_) {
+      J_ = J0_;  // the active-set updates rotate J_: start again from L^{-T}
+    } else {
+      inverse_transposed_factor();
+    }
     factor_ready_ = true;
   }
   np_ = (side * inv_norm_[row]) * A.row(row).transpose();

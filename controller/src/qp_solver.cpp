@@ -112,6 +112,7 @@ QpSolver::QpSolver(int n, int m)
       y_(Eigen::VectorXd::Zero(m)),
       L_(n, n),
       J_(n, n),
+      J0_(n, n),
       R_(n, n),
       sparse_(m, n),
       inv_norm_(m),
@@ -171,11 +172,20 @@ bool QpSolver::factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse) 
   }
   if (reuse != QpReuse::factor_and_rows || !factored_) {
     factored_ = false;
+    prepared_ = false;
     L_ = H;
     if (!detail::cholesky_in_place(L_)) return false;
     factored_ = true;
   }
   factor_ready_ = false;
+  return true;
+}
+
+bool QpSolver::prepare(const MatrixRef& H, const MatrixRef& A) {
+  if (!factorise(H, A, QpReuse::rows)) return false;
+  inverse_transposed_factor();
+  J0_ = J_;
+  prepared_ = true;
   return true;
 }
 

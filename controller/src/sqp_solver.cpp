@@ -28,6 +28,10 @@ const char* to_string(SolveStatus status) {
       return "infeasible";
     case SolveStatus::failed:
       return "failed";
+    case SolveStatus::real_time:
+      return "real_time";
+    case SolveStatus::qp_limit:
+      return "qp_limit";
   }
   return "unknown";
 }
@@ -39,6 +43,7 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
       qp_(ocp.num_variables(), ocp.num_constraints()),
       constraint_rows_(ocp.num_constraints(), ocp.num_variables()),
       problem_(ocp.dof(), ocp.horizon()),
+      staged_(ocp.dof(), ocp.horizon()),
       probe_(ocp.dof(), ocp.horizon()) {
   constraint_rows_.set(ocp.constraint_matrix());
   const int nv = ocp.num_variables(), nc = ocp.num_constraints();
@@ -51,10 +56,31 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
     v->resize(nc);
   }
   hessian_.resize(nv, nv);
+  state_hessian_.resize(nv, 2 * ocp.dof());
+  state_shift_.resize(2 * ocp.dof());
   k_posed_.resize(ocp.horizon(), std::max(options_.max_outer_iterations, 1));
 }
 
 bool SqpSolver::out_of_time() const { return now_s() - start_time_s_ > options_.time_limit_s; }
+
+bool SqpSolver::past_deadline() const {
+  return options_.mode == SolveMode::deadline && now_s() - start_time_s_ > options_.deadline_s;
+}
+
+int SqpSolver::qp_iteration_cap() const {
+  return options_.mode == SolveMode::converged ? options_.max_qp_iterations
+                                               : options_.realtime_qp_iterations;
+}
+
+// deadline mode, between two SQP iterations: the last one's time is the
+// next one's estimate (the first one's runs from the solve's start)
+bool SqpSolver::no_time_for_another() {
+  if (options_.mode != SolveMode::deadline) return false;
+  const double now = now_s();
+  iteration_time_s_ = now - last_check_s_;
+  last_check_s_ = now;
+  return now - start_time_s_ + iteration_time_s_ > options_.deadline_s;
+}
 
 double SqpSolver::cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                                     Eigen::MatrixXd* hessian) {
@@ -74,7 +100,7 @@ double SqpSolver::constraint_violation(const OcpInput& in,
       {0.0, (lower_ - constraint_values_).maxCoeff(), (constraint_values_ - upper_).maxCoeff()});
 }
 
-bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
+QpStatus SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   // min 0.5 ||d||^2 s.t. lower - A mu <= A d <= upper - A mu
   ocp_->constraint_bounds(in, lower_, upper_);
   constraint_rows_.multiply(mu, constraint_values_);
@@ -83,11 +109,10 @@ bool SqpSolver::project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd>
   hessian_.setIdentity();
   grad_.setZero();
   const QpStatus status = qp_.solve(hessian_, grad_, ocp_->constraint_matrix(), shifted_lower_,
-                                    shifted_upper_, options_.max_qp_iterations);
+                                    shifted_upper_, qp_iteration_cap());
   qp_.clear_warm_start();
-  if (status != QpStatus::optimal) return false;
-  mu += qp_.x();
-  return true;
+  if (status == QpStatus::optimal) mu += qp_.x();
+  return status;
 }
 
 double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu) {
@@ -109,6 +134,9 @@ double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen:
 SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
   start_time_s_ = now_s();
   stats_ = SolveStats{};
+  cost_at_mu_ = false;
+  last_check_s_ = start_time_s_;
+  prepared_ = false;
   const SolveStatus status = sqp(in, mu, false);
   stats_.status = status;
   if (usable(status)) stats_.cost = ocp_->cost(in, mu, ws_);
@@ -144,17 +172,18 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
   // (14b,c)'s matrix never changes: the QP keeps its row norms and nonzeros
   QpReuse reuse = QpReuse::rows;
   for (int it = 0; it < options_.max_sqp_iterations; ++it) {
-    if (out_of_time()) return SolveStatus::time_limit;
+    // the deadline keeps a feasible mu: the step from an infeasible one is taken
+    if (out_of_time() || (feasible && past_deadline())) return SolveStatus::time_limit;
     ++stats_.sqp_iterations;
     const QpStatus qp_status = step_qp(mu, reuse);
-    if (qp_status == QpStatus::infeasible) return SolveStatus::infeasible;
-    if (qp_status != QpStatus::optimal) return SolveStatus::failed;
+    if (qp_status != QpStatus::optimal) return qp_failure(qp_status);
     if (step_negligible(f) && feasible) return SolveStatus::converged;
 
     double alpha = 1.0, f_trial = f;
     if (!line_search(in, mu, f, feasible, alpha, f_trial)) {
-      // no decrease along a descent direction: a kink of J, where (7) clamps lambda
-      return SolveStatus::stalled;
+      // no decrease along a descent direction: a kink of J, where (7) clamps
+      // lambda (or, in deadline mode, no time left to find one)
+      return feasible && past_deadline() ? SolveStatus::time_limit : SolveStatus::stalled;
     }
     if (!std::isfinite(f_trial)) return SolveStatus::failed;
     // a backtracked step that barely lowers J: the iterate sits at a kink of
@@ -167,11 +196,20 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
         feasible && alpha < 1.0 && f - f_trial < options_.stall_tolerance * (1.0 + std::abs(f));
     mu = trial_;
     feasible = true;
-    at_mu_ = false;
+    at_mu_ = cost_at_mu_ = false;
     if (stall) return SolveStatus::stalled;
     if (segment_exit && segments_changed(in, mu)) {
       left_for_segments_ = true;
+      if (options_.mode == SolveMode::deadline) {
+        f_at_mu_ = f_trial;  // for in's segments, should the deadline end the solve here
+        cost_at_mu_ = true;
+      }
       return SolveStatus::converged;
+    }
+    if (no_time_for_another()) {
+      f_at_mu_ = f_trial;
+      cost_at_mu_ = true;
+      return SolveStatus::time_limit;
     }
     reuse = alpha == 1.0 && reuse == QpReuse::rows ? QpReuse::factor_and_rows : QpReuse::rows;
     f = cost_and_gradient(in, mu, reuse == QpReuse::rows ? &hessian_ : nullptr);
@@ -188,10 +226,18 @@ QpStatus SqpSolver::step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse
   shifted_lower_ = lower_ - constraint_values_;
   shifted_upper_ = upper_ - constraint_values_;
   const QpStatus status = qp_.solve(hessian_, grad_, ocp_->constraint_matrix(), shifted_lower_,
-                                    shifted_upper_, options_.max_qp_iterations, reuse);
+                                    shifted_upper_, qp_iteration_cap(), reuse);
   stats_.qp_iterations += qp_.iterations();
   if (status == QpStatus::optimal) step_ = qp_.x();
   return status;
+}
+
+SolveStatus SqpSolver::qp_failure(QpStatus status) const {
+  if (status == QpStatus::infeasible) return SolveStatus::infeasible;
+  if (status == QpStatus::iteration_limit && options_.mode != SolveMode::converged) {
+    return SolveStatus::qp_limit;
+  }
+  return SolveStatus::failed;
 }
 
 // converged when, from a feasible point, the step or the decrease the
@@ -210,6 +256,7 @@ bool SqpSolver::line_search(const OcpInput& in, const Eigen::Ref<const Eigen::Ve
                             double f, bool feasible, double& alpha, double& f_trial) {
   const double slope = grad_.dot(step_);
   for (int trials = 0; trials < options_.max_line_search_steps; ++trials) {
+    if (feasible && trials > 0 && past_deadline()) return false;
     trial_ = mu + alpha * step_;
     f_trial = ocp_->cost(in, trial_, ws_);
     if (!feasible || (std::isfinite(f_trial) && f_trial <= f + options_.armijo * alpha * slope)) {
@@ -239,10 +286,17 @@ const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::Vect
   problem_ = input;
   OcpInput& in = problem_;
   at_mu_ = false;
+  cost_at_mu_ = false;
+  last_check_s_ = start_time_s_;
+  prepared_ = false;
   left_for_segments_ = false;
   posed_count_ = 0;
   SolveStatus status = SolveStatus::iteration_limit;
   for (int outer = 0; outer < options_.max_outer_iterations; ++outer) {
+    if (outer > 0 && no_time_for_another()) {
+      status = SolveStatus::time_limit;
+      break;
+    }
     // step 3: K_hat for the current guess (the one an SQP left for, when
     // it left early); an unchanged K_hat gives the same solution
     if (left_for_segments_) {
@@ -273,10 +327,11 @@ const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::Vect
   if (posed_count_ > 0) in.k_hat = k_posed_.col(posed_count_ - 1);
   stats_.status = status;
   if (usable(status)) {
-    stats_.cost = at_mu_ ? f_at_mu_ : ocp_->cost(in, mu, ws_);
-    stats_.kkt_residual = kkt_residual(in, mu);
+    stats_.cost = at_mu_ || cost_at_mu_ ? f_at_mu_ : ocp_->cost(in, mu, ws_);
+    if (options_.mode == SolveMode::converged) stats_.kkt_residual = kkt_residual(in, mu);
   }
   stats_.solve_time_s = now_s() - start_time_s_;
+  stats_.feedback_time_s = stats_.solve_time_s;
   return stats_;
 }
 

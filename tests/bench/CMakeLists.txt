@@ -16,7 +16,8 @@ find_package(nlohmann_json REQUIRED)
 # its instance file (--dump, --load) and the check of a cost gap (KKT
 # residuals, an independent cost, NLopt's CCSAQ as a third solver), also
 # linked by tests/test_gap_check.cpp; --trace's view of our solver's steps
-add_library(ppfc_bench_support STATIC instance_dump.cpp gap_check.cpp solver_trace.cpp)
+add_library(ppfc_bench_support STATIC instance_dump.cpp gap_check.cpp solver_trace.cpp
+                                      solve_modes.cpp)
 target_include_directories(ppfc_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppfc_bench_support PUBLIC ppfc::controller ppfc_reference
                                          PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

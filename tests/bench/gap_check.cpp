@@ -416,7 +416,9 @@ ThirdSolverResult solve_with_ccsaq(const Ocp& ocp, const OcpInput& in,
   result.violation = reference::constraint_violation(ocp, in, result.mu);
   if (result.violation > 0.0) {
     SqpSolver projection(ocp, SolverOptions{});
-    if (!projection.project_feasible(in, result.mu)) result.status += ", projection failed";
+    if (projection.project_feasible(in, result.mu) != QpStatus::optimal) {
+      result.status += ", projection failed";
+    }
   }
   OcpWorkspace ws(ocp.dof(), ocp.horizon());
   result.cost = ocp.cost(in, result.mu, ws);

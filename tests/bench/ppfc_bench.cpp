@@ -9,8 +9,9 @@
 // solvers) and the instance is called another local minimum or a stop of
 // ours short of one. --trace prints our solver's steps on some instances
 // (solver_trace.hpp), --prototype compares the solver change proposed there.
+// --modes replaces all of that by the solve modes' comparison (solve_modes.hpp).
 //
-//   ppfc-bench [--scenario FILE | --kinematic | --load FILE] [--only I,J,...]
+//   ppfc-bench [--scenario FILE | --kinematic | --load FILE] [--only I,J,...] [--modes]
 //              [--dump FILE [--dump-only]] [--json FILE] [--repeat R]
 //              [--gap-threshold G] [--trace I,J,...] [--prototype] [--time-limit-ms T]
 
@@ -35,6 +36,7 @@
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "sim/mujoco_handles.hpp"
+#include "solve_modes.hpp"
 #include "solver_trace.hpp"
 
 namespace {
@@ -534,7 +536,7 @@ void print_effort(const Timing& ours, const std::vector<Effort>& effort,
 int main(int argc, char** argv) {
   CLI::App app{"ppfc-bench: solve times of the PPFC's OCP against IPOPT and SLSQP"};
   std::string json_file, dump_file, load_file;
-  bool dump_only = false, prototype = false, no_references = false;
+  bool dump_only = false, prototype = false, no_references = false, modes = false;
   std::vector<std::string> sets;
   std::vector<size_t> trace, only;
   int repeat = 3;
@@ -554,6 +556,9 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--repeat", repeat, "passes over the instances for our solver (fastest kept)")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--modes", modes,
+               "solve the instances in each controller.solve_mode (converged, rti, deadline), "
+               "alternating pass by pass, and compare their times and costs (nothing else)");
   app.add_flag("--no-references", no_references,
                "solve with ours only (both gradients): no IPOPT, SLSQP or gap check, for "
                "horizons where IPOPT takes hours");
@@ -580,6 +585,12 @@ int main(int argc, char** argv) {
   app.add_flag("--segments-as-listed", segments_as_listed,
                "Algorithm 2 as the paper lists it: each inner problem solved to the end before "
                "the segments are updated (SolverOptions::segments_each_step = false)");
+  double deadline_us = options.deadline_s * 1e6;
+  app.add_option("--deadline-us", deadline_us, "--modes: the deadline mode's deadline, us")
+      ->capture_default_str();
+  app.add_option("--realtime-qp-iterations", options.realtime_qp_iterations,
+                 "--modes: the bound on a QP's iterations in rti and deadline")
+      ->capture_default_str();
   app.add_option("--stall-tolerance", options.stall_tolerance,
                  "a backtracked SQP step decreasing J by less than this, relative to 1 + |J|, "
                  "ends the SQP")
@@ -603,6 +614,7 @@ int main(int argc, char** argv) {
       ->excludes(set_option);
   CLI11_PARSE(app, argc, argv);
   options.segments_each_step = !segments_as_listed;
+  options.deadline_s = 1e-6 * deadline_us;
   if (time_limit_ms > 0.0) options.time_limit_s = 1e-3 * time_limit_ms;
 
   try {
@@ -660,6 +672,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "recorded %zu instances (h_p = %d, n = %d)\n", instances.size(),
                  ocp.horizon(), ocp.dof());
 
+    if (modes) {
+      const std::vector<bench::ModeRun> runs = bench::run_modes(ocp, instances, options, repeat);
+      std::printf("%zu instances from %s, h_p = %d, n = %d, one core\n", instances.size(),
+                  set.source.c_str(), ocp.horizon(), ocp.dof());
+      bench::print_modes(runs, options.deadline_s, repeat);
+      if (!json_file.empty()) {
+        std::ofstream(json_file) << bench::modes_json(runs, options.deadline_s, repeat).dump(2)
+                                 << "\n";
+      }
+      return 0;
+    }
     OursResult ours_result;
     ReferenceRun ipopt_run, slsqp_run;
     std::vector<Effort> effort;

@@ -65,6 +65,7 @@ struct OcpWorkspace {
   Eigen::Matrix3Xd djp;             // (19b) product
   Eigen::MatrixXd grad_q, grad_qd;  // n x h_p stage gradients
   Eigen::MatrixXd hess_stage;       // 2n x 2n stage Gauss-Newton block
+  Eigen::MatrixXd state_stage;      // 2n x 2n: that block times the stage's x0 map
   Eigen::Matrix3Xd jac_align;       // 3 x n alignment residual Jacobian
   Eigen::RowVectorXd row_v;         // 1 x 2n velocity residual Jacobian
   Eigen::VectorXd jp_e, jp_m;       // J_p^T e_k and J_p^T n_{m,k}
@@ -111,10 +112,13 @@ class Ocp {
 
   // (3) and its analytic gradient (16)-(21) with the corrections of docs/paper-notes.md;
   // when hessian is non-null, also the Gauss-Newton model of the Hessian
-  // (exact for the quadratic terms)
+  // (exact for the quadratic terms), and when state_hessian is non-null too,
+  // that model's derivative of the gradient by x0 = (q0, qd0), n h_p x 2n
+  // (what a real-time iteration's feedback moves the gradient by)
   double cost_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                        OcpWorkspace& ws, Eigen::Ref<Eigen::VectorXd> gradient,
-                       Eigen::MatrixXd* hessian = nullptr) const;
+                       Eigen::MatrixXd* hessian = nullptr,
+                       Eigen::MatrixXd* state_hessian = nullptr) const;
 
   // forward-difference gradient of (3), n h_p + 1 cost evaluations: what the
   // analytic gradient saves (Section V reports about 70 % of the solve time)

@@ -57,8 +57,19 @@ class PathFollowingController final : public Controller {
   // start over at the path's first segment, with u_0 = 0 and no warm start
   void reset() noexcept override;
 
-  // (a)-(d) for the measured q, qd and the latest sensor reading
+  // (a)-(d) for the measured q, qd and the latest sensor reading:
+  // feedback(), then prepare()
   StepStatus update(const ControlInput& in, ControlOutput& out) noexcept override;
+
+  // update() in its two phases, for a caller that sends the command before
+  // the next step's preparation. feedback(): the command from the
+  // measurement (in SolveMode::rti, the prepared QP's step; the preparation
+  // runs first, from the measurement, when none is ready: the first step,
+  // after a fallback or a reset). prepare(): SolveMode::rti's preparation of
+  // the next step, from the state the command predicts (x0 reaching qd_command
+  // at a constant acceleration over the period); nothing in the other modes.
+  StepStatus feedback(const ControlInput& in, ControlOutput& out) noexcept;
+  void prepare() noexcept;
 
   const Path& path() const override { return ocp_->path(); }
   int dof() const override { return ocp_->dof(); }
@@ -76,6 +87,11 @@ class PathFollowingController final : public Controller {
 
  private:
   void solve_and_integrate(const ControlInput& in, ControlOutput& out) noexcept;
+  void solve(ControlOutput& out) noexcept;
+  void fall_back(ControlOutput& out) noexcept;
+  void predict_next(const ControlInput& in, const ControlOutput& out) noexcept;
+  // rti: the preparation for x0 in `at` (located at `where`), timed
+  void prepare_at(OcpInput& at, const SegmentLocation& where) noexcept;
   void shift_previous_solution();
   void limit_command(const Eigen::Ref<const Eigen::VectorXd>& q, ControlOutput& out) noexcept;
   void set_next_u0(const Eigen::Ref<const Eigen::VectorXd>& qd, const ControlOutput& out) noexcept;
@@ -86,7 +102,12 @@ class PathFollowingController final : public Controller {
   std::unique_ptr<ExternalController> external_;
   SqpSolver solver_;
   OcpInput input_;
-  Kinematics kin_;
+  // rti: the next step's x0 as the command predicts it, and whether the
+  // next prepare() is to prepare it; the last preparation's time, s
+  OcpInput predicted_;
+  bool predict_ = false;
+  double preparation_s_ = 0.0;
+  Kinematics kin_, kin_predicted_;
   // qd_f_: (c)'s joint velocity of the last step (ControlOutput::qd_ppfc),
   // which IntegrationBase::previous_command integrates from; u0_: the next
   // OCP's previous input

@@ -61,9 +61,17 @@ class QpSolver {
   // the next solve() starts without the previous active set
   void clear_warm_start();
 
+  // H's factor, and what an active-set step needs of it, formed ahead of a
+  // solve() with QpReuse::factor_and_rows for the same H and A (the
+  // preparation of a real-time iteration); false when H is not positive
+  // definite
+  bool prepare(const Eigen::Ref<const Eigen::MatrixXd>& H,
+               const Eigen::Ref<const Eigen::MatrixXd>& A);
+
  private:
   bool factor_ready_ = false;  // J = L^{-T} formed for this solve
   bool factored_ = false;      // L holds a solve's H
+  bool prepared_ = false;      // J0_ = L^{-T} for the L held (prepare())
   bool rows_ready_ = false;    // row_norm_ and sparse_ hold a solve's A
   int n_, m_;
   Eigen::VectorXd x_, y_;
@@ -91,10 +99,11 @@ class QpSolver {
   void polish(const MatrixRef& H, const VectorRef& g);
   void write_multipliers();
 
-  Eigen::MatrixXd L_;  // H = L L^T, in the lower triangle
-  Eigen::MatrixXd J_;  // L^{-T} Q, with L^{-1} N = Q [R; 0]
-  Eigen::MatrixXd R_;  // upper triangular, top-left q_ x q_ in use
-  SparseRows sparse_;  // A's nonzeros, with L and row_norm_
+  Eigen::MatrixXd L_;   // H = L L^T, in the lower triangle
+  Eigen::MatrixXd J_;   // L^{-T} Q, with L^{-1} N = Q [R; 0]
+  Eigen::MatrixXd J0_;  // L^{-T}, when prepared_
+  Eigen::MatrixXd R_;   // upper triangular, top-left q_ x q_ in use
+  SparseRows sparse_;   // A's nonzeros, with L and row_norm_
   // per row: 1 / |a_i|, the bounds / |a_i|, |a_i|, a_i x
   Eigen::VectorXd inv_norm_, lower_s_, upper_s_, row_norm_, ax_;
   Eigen::VectorXd np_, d_, z_, r_, u_, grad_;  // per variable or active slot

@@ -14,13 +14,27 @@ enum class SolveStatus {
   stalled,          // no decrease along the QP step (a kink of (7)); mu is feasible
   infeasible,       // the QP found (14b,c) infeasible from x0; mu is not usable
   failed,           // numerical failure (non-finite cost, non-convex model); mu is not usable
+  real_time,        // SolveMode::rti's one step: mu satisfies (14b,c) for the measured x0
+  qp_limit,  // rti, deadline: the QP hit its bound of active-set iterations; mu is not usable
 };
 const char* to_string(SolveStatus status);
-// true when mu may be applied: it satisfies (14b,c) and the cost went down
+// true when mu may be applied: it satisfies (14b,c) (and, but for a real-time
+// iteration's, the cost went down)
 inline bool usable(SolveStatus s) {
   return s == SolveStatus::converged || s == SolveStatus::iteration_limit ||
-         s == SolveStatus::time_limit || s == SolveStatus::stalled;
+         s == SolveStatus::time_limit || s == SolveStatus::stalled || s == SolveStatus::real_time;
 }
+// true when the solve ended as its mode means it to (converged, or a real-time iteration)
+inline bool as_intended(SolveStatus s) {
+  return s == SolveStatus::converged || s == SolveStatus::real_time;
+}
+
+// how much of Algorithm 2 a control step runs
+enum class SolveMode {
+  converged,  // to its tolerances or caps (the paper's)
+  rti,        // one SQP iteration, prepared before the measurement (acados's SQP_RTI)
+  deadline,   // iterations until deadline_s, then the last accepted iterate
+};
 
 enum class GradientMode { analytic, finite_difference };
 
@@ -49,6 +63,11 @@ struct SolverOptions {
   // wall-clock cap on one solve (Algorithm 2 as a whole)
   double time_limit_s = 5e-3;
   GradientMode gradient = GradientMode::analytic;
+  SolveMode mode = SolveMode::converged;
+  double deadline_s = 50e-6;  // SolveMode::deadline
+  // rti and deadline: the bound on a QP's active-set iterations (each adds
+  // or drops one of (14b,c)'s rows); a QP that hits it falls back
+  int realtime_qp_iterations = 20;
 };
 
 struct SolveStats {
@@ -60,8 +79,11 @@ struct SolveStats {
   // ||grad J(mu) - A^T y||_inf at the returned mu, with the last QP's
   // multipliers y, together with the largest constraint violation and
   // complementarity product there
-  double kkt_residual = 0.0;
+  double kkt_residual = 0.0;  // converged mode only (0 in rti and deadline)
+  // preparation + feedback; the preparation is the work done before the
+  // measurement (rti's, 0 in the other modes), the feedback what follows it
   double solve_time_s = 0.0;
+  double preparation_time_s = 0.0, feedback_time_s = 0.0;
 };
 
 // Algorithm 2 around an SQP whose QP subproblems (Gauss-Newton model of (3),
@@ -75,24 +97,44 @@ class SqpSolver {
   // Algorithm 2 for x0, u0 and k0 of in (its k_hat is not read): mu holds
   // the initial guess and receives mu*
   const SolveStats& solve(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
-  // the problem the last solve() posed: its input, with the segment
-  // sequence of its last inner problem
+  // the problem the last solve() or feedback() posed: its input, with the
+  // segment sequence of its last inner problem (feedback(): the prepared
+  // one, with the measured x0)
   const OcpInput& problem() const { return problem_; }
 
   // step 4 of Algorithm 2 on its own: (14) for the fixed in.k_hat, from mu,
   // with its own clock and stats
   SolveStatus solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
 
-  // the point of (14b,c) nearest to mu (least squares); false if there is none
-  bool project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
+  // the point of (14b,c) nearest to mu (least squares) into mu, when the
+  // QP's status is optimal (else mu is left as it was)
+  QpStatus project_feasible(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu);
 
   // largest violation of (14b,c) by mu for x0 in in (0 when feasible)
   double constraint_violation(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
 
+  // SolveMode::rti, as acados's SQP_RTI, in two phases (sqp_realtime.cpp).
+  // The preparation, before the measurement: the QP of one SQP iteration at
+  // mu for the predicted x0, u0 and k0 of in (the segment sequence of
+  // Algorithm 1 along mu, J's gradient and Gauss-Newton Hessian, factored,
+  // and the gradient's derivative by x0); false when there is no such QP
+  // (a non-finite cost or a Hessian that is not positive definite).
+  bool prepare(const OcpInput& predicted, const Eigen::Ref<const Eigen::VectorXd>& mu);
+  // The feedback, once x0 is measured: that QP with its gradient moved to the
+  // measured x0 (first order) and (14b,c)'s bounds for it, its iterations
+  // bounded; mu (the prepared point) receives mu + d. Ends the preparation.
+  const SolveStats& feedback(const OcpInput& measured, Eigen::Ref<Eigen::VectorXd> mu);
+  bool prepared() const { return prepared_; }
+
   const SolveStats& stats() const { return stats_; }
   const SolverOptions& options() const { return options_; }
   const Ocp& ocp() const { return *ocp_; }
-  void clear_warm_start() { qp_.clear_warm_start(); }
+  // the next solve starts without the QP's last active set (and the next
+  // feedback without a prepared QP)
+  void clear_warm_start() {
+    qp_.clear_warm_start();
+    prepared_ = false;
+  }
 
  private:
   // segment_exit: as Algorithm 2's inner SQP, which ends early (and sets
@@ -110,7 +152,14 @@ class SqpSolver {
   double cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
                            Eigen::MatrixXd* hessian);
   double kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu);
-  bool out_of_time() const;
+  bool out_of_time() const;    // past time_limit_s
+  bool past_deadline() const;  // in deadline mode, past deadline_s
+  // deadline mode, after an accepted step: whether another SQP iteration, as
+  // long as the last, would end past the deadline (false in the other modes)
+  bool no_time_for_another();
+  // options_.max_qp_iterations, or the bound of the real-time modes
+  int qp_iteration_cap() const;
+  SolveStatus qp_failure(QpStatus status) const;
 
   const Ocp* ocp_;  // never null
   SolverOptions options_;
@@ -125,7 +174,14 @@ class SqpSolver {
   Eigen::VectorXd grad_, step_, h_step_, trial_, analytic_gradient_, mu_prev_, lower_, upper_,
       shifted_lower_, shifted_upper_, constraint_values_, dual_residual_;
   Eigen::MatrixXd hessian_;
+  // rti: the gradient's derivative by x0 (n h_p x 2n), the measured x0 minus
+  // the predicted one, and the time the preparation took
+  Eigen::MatrixXd state_hessian_;
+  Eigen::VectorXd state_shift_;
+  bool prepared_ = false;
+  double preparation_time_s_ = 0.0;
   OcpInput problem_;  // solve()'s input and the segment sequence it is at
+  OcpInput staged_;   // rti: the input prepare() prepared for
   OcpInput probe_;    // the segment sequence of an SQP iterate, when segment_exit
   // the segment sequences this solve's outer iterations posed, one per
   // column, the last one's last
@@ -136,6 +192,10 @@ class SqpSolver {
   // (for the k_hat it used), so the end of solve() need not evaluate them again
   bool at_mu_ = false;
   double f_at_mu_ = 0.0;
+  // deadline mode: f_at_mu_ holds J at mu (but grad_ is not at mu), and
+  // how long the last SQP iteration took (the next one's estimate)
+  bool cost_at_mu_ = false;
+  double iteration_time_s_ = 0.0, last_check_s_ = 0.0;
 };
 
 }  // namespace ppfc

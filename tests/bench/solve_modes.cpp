@@ -1,0 +1,148 @@
+#include "solve_modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace ppfc::bench {
+
+namespace {
+
+const char* mode_name(SolveMode mode) {
+  switch (mode) {
+    case SolveMode::converged:
+      return "converged";
+    case SolveMode::rti:
+      return "rti";
+    case SolveMode::deadline:
+      return "deadline";
+  }
+  return "unknown";
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = p * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(pos), hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+// J at mu with mu's own segment sequence
+double own_cost(const Ocp& ocp, const OcpInput& input, const Eigen::VectorXd& mu,
+                OcpWorkspace& ws) {
+  OcpInput in = input;
+  ocp.update_segments(in, mu, ws);
+  return ocp.cost(in, mu, ws);
+}
+
+// one pass of one mode over the instances; each mu and stats into the run
+void pass(SqpSolver& solver, const std::vector<Instance>& instances, bool first, ModeRun& run,
+          std::vector<Eigen::VectorXd>& mus) {
+  solver.clear_warm_start();
+  Eigen::VectorXd mu(solver.ocp().num_variables());
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const Instance& inst = instances[i];
+    mu = inst.warm_start;
+    SolveStats st;
+    if (run.mode == SolveMode::rti) {
+      solver.prepare(inst.input, mu);
+      st = solver.feedback(inst.input, mu);
+    } else {
+      st = solver.solve(inst.input, mu);
+    }
+    run.solve_us.push_back(1e6 * st.solve_time_s);
+    run.feedback_us.push_back(1e6 * st.feedback_time_s);
+    run.fastest_us[i] = std::min(run.fastest_us[i], 1e6 * st.solve_time_s);
+    if (!first) continue;
+    run.qp_limit += st.status == SolveStatus::qp_limit;
+    run.unusable += !usable(st.status);
+    mus[i] = usable(st.status) ? mu : inst.warm_start;
+  }
+}
+
+}  // namespace
+
+std::vector<ModeRun> run_modes(const Ocp& ocp, const std::vector<Instance>& instances,
+                               const SolverOptions& options, int repeat) {
+  std::vector<ModeRun> runs;
+  std::vector<SqpSolver> solvers;
+  std::vector<std::vector<Eigen::VectorXd>> mus;
+  for (SolveMode mode : {SolveMode::converged, SolveMode::rti, SolveMode::deadline}) {
+    SolverOptions o = options;
+    o.mode = mode;
+    solvers.emplace_back(ocp, o);
+    runs.push_back({});
+    runs.back().mode = mode;
+    runs.back().fastest_us.assign(instances.size(), 1e300);
+    mus.emplace_back(instances.size());
+  }
+  // the modes alternate pass by pass, so that the machine's speed is shared
+  for (int r = 0; r < repeat; ++r) {
+    for (size_t m = 0; m < runs.size(); ++m) pass(solvers[m], instances, r == 0, runs[m], mus[m]);
+  }
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const double converged = own_cost(ocp, instances[i].input, mus[0][i], ws);
+    const double warm = own_cost(ocp, instances[i].input, instances[i].warm_start, ws);
+    const double gain = std::max(warm - converged, 1e-12 * std::max(1.0, std::abs(converged)));
+    for (size_t m = 0; m < runs.size(); ++m) {
+      const double above = own_cost(ocp, instances[i].input, mus[m][i], ws) - converged;
+      runs[m].cost_above.push_back(above);
+      runs[m].gain_missed.push_back(above / gain);
+    }
+  }
+  return runs;
+}
+
+void print_modes(const std::vector<ModeRun>& runs, double deadline_s, int repeat) {
+  std::printf(
+      "solve modes over %zu instances, %d passes alternating the modes (deadline %.0f us); "
+      "times of every solve of every pass, and (fastest) each instance's fastest pass:\n",
+      runs.empty() ? size_t{0} : runs[0].fastest_us.size(), repeat, 1e6 * deadline_s);
+  std::printf("%-22s %9s %9s %9s %9s %9s | %9s %9s | %6s %8s\n", "mode", "median us", "p90", "p99",
+              "p99.9", "max", "fb p99", "fb max", "QP cap", "unusable");
+  for (const ModeRun& r : runs) {
+    for (int fastest = 0; fastest < 2; ++fastest) {
+      const std::vector<double>& t = fastest ? r.fastest_us : r.solve_us;
+      char name[32];
+      std::snprintf(name, sizeof name, "%s%s", mode_name(r.mode), fastest ? " (fastest)" : "");
+      std::printf("%-22s %9.1f %9.1f %9.1f %9.1f %9.1f | %9.1f %9.1f | %6d %8d\n", name,
+                  percentile(t, 0.5), percentile(t, 0.9), percentile(t, 0.99), percentile(t, 0.999),
+                  percentile(t, 1.0), percentile(r.feedback_us, 0.99),
+                  percentile(r.feedback_us, 1.0), r.qp_limit, r.unusable);
+    }
+  }
+  std::printf(
+      "cost above the converged solve's (J with each point's own segments): median, p99, max; and "
+      "as a share of the converged solve's gain over the warm start: median, p99\n");
+  for (const ModeRun& r : runs) {
+    std::printf("%-22s %12.3g %12.3g %12.3g | %10.3g %10.3g\n", mode_name(r.mode),
+                percentile(r.cost_above, 0.5), percentile(r.cost_above, 0.99),
+                percentile(r.cost_above, 1.0), percentile(r.gain_missed, 0.5),
+                percentile(r.gain_missed, 0.99));
+  }
+}
+
+nlohmann::json modes_json(const std::vector<ModeRun>& runs, double deadline_s, int repeat) {
+  nlohmann::json out = {{"deadline_us", 1e6 * deadline_s}, {"passes", repeat}};
+  for (const ModeRun& r : runs) {
+    auto summary = [](const std::vector<double>& v) {
+      return nlohmann::json{{"median", percentile(v, 0.5)},
+                            {"p90", percentile(v, 0.9)},
+                            {"p99", percentile(v, 0.99)},
+                            {"p999", percentile(v, 0.999)},
+                            {"max", percentile(v, 1.0)}};
+    };
+    out[mode_name(r.mode)] = {{"solve_us", summary(r.solve_us)},
+                              {"fastest_us", summary(r.fastest_us)},
+                              {"feedback_us", summary(r.feedback_us)},
+                              {"cost_above_converged", summary(r.cost_above)},
+                              {"gain_missed", summary(r.gain_missed)},
+                              {"qp_limit", r.qp_limit},
+                              {"unusable", r.unusable}};
+  }
+  return out;
+}
+
+}  // namespace ppfc::bench
