@@ -212,8 +212,8 @@ TEST(SolveModes, EachModeTracksTheCurvedPathAsTheConvergedSolveDoes) {
           converged.angle.value() * 180 / M_PI, r.steps, converged.steps);
       EXPECT_EQ(r.unusable, 0);
       EXPECT_LT(r.steps, 2000);
-      EXPECT_NEAR(r.plane.value(), converged.plane.value(), 0.05 * converged.plane.value());
-      EXPECT_NEAR(r.angle.value(), converged.angle.value(), 0.05 * converged.angle.value());
+      EXPECT_NEAR(r.plane.value(), converged.plane.value(), 0.02 * converged.plane.value());
+      EXPECT_NEAR(r.angle.value(), converged.angle.value(), 0.02 * converged.angle.value());
     }
   }
 }

@@ -154,6 +154,13 @@ bool SqpSolver::posed_before(const Eigen::VectorXi& k_hat) const {
   return false;
 }
 
+// The Gauss-Newton Hessian of an iterate is kept for the next one when the
+// step to it was a full one (and its Cholesky factor with it), never for two:
+// the gradient is exact at each iterate, so the stationary point is the same.
+// From a warm start the last iteration only confirms convergence, and
+// re-forming H there cost a fifth of the solve; from a cold start
+// (test_solver_reference) an H kept longer slows the SQP down. (14b,c)'s
+// matrix never changes: the QP keeps its row norms and nonzeros.
 SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit) {
   left_for_segments_ = false;
   ocp_->constraint_bounds(in, lower_, upper_);
@@ -163,13 +170,6 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
   at_mu_ = true;
   f_at_mu_ = f;
 
-  // The Gauss-Newton Hessian of an iterate is kept for the next one when
-  // the step to it was a full one (and its Cholesky factor with it), never
-  // for two: the gradient is exact at each iterate, so the stationary point
-  // is the same. From a warm start the last iteration only confirms
-  // convergence, and re-forming H there cost a fifth of the solve; from a
-  // cold start (test_solver_reference) an H kept longer slows the SQP down.
-  // (14b,c)'s matrix never changes: the QP keeps its row norms and nonzeros
   QpReuse reuse = QpReuse::rows;
   for (int it = 0; it < options_.max_sqp_iterations; ++it) {
     // the deadline keeps a feasible mu: the step from an infeasible one is taken
