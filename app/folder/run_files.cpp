@@ -62,10 +62,11 @@ std::vector<std::string> trace_file_columns(int dof) {
   std::vector<std::string> c = {"t"};
   for (int j = 1; j <= dof; ++j) c.push_back("q" + std::to_string(j));
   for (int j = 1; j <= dof; ++j) c.push_back("qd" + std::to_string(j));
-  for (const char* name : {"px",      "py",      "pz",         "nx",       "ny",        "nz",
-                           "k_hat",   "lambda",  "h_measured", "h_true",   "extruding", "solve_us",
-                           "true_px", "true_py", "true_pz",    "belief_x", "belief_y",  "belief_z",
-                           "skin_dx", "skin_dy", "skin_dz",    "progress", "status"}) {
+  for (const char* name :
+       {"px",          "py",      "pz",         "nx",      "ny",        "nz",
+        "k_hat",       "lambda",  "h_measured", "h_true",  "extruding", "solve_us",
+        "feedback_us", "true_px", "true_py",    "true_pz", "belief_x",  "belief_y",
+        "belief_z",    "skin_dx", "skin_dy",    "skin_dz", "progress",  "status"}) {
     c.push_back(name);
   }
   return c;
@@ -78,7 +79,7 @@ void write_trace_row(const TraceRow& r, CsvLine& line) {
   put(line, r.p);
   put(line, r.n);
   line.integer(r.k_hat).number(r.lambda).number(r.h_measured).number(r.h_true);
-  line.integer(r.extruding ? 1 : 0).number(r.solve_us);
+  line.integer(r.extruding ? 1 : 0).number(r.solve_us).number(r.feedback_us);
   put(line, r.p_true);
   put(line, r.belief);
   put(line, r.skin_offset);
@@ -112,6 +113,7 @@ std::vector<TraceRow> read_trace(const CsvFile& file, int dof) {
     r.h_true = num();
     r.extruding = whole(file, i, c++) != 0;
     r.solve_us = num();
+    r.feedback_us = num();
     r.p_true = vec();
     r.belief = vec();
     r.skin_offset = vec();

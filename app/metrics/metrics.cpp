@@ -48,8 +48,8 @@ namespace {
 // the printing rows' samples, and the counts over every row
 struct TraceSamples {
   std::vector<Eigen::Vector3d> printed;
-  std::vector<double> printed_t, angles_deg, gaps_mm, solves_ms;
-  int solver_failures = 0;
+  std::vector<double> printed_t, angles_deg, gaps_mm, solves_ms, feedbacks_ms;
+  int solver_failures = 0, qp_limit_steps = 0;
   std::vector<PrintedSample> samples;  // the printing rows', as far as the trace gives them
 };
 
@@ -65,6 +65,8 @@ TraceSamples trace_samples(const std::vector<TraceRow>& trace, const Path& path,
   for (std::size_t i = 0; i < trace.size(); ++i) {
     const TraceRow& r = trace[i];
     if (r.solve_us > 0) out.solves_ms.push_back(r.solve_us * 1e-3);
+    if (r.solve_us > 0) out.feedbacks_ms.push_back(r.feedback_us * 1e-3);
+    out.qp_limit_steps += r.status.has(kQpLimit);
     if (r.status.kind == StepKind::fallback || r.status.kind == StepKind::stopped) {
       ++out.solver_failures;
     }
@@ -152,6 +154,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            std::vector<PrintedSample>* printed_samples) {
   TraceSamples samples = trace_samples(trace, path, target_height);
   out.solver_failures = samples.solver_failures;
+  out.qp_limit_steps = samples.qp_limit_steps;
   out.printed_points = static_cast<int>(samples.printed.size());
   const PolylineDistance desired(desired_tool_path(path, target_height));
   if (samples.printed.size() >= 3) {
@@ -189,6 +192,10 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
   out.solve_time_std_ms = t.std;
   out.solve_time_p99_ms = t.p99;
   out.solve_time_max_ms = t.max;
+  const SampleStats f = sample_stats(samples.feedbacks_ms);
+  out.feedback_time_mean_ms = f.mean;
+  out.feedback_time_p99_ms = f.p99;
+  out.feedback_time_max_ms = f.max;
   if (printed_samples != nullptr) *printed_samples = std::move(samples.samples);
 }
 

@@ -22,6 +22,7 @@ constexpr EventName kEventNames[] = {
     {kCommandLimited, "command_limited"},
     {kSensorInvalid, "sensor_invalid"},
     {kSensorNan, "sensor_nan"},
+    {kQpLimit, "qp_limit"},
 };
 struct KindName {
   StepKind kind;
@@ -63,6 +64,10 @@ std::uint32_t solve_event(SolveStatus status) {
       return kInfeasible;
     case SolveStatus::failed:
       return kFailed;
+    case SolveStatus::real_time:
+      return 0;
+    case SolveStatus::qp_limit:
+      return kQpLimit;
   }
   return kFailed;
 }

@@ -22,6 +22,7 @@ enum StepEvent : std::uint32_t {
   kCommandLimited = 1u << 5,  // the safety layer scaled or clipped the command
   kSensorInvalid = 1u << 6,   // the rangefinder's reading was invalid
   kSensorNan = 1u << 7,       // it arrived as NaN, flagged valid
+  kQpLimit = 1u << 8,         // the solve's QP hit its bound of iterations (rti, deadline)
 };
 
 struct TraceStatus {
@@ -54,7 +55,8 @@ struct TraceRow {
   double h_measured = 0.0;  // m, the rangefinder's reading as the controller got it; NaN if invalid
   double h_true = 0.0;      // m, the true gap along the tool axis; NaN without a hit
   bool extruding = false;
-  double solve_us = 0.0;  // 0 when no OCP was solved
+  double solve_us = 0.0;     // 0 when no OCP was solved
+  double feedback_us = 0.0;  // the part of it after the measurement (all of it but in rti)
   // the plant's own nozzle tip (MuJoCo's site), with its kinematic errors
   Eigen::Vector3d p_true = Eigen::Vector3d::Zero();
   // a robot that is not its own model: p less where its own view puts the

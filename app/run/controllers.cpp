@@ -17,6 +17,9 @@ ControllerConfig controller_config(const Scenario& s) {
   c.solver.segments_each_step = k.segments_each_step;
   // without enforcement the iteration caps alone bound a solve (reproducible)
   c.solver.time_limit_s = k.enforce_time_limit ? from_ms(k.time_limit_ms) : 3600.0;
+  c.solver.mode = k.solve_mode;
+  c.solver.deadline_s = from_us(k.deadline_us);
+  c.solver.realtime_qp_iterations = k.realtime_qp_iterations;
   c.integration = k.integration;
   c.previous_input = k.previous_input;
   c.projection = k.projection;

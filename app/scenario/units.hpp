@@ -14,6 +14,7 @@ namespace ppfc::app {
 inline constexpr double kMetresPerMm = 1e-3;
 inline constexpr double kMmPerMetre = 1e3;
 inline constexpr double kSecondsPerMs = 1e-3;
+inline constexpr double kSecondsPerUs = 1e-6;
 inline constexpr double kRadiansPerDeg = M_PI / 180.0;
 
 inline double from_mm(double mm) { return mm * kMetresPerMm; }
@@ -24,6 +25,7 @@ inline Eigen::Vector3d from_mm(const Vec3& mm) {
 // a device that reports in mm (the rangefinder's readout) reads a length in m so
 inline double to_mm(double m) { return m * kMmPerMetre; }
 inline double from_ms(double ms) { return ms * kSecondsPerMs; }
+inline double from_us(double us) { return us * kSecondsPerUs; }
 inline Eigen::Vector3d from_deg(const Eigen::Vector3d& deg) { return deg * kRadiansPerDeg; }
 
 }  // namespace ppfc::app
