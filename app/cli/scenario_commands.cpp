@@ -11,6 +11,7 @@
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "surface/scan_noise.hpp"
 
 namespace ppfc::app::cli {
 
@@ -23,13 +24,11 @@ void print_warnings(const World& w) {
   }
 }
 
-// what the scan saw, and the normal noise its plane fits should leave: a
-// disk of radius r holds about pi r^2 / s^2 samples at spacing s, and a plane
-// fit to N samples of noise sz tilts by sz sqrt(12 / N) / (sqrt(3) r) per axis
+// what the scan saw, and the normal noise its plane fits should leave
+// (surface/scan_noise.hpp)
 void print_scan(const SkinScan& scan, const ScanSection& s) {
-  const double n = M_PI * s.normal_radius_mm * s.normal_radius_mm / (s.spacing_mm * s.spacing_mm);
-  const double tilt = std::sqrt(2.0) * s.noise_std_mm * std::sqrt(12.0 / n) /
-                      (std::sqrt(3.0) * s.normal_radius_mm) * 180.0 / M_PI;
+  const double n = samples_per_fit(s);
+  const double tilt = estimated_normal_noise_deg(s);
   std::printf(
       "scan: %d samples of %d grid nodes (%d grazing, %d occluded); normals fitted over about "
       "%.0f samples each, about %.2f deg of noise from the depth noise (plane-fit estimate)\n",

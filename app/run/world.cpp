@@ -9,6 +9,7 @@
 #include "run/plant_errors.hpp"
 #include "run/rangefinder.hpp"
 #include "run/robot.hpp"
+#include "surface/scan_noise.hpp"
 #include "surface/skin.hpp"
 
 namespace ppfc::app {
@@ -230,6 +231,9 @@ World build_world(const Scenario& s) {
   Eigen::Matrix3Xd achievable = achievable_tool_path(s, seen, planned.path);
   std::vector<std::string> warnings;
   check_mount(s, model, achievable.col(0), planned.q_start, seen, warnings);
+  if (const std::string noisy = scan_noise_warning(s.scan); !noisy.empty()) {
+    warnings.push_back(noisy);
+  }
   IntendedPath intended = intended_path(planned.path, error, *truth);
   SkinMotion motion(s.patient, skin_frame.linear(), derive_seed(s.seed, 4));
   return {s,
