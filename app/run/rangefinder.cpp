@@ -22,7 +22,46 @@ double RangefinderModel::gap_of_range(double range) const {
   return range * beam_z_ + config_.offset_mm[2] * 1e-3;
 }
 
-void RangefinderModel::observe(double t, double true_range, double tolerance) {
+bool inside(const SurfaceQuery& skin, const Eigen::Vector3d& point) {
+  const SurfaceHit c = skin.closest(point);
+  return c.normal.dot(point - c.point) < 0;
+}
+
+PlannedSurfaceCompensation::PlannedSurfaceCompensation(const RangefinderSection& config,
+                                                       const RobotModel& model,
+                                                       const SurfaceQuery& planned)
+    : planned_(planned),
+      model_(model),
+      offset_(Eigen::Vector3d(config.offset_mm[0], config.offset_mm[1], config.offset_mm[2]) *
+              1e-3),
+      beam_(beam_direction(config)),
+      max_range_(config.max_range_mm * 1e-3),
+      kin_(model.dof()) {}
+
+double PlannedSurfaceCompensation::planned_distance(const Eigen::Vector3d& origin,
+                                                    const Eigen::Vector3d& dir) const {
+  const std::optional<SurfaceHit> hit =
+      planned_.ray(origin - kLookBack * dir, dir, kLookBack + max_range_);
+  return hit ? hit->distance - kLookBack : std::nan("");
+}
+
+// (o_z + r_p d_z) - g_p, the planned skin's height difference along the axis
+double PlannedSurfaceCompensation::correction(const Eigen::Isometry3d& tool) const {
+  const Eigen::Matrix3d& R = tool.linear();
+  const double range = planned_distance(tool * offset_, R * beam_);
+  const double gap = planned_distance(tool.translation(), R.col(2));
+  return offset_.z() + range * beam_.z() - gap;
+}
+
+double PlannedSurfaceCompensation::correction(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  forward_kinematics(model_, q, kin_);
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.linear() = kin_.R;
+  tool.translation() = kin_.p;
+  return correction(tool);
+}
+
+void RangefinderModel::observe(double t, double true_range, double tolerance, double correction) {
   // take every sample due by t on the sensor's own clock
   while (sample_due(t, tolerance)) {
     const double taken = sample_time(next_sample_);
@@ -37,8 +76,8 @@ void RangefinderModel::observe(double t, double true_range, double tolerance) {
       if (config_.resolution_mm > 0) {
         measured = config_.resolution_mm * std::round(measured / config_.resolution_mm);
       }
-      // the gap at the nozzle, from the mount's geometry
-      r.value = (measured * beam_z_ + config_.offset_mm[2]) * 1e-3;
+      // the gap at the nozzle, from the mount's geometry (and the head's correction)
+      r.value = (measured * beam_z_ + config_.offset_mm[2]) * 1e-3 - correction;
       r.valid = std::isfinite(r.value);
     }
     // a lost sample repeats the last valid one for hold_ms, then reads invalid

@@ -7,12 +7,51 @@
 
 #include "common/random.hpp"
 #include "ppfc/external_controller.hpp"
+#include "ppfc/robot_model.hpp"
 #include "scenario/scenario.hpp"
+#include "surface/surface_query.hpp"
 
 namespace ppfc::app {
 
 // rangefinder.direction as a unit vector (tool frame); exactly z by default
 Eigen::Vector3d beam_direction(const RangefinderSection& config);
+
+// whether point (the skin's rest frame) lies inside the skin
+bool inside(const SurfaceQuery& skin, const Eigen::Vector3d& point);
+
+// The head's compensation of a mount beside the nozzle
+// (rangefinder.compensate: planned_surface). The mount's gap o_z + r d_z
+// (RangefinderModel) holds on a skin flat and square to the nozzle; the head
+// subtracts what the planned skin (the one the path was planned on) makes of
+// the same geometry: along the beam from the sensor it lies r_p away, along
+// the nozzle's axis g_p, so the correction is (o_z + r_p d_z) - g_p, the
+// planned skin's height difference, along the axis, between the spot and the
+// nozzle's point. The gap reported is then g_p + (r - r_p) d_z: the planned
+// gap plus what the range says beyond it. The pose is the robot's belief (its
+// kinematics of the angles it reads).
+class PlannedSurfaceCompensation {
+ public:
+  // planned: the planned skin, robot base frame; kept by reference
+  PlannedSurfaceCompensation(const RangefinderSection& config, const RobotModel& model,
+                             const SurfaceQuery& planned);
+  // the correction (m) with the tool at this pose; NaN where the planned
+  // skin is not under the spot or under the nozzle
+  double correction(const Eigen::Isometry3d& tool) const;
+  // ... at the pose the forward kinematics of q give
+  double correction(const Eigen::Ref<const Eigen::VectorXd>& q);
+
+ private:
+  // distance from origin along dir to the planned skin (negative behind the
+  // origin, within kLookBack), NaN without a hit
+  double planned_distance(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
+  static constexpr double kLookBack = 0.05;  // m: the nozzle may be in the planned skin
+
+  const SurfaceQuery& planned_;
+  const RobotModel& model_;
+  Eigen::Vector3d offset_, beam_;  // tool frame, m
+  double max_range_;               // m
+  Kinematics kin_;
+};
 
 // The distance sensor beside the nozzle (an Acuity AR-100 in the paper) as
 // the controller sees it: sampled at rate_hz, delivered latency_ms late, with
@@ -38,7 +77,10 @@ class RangefinderModel {
   // first call at or after it. The caller's clock may be a sum of steps (the
   // plant's is: MuJoCo adds its step to its time, 7e-9 s off after 600 s of
   // 1 ms steps), so every due time also allows kClockRounding * t.
-  void observe(double t, double true_range, double tolerance = kDueTolerance);
+  // A sample's correction (m, PlannedSurfaceCompensation) is subtracted
+  // from its gap; a NaN one makes it invalid.
+  void observe(double t, double true_range, double tolerance = kDueTolerance,
+               double correction = 0.0);
 
   // whether a sample falls due by t + tolerance (observe would take it)
   bool sample_due(double t, double tolerance = kDueTolerance) const {

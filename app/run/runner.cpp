@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -160,12 +161,46 @@ void set_timing(const StepClock& c, const StepRecorder& recorder, RunMetrics& m)
                      m.timing_record_us + m.timing_physics_us + m.timing_post_us;
 }
 
-// the rangefinder's samples due by now, each on the skin as it is when taken
-void sample_rangefinder(SimulatedRobot& robot, const RangefinderTiming& timing,
-                        RangefinderModel& sensor) {
-  const double now = robot.plant().time();
-  sensor.observe(now, sensor.sample_due(now, timing.tolerance) ? robot.range() : -1.0,
-                 timing.tolerance);
+// What the head makes of the rangefinder: its samples due by now, each on
+// the skin as it is when taken; none where a sensor beside the nozzle has
+// its site inside the skin (a mount at the tip's height over a skin that
+// rises towards it: its window is under the skin, and a ray from inside
+// would read the skin's far side); each corrected by the head at the pose
+// the robot reads then (rangefinder.compensate)
+struct HeadRangefinder {
+  const SurfaceQuery& truth;
+  SimulatedRobot& robot;
+  const RangefinderTiming timing;
+  RangefinderModel& sensor;
+  const Eigen::Vector3d site;  // the sensor's place, tool frame (m)
+  std::shared_ptr<PlannedSurfaceCompensation> compensation;
+
+  void operator()() const {
+    const double now = robot.plant().time();
+    if (!sensor.sample_due(now, timing.tolerance)) {
+      sensor.observe(now, -1.0, timing.tolerance);
+      return;
+    }
+    double range = robot.range();
+    if (!site.isZero(0.0) &&
+        inside(truth, robot.plant().tool_pose() * site - robot.skin_offset())) {
+      range = -1.0;
+    }
+    const double correction = compensation ? compensation->correction(robot.measured_q()) : 0.0;
+    sensor.observe(now, range, timing.tolerance, correction);
+  }
+};
+
+HeadRangefinder head_rangefinder(const World& w, SimulatedRobot& robot,
+                                 const RangefinderTiming& timing, RangefinderModel& sensor) {
+  const RangefinderSection& r = w.scenario.rangefinder;
+  std::shared_ptr<PlannedSurfaceCompensation> compensation;
+  if (r.compensate == MountCompensation::planned_surface) {
+    compensation = std::make_shared<PlannedSurfaceCompensation>(r, w.model, *w.planned_skin);
+  }
+  const Eigen::Vector3d site =
+      Eigen::Vector3d(r.offset_mm[0], r.offset_mm[1], r.offset_mm[2]) * 1e-3;
+  return {*w.truth, robot, timing, sensor, site, std::move(compensation)};
 }
 
 // at a control instant: the true nozzle on the skin as it is now, where the
@@ -246,7 +281,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
   bool printing = false;
   StepClock clock;
   const RangefinderTiming timing = rangefinder_timing(s, plant.timestep());
-  const auto sense = [&] { sample_rangefinder(robot, timing, sensor); };
+  const std::function<void()> sense = head_rangefinder(w, robot, timing, sensor);
   const std::function<void()> between = timing.every_step ? sense : std::function<void()>([] {});
 
   while (plant.time() <= s.sim.time_limit_s) {

@@ -136,7 +136,7 @@ std::string mm(double metres) {
 // nothing where the approach starts, is a warning.
 void check_mount(const Scenario& s, const RobotModel& model, const Eigen::Vector3d& approach_end,
                  const Eigen::VectorXd& q_start, const SurfaceQuery& truth,
-                 std::vector<std::string>& warnings) {
+                 const SurfaceQuery& planned, std::vector<std::string>& warnings) {
   const RangefinderSection& r = s.rangefinder;
   Kinematics kin(model.dof());
   forward_kinematics(model, q_start, kin);
@@ -171,15 +171,24 @@ void check_mount(const Scenario& s, const RobotModel& model, const Eigen::Vector
         "the first path point) the beam sees no skin within its range: the "
         "approach will find no gap to settle on");
   }
-  // the gap the mount reads there, and where it will hold the nozzle
-  const double reading = range * beam_direction(r).z() + offset.z();
+  // the gap the mount reads there (with the head's correction), and where it
+  // will hold the nozzle
+  double reading = range * beam_direction(r).z() + offset.z();
+  if (r.compensate == MountCompensation::planned_surface) {
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    tool.linear() = kin.R;
+    tool.translation() = approach_end;
+    reading -= PlannedSurfaceCompensation(r, model, planned).correction(tool);
+  }
   if (std::abs(reading - h_d) > 0.1e-3) {
     const double held = 2 * h_d - reading;
     warnings.push_back("rangefinder: with the nozzle " + mm(h_d) +
                        " over the first path point this mount reads a gap of " + mm(reading) +
-                       " (the skin under its spot is not where a flat skin would put it): the "
-                       "layer-height controller will hold the nozzle near " +
-                       mm(held) + " over the skin" + (held < 0 ? ", inside it" : ""));
+                       (r.compensate == MountCompensation::planned_surface
+                            ? " (the true skin under its spot is not where the planned skin is)"
+                            : " (the skin under its spot is not where a flat skin would put it)") +
+                       ": the layer-height controller will hold the nozzle near " + mm(held) +
+                       " over the skin" + (held < 0 ? ", inside it" : ""));
   }
 }
 
@@ -189,15 +198,16 @@ struct Planned {
   PlannedPath plan;
   Path path;
   Eigen::VectorXd q_start;
+  std::unique_ptr<SurfaceQuery> perceived;
 };
 
 Planned plan_seen(const Scenario& s, const RobotModel& model, const TriangleMesh& surface,
                   const Eigen::Isometry3d& seen, const Eigen::Isometry3d& skin_frame) {
-  const SurfaceQuery perceived(surface.transformed(seen));
-  PlannedPath plan = plan_path(s.path, perceived, seen * skin_frame);
+  auto perceived = std::make_unique<SurfaceQuery>(surface.transformed(seen));
+  PlannedPath plan = plan_path(s.path, *perceived, seen * skin_frame);
   Path path(plan.points, plan.normals);
   Eigen::VectorXd q_start = start_configuration(s, model, path);
-  return {std::move(plan), std::move(path), std::move(q_start)};
+  return {std::move(plan), std::move(path), std::move(q_start), std::move(perceived)};
 }
 
 }  // namespace
@@ -230,7 +240,7 @@ World build_world(const Scenario& s) {
   const SurfaceQuery& seen = robot_skin ? *robot_skin : *truth;
   Eigen::Matrix3Xd achievable = achievable_tool_path(s, seen, planned.path);
   std::vector<std::string> warnings;
-  check_mount(s, model, achievable.col(0), planned.q_start, seen, warnings);
+  check_mount(s, model, achievable.col(0), planned.q_start, seen, *planned.perceived, warnings);
   if (const std::string noisy = scan_noise_warning(s.scan); !noisy.empty()) {
     warnings.push_back(noisy);
   }
@@ -242,6 +252,7 @@ World build_world(const Scenario& s) {
           std::move(truth),
           error,
           std::move(planned.plan),
+          std::move(planned.perceived),
           std::move(planned.path),
           std::move(achievable),
           std::move(planned.q_start),

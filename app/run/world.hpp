@@ -33,7 +33,10 @@ struct World {
   // robot's own where the registration absorbs it
   Eigen::Isometry3d calibration_error;
   PlannedPath plan;  // on the perceived skin
-  Path path;         // P_d, N_d for the controller
+  // the perceived skin the plan was made on (the exact one or the scan's,
+  // moved by calibration_error), robot base frame
+  std::unique_ptr<SurfaceQuery> planned_skin;
+  Path path;  // P_d, N_d for the controller
   // what a perfect controller prints: each p_d,k carried along n_d,k onto
   // the true skin and lifted by h_d (metrics.hpp)
   Eigen::Matrix3Xd achievable_tool_path;

@@ -165,11 +165,18 @@ struct PatientSection {
   std::array<double, 2> tremor_band_hz = {6.0, 12.0};
 };
 
+// what the print head does with a reading before the controller gets it
+// (run/rangefinder.hpp): none, the mount's geometry only; planned_surface,
+// also the planned skin's height difference between the spot and the
+// nozzle's point, along the beam
+enum class MountCompensation { none, planned_surface };
+
 struct RangefinderSection {
   Vec3 offset_mm = {0.0, 0.0, 0.0};  // sensor site from the nozzle tip, tool frame
   Vec3 direction = {0.0, 0.0, 1.0};  // its beam, tool frame (normalised): [0, 0, 1] parallel
-  double spot_diameter_mm = 0.0;     // the reading averages the range over this spot (0: a ray)
-  double surface_bias_mm = 0.0;      // added to every range (light entering the skin)
+  MountCompensation compensate = MountCompensation::none;
+  double spot_diameter_mm = 0.0;  // the reading averages the range over this spot (0: a ray)
+  double surface_bias_mm = 0.0;   // added to every range (light entering the skin)
   double hold_ms = 0.0;  // a lost sample repeats the last valid reading this long, then invalid
   double noise_std_mm = 0.005;
   double resolution_mm = 0.001;

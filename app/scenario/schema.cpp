@@ -202,6 +202,11 @@ std::vector<Key> make_schema() {
             "sensor site from the nozzle tip, tool frame (z along the nozzle, towards the skin)"),
       reals("rangefinder.direction", field(&S::rangefinder, &RF::direction), any_number(), "",
             "the beam's direction, tool frame (normalised; [0, 0, 1]: along the nozzle)"),
+      choice("rangefinder.compensate", field(&S::rangefinder, &RF::compensate),
+             {{"none", MountCompensation::none},
+              {"planned_surface", MountCompensation::planned_surface}},
+             "the head corrects the gap by the planned skin's height difference between the "
+             "spot and the nozzle's point, along the beam (none: the mount's geometry only)"),
       real("rangefinder.spot_diameter_mm", field(&S::rangefinder, &RF::spot_diameter_mm),
            non_negative(), "mm", "the reading averages the range over this spot (0: one ray)"),
       real("rangefinder.surface_bias_mm", field(&S::rangefinder, &RF::surface_bias_mm),

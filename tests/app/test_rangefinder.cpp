@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "run/rangefinder.hpp"
+#include "surface/skin.hpp"
+#include "test_support.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -69,6 +72,89 @@ TEST(RangefinderClock, TwoHundredHertzOffTheControlGridKeepsItsClockForTenMinute
       ASSERT_EQ(sensor.samples(), step / 5 + 1) << "physics step " << step;
     }
     t += 1e-3;
+  }
+}
+
+// The generated forearm without bumps or wound, in its own frame: the upper
+// half of the elliptic cylinder (y / 35 mm)^2 + (z / 30 mm)^2 = 1 along x,
+// at 0.5 mm (its chords lie within 1 um of the ellipse)
+SkinSection plain_forearm() {
+  SkinSection skin;
+  skin.length_mm = 40.0;
+  skin.bumps = 0;
+  skin.wound_depth_mm = 0.0;
+  skin.resolution_mm = 0.5;
+  return skin;
+}
+
+// the ellipse's height at y (m)
+double height(double y) { return 30e-3 * std::sqrt(1.0 - (y * y) / (35e-3 * 35e-3)); }
+
+// the tool with its axis straight down (its z along -z), its y along -y,
+// the nozzle at (0, y, z)
+Eigen::Isometry3d tool_down(double y, double z) {
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  tool.translation() = Eigen::Vector3d(0, y, z);
+  return tool;
+}
+
+TEST(RangefinderCompensation, AParallelMountBesideTheNozzleReadsTheGapOnACurvedSkin) {
+  // the sensor 15 mm beside the tip (tool y: skin -y), looking along the
+  // axis; the nozzle 0.8 mm over the skin at y = 5 mm, so the spot is at
+  // y = -10 mm, where the skin is 0.94 mm lower
+  const RobotModel model = test::panda_model();
+  RangefinderSection cfg = exact_sensor(100.0);
+  cfg.offset_mm = {0, 15, 0};
+  const SurfaceQuery truth(generate_skin(plain_forearm(), 1));
+  const double y0 = 5e-3, gap = 0.8e-3, z = height(y0) + gap;
+  const double range = z - height(y0 - 15e-3);  // analytic, along the beam
+  EXPECT_NEAR(
+      truth.ray(Eigen::Vector3d(0, y0 - 15e-3, z), -Eigen::Vector3d::UnitZ(), 0.05)->distance,
+      range, 1e-6);
+  // without the head's correction the mount reads the gap at the spot
+  RangefinderModel plain(cfg, 1);
+  plain.observe(0.0, range);
+  EXPECT_NEAR(plain.reading().value - gap, height(y0) - height(y0 - 15e-3), 1e-12);
+  EXPECT_NEAR(height(y0) - height(y0 - 15e-3), 0.9429e-3, 1e-7);
+  // planned on the true skin: the correction is the height difference, and
+  // the reading the gap at the nozzle
+  const PlannedSurfaceCompensation head(cfg, model, truth);
+  const double correction = head.correction(tool_down(y0, z));
+  EXPECT_NEAR(correction, height(y0) - height(y0 - 15e-3), 2e-6);
+  RangefinderModel compensated(cfg, 1);
+  compensated.observe(0.0, range, RangefinderModel::kDueTolerance, correction);
+  EXPECT_NEAR(compensated.reading().value, gap, 2e-6);
+  // where the planned skin is not under the spot: no reading
+  compensated.observe(0.01, range, RangefinderModel::kDueTolerance,
+                      head.correction(tool_down(0.2, z)));
+  EXPECT_FALSE(compensated.reading().valid);
+}
+
+TEST(RangefinderCompensation, ACalibrationErrorLeavesTheDifferenceOfTheTwoSkinsHeightDifferences) {
+  // planned on the true skin moved by the nominal error's translation
+  // (0.3 mm across the arm, 1.97 mm up: the nozzle is then inside the
+  // planned skin): the reading is off by the true height difference minus
+  // the planned one, [h(y0) - h(y0 - 15)] - [h(y0 - t) - h(y0 - 15 - t)]
+  // (nozzles where the sensor, at the tip's height, is still over the skin)
+  const RobotModel model = test::panda_model();
+  RangefinderSection cfg = exact_sensor(100.0);
+  cfg.offset_mm = {0, 15, 0};
+  const double ty = 0.3e-3, tz = 1.97e-3;
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translation() = Eigen::Vector3d(0, ty, tz);
+  const SurfaceQuery planned(generate_skin(plain_forearm(), 1).transformed(moved));
+  const PlannedSurfaceCompensation head(cfg, model, planned);
+  for (const double y0 : {-10e-3, 0.0, 5e-3, 7e-3}) {
+    const double gap = 0.8e-3, z = height(y0) + gap;
+    const double range = z - height(y0 - 15e-3);
+    const double left =
+        (height(y0) - height(y0 - 15e-3)) - (height(y0 - ty) - height(y0 - 15e-3 - ty));
+    RangefinderModel sensor(cfg, 1);
+    sensor.observe(0.0, range, RangefinderModel::kDueTolerance, head.correction(tool_down(y0, z)));
+    EXPECT_NEAR(sensor.reading().value - gap, left, 2e-6) << "y0 " << y0;
+    std::printf("nozzle at y = %+.0f mm: the reading is off by %+.4f mm (predicted %+.4f)\n",
+                y0 * 1e3, (sensor.reading().value - gap) * 1e3, left * 1e3);
   }
 }
 
