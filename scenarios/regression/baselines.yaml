@@ -16,6 +16,13 @@
 # the bead laid for it (metrics/skin_metrics.hpp): a neighbouring line's or a
 # crossing's bead no longer counts. It moved raster -0.01 %, spiral -1.9 %,
 # figure_eight -3.8 %, plus_figure_eight -2.3 %, lab_raster -0.2 %.
+# Also on 2026-12-24: the entries lab_plus_raster (PPFC+ under the lab preset)
+# and lab_clik_raster (the CLIK baseline under it, overlays/clik.yaml), and on
+# every entry the metrics not gated before (bead_placement_max_mm,
+# true_gap_max_error_mm, true_angle_max_deg, bead_volume_cv,
+# torque_clipping_steps, sensor_invalid_readings, sensor_nan_readings,
+# solves_not_converged), their values this day's run; the other values did
+# not move.
 scenarios:
   raster:
     file: raster.yaml
@@ -39,6 +46,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 1.0460384533242586, tolerance: 0.05230192266621293}
+      true_gap_max_error_mm: {value: 0.020125896936120713, tolerance: 0.0010062948468060357}
+      true_angle_max_deg: {value: 1.0857007663924987, tolerance: 0.05428503831962494}
+      bead_volume_cv: {value: 0.398614232946857, tolerance: 0.01993071164734285}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 20, tolerance: 1}
   spiral:
     file: spiral.yaml
     metrics:
@@ -61,6 +76,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 1.1831953345248827, tolerance: 0.05915976672624414}
+      true_gap_max_error_mm: {value: 0.02001364414721022, tolerance: 0.001000682207360511}
+      true_angle_max_deg: {value: 1.093822925320148, tolerance: 0.0546911462660074}
+      bead_volume_cv: {value: 0.21744944576271205, tolerance: 0.010872472288135603}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 13, tolerance: 0.65}
   figure_eight:
     file: figure_eight.yaml
     metrics:
@@ -83,6 +106,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 1.0996001839915042, tolerance: 0.054980009199575214}
+      true_gap_max_error_mm: {value: 0.02004463128370054, tolerance: 0.001002231564185027}
+      true_angle_max_deg: {value: 0.9124788107104161, tolerance: 0.04562394053552081}
+      bead_volume_cv: {value: 0.22342591233903802, tolerance: 0.011171295616951902}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 12, tolerance: 0.6000000000000001}
   noisy_sensor:
     file: noisy_sensor.yaml
     metrics:
@@ -105,6 +136,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 1.0473356699641405, tolerance: 0.05236678349820703}
+      true_gap_max_error_mm: {value: 0.018179841663293207, tolerance: 0.0009089920831646604}
+      true_angle_max_deg: {value: 1.0824994515846633, tolerance: 0.05412497257923317}
+      bead_volume_cv: {value: 0.3973686442115916, tolerance: 0.019868432210579583}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 40, tolerance: 2}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 16, tolerance: 0.8}
   plus_raster:
     file: raster.yaml
     overlays: [../tuned/plus.yaml]
@@ -129,6 +168,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 0.5701282778939641, tolerance: 0.02850641389469821}
+      true_gap_max_error_mm: {value: 0.012084037284127595, tolerance: 0.0006042018642063798}
+      true_angle_max_deg: {value: 0.8311600518320806, tolerance: 0.04155800259160403}
+      bead_volume_cv: {value: 0.011441753652717131, tolerance: 0.0005720876826358566}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 0, tolerance: 0}
   plus_spiral:
     file: spiral.yaml
     overlays: [../tuned/plus.yaml]
@@ -153,6 +200,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 0.5790414283801059, tolerance: 0.028952071419005295}
+      true_gap_max_error_mm: {value: 0.011291516828469423, tolerance: 0.0005645758414234711}
+      true_angle_max_deg: {value: 0.7900454537457102, tolerance: 0.03950227268728551}
+      bead_volume_cv: {value: 0.01453478599270298, tolerance: 0.0007267392996351491}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 3, tolerance: 0.15000000000000002}
   plus_figure_eight:
     file: figure_eight.yaml
     overlays: [../tuned/plus.yaml]
@@ -177,6 +232,14 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 0.6081652192507341, tolerance: 0.030408260962536706}
+      true_gap_max_error_mm: {value: 0.008885171644161917, tolerance: 0.00044425858220809586}
+      true_angle_max_deg: {value: 0.787887894906514, tolerance: 0.0393943947453257}
+      bead_volume_cv: {value: 0.009821461933894545, tolerance: 0.0004910730966947273}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 0, tolerance: 0}
   lab_raster:
     file: raster.yaml
     overlays: [../realism/lab.yaml]
@@ -193,3 +256,59 @@ scenarios:
       velocity_limit_violations: {value: 0, tolerance: 0}
       nozzle_contacts: {value: 0, tolerance: 0}
       solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 1.4699723286563542, tolerance: 0.07349861643281771}
+      true_gap_max_error_mm: {value: 0.15339409464781656, tolerance: 0.007669704732390828}
+      true_angle_max_deg: {value: 2.248184472526277, tolerance: 0.11240922362631385}
+      bead_volume_cv: {value: 0.322458472661598, tolerance: 0.016122923633079902}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 16, tolerance: 0.8}
+  lab_plus_raster:
+    file: raster.yaml
+    overlays: [../realism/lab.yaml, ../tuned/plus.yaml]
+    metrics:
+      bead_placement_rms_mm: {value: 0.3316489304781874, tolerance: 0.01658244652390937}
+      bead_on_target: {value: 0.679408147644752, tolerance: 0.033970407382237604}
+      true_gap_rms_error_mm: {value: 0.04219055477266862, tolerance: 0.0021095277386334313}
+      true_angle_rms_deg: {value: 1.2494390542631886, tolerance: 0.06247195271315943}
+      tracking_rms_mm: {value: 0.0446660926688254, tolerance: 0.00223330463344127}
+      angle_rms_deg: {value: 0.06896684126934191, tolerance: 0.003448342063467096}
+      layer_height_rms_error_mm: {value: 0.042116867218498256, tolerance: 0.002105843360924913}
+      path_completion: {value: 1.0000000000000002, tolerance: 0.005}
+      joint_limit_violations: {value: 0, tolerance: 0}
+      velocity_limit_violations: {value: 0, tolerance: 0}
+      nozzle_contacts: {value: 0, tolerance: 0}
+      solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 0.5171709718032439, tolerance: 0.025858548590162195}
+      true_gap_max_error_mm: {value: 0.09448835510325919, tolerance: 0.00472441775516296}
+      true_angle_max_deg: {value: 2.093485669146122, tolerance: 0.1046742834573061}
+      bead_volume_cv: {value: 0.026738668881461054, tolerance: 0.0013369334440730529}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 5, tolerance: 0.25}
+  lab_clik_raster:
+    file: raster.yaml
+    overlays: [../realism/lab.yaml, overlays/clik.yaml]
+    metrics:
+      bead_placement_rms_mm: {value: 0.3095393930713, tolerance: 0.015476969653565001}
+      bead_on_target: {value: 0.9206572592312842, tolerance: 0.04603286296156421}
+      true_gap_rms_error_mm: {value: 0.06657070765245805, tolerance: 0.0033285353826229026}
+      true_angle_rms_deg: {value: 1.2572501617098635, tolerance: 0.06286250808549318}
+      tracking_rms_mm: {value: 0.07318123987870019, tolerance: 0.0036590619939350097}
+      angle_rms_deg: {value: 0.08417587070283201, tolerance: 0.004208793535141601}
+      layer_height_rms_error_mm: {value: 0.06645993865262664, tolerance: 0.0033229969326313323}
+      path_completion: {value: 1.0000000000000002, tolerance: 0.005}
+      joint_limit_violations: {value: 0, tolerance: 0}
+      velocity_limit_violations: {value: 0, tolerance: 0}
+      nozzle_contacts: {value: 0, tolerance: 0}
+      solver_failures: {value: 0, tolerance: 0}
+      bead_placement_max_mm: {value: 0.5622276603181543, tolerance: 0.028111383015907716}
+      true_gap_max_error_mm: {value: 0.1500606833422023, tolerance: 0.007503034167110115}
+      true_angle_max_deg: {value: 2.21357719161776, tolerance: 0.110678859580888}
+      bead_volume_cv: {value: 0.04294695599992201, tolerance: 0.0021473477999961006}
+      torque_clipping_steps: {value: 0, tolerance: 0}
+      sensor_invalid_readings: {value: 0, tolerance: 0}
+      sensor_nan_readings: {value: 0, tolerance: 0}
+      solves_not_converged: {value: 0, tolerance: 0}
