@@ -11,6 +11,7 @@
 
 #include "check/baselines.hpp"
 #include "check/check.hpp"
+#include "metrics/metric_facts.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -27,9 +28,9 @@ const std::vector<std::string> kNewlyGated = {"bead_placement_max_mm", "true_gap
                                               "torque_clipping_steps", "sensor_invalid_readings",
                                               "sensor_nan_readings",   "solves_not_converged"};
 
-bool gates(const BaselineEntry& e, const std::string& metric) {
+bool gates(const BaselineEntry& e, const std::string& name) {
   return std::any_of(e.metrics.begin(), e.metrics.end(),
-                     [&](const BaselineMetric& m) { return m.metric == metric; });
+                     [&](const BaselineMetric& m) { return metric(m.metric).name == name; });
 }
 
 const BaselineEntry* entry(const std::vector<BaselineEntry>& entries, const std::string& name) {
@@ -66,8 +67,10 @@ TEST(GateEntries, PlusAndClikRunUnderTheLabPreset) {
       EXPECT_EQ(s.controller.projection, Projection::task) << name;  // PPFC+'s
     }
     // gated on at least what lab_raster is
-    for (const BaselineMetric& m : lab->metrics)
-      EXPECT_TRUE(gates(*e, m.metric)) << name << "." << m.metric;
+    for (const BaselineMetric& m : lab->metrics) {
+      const std::string gated = metric(m.metric).name;
+      EXPECT_TRUE(gates(*e, gated)) << name << "." << gated;
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "metrics/outcome.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/overlay.hpp"
@@ -37,15 +38,15 @@ TEST(MountCompensation, AParallelMountBesideTheNozzlePrintsWithThePlannedSurface
         "%s: none: %s, coverage %.3f, true gap rms %.3f mm (max %.3f), contacts %d; "
         "planned_surface: %s, coverage %.3f, true gap rms %.3f mm (max %.3f), contacts %d, "
         "invalid readings %d\n",
-        name, off.outcome.c_str(), off.path_coverage, off.true_gap_rms_error_mm,
-        off.true_gap_max_error_mm, off.nozzle_contacts, on.outcome.c_str(), on.path_coverage,
+        name, outcome_text(off.outcome), off.path_coverage, off.true_gap_rms_error_mm,
+        off.true_gap_max_error_mm, off.nozzle_contacts, outcome_text(on.outcome), on.path_coverage,
         on.true_gap_rms_error_mm, on.true_gap_max_error_mm, on.nozzle_contacts,
         on.sensor_invalid_readings);
     // uncompensated: the nozzle held about 1.35 mm inside the skin
     EXPECT_GT(off.true_gap_rms_error_mm, 1.0) << name;
     EXPECT_LT(off.path_coverage, 0.5) << name;
     // compensated: printed, out of the skin, within the calibration error's residual
-    EXPECT_EQ(on.outcome, "completed") << name;
+    EXPECT_EQ(on.outcome, Outcome::completed) << name;
     EXPECT_GT(on.path_coverage, 0.95) << name;
     EXPECT_EQ(on.nozzle_contacts, 0) << name;
     EXPECT_LT(on.true_gap_max_error_mm, 0.6) << name;
