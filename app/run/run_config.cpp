@@ -70,6 +70,7 @@ RangefinderConfig rangefinder_config(const RangefinderSection& r) {
   c.max_range = from_mm(r.max_range_mm);
   c.dropout_prob = r.dropout_prob;
   c.nan_prob = r.nan_prob;
+  c.compensate = r.compensate;
   c.readout = {r.min_range_mm,  r.max_range_mm,    r.noise_std_mm,
                r.resolution_mm, r.surface_bias_mm, r.offset_mm[2]};
   return c;
