@@ -3,8 +3,9 @@
 # formatting of every C++ file and runs ctest (unit tests, closed loops, the
 # regression gate, kill-and-resume, the include layers);
 # then the unit tests and the closed-loop tests again in an AddressSanitizer +
-# UndefinedBehaviorSanitizer build (build-asan/), and the scenario loader's
-# fuzzer for a bounded time (build-fuzz/). PPFC_QUICK=1 skips the last two.
+# UndefinedBehaviorSanitizer build (build-asan/), and a fuzzer of every input
+# kind for a fixed number of runs (build-fuzz/, scripts/fuzz.sh). PPFC_QUICK=1
+# skips the last two.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PPFC_BUILD_DIR:-$root/build}"
@@ -31,10 +32,9 @@ cmake --build "$root/build-asan" -j "$(nproc)" > "$root/build-asan.log" 2>&1 || 
   LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
   ctest --output-on-failure -j "$(nproc)" --timeout 1500 -E "SolverReference|regression_gate|install_tree")
 
-echo "test: fuzzing the scenario loader for ${PPFC_FUZZ_SECONDS:-60} s (build-fuzz)" >&2
-"$root/scripts/fuzz.sh" "${PPFC_FUZZ_SECONDS:-60}"
-if compgen -G "$root/build-fuzz/findings/*" > /dev/null; then
-  echo "test: the fuzzer found inputs that crash or hang the loader:" >&2
-  ls "$root/build-fuzz/findings" >&2
+echo "test: fuzzing every input kind, ${PPFC_FUZZ_RUNS:-10000} runs each (build-fuzz)" >&2
+"$root/scripts/fuzz.sh" "${PPFC_FUZZ_RUNS:-10000}" || {
+  echo "test: the fuzzers found inputs that crash, hang or leak (build-fuzz/findings/)," \
+    "or ran short" >&2
   exit 1
-fi
+}

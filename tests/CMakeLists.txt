@@ -37,11 +37,16 @@ add_test(NAME regression_gate
          COMMAND ppfc-sim check ${PROJECT_SOURCE_DIR}/scenarios/regression/baselines.yaml
                  --junit ${CMAKE_BINARY_DIR}/regression_gate.xml)
 
+# a study killed at a row known in advance (ptrace: every system call of it
+# stops until the table holds that many rows), for kill_resume.sh and test_resume
+add_executable(ppfc-kill-at-rows support/kill_at_rows.cpp)
+target_link_libraries(ppfc-kill-at-rows PRIVATE ppfc_warnings)
+
 # batch safety (issue 5): SIGKILL in the middle of a sweep, then --resume
 add_test(NAME sweep_kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_resume.sh $<TARGET_FILE:ppfc-sim>
                  ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
-                 ${CMAKE_BINARY_DIR}/kill_resume 6)
+                 ${CMAKE_BINARY_DIR}/kill_resume 6 $<TARGET_FILE:ppfc-kill-at-rows>)
 
 # bad input to a subcommand is exit code 2 (main.cpp): merge of a folder that is not a sweep's
 add_test(NAME merge_exit_code

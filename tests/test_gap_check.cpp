@@ -23,6 +23,7 @@
 #include "random_instances.hpp"
 #include "reference_solvers.hpp"
 #include "solver_trace.hpp"
+#include "temp_files.hpp"
 
 namespace ppfc {
 namespace {
@@ -220,9 +221,7 @@ TEST(GapCheck, NominalRunInstancesBeforeTheLoopChange) {
 TEST(InstanceDump, RoundTripAndRefusals) {
   const std::string data = std::string(PPFC_SOURCE_DIR) + "/tests/bench/data/nominal_gaps.jsonl";
   const bench::InstanceSet set = bench::read_dump(data);
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("ppfc_instance_dump_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::fresh_dir("instance_dump", "round_trip");
   const std::string again = (dir / "again.jsonl").string();
   bench::write_dump(again, set);
   const bench::InstanceSet back = bench::read_dump(again);

@@ -15,10 +15,14 @@ foreach(target app_test_command_line app_test_metric_registry app_test_resume)
   target_compile_definitions(${target} PRIVATE PPFC_SIM="$<TARGET_FILE:ppfc-sim>")
   add_dependencies(${target} ppfc-sim)
 endforeach()
+target_compile_definitions(app_test_resume PRIVATE
+  PPFC_KILL_AT_ROWS="$<TARGET_FILE:ppfc-kill-at-rows>")
+add_dependencies(app_test_resume ppfc-kill-at-rows)
 
-# test_reports reads the pictures back
+# test_reports and test_render read the pictures back
 find_package(PNG REQUIRED)
 target_link_libraries(app_test_reports PRIVATE PNG::PNG)
+target_link_libraries(app_test_render PRIVATE PNG::PNG)
 
 # test_view opens windows under xvfb-run (scripts/setup.sh installs it; without it the tests
 # fail): one virtual display at a time, since xvfb-run -a picks its display number racily

@@ -121,8 +121,11 @@ TEST(BeadVolume, SpeedProportionalHeadLaysAMoreEvenBeadInClosedLoop) {
   ASSERT_EQ(proportional.outcome, "completed");
   // the same motion: only the bead differs
   EXPECT_EQ(flow.tracking_rms_mm, proportional.tracking_rms_mm);
-  EXPECT_GT(flow.bead_volume_cv, 0.0);
-  EXPECT_LT(proportional.bead_volume_cv, flow.bead_volume_cv);
+  // measured: 0.399 at a constant flow (the turns slow the tool down),
+  // 0.0667 at a flow in proportion to the speed; each bound within 1.5 times
+  EXPECT_GT(flow.bead_volume_cv, 0.27);
+  EXPECT_LT(flow.bead_volume_cv, 0.6);
+  EXPECT_LT(proportional.bead_volume_cv, 0.1);
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ BudgetOptions options(const fs::path& dir, const fs::path& preset) {
   o.seeds = 2;
   o.out_dir = (dir / "out").string();
   o.data_dir = PPFC_SOURCE_DIR;
-  // metrics every run has today, both attributed, and one no run has yet
+  // three metrics of every run, each with its table
   o.metrics = {{"tracking_rms_mm"}, {"layer_height_rms_error_mm"}, {"bead_placement_rms_mm"}};
   return o;
 }
@@ -193,7 +193,8 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
     for (double x : v) sum += x;
     return sum / static_cast<double>(v.size());
   };
-  for (const std::string key : {"tracking_rms_mm", "layer_height_rms_error_mm"}) {
+  for (const std::string key :
+       {"tracking_rms_mm", "layer_height_rms_error_mm", "bead_placement_rms_mm"}) {
     SCOPED_TRACE(key);
     for (const std::string& source : kSources) {
       std::string line = "| short | " + source + " |";
@@ -223,17 +224,10 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
       EXPECT_NE(md.find(line), std::string::npos) << line << "\n" << md;
     }
   }
-  // a metric the runs do not have yet: a line instead of its table (or, once
-  // metrics.json has it, its table)
-  if (std::find(header.begin(), header.end(), "bead_placement_rms_mm") == header.end()) {
-    EXPECT_NE(md.find("`bead_placement_rms_mm` is not in these runs' metrics.json."),
-              std::string::npos)
-        << md;
-  } else {
-    EXPECT_NE(md.find("## bead placement rms (mm)\n\n| scenario | source | paper | plus |"),
-              std::string::npos)
-        << md;
-  }
+  // the third metric's table, under its registry title
+  EXPECT_NE(md.find("## bead placement rms (mm)\n\n| scenario | source | paper | plus |"),
+            std::string::npos)
+      << md;
   for (const std::string c : {"paper", "plus"}) {
     long long contacts = 0, joints = 0, velocities = 0;
     for (const auto& row : rows) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "check/baselines.hpp"
 #include "check/check.hpp"
+#include "metrics/metric_facts.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "temp_files.hpp"
 #include "yaml/values.hpp"
@@ -67,7 +69,10 @@ std::vector<CheckRow> failed_rows(const CheckResult& r) {
 TEST(RegressionGate, PassesOnMainAndFailsWithATenthOfKd) {
   const CheckResult main_result = run_check(kBaselines);
   EXPECT_TRUE(main_result.passed) << check_table(main_result);
-  EXPECT_GT(main_result.rows.size(), 40u);
+  // a row for each entry's outcome and each of its metrics in the file, none skipped
+  std::size_t rows = 0;
+  for (const BaselineEntry& e : read_baselines(kBaselines)) rows += 1 + e.metrics.size();
+  EXPECT_EQ(main_result.rows.size(), rows);
 
   CheckOptions worse_options;
   worse_options.sets = {"controller.k_d=8000"};
@@ -103,6 +108,23 @@ TEST(RegressionGate, NoShippedToleranceHidesATwentyPercentChange) {
     }
   }
   EXPECT_GT(checked, 100);
+}
+
+// every shipped tolerance is its metric's rule in the registry, max(floor,
+// relative |value|) (scripts/rebaseline.sh writes them so): none loosened or
+// tightened by hand without the registry saying so
+TEST(RegressionGate, EveryShippedToleranceIsItsMetricsRule) {
+  int checked = 0;
+  for (const BaselineEntry& e : read_baselines(kBaselines)) {
+    for (const BaselineMetric& m : e.metrics) {
+      const GateTolerance& rule = metric(m.metric).gate;
+      const double expected = std::max(rule.floor, rule.relative * std::abs(m.value));
+      EXPECT_NEAR(m.tolerance, expected, 1e-15 * std::max(1.0, expected))
+          << e.name << "." << m.metric << ": the rule gives " << expected;
+      ++checked;
+    }
+  }
+  RecordProperty("tolerances_checked", checked);
 }
 
 // PPFC+ on the raster, the shortest PPFC+ entry: its baselines file passes,

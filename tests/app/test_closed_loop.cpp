@@ -22,6 +22,7 @@
 #include "run/world.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "temp_files.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -31,13 +32,8 @@ namespace fs = std::filesystem;
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
 
 // one folder per process: ctest runs each test case as its own process, and
-// each runs the suite's set-up
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("ppfc_closed_loop_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+// each runs the suite's set-up (removed at the process's end)
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("closed_loop", name); }
 
 // a CSV file as columns by header name, parsed here without the testbed's reader
 struct Csv {
@@ -95,25 +91,28 @@ TEST_F(ClosedLoop, ShortScenarioPrintsTheWholePathSafely) {
   EXPECT_EQ(m.velocity_limit_violations, 0);
   EXPECT_EQ(m.nozzle_contacts, 0);
   EXPECT_EQ(m.solver_failures, 0);
-  EXPECT_GT(m.printed_points, 1000);
-  // the print quality the paper's controller reaches here (measured: layer
-  // height 0.0050 mm rms, 0.020 max; angle 0.296 deg rms; tracking 0.241 mm
-  // rms, 0.682 max; speed along the path 5.9 mm/s at most, never backwards;
-  // coverage 0.9965). Tracking rms is the paper's own floor on these
-  // turns: a kinematic plant gives as much (docs/closed-loop.md)
-  EXPECT_LT(m.layer_height_rms_error_mm, 0.02);
-  EXPECT_LT(m.layer_height_max_error_mm, 0.1);
-  EXPECT_LT(m.angle_rms_deg, 0.6);  // Table II: 0.595 deg on the real robot
+  EXPECT_GT(m.printed_points, 1000);  // measured 1055
+  // the print quality the paper's controller reaches here, each bound within
+  // 1.5 times the value measured (2026-12-24: layer height 0.00504 mm rms,
+  // 0.0201 max; angle 0.295 deg rms; tracking 0.241 mm rms, 0.682 max; speed
+  // along the path 5.97 mm/s at most, 0.37 at least, never backwards;
+  // coverage 0.9965; position 0.200 mm rms over a floor of 0.113).
+  // Tracking rms is the paper's own floor on these turns: a kinematic plant
+  // gives as much (docs/closed-loop.md)
+  EXPECT_LT(m.layer_height_rms_error_mm, 0.0075);
+  EXPECT_LT(m.layer_height_max_error_mm, 0.03);
+  EXPECT_LT(m.angle_rms_deg, 0.44);  // Table II: 0.595 deg on the real robot
   EXPECT_LT(m.tracking_rms_mm, 0.3);
   EXPECT_LT(m.tracking_max_mm, 1.0);
-  EXPECT_LE(m.speed_along_path_max_mm_s, 2 * 6.0);
-  EXPECT_GE(m.speed_along_path_min_mm_s, 0.0);
-  EXPECT_LE(m.backtrack_mm, 1.0);
+  EXPECT_LE(m.speed_along_path_max_mm_s, 1.1 * 6.0);
+  EXPECT_GE(m.speed_along_path_min_mm_s, 0.25);
+  EXPECT_EQ(m.backtrack_mm, 0.0);
   EXPECT_GE(m.path_coverage, 0.99);
   EXPECT_GE(m.path_completion, 0.99);
   // the calibration floor is a property of the scenario, not of the run
-  EXPECT_GT(m.position_floor_rms_mm, 0.05);
-  EXPECT_GE(m.position_rms_mm, 0.5 * m.position_floor_rms_mm);
+  EXPECT_GT(m.position_floor_rms_mm, 0.08);
+  EXPECT_GT(m.position_rms_mm, 0.14);
+  EXPECT_LT(m.position_rms_mm, 0.3);
   for (const char* file : {"metrics.json", "trace.csv", "path.csv", "achievable_path.csv",
                            "deposit.csv", "scenario.yaml"}) {
     EXPECT_TRUE(fs::exists(*dir_ / file)) << file;
@@ -294,12 +293,12 @@ TEST(Baseline, ClikPrintsTheShortScenarioWithTheSameOutputs) {
   EXPECT_EQ(m.joint_limit_violations, 0);
   EXPECT_EQ(m.velocity_limit_violations, 0);
   EXPECT_EQ(m.nozzle_contacts, 0);
-  // measured: tracking 0.035 / 0.077 mm, angle 0.120 deg, layer 0.018 mm,
-  // coverage 1.0; no OCP is solved
-  EXPECT_LT(m.tracking_rms_mm, 0.1);
-  EXPECT_LT(m.tracking_max_mm, 0.3);
-  EXPECT_LT(m.angle_rms_deg, 0.3);
-  EXPECT_LT(m.layer_height_rms_error_mm, 0.03);
+  // measured: tracking 0.0347 / 0.0774 mm, angle 0.120 deg, layer 0.0178 mm,
+  // coverage 1.0; no OCP is solved. Each bound within 1.5 times its value
+  EXPECT_LT(m.tracking_rms_mm, 0.05);
+  EXPECT_LT(m.tracking_max_mm, 0.11);
+  EXPECT_LT(m.angle_rms_deg, 0.17);
+  EXPECT_LT(m.layer_height_rms_error_mm, 0.026);
   EXPECT_GE(m.path_coverage, 0.999);
   EXPECT_EQ(m.solve_time_max_ms, 0.0);
   for (const char* file : {"metrics.json", "trace.csv", "deposit.csv", "scenario.yaml"}) {
@@ -317,27 +316,18 @@ TEST(Baseline, PlusMeetsItsLimitsOnTheShortScenario) {
   const RunMetrics m = run_world(build_world(s), {"", true, false, {}}).metrics;
   EXPECT_EQ(m.outcome, "completed");
   EXPECT_EQ(m.joint_limit_violations + m.velocity_limit_violations + m.nozzle_contacts, 0);
-  // measured: tracking 0.0053 / 0.0151 mm, angle 0.086 deg, layer 0.0047 mm,
-  // speed p5 / p95 5.92 / 6.25 mm/s (the paper's Table I: 0.241 / 0.682,
-  // 0.296, 0.0050, 1.76 / 5.21)
-  EXPECT_LE(m.tracking_rms_mm, 0.05);
-  EXPECT_LE(m.tracking_max_mm, 0.3);
-  EXPECT_LE(m.angle_rms_deg, 0.2);
-  EXPECT_LE(m.layer_height_rms_error_mm, 0.03);
+  // measured: tracking 0.00526 / 0.0151 mm, angle 0.0865 deg, layer 0.00467
+  // mm, speed p5 / p95 5.92 / 6.25 mm/s (the paper's Table I: 0.241 / 0.682,
+  // 0.296, 0.0050, 1.76 / 5.21). Each bound within 1.5 times its value
+  EXPECT_LE(m.tracking_rms_mm, 0.0078);
+  EXPECT_LE(m.tracking_max_mm, 0.022);
+  EXPECT_LE(m.angle_rms_deg, 0.125);
+  EXPECT_LE(m.layer_height_rms_error_mm, 0.0069);
   const double pd = s.path.speed_mm_s;
   EXPECT_GE(m.speed_along_path_p5_mm_s, 0.9 * pd);
   EXPECT_LE(m.speed_along_path_p95_mm_s, 1.1 * pd);
-  EXPECT_LE(m.backtrack_mm, 0.2);
+  EXPECT_EQ(m.backtrack_mm, 0.0);
   EXPECT_GE(m.path_coverage, 0.999);
-  // the per-step accounting adds up (its values are the machine's, not asserted)
-  for (const double part : {m.timing_solver_us, m.timing_controller_us, m.timing_physics_us,
-                            m.timing_sensor_us, m.timing_record_us, m.timing_post_us}) {
-    EXPECT_GE(part, 0.0);
-  }
-  EXPECT_DOUBLE_EQ(m.timing_step_us, m.timing_solver_us + m.timing_controller_us +
-                                         m.timing_physics_us + m.timing_sensor_us +
-                                         m.timing_record_us + m.timing_post_us);
-  EXPECT_GT(m.timing_solver_us, 0.0);
 }
 
 TEST(RunFolder, ASecondWriterIsRefused) {

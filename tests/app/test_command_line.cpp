@@ -145,11 +145,21 @@ TEST(CommandLine, EverySubcommandRefusesBadInputWithExitCodeTwo) {
       {"tune", "tune " + missing + out},
       {"an unknown option", "compare " + kShort + " --controllers paper --bogus" + out},
   };
+  // every file under dir but the outputs ppfc_sim keeps there
+  const auto written = [&dir] {
+    std::vector<std::string> files;
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name != "stdout.txt" && name != "stderr.txt") files.push_back(e.path().string());
+    }
+    return files;
+  };
   for (const auto& [what, args] : bad) {
     const Outcome o = ppfc_sim(dir, args);
     EXPECT_EQ(o.exit_code, 2) << what << ": " << o.err;
     EXPECT_FALSE(o.err.empty()) << what;
-    EXPECT_FALSE(fs::exists(dir / "out" / "compare.csv")) << what;
+    // nothing at all: no --out folder, no run folder, no file it named
+    EXPECT_EQ(written(), std::vector<std::string>{}) << what;
   }
 }
 

@@ -3,6 +3,7 @@
 // run.
 
 #include "elastic_test_support.hpp"
+#include "scenario/overlay.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -21,8 +22,9 @@ TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
   const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
   const RunMetrics stiff = short_run(
       {"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7", "elasticity.measured=link"});
-  std::printf("tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm\n", rigid.tracking_rms_mm,
-              stiff.tracking_rms_mm);
+  std::printf("tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm; layer height rms %.7f / %.7f mm\n",
+              rigid.tracking_rms_mm, stiff.tracking_rms_mm, rigid.layer_height_rms_error_mm,
+              stiff.layer_height_rms_error_mm);
   EXPECT_EQ(rigid.outcome, "completed");
   EXPECT_EQ(stiff.outcome, "completed");
   // measured: 0.240378 and 0.240439 mm
@@ -39,10 +41,54 @@ TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
   const RunMetrics stiff = short_run({"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7"});
   EXPECT_EQ(stiff.outcome, "completed");
   const double sag_mm = 30.0 / 1e7 * 800.0;  // joint 2's gravity torque over k, at 0.8 m
-  std::printf("bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm\n",
-              rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm);
+  std::printf(
+      "bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm; true gap rms "
+      "%.7f / %.7f mm\n",
+      rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm, rigid.true_gap_rms_error_mm,
+      stiff.true_gap_rms_error_mm);
   EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 2 * sag_mm);
   EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 1e-4);
+}
+
+// a YAML list of the numbers
+std::string list(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t j = 0; j < v.size(); ++j) out += (j ? "," : "") + std::to_string(v[j]);
+  return out + "]";
+}
+
+TEST_F(Elastic, ReadOnTheLinkSidePPFCPlusLosesThePathUndampedAndPrintsAtTheLabsDamping) {
+  // docs/realism.md, "Each robot source alone": the lab's springs and
+  // Franka's motor inertias, the controller reading the link side, each
+  // motor-side mode damped to zeta (D = 2 zeta sqrt(k J_m), computed here):
+  // the 100 Hz loop closed around the spring rings at zeta 0.05 and loses
+  // the path; at the lab's 0.5 it prints
+  const auto outcome = [](double zeta) {
+    std::vector<double> damping;
+    for (std::size_t j = 0; j < kNominalStiffness.size(); ++j) {
+      damping.push_back(2 * zeta * std::sqrt(kNominalStiffness[j] * kFrankaInertia[j]));
+    }
+    Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/nominal.yaml");
+    apply_overlay(s, std::string(PPFC_SOURCE_DIR) + "/scenarios/tuned/plus.yaml");
+    for (const std::string& set :
+         {std::string("calibration.translation_mm=[0,0,0]"),
+          std::string("calibration.rotation_deg=[0,0,0]"),
+          "elasticity.stiffness_nm_rad=" + list(kNominalStiffness),
+          "elasticity.motor_inertia_kgm2=" + list(kFrankaInertia),
+          "elasticity.damping_nms_rad=" + list(damping), std::string("elasticity.measured=link")}) {
+      apply_override_string(s, set);
+    }
+    validate_scenario(s, "test");
+    return run_world(build_world(s), {"", true, false, {}}).metrics;
+  };
+  const RunMetrics ringing = outcome(0.05), damped = outcome(0.5);
+  std::printf("zeta 0.05: %s, tracking %.4f mm; zeta 0.5: %s, tracking %.4f mm\n",
+              ringing.outcome.c_str(), ringing.tracking_rms_mm, damped.outcome.c_str(),
+              damped.tracking_rms_mm);
+  EXPECT_EQ(ringing.outcome, "lost_path");
+  EXPECT_EQ(damped.outcome, "completed");
+  // docs/realism.md: 0.0060 mm at zeta 0.5, seed 1
+  EXPECT_NEAR(damped.tracking_rms_mm, 0.0060, 0.00005);
 }
 
 // the message of the error loading short.yaml with these overrides throws

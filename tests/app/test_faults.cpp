@@ -19,6 +19,7 @@
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "temp_files.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -31,10 +32,8 @@ struct FaultRun {
   int exit = 0;
 };
 
-// the run folder of a fault scenario, this process's own
-fs::path fault_dir(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("ppfc_fault_" + name + "_" + std::to_string(::getpid()));
-}
+// the run folder of a fault scenario, this process's own (removed at its end)
+fs::path fault_dir(const std::string& name) { return fs::path(test::temp_file("fault", name)); }
 
 FaultRun run_fault(const std::string& name) {
   const fs::path dir = fault_dir(name);
@@ -71,7 +70,7 @@ TEST(Faults, DropoutsHoldTheLayerHeightAndTheRunCompletes) {
   // each row shows the latest sample; one may show in two rows when the next
   // sample arrives a step late, or be drawn after the last row
   EXPECT_NEAR(count(r.trace, "|sensor_invalid"), r.metrics.sensor_invalid_readings, 2);
-  EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.1);
+  EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.03);  // measured 0.0206 mm
   EXPECT_EQ(r.metrics.nozzle_contacts, 0);
 }
 
@@ -84,7 +83,7 @@ TEST(Faults, NanReadingsAreRefusedAndCounted) {
   EXPECT_GT(rows, 1000);
   EXPECT_NEAR(r.metrics.sensor_nan_readings, 0.2 * rows, 5 * std::sqrt(rows * 0.2 * 0.8));
   EXPECT_NEAR(count(r.trace, "|sensor_nan"), r.metrics.sensor_nan_readings, 2);
-  EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.1);
+  EXPECT_LT(r.metrics.layer_height_max_error_mm, 0.031);  // measured 0.0212 mm
 }
 
 TEST(Faults, ASensorThatSeesNothingStopsTheApproachCleanly) {
@@ -101,7 +100,7 @@ TEST(Faults, ASolverCappedAtOneIterationKeepsControl) {
   EXPECT_EQ(r.metrics.outcome, "completed");
   EXPECT_EQ(r.metrics.joint_limit_violations, 0);
   EXPECT_EQ(r.metrics.velocity_limit_violations, 0);
-  EXPECT_LT(r.metrics.tracking_rms_mm, 0.5);
+  EXPECT_LT(r.metrics.tracking_rms_mm, 0.34);  // measured 0.228 mm
   EXPECT_GT(r.metrics.solves_not_converged, 1000);
   EXPECT_GT(count(r.trace, "|iteration_limit"), 1000);
 }
@@ -143,9 +142,10 @@ TEST(Faults, ARunThatLosesThePathIsStopped) {
   const FaultRun r = run_fault("lost_path");
   EXPECT_EQ(r.metrics.outcome, "lost_path");
   EXPECT_EQ(r.exit, 1);
-  EXPECT_GT(r.metrics.path_completion, 0.0);
-  EXPECT_LT(r.metrics.path_completion, 1.0);
-  EXPECT_GT(r.metrics.tracking_max_mm, 0.05);
+  // measured: 2.39 % of the path, tracking 0.166 mm at most
+  EXPECT_GT(r.metrics.path_completion, 0.016);
+  EXPECT_LT(r.metrics.path_completion, 0.036);
+  EXPECT_GT(r.metrics.tracking_max_mm, 0.11);
 }
 
 TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {
@@ -153,8 +153,8 @@ TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {
   const FaultRun r = run_fault("unstable");
   EXPECT_EQ(r.metrics.outcome, "lost_path");
   EXPECT_EQ(r.exit, 1);
-  EXPECT_LT(r.metrics.path_completion, 0.2);
-  EXPECT_GT(r.metrics.tracking_max_mm, 2.0);
+  EXPECT_LT(r.metrics.path_completion, 0.043);  // measured 0.029
+  EXPECT_GT(r.metrics.tracking_max_mm, 2.0);    // measured 2.74 mm
   // stopped 0.2 s after the tool went beyond 2 mm: the last 21 printing rows
   // are beyond it, by the trace's own positions against achievable_path.csv
   const fs::path dir = fault_dir("unstable");

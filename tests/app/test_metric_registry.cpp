@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -26,6 +27,33 @@ using nlohmann::json;
 
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
 
+// the unit a metric's name spells (its suffix), or "1" / "count" for a bare
+// ratio or count, which the name cannot tell apart
+std::string unit_of_name(const std::string& name) {
+  const auto ends = [&name](const std::string& suffix) {
+    return name.size() > suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends("_mm_s")) return "mm/s";
+  for (const char* unit : {"mm", "deg", "ms", "us", "s"}) {
+    if (ends(std::string("_") + unit)) return unit;
+  }
+  const std::set<std::string> counts = {"solver_failures",
+                                        "solve_overruns",
+                                        "solves_not_converged",
+                                        "printed_points",
+                                        "icp_iterations",
+                                        "joint_limit_violations",
+                                        "velocity_limit_violations",
+                                        "acceleration_limit_exceedances",
+                                        "command_rate_limited_samples",
+                                        "nozzle_contacts",
+                                        "torque_clipping_steps",
+                                        "sensor_nan_readings",
+                                        "sensor_invalid_readings"};
+  return counts.count(name) ? "count" : "1";
+}
+
 std::set<std::string> registry_names() {
   std::set<std::string> names;
   for (const MetricFacts& m : metric_facts()) names.insert(m.name);
@@ -45,8 +73,7 @@ TEST(MetricRegistry, JsonOfTheCommandHasEveryFieldOfEveryEntry) {
     names.insert(name);
     const MetricFacts& facts = metric(name);
     EXPECT_EQ(m.at("unit").get<std::string>(), facts.unit) << name;
-    EXPECT_NE(std::string("mm deg mm/s ms us s 1 count").find(facts.unit), std::string::npos)
-        << name << ": " << facts.unit;
+    EXPECT_EQ(facts.unit, unit_of_name(name)) << name;
     EXPECT_EQ(m.at("better").get<std::string>(), better_text(facts.better)) << name;
     EXPECT_EQ(m.at("machine_dependent").get<bool>(), facts.machine_dependent) << name;
     EXPECT_EQ(m.at("gate").at("relative").get<double>(), facts.gate.relative) << name;
@@ -74,6 +101,12 @@ TEST(MetricRegistry, EveryNumericKeyOfARealRunIsAnEntryAndEveryEntryIsAKey) {
     if (value.is_number() && key != "seed") numeric.insert(key);
   }
   EXPECT_EQ(numeric, registry_names());
+  // a count is a whole number in the file
+  for (const MetricFacts& m : metric_facts()) {
+    if (m.unit != "count") continue;
+    const double v = metrics.at(m.name).get<double>();
+    EXPECT_EQ(v, std::round(v)) << m.name;
+  }
   // the run printed its path: its tracking error is a number, its completion a part
   EXPECT_GT(metrics.at("tracking_rms_mm").get<double>(), 0.0);
   EXPECT_GT(metrics.at("path_completion").get<double>(), 0.5);

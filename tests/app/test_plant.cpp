@@ -4,6 +4,7 @@
 // skin: test_plant_rangefinder.cpp).
 
 #include "plant_test_support.hpp"
+#include "temp_files.hpp"
 
 namespace ppfc::app {
 namespace {
@@ -288,8 +289,7 @@ TEST_F(PlantTest, MissingFileIsNamed) {
 }
 
 TEST_F(PlantTest, BrokenXmlGivesMuJoCoMessageAndFile) {
-  const std::string file =
-      ::testing::TempDir() + "ppfc_broken_scene_" + std::to_string(::getpid()) + ".xml";
+  const std::string file = test::temp_file("plant", "broken_scene.xml");
   {
     std::ofstream out(file);
     out << "<mujoco>\n  <worldbody>\n    <body name=\"a\">\n  </worldbody>\n</mujoco>\n";

@@ -58,16 +58,28 @@ TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
     options.out_dir = again.string();
     options.quiet = true;
     const RunResult r = run_world(build_world(s), options);
-    const nlohmann::json metrics = to_json(r.metrics);
-    int compared = 0;
-    for (const MetricFacts& m : metric_facts()) {
-      if (m.machine_dependent) continue;
-      const std::string cell = row[column(m.name)];
-      EXPECT_EQ(cell, metric_text(metrics.at(m.name)))
-          << row[column("controller")] << " " << m.name;
+    // every key of the independent run's metrics.json that the machine does
+    // not change, none left out: the file, not the registry, lists them
+    const nlohmann::json metrics = nlohmann::json::parse(test::read_text(again / "metrics.json"));
+    std::size_t compared = 0, skipped = 0;
+    for (const auto& [name, value] : metrics.items()) {
+      // (scenario_hash names the file the scenario was read from: here the run folder's)
+      if (depends_on_machine(name) || name == "seed" || name == "scenario" ||
+          name == "scenario_hash") {
+        ++skipped;
+        continue;
+      }
+      EXPECT_EQ(row[column(name)], metric_text(value)) << row[column("controller")] << " " << name;
       ++compared;
     }
-    EXPECT_GT(compared, 40);
+    RecordProperty("compared_" + row[column("controller")], std::to_string(compared));
+    RecordProperty("left_out_" + row[column("controller")], std::to_string(skipped));
+    // and no column of the table is anything but a label or a key of the file
+    for (const std::string& name : table.header) {
+      const bool label =
+          name == "scenario" || name == "controller" || name == "seed" || name == "run_dir";
+      EXPECT_TRUE(label || metrics.contains(name)) << name;
+    }
     EXPECT_EQ(row[column("outcome")], r.metrics.outcome);
   }
 }

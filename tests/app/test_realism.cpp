@@ -25,6 +25,7 @@
 #include "run/world.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "skin_test_support.hpp"
 #include "surface/mesh_io.hpp"
 #include "surface/skin.hpp"
 #include "temp_files.hpp"
@@ -105,8 +106,10 @@ TEST(Realism, ADriftAcrossTheLinesMovesTheBeadByTheDriftItself) {
   const double drift_rms = std::sqrt(sum / t.size());
   RecordProperty("drift_rms_mm", std::to_string(drift_rms));
   RecordProperty("bead_placement_rms_mm", std::to_string(drift.bead_placement_rms_mm));
-  EXPECT_NEAR(drift.bead_placement_rms_mm, drift_rms, 0.15 * drift_rms);
-  EXPECT_LT(still.bead_placement_rms_mm, 0.1 * drift_rms);
+  // measured 0.248 mm against 0.261 (5 % less: the raster's turns run along
+  // the drift); without the drift 0.0010 mm
+  EXPECT_NEAR(drift.bead_placement_rms_mm, drift_rms, 0.1 * drift_rms);
+  EXPECT_LT(still.bead_placement_rms_mm, 0.0015);
   EXPECT_NEAR(drift.tracking_rms_mm, still.tracking_rms_mm, 0.1 * still.tracking_rms_mm);
   EXPECT_EQ(drift.nozzle_contacts, 0);
 }
@@ -124,60 +127,17 @@ TEST(Realism, ABreathingSkinIsFollowedWithTheLayerLoopsLag) {
   const double lag_rms = 0.5 * w / std::sqrt(k * k + w * w) / std::sqrt(2.0);
   RecordProperty("predicted_true_gap_rms_mm", std::to_string(lag_rms));
   RecordProperty("true_gap_rms_error_mm", std::to_string(m.true_gap_rms_error_mm));
-  EXPECT_GT(m.true_gap_rms_error_mm, 0.5 * lag_rms);
-  EXPECT_LT(m.true_gap_rms_error_mm, 2.0 * lag_rms);
+  // measured 0.0214 against 0.0222 (3.6 % below: the loop's own noise and the
+  // sampled, 10 ms loop are not the continuous one)
+  EXPECT_NEAR(m.true_gap_rms_error_mm, lag_rms, 0.1 * lag_rms);
   EXPECT_EQ(m.nozzle_contacts, 0);
-}
-
-// a flat slab, 100 x 100 x 10 mm, its top at the skin frame's z = 0: the top
-// a grid of its own vertices, each side and the bottom a quad of its own
-// (an OBJ keeps them apart), so that every vertex normal of the top is z
-std::string write_flat_skin(const fs::path& dir) {
-  const int n = 50;
-  const double h = 0.05, depth = 0.01, step = 2 * h / n;
-  std::vector<Eigen::Vector3d> v;
-  std::vector<Eigen::Vector3i> f;
-  const auto at = [n](int i, int j) { return i * (n + 1) + j; };
-  for (int i = 0; i <= n; ++i) {
-    for (int j = 0; j <= n; ++j) v.emplace_back(-h + i * step, -h + j * step, 0.0);
-  }
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      f.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      f.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  }
-  // a quad of four new corners, counter-clockwise seen from outside
-  const auto quad = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                        const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
-    const int first = static_cast<int>(v.size());
-    for (const Eigen::Vector3d& corner : {a, b, c, d}) v.push_back(corner);
-    f.emplace_back(first, first + 1, first + 2);
-    f.emplace_back(first, first + 2, first + 3);
-  };
-  const Eigen::Vector3d t0(-h, -h, 0), t1(h, -h, 0), t2(h, h, 0), t3(-h, h, 0);
-  const Eigen::Vector3d down(0, 0, -depth);
-  quad(t0 + down, t3 + down, t2 + down, t1 + down);
-  quad(t0, t0 + down, t1 + down, t1);
-  quad(t1, t1 + down, t2 + down, t2);
-  quad(t2, t2 + down, t3 + down, t3);
-  quad(t3, t3 + down, t0 + down, t0);
-  TriangleMesh m;
-  m.vertices.resize(3, static_cast<Eigen::Index>(v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i) m.vertices.col(static_cast<Eigen::Index>(i)) = v[i];
-  m.faces.resize(3, static_cast<Eigen::Index>(f.size()));
-  for (std::size_t i = 0; i < f.size(); ++i) m.faces.col(static_cast<Eigen::Index>(i)) = f[i];
-  m.normals = vertex_normals(m.vertices, m.faces);
-  const std::string file = (dir / "flat.obj").string();
-  write_obj(m, file);
-  return file;
 }
 
 TEST(Realism, AParallelMountBesideTheNozzleHoldsTheGapOnAFlatSkin) {
   // 15 mm beside the tip, looking along the nozzle: on a flat skin square to
   // the nozzle the skin under its spot is the skin under the nozzle
   const fs::path dir = fresh_dir("flat");
-  const std::string skin = write_flat_skin(dir);
+  const std::string skin = test_skin::write_flat_skin(dir);
   const std::vector<std::string> flat = with(
       kNoCalibration, {"skin.source=mesh", "skin.mesh=" + skin, "skin.position_mm=[450,0,180]"});
   const RunMetrics tip = run(scenario(kShort, flat, true), dir / "tip").metrics;
@@ -247,19 +207,35 @@ TEST(Realism, AParallelMountBesideTheNozzleMisreadsTheForearmByItsDrop) {
 
 TEST(Realism, TheTruthMetricsAgreeWithTheRunsFilesReadIndependently) {
   // the nominal run's bead points against its intended path, from the CSV
-  // files, by brute force over the segments
+  // files, by brute force over the segments; its true gaps cast again from
+  // trace.csv's nozzle along its axis onto the true skin's triangles
   const fs::path dir = fresh_dir("truth");
-  const RunMetrics m = run(scenario(kShort, {}), dir).metrics;
+  const Scenario s = scenario(kShort, {});
+  const RunMetrics m = run(s, dir).metrics;
   const auto deposit = read_columns(dir / "deposit.csv");
   const auto intended = read_columns(dir / "intended_path.csv");
+  const auto trace = read_columns(dir / "trace.csv");
   const std::size_t points = intended.at("x").size();
   const auto at = [&](const std::map<std::string, std::vector<double>>& c, const char* x,
                       const char* y, const char* z, std::size_t k) {
     return Eigen::Vector3d(c.at(x)[k], c.at(y)[k], c.at(z)[k]);
   };
-  double sum = 0, worst = 0, gap_sum = 0;
+  double sum = 0, worst = 0, gap_sum = 0, worst_gap = 0;
   const std::size_t samples = deposit.at("t").size();
+  const World w = build_world(s);
+  Eigen::AlignedBox3d box;
+  for (std::size_t k = 0; k < points; ++k) box.extend(at(intended, "x", "y", "z", k));
+  box.min() -= Eigen::Vector3d::Constant(5e-3);
+  box.max() += Eigen::Vector3d::Constant(5e-3);
+  const std::vector<Eigen::Matrix3d> triangles = test_skin::triangles_in(w.true_skin, box);
+  std::size_t row = 0;  // the trace row of deposit sample i: the i-th extruding one
   for (std::size_t i = 0; i < samples; ++i) {
+    while (trace.at("extruding")[row] != 1.0) ++row;
+    const Eigen::Vector3d tip = at(trace, "px", "py", "pz", row);
+    const Eigen::Vector3d axis = at(trace, "nx", "ny", "nz", row).normalized();
+    const double gap = test_skin::brute_ray(triangles, tip, axis);
+    ++row;
+    worst_gap = std::max(worst_gap, std::abs(gap - deposit.at("gap")[i]));
     const Eigen::Vector3d p = at(deposit, "x", "y", "z", i);
     double best = 1e9;
     Eigen::Vector3d off = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitZ();
@@ -279,14 +255,14 @@ TEST(Realism, TheTruthMetricsAgreeWithTheRunsFilesReadIndependently) {
     const double along = (off - off.dot(normal) * normal).norm() * 1e3;
     sum += along * along;
     worst = std::max(worst, along);
-    gap_sum += std::pow((deposit.at("gap")[i] - 0.8e-3) * 1e3, 2);
+    gap_sum += std::pow((gap - 0.8e-3) * 1e3, 2);
   }
   EXPECT_NEAR(m.bead_placement_rms_mm, std::sqrt(sum / samples), 1e-6);
   EXPECT_NEAR(m.bead_placement_max_mm, worst, 1e-6);
+  // the files' 17 digits and the same triangles: rounding only
+  EXPECT_LT(worst_gap, 1e-10);
   EXPECT_NEAR(m.true_gap_rms_error_mm, std::sqrt(gap_sum / samples), 1e-9);
-  // at rest and with the robot its own model, the true gap is the robot's layer height
-  EXPECT_NEAR(m.true_gap_rms_error_mm, m.layer_height_rms_error_mm, 1e-9);
-  EXPECT_GT(m.bead_on_target, 0.3);
+  EXPECT_GT(m.bead_on_target, 0.65);  // measured 0.969
   EXPECT_LT(m.bead_on_target, 1.0);
 }
 
@@ -310,8 +286,9 @@ TEST(Realism, ANoiseFreeScanAtTheMeshsResolutionPlansTheExactSkinsPath) {
   }
   RecordProperty("largest_point_error_mm", std::to_string(worst * 1e3));
   RecordProperty("largest_normal_error_deg", std::to_string(worst_deg));
-  EXPECT_LT(worst, 0.05e-3);
-  EXPECT_LT(worst_deg, 0.5);
+  // measured 0.023 mm and 0.17 deg (docs/realism.md)
+  EXPECT_LT(worst, 0.034e-3);
+  EXPECT_LT(worst_deg, 0.25);
 }
 
 TEST(Realism, AMountInsideTheSkinIsRefusedAndAMisreadingOneWarned) {
@@ -335,7 +312,16 @@ TEST(Realism, AMountInsideTheSkinIsRefusedAndAMisreadingOneWarned) {
 }
 
 TEST(Realism, TheLabPresetPrintsSafelyWithEveryController) {
-  for (const char* controller : {"paper", "plus", "clik"}) {
+  // what the skin got, each bound within 1.5 times the value measured
+  // (2026-12-24): bead placement rms 0.508 / 0.332 / 0.310 mm, on target
+  // 0.974 / 0.679 / 0.921, true gap rms 0.0698 / 0.0422 / 0.0666 mm
+  struct Bounds {
+    const char* controller;
+    double placement_mm, on_target, gap_mm;
+  };
+  for (const Bounds& b : {Bounds{"paper", 0.76, 0.65, 0.10}, Bounds{"plus", 0.5, 0.46, 0.063},
+                          Bounds{"clik", 0.46, 0.62, 0.10}}) {
+    const char* controller = b.controller;
     Scenario s = load_scenario(kShort);
     if (std::string(controller) == "plus") apply_overlay(s, kPlus);
     if (std::string(controller) == "clik") apply_override_string(s, "controller.kind=clik");
@@ -346,10 +332,9 @@ TEST(Realism, TheLabPresetPrintsSafelyWithEveryController) {
     EXPECT_EQ(m.nozzle_contacts, 0) << controller;
     EXPECT_EQ(m.joint_limit_violations, 0) << controller;
     EXPECT_EQ(m.velocity_limit_violations, 0) << controller;
-    // what the skin got stays within the bead's width of where it was meant
-    EXPECT_LT(m.bead_placement_rms_mm, 0.8) << controller;
-    EXPECT_GT(m.bead_on_target, 0.3) << controller;
-    EXPECT_LT(m.true_gap_rms_error_mm, 0.2) << controller;
+    EXPECT_LT(m.bead_placement_rms_mm, b.placement_mm) << controller;
+    EXPECT_GT(m.bead_on_target, b.on_target) << controller;
+    EXPECT_LT(m.true_gap_rms_error_mm, b.gap_mm) << controller;
   }
 }
 

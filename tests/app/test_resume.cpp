@@ -6,17 +6,14 @@
 // runs it again.
 
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/csv.hpp"
@@ -45,30 +42,20 @@ std::size_t rows_in(const fs::path& table) {
   return read_csv(table).rows.size();
 }
 
-// ppfc-sim with args as a process of its own, killed with SIGKILL as soon as
-// `table` holds k complete rows; false when it ended before that
-bool kill_after_rows(const fs::path& dir, const std::vector<std::string>& args,
-                     const fs::path& table, std::size_t k) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string log = (dir / "killed.txt").string();
-    if (!std::freopen(log.c_str(), "a", stdout) || !std::freopen(log.c_str(), "a", stderr)) {
-      _exit(127);
-    }
-    std::vector<char*> argv = {const_cast<char*>(PPFC_SIM)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(PPFC_SIM, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (rows_in(table) < k) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return false;  // it ended by itself
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+// ppfc-sim with args killed with SIGKILL when `table` holds exactly k complete
+// rows (tests/support/kill_at_rows.cpp stops it at every system call until
+// then, so the kill cannot come after the study's end); what it printed
+std::string kill_at_rows(const fs::path& dir, const std::vector<std::string>& args,
+                         const fs::path& table, std::size_t k) {
+  std::string command = std::string("'") + PPFC_KILL_AT_ROWS + "' --timeout 600 '" +
+                        table.string() + "' " + std::to_string(k) + " -- '" + PPFC_SIM + "'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  const fs::path log = dir / "killed.txt";
+  command += " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string said = test::read_text(log);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << said;
+  return said;
 }
 
 // a table's rows without the columns that depend on the machine
@@ -96,11 +83,10 @@ void expect_kill_and_resume_match(const std::string& name, std::vector<std::stri
 
   with_out = args;
   with_out.insert(with_out.end(), {"--out", killed.string()});
-  ASSERT_TRUE(kill_after_rows(dir, with_out, killed / table, k))
-      << "it finished before " << k << " rows: " << test::read_text(dir / "killed.txt");
-  const std::size_t left = rows_in(killed / table);
-  EXPECT_GE(left, k);
-  EXPECT_LT(left, total);  // the kill came before the end
+  ASSERT_LT(k, total);
+  const std::string said = kill_at_rows(dir, with_out, killed / table, k);
+  ASSERT_EQ(said, "killed at " + std::to_string(k) + " rows\n");
+  ASSERT_EQ(rows_in(killed / table), k) << "the kill came before the end";
   with_out.push_back("--resume");
   ASSERT_EQ(ppfc_sim(dir, with_out), 0) << test::read_text(dir / "log.txt");
 

@@ -144,7 +144,10 @@ TEST(Scan, PlaneProjectionMovesPointsInwardAsTheHeaderSays) {
     const double expected_mm = grid_disk(r).mean_square / (2.0 * radius_of_curvature);
     RecordProperty("inward_mm_r" + std::to_string(r).substr(0, 3), std::to_string(depth_mm));
     EXPECT_NEAR(depth_mm, expected_mm, 0.1 * expected_mm) << "r " << r;
-    EXPECT_NEAR(expected_mm, r * r / (8.0 * radius_of_curvature), 0.15 * expected_mm);
+    // and the header's r^2 / (8 R), a disk's mean y^2 (r^2 / 4) where the
+    // grid's lies 3.6 % (r 2.5) and 3.9 % (r 5) above it
+    const double header_mm = r * r / (8.0 * radius_of_curvature);
+    EXPECT_NEAR(depth_mm, header_mm, 0.1 * header_mm) << "r " << r;
   }
 }
 

@@ -173,8 +173,11 @@ TEST(SkinMetrics, AroundACylinderPlacementIsTheSineOfTheArc) {
     const double along_skin = radius * std::sin(e / radius);
     EXPECT_NEAR(m.bead_placement_rms_mm, along_skin / mm, 1e-9) << "e " << e / mm << " mm";
     EXPECT_NEAR(m.bead_placement_max_mm, along_skin / mm, 1e-9) << "e " << e / mm << " mm";
-    EXPECT_LE(e - along_skin, std::pow(e, 3) / (6 * radius * radius) + 1e-15);
-    EXPECT_GT(2 * radius * std::sin(e / (2 * radius)) - along_skin, 0.2 * (e - along_skin));
+    // the 1e-9 mm above tells the sine from the chord and from the arc, which
+    // lie 1e-5 mm and more from it at the smallest e
+    const double chord = 2 * radius * std::sin(e / (2 * radius));
+    EXPECT_GT(std::abs(m.bead_placement_rms_mm - chord / mm), 1e3 * 1e-9) << "e " << e / mm;
+    EXPECT_GT(std::abs(m.bead_placement_rms_mm - e / mm), 1e3 * 1e-9) << "e " << e / mm;
   }
 }
 

@@ -25,9 +25,7 @@ namespace {
 using ppfc::test::near_relative;
 using ppfc::test::uniform;
 
-std::string temp_file(const std::string& name) {
-  return ::testing::TempDir() + "ppfc_surface_" + std::to_string(::getpid()) + "_" + name;
-}
+std::string temp_file(const std::string& name) { return test::temp_file("surface", name); }
 
 void write_bytes(const std::string& file, const std::string& bytes) {
   std::ofstream out(file, std::ios::binary);

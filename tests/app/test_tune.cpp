@@ -517,6 +517,7 @@ TEST(TuneRun, ATinyTuneOnTheShortScenarioWritesItsFiles) {
   const double lh = run.at("layer_height_rms_error_mm").get<double>();
   EXPECT_EQ(best.at("metrics").at("layer_height_rms_error_mm").get<double>(), lh);
   EXPECT_NEAR(best.at("objective").get<double>(), lh / 0.03, 1e-12);
+  RecordProperty("best_layer_height_rms_error_mm", std::to_string(lh));
   EXPECT_GT(lh, 0.0);
   EXPECT_LT(lh, 0.1);
 

@@ -1,5 +1,24 @@
-# libFuzzer targets (PPFC_FUZZ=ON, clang): scripts/fuzz.sh builds and runs them
-add_executable(fuzz_scenario fuzz_scenario.cpp)
-target_link_libraries(fuzz_scenario PRIVATE ppfc_scenario)
-target_compile_definitions(fuzz_scenario PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)
+# libFuzzer targets (PPFC_FUZZ=ON, clang): scripts/fuzz.sh builds and runs them,
+# one per input kind the tool reads from a user
+set(fuzz_libraries
+  fuzz_scenario ppfc_scenario
+  fuzz_sweep ppfc_scenario
+  fuzz_tune ppfc_tune
+  fuzz_baselines ppfc_check
+  fuzz_preset ppfc_compare)
+while(fuzz_libraries)
+  list(POP_FRONT fuzz_libraries target library)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE ${library})
+endwhile()
+# the meshes: one source, the file's suffix tells load_mesh the format
+foreach(format stl obj)
+  add_executable(fuzz_${format} fuzz_mesh.cpp)
+  target_link_libraries(fuzz_${format} PRIVATE ppfc_surface)
+  target_compile_definitions(fuzz_${format} PRIVATE PPFC_FUZZ_MESH_SUFFIX=".${format}")
+endforeach()
+# the G-code reader (issue 25) gets its fuzz_gcode here when it lands on main
+foreach(target fuzz_scenario fuzz_sweep fuzz_tune fuzz_baselines fuzz_preset fuzz_stl fuzz_obj)
+  target_compile_definitions(${target} PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

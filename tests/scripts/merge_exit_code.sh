@@ -18,3 +18,4 @@ if [ -e "$work/merged" ]; then
   echo "FAIL: $work/merged was written" >&2; exit 1
 fi
 echo "exit code 2: $message"
+rm -rf "$work"

@@ -3,27 +3,73 @@
 // Files for the testbed's tests: a fresh folder of the test's own (ctest runs
 // each test case as its own process, so the process id keeps them apart),
 // a file's text, and the message of the error a call throws.
+//
+// Every folder fresh_dir and temp_file make is removed when the test process
+// ends with every test passed; a failed test keeps them, and says where, for
+// a look at what it wrote.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "ppfc/error.hpp"
 
 namespace ppfc::test {
 
-// an empty folder <temp>/ppfc_<suite>_<name>_<pid>
+// the folders a test process made, removed at its end unless a test failed
+class TempFolders {
+ public:
+  static TempFolders& instance() {
+    static TempFolders folders;
+    return folders;
+  }
+  void add(const std::filesystem::path& dir) { dirs_.push_back(dir); }
+  TempFolders(const TempFolders&) = delete;
+  TempFolders& operator=(const TempFolders&) = delete;
+  ~TempFolders() {
+    const bool failed = ::testing::UnitTest::GetInstance()->Failed();
+    for (const std::filesystem::path& dir : dirs_) {
+      std::error_code ec;
+      if (!failed) {
+        std::filesystem::remove_all(dir, ec);
+      } else if (std::filesystem::exists(dir, ec)) {
+        std::fprintf(stderr, "a test failed: its files are kept in %s\n", dir.c_str());
+      }
+    }
+  }
+
+ private:
+  // made after gtest's own instance, so gone before it
+  TempFolders() { ::testing::UnitTest::GetInstance(); }
+  std::vector<std::filesystem::path> dirs_;
+};
+
+// an empty folder <temp>/ppfc_<suite>_<name>_<pid>, removed at the process's end
 inline std::filesystem::path fresh_dir(const std::string& suite, const std::string& name) {
   const std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) /
       ("ppfc_" + suite + "_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  TempFolders::instance().add(dir);
   return dir;
+}
+
+// a file name in a folder of the process's own (<temp>/ppfc_<suite>_files_<pid>)
+inline std::string temp_file(const std::string& suite, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("ppfc_" + suite + "_files_" + std::to_string(::getpid()));
+  if (!std::filesystem::exists(dir)) {
+    std::filesystem::create_directories(dir);
+    TempFolders::instance().add(dir);
+  }
+  return (dir / name).string();
 }
 
 inline std::string read_text(const std::filesystem::path& file) {
