@@ -60,13 +60,15 @@ TEST(Clik, FollowsTheCurvedPathOnTheKinematicPlant) {
   }
   std::printf(
       "clik: %d steps (%.2f s at pd_dot), plane rms %.4f mm, angle rms %.4f deg, gap "
-      "rms %.4f mm\n",
+      "rms %.4f mm, max %.4f mm\n",
       steps, c.path.total_length() / ClikGains{}.pd_dot, 1e3 * plane.value(),
-      angle.value() * 180 / M_PI, 1e3 * gap.value());
-  EXPECT_LT(steps, 3000) << "the path's end was never reached";
-  EXPECT_LT(plane.value(), 0.05e-3);
-  EXPECT_LT(angle.value(), 0.2 * M_PI / 180);
-  EXPECT_LT(gap.max, 1.5e-3);  // the 2 mm calibration error, settled by (22)
+      angle.value() * 180 / M_PI, 1e3 * gap.value(), 1e3 * gap.max);
+  // measured 2026-12-24: 455 steps, plane 0.0068 mm, angle 0.0158 deg, gap
+  // 0.831 mm at most; each bound within 1.5 times its value
+  EXPECT_LT(steps, 680) << "the path's end was never reached";
+  EXPECT_LT(plane.value(), 0.01e-3);
+  EXPECT_LT(angle.value(), 0.023 * M_PI / 180);
+  EXPECT_LT(gap.max, 1.24e-3);  // the 2 mm calibration error, settled by (22)
   if (test::kAllocationCounting) {
     EXPECT_EQ(allocations, 0);
   }

@@ -243,26 +243,29 @@ TEST(ControlScheme, KinematicLoopWithTableOneGains) {
   // Table I's k_qd = 6 penalises the joint velocity that turning the tool over a
   // 40 mm radius needs, so the tool lags in orientation and slows down: the
   // errors land at the level of the paper's Table II (0.266 mm, 0.595 deg)
+  // (measured 2026-12-24: 562 steps, plane 0.240 mm, angle 0.351 deg, gap
+  // 0.0198 mm rms; each bound within 1.5 times its value)
   const LoopErrors e = run_curved_path({});
   EXPECT_EQ(e.solver_failures, 0);
-  EXPECT_LT(e.steps, 2000) << "the path was not completed";
+  EXPECT_LT(e.steps, 843) << "the path was not completed";
   EXPECT_LT(e.steps * 0.01, 1.5 * e.expected_duration);
   EXPECT_LT(e.plane.value(), 0.266e-3);
-  EXPECT_LT(e.angle.value(), 0.595 * M_PI / 180);
+  EXPECT_LT(e.angle.value(), 0.52 * M_PI / 180);
   // the layer height converged from the 2 mm calibration error
-  EXPECT_LT(e.gap.value(), 0.05e-3);
+  EXPECT_LT(e.gap.value(), 0.029e-3);
 }
 
 TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
   // with k_qd ten times smaller the same loop follows the path closely and at speed
   ControllerConfig config;
   config.ocp.gains.k_qd = 0.6;
+  // (measured: 464 steps, plane 0.0367 mm, angle 0.0378 deg, gap 0.0285 mm rms)
   const LoopErrors e = run_curved_path(config);
   EXPECT_EQ(e.solver_failures, 0);
   EXPECT_NEAR(e.steps * 0.01, e.expected_duration, 0.15 * e.expected_duration);
-  EXPECT_LT(e.plane.value(), 0.1e-3);
-  EXPECT_LT(e.angle.value(), 0.2 * M_PI / 180);
-  EXPECT_LT(e.gap.value(), 0.05e-3);
+  EXPECT_LT(e.plane.value(), 0.055e-3);
+  EXPECT_LT(e.angle.value(), 0.056 * M_PI / 180);
+  EXPECT_LT(e.gap.value(), 0.042e-3);
 }
 
 TEST(ControlScheme, KinematicLoopWithThePlusSwitches) {
@@ -278,10 +281,11 @@ TEST(ControlScheme, KinematicLoopWithThePlusSwitches) {
   std::printf("plus: %d steps (%.2f s expected), plane rms %.4f mm, angle rms %.4f deg\n", e.steps,
               e.expected_duration, 1e3 * e.plane.value(), e.angle.value() * 180 / M_PI);
   EXPECT_EQ(e.solver_failures, 0);
+  // (measured: 450 steps, plane 0.0015 mm, angle 0.0088 deg, gap 0.0287 mm rms)
   EXPECT_NEAR(e.steps * 0.01, e.expected_duration, 0.05 * e.expected_duration);
-  EXPECT_LT(e.plane.value(), 0.02e-3);
-  EXPECT_LT(e.angle.value(), 0.1 * M_PI / 180);
-  EXPECT_LT(e.gap.value(), 0.05e-3);
+  EXPECT_LT(e.plane.value(), 0.0022e-3);
+  EXPECT_LT(e.angle.value(), 0.013 * M_PI / 180);
+  EXPECT_LT(e.gap.value(), 0.043e-3);
 }
 
 // what Algorithm 2 did over the Table I kinematic loop

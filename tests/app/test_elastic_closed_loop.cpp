@@ -27,9 +27,10 @@ TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
               stiff.layer_height_rms_error_mm);
   EXPECT_EQ(rigid.outcome, "completed");
   EXPECT_EQ(stiff.outcome, "completed");
-  // measured: 0.240378 and 0.240439 mm
-  EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1e-3);
-  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 1e-4);
+  // measured 2026-12-24: tracking 0.240378 and 0.240465 mm, layer height
+  // 0.0050227 and 0.0050203 mm; each bound 1.5 times the difference
+  EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1.3e-4);
+  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 3.6e-6);
   EXPECT_EQ(stiff.torque_clipping_steps, 0);
 }
 
@@ -40,14 +41,16 @@ TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
   const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
   const RunMetrics stiff = short_run({"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7"});
   EXPECT_EQ(stiff.outcome, "completed");
-  const double sag_mm = 30.0 / 1e7 * 800.0;  // joint 2's gravity torque over k, at 0.8 m
   std::printf(
       "bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm; true gap rms "
       "%.7f / %.7f mm\n",
       rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm, rigid.true_gap_rms_error_mm,
       stiff.true_gap_rms_error_mm);
-  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 2 * sag_mm);
-  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 1e-4);
+  // measured 2026-12-24: 0.428595 and 0.428646 mm (5e-5 mm, far under the sag's
+  // estimate: the registration and the layer loop take most of it out), true
+  // gap 0.0050227 and 0.0050206 mm; each bound 1.5 times the difference
+  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 7.7e-5);
+  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 3.2e-6);
 }
 
 // a YAML list of the numbers

@@ -118,10 +118,10 @@ TEST(KinematicErrors, EachCalibratedPandaIsItsFilesNumbersComposed) {
     std::snprintf(text, sizeof text, "%.3g", worst);
     RecordProperty(std::string(robot) + "_worst_m", text);
     RecordProperty(std::string(robot) + "_moved_mm", std::to_string(moved * 1e3));
-    // the file's four decimals of mm and deg against MuJoCo's doubles: the
-    // same arithmetic in another order, 1e-12 m over a 1 m chain
-    EXPECT_LT(worst, 1e-9);
-    EXPECT_LT(worst_axes, 1e-9);
+    // the file's numbers composed here against MuJoCo's model: the same
+    // arithmetic in another order (measured 4-5e-16 m)
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(worst_axes, 1e-12);
     // and the errors matter: millimetres at the nozzle (0.5-4 mm of origins)
     EXPECT_GT(moved, 1e-3);
   }

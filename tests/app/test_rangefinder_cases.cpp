@@ -68,9 +68,9 @@ TEST(RangefinderCases, BelowTheMinimumRangeTheReadingIsHeldThenInvalid) {
   EXPECT_FALSE(no_hold.reading().valid);
 }
 
-Scenario plus_short(const std::vector<std::string>& sets) {
+Scenario short_run(const std::vector<std::string>& sets, bool plus = true) {
   Scenario s = load_scenario(kSource + "/scenarios/short.yaml");
-  apply_overlay(s, kSource + "/scenarios/tuned/plus.yaml");
+  if (plus) apply_overlay(s, kSource + "/scenarios/tuned/plus.yaml");
   for (const char* set : {"calibration.translation_mm=[0,0,0]", "calibration.rotation_deg=[0,0,0]"})
     apply_override_string(s, set);
   for (const std::string& set : sets) apply_override_string(s, set);
@@ -86,20 +86,22 @@ RunResult run_kept(const Scenario& s) {
 }
 
 TEST(RangefinderCases, At200HzFiveMillisecondsLateEachReadingIsTheSkinOfItsSampleTime) {
-  // a flat skin, its top at z = 180 mm, breathing 0.5 mm along z every 4 s
-  // (0.79 mm/s at most: 3.9 um in 5 ms); a tip sensor without noise
+  // a flat skin, its top at z = 180 mm, breathing 10 um along z twice a
+  // second, faster than the paper's layer loop (4 1/s) follows: the gap
+  // changes by up to 0.3 um in 5 ms; a tip sensor without noise
   const std::filesystem::path dir = test::fresh_dir("rangefinder_cases", "rate");
-  const double amplitude = 0.5e-3, period = 4.0, top = 0.180, late = 5e-3;
-  const Scenario s = plus_short(
+  const double amplitude = 0.01e-3, period = 0.5, top = 0.180, late = 5e-3;
+  const Scenario s = short_run(
       {"skin.source=mesh", "skin.mesh=" + test_skin::write_flat_skin(dir),
-       "skin.position_mm=[450,0,180]", "patient.breathing_amplitude_mm=[0,0,0.5]",
-       "patient.breathing_period_s=4", "rangefinder.rate_hz=200", "rangefinder.latency_ms=5",
-       "rangefinder.noise_std_mm=0", "rangefinder.resolution_mm=0"});
+       "skin.position_mm=[450,0,180]", "patient.breathing_amplitude_mm=[0,0,0.01]",
+       "patient.breathing_period_s=0.5", "rangefinder.rate_hz=200", "rangefinder.latency_ms=5",
+       "rangefinder.noise_std_mm=0", "rangefinder.resolution_mm=0"},
+      false);
   const RunResult r = run_kept(s);
   ASSERT_EQ(r.metrics.outcome, "completed");
   const auto skin_top = [&](double t) { return top + amplitude * std::sin(2 * M_PI * t / period); };
   // the gap at time t from the nozzle's height, linear between control instants
-  // (its acceleration, 1.2 mm/s^2 at most, bends it by 0.02 um in 10 ms)
+  // (the nozzle's acceleration, k A w^2 / w = 1 mm/s^2, bends it by 0.01 um in 10 ms)
   const auto gap_at = [&](std::size_t i, double t) {
     const TraceRow &a = r.trace[i - 1], &b = r.trace[i];
     const double f = (t - a.t) / (b.t - a.t);
@@ -115,15 +117,17 @@ TEST(RangefinderCases, At200HzFiveMillisecondsLateEachReadingIsTheSkinOfItsSampl
     sample_before += std::pow(row.h_measured - gap_at(i - 1, row.t - 2 * late), 2);
     ++n;
   }
-  ASSERT_GT(n, 1000);
+  ASSERT_GT(n, 400);  // 491
   const double rms = std::sqrt(sampled / n), instant = std::sqrt(at_instant / n),
                before = std::sqrt(sample_before / n);
   RecordProperty("reading_against_its_sample_time_um", std::to_string(rms * 1e6));
   RecordProperty("reading_against_the_control_instant_um", std::to_string(instant * 1e6));
   RecordProperty("reading_against_10_ms_before_um", std::to_string(before * 1e6));
-  EXPECT_LT(rms, 0.3e-6);
-  EXPECT_GT(instant, 1.5e-6);
-  EXPECT_GT(before, 1.5e-6);
+  // measured 0.008 um against its sample time (the interpolation's 0.01 um
+  // bound), 0.44 um against the control instant and the sample before
+  EXPECT_LT(rms, 0.02e-6);
+  EXPECT_GT(instant, 0.3e-6);
+  EXPECT_GT(before, 0.3e-6);
 }
 
 // the mean true gap error (mm) over the printed steps
@@ -147,7 +151,7 @@ TEST(RangefinderCases, ABiasOnAnAimedMountIsReadAlongTheBeam) {
                                           "rangefinder.max_range_mm=90"};
   std::vector<std::string> biased = mount;
   biased.push_back("rangefinder.surface_bias_mm=0.2");
-  const Scenario with = plus_short(biased), without = plus_short(mount);
+  const Scenario with = short_run(biased), without = short_run(mount);
   const RunResult a = run_kept(with), b = run_kept(without);
   ASSERT_EQ(a.metrics.outcome, "completed");
   ASSERT_EQ(b.metrics.outcome, "completed");

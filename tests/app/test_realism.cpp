@@ -148,9 +148,12 @@ TEST(Realism, AParallelMountBesideTheNozzleHoldsTheGapOnAFlatSkin) {
   ASSERT_EQ(beside.outcome, "completed");
   RecordProperty("tip_true_gap_rms_mm", std::to_string(tip.true_gap_rms_error_mm));
   RecordProperty("beside_true_gap_rms_mm", std::to_string(beside.true_gap_rms_error_mm));
-  EXPECT_LT(tip.true_gap_rms_error_mm, 0.01);
-  EXPECT_NEAR(beside.true_gap_rms_error_mm, tip.true_gap_rms_error_mm, 0.005);
-  EXPECT_LT(beside.true_gap_max_error_mm, 0.05);
+  RecordProperty("beside_true_gap_max_mm", std::to_string(beside.true_gap_max_error_mm));
+  // measured 0.00210 mm at the tip, 0.00208 beside it (0.0066 at most)
+  EXPECT_LT(tip.true_gap_rms_error_mm, 0.0031);
+  EXPECT_NEAR(beside.true_gap_rms_error_mm, tip.true_gap_rms_error_mm,
+              0.05 * tip.true_gap_rms_error_mm);
+  EXPECT_LT(beside.true_gap_max_error_mm, 0.0098);
   EXPECT_EQ(beside.nozzle_contacts, 0);
 }
 
@@ -200,7 +203,8 @@ TEST(Realism, AParallelMountBesideTheNozzleMisreadsTheForearmByItsDrop) {
   measured /= n;
   RecordProperty("predicted_mean_layer_error_mm", std::to_string(predicted * 1e3));
   RecordProperty("measured_mean_layer_error_mm", std::to_string(measured * 1e3));
-  EXPECT_LT(measured, -1e-3) << "the nozzle sits well below its target";
+  RecordProperty("nozzle_contacts", static_cast<int>(r.metrics.nozzle_contacts));
+  EXPECT_LT(measured, -1.2e-3) << "the nozzle sits well below its target (-1.69 mm)";
   EXPECT_NEAR(measured, predicted, 0.05 * std::abs(predicted));
   EXPECT_GT(r.metrics.nozzle_contacts, 0) << "the drop is more than h_d: the nozzle is in the skin";
 }
@@ -210,8 +214,8 @@ TEST(Realism, TheTruthMetricsAgreeWithTheRunsFilesReadIndependently) {
   // files, by brute force over the segments; its true gaps cast again from
   // trace.csv's nozzle along its axis onto the true skin's triangles
   const fs::path dir = fresh_dir("truth");
-  const Scenario s = scenario(kShort, {});
-  const RunMetrics m = run(s, dir).metrics;
+  const Scenario short_scenario = scenario(kShort, {});
+  const RunMetrics m = run(short_scenario, dir).metrics;
   const auto deposit = read_columns(dir / "deposit.csv");
   const auto intended = read_columns(dir / "intended_path.csv");
   const auto trace = read_columns(dir / "trace.csv");
@@ -222,7 +226,7 @@ TEST(Realism, TheTruthMetricsAgreeWithTheRunsFilesReadIndependently) {
   };
   double sum = 0, worst = 0, gap_sum = 0, worst_gap = 0;
   const std::size_t samples = deposit.at("t").size();
-  const World w = build_world(s);
+  const World w = build_world(short_scenario);
   Eigen::AlignedBox3d box;
   for (std::size_t k = 0; k < points; ++k) box.extend(at(intended, "x", "y", "z", k));
   box.min() -= Eigen::Vector3d::Constant(5e-3);

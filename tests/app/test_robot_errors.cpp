@@ -195,11 +195,15 @@ TEST(RobotErrors, AJointOffsetMovesTheBeadByTheKinematicsOwnDifference) {
   RecordProperty("bead_placement_rms_mm", std::to_string(r.metrics.bead_placement_rms_mm));
   RecordProperty("tracking_rms_mm", std::to_string(r.metrics.tracking_rms_mm));
   RecordProperty("tracking_rms_mm_without", std::to_string(none.tracking_rms_mm));
+  RecordProperty("angle_rms_deg", std::to_string(r.metrics.angle_rms_deg));
+  RecordProperty("angle_rms_deg_without", std::to_string(none.angle_rms_deg));
   EXPECT_NEAR(r.metrics.bead_placement_rms_mm, predicted, 0.15 * predicted);
-  EXPECT_GT(predicted, 0.1) << "the offset moves the tip by a tenth of a millimetre along the skin";
-  // the robot's own view: it follows its plan as before
-  EXPECT_NEAR(r.metrics.tracking_rms_mm, none.tracking_rms_mm, 0.002);
-  EXPECT_NEAR(r.metrics.angle_rms_deg, none.angle_rms_deg, 0.01);
+  EXPECT_GT(predicted, 0.15) << "the offset moves the tip by 0.22 mm across the path";
+  // the robot's own view: it follows its plan as before (measured: tracking
+  // 0.00384 against 0.00284 mm, angle 0.0077 against 0.0115 deg; each bound
+  // 1.5 times the difference)
+  EXPECT_NEAR(r.metrics.tracking_rms_mm, none.tracking_rms_mm, 0.0015);
+  EXPECT_NEAR(r.metrics.angle_rms_deg, none.angle_rms_deg, 0.0057);
 
   // a registration made with this robot absorbs the offset where the
   // approach starts: what is left is its change across the print
@@ -210,7 +214,8 @@ TEST(RobotErrors, AJointOffsetMovesTheBeadByTheKinematicsOwnDifference) {
   RecordProperty("absorbed_bead_placement_rms_mm",
                  std::to_string(absorbed.metrics.bead_placement_rms_mm));
   EXPECT_LT(absorbed.metrics.bead_placement_rms_mm, 0.8 * r.metrics.bead_placement_rms_mm);
-  EXPECT_NEAR(absorbed.metrics.tracking_rms_mm, none.tracking_rms_mm, 0.002);
+  RecordProperty("absorbed_tracking_rms_mm", std::to_string(absorbed.metrics.tracking_rms_mm));
+  EXPECT_NEAR(absorbed.metrics.tracking_rms_mm, none.tracking_rms_mm, 0.00036);  // 0.00308 mm
 }
 
 TEST(RobotErrors, QuantisedEncodersAreReadAsMultiplesOfTheirResolution) {
