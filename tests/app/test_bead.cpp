@@ -124,7 +124,7 @@ TEST(BeadVolume, SpeedProportionalHeadLaysAMoreEvenBeadInClosedLoop) {
   // measured: 0.399 at a constant flow (the turns slow the tool down),
   // 0.0667 at a flow in proportion to the speed; each bound within 1.5 times
   EXPECT_GT(flow.bead_volume_cv, 0.27);
-  EXPECT_LT(flow.bead_volume_cv, 0.6);
+  EXPECT_LT(flow.bead_volume_cv, 0.59);
   EXPECT_LT(proportional.bead_volume_cv, 0.1);
 }
 

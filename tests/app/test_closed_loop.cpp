@@ -112,7 +112,7 @@ TEST_F(ClosedLoop, ShortScenarioPrintsTheWholePathSafely) {
   // the calibration floor is a property of the scenario, not of the run
   EXPECT_GT(m.position_floor_rms_mm, 0.08);
   EXPECT_GT(m.position_rms_mm, 0.14);
-  EXPECT_LT(m.position_rms_mm, 0.3);
+  EXPECT_LT(m.position_rms_mm, 0.29);
   for (const char* file : {"metrics.json", "trace.csv", "path.csv", "achievable_path.csv",
                            "deposit.csv", "scenario.yaml"}) {
     EXPECT_TRUE(fs::exists(*dir_ / file)) << file;

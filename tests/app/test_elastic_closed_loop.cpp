@@ -30,7 +30,7 @@ TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
   // measured 2026-12-24: tracking 0.240378 and 0.240465 mm, layer height
   // 0.0050227 and 0.0050203 mm; each bound 1.5 times the difference
   EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1.3e-4);
-  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 3.6e-6);
+  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 3.5e-6);
   EXPECT_EQ(stiff.torque_clipping_steps, 0);
 }
 
@@ -49,8 +49,8 @@ TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
   // measured 2026-12-24: 0.428595 and 0.428646 mm (5e-5 mm, far under the sag's
   // estimate: the registration and the layer loop take most of it out), true
   // gap 0.0050227 and 0.0050206 mm; each bound 1.5 times the difference
-  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 7.7e-5);
-  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 3.2e-6);
+  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 7.6e-5);
+  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 3.1e-6);
 }
 
 // a YAML list of the numbers

@@ -144,8 +144,8 @@ TEST(Faults, ARunThatLosesThePathIsStopped) {
   EXPECT_EQ(r.exit, 1);
   // measured: 2.39 % of the path, tracking 0.166 mm at most
   EXPECT_GT(r.metrics.path_completion, 0.016);
-  EXPECT_LT(r.metrics.path_completion, 0.036);
-  EXPECT_GT(r.metrics.tracking_max_mm, 0.11);
+  EXPECT_LT(r.metrics.path_completion, 0.035);
+  EXPECT_GT(r.metrics.tracking_max_mm, 0.111);
 }
 
 TEST(Faults, ADestabilisedControllerEndsAsLostPathWithinTheGraceTime) {

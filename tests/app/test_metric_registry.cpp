@@ -107,10 +107,9 @@ TEST(MetricRegistry, EveryNumericKeyOfARealRunIsAnEntryAndEveryEntryIsAKey) {
     const double v = metrics.at(m.name).get<double>();
     EXPECT_EQ(v, std::round(v)) << m.name;
   }
-  // the run printed its path: its tracking error is a number, its completion a part
-  EXPECT_GT(metrics.at("tracking_rms_mm").get<double>(), 0.0);
-  EXPECT_GT(metrics.at("path_completion").get<double>(), 0.5);
-  EXPECT_LE(metrics.at("path_completion").get<double>(), 1.0);
+  // the run printed its path (measured 0.9965 of it)
+  EXPECT_EQ(metrics.at("outcome").get<std::string>(), "completed");
+  EXPECT_GT(metrics.at("path_completion").get<double>(), 0.99);
 }
 
 TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {

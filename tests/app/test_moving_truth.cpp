@@ -198,7 +198,8 @@ TEST(MovingTruth, OnADriftingSkinTheTruthIsTheTracesNozzleAgainstTheMovedSkin) {
   EXPECT_NEAR(r.metrics.true_gap_rms_error_mm, gap_rms, 1e-9);
   // the gap the loop holds on a skin that drops 1 mm/min away: the loop's
   // lag of the drop's rate, 1/60 mm/s / 25 1/s = 0.7 um, under its noise
-  EXPECT_LT(gap_rms, 0.01);
+  // (measured 0.0047 mm)
+  EXPECT_LT(gap_rms, 0.007);
   // what the skin got against what the robot believes: the drift across the
   // lines is the bead's placement error (0.6 mm at the end), the robot sees none
   const double across_rms = std::sqrt(across_sq / r.deposit.size()) / mm;
@@ -206,7 +207,7 @@ TEST(MovingTruth, OnADriftingSkinTheTruthIsTheTracesNozzleAgainstTheMovedSkin) {
   RecordProperty("bead_placement_rms_mm", std::to_string(r.metrics.bead_placement_rms_mm));
   RecordProperty("tracking_rms_mm", std::to_string(r.metrics.tracking_rms_mm));
   EXPECT_NEAR(r.metrics.bead_placement_rms_mm, across_rms, 0.1 * across_rms);
-  EXPECT_LT(r.metrics.tracking_rms_mm, 0.02);
+  EXPECT_LT(r.metrics.tracking_rms_mm, 0.0071);  // measured 0.0048 mm
 }
 
 }  // namespace

@@ -107,9 +107,9 @@ TEST(Realism, ADriftAcrossTheLinesMovesTheBeadByTheDriftItself) {
   RecordProperty("drift_rms_mm", std::to_string(drift_rms));
   RecordProperty("bead_placement_rms_mm", std::to_string(drift.bead_placement_rms_mm));
   // measured 0.248 mm against 0.261 (5 % less: the raster's turns run along
-  // the drift); without the drift 0.0010 mm
+  // the drift); without the drift 0.00149 mm
   EXPECT_NEAR(drift.bead_placement_rms_mm, drift_rms, 0.1 * drift_rms);
-  EXPECT_LT(still.bead_placement_rms_mm, 0.0015);
+  EXPECT_LT(still.bead_placement_rms_mm, 0.0022);
   EXPECT_NEAR(drift.tracking_rms_mm, still.tracking_rms_mm, 0.1 * still.tracking_rms_mm);
   EXPECT_EQ(drift.nozzle_contacts, 0);
 }
@@ -323,8 +323,8 @@ TEST(Realism, TheLabPresetPrintsSafelyWithEveryController) {
     const char* controller;
     double placement_mm, on_target, gap_mm;
   };
-  for (const Bounds& b : {Bounds{"paper", 0.76, 0.65, 0.10}, Bounds{"plus", 0.5, 0.46, 0.063},
-                          Bounds{"clik", 0.46, 0.62, 0.10}}) {
+  for (const Bounds& b : {Bounds{"paper", 0.76, 0.65, 0.10}, Bounds{"plus", 0.49, 0.46, 0.063},
+                          Bounds{"clik", 0.46, 0.62, 0.099}}) {
     const char* controller = b.controller;
     Scenario s = load_scenario(kShort);
     if (std::string(controller) == "plus") apply_overlay(s, kPlus);

@@ -518,7 +518,7 @@ TEST(TuneRun, ATinyTuneOnTheShortScenarioWritesItsFiles) {
   EXPECT_EQ(best.at("metrics").at("layer_height_rms_error_mm").get<double>(), lh);
   EXPECT_NEAR(best.at("objective").get<double>(), lh / 0.03, 1e-12);
   RecordProperty("best_layer_height_rms_error_mm", std::to_string(lh));
-  EXPECT_GT(lh, 0.0022);  // measured 0.00336 mm; within 1.5 times
+  EXPECT_GT(lh, 0.0023);  // measured 0.00336 mm; within 1.5 times
   EXPECT_LT(lh, 0.005);
 
   Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
