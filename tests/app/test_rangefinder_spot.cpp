@@ -105,8 +105,8 @@ TEST_F(PlantTest, ASpotOnACylinderIsTheMeanOverItsDisk) {
   RecordProperty("disk_mean_um", std::to_string(expected * 1e6));
   RecordProperty("spot_minus_disk_mean_um", std::to_string((spot - expected) * 1e6));
   EXPECT_NEAR(centre, kDepth, 1e-8);
-  // the centre ray misses the disk's mean by rho^2 / 8R (50 um)
-  EXPECT_NEAR(expected - centre, rho * rho / (8 * kRadius), 0.05 * rho * rho / (8 * kRadius));
+  // the spot is no centre ray: the disk's mean lies rho^2 / 8R (50 um) beyond it
+  EXPECT_NEAR(spot - centre, rho * rho / (8 * kRadius), 0.05 * rho * rho / (8 * kRadius));
   // three rays average y^2 exactly, y^4 not: 3/32 rho^4 against the disk's
   // 4/32, 1 / (8 R^3) of it in depth (0.06 um); plus the facets' 4 nm and
   // MuJoCo's single-precision vertices (1 nm at 5 mm)
@@ -129,8 +129,8 @@ TEST_F(PlantTest, ASpotInABowlIsTheMeanOverItsDisk) {
   RecordProperty("disk_mean_um", std::to_string(expected * 1e6));
   RecordProperty("spot_minus_disk_mean_um", std::to_string((spot - expected) * 1e6));
   EXPECT_NEAR(centre, kDepth, 1e-8);
-  // the centre ray reads rho^2 / 4R (100 um) too far
-  EXPECT_NEAR(centre - expected, rho * rho / (4 * kRadius), 0.05 * rho * rho / (4 * kRadius));
+  // the spot is no centre ray: the disk's mean lies rho^2 / 4R (100 um) nearer
+  EXPECT_NEAR(centre - spot, rho * rho / (4 * kRadius), 0.05 * rho * rho / (4 * kRadius));
   // three rays give r^4 = rho^4 / 4 where the disk averages rho^4 / 3: 1 / (8 R^3)
   // of the difference in depth (0.17 um); and the facets' 0.06 um
   const double ring = std::pow(rho, 4) / 12 / (8 * std::pow(kRadius, 3));
