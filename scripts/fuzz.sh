@@ -2,10 +2,11 @@
 # Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and
 # runs each input kind the tool reads for a fixed number of inputs from a
 # fixed seed: scenario, sweep, tune, baselines and preset files, STL and OBJ
-# meshes (tests/fuzz/). Each kind starts from the repository's files of its
-# kind (its seed corpus), copied into a folder of this run that is thrown
-# away after it: the corpus does not grow between runs, and every run tries
-# the same inputs in the same order (PPFC_FUZZ_SEED=0 lets libFuzzer choose).
+# meshes, and G-code once app/toolpath's reader is in the tree (tests/fuzz/).
+# Each kind starts from the repository's files of its kind (its seed
+# corpus), copied into a folder of this run that is thrown away after it:
+# the corpus does not grow between runs, and every run tries the same
+# inputs in the same order (PPFC_FUZZ_SEED=0 lets libFuzzer choose).
 # build-fuzz/findings/KIND/ holds what this run found (an earlier run's
 # findings move to build-fuzz/findings.previous/, so a fixed crash stops
 # failing); turn a finding into a regression test (test_scenario_rules.cpp's
@@ -19,9 +20,13 @@ build="$root/build-fuzz"
 runs="${1:-10000}"
 shift || true
 kinds=("$@")
-[ ${#kinds[@]} -gt 0 ] || kinds=(scenario sweep tune baselines preset stl obj)
+if [ ${#kinds[@]} -eq 0 ]; then
+  kinds=(scenario sweep tune baselines preset stl obj)
+  # the G-code reader's, once it is in the tree (tests/fuzz/fuzz_gcode.cpp)
+  [ -f "$root/app/toolpath/gcode.hpp" ] && kinds+=(gcode)
+fi
 
-# each kind's seed files (the G-code reader's fuzz_gcode joins here when it lands)
+# each kind's seed files
 seeds() {
   case "$1" in
     scenario) find "$root/scenarios" -name '*.yaml' ;;
@@ -31,7 +36,9 @@ seeds() {
     preset) find "$root/scenarios/realism" "$root/scenarios/tuned" -name '*.yaml' ;;
     stl) find "$root/tests/fuzz/meshes" -name '*.stl' ;;
     obj) find "$root/tests/fuzz/meshes" -name '*.obj' ;;
-    *) echo "fuzz: no input kind '$1' (scenario sweep tune baselines preset stl obj)" >&2; exit 2 ;;
+    gcode) find "$root/scenarios/gcode" -name '*.gcode' ;;
+    *) echo "fuzz: no input kind '$1' (scenario sweep tune baselines preset stl obj gcode)" >&2
+      exit 2 ;;
   esac
 }
 
