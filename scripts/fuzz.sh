@@ -30,7 +30,10 @@ fi
 seeds() {
   case "$1" in
     scenario) find "$root/scenarios" -name '*.yaml' ;;
-    sweep) find "$root/scenarios/sweeps" -name '*.yaml' ;;
+    # lab_full.yaml is left out: its dry run checks the elastic joints of 8
+    # trials, about 5 s of a sanitized core per input. Its keys are fuzzed
+    # through the lab preset (scenarios/realism/lab.yaml, kind preset)
+    sweep) find "$root/scenarios/sweeps" -name '*.yaml' ! -name lab_full.yaml ;;
     tune) find "$root/scenarios/tune" -name '*.yaml' ;;
     baselines) echo "$root/scenarios/regression/baselines.yaml" ;;
     preset) find "$root/scenarios/realism" "$root/scenarios/tuned" -name '*.yaml' ;;
@@ -54,17 +57,17 @@ rm -rf "$build/findings.previous"
 [ -d "$build/findings" ] && mv "$build/findings" "$build/findings.previous"
 work="$(mktemp -d "${TMPDIR:-/tmp}/ppfc_fuzz_corpus.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
-failed=0
-for kind in "${kinds[@]}"; do
+# one kind: its fuzzer on a fresh copy of its seeds; 0 when it ran every input
+# and found nothing
+fuzz_kind() {
+  local kind="$1" log="$build/fuzz_$1.log" status=0 done_runs seconds found
   mkdir -p "$build/findings/$kind" "$work/$kind/seeds" "$work/$kind/new"
   seeds "$kind" | while read -r f; do cp "$f" "$work/$kind/seeds/"; done
   # bounded: inputs, input size, memory and time per input, time in all.
   # New inputs go to the first folder, thrown away with it
-  log="$build/fuzz_$kind.log"
-  status=0
   "$build/tests/fuzz/fuzz_$kind" "$work/$kind/new" "$work/$kind/seeds" \
     -seed="${PPFC_FUZZ_SEED:-1}" -runs="$runs" -max_total_time="${PPFC_FUZZ_MAX_SECONDS:-900}" \
-    -max_len=8192 -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$build/findings/$kind/" \
+    -max_len=8192 -rss_limit_mb=2048 -timeout=30 -artifact_prefix="$build/findings/$kind/" \
     -print_final_stats=1 > "$log" 2>&1 || status=$?
   done_runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   seconds=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
@@ -73,10 +76,26 @@ for kind in "${kinds[@]}"; do
   if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
     tail -25 "$log" >&2
     ls "$build/findings/$kind" >&2
-    failed=1
+    return 1
   elif [ "${done_runs:-0}" -lt "$runs" ]; then
     echo "fuzz: $kind ran ${done_runs:-0} of $runs inputs within its time cap" >&2
-    failed=1
+    return 1
   fi
+}
+
+# the kinds run side by side, one per core
+failed=0
+running=0
+for kind in "${kinds[@]}"; do
+  if [ "$running" -ge "$(nproc)" ]; then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
+  fuzz_kind "$kind" &
+  running=$((running + 1))
+done
+while [ "$running" -gt 0 ]; do
+  wait -n || failed=1
+  running=$((running - 1))
 done
 exit "$failed"

@@ -42,6 +42,7 @@ inline const fs::path& mirror() {
     });
     for (const char* linked : {"assets", "scenes"})
       fs::create_directory_symlink(source / linked, r / linked);
+    fs::create_directories(r / "scenarios");
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(source / "scenarios")) {
       const fs::path to = r / fs::relative(e.path(), source);
       if (e.is_directory()) {
