@@ -47,7 +47,7 @@ void scale_baseline(const fs::path& file, const std::string& entry, const std::s
   double value = std::nan("");
   for (const BaselineEntry& e : read_baselines(file.string())) {
     for (const BaselineMetric& m : e.metrics) {
-      if (e.name == entry && m.metric == metric) value = m.value;
+      if (e.name == entry && app::metric(m.metric).name == metric) value = m.value;
     }
   }
   ASSERT_TRUE(std::isfinite(value)) << entry << "." << metric;
@@ -103,7 +103,7 @@ TEST(RegressionGate, NoShippedToleranceHidesATwentyPercentChange) {
   for (const BaselineEntry& e : read_baselines(kBaselines)) {
     for (const BaselineMetric& m : e.metrics) {
       if (m.value == 0) continue;
-      EXPECT_LT(m.tolerance, 0.2 * std::abs(m.value)) << e.name << "." << m.metric;
+      EXPECT_LT(m.tolerance, 0.2 * std::abs(m.value)) << e.name << "." << metric(m.metric).name;
       ++checked;
     }
   }
@@ -120,7 +120,7 @@ TEST(RegressionGate, EveryShippedToleranceIsItsMetricsRule) {
       const GateTolerance& rule = metric(m.metric).gate;
       const double expected = std::max(rule.floor, rule.relative * std::abs(m.value));
       EXPECT_NEAR(m.tolerance, expected, 1e-15 * std::max(1.0, expected))
-          << e.name << "." << m.metric << ": the rule gives " << expected;
+          << e.name << "." << metric(m.metric).name << ": the rule gives " << expected;
       ++checked;
     }
   }

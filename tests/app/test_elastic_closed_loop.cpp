@@ -25,8 +25,8 @@ TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
   std::printf("tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm; layer height rms %.7f / %.7f mm\n",
               rigid.tracking_rms_mm, stiff.tracking_rms_mm, rigid.layer_height_rms_error_mm,
               stiff.layer_height_rms_error_mm);
-  EXPECT_EQ(rigid.outcome, "completed");
-  EXPECT_EQ(stiff.outcome, "completed");
+  EXPECT_EQ(rigid.outcome, Outcome::completed);
+  EXPECT_EQ(stiff.outcome, Outcome::completed);
   // measured 2026-12-24: tracking 0.240378 and 0.240465 mm, layer height
   // 0.0050227 and 0.0050203 mm; each bound 1.5 times the difference
   EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1.3e-4);
@@ -40,7 +40,7 @@ TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
   // bead the skin gets matches the rigid plant's to that
   const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
   const RunMetrics stiff = short_run({"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7"});
-  EXPECT_EQ(stiff.outcome, "completed");
+  EXPECT_EQ(stiff.outcome, Outcome::completed);
   std::printf(
       "bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm; true gap rms "
       "%.7f / %.7f mm\n",
@@ -86,10 +86,10 @@ TEST_F(Elastic, ReadOnTheLinkSidePPFCPlusLosesThePathUndampedAndPrintsAtTheLabsD
   };
   const RunMetrics ringing = outcome(0.05), damped = outcome(0.5);
   std::printf("zeta 0.05: %s, tracking %.4f mm; zeta 0.5: %s, tracking %.4f mm\n",
-              ringing.outcome.c_str(), ringing.tracking_rms_mm, damped.outcome.c_str(),
+              outcome_text(ringing.outcome), ringing.tracking_rms_mm, outcome_text(damped.outcome),
               damped.tracking_rms_mm);
-  EXPECT_EQ(ringing.outcome, "lost_path");
-  EXPECT_EQ(damped.outcome, "completed");
+  EXPECT_EQ(ringing.outcome, Outcome::lost_path);
+  EXPECT_EQ(damped.outcome, Outcome::completed);
   // docs/realism.md: 0.0060 mm at zeta 0.5, seed 1
   EXPECT_NEAR(damped.tracking_rms_mm, 0.0060, 0.00005);
 }

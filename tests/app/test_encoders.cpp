@@ -176,7 +176,7 @@ TEST(Encoders, NoiseInClosedLoopAsDocsRealismGivesIt) {
   RecordProperty("tracking_rms_mm", std::to_string(m.tracking_rms_mm));
   RecordProperty("bead_placement_rms_mm", std::to_string(m.bead_placement_rms_mm));
   RecordProperty("true_gap_rms_error_mm", std::to_string(m.true_gap_rms_error_mm));
-  ASSERT_EQ(m.outcome, "completed");
+  ASSERT_EQ(m.outcome, Outcome::completed);
   EXPECT_NEAR(m.tracking_rms_mm, 0.0098, 0.00005);
   EXPECT_NEAR(m.bead_placement_rms_mm, 0.009, 0.0005);
   EXPECT_NEAR(m.true_gap_rms_error_mm, 0.0024, 0.00005);

@@ -155,7 +155,7 @@ TEST(MovingTruth, OnADriftingSkinTheTruthIsTheTracesNozzleAgainstTheMovedSkin) {
   options.quiet = true;
   options.keep_trace = true;
   const RunResult r = run_world(w, options);
-  ASSERT_EQ(r.metrics.outcome, "completed");
+  ASSERT_EQ(r.metrics.outcome, Outcome::completed);
   // the drift in the base frame: the skin frame's yaw of 20 deg, turned here
   const double yaw = 20 * M_PI / 180;
   const Vector3d drift_skin(0, 3 * mm / 60, -1 * mm / 60);

@@ -98,7 +98,7 @@ TEST(RangefinderCases, At200HzFiveMillisecondsLateEachReadingIsTheSkinOfItsSampl
        "rangefinder.noise_std_mm=0", "rangefinder.resolution_mm=0"},
       false);
   const RunResult r = run_kept(s);
-  ASSERT_EQ(r.metrics.outcome, "completed");
+  ASSERT_EQ(r.metrics.outcome, Outcome::completed);
   const auto skin_top = [&](double t) { return top + amplitude * std::sin(2 * M_PI * t / period); };
   // the gap at time t from the nozzle's height, linear between control instants
   // (the nozzle's acceleration, k A w^2 / w = 1 mm/s^2, bends it by 0.01 um in 10 ms)
@@ -153,8 +153,8 @@ TEST(RangefinderCases, ABiasOnAnAimedMountIsReadAlongTheBeam) {
   biased.push_back("rangefinder.surface_bias_mm=0.2");
   const Scenario with = short_run(biased), without = short_run(mount);
   const RunResult a = run_kept(with), b = run_kept(without);
-  ASSERT_EQ(a.metrics.outcome, "completed");
-  ASSERT_EQ(b.metrics.outcome, "completed");
+  ASSERT_EQ(a.metrics.outcome, Outcome::completed);
+  ASSERT_EQ(b.metrics.outcome, Outcome::completed);
   const double d_z = 50.8 / std::sqrt(20.0 * 20.0 + 50.8 * 50.8);
   const double shift = mean_gap_error_mm(a, with.layer_height.target_mm) -
                        mean_gap_error_mm(b, without.layer_height.target_mm);

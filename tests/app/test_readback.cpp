@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "check/check.hpp"
 #include "common/csv.hpp"
 #include "compare/compare.hpp"
+#include "metrics/metric_cells.hpp"
 #include "metrics/metric_facts.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
@@ -27,6 +30,15 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+
+// a value of metrics.json as a study's cell shows it: a double (null is NaN)
+// with metric_cell's 17 digits, an integer in full, a string as it is
+std::string cell_text(const nlohmann::json& value) {
+  if (value.is_null()) return metric_cell(std::numeric_limits<double>::quiet_NaN());
+  if (value.is_number_float()) return metric_cell(value.get<double>());
+  if (value.is_number_integer()) return std::to_string(value.get<long long>());
+  return value.get<std::string>();
+}
 
 TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
   const fs::path dir = test::fresh_dir("readback", "compare");
@@ -69,7 +81,7 @@ TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
         ++skipped;
         continue;
       }
-      EXPECT_EQ(row[column(name)], metric_text(value)) << row[column("controller")] << " " << name;
+      EXPECT_EQ(row[column(name)], cell_text(value)) << row[column("controller")] << " " << name;
       ++compared;
     }
     RecordProperty("compared_" + row[column("controller")], std::to_string(compared));
@@ -80,7 +92,7 @@ TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
           name == "scenario" || name == "controller" || name == "seed" || name == "run_dir";
       EXPECT_TRUE(label || metrics.contains(name)) << name;
     }
-    EXPECT_EQ(row[column("outcome")], r.metrics.outcome);
+    EXPECT_EQ(row[column("outcome")], outcome_text(r.metrics.outcome));
   }
 }
 

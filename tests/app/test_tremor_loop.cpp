@@ -106,8 +106,8 @@ TEST(TremorLoop, TheGapAndThePlacementMoveAsTheLoopsLetTheTremorThrough) {
                                            "patient.tremor_band_hz=[6,12]"};
   const Scenario still = short_scenario({}, true), shaking = short_scenario(tremor, true);
   const TremorRun a = run(still), b = run(shaking);
-  ASSERT_EQ(a.result.metrics.outcome, "completed");
-  ASSERT_EQ(b.result.metrics.outcome, "completed");
+  ASSERT_EQ(a.result.metrics.outcome, Outcome::completed);
+  ASSERT_EQ(b.result.metrics.outcome, Outcome::completed);
   const RunMetrics &base = a.result.metrics, &m = b.result.metrics;
   const double gap =
       quadrature(base.true_gap_rms_error_mm, predicted_gap_rms_mm(b, shaking.layer_height.gain));
