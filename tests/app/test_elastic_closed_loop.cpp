@@ -22,15 +22,19 @@ TEST_F(Elastic, AStiffJointIsTheRigidJoint) {
   const RunMetrics rigid = short_run({"sim.timestep_ms=0.025"});
   const RunMetrics stiff = short_run(
       {"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7", "elasticity.measured=link"});
-  std::printf("tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm; layer height rms %.7f / %.7f mm\n",
-              rigid.tracking_rms_mm, stiff.tracking_rms_mm, rigid.layer_height_rms_error_mm,
-              stiff.layer_height_rms_error_mm);
+  std::printf(
+      "tracking rms: rigid %.6f mm, 1e7 Nm/rad %.6f mm (%.3g); layer height rms %.7f / %.7f mm "
+      "(%.3g)\n",
+      rigid.tracking_rms_mm, stiff.tracking_rms_mm, stiff.tracking_rms_mm - rigid.tracking_rms_mm,
+      rigid.layer_height_rms_error_mm, stiff.layer_height_rms_error_mm,
+      stiff.layer_height_rms_error_mm - rigid.layer_height_rms_error_mm);
   EXPECT_EQ(rigid.outcome, Outcome::completed);
   EXPECT_EQ(stiff.outcome, Outcome::completed);
-  // measured 2026-12-24: tracking 0.240378 and 0.240465 mm, layer height
-  // 0.0050227 and 0.0050203 mm; each bound 1.5 times the difference
-  EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 1.3e-4);
-  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 3.5e-6);
+  // measured 2026-12-25 (main 481f2a3, the rangefinder's clock fixed):
+  // tracking 0.242810 and 0.242845 mm, layer height 0.0050388 and 0.0050281
+  // mm; each bound 1.5 times the difference
+  EXPECT_NEAR(stiff.tracking_rms_mm, rigid.tracking_rms_mm, 5.2e-5);
+  EXPECT_NEAR(stiff.layer_height_rms_error_mm, rigid.layer_height_rms_error_mm, 1.6e-5);
   EXPECT_EQ(stiff.torque_clipping_steps, 0);
 }
 
@@ -42,15 +46,17 @@ TEST_F(Elastic, ReadOnTheMotorSideAStiffJointHidesOnlyItsSag) {
   const RunMetrics stiff = short_run({"sim.timestep_ms=0.025", "elasticity.stiffness_nm_rad=1e7"});
   EXPECT_EQ(stiff.outcome, Outcome::completed);
   std::printf(
-      "bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm; true gap rms "
-      "%.7f / %.7f mm\n",
-      rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm, rigid.true_gap_rms_error_mm,
-      stiff.true_gap_rms_error_mm);
-  // measured 2026-12-24: 0.428595 and 0.428646 mm (5e-5 mm, far under the sag's
-  // estimate: the registration and the layer loop take most of it out), true
-  // gap 0.0050227 and 0.0050206 mm; each bound 1.5 times the difference
-  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 7.6e-5);
-  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 3.1e-6);
+      "bead placement rms: rigid %.6f mm, 1e7 Nm/rad (motor side read) %.6f mm (%.3g); true gap "
+      "rms %.7f / %.7f mm (%.3g)\n",
+      rigid.bead_placement_rms_mm, stiff.bead_placement_rms_mm,
+      stiff.bead_placement_rms_mm - rigid.bead_placement_rms_mm, rigid.true_gap_rms_error_mm,
+      stiff.true_gap_rms_error_mm, stiff.true_gap_rms_error_mm - rigid.true_gap_rms_error_mm);
+  // measured 2026-12-25 (main 481f2a3): 0.429128 and 0.429145 mm (2e-5 mm,
+  // far under the sag's estimate: the registration and the layer loop take
+  // most of it out), true gap 0.0050388 and 0.0050282 mm; each bound 1.5
+  // times the difference
+  EXPECT_NEAR(stiff.bead_placement_rms_mm, rigid.bead_placement_rms_mm, 2.5e-5);
+  EXPECT_NEAR(stiff.true_gap_rms_error_mm, rigid.true_gap_rms_error_mm, 1.58e-5);
 }
 
 // a YAML list of the numbers
