@@ -123,9 +123,10 @@ TEST(RangefinderCases, At200HzFiveMillisecondsLateEachReadingIsTheSkinOfItsSampl
   RecordProperty("reading_against_its_sample_time_um", std::to_string(rms * 1e6));
   RecordProperty("reading_against_the_control_instant_um", std::to_string(instant * 1e6));
   RecordProperty("reading_against_10_ms_before_um", std::to_string(before * 1e6));
-  // measured 0.008 um against its sample time (the interpolation's 0.01 um
-  // bound), 0.44 um against the control instant and the sample before
-  EXPECT_LT(rms, 0.02e-6);
+  // measured 0.0083 um against its sample time (under the interpolation's
+  // 0.01 um bound), 0.44 um against the control instant and the sample
+  // before; each bound within 1.5 times its value
+  EXPECT_LT(rms, 0.0124e-6);
   EXPECT_GT(instant, 0.3e-6);
   EXPECT_GT(before, 0.3e-6);
 }

@@ -317,13 +317,14 @@ TEST(Realism, AMountInsideTheSkinIsRefusedAndAMisreadingOneWarned) {
 
 TEST(Realism, TheLabPresetPrintsSafelyWithEveryController) {
   // what the skin got, each bound within 1.5 times the value measured
-  // (2026-12-24): bead placement rms 0.508 / 0.332 / 0.310 mm, on target
-  // 0.974 / 0.679 / 0.921, true gap rms 0.0698 / 0.0422 / 0.0666 mm
+  // (2026-12-25, main 481f2a3: bead_on_target per stretch): bead placement
+  // rms 0.503 / 0.332 / 0.310 mm, on target 0.976 / 0.679 / 0.921, true gap
+  // rms 0.0699 / 0.0422 / 0.0666 mm
   struct Bounds {
     const char* controller;
     double placement_mm, on_target, gap_mm;
   };
-  for (const Bounds& b : {Bounds{"paper", 0.76, 0.65, 0.10}, Bounds{"plus", 0.49, 0.46, 0.063},
+  for (const Bounds& b : {Bounds{"paper", 0.75, 0.66, 0.10}, Bounds{"plus", 0.49, 0.46, 0.063},
                           Bounds{"clik", 0.46, 0.62, 0.099}}) {
     const char* controller = b.controller;
     Scenario s = load_scenario(kShort);
