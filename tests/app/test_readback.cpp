@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -29,6 +30,15 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+
+// a value of metrics.json as a study's cell shows it: a double (null is NaN)
+// with metric_cell's 17 digits, an integer in full, a string as it is
+std::string cell_text(const nlohmann::json& value) {
+  if (value.is_null()) return metric_cell(std::numeric_limits<double>::quiet_NaN());
+  if (value.is_number_float()) return metric_cell(value.get<double>());
+  if (value.is_number_integer()) return std::to_string(value.get<long long>());
+  return value.get<std::string>();
+}
 
 TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
   const fs::path dir = test::fresh_dir("readback", "compare");
@@ -60,16 +70,28 @@ TEST(ReadBack, CompareRowsAreWhatIndependentRunsOfTheirScenarioYamlGive) {
     options.out_dir = again.string();
     options.quiet = true;
     const RunResult r = run_world(build_world(s), options);
-    const std::vector<std::string> cells = metric_cells(r.metrics);
-    int compared = 0;
-    for (const MetricFacts& m : metric_facts()) {
-      if (m.machine_dependent) continue;
-      const std::size_t k = std::find(metric_columns().begin(), metric_columns().end(), m.name) -
-                            metric_columns().begin();
-      EXPECT_EQ(row[column(m.name)], cells.at(k)) << row[column("controller")] << " " << m.name;
+    // every key of the independent run's metrics.json that the machine does
+    // not change, none left out: the file, not the registry, lists them
+    const nlohmann::json metrics = nlohmann::json::parse(test::read_text(again / "metrics.json"));
+    std::size_t compared = 0, skipped = 0;
+    for (const auto& [name, value] : metrics.items()) {
+      // (scenario_hash names the file the scenario was read from: here the run folder's)
+      if (depends_on_machine(name) || name == "seed" || name == "scenario" ||
+          name == "scenario_hash") {
+        ++skipped;
+        continue;
+      }
+      EXPECT_EQ(row[column(name)], cell_text(value)) << row[column("controller")] << " " << name;
       ++compared;
     }
-    EXPECT_GT(compared, 40);
+    RecordProperty("compared_" + row[column("controller")], std::to_string(compared));
+    RecordProperty("left_out_" + row[column("controller")], std::to_string(skipped));
+    // and no column of the table is anything but a label or a key of the file
+    for (const std::string& name : table.header) {
+      const bool label =
+          name == "scenario" || name == "controller" || name == "seed" || name == "run_dir";
+      EXPECT_TRUE(label || metrics.contains(name)) << name;
+    }
     EXPECT_EQ(row[column("outcome")], outcome_text(r.metrics.outcome));
   }
 }
