@@ -24,6 +24,7 @@ add_library(ppfc_sim
   friction.cpp
   plant.cpp
   plant_rays.cpp
+  mesh_rays.cpp
   command_stream.cpp
   joint_controller.cpp
 )

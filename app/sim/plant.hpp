@@ -12,7 +12,8 @@
 // range() casts the rangefinder's ray on demand instead, once per state, at
 // whatever rate the app samples the sensor: MuJoCo's mj_ray, geom by geom,
 // skipping the static meshes (the skin's tiles) whose bounding box the ray
-// misses, so the same reading at a fraction of the cost.
+// misses, and each mesh's faces the ray passes far from (sim/mesh_rays.hpp),
+// so the same reading at a fraction of the cost.
 //
 // Each axis is a motor hinge, driven by its motor, and when the joint is
 // series-elastic (sim/elastic_joints.hpp) the link hinge after it. q() and
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "sim/friction.hpp"
+#include "sim/mesh_rays.hpp"
 #include "sim/mujoco_handles.hpp"
 
 namespace ppfc::app {
@@ -184,10 +186,12 @@ class Plant {
     Eigen::AlignedBox3d box;
   };
   std::vector<RayGeom> ray_geoms_;
+  MeshRays mesh_rays_;  // mj_rayMesh's answers from the faces near the ray
   // plant_rays.cpp
   void find_ray_geoms();
   void place_ray_boxes();
   void place_geoms();
+  double ray_hit(int geom, const mjtNum* origin, const mjtNum* direction) const;
   double cast_range(const mjtNum* origin, const mjtNum* direction) const;
   std::array<double, kSpotRays> cast_spot(const Eigen::Vector3d& centre, double radius,
                                           const std::array<Eigen::Vector3d, kSpotRays>& origins,

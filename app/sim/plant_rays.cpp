@@ -30,6 +30,7 @@ void Plant::find_ray_geoms() {
               (m->body_mocapid[body] < 0 || r.on_skin);
     ray_geoms_.push_back(r);
   }
+  mesh_rays_ = MeshRays(*m);
 }
 
 // a static mesh never moves from where mj_forward put it: its box in the
@@ -102,16 +103,18 @@ bool ray_meets(const Eigen::AlignedBox3d& box, const mjtNum* p, const mjtNum* v,
   return true;
 }
 
+}  // namespace
+
 // geom g's distance along v from p as mj_ray measures it, by the geom's type
-// (-1: no hit)
-double ray_hit(const mjModel* m, const mjData* d, int g, const mjtNum* p, const mjtNum* v) {
-  if (m->geom_type[g] == mjGEOM_MESH) return mj_rayMesh(m, d, g, p, v);
+// (-1: no hit; a mesh's hits beyond the range limit may count as none)
+double Plant::ray_hit(int g, const mjtNum* p, const mjtNum* v) const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  if (m->geom_type[g] == mjGEOM_MESH) return mesh_rays_.cast(m, d, g, p, v, range_limit_);
   if (m->geom_type[g] == mjGEOM_HFIELD) return mj_rayHfield(m, d, g, p, v);
   return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, p, v,
                      m->geom_type[g]);
 }
-
-}  // namespace
 
 // mj_sensorPos's rangefinder: mj_ray from the site along its z axis
 // (engine_sensor.c, engine_ray.c of MuJoCo 2.2), the same per-geom calls in
@@ -119,15 +122,13 @@ double ray_hit(const mjModel* m, const mjData* d, int g, const mjtNum* p, const 
 // the range limit (those mj_rayMesh would reject on its own box test, or
 // whose hits would lie beyond the limit)
 double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
   // the skin's boxes moved with it since the last reset
   const Eigen::Vector3d shift = skin_offset_ - reset_offset_;
   const mjtNum p_skin[3] = {p[0] - shift.x(), p[1] - shift.y(), p[2] - shift.z()};
   double distance = -1;
   for (const RayGeom& r : ray_geoms_) {
     if (r.boxed && !ray_meets(r.box, r.on_skin ? p_skin : p, v, range_limit_)) continue;
-    const double hit = ray_hit(m, d, r.id, p, v);
+    const double hit = ray_hit(r.id, p, v);
     if (hit >= 0 && (hit < distance || distance < 0)) distance = hit;
   }
   if (distance > range_limit_) return -1;
@@ -141,8 +142,6 @@ double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
 std::array<double, Plant::kSpotRays> Plant::cast_spot(
     const Eigen::Vector3d& centre, double radius,
     const std::array<Eigen::Vector3d, kSpotRays>& origins, const Eigen::Vector3d& v) const {
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
   const Eigen::Vector3d shift = skin_offset_ - reset_offset_;
   const Eigen::Vector3d centre_skin = centre - shift;
   const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
@@ -157,7 +156,7 @@ std::array<double, Plant::kSpotRays> Plant::cast_spot(
     }
     for (int i = 0; i < kSpotRays; ++i) {
       const mjtNum* p = origins[i].data();
-      const double hit = ray_hit(m, d, r.id, p, v.data());
+      const double hit = ray_hit(r.id, p, v.data());
       if (hit >= 0 && (hit < distance[i] || distance[i] < 0)) distance[i] = hit;
     }
   }
