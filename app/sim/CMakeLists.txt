@@ -25,6 +25,7 @@ add_library(ppfc_sim
   plant.cpp
   plant_rays.cpp
   mesh_rays.cpp
+  box_tree.cpp
   command_stream.cpp
   joint_controller.cpp
 )

@@ -14,9 +14,9 @@
 
 #include <mujoco/mujoco.h>
 
-#include <Eigen/Geometry>
-#include <array>
 #include <vector>
+
+#include "sim/box_tree.hpp"
 
 namespace ppfc::app {
 
@@ -33,24 +33,15 @@ class MeshRays {
               double limit) const;
 
  private:
-  struct Node {
-    Eigen::AlignedBox3d box;
-    int first = 0, count = 0;  // a leaf's faces in faces_; an inner node: count 0
-    int right = 0;             // an inner node's second child (the first follows it)
-  };
   struct Face {
     mjtNum v[3][3];  // the vertices as mj_rayMesh converts them from float
   };
   struct Mesh {
-    int root = -1;  // in nodes_, -1: a mesh without faces
+    int first = 0;  // its faces in faces_
+    BoxTree faces;  // over their boxes, grown by a margin
   };
-  int build(std::vector<int>& order, const std::vector<Eigen::Vector3d>& centres, int begin,
-            int end);
-
   std::vector<Mesh> meshes_;
-  std::vector<Node> nodes_;
   std::vector<Face> faces_;
-  std::vector<Face> unsorted_;  // scratch while building
 };
 
 }  // namespace ppfc::app

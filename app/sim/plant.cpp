@@ -145,6 +145,7 @@ void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
     skin_geom_reset_pos_.col(static_cast<Eigen::Index>(i)) =
         Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * skin_geoms_[i]);
   }
+  skin_geom_stamp_.assign(skin_geoms_.size(), skin_stamp_);
 }
 
 // The static deflection: at rest the link hinge's spring holds the link
@@ -185,7 +186,8 @@ void Plant::read_state() {
 }
 
 // the skin only translates: its body's frames and its geoms move by the
-// change of offset, from where mj_forward put them at the last reset
+// change of offset, from where mj_forward put them at the last reset (the
+// geoms when a ray tests them)
 void Plant::set_skin_offset(const Eigen::Vector3d& offset) {
   if (skin_mocap_ < 0) {
     throw Error(
@@ -199,12 +201,18 @@ void Plant::set_skin_offset(const Eigen::Vector3d& offset) {
   // what mj_kinematics gives a mocap body, without a kinematics pass
   Eigen::Map<Eigen::Vector3d>(d->xpos + 3 * skin_body_) = skin_rest_ + offset;
   Eigen::Map<Eigen::Vector3d>(d->xipos + 3 * skin_body_) += shift;
-  for (std::size_t i = 0; i < skin_geoms_.size(); ++i) {
-    Eigen::Map<Eigen::Vector3d>(d->geom_xpos + 3 * skin_geoms_[i]) =
-        skin_geom_reset_pos_.col(static_cast<Eigen::Index>(i)) + (offset - reset_offset_);
-  }
   skin_offset_ = offset;
+  ++skin_stamp_;  // its geoms follow when a ray needs them (place_skin_geom)
   range_current_ = false;
+}
+
+// skin geom skin_geoms_[skin] where the skin's offset puts it
+void Plant::place_skin_geom(int skin) const {
+  const std::size_t i = static_cast<std::size_t>(skin);
+  if (skin_geom_stamp_[i] == skin_stamp_) return;
+  Eigen::Map<Eigen::Vector3d>(data_->geom_xpos + 3 * skin_geoms_[i]) =
+      skin_geom_reset_pos_.col(static_cast<Eigen::Index>(i)) + (skin_offset_ - reset_offset_);
+  skin_geom_stamp_[i] = skin_stamp_;
 }
 
 void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,

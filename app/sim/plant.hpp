@@ -139,7 +139,9 @@ class Plant {
   bool healthy() const;
 
   // for the renderer and tests; change the state through reset() or set_state() only.
-  // After step() the geoms' poses are those of the last reset(), set_state() or range().
+  // After step() the geoms' poses are those of the last reset(), set_state() or range(),
+  // and after set_skin_offset() the skin's tiles are where it put them once range() tested
+  // them (the others where they were).
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   mjData* data() { return data_.get(); }
@@ -177,22 +179,30 @@ class Plant {
   bool range_current_ = false;
   bool geoms_current_ = false;     // geom_xpos/xmat of the state (plant.cpp)
   std::vector<int> moving_geoms_;  // on bodies not welded to the world
-  // the geoms mj_ray would test for the rangefinder, in its order, and the
-  // world bounding boxes of the static meshes among them (plant_rays.cpp)
+  // the geoms mj_ray would test for the rangefinder, and the world bounding
+  // boxes of the static meshes among them (plant_rays.cpp): a hierarchy over
+  // the skin's (which move with set_skin_offset) and one over the others
   struct RayGeom {
     int id = -1;
     bool boxed = false;
     bool on_skin = false;  // moves with set_skin_offset (its box too)
+    int skin = -1;         // then its index in skin_geoms_
     Eigen::AlignedBox3d box;
   };
   std::vector<RayGeom> ray_geoms_;
-  MeshRays mesh_rays_;  // mj_rayMesh's answers from the faces near the ray
+  std::vector<int> unboxed_;  // in ray_geoms_
+  std::vector<int> skin_boxed_, still_boxed_;
+  BoxTree skin_boxes_, still_boxes_;  // over them, at the last reset
+  MeshRays mesh_rays_;                // mj_rayMesh's answers from the faces near the ray
   // plant_rays.cpp
   void find_ray_geoms();
   void place_ray_boxes();
   void place_geoms();
   double ray_hit(int geom, const mjtNum* origin, const mjtNum* direction) const;
   double cast_range(const mjtNum* origin, const mjtNum* direction) const;
+  template <class Visit>
+  void boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double grow,
+                   Visit&& visit) const;
   std::array<double, kSpotRays> cast_spot(const Eigen::Vector3d& centre, double radius,
                                           const std::array<Eigen::Vector3d, kSpotRays>& origins,
                                           const Eigen::Vector3d& direction) const;
@@ -204,6 +214,11 @@ class Plant {
   Eigen::Vector3d reset_offset_ = Eigen::Vector3d::Zero();
   std::vector<int> skin_geoms_;
   Eigen::Matrix3Xd skin_geom_reset_pos_;
+  // the skin's geoms are placed when a ray needs them: each one's stamp is
+  // skin_stamp_ when it is where the current offset puts it
+  unsigned skin_stamp_ = 0;
+  mutable std::vector<unsigned> skin_geom_stamp_;
+  void place_skin_geom(int skin) const;
   // the model's geom count set to 0 for the scope of one physics step
   struct GeomsHidden {
     explicit GeomsHidden(mjModel* m);

@@ -26,6 +26,10 @@ void Plant::find_ray_geoms() {
     r.id = g;
     const int body = m->geom_bodyid[g];
     r.on_skin = body == skin_body_ && skin_mocap_ >= 0;
+    if (r.on_skin) {
+      r.skin = static_cast<int>(std::find(skin_geoms_.begin(), skin_geoms_.end(), g) -
+                                skin_geoms_.begin());
+    }
     r.boxed = m->geom_type[g] == mjGEOM_MESH && m->body_weldid[body] == 0 &&
               (m->body_mocapid[body] < 0 || r.on_skin);
     ray_geoms_.push_back(r);
@@ -35,20 +39,53 @@ void Plant::find_ray_geoms() {
 
 // a static mesh never moves from where mj_forward put it: its box in the
 // world, a little larger than the oriented box mj_rayMesh tests first, so
-// that rounding never skips a mesh MuJoCo would test
+// that rounding never skips a mesh MuJoCo would test; the skin's boxes where
+// the last reset put the skin
 void Plant::place_ray_boxes() {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   constexpr double kMargin = 1e-6;  // m
-  for (RayGeom& r : ray_geoms_) {
-    if (!r.boxed) continue;
+  std::vector<Eigen::AlignedBox3d> skin, still;
+  unboxed_.clear();
+  skin_boxed_.clear();
+  still_boxed_.clear();
+  for (std::size_t i = 0; i < ray_geoms_.size(); ++i) {
+    RayGeom& r = ray_geoms_[i];
+    if (!r.boxed) {
+      unboxed_.push_back(static_cast<int>(i));
+      continue;
+    }
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->geom_xmat +
                                                                                   9 * r.id);
     const Eigen::Map<const Eigen::Vector3d> centre(d->geom_xpos + 3 * r.id);
     const Eigen::Map<const Eigen::Vector3d> half(m->geom_size + 3 * r.id);
     const Eigen::Vector3d extent = rotation.cwiseAbs() * half + Eigen::Vector3d::Constant(kMargin);
     r.box = Eigen::AlignedBox3d(centre - extent, centre + extent);
+    (r.on_skin ? skin : still).push_back(r.box);
+    (r.on_skin ? skin_boxed_ : still_boxed_).push_back(static_cast<int>(i));
   }
+  skin_boxes_ = BoxTree(skin);
+  still_boxes_ = BoxTree(still);
+}
+
+// visit(geom) for the static meshes whose boxes, grown by grow, the segment
+// p + t v, 0 <= t <= range limit, meets (the skin's where it is now)
+template <class Visit>
+void Plant::boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double grow,
+                        Visit&& visit) const {
+  double inv[3];
+  for (int a = 0; a < 3; ++a) inv[a] = v(a) != 0.0 ? 1.0 / v(a) : 0.0;
+  // the skin's boxes moved with it since the last reset
+  const Eigen::Vector3d p_skin = p - (skin_offset_ - reset_offset_);
+  skin_boxes_.segment(p_skin.data(), v.data(), inv, range_limit_, grow, [&](int i) {
+    const RayGeom& r =
+        ray_geoms_[static_cast<std::size_t>(skin_boxed_[static_cast<std::size_t>(i)])];
+    place_skin_geom(r.skin);
+    visit(r.id);
+  });
+  still_boxes_.segment(p.data(), v.data(), inv, range_limit_, grow, [&](int i) {
+    visit(ray_geoms_[static_cast<std::size_t>(still_boxed_[static_cast<std::size_t>(i)])].id);
+  });
 }
 
 double Plant::range() {
@@ -84,27 +121,6 @@ double Plant::spot_range(double diameter) {
   return hits > 0 ? sum / hits : -1.0;
 }
 
-namespace {
-
-// whether the segment p + t v, 0 <= t <= length, meets box (slabs)
-bool ray_meets(const Eigen::AlignedBox3d& box, const mjtNum* p, const mjtNum* v, double length) {
-  double near = 0.0, far = length;
-  for (int a = 0; a < 3; ++a) {
-    if (v[a] == 0.0) {
-      if (p[a] < box.min()(a) || p[a] > box.max()(a)) return false;
-      continue;
-    }
-    double t0 = (box.min()(a) - p[a]) / v[a], t1 = (box.max()(a) - p[a]) / v[a];
-    if (t0 > t1) std::swap(t0, t1);
-    near = std::max(near, t0);
-    far = std::min(far, t1);
-    if (near > far) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 // geom g's distance along v from p as mj_ray measures it, by the geom's type
 // (-1: no hit; a mesh's hits beyond the range limit may count as none)
 double Plant::ray_hit(int g, const mjtNum* p, const mjtNum* v) const {
@@ -117,20 +133,22 @@ double Plant::ray_hit(int g, const mjtNum* p, const mjtNum* v) const {
 }
 
 // mj_sensorPos's rangefinder: mj_ray from the site along its z axis
-// (engine_sensor.c, engine_ray.c of MuJoCo 2.2), the same per-geom calls in
-// the same order, minus the static meshes whose box the ray misses within
-// the range limit (those mj_rayMesh would reject on its own box test, or
-// whose hits would lie beyond the limit)
+// (engine_sensor.c, engine_ray.c of MuJoCo 2.2), the same per-geom calls,
+// minus the static meshes whose box the ray misses within the range limit
+// (those mj_rayMesh would reject on its own box test, or whose hits would
+// lie beyond the limit); the nearest hit does not depend on their order
 double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
-  // the skin's boxes moved with it since the last reset
-  const Eigen::Vector3d shift = skin_offset_ - reset_offset_;
-  const mjtNum p_skin[3] = {p[0] - shift.x(), p[1] - shift.y(), p[2] - shift.z()};
   double distance = -1;
-  for (const RayGeom& r : ray_geoms_) {
-    if (r.boxed && !ray_meets(r.box, r.on_skin ? p_skin : p, v, range_limit_)) continue;
-    const double hit = ray_hit(r.id, p, v);
+  const auto nearest = [&](int geom) {
+    const double hit = ray_hit(geom, p, v);
     if (hit >= 0 && (hit < distance || distance < 0)) distance = hit;
+  };
+  for (int i : unboxed_) {
+    const RayGeom& r = ray_geoms_[static_cast<std::size_t>(i)];
+    if (r.skin >= 0) place_skin_geom(r.skin);
+    nearest(r.id);
   }
+  boxed_geoms(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(v[0], v[1], v[2]), 0.0, nearest);
   if (distance > range_limit_) return -1;
   // mj_sensorPos's cutoff of a positive sensor
   return range_cutoff_ > 0 ? std::min(range_cutoff_, distance) : distance;
@@ -142,24 +160,20 @@ double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
 std::array<double, Plant::kSpotRays> Plant::cast_spot(
     const Eigen::Vector3d& centre, double radius,
     const std::array<Eigen::Vector3d, kSpotRays>& origins, const Eigen::Vector3d& v) const {
-  const Eigen::Vector3d shift = skin_offset_ - reset_offset_;
-  const Eigen::Vector3d centre_skin = centre - shift;
-  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
   std::array<double, kSpotRays> distance;
   distance.fill(-1.0);
-  for (const RayGeom& r : ray_geoms_) {
-    if (r.boxed) {
-      const Eigen::AlignedBox3d grown(r.box.min() - grow, r.box.max() + grow);
-      if (!ray_meets(grown, (r.on_skin ? centre_skin : centre).data(), v.data(), range_limit_)) {
-        continue;
-      }
-    }
+  const auto nearest = [&](int geom) {
     for (int i = 0; i < kSpotRays; ++i) {
-      const mjtNum* p = origins[i].data();
-      const double hit = ray_hit(r.id, p, v.data());
+      const double hit = ray_hit(geom, origins[i].data(), v.data());
       if (hit >= 0 && (hit < distance[i] || distance[i] < 0)) distance[i] = hit;
     }
+  };
+  for (int i : unboxed_) {
+    const RayGeom& r = ray_geoms_[static_cast<std::size_t>(i)];
+    if (r.skin >= 0) place_skin_geom(r.skin);
+    nearest(r.id);
   }
+  boxed_geoms(centre, v, radius, nearest);
   for (double& x : distance) {
     if (x > range_limit_) x = -1;
     if (x >= 0 && range_cutoff_ > 0) x = std::min(range_cutoff_, x);
