@@ -24,6 +24,7 @@ add_library(ppfc_sim
   friction.cpp
   plant.cpp
   plant_rays.cpp
+  elastic_step.cpp
   mesh_rays.cpp
   box_tree.cpp
   command_stream.cpp

@@ -59,6 +59,11 @@ Plant::Plant(ModelPtr model, GazFriction friction)
     if (m->body_weldid[m->geom_bodyid[g]] != 0) moving_geoms_.push_back(g);
   }
   find_ray_geoms();
+  implicit_step_ = implicit_step_applies();
+  if (implicit_step_) {
+    implicit_ = Eigen::MatrixXd::Zero(m->nv, m->nv);
+    force_ = Eigen::VectorXd::Zero(m->nv);
+  }
   data_ = make_data(m);
   reset(Eigen::VectorXd::Zero(dof_));
 }
@@ -135,6 +140,7 @@ void Plant::reset(const Eigen::Ref<const Eigen::VectorXd>& q,
     Eigen::Map<Eigen::VectorXd>(data_->qvel, dof_) = qd;
   }
   mj_forward(model_.get(), data_.get());
+  mujoco_current_ = true;
   read_state();
   range_current_ = false;
   geoms_current_ = true;
@@ -225,6 +231,7 @@ void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
   Eigen::Map<Eigen::VectorXd>(data_->qvel, dof_) = qd;
   data_->time = time;
   mj_forward(model_.get(), data_.get());
+  mujoco_current_ = true;
   read_state();
   range_current_ = false;
   geoms_current_ = true;
@@ -257,11 +264,16 @@ void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   }
   // finish this step (actuation, acceleration, integration), then compute
   // positions, velocities and bias forces of the new state, without the
-  // geoms' poses (see physics_only())
-  {
+  // geoms' poses (GeomsHidden); an elastic model's by elastic_step.cpp
+  // unless a constraint acts
+  if (implicit_step_ && step_implicit_elastic()) {
+    mujoco_current_ = false;
+  } else {
     const GeomsHidden hidden(model_.get());
+    if (!mujoco_current_) mj_step1(model_.get(), d);
     mj_step2(model_.get(), d);
     mj_step1(model_.get(), d);
+    mujoco_current_ = true;
   }
   read_state();
   range_current_ = false;

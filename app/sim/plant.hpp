@@ -3,8 +3,9 @@
 // The simulated Panda: MuJoCo's rigid-body dynamics of the scene at 1 kHz,
 // driven by joint torques, with Gaz et al.'s joint friction applied through
 // qfrc_applied. Between steps the data holds the state's positions,
-// velocities and bias forces (mj_step1 is done), so the joint controller
-// reads the bias forces of the state it acts on.
+// velocities, mass matrix and bias forces (mj_step1 is done, or on an
+// elastic model the parts of it sim/elastic_step.cpp needs), so the joint
+// controller reads the bias forces of the state it acts on.
 //
 // MuJoCo's sensor stage and the geoms' poses are left out of the physics
 // steps (the dynamics reads neither; plant.cpp): a rangefinder
@@ -219,6 +220,15 @@ class Plant {
   unsigned skin_stamp_ = 0;
   mutable std::vector<unsigned> skin_geom_stamp_;
   void place_skin_geom(int skin) const;
+  // an elastic model's physics step (elastic_step.cpp): the two-hinge model's
+  // Euler step without MuJoCo's sparse factorisations, while no constraint acts
+  bool implicit_step_ = false;
+  bool mujoco_current_ = true;  // mjData holds all of mj_step1's results
+  Eigen::MatrixXd implicit_;    // M + h D
+  Eigen::VectorXd force_;       // then qacc
+  bool implicit_step_applies() const;
+  bool limit_reached() const;
+  bool step_implicit_elastic();
   // the model's geom count set to 0 for the scope of one physics step
   struct GeomsHidden {
     explicit GeomsHidden(mjModel* m);
