@@ -27,11 +27,12 @@ void apply_plant_errors(mjModel& m, const RobotErrors& errors) {
   apply_robot_errors(m, bodies, m.site_bodyid[nozzle], errors);
 }
 
-// the scene's model with the scenario's elasticity, physics step and errors
+// the scene's model with the scenario's elasticity (or rigid joints),
+// physics step and errors
 ModelPtr robot_scene(const Scenario& s, const std::string& skin_stl, SceneLayout layout,
-                     const RobotErrors& errors) {
+                     const RobotErrors& errors, bool elastic = true) {
   const ElasticitySection& e = s.elasticity;
-  layout.elasticity = {e.stiffness_nm_rad, e.damping_nms_rad, e.motor_inertia_kgm2};
+  if (elastic) layout.elasticity = {e.stiffness_nm_rad, e.damping_nms_rad, e.motor_inertia_kgm2};
   ModelPtr model = load_scene(s.robot.mjcf, skin_stl, layout);
   model->opt.timestep = s.sim.timestep_ms * 1e-3;
   apply_plant_errors(*model, errors);
@@ -43,7 +44,13 @@ ModelPtr robot_scene(const Scenario& s, const std::string& skin_stl, SceneLayout
 // scenario's physics step, the robot's own errors
 Plant make_plant(const World& w) {
   const Scenario& s = w.scenario;
-  Plant plant(robot_scene(s, to_binary_stl(w.true_skin), scene_layout(w), w.robot_errors));
+  // series-elastic joints: their dynamics from the rigid arm (sim/elastic_step.cpp)
+  const SceneLayout layout = scene_layout(w);
+  JointElasticity elasticity{s.elasticity.stiffness_nm_rad, {}, {}};
+  ModelPtr rigid_arm =
+      elasticity.rigid() ? nullptr : robot_scene(s, "", layout, w.robot_errors, false);
+  Plant plant(robot_scene(s, to_binary_stl(w.true_skin), layout, w.robot_errors), panda_friction(),
+              std::move(rigid_arm));
   if (plant.dof() != w.model.dof()) {
     throw Error(s.robot.mjcf + ": the plant has " + std::to_string(plant.dof()) +
                 " joints, the chain of " + s.robot.urdf + " " + std::to_string(w.model.dof()));

@@ -21,8 +21,11 @@
 // MuJoCo's own, mj_step2 and mj_step1.
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "ppfc/error.hpp"
 #include "sim/plant.hpp"
 
 namespace ppfc::app {
@@ -81,10 +84,10 @@ bool Plant::step_implicit_elastic() {
   for (int i = 0; i < nv; ++i) {
     const double passive =
         -m->jnt_stiffness[i] * (d->qpos[i] - m->qpos_spring[i]) - m->dof_damping[i] * d->qvel[i];
-    force_(i) += passive - d->qfrc_bias[i] + d->qfrc_applied[i];
+    force_(i) += passive - full_bias_(i) + d->qfrc_applied[i];
   }
   // mj_EulerSkip: (M + h D) qacc = force
-  mj_fullM(m, implicit_.data(), d->qM);
+  implicit_ = full_mass_;
   for (int i = 0; i < nv; ++i) implicit_(i, i) += h * m->dof_damping[i];
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(implicit_);
   factor.solveInPlace(force_);
@@ -98,16 +101,108 @@ bool Plant::step_implicit_elastic() {
     d->qpos[i] += h * d->qvel[i];
   }
   d->time += h;
-  // mj_step1's checks, then what the next step and the app read of the new state
+  // mj_step1's checks, then what the next step and the app read of the new
+  // state (read_state() has the rigid arm's)
   mj_checkPos(m, d);
   mj_checkVel(m, d);
-  const GeomsHidden hidden(model_.get());
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  mj_crb(m, d);
-  mj_comVel(m, d);
-  mj_rne(m, d, 0, d->qfrc_bias);
+  if (!arm_model_) {
+    const GeomsHidden hidden(model_.get());
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);
+    mj_comVel(m, d);
+    mj_rne(m, d, 0, d->qfrc_bias);
+  }
   return true;
+}
+
+// The rigid arm: the model's bodies, one hinge per axis where the model has
+// the motor's (and the link's), the same sites. Both hinges of an axis turn
+// the same bodies about the same axis, so at the link angles q the rigid
+// arm's inertia M_r(q) is every block of the two-hinge mass matrix between
+// the hinges of two axes, and its bias forces are both hinges'
+// (sim/elastic_joints.hpp); the armature is each hinge's own, on the diagonal.
+void Plant::attach_rigid_arm(ModelPtr rigid_arm) {
+  const mjModel* m = model_.get();
+  const mjModel* r = rigid_arm.get();
+  const auto refuse = [](const std::string& what) {
+    throw Error("plant: the rigid arm given for the elastic model differs: " + what);
+  };
+  if (r->nv != dof_ || r->njnt != dof_ || r->nsite != m->nsite) refuse("joints or sites");
+  if (r->nbody != m->nbody - (skin_body_ >= 0 ? 1 : 0)) refuse("bodies");
+  const auto same = [](const mjtNum* a, const mjtNum* b, int n) {
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(a[i] - b[i]) > 1e-12 * std::max(1.0, std::abs(a[i]))) return false;
+    }
+    return true;
+  };
+  for (int b = 0; b < r->nbody; ++b) {
+    if (r->body_parentid[b] != m->body_parentid[b] || r->body_mass[b] != m->body_mass[b] ||
+        !same(r->body_pos + 3 * b, m->body_pos + 3 * b, 3) ||
+        !same(r->body_quat + 4 * b, m->body_quat + 4 * b, 4) ||
+        !same(r->body_ipos + 3 * b, m->body_ipos + 3 * b, 3) ||
+        !same(r->body_inertia + 3 * b, m->body_inertia + 3 * b, 3)) {
+      refuse("body " + std::to_string(b));
+    }
+  }
+  for (int a = 0; a < dof_; ++a) {
+    const int j = motor_dof_[a];
+    if (r->jnt_bodyid[a] != m->jnt_bodyid[j] ||
+        !same(r->jnt_axis + 3 * a, m->jnt_axis + 3 * j, 3) ||
+        !same(r->jnt_pos + 3 * a, m->jnt_pos + 3 * j, 3)) {
+      refuse("joint " + std::to_string(a + 1));
+    }
+  }
+  for (int s = 0; s < r->nsite; ++s) {
+    if (r->site_bodyid[s] != m->site_bodyid[s] ||
+        !same(r->site_pos + 3 * s, m->site_pos + 3 * s, 3) ||
+        !same(r->site_quat + 4 * s, m->site_quat + 4 * s, 4)) {
+      refuse("site " + std::to_string(s));
+    }
+  }
+  arm_model_ = std::move(rigid_arm);
+  arm_model_->opt.disableflags |= mjDSBL_SENSOR;
+  arm_data_ = make_data(arm_model_.get());
+  arm_dofs_.resize(static_cast<std::size_t>(dof_));
+  for (int a = 0; a < dof_; ++a) arm_dofs_[static_cast<std::size_t>(a)] = a;
+  arm_mass_ = Eigen::MatrixXd::Zero(dof_, dof_);
+}
+
+// the rigid arm at the link side's state: its poses, then the two-hinge
+// model's mass matrix and bias forces from its own
+void Plant::forward_rigid_arm() {
+  const mjModel* r = arm_model_.get();
+  mjData* rd = arm_data_.get();
+  for (int a = 0; a < dof_; ++a) {
+    rd->qpos[a] = q_(a);
+    rd->qvel[a] = qd_(a);
+  }
+  {
+    const GeomsHidden hidden(arm_model_.get());
+    mj_kinematics(r, rd);
+    mj_comPos(r, rd);
+    mj_crb(r, rd);
+    mj_comVel(r, rd);
+    mj_rne(r, rd, 0, rd->qfrc_bias);
+  }
+  mj_fullM(r, arm_mass_.data(), rd->qM);
+  const mjModel* m = model_.get();
+  for (int a = 0; a < dof_; ++a) {
+    const int dofs_a[2] = {motor_dof_[a], link_dof_[a]};
+    for (int b = 0; b < dof_; ++b) {
+      const double rigid = arm_mass_(a, b) - (a == b ? r->dof_armature[a] : 0.0);
+      const int dofs_b[2] = {motor_dof_[b], link_dof_[b]};
+      for (int i : dofs_a) {
+        if (i < 0) continue;
+        for (int j : dofs_b) {
+          if (j >= 0) full_mass_(i, j) = rigid + (i == j ? m->dof_armature[i] : 0.0);
+        }
+      }
+    }
+    for (int i : dofs_a) {
+      if (i >= 0) full_bias_(i) = rd->qfrc_bias[a];
+    }
+  }
 }
 
 }  // namespace ppfc::app

@@ -19,7 +19,7 @@ int find(const mjModel* m, mjtObj type, const char* name, const char* what) {
 
 }  // namespace
 
-Plant::Plant(ModelPtr model, GazFriction friction)
+Plant::Plant(ModelPtr model, GazFriction friction, ModelPtr rigid_arm)
     : model_(std::move(model)), friction_(std::move(friction)) {
   if (!model_) throw Error("plant needs a model");
   const mjModel* m = model_.get();
@@ -64,6 +64,7 @@ Plant::Plant(ModelPtr model, GazFriction friction)
     implicit_ = Eigen::MatrixXd::Zero(m->nv, m->nv);
     force_ = Eigen::VectorXd::Zero(m->nv);
   }
+  if (elastic_ && rigid_arm) attach_rigid_arm(std::move(rigid_arm));
   data_ = make_data(m);
   reset(Eigen::VectorXd::Zero(dof_));
 }
@@ -83,6 +84,7 @@ void Plant::find_axes() {
   if (elastic_) {
     q_ = qd_ = motor_q_ = motor_qd_ = bias_ = Eigen::VectorXd::Zero(dof_);
     full_mass_ = Eigen::MatrixXd::Zero(m->nv, m->nv);
+    full_bias_ = Eigen::VectorXd::Zero(m->nv);
   }
 }
 
@@ -174,20 +176,32 @@ void Plant::place_elastic_state(const Eigen::Ref<const Eigen::VectorXd>& q,
   for (int a = 0; a < dof_; ++a) d->qvel[motor_dof_[a]] = qd(a);
 }
 
-// an elastic model's axes from its dofs, and the motor hinges' block of the
-// mass matrix
+// the mass matrix (an elastic model's motor hinges' block) and, on an
+// elastic model, its axes from its dofs, with the two-hinge model's mass
+// matrix and bias forces from the rigid arm if it has one. mj_fullM writes
+// row-major; M is symmetric, so the column-major matrix is the same.
 void Plant::read_state() {
-  update_mass_matrix();
-  if (!elastic_) return;
   const mjData* d = data_.get();
+  if (!elastic_) {
+    mj_fullM(model_.get(), mass_.data(), d->qM);
+    return;
+  }
   for (int a = 0; a < dof_; ++a) {
     const int m = motor_dof_[a], l = link_dof_[a];
     motor_q_(a) = d->qpos[m];
     motor_qd_(a) = d->qvel[m];
     q_(a) = l < 0 ? d->qpos[m] : d->qpos[m] + d->qpos[l];
     qd_(a) = l < 0 ? d->qvel[m] : d->qvel[m] + d->qvel[l];
-    bias_(a) = d->qfrc_bias[m];
-    for (int b = 0; b < dof_; ++b) mass_(a, b) = full_mass_(m, motor_dof_[b]);
+  }
+  if (arm_model_) {
+    forward_rigid_arm();
+  } else {
+    mj_fullM(model_.get(), full_mass_.data(), d->qM);
+    full_bias_ = Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, model_->nv);
+  }
+  for (int a = 0; a < dof_; ++a) {
+    bias_(a) = full_bias_(motor_dof_[a]);
+    for (int b = 0; b < dof_; ++b) mass_(a, b) = full_mass_(motor_dof_[a], motor_dof_[b]);
   }
 }
 
@@ -247,12 +261,6 @@ void Plant::set_state(const Eigen::Ref<const Eigen::VectorXd>& q,
 Plant::GeomsHidden::GeomsHidden(mjModel* m) : model(m), ngeom(m->ngeom) { m->ngeom = 0; }
 Plant::GeomsHidden::~GeomsHidden() { model->ngeom = ngeom; }
 
-void Plant::update_mass_matrix() {
-  // mj_fullM writes row-major; M is symmetric, so the column-major matrix is
-  // the same (an elastic model's motor block: read_state())
-  mj_fullM(model_.get(), elastic_ ? full_mass_.data() : mass_.data(), data_->qM);
-}
-
 void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   mjData* d = data_.get();
   Eigen::Map<Eigen::VectorXd>(d->ctrl, dof_) = tau;
@@ -287,8 +295,10 @@ void Plant::place_geoms() {
   if (geoms_current_) return;
   const mjModel* m = model_.get();
   mjData* d = data_.get();
+  // the bodies where the arm's kinematics put them (arm_data())
+  mjData* bodies = arm_data_ ? arm_data_.get() : d;
   for (int g : moving_geoms_) {
-    mj_local2Global(d, d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_pos + 3 * g,
+    mj_local2Global(bodies, d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_pos + 3 * g,
                     m->geom_quat + 4 * g, m->geom_bodyid[g], m->geom_sameframe[g]);
   }
   geoms_current_ = true;
@@ -302,10 +312,11 @@ bool Plant::healthy() const {
 }
 
 Eigen::Isometry3d Plant::site_pose(int site) const {
+  const mjData* d = arm_data();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * site);
-  pose.translation() = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site);
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
   return pose;
 }
 

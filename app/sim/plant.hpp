@@ -43,7 +43,15 @@ class Plant {
   // it (the next joint of its body, on its axis and anchor, unlimited and
   // undriven); the site "nozzle" and the rangefinder sensor "range". Throws
   // ppfc::Error otherwise.
-  explicit Plant(ModelPtr model, GazFriction friction = panda_friction());
+  //
+  // rigid_arm, for a series-elastic model: the same scene with rigid joints
+  // and without the skin (the same bodies, sites, rangefinder and robot
+  // errors), whose dynamics at the link angles give the two-hinge model's
+  // mass matrix and bias forces, and its poses, at a rigid arm's cost
+  // (sim/elastic_step.cpp); ignored on a rigid model. Throws ppfc::Error
+  // when its bodies, joints or sites are not the model's.
+  explicit Plant(ModelPtr model, GazFriction friction = panda_friction(),
+                 ModelPtr rigid_arm = nullptr);
 
   // the axes (the motors)
   int dof() const { return dof_; }
@@ -139,6 +147,13 @@ class Plant {
   // false once MuJoCo reported a bad qpos/qvel/qacc (it then resets the data)
   bool healthy() const;
 
+  // the arm's kinematics at the link side, where the plant's poses come
+  // from: the rigid arm given to an elastic model, else the model itself;
+  // and the dofs of the axes in it
+  const mjModel* arm_model() const { return arm_model_ ? arm_model_.get() : model_.get(); }
+  const mjData* arm_data() const { return arm_data_ ? arm_data_.get() : data_.get(); }
+  const std::vector<int>& arm_dofs() const { return arm_model_ ? arm_dofs_ : motor_dof_; }
+
   // for the renderer and tests; change the state through reset() or set_state() only.
   // After step() the geoms' poses are those of the last reset(), set_state() or range(),
   // and after set_skin_offset() the skin's tiles are where it put them once range() tested
@@ -165,7 +180,15 @@ class Plant {
   Eigen::VectorXd stiffness_;
   // an elastic model's state per axis, gathered by read_state()
   Eigen::VectorXd q_, qd_, motor_q_, motor_qd_, bias_;
-  Eigen::MatrixXd full_mass_;  // all dofs, from qM
+  Eigen::MatrixXd full_mass_;  // all dofs, from qM or the rigid arm's
+  Eigen::VectorXd full_bias_;  // all dofs, from qfrc_bias or the rigid arm's
+  // the rigid arm (elastic_step.cpp): its model and data at the link side
+  ModelPtr arm_model_;
+  DataPtr arm_data_;
+  std::vector<int> arm_dofs_;
+  Eigen::MatrixXd arm_mass_;
+  void attach_rigid_arm(ModelPtr rigid_arm);
+  void forward_rigid_arm();
   int tool_site_ = -1, rangefinder_site_ = -1, range_adr_ = -1;
   double range_cutoff_ = 0.0;
   double range_limit_ = mjMAXVAL;
@@ -173,7 +196,6 @@ class Plant {
   bool friction_enabled_ = true;
   Eigen::VectorXd tau_f_;  // scratch
   Eigen::MatrixXd mass_;   // from qM after each mj_step1 / mj_forward
-  void update_mass_matrix();
   Eigen::VectorXd q_min_, q_max_, torque_limits_, velocity_limits_, acceleration_limits_,
       jerk_limits_, viscous_damping_;
   double torque_rate_limit_ = 0.0;

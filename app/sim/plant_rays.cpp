@@ -91,9 +91,10 @@ void Plant::boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, doub
 double Plant::range() {
   if (!range_current_) {
     place_geoms();
-    const mjtNum* xmat = data_->site_xmat + 9 * rangefinder_site_;
+    const mjData* sites = arm_data();
+    const mjtNum* xmat = sites->site_xmat + 9 * rangefinder_site_;
     const mjtNum axis[3] = {xmat[2], xmat[5], xmat[8]};
-    data_->sensordata[range_adr_] = cast_range(data_->site_xpos + 3 * rangefinder_site_, axis);
+    data_->sensordata[range_adr_] = cast_range(sites->site_xpos + 3 * rangefinder_site_, axis);
     range_current_ = true;
   }
   return data_->sensordata[range_adr_];

@@ -82,8 +82,9 @@ UnknownPayload::UnknownPayload(double mass, const Eigen::Vector3d& at, int body)
     : mass_(mass), at_(at), body_(body) {}
 
 void UnknownPayload::update(const Plant& plant) {
-  const mjModel* m = plant.model();
-  const mjData* d = plant.data();
+  // the arm's kinematics at the link side (the rigid arm's, on an elastic plant)
+  const mjModel* m = plant.arm_model();
+  const mjData* d = plant.arm_data();
   // the point in the world, where the state's kinematics put the body
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->xmat +
                                                                                 9 * body_);
@@ -91,7 +92,7 @@ void UnknownPayload::update(const Plant& plant) {
       Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body_) + rotation * at_;
   jac_.resize(3, m->nv);
   mj_jac(m, d, jac_.data(), nullptr, point.data(), body_);
-  const std::vector<int>& dofs = plant.motor_dofs();
+  const std::vector<int>& dofs = plant.arm_dofs();
   jac_motors_.resize(3, static_cast<Eigen::Index>(dofs.size()));
   for (std::size_t j = 0; j < dofs.size(); ++j) {
     jac_motors_.col(static_cast<Eigen::Index>(j)) = jac_.col(dofs[j]);
