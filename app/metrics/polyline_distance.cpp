@@ -66,7 +66,17 @@ PolylinePoint PolylineDistance::closest(const Eigen::Vector3d& p) const {
   unsigned nearest = 0;
   double nearest_d2 = 0.0;
   index_->tree.knnSearch(p.data(), 1, &nearest, &nearest_d2);
-  const double radius = std::sqrt(nearest_d2) + 0.5 * max_segment_ + 1e-12;
+  return closest_within(p, std::sqrt(nearest_d2) + 0.5 * max_segment_ + 1e-12);
+}
+
+// the closest point lies within bound: an endpoint of its segment within
+// bound + s/2
+PolylinePoint PolylineDistance::closest(const Eigen::Vector3d& p, double bound) const {
+  return closest_within(p, bound + 0.5 * max_segment_ + 1e-12);
+}
+
+// the closest point on the segments at the vertices within radius of p
+PolylinePoint PolylineDistance::closest_within(const Eigen::Vector3d& p, double radius) const {
   // kept per thread: its capacity stays, so a query does not allocate
   thread_local std::vector<std::pair<unsigned, double>> candidates;
   nanoflann::SearchParams params;

@@ -23,12 +23,17 @@ class PolylineDistance {
   PolylineDistance& operator=(PolylineDistance&&) noexcept;
 
   PolylinePoint closest(const Eigen::Vector3d& p) const;
+  // the same where the closest point is known to lie within bound of p (the
+  // distance to some point of the polyline): one radius search, no nearest
+  // vertex first; among segments exactly as near, another may be returned
+  PolylinePoint closest(const Eigen::Vector3d& p, double bound) const;
   // distance from p to the nearest vertex
   double nearest_vertex(const Eigen::Vector3d& p) const;
   const Eigen::Matrix3Xd& vertices() const { return vertices_; }
 
  private:
   struct Index;
+  PolylinePoint closest_within(const Eigen::Vector3d& p, double radius) const;
   Eigen::Matrix3Xd vertices_;
   double max_segment_ = 0.0;
   std::unique_ptr<Index> index_;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <vector>
 
 #include "ppfc/error.hpp"
 
@@ -16,13 +17,24 @@ Registration register_printed_path(const Eigen::Matrix3Xd& printed, const Polyli
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
   Eigen::Matrix3Xd moved(3, n), targets(3, n);
   out.distances.resize(n);
+  // each point's last closest segment: the moved point's distance to it
+  // bounds the search for the next
+  std::vector<int> segment(static_cast<std::size_t>(n), -1);
+  const Eigen::Matrix3Xd& v = desired.vertices();
   double previous = INFINITY;
   for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
     // correspondences: closest points on the segments
     double mean_sq = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
       moved.col(i) = x * printed.col(i);
-      const PolylinePoint c = desired.closest(moved.col(i));
+      int& k = segment[static_cast<std::size_t>(i)];
+      const PolylinePoint c =
+          k < 0 ? desired.closest(moved.col(i))
+                : desired.closest(
+                      moved.col(i),
+                      (closest_on_segment(v.col(k), v.col(k + 1), moved.col(i)) - moved.col(i))
+                          .norm());
+      k = c.segment;
       targets.col(i) = c.point;
       out.distances[i] = c.distance;
       mean_sq += c.distance * c.distance;
