@@ -16,6 +16,43 @@ namespace {
 
 constexpr int kMaxBeads = 20000;
 constexpr int kMaxPathLines = 6000;
+// faces of the skin's one mesh (MuJoCo 2.2 loads STL files of up to 200000)
+constexpr int kRenderSkinFaces = 150000;
+// m: how far from the drawn path line a point of the intended path may lie
+// (a twentieth of a pixel of the closest camera)
+constexpr double kPathTolerance = 5e-6;
+
+// the polyline's points whose distance from the chord between the points
+// kept around them is above tolerance (Douglas and Peucker)
+Eigen::Matrix3Xd simplified(const Eigen::Matrix3Xd& p, double tolerance) {
+  const Eigen::Index n = p.cols();
+  if (n < 3) return p;
+  std::vector<bool> keep(static_cast<std::size_t>(n), false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> spans = {{0, n - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    double worst = 0.0;
+    Eigen::Index at = -1;
+    for (Eigen::Index k = a + 1; k < b; ++k) {
+      const Eigen::Vector3d ab = p.col(b) - p.col(a), ak = p.col(k) - p.col(a);
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp(ab.dot(ak) / len2, 0.0, 1.0) : 0.0;
+      const double d = (ak - t * ab).norm();
+      if (d > worst) worst = d, at = k;
+    }
+    if (at < 0 || worst <= tolerance) continue;
+    keep[static_cast<std::size_t>(at)] = true;
+    spans.push_back({a, at});
+    spans.push_back({at, b});
+  }
+  Eigen::Matrix3Xd out(3, std::count(keep.begin(), keep.end(), true));
+  for (Eigen::Index k = 0, j = 0; k < n; ++k) {
+    if (keep[static_cast<std::size_t>(k)]) out.col(j++) = p.col(k);
+  }
+  return out;
+}
 
 double degrees(double radians) { return radians * 180.0 / M_PI; }
 
@@ -83,8 +120,14 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
 ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video)
     : replay_(replay) {
   const World& world = replay.world();
-  model_ =
-      load_scene(world.scenario.robot.mjcf, to_binary_stl(world.true_skin), scene_layout(world));
+  // the skin in one mesh: tiles keep rays cheap, not pictures
+  SceneLayout layout = scene_layout(world);
+  layout.skin_tile_faces = kRenderSkinFaces;
+  model_ = load_scene(world.scenario.robot.mjcf, to_binary_stl(world.true_skin), layout);
+  // the intended path's line, its points within a sub-pixel distance of
+  // the line through its others left out (a line is a geom to draw)
+  const IntendedPath& intended = world.intended;
+  path_line_ = simplified(intended.points + 0.5e-3 * intended.normals, kPathTolerance);
   skin_body_ = mj_name2id(model_.get(), mjOBJ_BODY, kSkinName);
   skin_mocap_ = skin_body_ >= 0 ? model_->body_mocapid[skin_body_] : -1;
   model_->vis.global.offwidth = width;
@@ -133,8 +176,7 @@ mjvGeom* ReplayScene::next_geom() {
 // the intended path as a thin dark line on the true skin (where the plan
 // meant to print, World::intended), just above the bead
 void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
-  const IntendedPath& intended = replay_.world().intended;
-  const Eigen::Matrix3Xd p = (intended.points + 0.5e-3 * intended.normals).colwise() + skin_offset;
+  const Eigen::Matrix3Xd p = path_line_.colwise() + skin_offset;
   const int n = static_cast<int>(p.cols());
   const int stride = std::max(1, n / kMaxPathLines);
   const float rgba[4] = {0.1f, 0.1f, 0.12f, 1.0f};
@@ -148,29 +190,30 @@ void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
   }
 }
 
-// the bead: capsules along the deposit points, each from a point to the
-// first one kBeadStep away (the points lie a control step apart, far closer
-// than the bead is wide), coloured by the mean layer-height error over them
+// the bead's segments now, drawn by draw_bead()
 void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup) {
-  constexpr double kBeadStep = 0.3e-3, kBeadGap = 5e-3;  // m
-  const std::vector<DepositPoint>& deposit = replay_.deposit();
-  count = std::min(count, deposit.size());
-  const double target = replay_.target_mm(), scale = replay_.scale_mm();
-  const double radius = closeup ? 0.35e-3 : 0.6e-3;
-  for (std::size_t i = 0, j = 1; j < count; i = j++) {
-    if ((deposit[j].point - deposit[i].point).norm() > kBeadGap) continue;  // a gap in the bead
-    double gap_sum = deposit[i].gap + deposit[j].gap;
-    while (j + 1 < count && (deposit[j].point - deposit[i].point).norm() < kBeadStep &&
-           (deposit[j + 1].point - deposit[j].point).norm() <= kBeadGap) {
-      gap_sum += deposit[++j].gap;
-    }
-    const double gap_mm = gap_sum / static_cast<double>(j - i + 1) * 1e3;
-    const auto c = colour(0.5 + 0.5 * (gap_mm - target) / scale);
+  segments_ = bead_segments(replay_.deposit(), count, replay_.target_mm(), replay_.scale_mm());
+  bead_offset_ = skin_offset;
+  bead_radius_ = closeup ? 0.35e-3 : 0.6e-3;
+  bead_.set(segments_, bead_radius_);
+}
+
+// in meshes, or as capsules where the context's display lists cannot be meshes'
+void ReplayScene::draw_bead(const mjrContext& context) {
+  if (!bead_.draw(context, *scene_, bead_offset_)) add_capsules(segments_, 0);
+}
+
+// segments from `from` on as capsules, each its colour
+void ReplayScene::add_capsules(const std::vector<BeadSegment>& segments, std::size_t from) {
+  const Eigen::Vector3d& skin_offset = bead_offset_;
+  const double radius = bead_radius_;
+  for (std::size_t i = from; i < segments.size(); ++i) {
+    const auto c = colour(segments[i].colour);
     const float rgba[4] = {c[0], c[1], c[2], 1.0f};
     mjvGeom* g = next_geom();
     if (!g) return;
     mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-    const Eigen::Vector3d pa = deposit[i].point + skin_offset, pb = deposit[j].point + skin_offset;
+    const Eigen::Vector3d pa = segments[i].a + skin_offset, pb = segments[i].b + skin_offset;
     mjv_makeConnector(g, mjGEOM_CAPSULE, radius, pa.x(), pa.y(), pa.z(), pb.x(), pb.y(), pb.z());
     g->category = mjCAT_DECOR;
     g->emission = 0.25f;

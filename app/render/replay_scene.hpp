@@ -3,19 +3,20 @@
 // What a picture of a replayed run holds, for any OpenGL context: MuJoCo's
 // model of the run's scene (the arm, the true skin) posed at a ReplayState,
 // its mjvScene with the intended path (a thin dark line, where the plan
-// meant to print on the patient) and the bead deposited so far (capsules
-// along deposit.csv, coloured by the layer-height error), both moved with
-// the skin; the colour legend and the text overlay drawn through an
-// mjrContext; and the camera presets. The caller owns the OpenGL context and
-// its mjrContext (OSMesa off-screen in offscreen.hpp, or a window), made
-// from model().
+// meant to print on the patient) and the bead deposited so far (a tube
+// along deposit.csv in a few meshes, render/bead_mesh.hpp, coloured by the
+// layer-height error), both moved with the skin; the colour legend and the text overlay drawn
+// through an mjrContext; and the camera presets. The caller owns the OpenGL context and its
+// mjrContext (OSMesa off-screen in offscreen.hpp, or a window), made from model().
 
 #include <mujoco/mujoco.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "render/bead_mesh.hpp"
 #include "render/replay.hpp"
 #include "sim/mujoco_handles.hpp"
 
@@ -54,6 +55,9 @@ class ReplayScene {
 
   // the arm and the skin at state, seen by camera, with the path and the bead
   void update(const ReplayState& state, const mjvCamera& camera, bool closeup);
+  // then the bead, in context (made from model(), current on this thread):
+  // its meshes that changed remade there, and added to the scene
+  void draw_bead(const mjrContext& context);
 
   // after mjr_render into viewport: the colour bar and its ticks on the right
   void draw_legend(const mjrRect& viewport, const mjrContext& context) const;
@@ -65,10 +69,17 @@ class ReplayScene {
  private:
   void add_path(const Eigen::Vector3d& skin_offset);
   void add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup);
+  void add_capsules(const std::vector<BeadSegment>& segments, std::size_t from);
   mjvGeom* next_geom();
 
   const Replay& replay_;
   ModelPtr model_;
+  BeadMeshes bead_;
+  Eigen::Matrix3Xd path_line_;  // the intended path's line, the skin at rest
+  // the bead of the last update(), for draw_bead()
+  std::vector<BeadSegment> segments_;
+  Eigen::Vector3d bead_offset_ = Eigen::Vector3d::Zero();
+  double bead_radius_ = 0.0;
   DataPtr data_;
   ScenePtr scene_;
   mjvOption option_{};

@@ -98,6 +98,7 @@ void ReplayWindow::draw(const ReplayState& state, const TextRows& extra) {
     for (int i = 0; i < 3; ++i) camera_.lookat[i] = state.tool(i);
   }
   scene_.update(state, camera_, closeup_);
+  scene_.draw_bead(*context_);
   const mjrRect viewport = window_.viewport();
   mjr_setBuffer(mjFB_WINDOW, context_.get());
   mjr_render(viewport, &scene_.scene(), context_.get());
