@@ -34,7 +34,9 @@ std::string find_encoder() {
 namespace {
 
 // ffmpeg's command line: raw RGB frames on stdin, H.264 in yuv420p (what
-// players expect) into file
+// players expect) into file. x264's veryfast preset at crf 18: half the
+// encoder's time of medium for a file of the same size on these pictures
+// (docs/results/video.md)
 std::vector<std::string> ffmpeg_arguments(const std::string& program, const fs::path& file,
                                           int width, int height, double fps) {
   std::ostringstream size, rate;
@@ -43,7 +45,7 @@ std::vector<std::string> ffmpeg_arguments(const std::string& program, const fs::
   return {program,     "-hide_banner", "-loglevel",  "error",       "-y",       "-f",
           "rawvideo",  "-pix_fmt",     "rgb24",      "-video_size", size.str(), "-framerate",
           rate.str(),  "-i",           "pipe:0",     "-an",         "-c:v",     "libx264",
-          "-preset",   "medium",       "-crf",       "18",          "-pix_fmt", "yuv420p",
+          "-preset",   "veryfast",     "-crf",       "18",          "-pix_fmt", "yuv420p",
           "-movflags", "+faststart",   file.string()};
 }
 

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
+#include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "ppfc/error.hpp"
 #include "render/encoder.hpp"
+#include "render/frame_queue.hpp"
 #include "render/offscreen.hpp"
 #include "render/replay.hpp"
 #include "render/replay_scene.hpp"
@@ -49,16 +53,19 @@ void check_video_options(const VideoOptions& o) {
 
 namespace {
 
-// one run drawn in a canvas: its replay, its scene and its MuJoCo context
-struct Tile {
-  Tile(const fs::path& dir, const OffscreenCanvas& canvas)
-      : replay(dir),
-        scene(replay, canvas.width(), canvas.height(), true),
-        context(canvas.make_context(scene)) {}
+// one run of the video: its replay and its tile's label
+struct Run {
+  explicit Run(const fs::path& dir) : replay(dir) {}
   Replay replay;
-  ReplayScene scene;
-  ContextPtr context;
   TextRows label;
+};
+
+// what a video's frames are drawn from, shared by the threads that draw them
+struct Video {
+  std::vector<std::unique_ptr<Run>> runs;
+  int columns = 1, rows = 1, frames = 0;
+  double duration = 0.0;
+  View fixed;  // the first run's preset
 };
 
 // the camera of frame at state: the preset's fixed place, or the nozzle's
@@ -106,49 +113,105 @@ int render_video(const std::string& run_dir, const std::string& file, const Vide
   return render_side_by_side({{run_dir, ""}}, file, o);
 }
 
+namespace {
+
+// the runs, their shared colour scale and camera, the frames
+Video load_video(const std::vector<VideoTile>& tiles, const VideoOptions& o) {
+  Video v;
+  const int n = static_cast<int>(tiles.size());
+  v.columns = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(n)));
+  v.rows = (n + v.columns - 1) / v.columns;
+  for (const VideoTile& t : tiles) {
+    v.runs.push_back(std::make_unique<Run>(t.run_dir));
+    if (n > 1) v.runs.back()->label = tile_label(t);
+    v.duration = std::max(v.duration, v.runs.back()->replay.duration());
+  }
+  // the same colour scale in every tile, the widest
+  double scale = 0.0;
+  for (const auto& run : v.runs) scale = std::max(scale, run->replay.scale_mm());
+  for (const auto& run : v.runs) run->replay.set_scale_mm(scale);
+  // the same camera in every tile: the first run's preset
+  const Replay& first = v.runs.front()->replay;
+  v.fixed = make_view(o.camera, first, first.at(0.0));
+  v.frames = video_frame_count(v.duration, o.fps, o.speed);
+  return v;
+}
+
+// frames worker, worker + workers, ... into queue, drawn in an OSMesa
+// context of this thread with a scene and a MuJoCo context per run
+void draw_frames(const Video& v, const VideoOptions& o, int worker, int workers,
+                 FrameQueue& queue) {
+  const OffscreenCanvas canvas(o.width, o.height);
+  std::vector<std::unique_ptr<ReplayScene>> scenes;
+  std::vector<ContextPtr> contexts;
+  for (const auto& run : v.runs) {
+    scenes.push_back(std::make_unique<ReplayScene>(run->replay, o.width, o.height, true));
+    contexts.push_back(canvas.make_context(*scenes.back()));
+  }
+  Picture tile;
+  for (int i = worker; i < v.frames && queue.wait_turn(i); i += workers) {
+    Picture frame{v.columns * o.width, v.rows * o.height, {}};
+    frame.rgb.assign(static_cast<std::size_t>(frame.width) * frame.height * 3, 0);
+    const double t = video_frame_time(i, v.duration, o.fps, o.speed);
+    for (std::size_t k = 0; k < v.runs.size(); ++k) {
+      const Run& run = *v.runs[k];
+      const ReplayState state = run.replay.at(t);
+      canvas.draw(*scenes[k], *contexts[k], state, frame_view(o, v.fixed, run.replay, state), tile,
+                  run.label);
+      const int c = static_cast<int>(k) % v.columns, r = static_cast<int>(k) / v.columns;
+      place(tile, c, r, frame);
+    }
+    queue.put(i, std::move(frame));
+  }
+}
+
+}  // namespace
+
+// Frames on every core: a thread per core draws every workers-th frame in
+// its own OSMesa context, the encoder takes them in order.
 int render_side_by_side(const std::vector<VideoTile>& tiles, const std::string& file,
                         const VideoOptions& o) {
   check_video_options(o);
   if (tiles.empty()) throw Error("render --video: no run to render");
   find_encoder();  // before the runs are loaded
-  const int n = static_cast<int>(tiles.size());
-  const int columns = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(n)));
-  const int rows = (n + columns - 1) / columns;
-  const OffscreenCanvas canvas(o.width, o.height);
-  std::vector<std::unique_ptr<Tile>> runs;
-  double duration = 0.0;
-  for (const VideoTile& t : tiles) {
-    runs.push_back(std::make_unique<Tile>(t.run_dir, canvas));
-    if (n > 1) runs.back()->label = tile_label(t);
-    duration = std::max(duration, runs.back()->replay.duration());
+  const Video v = load_video(tiles, o);
+  VideoEncoder encoder(file, v.columns * o.width, v.rows * o.height, o.fps);
+  Progress progress("video " + fs::path(file).filename().string(), v.frames, o.quiet);
+  const int workers = worker_count(o.threads, static_cast<std::size_t>(v.frames));
+  FrameQueue queue(2 * workers);
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(workers));
+  std::vector<std::thread> threads;
+  for (int w = 0; w < workers; ++w) {
+    threads.emplace_back([&, w] {
+      try {
+        draw_frames(v, o, w, workers, queue);
+      } catch (...) {
+        failures[static_cast<std::size_t>(w)] = std::current_exception();
+        queue.stop();
+      }
+    });
   }
-  // the same colour scale in every tile, the widest
-  double scale = 0.0;
-  for (const auto& run : runs) scale = std::max(scale, run->replay.scale_mm());
-  for (const auto& run : runs) run->replay.set_scale_mm(scale);
-  // the same camera in every tile: the first run's preset
-  const Replay& first = runs.front()->replay;
-  const View fixed = make_view(o.camera, first, first.at(0.0));
-  const int frames = video_frame_count(duration, o.fps, o.speed);
-  VideoEncoder encoder(file, columns * o.width, rows * o.height, o.fps);
-  Progress progress("video " + fs::path(file).filename().string(), frames, o.quiet);
-  Picture tile, frame{columns * o.width, rows * o.height, {}};
-  frame.rgb.assign(static_cast<std::size_t>(frame.width) * frame.height * 3, 0);
-  for (int i = 0; i < frames; ++i) {
-    const double t = video_frame_time(i, duration, o.fps, o.speed);
-    for (int k = 0; k < n; ++k) {
-      Tile& run = *runs[k];
-      const ReplayState state = run.replay.at(t);
-      canvas.draw(run.scene, *run.context, state, frame_view(o, fixed, run.replay, state), tile,
-                  run.label);
-      place(tile, k % columns, k / columns, frame);
+  const auto join = [&] {
+    queue.stop();
+    for (std::thread& t : threads) t.join();
+  };
+  try {
+    Picture frame;
+    for (int i = 0; i < v.frames && queue.take(i, frame); ++i) {
+      encoder.write(frame);
+      progress.update(i + 1);
     }
-    encoder.write(frame);
-    progress.update(i + 1);
+  } catch (...) {
+    join();
+    throw;
+  }
+  join();
+  for (const std::exception_ptr& f : failures) {
+    if (f) std::rethrow_exception(f);
   }
   encoder.finish();
   progress.finish();
-  return frames;
+  return v.frames;
 }
 
 }  // namespace ppfc::app

@@ -30,6 +30,7 @@ struct VideoOptions {
   double fps = 30.0;
   double speed = kDefaultVideoSpeed;
   bool quiet = false;  // no progress bar on stderr
+  int threads = 0;     // frames drawn at once, each on a thread of its own (0: a core each)
 };
 
 // N above
