@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-add_library(ppfc_render image.cpp replay.cpp replay_scene.cpp bead_mesh.cpp offscreen.cpp render.cpp
+add_library(ppfc_render image.cpp replay.cpp replay_scene.cpp bead_mesh.cpp view_fit.cpp offscreen.cpp render.cpp
   encoder.cpp video.cpp)
 target_include_directories(ppfc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_render

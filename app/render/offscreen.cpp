@@ -39,7 +39,7 @@ ContextPtr OffscreenCanvas::make_context(const ReplayScene& scene) const {
 
 void OffscreenCanvas::draw(ReplayScene& scene, mjrContext& context, const ReplayState& state,
                            const View& view, Picture& picture, const TextRows& extra) const {
-  scene.update(state, view.camera, view.closeup);
+  scene.update(state, view.camera, view.closeup, view.see_through_head);
   scene.draw_bead(context);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &context);

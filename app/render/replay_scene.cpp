@@ -6,6 +6,7 @@
 
 #include "ppfc/error.hpp"
 #include "render/image.hpp"
+#include "render/view_fit.hpp"
 #include "run/robot.hpp"
 #include "sim/scene.hpp"
 #include "surface/mesh_io.hpp"
@@ -16,11 +17,17 @@ namespace {
 
 constexpr int kMaxBeads = 20000;
 constexpr int kMaxPathLines = 6000;
+// the print head's geoms that hide the print (scenes/panda_printhead.xml)
+// and how opaque every view draws them
+constexpr const char* kHeadGeoms[] = {"barrel", "cone"};
+constexpr float kHeadOpacity = 0.3f;
 // faces of the skin's one mesh (MuJoCo 2.2 loads STL files of up to 200000)
 constexpr int kRenderSkinFaces = 150000;
 // m: how far from the drawn path line a point of the intended path may lie
 // (a twentieth of a pixel of the closest camera)
 constexpr double kPathTolerance = 5e-6;
+// m: the largest pixel (at the print) of a view that draws the path's line
+constexpr double kPathLinePixel = 0.5e-3;
 
 // the polyline's points whose distance from the chord between the points
 // kept around them is above tolerance (Douglas and Peucker)
@@ -96,29 +103,30 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double extent = std::max((hi - lo).norm(), 0.01);
   const Eigen::Vector3d head = replay.trace().back().p;
+  // every view sees through the print head, whose 40 mm barrel would hide
+  // a print smaller than it (in the wide view its nozzle hides a short one)
   if (name == "closeup") {
     return {
-        camera_at(centre, std::max(0.06, 1.7 * extent), azimuth_away_from_head(centre, head), -55),
-        true};
+        camera_at(centre, std::max(0.1, 1.7 * extent), azimuth_away_from_head(centre, head), -55),
+        true, true};
   }
   if (name == "wide") {
     return {camera_at(Eigen::Vector3d(0.5 * centre.x(), 0.5 * centre.y(), 0.3), 1.45, 140, -22),
-            false};
+            false, true};
   }
   if (name == "follow") {
-    // at the nozzle from the close-up's side, low enough (30 deg) to see
-    // under the print head's barrel (40 mm wide, its bottom 14 mm above the
-    // nozzle) the bead beside and before the nozzle; a print smaller than
-    // the barrel stays mostly hidden under it
+    // at the nozzle from the close-up's side, low enough (30 deg) to see the
+    // bead beside and before the nozzle under the barrel (its bottom 14 mm
+    // above the nozzle)
     return {camera_at(state.tool, std::max(0.15, 2.0 * extent),
                       azimuth_away_from_head(centre, head), -30),
-            false};
+            false, true};
   }
   throw Error("render: unknown camera '" + name + "', expected closeup, wide or follow");
 }
 
 ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video)
-    : replay_(replay) {
+    : replay_(replay), width_(width), height_(height) {
   const World& world = replay.world();
   // the skin in one mesh: tiles keep rays cheap, not pictures
   SceneLayout layout = scene_layout(world);
@@ -128,15 +136,20 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
   // the line through its others left out (a line is a geom to draw)
   const IntendedPath& intended = world.intended;
   path_line_ = simplified(intended.points + 0.5e-3 * intended.normals, kPathTolerance);
+  const Eigen::Matrix3Xd& path = world.path.points();
+  print_centre_ = 0.5 * (path.rowwise().minCoeff() + path.rowwise().maxCoeff());
   skin_body_ = mj_name2id(model_.get(), mjOBJ_BODY, kSkinName);
   skin_mocap_ = skin_body_ >= 0 ? model_->body_mocapid[skin_body_] : -1;
+  for (const char* name : kHeadGeoms) {
+    const int id = mj_name2id(model_.get(), mjOBJ_GEOM, name);
+    if (id >= 0) head_geoms_.push_back(id);
+  }
   model_->vis.global.offwidth = width;
   model_->vis.global.offheight = height;
   model_->vis.quality.offsamples = 8;  // anti-aliasing
   model_->vis.quality.shadowsize = 4096;
   if (video) {
-    // coarser spheres and cylinders: on llvmpipe the bead's capsules (about
-    // a thousand on the nominal path) cost more than the pixels
+    // coarser spheres and cylinders (the arm's)
     model_->vis.quality.numslices = 12;
     model_->vis.quality.numstacks = 6;
   }
@@ -149,7 +162,8 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
 
 ReplayScene::~ReplayScene() = default;
 
-void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool closeup) {
+void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool closeup,
+                         bool see_through_head) {
   for (Eigen::Index j = 0; j < state.q.size() && j < model_->nq; ++j) data_->qpos[j] = state.q(j);
   // the skin where the patient's motion had it then; the bead moves with it
   if (skin_mocap_ >= 0) {
@@ -164,8 +178,12 @@ void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool
   option_.geomgroup[1] = closeup ? 0 : 1;
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &c, mjCAT_ALL, scene_.get());
   scene_->flags[mjRND_SHADOW] = closeup ? 0 : 1;
-  add_path(state.skin_offset);
-  add_beads(state.beads, state.skin_offset, closeup);
+  if (see_through_head) see_through(*scene_, head_geoms_, kHeadOpacity);
+  // the path's line only where it is finer than the print (its 3 pixels
+  // would cover the bead of a view whose pixels are larger than 0.5 mm)
+  const double pixel = pixel_size(*scene_, print_centre_ + state.skin_offset, height_);
+  if (pixel < kPathLinePixel) add_path(state.skin_offset);
+  add_beads(state.beads, state.skin_offset, closeup, pixel);
 }
 
 mjvGeom* ReplayScene::next_geom() {
@@ -191,10 +209,15 @@ void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
 }
 
 // the bead's segments now, drawn by draw_bead()
-void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup) {
+void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup,
+                            double pixel) {
   segments_ = bead_segments(replay_.deposit(), count, replay_.target_mm(), replay_.scale_mm());
   bead_offset_ = skin_offset;
-  bead_radius_ = closeup ? 0.35e-3 : 0.6e-3;
+  // at least a pixel each side of its line where the camera is far (in
+  // steps of a quarter octave, so that a zoom does not remake it each frame)
+  const double radius = closeup ? 0.35e-3 : 0.6e-3;
+  bead_radius_ =
+      radius * std::pow(2.0, std::ceil(4.0 * std::log2(std::max(1.0, pixel / radius))) / 4.0);
   bead_.set(segments_, bead_radius_);
 }
 

@@ -22,11 +22,13 @@
 
 namespace ppfc::app {
 
-// a camera preset: where the camera is, and whether the picture is a close-up
-// (which hides the arm's visual geoms, group 1, and the shadows)
+// a camera preset: where the camera is, whether the picture is a close-up
+// (which hides the arm's visual geoms, group 1, and the shadows), and
+// whether the print head is drawn see-through (render/view_fit.hpp)
 struct View {
   mjvCamera camera{};
   bool closeup = false;
+  bool see_through_head = false;
 };
 
 // the presets: "closeup" looks down at the print area from the side away
@@ -43,8 +45,9 @@ using TextRows = std::vector<std::pair<std::string, std::string>>;
 
 class ReplayScene {
  public:
-  // the scene of replay, with offscreen buffers up to width x height; for a
-  // video, with coarser primitives (a frame costs half as much)
+  // the scene of replay for pictures width x height (the offscreen buffers'
+  // size); for frames drawn one after another (a video, a window), coarser
+  // primitives
   ReplayScene(const Replay& replay, int width, int height, bool video = false);
   ~ReplayScene();
   ReplayScene(const ReplayScene&) = delete;
@@ -54,7 +57,8 @@ class ReplayScene {
   mjvScene& scene() { return *scene_; }
 
   // the arm and the skin at state, seen by camera, with the path and the bead
-  void update(const ReplayState& state, const mjvCamera& camera, bool closeup);
+  void update(const ReplayState& state, const mjvCamera& camera, bool closeup,
+              bool see_through_head = false);
   // then the bead, in context (made from model(), current on this thread):
   // its meshes that changed remade there, and added to the scene
   void draw_bead(const mjrContext& context);
@@ -68,22 +72,25 @@ class ReplayScene {
 
  private:
   void add_path(const Eigen::Vector3d& skin_offset);
-  void add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup);
+  void add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup, double pixel);
   void add_capsules(const std::vector<BeadSegment>& segments, std::size_t from);
   mjvGeom* next_geom();
 
   const Replay& replay_;
   ModelPtr model_;
   BeadMeshes bead_;
-  Eigen::Matrix3Xd path_line_;  // the intended path's line, the skin at rest
+  Eigen::Matrix3Xd path_line_;    // the intended path's line, the skin at rest
+  Eigen::Vector3d print_centre_;  // of the path's box, the skin at rest
   // the bead of the last update(), for draw_bead()
   std::vector<BeadSegment> segments_;
   Eigen::Vector3d bead_offset_ = Eigen::Vector3d::Zero();
   double bead_radius_ = 0.0;
+  int width_, height_;
   DataPtr data_;
   ScenePtr scene_;
   mjvOption option_{};
   int skin_body_ = -1, skin_mocap_ = -1;
+  std::vector<int> head_geoms_;  // drawn see-through
 };
 
 // draws rows at corner (mjGRID_*) of viewport with the context's shadowed font

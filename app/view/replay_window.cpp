@@ -51,7 +51,7 @@ ReplayWindow::ReplayWindow(const Replay& replay, const std::string& camera,
       look_(look),
       preset_(preset_index(camera)),
       window_(width, height, title(replay)),
-      scene_(replay, width, height),
+      scene_(replay, width, height, true),
       context_(make_default_context()) {
   mjr_makeContext(scene_.model(), context_.get(), window_.font_scale());
   mjr_setBuffer(mjFB_WINDOW, context_.get());
@@ -83,6 +83,7 @@ void ReplayWindow::use_preset(const ReplayState& state) {
   const View view = make_view(view_names()[preset_], replay_, state);
   camera_ = view.camera;
   closeup_ = view.closeup;
+  see_through_ = view.see_through_head;
   camera_set_ = true;
   if (look_) {
     camera_.azimuth = look_->azimuth;
@@ -97,7 +98,7 @@ void ReplayWindow::draw(const ReplayState& state, const TextRows& extra) {
   if (view_names()[preset_] == "follow") {
     for (int i = 0; i < 3; ++i) camera_.lookat[i] = state.tool(i);
   }
-  scene_.update(state, camera_, closeup_);
+  scene_.update(state, camera_, closeup_, see_through_);
   scene_.draw_bead(*context_);
   const mjrRect viewport = window_.viewport();
   mjr_setBuffer(mjFB_WINDOW, context_.get());

@@ -52,7 +52,7 @@ class ReplayWindow {
   ReplayScene scene_;
   ContextPtr context_;
   mjvCamera camera_{};
-  bool closeup_ = false, camera_set_ = false, help_ = false;
+  bool closeup_ = false, see_through_ = false, camera_set_ = false, help_ = false;
 };
 
 // the keys' help (F1)
