@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "metrics/metric_list.hpp"
+
 namespace ppfc::app {
 
 // the place on the patient where the planner meant to print: the planned path
@@ -39,13 +41,13 @@ struct BeadSample {
 // for a neighbouring raster line's; one that does not, against the whole path. An empty bead gives
 // all zeros, bead_on_target included (nothing is covered).
 struct SkinMetrics {
-  // from each sample's point to the intended polyline's closest point, along
-  // the skin (the part along the intended normal there removed)
-  double bead_placement_rms_mm = 0, bead_placement_max_mm = 0;
-  double bead_on_target = 0;                                    // 0 to 1, see bead_on_target
-  double true_gap_rms_error_mm = 0, true_gap_max_error_mm = 0;  // |gap - target|
-  // the nozzle axis against the inward intended normal at that closest point
-  double true_angle_rms_deg = 0, true_angle_max_deg = 0;
+  // bead_placement_{rms,max}_mm: from each sample's point to the intended
+  // polyline's closest point, along the skin (the part along the intended
+  // normal there removed); bead_on_target: 0 to 1, see bead_on_target;
+  // true_gap_{rms,max}_error_mm: |gap - target|; true_angle_{rms,max}_deg:
+  // the nozzle axis against the inward intended normal at that closest point.
+  // The members are the metric list's of owner skin (metrics/metric_list.hpp).
+  PPFC_METRIC_MEMBERS(skin)
 };
 
 // How bead_on_target samples the intended bead (a strip of the intended width
@@ -75,7 +77,11 @@ SkinMetrics skin_metrics(const std::vector<BeadSample>& bead, const IntendedPath
                          double target_gap, double intended_width);
 
 // The fraction of the intended bead's area (intended_width wide, see
-// BeadOnTargetSampling) that the deposited bead covers. The deposited bead
+// BeadOnTargetSampling) that the deposited bead laid for it covers: each
+// segment of the intended path counts only the capsules whose samples name
+// a segment within kCorrespondence of arc of it (or name none), so that a
+// bead on a neighbouring raster line, or on the other pass of a crossing, is
+// not on target (placement's rule, closest_near). The deposited bead
 // is the union of the discs centred on its centreline whose radius is half
 // the bead's local width: the centreline joins consecutive samples of nonzero width
 // closer than join_distance, the width interpolated linearly between them.

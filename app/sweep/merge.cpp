@@ -5,13 +5,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_write.hpp"
 #include "common/folder_lock.hpp"
 #include "metrics/metric_facts.hpp"
 #include "ppfc/error.hpp"
-#include "report/sweep_report.hpp"
+#include "study/study_row.hpp"
+#include "sweep/sweep_report.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -52,8 +54,26 @@ std::string shards_text(const Study& s, const std::vector<int>& shards) {
   return (shards.size() == 1 ? "shard " : "shards ") + joined(names, ", ");
 }
 
-// a folder as given, read: its record and its complete rows
-Folder read_folder(const std::string& dir) {
+// refuses a folder that a sweep is still writing (its lock held), naming
+// its shards when its record says them, and the process to wait for
+void check_not_written(const std::string& dir, const FolderReadLock& lock) {
+  if (!lock.busy()) return;
+  std::string what = dir;
+  try {
+    const StudyRecord record = read_record(dir);
+    what = shards_text(record.study, record.shards) + " in " + dir;
+  } catch (const Error&) {
+    // no record yet: the folder alone names it
+  }
+  throw Error("merge: " + what + " is still being written by process " + lock.writer() +
+              " (a sweep holds its lock, " + lock.file() +
+              "); wait for it to finish, then merge again");
+}
+
+// a folder as given, read under `lock` (no sweep writes it meanwhile): its
+// record and its complete rows
+Folder read_folder(const std::string& dir, const FolderReadLock& lock) {
+  check_not_written(dir, lock);
   try {
     return {dir, read_record(dir), read_trials(fs::path(dir) / kTrialsFile)};
   } catch (const Error& e) {
@@ -203,7 +223,8 @@ void check_out(const fs::path& out, const std::vector<Folder>& folders) {
 }
 
 void write_merged(const fs::path& dir, const std::vector<std::string>& header, const Rows& rows,
-                  const MergeOutcome& m, const json& record) {
+                  const MergeOutcome& m, const json& record,
+                  const std::vector<MetricLimit>& limits) {
   TrialsFile merged;
   merged.header = header;
   std::string text = csv_row(header) + "\n";
@@ -211,12 +232,14 @@ void write_merged(const fs::path& dir, const std::vector<std::string>& header, c
     text += csv_row(row) + "\n";
     merged.rows.push_back(row);
   }
+  // the rows typed (merge_sweeps checked each cell): what the summary and the report are made of
+  const StudyRows trials = study_rows(merged, dir / kTrialsFile);
   write_file_atomically((dir / kTrialsFile).string(), text);
-  json summary = summarize(merged);
+  json summary = summarize(trials);
   summary["missing"] = {{"shards", m.missing_shards}, {"trials", m.missing_trials}};
   write_file_atomically((dir / kSummaryFile).string(), summary.dump(2) + "\n");
   write_file_atomically((dir / kStudyFile).string(), record.dump(2) + "\n");
-  write_sweep_report(dir, record.value("name", ""), recorded_limits(record));
+  write_sweep_report(dir, trials, m.study.name, limits);
 }
 
 }  // namespace
@@ -225,9 +248,24 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
                           bool partial) {
   if (dirs.empty()) throw Error("merge: no shard folders given");
   std::vector<Folder> folders;
-  for (const std::string& d : dirs) folders.push_back(read_folder(d));
+  {
+    // each folder read under its read lock, all held until every one is read
+    std::vector<std::unique_ptr<FolderReadLock>> reading;
+    for (const std::string& d : dirs) {
+      reading.push_back(std::make_unique<FolderReadLock>(d));
+      folders.push_back(read_folder(d, *reading.back()));
+    }
+  }
   check_one_study(folders);
   check_no_shard_twice(folders);
+  // each row's cells what their columns hold, before anything is written
+  for (const Folder& f : folders) {
+    try {
+      study_rows(f.trials, fs::path(f.dir) / kTrialsFile);
+    } catch (const Error& e) {
+      throw Error(std::string("merge: ") + e.what());
+    }
+  }
   std::vector<std::string> header;
   const Rows rows = collect_rows(folders, header);
   const MergeOutcome m = what_is_missing(folders, rows);
@@ -241,7 +279,8 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   for (const std::string& d : dirs) from.push_back(fs::absolute(d).lexically_normal().string());
   write_merged(
       out_dir, header, rows, m,
-      merged_record(folders.front().record, m.shards, m.missing_shards, m.missing_trials, from));
+      merged_record(folders.front().record, m.shards, m.missing_shards, m.missing_trials, from),
+      folders.front().record.limits);
   return m;
 }
 

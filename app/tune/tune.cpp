@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "batch/jobs.hpp"
 #include "common/atomic_write.hpp"
 #include "common/folder_lock.hpp"
 #include "common/text.hpp"
 #include "ppfc/error.hpp"
-#include "report/tune_report.hpp"
+#include "study/jobs.hpp"
 #include "tune/history.hpp"
+#include "tune/tune_report.hpp"
 
 namespace ppfc::app {
 
@@ -83,7 +83,7 @@ class TuneFolder {
     PointResult p = evaluator(x);
     fresh_seconds_ += seconds_since(t0);
     ++fresh_;
-    last_runs_ = std::move(p.runs);
+    last_runs_ = runs_json(p.runs);
     return p.evaluation;
   }
 
@@ -105,7 +105,7 @@ class TuneFolder {
 
   // the best point's runs when it came from an earlier call that left none
   void complete_best_runs(const PointEvaluator& evaluator, const std::vector<double>& x) {
-    if (best_runs_.is_null()) best_runs_ = evaluator(x).runs;
+    if (best_runs_.is_null()) best_runs_ = runs_json(evaluator(x).runs);
   }
 
   void write_results(int evaluations) const {
@@ -128,6 +128,13 @@ class TuneFolder {
 
   double per_evaluation_s() const { return fresh_ > 0 ? fresh_seconds_ / fresh_ : 0.0; }
   double wall_time_s() const { return seconds_since(start_); }
+
+  // every evaluation so far, replayed or fresh, as the report reads them
+  TuneHistory history() const {
+    TuneHistory h{{}, recorded_metrics(spec_), seen_};
+    for (const TuneParameter& p : spec_.parameters) h.parameters.push_back(p.key);
+    return h;
+  }
 
  private:
   void print_progress(int index, const HistoryRecord& r) const {
@@ -165,10 +172,10 @@ TuneOptions optimizer_options(const TuneSpec& spec, int budget) {
 }  // namespace
 
 PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& values, int jobs) {
-  // every (scenario, seed) run as a job of the batch engine; a scenario the
+  // every (scenario, seed) run as a job of the study engine; a scenario the
   // values do not make (a check between keys) is a run that could not run
   std::vector<Job> list;
-  std::vector<json> runs;
+  PointResult p;
   for (const std::string& file : spec.scenarios) {
     for (std::uint64_t seed : spec.seeds) {
       Job job;
@@ -178,19 +185,14 @@ PointResult evaluate_point(const TuneSpec& spec, const std::vector<double>& valu
         job.error = e.what();
       }
       list.push_back(std::move(job));
-      runs.push_back({{"scenario", file}, {"seed", seed}});
+      p.runs.push_back({file, seed, std::nullopt, ""});
     }
   }
   const std::vector<JobResult> results = run_all_jobs(list, jobs);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (results[i].metrics.is_object()) {
-      runs[i]["metrics"] = results[i].metrics;
-    } else {
-      runs[i]["error"] = results[i].error;
-    }
+  for (std::size_t i = 0; i < p.runs.size(); ++i) {
+    p.runs[i].metrics = results[i].metrics;
+    p.runs[i].error = results[i].error;
   }
-  PointResult p;
-  p.runs = json(runs);
   p.evaluation = score_runs(spec, p.runs);
   return p;
 }
@@ -232,7 +234,7 @@ TuneOutcome tune_folder(const TuneSpec& spec, const Bounds& bounds, const PointE
     outcome.best_objective = result.history[result.best].evaluation.objective;
     outcome.best_feasible = result.history[result.best].evaluation.feasible;
   }
-  write_tune_report(dir, spec.name);
+  outcome.summary = write_tune_report(dir, spec.name, folder.history());
   outcome.wall_time_s = folder.wall_time_s();
   outcome.wall_time_per_evaluation_s = folder.per_evaluation_s();
   return outcome;

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "compare/budget.hpp"
+#include "budget/budget.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -96,8 +96,10 @@ BudgetOptions options(const fs::path& dir, const fs::path& preset) {
   o.seeds = 2;
   o.out_dir = (dir / "out").string();
   o.data_dir = PPFC_SOURCE_DIR;
-  // metrics every run has today, both attributed, and one no run has yet
-  o.metrics = {{"tracking_rms_mm"}, {"layer_height_rms_error_mm"}, {"bead_placement_rms_mm"}};
+  // metrics of the robot's view and one of the skin's, all attributed
+  o.metrics = {{MetricId::tracking_rms_mm},
+               {MetricId::layer_height_rms_error_mm},
+               {MetricId::bead_placement_rms_mm}};
   return o;
 }
 
@@ -121,7 +123,7 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
   const fs::path dir = fresh_dir("table");
   const fs::path preset = write(dir / "preset.yaml", kPreset);
   const BudgetOptions o = options(dir, preset);
-  const BatchOutcome first = run_budget(o);
+  const StudyOutcome first = run_budget(o);
   EXPECT_EQ(first.runs, 20);  // 1 scenario x 2 controllers x 5 sources x 2 seeds
   EXPECT_EQ(first.skipped, 0);
   EXPECT_EQ(first.failures, 0);
@@ -257,7 +259,7 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
   const std::string csv = read(out / kBudgetCsv);
   BudgetOptions again = o;
   again.resume = true;
-  const BatchOutcome second = run_budget(again);
+  const StudyOutcome second = run_budget(again);
   EXPECT_EQ(second.runs, 0);
   EXPECT_EQ(second.skipped, 20);
   EXPECT_EQ(read(out / kBudgetCsv), csv);

@@ -89,7 +89,7 @@ RunResult* ClosedLoop::result_ = nullptr;
 
 TEST_F(ClosedLoop, ShortScenarioPrintsTheWholePathSafely) {
   const RunMetrics& m = result_->metrics;
-  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.outcome, Outcome::completed);
   EXPECT_GT(m.path_completion, 0.99);
   EXPECT_EQ(m.joint_limit_violations, 0);
   EXPECT_EQ(m.velocity_limit_violations, 0);
@@ -151,6 +151,7 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   };
 
   double angle_sq = 0, gap_sq = 0, gap_max = 0;
+  std::vector<double> gap_sizes;  // |true gap - h_d|, mm
   int printed = 0, last_k = 0;
   const auto& t = trace.numbers.at("t");
   for (size_t i = 0; i < t.size(); ++i) {
@@ -168,6 +169,7 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
     const double gap_error = (trace.numbers.at("h_true")[i] - 0.8e-3) * 1e3;
     gap_sq += gap_error * gap_error;
     gap_max = std::max(gap_max, std::abs(gap_error));
+    gap_sizes.push_back(std::abs(gap_error));
   }
   ASSERT_GT(printed, 0);
   EXPECT_EQ(metrics.at("printed_points").get<int>(), printed);
@@ -176,6 +178,15 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   EXPECT_NEAR(metrics.at("layer_height_rms_error_mm").get<double>(), std::sqrt(gap_sq / printed),
               1e-9);
   EXPECT_NEAR(metrics.at("layer_height_max_error_mm").get<double>(), gap_max, 1e-9);
+  // its 95th percentile as numpy's default (linear) takes it: the rank 0.95 (n - 1) of the
+  // sorted sizes, between its two neighbours
+  std::sort(gap_sizes.begin(), gap_sizes.end());
+  const double rank = 0.95 * (gap_sizes.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(rank));
+  const double p95 = gap_sizes[below] + (rank - below) * (gap_sizes[below + 1] - gap_sizes[below]);
+  EXPECT_NEAR(metrics.at("layer_height_p95_error_mm").get<double>(), p95, 1e-9);
+  EXPECT_GT(p95, 0.2 * gap_max);  // a percentile of a real spread, neither 0 nor the max
+  EXPECT_LT(p95, gap_max);
   EXPECT_EQ(last_k, points - 2);  // the path was completed
   EXPECT_EQ(metrics.at("scenario").get<std::string>(), "short");
   EXPECT_EQ(metrics.at("seed").get<std::uint64_t>(), 1u);
@@ -279,7 +290,7 @@ TEST_F(ClosedLoop, TheSameScenarioAndSeedGiveTheSameMetrics) {
   // another seed is another skin (and sensor noise): other numbers
   const Scenario other = load_scenario(kShort, {"seed=2"});
   const RunResult c = run_world(build_world(other), {"", true, false, {}});
-  EXPECT_EQ(c.metrics.outcome, "completed");
+  EXPECT_EQ(c.metrics.outcome, Outcome::completed);
   EXPECT_NE(c.metrics.position_floor_rms_mm, a.position_floor_rms_mm);
   EXPECT_NE(c.metrics.layer_height_rms_error_mm, a.layer_height_rms_error_mm);
 }
@@ -290,7 +301,7 @@ TEST(Baseline, ClikPrintsTheShortScenarioWithTheSameOutputs) {
   const Scenario s = load_scenario(kShort, {"controller.kind=clik"});
   const RunResult r = run_world(build_world(s), {dir.string(), true, false, {}});
   const RunMetrics& m = r.metrics;
-  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.outcome, Outcome::completed);
   EXPECT_EQ(m.joint_limit_violations, 0);
   EXPECT_EQ(m.velocity_limit_violations, 0);
   EXPECT_EQ(m.nozzle_contacts, 0);
@@ -315,7 +326,7 @@ TEST(Baseline, PlusMeetsItsLimitsOnTheShortScenario) {
   apply_overlay(s, std::string(PPFC_SOURCE_DIR) + "/scenarios/tuned/plus.yaml");
   ASSERT_EQ(s.controller.projection, Projection::task);
   const RunMetrics m = run_world(build_world(s), {"", true, false, {}}).metrics;
-  EXPECT_EQ(m.outcome, "completed");
+  EXPECT_EQ(m.outcome, Outcome::completed);
   EXPECT_EQ(m.joint_limit_violations + m.velocity_limit_violations + m.nozzle_contacts, 0);
   // measured: tracking 0.0053 / 0.0151 mm, angle 0.086 deg, layer 0.0047 mm,
   // speed p5 / p95 5.92 / 6.25 mm/s (the paper's Table I: 0.241 / 0.682,
