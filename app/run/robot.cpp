@@ -7,6 +7,7 @@
 #include "run/rangefinder.hpp"
 #include "run/run_config.hpp"
 #include "run/world.hpp"
+#include "sim/elastic_joints.hpp"
 #include "sim/robot_errors.hpp"
 #include "sim/scene.hpp"
 
@@ -30,10 +31,12 @@ void apply_plant_errors(mjModel& m, const RobotErrors& errors) {
 
 // the run's plant: a copy of its scene (the true skin, the rangefinder on
 // its mount, the joints' elasticity, the physics step, the robot's own
-// errors), at rest where the controller reads q_start
+// errors), at rest where the controller reads q_start; series-elastic joints
+// take their dynamics from a copy of the rigid arm (sim/elastic_step.cpp)
 Plant make_plant(const World& w) {
   const RunConfig& c = w.config;
-  Plant plant(copy_model(*w.scene));
+  Plant plant(copy_model(*w.scene), panda_friction(),
+              w.rigid_arm ? copy_model(*w.rigid_arm) : nullptr);
   if (plant.dof() != w.model.dof()) {
     throw Error(c.robot.mjcf + ": the plant has " + std::to_string(plant.dof()) +
                 " joints, the chain of " + c.robot.urdf + " " + std::to_string(w.model.dof()));
@@ -64,6 +67,15 @@ ModelPtr plant_scene(const RobotConfig& robot, SceneLayout layout, const std::st
   model->opt.timestep = robot.timestep;
   apply_plant_errors(*model, errors);
   return model;
+}
+
+ModelPtr rigid_arm_scene(const RobotConfig& robot, const SceneLayout& layout,
+                         const RobotErrors& errors) {
+  const JointElasticity springs{robot.elasticity.stiffness, {}, {}};
+  if (springs.rigid()) return nullptr;
+  RobotConfig rigid = robot;
+  rigid.elasticity = {};
+  return plant_scene(rigid, layout, "", errors);
 }
 
 bool robot_differs(const RobotConfig& robot, const RobotErrors& errors) {

@@ -51,6 +51,12 @@ SceneLayout scene_layout(const RangefinderConfig& rangefinder, bool movable_skin
 ModelPtr plant_scene(const RobotConfig& robot, SceneLayout layout, const std::string& skin_stl,
                      const RobotErrors& errors);
 
+// for series-elastic joints (a spring's stiffness > 0): the same scene with
+// rigid joints and without the skin, which the plant's elastic step takes its
+// dynamics from (sim/plant.hpp); null for rigid joints
+ModelPtr rigid_arm_scene(const RobotConfig& robot, const SceneLayout& layout,
+                         const RobotErrors& errors);
+
 // The robot's own view of where its nozzle is, against where it is, at rest
 // where the controller reads q (the arm of scene, with its errors and elastic
 // joints at static equilibrium): the transform that takes the nozzle's true

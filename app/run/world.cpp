@@ -236,8 +236,9 @@ World build_world(const Scenario& s) {
   // this robot carries its own errors where the approach starts: the skin is
   // perceived where the robot's kinematics put what its nozzle would touch
   std::string skin_stl = to_binary_stl(true_skin);
-  ModelPtr scene = plant_scene(config.robot, scene_layout(config.rangefinder, motion.moving()),
-                               skin_stl, errors);
+  const SceneLayout layout = scene_layout(config.rangefinder, motion.moving());
+  ModelPtr scene = plant_scene(config.robot, layout, skin_stl, errors);
+  ModelPtr rigid_arm = rigid_arm_scene(config.robot, layout, errors);
   std::unique_ptr<SurfaceQuery> robot_skin;
   if (s.calibration.absorbs_robot_errors && robot_differs(config.robot, errors)) {
     view = robot_belief(config.robot, *scene, model, errors, planned.q_start);
@@ -273,7 +274,8 @@ World build_world(const Scenario& s) {
           view,
           std::move(robot_skin),
           std::move(warnings),
-          std::move(scene)};
+          std::move(scene),
+          std::move(rigid_arm)};
 }
 
 }  // namespace ppfc::app

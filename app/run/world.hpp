@@ -69,6 +69,9 @@ struct World {
   std::vector<std::string> warnings;
   // the plant's scene (robot::plant_scene), compiled once: each plant is a copy
   ModelPtr scene;
+  // with series-elastic joints, the same scene rigid and without the skin
+  // (robot::rigid_arm_scene), compiled once; null for rigid joints
+  ModelPtr rigid_arm;
 };
 
 // Throws ppfc::Error (naming the scenario file) when the skin, the path or
