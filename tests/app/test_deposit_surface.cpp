@@ -253,7 +253,7 @@ TEST(DepositedSurface, TheBeadsClearanceNeverExceedsTheDistanceToItsTop) {
 }
 
 TEST(DepositedSurface, OnACurvedSkinTheBeadTopIsTheTippedNozzlesPlane) {
-  SkinSection section;
+  SkinParams section;
   section.bumps = 0;
   section.wound_depth_mm = 0.0;
   const Eigen::Isometry3d frame = skin_pose(section);

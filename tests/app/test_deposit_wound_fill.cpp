@@ -74,7 +74,7 @@ struct Filled {
 };
 
 Filled fill_wound(double height) {
-  SkinSection skin;
+  SkinParams skin;
   const Eigen::Isometry3d pose = skin_pose(skin);
   const SurfaceQuery wounded(generate_skin(skin, 1).transformed(pose));
   skin.wound_depth_mm = 0.0;

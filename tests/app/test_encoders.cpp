@@ -55,11 +55,14 @@ Spread spread_of(int n, F&& f) {
 constexpr int kSamples = 40000;
 constexpr double kSpreadTolerance = 0.02;
 
+// encoder.* as the model's settings, as run/run_config.cpp builds them
+EncoderConfig config_of(const EncoderSection& e) { return {e.resolution_rad, e.noise_std_rad}; }
+
 TEST(Encoders, TheSpreadOfTheAnglesIsTheNoise) {
   const double sigma = 3e-5;
   EncoderSection e;
   e.noise_std_rad = sigma;
-  JointEncoders encoders(e, VectorXd::Zero(kJoints), kDt, 17);
+  JointEncoders encoders(config_of(e), VectorXd::Zero(kJoints), kDt, 17);
   const VectorXd a = angles();
   encoders.reset(a);
   const Spread q = spread_of(kSamples, [&] {
@@ -78,7 +81,7 @@ TEST(Encoders, TheVelocitysSpreadIsRootTwoSigmaOverTheStep) {
   const double sigma = 3e-5;
   EncoderSection e;
   e.noise_std_rad = sigma;
-  JointEncoders encoders(e, VectorXd::Zero(kJoints), kDt, 23);
+  JointEncoders encoders(config_of(e), VectorXd::Zero(kJoints), kDt, 23);
   const VectorXd a = angles();
   encoders.reset(a);
   const Spread qd = spread_of(kSamples, [&] {
@@ -92,7 +95,7 @@ TEST(Encoders, TheVelocitysSpreadIsRootTwoSigmaOverTheStep) {
   RecordProperty("qd_std_over_expected_joint1", std::to_string(qd.std(0) / expected));
   // a joint moving at a constant rate: the difference is the rate, plus that noise
   const VectorXd rate = VectorXd::LinSpaced(kJoints, -0.5, 0.5);
-  JointEncoders moving(e, VectorXd::Zero(kJoints), kDt, 29);
+  JointEncoders moving(config_of(e), VectorXd::Zero(kJoints), kDt, 29);
   VectorXd at = a;
   moving.reset(at);
   const Spread m = spread_of(kSamples, [&] {
@@ -117,7 +120,7 @@ TEST(Encoders, OffsetThenNoiseThenQuantisation) {
   // reading is a multiple of the resolution whatever the offset
   EncoderSection e;
   e.resolution_rad = r;
-  JointEncoders exact(e, offset, kDt, 5);
+  JointEncoders exact(config_of(e), offset, kDt, 5);
   for (int k = 0; k < 200; ++k) {
     const VectorXd a = angles() + VectorXd::Constant(kJoints, 1.37e-6 * k);
     exact.sample(a);
@@ -129,7 +132,7 @@ TEST(Encoders, OffsetThenNoiseThenQuantisation) {
   // rounding comes last), centred on the angle less the offset
   const double sigma = 4e-5;
   e.noise_std_rad = sigma;
-  JointEncoders noisy(e, offset, kDt, 7);
+  JointEncoders noisy(config_of(e), offset, kDt, 7);
   const VectorXd a = angles();
   double worst = 0;
   const Spread q = spread_of(kSamples, [&] {
@@ -149,7 +152,7 @@ TEST(Encoders, OffsetThenNoiseThenQuantisation) {
 }
 
 TEST(Encoders, ExactEncodersReadTheAnglesThemselves) {
-  JointEncoders encoders(EncoderSection{}, VectorXd::Zero(kJoints), kDt, 1);
+  JointEncoders encoders(EncoderConfig{}, VectorXd::Zero(kJoints), kDt, 1);
   EXPECT_TRUE(encoders.exact());
   const VectorXd a = angles();
   encoders.reset(a);

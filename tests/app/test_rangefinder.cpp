@@ -113,16 +113,16 @@ TEST(RangefinderCompensation, AParallelMountBesideTheNozzleReadsTheGapOnACurvedS
       truth.ray(Eigen::Vector3d(0, y0 - 15e-3, z), -Eigen::Vector3d::UnitZ(), 0.05)->distance,
       range, 1e-6);
   // without the head's correction the mount reads the gap at the spot
-  RangefinderModel plain(cfg, 1);
+  RangefinderModel plain(rangefinder_config(cfg), 1);
   plain.observe(0.0, range);
   EXPECT_NEAR(plain.reading().value - gap, height(y0) - height(y0 - 15e-3), 1e-12);
   EXPECT_NEAR(height(y0) - height(y0 - 15e-3), 0.9429e-3, 1e-7);
   // planned on the true skin: the correction is the height difference, and
   // the reading the gap at the nozzle
-  const PlannedSurfaceCompensation head(cfg, model, truth);
+  const PlannedSurfaceCompensation head(rangefinder_config(cfg), model, truth);
   const double correction = head.correction(tool_down(y0, z));
   EXPECT_NEAR(correction, height(y0) - height(y0 - 15e-3), 2e-6);
-  RangefinderModel compensated(cfg, 1);
+  RangefinderModel compensated(rangefinder_config(cfg), 1);
   compensated.observe(0.0, range, RangefinderModel::kDueTolerance, correction);
   EXPECT_NEAR(compensated.reading().value, gap, 2e-6);
   // where the planned skin is not under the spot: no reading
@@ -144,13 +144,13 @@ TEST(RangefinderCompensation, ACalibrationErrorLeavesTheDifferenceOfTheTwoSkinsH
   Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
   moved.translation() = Eigen::Vector3d(0, ty, tz);
   const SurfaceQuery planned(generate_skin(plain_forearm(), 1).transformed(moved));
-  const PlannedSurfaceCompensation head(cfg, model, planned);
+  const PlannedSurfaceCompensation head(rangefinder_config(cfg), model, planned);
   for (const double y0 : {-10e-3, 0.0, 5e-3, 7e-3}) {
     const double gap = 0.8e-3, z = height(y0) + gap;
     const double range = z - height(y0 - 15e-3);
     const double left =
         (height(y0) - height(y0 - 15e-3)) - (height(y0 - ty) - height(y0 - 15e-3 - ty));
-    RangefinderModel sensor(cfg, 1);
+    RangefinderModel sensor(rangefinder_config(cfg), 1);
     sensor.observe(0.0, range, RangefinderModel::kDueTolerance, head.correction(tool_down(y0, z)));
     EXPECT_NEAR(sensor.reading().value - gap, left, 2e-6) << "y0 " << y0;
     std::printf("nozzle at y = %+.0f mm: the reading is off by %+.4f mm (predicted %+.4f)\n",

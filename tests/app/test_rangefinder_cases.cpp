@@ -43,7 +43,7 @@ TEST(RangefinderCases, BelowTheMinimumRangeTheReadingIsHeldThenInvalid) {
   RangefinderSection r = exact_sensor();
   r.rate_hz = 1000;
   r.hold_ms = 3;
-  RangefinderModel sensor(r, 1);
+  RangefinderModel sensor(rangefinder_config(r), 1);
   // in the window: the gap the mount gives (a tip sensor: the range itself)
   sensor.observe(0.0, 45e-3);
   ASSERT_TRUE(sensor.reading().valid);
@@ -62,7 +62,7 @@ TEST(RangefinderCases, BelowTheMinimumRangeTheReadingIsHeldThenInvalid) {
   ASSERT_TRUE(sensor.reading().valid);
   EXPECT_NEAR(sensor.reading().value, 40e-3, 1e-15);
   // without a hold, the first sample under the window is invalid
-  RangefinderModel no_hold(exact_sensor(), 1);
+  RangefinderModel no_hold(rangefinder_config(exact_sensor()), 1);
   no_hold.observe(0.0, 45e-3);
   no_hold.observe(0.01, 39.9e-3);
   EXPECT_FALSE(no_hold.reading().valid);

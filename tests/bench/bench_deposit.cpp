@@ -99,7 +99,7 @@ void layer(DepositedSurface& s, const SurfaceQuery& skin, int number) {
 
 int main(int argc, char** argv) {
   const double cell = argc > 1 ? std::atof(argv[1]) * 1e-3 : 0.1e-3;
-  SkinSection section;
+  SkinParams section;
   const Eigen::Isometry3d pose = skin_pose(section);
   const SurfaceQuery skin(generate_skin(section, 1).transformed(pose));
   auto start = Clock::now();
