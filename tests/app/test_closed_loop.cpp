@@ -124,9 +124,11 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   const nlohmann::json metrics = read_json(*dir_ / "metrics.json");
   const Csv trace = read_csv(*dir_ / "trace.csv");
   const Csv path = read_csv(*dir_ / "path.csv");
-  ASSERT_EQ(trace.header.size(), 28u);
+  ASSERT_EQ(trace.header.size(), 29u);
   EXPECT_EQ(trace.header.front(), "t");
   EXPECT_EQ(trace.header.back(), "status");
+  // in the converged mode the part of a solve after the measurement is all of it
+  EXPECT_EQ(trace.numbers.at("feedback_us"), trace.numbers.at("solve_us"));
 
   // the interpolated desired normal (7) by Rodrigues' formula, from path.csv
   const auto& px = path.numbers.at("x");
