@@ -123,10 +123,12 @@ TEST_F(ClosedLoop, MetricsAgreeWithTheCsvFilesReadIndependently) {
   const nlohmann::json metrics = read_json(*dir_ / "metrics.json");
   const Csv trace = read_csv(*dir_ / "trace.csv");
   const Csv path = read_csv(*dir_ / "path.csv");
-  // t, 7 q, 7 qd, p, n, k_hat to solve_us (6), true_p, belief, skin_d, progress, status
-  ASSERT_EQ(trace.header.size(), 38u);
+  // t, 7 q, 7 qd, p, n, k_hat to feedback_us (7), true_p, belief, skin_d, progress, status
+  ASSERT_EQ(trace.header.size(), 39u);
   EXPECT_EQ(trace.header.front(), "t");
   EXPECT_EQ(trace.header.back(), "status");
+  // in the converged mode the part of a solve after the measurement is all of it
+  EXPECT_EQ(trace.numbers.at("feedback_us"), trace.numbers.at("solve_us"));
 
   // the interpolated desired normal (7) by Rodrigues' formula, from path.csv
   const auto& px = path.numbers.at("x");
