@@ -5,17 +5,17 @@
 
 namespace ppfc::app {
 
-double samples_per_fit(const ScanSection& scan) {
+double samples_per_fit(const ScanParams& scan) {
   return M_PI * scan.normal_radius_mm * scan.normal_radius_mm / (scan.spacing_mm * scan.spacing_mm);
 }
 
 // sqrt(2) sz sqrt(12 / N) / (sqrt(3) r), in degrees
-double estimated_normal_noise_deg(const ScanSection& scan) {
+double estimated_normal_noise_deg(const ScanParams& scan) {
   return std::sqrt(2.0) * scan.noise_std_mm * std::sqrt(12.0 / samples_per_fit(scan)) /
          (std::sqrt(3.0) * scan.normal_radius_mm) * 180.0 / M_PI;
 }
 
-std::string scan_noise_warning(const ScanSection& scan) {
+std::string scan_noise_warning(const ScanParams& scan) {
   const double noise = estimated_normal_noise_deg(scan);
   if (!scan.enabled || !(noise > kFollowableNormalNoiseDeg)) return "";
   // the estimate falls as 1 / r^2 (N grows as r^2, L as r)

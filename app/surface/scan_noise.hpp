@@ -18,21 +18,21 @@
 
 #include <string>
 
-#include "scenario/scenario.hpp"
+#include "surface/params.hpp"
 
 namespace ppfc::app {
 
 inline constexpr double kFollowableNormalNoiseDeg = 3.0;
 
 // the plane fits' estimated normal noise, deg (0 without depth noise)
-double estimated_normal_noise_deg(const ScanSection& scan);
+double estimated_normal_noise_deg(const ScanParams& scan);
 
 // the samples each plane fit holds, about
-double samples_per_fit(const ScanSection& scan);
+double samples_per_fit(const ScanParams& scan);
 
 // "" when the estimate is within kFollowableNormalNoiseDeg (or the scan is
 // off), else a warning that names the keys and the smallest radius that
 // keeps the estimate within it
-std::string scan_noise_warning(const ScanSection& scan);
+std::string scan_noise_warning(const ScanParams& scan);
 
 }  // namespace ppfc::app

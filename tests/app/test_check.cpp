@@ -35,7 +35,16 @@ fs::path copy_baselines(const fs::path& dir) {
   std::string text = test::read_text(kBaselines);
   const std::string base = kRegression.string() + "/";
   text = std::regex_replace(text, std::regex("file: "), "file: " + base);
-  text = std::regex_replace(text, std::regex("overlays: \\["), "overlays: [" + base);
+  // every overlay of a list, each a path relative to the baselines' folder
+  std::string out;
+  const std::regex list("overlays: \\[([^\\]]*)\\]");
+  auto from = text.cbegin();
+  for (std::smatch m; std::regex_search(from, text.cend(), m, list); from = m.suffix().first) {
+    out.append(m.prefix().first, m.prefix().second);
+    out +=
+        "overlays: [" + base + std::regex_replace(m[1].str(), std::regex(", "), ", " + base) + "]";
+  }
+  text = out.append(from, text.cend());
   const fs::path file = dir / "baselines.yaml";
   std::ofstream(file) << text;
   return file;
@@ -136,7 +145,7 @@ TEST(RegressionGate, ATwentyPercentChangeOfAPlusMetricFailsOnThatMetric) {
   only.only = {"plus_raster"};
   const CheckResult unedited = run_check(copy_baselines(dir).string(), only);
   EXPECT_TRUE(unedited.passed) << check_table(unedited);
-  EXPECT_EQ(unedited.rows.size(), 21u) << check_table(unedited);  // the outcome and 20 metrics
+  EXPECT_EQ(unedited.rows.size(), 29u) << check_table(unedited);  // the outcome and 28 metrics
   for (const std::string metric : {"tracking_rms_mm", "layer_height_rms_error_mm"}) {
     for (const double factor : {1.2, 0.8}) {
       const fs::path file = copy_baselines(dir);
@@ -149,7 +158,7 @@ TEST(RegressionGate, ATwentyPercentChangeOfAPlusMetricFailsOnThatMetric) {
       // a baseline above what the run measures: the run is better than it says
       EXPECT_EQ(failed[0].verdict, factor > 1 ? "CHANGED (better)" : "WORSE");
       EXPECT_LT(failed[0].tolerance, 0.06 * failed[0].now);  // 5 % of the value, no floor
-      EXPECT_NE(check_table(r).find("REGRESSION: 21 checks, 1 failed"), std::string::npos)
+      EXPECT_NE(check_table(r).find("REGRESSION: 29 checks, 1 failed"), std::string::npos)
           << check_table(r);
     }
   }

@@ -77,8 +77,8 @@ TEST(CommandLine, CheckOnlyRunsTheNamedScenarioAndQuietSilencesItsProgress) {
   const fs::path dir = test::fresh_dir("command_line", "check_only");
   const Outcome loud = ppfc_sim(dir, "check " + kBaselines + " --only plus_raster");
   EXPECT_EQ(loud.exit_code, 0) << loud.out << loud.err;
-  EXPECT_NE(loud.out.find("PASSED: 21 checks, 0 failed"), std::string::npos) << loud.out;
-  EXPECT_EQ(loud.err.rfind("plus_raster: 21 checks, 0 failed, ", 0), 0u) << loud.err;
+  EXPECT_NE(loud.out.find("PASSED: 29 checks, 0 failed"), std::string::npos) << loud.out;
+  EXPECT_EQ(loud.err.rfind("plus_raster: 29 checks, 0 failed, ", 0), 0u) << loud.err;
   const Outcome quiet = ppfc_sim(dir, "check " + kBaselines + " --only plus_raster --quiet");
   EXPECT_EQ(quiet.exit_code, 0);
   EXPECT_EQ(quiet.err, "");

@@ -40,6 +40,7 @@ std::string unit_of_name(const std::string& name) {
     if (ends(std::string("_") + unit)) return unit;
   }
   const std::set<std::string> counts = {"solver_failures",
+                                        "qp_limit_steps",
                                         "solve_overruns",
                                         "solves_not_converged",
                                         "printed_points",
