@@ -9,10 +9,9 @@ namespace ppfc::app {
 
 namespace {
 
-// control periods beyond the deviation that end the run: more than max_s
-int lost_steps_limit(const Scenario& s) {
-  return 1 + static_cast<int>(
-                 std::floor(s.sim.max_path_deviation_s / (s.controller.dt_ms * 1e-3) + 1e-9));
+// control periods beyond a limit that end the run: more than max_s
+int steps_limit(const Scenario& s, double max_s) {
+  return 1 + static_cast<int>(std::floor(max_s / (s.controller.dt_ms * 1e-3) + 1e-9));
 }
 
 // arc length reached along the path, 0 to 1
@@ -48,7 +47,10 @@ PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
       achievable_(w.achievable_tool_path),
       max_deviation_(w.scenario.sim.max_path_deviation_mm * 1e-3),
       max_gap_deviation_(w.scenario.sim.max_gap_deviation_mm * 1e-3),
-      lost_steps_limit_(lost_steps_limit(w.scenario)),
+      lost_steps_limit_(steps_limit(w.scenario, w.scenario.sim.max_path_deviation_s)),
+      target_gap_(w.scenario.layer_height.target_mm * 1e-3),
+      max_gap_error_(w.scenario.sim.max_gap_error_mm * 1e-3),
+      gap_steps_limit_(steps_limit(w.scenario, w.scenario.sim.max_gap_error_s)),
       controller_(path_controller(w.scenario, w.model, w.path)),
       input_(w.model.dof()),
       output_(w.model.dof()),
@@ -81,14 +83,21 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
   return r.qd_command;
 }
 
-std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p) {
+std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p, double true_gap) {
   progress_ = std::max(progress_, completion(path_, location_));
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
   const bool far = d.across > max_deviation_ || d.along_normal > max_gap_deviation_;
   lost_steps_ = far ? lost_steps_ + 1 : 0;
+  // nor one that drives the nozzle into the skin or holds it off its layer
+  const bool in_skin = !(true_gap >= 0.0);
+  const bool off_band = in_skin || !(std::abs(true_gap - target_gap_) <= max_gap_error_);
+  in_skin_steps_ = in_skin && std::isfinite(true_gap) ? in_skin_steps_ + 1 : 0;
+  off_band_steps_ = off_band ? off_band_steps_ + 1 : 0;
   if (status_ == StepStatus::path_complete) return Outcome::completed;
   if (lost_steps_ >= lost_steps_limit_) return Outcome::lost_path;
+  if (in_skin_steps_ >= gap_steps_limit_) return Outcome::nozzle_in_skin;
+  if (off_band_steps_ >= gap_steps_limit_) return Outcome::gap_lost;
   if (status_ == StepStatus::stopped) return Outcome::controller_stopped;
   return std::nullopt;
 }

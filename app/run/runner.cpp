@@ -224,12 +224,18 @@ Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin)
   return {nozzle, belief, gap_now};
 }
 
+// a path whose end was reached is completed only when it was printed
+Outcome print_outcome(const Scenario& s, const RunMetrics& m) {
+  const bool printed = m.path_coverage >= s.sim.min_path_coverage;
+  return m.outcome == Outcome::completed && !printed ? Outcome::not_printed : m.outcome;
+}
+
 // the approach ends when the gap has settled (printing turns true); the
 // print ends the run. The run's outcome when it ends here
 std::optional<Outcome> next_phase(ApproachPhase& approach, PrintPhase& print,
-                                  const SensorReading& reading, double t,
+                                  const SensorReading& reading, double t, const Sight& sight,
                                   const Eigen::Vector3d& tool, bool& printing) {
-  if (printing) return print.outcome(tool);
+  if (printing) return print.outcome(tool, sight.nozzle.gap);
   printing = approach.settled(reading);
   if (!printing && approach.timed_out(t)) return Outcome::approach_failed;
   return std::nullopt;
@@ -249,6 +255,7 @@ void finish_run(const World& w, const SimulatedRobot& robot, const RangefinderMo
   m.bead_volume_cv = bead.cv;
   recorder.set_volumes(bead.per_row);
   truth_metrics(w, recorder.trace(), recorder.deposit(), m);
+  m.outcome = print_outcome(w.scenario, m);
   if (!options.out_dir.empty()) write_run_outputs(options.out_dir, w, m, recorder.deposit());
   clock.lap(clock.post);
   set_timing(clock, recorder, m);
@@ -307,7 +314,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     recorder.record(std::move(row), reading, sight.nozzle, m);
     if (observer) observer(recorder.trace(), recorder.deposit());
     if (const std::optional<Outcome> end =
-            next_phase(approach, print, reading, t, kin.p, printing)) {
+            next_phase(approach, print, reading, t, sight, kin.p, printing)) {
       m.outcome = *end;
       break;
     }

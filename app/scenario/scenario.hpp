@@ -248,6 +248,14 @@ struct SimSection {
   // the skin, or into it), judged apart: a gap held off its target by a
   // misreading sensor is the layer-height controller's, not a lost path
   double max_gap_deviation_mm = 10.0;
+  // the print is not a print when the true gap under the nozzle (on the
+  // skin as it is, not as the robot sees it) stays beyond h_d +-
+  // max_gap_error_mm, or below zero (the nozzle in the skin), for longer
+  // than max_gap_error_s (gap_lost, nozzle_in_skin), or when the path's end
+  // is reached with less than min_path_coverage of it printed (not_printed)
+  double max_gap_error_mm = 0.8;
+  double max_gap_error_s = 0.2;
+  double min_path_coverage = 0.7;
   PlantKind plant = PlantKind::mujoco;
   bool friction = true;  // Gaz et al.'s joint friction in the plant
   // the robot's joint velocity interface (sim/joint_controller.hpp): a

@@ -242,6 +242,13 @@ std::vector<Key> make_schema() {
       real("sim.max_gap_deviation_mm", field(&S::sim, &SM::max_gap_deviation_mm), positive(), "mm",
            "stop as lost_path when this far from the path along its normal for "
            "max_path_deviation_s"),
+      real("sim.max_gap_error_mm", field(&S::sim, &SM::max_gap_error_mm), positive(), "mm",
+           "stop as gap_lost when the true gap is this far from h_d for max_gap_error_s"),
+      real("sim.max_gap_error_s", field(&S::sim, &SM::max_gap_error_s), non_negative(), "s",
+           "how long the true gap may stay beyond max_gap_error_mm, or the nozzle in the skin "
+           "(nozzle_in_skin)"),
+      real("sim.min_path_coverage", field(&S::sim, &SM::min_path_coverage), probability(), "",
+           "a path's end reached with less of it printed (path_coverage) is not_printed"),
       choice("sim.plant", field(&S::sim, &SM::plant),
              {{"mujoco", PlantKind::mujoco}, {"kinematic", PlantKind::kinematic}},
              "MuJoCo's Panda, or joints that follow the commands exactly"),

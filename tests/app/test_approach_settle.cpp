@@ -111,12 +111,19 @@ TEST(ApproachSettle, SettlesAndPrintsWithEncoderNoiseUpToFiveTimesTenToTheMinusF
       const std::string what =
           std::string(plus ? "PPFC+" : "paper") + ", noise " + std::to_string(noise) + " rad";
       EXPECT_NE(r.metrics.outcome, Outcome::approach_failed) << what;
-      EXPECT_LT(approach_time(r), 10.0) << what;
+      // within 1.5 times the settle time measured on 2026-12-24 (0.61 s for
+      // PPFC+, 1.45 s for the paper's, at either noise; docs/results/trust.md)
+      EXPECT_LT(approach_time(r), plus ? 0.9 : 2.15) << what;
       // PPFC+ prints the path; the paper's controller, fed the noisy
       // velocity (sqrt(2) sigma / 1 ms), loses it (docs/realism.md)
       if (plus) {
         EXPECT_EQ(r.metrics.outcome, Outcome::completed) << what;
         EXPECT_GT(r.metrics.path_coverage, 0.95) << what;
+        // the noise's tracking, 0.043 mm at 2e-5 rad and 0.102 mm at 5e-5,
+        // within a factor 1.5 either way
+        const double measured = noise < 3e-5 ? 0.043 : 0.102;
+        EXPECT_LT(r.metrics.tracking_rms_mm, 1.48 * measured) << what;
+        EXPECT_GT(r.metrics.tracking_rms_mm, measured / 1.48) << what;
       }
       std::printf("%s: %s after an approach of %.2f s, tracking rms %.4f mm\n", what.c_str(),
                   outcome_text(r.metrics.outcome), approach_time(r), r.metrics.tracking_rms_mm);

@@ -173,7 +173,8 @@ TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
             src() +
                 ":2:3: key 'sim.colour': unknown key, expected one of timestep_ms, "
                 "time_limit_s, max_path_deviation_mm, max_path_deviation_s, "
-                "max_gap_deviation_mm, plant, friction, "
+                "max_gap_deviation_mm, max_gap_error_mm, max_gap_error_s, min_path_coverage, "
+                "plant, friction, "
                 "joint_bandwidth_hz, joint_damping_ratio, friction_compensation, "
                 "command_latency_ms");
   EXPECT_EQ(
