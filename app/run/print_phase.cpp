@@ -79,13 +79,21 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
   return r.qd_command;
 }
 
-std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p) {
+std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p, double true_gap) {
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
   const bool far = d.across > limits_.max_deviation || d.along_normal > limits_.max_gap_deviation;
   lost_steps_ = far ? lost_steps_ + 1 : 0;
+  // nor one that drives the nozzle into the skin or holds it off its layer
+  const bool in_skin = !(true_gap >= 0.0);
+  const bool off_band =
+      in_skin || !(std::abs(true_gap - limits_.target_gap) <= limits_.max_gap_error);
+  in_skin_steps_ = in_skin && std::isfinite(true_gap) ? in_skin_steps_ + 1 : 0;
+  off_band_steps_ = off_band ? off_band_steps_ + 1 : 0;
   if (status_ == StepStatus::path_complete) return Outcome::completed;
   if (lost_steps_ >= limits_.lost_steps) return Outcome::lost_path;
+  if (in_skin_steps_ >= limits_.gap_steps) return Outcome::nozzle_in_skin;
+  if (off_band_steps_ >= limits_.gap_steps) return Outcome::gap_lost;
   if (status_ == StepStatus::stopped) return Outcome::controller_stopped;
   return std::nullopt;
 }

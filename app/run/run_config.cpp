@@ -38,9 +38,15 @@ PrintLimits print_limits(const Scenario& s) {
   PrintLimits p;
   p.max_deviation = from_mm(s.sim.max_path_deviation_mm);
   p.max_gap_deviation = from_mm(s.sim.max_gap_deviation_mm);
-  p.lost_steps =
-      1 +
-      static_cast<int>(std::floor(s.sim.max_path_deviation_s / from_ms(s.controller.dt_ms) + 1e-9));
+  // control periods beyond a limit that end the run: more than max_s
+  const auto steps_beyond = [&s](double max_s) {
+    return 1 + static_cast<int>(std::floor(max_s / from_ms(s.controller.dt_ms) + 1e-9));
+  };
+  p.lost_steps = steps_beyond(s.sim.max_path_deviation_s);
+  p.target_gap = from_mm(s.layer_height.target_mm);
+  p.max_gap_error = from_mm(s.sim.max_gap_error_mm);
+  p.gap_steps = steps_beyond(s.sim.max_gap_error_s);
+  p.min_path_coverage = s.sim.min_path_coverage;
   return p;
 }
 

@@ -204,11 +204,17 @@ Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin)
   return sight;
 }
 
+// a path whose end was reached is completed only when it was printed
+Outcome print_outcome(const PrintLimits& limits, const RunMetrics& m) {
+  const bool printed = m.path_coverage >= limits.min_path_coverage;
+  return m.outcome == Outcome::completed && !printed ? Outcome::not_printed : m.outcome;
+}
+
 // the approach ends when the gap has settled (printing turns true); the
 // print ends the run. The run's outcome when it ends here
 std::optional<Outcome> next_phase(RunParts& parts, const SensorReading& reading, double t,
-                                  const Eigen::Vector3d& tool, bool& printing) {
-  if (printing) return parts.print.outcome(tool);
+                                  const Sight& sight, const Eigen::Vector3d& tool, bool& printing) {
+  if (printing) return parts.print.outcome(tool, sight.nozzle.gap);
   printing = parts.approach.settled(reading);
   if (!printing && parts.approach.timed_out(t)) return Outcome::approach_failed;
   return std::nullopt;
@@ -233,6 +239,7 @@ RunResult finish_run(const World& w, RunParts& parts, Outcome outcome,
   trace_metrics(w, parts.recorder.trace(), m, printed);
   bead_metrics(w, parts.recorder, m);
   add_counts(parts, m);
+  m.outcome = print_outcome(w.config.print, m);
   m.sim_duration_s = parts.robot.plant().time();
   m.wall_time_s = wall_s;
   m.realtime_factor = m.sim_duration_s / std::max(m.wall_time_s, 1e-9);
@@ -292,7 +299,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, sight.nozzle);
     if (observer) observer(recorder.trace(), recorder.deposit());
-    if (const std::optional<Outcome> end = next_phase(parts, reading, t, kin.p, printing)) {
+    if (const std::optional<Outcome> end = next_phase(parts, reading, t, sight, kin.p, printing)) {
       outcome = *end;
       break;
     }

@@ -94,7 +94,9 @@ TEST_F(Elastic, ReadOnTheLinkSidePPFCPlusLosesThePathUndampedAndPrintsAtTheLabsD
   std::printf("zeta 0.05: %s, tracking %.4f mm; zeta 0.5: %s, tracking %.4f mm\n",
               outcome_text(ringing.outcome), ringing.tracking_rms_mm, outcome_text(damped.outcome),
               damped.tracking_rms_mm);
-  EXPECT_EQ(ringing.outcome, Outcome::lost_path);
+  // the undamped ringing drives the nozzle into the skin before it leaves the
+  // path: the gap rule (sim.max_gap_error_s) ends the run first
+  EXPECT_EQ(ringing.outcome, Outcome::nozzle_in_skin);
   EXPECT_EQ(damped.outcome, Outcome::completed);
   // docs/realism.md: 0.0060 mm at zeta 0.5, seed 1
   EXPECT_NEAR(damped.tracking_rms_mm, 0.0060, 0.00005);

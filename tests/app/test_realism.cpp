@@ -174,10 +174,15 @@ TEST(Realism, AParallelMountBesideTheNozzleMisreadsTheForearmByItsDrop) {
   // drop at each printed step comes from the ellipse's own equation at the
   // step's pose (forward kinematics of the trace's joints), not from a mesh
   const fs::path dir = fresh_dir("forearm");
-  const Scenario s = scenario(kShort,
-                              with(kNoCalibration, {"skin.bumps=0", "skin.wound_depth_mm=0",
-                                                    "rangefinder.offset_mm=[0,15,0]"}),
-                              true);
+  const Scenario s =
+      scenario(kShort,
+               with(kNoCalibration,
+                    {"skin.bumps=0", "skin.wound_depth_mm=0", "rangefinder.offset_mm=[0,15,0]",
+                     // the misread itself is measured here, so
+                     // the run is not stopped for the gap it
+                     // causes (PrintOutcome tests that stop)
+                     "sim.max_gap_error_s=1000", "sim.min_path_coverage=0"}),
+               true);
   const RunResult r = run(s, dir, true);
   ASSERT_EQ(r.metrics.outcome, Outcome::completed);
   const RobotModel model = RobotModel::from_urdf_file(s.robot.urdf, "panda_link0", "panda_tool");
