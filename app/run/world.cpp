@@ -212,6 +212,20 @@ Planned plan_seen(const Scenario& s, const RunConfig& c, const RobotModel& model
   return {std::move(plan), std::move(path), std::move(q_start), std::move(perceived)};
 }
 
+// what validate and run print before the run: a mount that misreads, a
+// scan too noisy for the normals the controller follows
+std::vector<std::string> world_warnings(const Scenario& s, const RunConfig& c,
+                                        const RobotModel& model,
+                                        const Eigen::Vector3d& approach_end, const Planned& planned,
+                                        const SurfaceQuery& seen) {
+  std::vector<std::string> warnings;
+  check_mount(s, c, model, approach_end, planned.q_start, seen, *planned.perceived, warnings);
+  if (const std::string noisy = scan_noise_warning(s.scan); !noisy.empty()) {
+    warnings.push_back(noisy);
+  }
+  return warnings;
+}
+
 }  // namespace
 
 World build_world(const Scenario& s) {
@@ -248,12 +262,8 @@ World build_world(const Scenario& s) {
   }
   const SurfaceQuery& seen = robot_skin ? *robot_skin : *truth;
   Eigen::Matrix3Xd achievable = achievable_tool_path(s, config, seen, planned.path);
-  std::vector<std::string> warnings;
-  check_mount(s, config, model, achievable.col(0), planned.q_start, seen, *planned.perceived,
-              warnings);
-  if (const std::string noisy = scan_noise_warning(s.scan); !noisy.empty()) {
-    warnings.push_back(noisy);
-  }
+  std::vector<std::string> warnings =
+      world_warnings(s, config, model, achievable.col(0), planned, seen);
   IntendedPath intended = intended_path(planned.path, error, *truth);
   return {s,
           std::move(config),
