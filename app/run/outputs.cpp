@@ -4,6 +4,7 @@
 
 #include "metrics/metrics.hpp"
 #include "run/truth.hpp"
+#include "scenario/units.hpp"
 
 namespace ppfc::app {
 
@@ -30,7 +31,7 @@ std::function<double(const TraceRow&)> tracking_of(const World& w) {
   const auto path = std::make_shared<const MovingAchievablePath>(
       w.path, w.achievable_tool_path, w.skin_seen_by_robot(), w.config.layer_height.target);
   return [path](const TraceRow& row) {
-    return path->distance(tracked_point(*path, row), Eigen::Vector3d::Zero()) * 1e3;
+    return to_mm(path->distance(tracked_point(*path, row), Eigen::Vector3d::Zero()));
   };
 }
 

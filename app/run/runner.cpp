@@ -16,6 +16,7 @@
 #include "run/robot.hpp"
 #include "run/truth.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "scenario/units.hpp"
 
 namespace ppfc::app {
 
@@ -137,7 +138,7 @@ class StepClock {
 void set_timing(const StepClock& c, const StepRecorder& recorder, RunMetrics& m) {
   const double steps = static_cast<double>(std::max<std::size_t>(recorder.trace().size(), 1));
   double solve_s = 0;
-  for (const TraceRow& r : recorder.trace()) solve_s += r.solve_us * 1e-6;
+  for (const TraceRow& r : recorder.trace()) solve_s += from_us(r.solve_us);
   const double per_step = 1e6 / steps;
   m.timing_solver_us = solve_s * per_step;
   m.timing_controller_us = std::max(0.0, c.controller - solve_s) * per_step;

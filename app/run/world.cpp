@@ -10,6 +10,7 @@
 #include "run/rangefinder.hpp"
 #include "run/robot.hpp"
 #include "run/run_config.hpp"
+#include "scenario/units.hpp"
 #include "surface/mesh_io.hpp"
 #include "surface/scan_noise.hpp"
 #include "surface/skin.hpp"
@@ -58,7 +59,7 @@ Eigen::VectorXd start_configuration(const Scenario& s, const RunConfig& c, const
   const IkResult ik = solve_tool_ik(model, start, path.normal(0), seed);
   if (!ik.converged) {
     fail(s, "the arm cannot reach the approach pose above path point 0 (" +
-                std::to_string(ik.position_error * 1e3) + " mm, " +
+                std::to_string(to_mm(ik.position_error)) + " mm, " +
                 std::to_string(ik.axis_error * 180 / M_PI) + " deg off)");
   }
   Eigen::VectorXd q = ik.q;
@@ -67,9 +68,9 @@ Eigen::VectorXd start_configuration(const Scenario& s, const RunConfig& c, const
     const IkResult r = solve_tool_ik(model, path.point(k), path.normal(k), q);
     if (!r.converged) {
       fail(s, "the arm cannot reach path point " + std::to_string(k) + " at (" +
-                  std::to_string(path.point(k).x() * 1e3) + ", " +
-                  std::to_string(path.point(k).y() * 1e3) + ", " +
-                  std::to_string(path.point(k).z() * 1e3) + ") mm within its joint limits");
+                  std::to_string(to_mm(path.point(k).x())) + ", " +
+                  std::to_string(to_mm(path.point(k).y())) + ", " +
+                  std::to_string(to_mm(path.point(k).z())) + ") mm within its joint limits");
     }
     q = r.q;
   }
@@ -127,7 +128,7 @@ std::optional<SkinScan> scanned_skin(const Scenario& s, const SurfaceQuery& trut
 
 std::string mm(double metres) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.2f mm", metres * 1e3);
+  std::snprintf(text, sizeof text, "%.2f mm", to_mm(metres));
   return text;
 }
 
