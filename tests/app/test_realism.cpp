@@ -43,25 +43,6 @@ const std::string kLab = kSource + "/scenarios/realism/lab.yaml";
 
 fs::path fresh_dir(const std::string& name) { return test::fresh_dir("realism", name); }
 
-// a CSV file's columns by header name, read here without the testbed's readers
-std::map<std::string, std::vector<double>> read_columns(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  std::map<std::string, std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::stringstream cells(line);
-    std::string cell;
-    for (std::size_t c = 0; c < names.size() && std::getline(cells, cell, ','); ++c) {
-      out[names[c]].push_back(cell == "nan" ? std::nan("") : std::atof(cell.c_str()));
-    }
-  }
-  return out;
-}
-
 Scenario scenario(const std::string& file, const std::vector<std::string>& sets,
                   bool plus = false) {
   Scenario s = load_scenario(file);
@@ -100,7 +81,7 @@ TEST(Realism, ADriftAcrossTheLinesMovesTheBeadByTheDriftItself) {
           .metrics;
   ASSERT_EQ(still.outcome, Outcome::completed);
   ASSERT_EQ(drift.outcome, Outcome::completed);
-  const std::vector<double> t = read_columns(drift_dir / "deposit.csv").at("t");
+  const std::vector<double> t = test::csv_columns(drift_dir / "deposit.csv").at("t");
   double sum = 0;
   for (double time : t) sum += std::pow(0.4 / 60.0 * time, 2);
   const double drift_rms = std::sqrt(sum / t.size());
@@ -221,9 +202,9 @@ TEST(Realism, TheTruthMetricsAgreeWithTheRunsFilesReadIndependently) {
   const fs::path dir = fresh_dir("truth");
   const Scenario short_scenario = scenario(kShort, {});
   const RunMetrics m = run(short_scenario, dir).metrics;
-  const auto deposit = read_columns(dir / "deposit.csv");
-  const auto intended = read_columns(dir / "intended_path.csv");
-  const auto trace = read_columns(dir / "trace.csv");
+  const auto deposit = test::csv_columns(dir / "deposit.csv");
+  const auto intended = test::csv_columns(dir / "intended_path.csv");
+  const auto trace = test::csv_columns(dir / "trace.csv");
   const std::size_t points = intended.at("x").size();
   const auto at = [&](const std::map<std::string, std::vector<double>>& c, const char* x,
                       const char* y, const char* z, std::size_t k) {

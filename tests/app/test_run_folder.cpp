@@ -30,25 +30,6 @@ namespace fs = std::filesystem;
 const std::string kSource = PPFC_SOURCE_DIR;
 const std::string kShort = kSource + "/scenarios/short.yaml";
 
-// a CSV file's columns by header name, read here without the folder's reader
-std::map<std::string, std::vector<double>> columns(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  std::map<std::string, std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::stringstream cells(line);
-    std::string cell;
-    for (std::size_t c = 0; c < names.size() && std::getline(cells, cell, ','); ++c) {
-      out[names[c]].push_back(cell == "nan" ? std::nan("") : std::atof(cell.c_str()));
-    }
-  }
-  return out;
-}
-
 std::vector<Eigen::Vector3d> points(const std::map<std::string, std::vector<double>>& c,
                                     const std::string& x, const std::string& y,
                                     const std::string& z) {
@@ -155,8 +136,8 @@ class RobotErrors : public ::testing::TestWithParam<bool> {
 TEST_P(RobotErrors, TrackingRecomputedFromTheFilesIsTheMetric) {
   const nlohmann::json metrics = read_json(dir() / "metrics.json");
   ASSERT_EQ(metrics.at("outcome"), "completed");
-  const auto printed = columns(dir() / "printed.csv");
-  const auto achievable = points(columns(dir() / "achievable_path.csv"), "x", "y", "z");
+  const auto printed = test::csv_columns(dir() / "printed.csv");
+  const auto achievable = points(test::csv_columns(dir() / "achievable_path.csv"), "x", "y", "z");
   const auto tracked = points(printed, "tracked_x", "tracked_y", "tracked_z");
   ASSERT_EQ(static_cast<int>(tracked.size()), metrics.at("printed_points").get<int>());
   std::vector<double> mm;
@@ -176,8 +157,8 @@ TEST_P(RobotErrors, TrackingRecomputedFromTheFilesIsTheMetric) {
   // 30 mm) with offsets under 1 mm the tangent-plane reading is good to
   // |o|^2 / 2R < 0.02 mm, and a normal that turns 1 deg per path point to
   // another 0.02 mm
-  const auto trace = columns(dir() / "trace.csv");
-  const auto path = columns(dir() / "path.csv");
+  const auto trace = test::csv_columns(dir() / "trace.csv");
+  const auto path = test::csv_columns(dir() / "path.csv");
   const auto normals = points(path, "nx", "ny", "nz");
   std::vector<double> naive;
   double apart = 0, off_reference = 0;
@@ -205,7 +186,7 @@ TEST_P(RobotErrors, TrackingRecomputedFromTheFilesIsTheMetric) {
 TEST(RobotErrorsNotAbsorbed, TheBeliefIsTheControllersPositionLessThePlantsNozzle) {
   // not absorbed by the registration: the robot's view is its own forward
   // kinematics against the plant's nozzle, to rounding
-  const auto trace = columns(errors_run(false).dir / "trace.csv");
+  const auto trace = test::csv_columns(errors_run(false).dir / "trace.csv");
   double largest = 0;
   for (std::size_t i = 0; i < trace.at("t").size(); ++i) {
     for (const char* a : {"x", "y", "z"}) {
@@ -251,8 +232,8 @@ TEST_P(RobotErrors, TheFolderReadsBackAsTheRunWroteIt) {
 
 TEST_P(RobotErrors, EverySampledMetricIsTheStatisticOfItsColumn) {
   const nlohmann::json m = read_json(dir() / "metrics.json");
-  const auto printed = columns(dir() / "printed.csv");
-  const auto deposit = columns(dir() / "deposit.csv");
+  const auto printed = test::csv_columns(dir() / "printed.csv");
+  const auto deposit = test::csv_columns(dir() / "deposit.csv");
   const auto finite = [](std::vector<double> v) {
     v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
             v.end());

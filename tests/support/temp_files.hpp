@@ -11,9 +11,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -88,6 +91,26 @@ std::string error_of(F&& f) {
     return e.what();
   }
   return "";
+}
+
+// a CSV file's numeric columns by header name, read here without the
+// testbed's readers (an independent reading of a run folder's files)
+inline std::map<std::string, std::vector<double>> csv_columns(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; c < names.size() && std::getline(cells, cell, ','); ++c) {
+      out[names[c]].push_back(cell == "nan" ? std::nan("") : std::atof(cell.c_str()));
+    }
+  }
+  return out;
 }
 
 }  // namespace ppfc::test
