@@ -42,14 +42,16 @@ TEST(MountCompensation, AParallelMountBesideTheNozzlePrintsWithThePlannedSurface
         off.true_gap_max_error_mm, off.nozzle_contacts, outcome_text(on.outcome), on.path_coverage,
         on.true_gap_rms_error_mm, on.true_gap_max_error_mm, on.nozzle_contacts,
         on.sensor_invalid_readings);
-    // uncompensated: the nozzle held about 1.35 mm inside the skin
-    EXPECT_GT(off.true_gap_rms_error_mm, 1.0) << name;
-    EXPECT_LT(off.path_coverage, 0.5) << name;
+    // uncompensated: the nozzle driven into the skin, and the run stopped
+    // for it (measured 2026-12-25: true gap rms 2.404 / 2.457 mm, coverage 0)
+    EXPECT_EQ(off.outcome, Outcome::nozzle_in_skin) << name;
+    EXPECT_GT(off.true_gap_rms_error_mm, 1.6) << name;
+    EXPECT_LT(off.path_coverage, 0.05) << name;
     // compensated: printed, out of the skin, within the calibration error's residual
     EXPECT_EQ(on.outcome, Outcome::completed) << name;
     EXPECT_GT(on.path_coverage, 0.95) << name;
     EXPECT_EQ(on.nozzle_contacts, 0) << name;
-    EXPECT_LT(on.true_gap_max_error_mm, 0.6) << name;
+    EXPECT_LT(on.true_gap_max_error_mm, 0.49) << name;  // measured 0.327 / 0.336 mm
   }
 }
 
