@@ -5,7 +5,7 @@ set(fuzz_libraries
   fuzz_sweep ppfc_scenario
   fuzz_tune ppfc_tune
   fuzz_baselines ppfc_check
-  fuzz_preset ppfc_compare)
+  fuzz_preset ppfc_budget)
 while(fuzz_libraries)
   list(POP_FRONT fuzz_libraries target library)
   add_executable(${target} ${target}.cpp)

@@ -4,7 +4,7 @@
 // (its sections as error sources).
 //   scripts/fuzz.sh    (the corpus: scenarios/realism/, scenarios/tuned/)
 
-#include "compare/budget.hpp"
+#include "budget/budget.hpp"
 #include "fuzz_support.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
