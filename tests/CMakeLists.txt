@@ -31,7 +31,7 @@ target_link_libraries(test_gap_check PRIVATE ppfc_reference ppfc_bench_support
 add_subdirectory(app)
 add_subdirectory(bench)
 
-# the regression gate on the error metrics (issue 4): ppfc-sim check against
+# the regression gate on the error metrics: ppfc-sim check against
 # scenarios/regression/baselines.yaml, with JUnit XML for CI dashboards
 add_test(NAME regression_gate
          COMMAND ppfc-sim check ${PROJECT_SOURCE_DIR}/scenarios/regression/baselines.yaml
@@ -42,7 +42,7 @@ add_test(NAME regression_gate
 add_executable(ppfc-kill-at-rows support/kill_at_rows.cpp)
 target_link_libraries(ppfc-kill-at-rows PRIVATE ppfc_warnings)
 
-# batch safety (issue 5): SIGKILL in the middle of a sweep, then --resume
+# batch safety: SIGKILL in the middle of a sweep, then --resume
 add_test(NAME sweep_kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_resume.sh $<TARGET_FILE:ppfc-sim>
                  ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
@@ -53,7 +53,7 @@ add_test(NAME merge_exit_code
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/merge_exit_code.sh $<TARGET_FILE:ppfc-sim>
                  ${CMAKE_BINARY_DIR}/merge_exit_code)
 
-# SLURM for real (issue 11): a one-node cluster from the Debian packages runs
+# SLURM for real: a one-node cluster from the Debian packages runs
 # scripts/slurm_sweep.sh (8 trials in 4 shards, then the merge, then one shard
 # cut short and resubmitted with --only); each merged trials.csv must equal a
 # local single run. Skipped (exit 77) where not root.
