@@ -21,15 +21,18 @@ LAYERS = [
     ["common"],                    # app/common: utilities
     ["yaml"],                      # app/yaml: hostile YAML, read safely
     ["sim", "metrics"],            # the MuJoCo plant; the metrics of a trace
-    ["scenario"],                  # the scenario schema, loader and checks
-    ["surface"],                   # skins, meshes, paths on them
+    ["surface"],                   # skins, meshes, paths on them, with their parameters
     ["toolpath"],                  # print regions, infill, pieces and travel, G-code (SI, skin frame)
+    ["scenario"],                  # the scenario schema, loader and checks
     ["deposit"],                   # the bead as a surface over the skin; layers; the fill error
+    ["folder"],                    # the run folder: its one writer and its one reader
     ["run"],                       # one closed-loop run
-    ["render"],                    # pictures of a run; the off-screen context
-    ["report"],                    # the studies' summary.md and pictures
-    ["batch"],                     # the batch engine: jobs on all cores, a study's table and resume
-    ["sweep", "check", "compare", "tune"],  # many runs, the gate, controllers side by side, tuning
+    ["render"],                    # pictures of a run; the off-screen context and the PNG writer
+    ["report"],                    # plain tables, their Markdown and pictures of 2-D figures
+    ["study"],                     # the study engine: jobs on all cores, typed rows, the journal
+    ["sweep", "check", "compare", "tune"],  # one folder per subcommand: sweep (and merge), the
+                                   # gate, controllers side by side, tuning
+    ["budget"],                    # the error budget: compare's runs once per error source
     ["view"],                      # a print in a window (GLFW), replayed or live: on render and run
     ["cli"],                       # app/cli: one struct per subcommand
     ["main"],                      # app/main.cpp: the command line
@@ -79,22 +82,30 @@ def broken_includes(root):
     return out
 
 
-def self_test(root):
-    # a copy with scenario/ including run/ (an upward include) must fail, naming it
+def refuses(root, victim, include, folder):
+    """a copy of the tree with victim including `include` (upward) must fail, naming both"""
     with tempfile.TemporaryDirectory() as tmp:
         for top in ("controller", "app"):
             shutil.copytree(os.path.join(root, top), os.path.join(tmp, top))
-        victim = os.path.join(tmp, "app", "scenario", "checks.cpp")
-        with open(victim, "a") as f:
-            f.write('#include "run/runner.hpp"\n')
+        with open(os.path.join(tmp, victim), "a") as f:
+            f.write('#include "%s"\n' % include)
         r = subprocess.run([sys.executable, os.path.abspath(__file__), tmp],
                            stdout=subprocess.PIPE, text=True)
         print(r.stdout, end="")
-        if r.returncode == 1 and "app/scenario/checks.cpp:" in r.stdout and "'run/'" in r.stdout:
-            print("self-test: the upward include was refused")
-            return 0
-        print("self-test: the upward include was NOT refused (exit %d)" % r.returncode)
-        return 1
+        if r.returncode == 1 and victim + ":" in r.stdout and "'%s/'" % folder in r.stdout:
+            print("self-test: %s including %s was refused" % (victim, include))
+            return True
+        print("self-test: %s including %s was NOT refused (exit %d)" % (victim, include,
+                                                                       r.returncode))
+        return False
+
+
+def self_test(root):
+    # scenario/ including run/, and surface/ including scenario/ (the geometry
+    # has its own parameters and sits below the schema)
+    ok = refuses(root, "app/scenario/checks.cpp", "run/runner.hpp", "run")
+    ok = refuses(root, "app/surface/skin.cpp", "scenario/scenario.hpp", "scenario") and ok
+    return 0 if ok else 1
 
 
 def main():

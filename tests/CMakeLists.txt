@@ -31,24 +31,29 @@ target_link_libraries(test_gap_check PRIVATE ppfc_reference ppfc_bench_support
 add_subdirectory(app)
 add_subdirectory(bench)
 
-# the regression gate on the error metrics (issue 4): ppfc-sim check against
+# the regression gate on the error metrics: ppfc-sim check against
 # scenarios/regression/baselines.yaml, with JUnit XML for CI dashboards
 add_test(NAME regression_gate
          COMMAND ppfc-sim check ${PROJECT_SOURCE_DIR}/scenarios/regression/baselines.yaml
                  --junit ${CMAKE_BINARY_DIR}/regression_gate.xml)
 
-# batch safety (issue 5): SIGKILL in the middle of a sweep, then --resume
+# a study killed at a row known in advance (ptrace: every system call of it
+# stops until the table holds that many rows), for kill_resume.sh and test_resume
+add_executable(ppfc-kill-at-rows support/kill_at_rows.cpp)
+target_link_libraries(ppfc-kill-at-rows PRIVATE ppfc_warnings)
+
+# batch safety: SIGKILL in the middle of a sweep, then --resume
 add_test(NAME sweep_kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_resume.sh $<TARGET_FILE:ppfc-sim>
                  ${PROJECT_SOURCE_DIR}/scenarios/sweeps/calibration.yaml
-                 ${CMAKE_BINARY_DIR}/kill_resume 6)
+                 ${CMAKE_BINARY_DIR}/kill_resume 6 $<TARGET_FILE:ppfc-kill-at-rows>)
 
 # bad input to a subcommand is exit code 2 (main.cpp): merge of a folder that is not a sweep's
 add_test(NAME merge_exit_code
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/merge_exit_code.sh $<TARGET_FILE:ppfc-sim>
                  ${CMAKE_BINARY_DIR}/merge_exit_code)
 
-# SLURM for real (issue 11): a one-node cluster from the Debian packages runs
+# SLURM for real: a one-node cluster from the Debian packages runs
 # scripts/slurm_sweep.sh (8 trials in 4 shards, then the merge, then one shard
 # cut short and resubmitted with --only); each merged trials.csv must equal a
 # local single run. Skipped (exit 77) where not root.
@@ -71,6 +76,22 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME include_layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
 add_test(NAME include_layers_refuse_an_upward_include
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+
+# a metric's name in code is checked by the compiler (metrics/metric_list.hpp): the same file
+# builds with the right names, and fails naming what is misspelt with a typo in a member or in a
+# MetricId
+foreach(variant right member_typo id_typo)
+  add_library(metric_name_${variant} OBJECT EXCLUDE_FROM_ALL metric_names/metric_name.cpp)
+  target_link_libraries(metric_name_${variant} PRIVATE ppfc_metrics)
+  add_test(NAME metric_name_${variant}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target metric_name_${variant})
+endforeach()
+target_compile_definitions(metric_name_member_typo PRIVATE PPFC_MEMBER_TYPO)
+target_compile_definitions(metric_name_id_typo PRIVATE PPFC_ID_TYPO)
+set_tests_properties(metric_name_member_typo PROPERTIES PASS_REGULAR_EXPRESSION
+  "has no member named [^ ]*tracking_rms[^_a-z]")
+set_tests_properties(metric_name_id_typo PROPERTIES PASS_REGULAR_EXPRESSION
+  "tracking_rms[^_a-z][^ ]* is not a member of [^ ]*ppfc::app::MetricId")
 
 # the metric tables of README.md and docs/usage.md are the registry's (ppfc-sim metrics
 # --markdown); scripts/metric_tables.py rewrites them. Without ppfc-sim the scripts that read

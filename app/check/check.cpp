@@ -6,12 +6,12 @@
 #include <ctime>
 #include <sstream>
 
-#include "batch/jobs.hpp"
 #include "check/baselines.hpp"
 #include "common/atomic_write.hpp"
 #include "metrics/metric_facts.hpp"
 #include "metrics/metrics.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "study/jobs.hpp"
 #include "yaml/values.hpp"
 
 namespace ppfc::app {
@@ -119,7 +119,7 @@ CheckResult run_check(const std::string& baselines_file, const CheckOptions& o) 
     jobs.push_back({compose_scenario(e.file, overlays, o.sets), "", {}, ""});
   }
 
-  // the entries as jobs of the batch engine, each judged as it finishes
+  // the entries as jobs of the study engine, each judged as it finishes
   std::vector<std::vector<CheckRow>> per(entries.size());
   int done = 0;
   run_all_jobs(jobs, o.jobs, [&](std::size_t i, const JobResult& run) {
@@ -152,8 +152,9 @@ std::string check_table(const CheckResult& result) {
   out << line;
   for (const CheckRow& r : result.rows) {
     if (r.metric == "outcome") {
+      const char* completed = outcome_text(Outcome::completed);
       std::snprintf(line, sizeof line, "%-24s %-28s %12s %12s %10s  %s\n", r.scenario.c_str(),
-                    "outcome", "completed", r.pass ? "completed" : "-", "", r.verdict.c_str());
+                    "outcome", completed, r.pass ? completed : "-", "", r.verdict.c_str());
     } else {
       std::snprintf(line, sizeof line, "%-24s %-28s %12s %12s %10s  %s\n", r.scenario.c_str(),
                     r.metric.c_str(), number(r.baseline).c_str(), number(r.now).c_str(),

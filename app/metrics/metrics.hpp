@@ -46,7 +46,8 @@ SampleStats sample_stats(std::vector<double> values);
 // - speed_along_path_*, backtrack_mm, path_coverage, path_completion: along
 //   that path while extruding (metrics/path_progress.hpp).
 // - angle_*: tool axis vs the interpolated desired normal (7), while extruding.
-// - layer_height_*: true gap minus h_d, while extruding.
+// - layer_height_*: true gap minus h_d, while extruding (p95: the 95th
+//   percentile of its size, linear between the closest ranks).
 // - bead_volume_cv (metrics/bead.hpp, extruder.*): the runner fills it in.
 // - timing_*_us: wall time per control step, us, by part (the runner's
 //   clock): the OCP solves, the controllers' other work, the plant (physics,
@@ -88,6 +89,9 @@ Eigen::Matrix3Xd desired_tool_path(const Path& path, double target_height);
 // rest, when it moves with the skin or with the robot's own view of it
 // (run/truth.hpp): the tracking, speed and coverage then come from them,
 // the Table II measure still from the trace's.
+// printed_samples (optional) receives each printing row's samples, the
+// values these metrics are statistics of (with fewer than 3 printing rows,
+// or without achievable, those of the skipped measures stay 0).
 // gaps (optional, one per path segment): the segments that are not printed
 // (the links of a print in pieces, run/region_plan.hpp); every measure
 // against the path leaves them out.
@@ -95,6 +99,7 @@ void compute_error_metrics(const std::vector<TraceRow>& trace, const Path& path,
                            double target_height, RunMetrics& out,
                            const Eigen::Matrix3Xd* achievable = nullptr,
                            const std::vector<Eigen::Vector3d>* printed_at_rest = nullptr,
+                           std::vector<PrintedSample>* printed_samples = nullptr,
                            const std::vector<char>* gaps = nullptr);
 
 // metrics.json's object: every metric and every field of PPFC_RUN_RECORD

@@ -14,15 +14,26 @@ void clear_region_metrics(RunMetrics& m) {
 }
 
 std::string region_text(const RunMetrics& m) {
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "the region: %.1f mm^2 (perimeter %.1f mm, edge %.3f mm rms from the exact "
-                "skin's), coverage %.2f %% (floor %.2f %%), overfill %.2f %% (floor %.2f %%), line "
-                "spacing %.3f mm (rms error %.4f mm); %d pieces, travel %.1f mm, print time %.1f s",
-                m.region_area_mm2, m.region_perimeter_mm, m.region_edge_rms_mm,
-                100 * m.region_coverage, 100 * m.region_coverage_floor, 100 * m.overfill_fraction,
-                100 * m.overfill_floor, m.line_spacing_mean_mm, m.line_spacing_rms_error_mm,
-                m.pieces, m.travel_mm, m.print_time_s);
+  char text[400];
+  int n = 0;
+  if (std::isfinite(m.region_coverage)) {
+    n = std::snprintf(text, sizeof text, "the region: %.1f mm^2 (perimeter %.1f mm",
+                      m.region_area_mm2, m.region_perimeter_mm);
+    if (std::isfinite(m.region_edge_rms_mm)) {
+      n += std::snprintf(text + n, sizeof text - n, ", edge %.3f mm rms from the exact skin's",
+                         m.region_edge_rms_mm);
+    }
+    n += std::snprintf(text + n, sizeof text - n,
+                       "), coverage %.2f %% (floor %.2f %%), overfill %.2f %% (floor %.2f %%), "
+                       "line spacing %.3f mm (rms error %.4f mm); ",
+                       100 * m.region_coverage, 100 * m.region_coverage_floor,
+                       100 * m.overfill_fraction, 100 * m.overfill_floor, m.line_spacing_mean_mm,
+                       m.line_spacing_rms_error_mm);
+  } else {
+    n = std::snprintf(text, sizeof text, "the print: ");
+  }
+  std::snprintf(text + n, sizeof text - n, "%d pieces, travel %.1f mm, print time %.1f s", m.pieces,
+                m.travel_mm, m.print_time_s);
   return text;
 }
 

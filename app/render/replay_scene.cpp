@@ -6,11 +6,8 @@
 
 #include "ppfc/error.hpp"
 #include "render/image.hpp"
-#include "run/robot.hpp"
+#include "render/view_fit.hpp"
 #include "sim/scene.hpp"
-#include "surface/mesh_io.hpp"
-#include "surface/skin.hpp"
-#include "toolpath/region.hpp"
 
 namespace ppfc::app {
 
@@ -19,6 +16,49 @@ namespace {
 constexpr int kMaxBeads = 20000;
 constexpr int kMaxPathLines = 6000;
 constexpr int kMaxEdgeLines = 1000;  // the print region's edge
+// the print head's geoms that hide the print (scenes/panda_printhead.xml)
+// and how opaque every view draws them
+constexpr const char* kHeadGeoms[] = {"barrel", "cone"};
+constexpr float kHeadOpacity = 0.3f;
+// faces of the skin's one mesh (MuJoCo 2.2 loads STL files of up to 200000)
+constexpr int kRenderSkinFaces = 150000;
+// m: how far from the drawn path line a point of the intended path may lie
+// (a twentieth of a pixel of the closest camera)
+constexpr double kPathTolerance = 5e-6;
+// m: the largest pixel (at the print) of a view that draws the path's line
+constexpr double kPathLinePixel = 0.5e-3;
+
+// the polyline's points whose distance from the chord between the points
+// kept around them is above tolerance (Douglas and Peucker)
+Eigen::Matrix3Xd simplified(const Eigen::Matrix3Xd& p, double tolerance) {
+  const Eigen::Index n = p.cols();
+  if (n < 3) return p;
+  std::vector<bool> keep(static_cast<std::size_t>(n), false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> spans = {{0, n - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    double worst = 0.0;
+    Eigen::Index at = -1;
+    for (Eigen::Index k = a + 1; k < b; ++k) {
+      const Eigen::Vector3d ab = p.col(b) - p.col(a), ak = p.col(k) - p.col(a);
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp(ab.dot(ak) / len2, 0.0, 1.0) : 0.0;
+      const double d = (ak - t * ab).norm();
+      if (d > worst) worst = d, at = k;
+    }
+    if (at < 0 || worst <= tolerance) continue;
+    keep[static_cast<std::size_t>(at)] = true;
+    spans.push_back({a, at});
+    spans.push_back({at, b});
+  }
+  Eigen::Matrix3Xd out(3, std::count(keep.begin(), keep.end(), true));
+  for (Eigen::Index k = 0, j = 0; k < n; ++k) {
+    if (keep[static_cast<std::size_t>(k)]) out.col(j++) = p.col(k);
+  }
+  return out;
+}
 
 double degrees(double radians) { return radians * 180.0 / M_PI; }
 
@@ -57,46 +97,72 @@ const std::vector<std::string>& view_names() {
 }
 
 View make_view(const std::string& name, const Replay& replay, const ReplayState& state) {
-  const Eigen::Matrix3Xd& path = replay.world().path.points();
+  const Eigen::Matrix3Xd& path = replay.setup().path_points;
   const Eigen::Vector3d lo = path.rowwise().minCoeff(), hi = path.rowwise().maxCoeff();
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double extent = std::max((hi - lo).norm(), 0.01);
   const Eigen::Vector3d head = replay.trace().back().p;
+  // every view sees through the print head, whose 40 mm barrel would hide
+  // a print smaller than it (in the wide view its nozzle hides a short one)
   if (name == "closeup") {
     return {
-        camera_at(centre, std::max(0.06, 1.7 * extent), azimuth_away_from_head(centre, head), -55),
-        true};
+        camera_at(centre, std::max(0.1, 1.7 * extent), azimuth_away_from_head(centre, head), -55),
+        true, true};
   }
   if (name == "wide") {
     return {camera_at(Eigen::Vector3d(0.5 * centre.x(), 0.5 * centre.y(), 0.3), 1.45, 140, -22),
-            false};
+            false, true};
   }
   if (name == "follow") {
-    // at the nozzle from the close-up's side, low enough (30 deg) to see
-    // under the print head's barrel (40 mm wide, its bottom 14 mm above the
-    // nozzle) the bead beside and before the nozzle; a print smaller than
-    // the barrel stays mostly hidden under it
+    // at the nozzle from the close-up's side, low enough (30 deg) to see the
+    // bead beside and before the nozzle under the barrel (its bottom 14 mm
+    // above the nozzle)
     return {camera_at(state.tool, std::max(0.15, 2.0 * extent),
                       azimuth_away_from_head(centre, head), -30),
-            false};
+            false, true};
   }
   throw Error("render: unknown camera '" + name + "', expected closeup, wide or follow");
 }
 
 ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video)
-    : replay_(replay) {
-  const World& world = replay.world();
-  model_ =
-      load_scene(world.scenario.robot.mjcf, to_binary_stl(world.true_skin), scene_layout(world));
+    : replay_(replay), width_(width), height_(height) {
+  // the run's scene: its MJCF and the skin's mesh, the rangefinder where the
+  // run put it; the skin in one mesh (tiles keep rays cheap, not pictures)
+  const RunSetup& setup = replay.setup();
+  SceneLayout layout;
+  layout.movable_skin = setup.scene.movable_skin;
+  layout.rangefinder_offset = setup.scene.rangefinder_offset;
+  layout.rangefinder_direction = setup.scene.rangefinder_direction;
+  layout.skin_tile_faces = kRenderSkinFaces;
+  model_ = load_scene(setup.scene.mjcf, setup.skin_stl, layout);
+  // the intended path's line, its points within a sub-pixel distance of
+  // the line through its others left out (a line is a geom to draw)
+  const IntendedPath& intended = setup.intended;
+  const Eigen::Matrix3Xd above = intended.points + 0.5e-3 * intended.normals;
+  // a print in pieces: a line per piece, none over the links between them
+  if (setup.pieces.empty()) path_lines_.push_back(simplified(above, kPathTolerance));
+  for (const PieceSpan& piece : setup.pieces) {
+    path_lines_.push_back(simplified(above.middleCols(piece.first, piece.count), kPathTolerance));
+  }
+  // the region's edge just above the skin, lifted along the path's mean normal
+  const Eigen::Vector3d lift = 0.5e-3 * intended.normals.rowwise().mean().normalized();
+  for (const Eigen::Matrix3Xd& loop : setup.region_edge) {
+    region_edge_.push_back(loop.colwise() + lift);
+  }
+  const Eigen::Matrix3Xd& path = setup.path_points;
+  print_centre_ = 0.5 * (path.rowwise().minCoeff() + path.rowwise().maxCoeff());
   skin_body_ = mj_name2id(model_.get(), mjOBJ_BODY, kSkinName);
   skin_mocap_ = skin_body_ >= 0 ? model_->body_mocapid[skin_body_] : -1;
+  for (const char* name : kHeadGeoms) {
+    const int id = mj_name2id(model_.get(), mjOBJ_GEOM, name);
+    if (id >= 0) head_geoms_.push_back(id);
+  }
   model_->vis.global.offwidth = width;
   model_->vis.global.offheight = height;
   model_->vis.quality.offsamples = 8;  // anti-aliasing
   model_->vis.quality.shadowsize = 4096;
   if (video) {
-    // coarser spheres and cylinders: on llvmpipe the bead's capsules (about
-    // a thousand on the nominal path) cost more than the pixels
+    // coarser spheres and cylinders (the arm's)
     model_->vis.quality.numslices = 12;
     model_->vis.quality.numstacks = 6;
   }
@@ -104,20 +170,14 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
   scene_ = make_default_scene();
   mjv_makeScene(model_.get(), scene_.get(),
                 model_->ngeom + kMaxBeads + kMaxPathLines + kMaxEdgeLines + 200);
-  if (world.region && world.region->region) {
-    const Eigen::Isometry3d frame = skin_pose(world.scenario.skin);
-    for (const Eigen::Matrix3Xd& loop :
-         region_edge_on_skin(*world.region->region, SkinChart(*world.truth, frame), 0.5e-3)) {
-      region_edge_.push_back(frame * loop);
-    }
-  }
   mjv_defaultOption(&option_);
   option_.flags[mjVIS_RANGEFINDER] = 0;
 }
 
 ReplayScene::~ReplayScene() = default;
 
-void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool closeup) {
+void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool closeup,
+                         bool see_through_head) {
   for (Eigen::Index j = 0; j < state.q.size() && j < model_->nq; ++j) data_->qpos[j] = state.q(j);
   // the skin where the patient's motion had it then; the bead moves with it
   if (skin_mocap_ >= 0) {
@@ -132,9 +192,13 @@ void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool
   option_.geomgroup[1] = closeup ? 0 : 1;
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &c, mjCAT_ALL, scene_.get());
   scene_->flags[mjRND_SHADOW] = closeup ? 0 : 1;
-  add_path(state.skin_offset);
+  if (see_through_head) see_through(*scene_, head_geoms_, kHeadOpacity);
+  // the path's line only where it is finer than the print (its 3 pixels
+  // would cover the bead of a view whose pixels are larger than 0.5 mm)
+  const double pixel = pixel_size(*scene_, print_centre_ + state.skin_offset, height_);
+  if (pixel < kPathLinePixel) add_path(state.skin_offset);
   add_region_edge(state.skin_offset);
-  add_beads(state.beads, state.skin_offset, closeup);
+  add_beads(state.beads, state.skin_offset, closeup, pixel);
 }
 
 mjvGeom* ReplayScene::next_geom() {
@@ -145,30 +209,26 @@ mjvGeom* ReplayScene::next_geom() {
 // the intended path as a thin dark line on the true skin (where the plan
 // meant to print, World::intended), just above the bead
 void ReplayScene::add_path(const Eigen::Vector3d& skin_offset) {
-  const IntendedPath& intended = replay_.world().intended;
-  const Eigen::Matrix3Xd p = (intended.points + 0.5e-3 * intended.normals).colwise() + skin_offset;
-  const int n = static_cast<int>(p.cols());
-  const int stride = std::max(1, n / kMaxPathLines);
+  Eigen::Index n = 0;
+  for (const Eigen::Matrix3Xd& line : path_lines_) n += line.cols();
+  const int stride = std::max(1, static_cast<int>(n / kMaxPathLines));
   const float rgba[4] = {0.1f, 0.1f, 0.12f, 1.0f};
-  const RegionPlan* pieces = replay_.world().region.get();
-  for (int k = 0; k + stride < n; k += stride) {
-    // a print in pieces: no line over the links between them
-    bool link = false;
-    for (int j = k; pieces && j < k + stride; ++j) link = link || pieces->is_link(j);
-    if (link) continue;
-    mjvGeom* g = next_geom();
-    if (!g) return;
-    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
-    const Eigen::Vector3d a = p.col(k), b = p.col(k + stride);
-    mjv_makeConnector(g, mjGEOM_LINE, 2.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
-    g->category = mjCAT_DECOR;
+  for (const Eigen::Matrix3Xd& line : path_lines_) {
+    const Eigen::Matrix3Xd p = line.colwise() + skin_offset;
+    for (Eigen::Index k = 0; k < p.cols() - 1; k += stride) {
+      mjvGeom* g = next_geom();
+      if (!g) return;
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+      const Eigen::Vector3d a = p.col(k), b = p.col(std::min(k + stride, p.cols() - 1));
+      mjv_makeConnector(g, mjGEOM_LINE, 2.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+      g->category = mjCAT_DECOR;
+    }
   }
 }
 
 // the print region's edge as a green line on the true skin, just above it
 void ReplayScene::add_region_edge(const Eigen::Vector3d& skin_offset) {
   const float rgba[4] = {0.1f, 0.75f, 0.2f, 1.0f};
-  const Eigen::Vector3d lift = 0.5e-3 * skin_pose(replay_.world().scenario.skin).linear().col(2);
   int budget = kMaxEdgeLines;
   for (const Eigen::Matrix3Xd& loop : region_edge_) {
     const Eigen::Index n = loop.cols();
@@ -177,37 +237,43 @@ void ReplayScene::add_region_edge(const Eigen::Vector3d& skin_offset) {
       mjvGeom* g = next_geom();
       if (!g || budget-- <= 0) return;
       mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
-      const Eigen::Vector3d a = loop.col(k) + lift + skin_offset;
-      const Eigen::Vector3d b = loop.col(std::min(k + stride, n) % n) + lift + skin_offset;
+      const Eigen::Vector3d a = loop.col(k) + skin_offset;
+      const Eigen::Vector3d b = loop.col(std::min(k + stride, n) % n) + skin_offset;
       mjv_makeConnector(g, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
       g->category = mjCAT_DECOR;
     }
   }
 }
 
-// the bead: capsules along the deposit points, each from a point to the
-// first one kBeadStep away (the points lie a control step apart, far closer
-// than the bead is wide), coloured by the mean layer-height error over them
-void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup) {
-  constexpr double kBeadStep = 0.3e-3, kBeadGap = 5e-3;  // m
-  const std::vector<DepositPoint>& deposit = replay_.deposit();
-  count = std::min(count, deposit.size());
-  const double target = replay_.target_mm(), scale = replay_.scale_mm();
+// the bead's segments now, drawn by draw_bead()
+void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offset, bool closeup,
+                            double pixel) {
+  segments_ = bead_segments(replay_.deposit(), count, replay_.target_mm(), replay_.scale_mm());
+  bead_offset_ = skin_offset;
+  // at least a pixel each side of its line where the camera is far (in
+  // steps of a quarter octave, so that a zoom does not remake it each frame)
   const double radius = closeup ? 0.35e-3 : 0.6e-3;
-  for (std::size_t i = 0, j = 1; j < count; i = j++) {
-    if ((deposit[j].point - deposit[i].point).norm() > kBeadGap) continue;  // a gap in the bead
-    double gap_sum = deposit[i].gap + deposit[j].gap;
-    while (j + 1 < count && (deposit[j].point - deposit[i].point).norm() < kBeadStep &&
-           (deposit[j + 1].point - deposit[j].point).norm() <= kBeadGap) {
-      gap_sum += deposit[++j].gap;
-    }
-    const double gap_mm = gap_sum / static_cast<double>(j - i + 1) * 1e3;
-    const auto c = colour(0.5 + 0.5 * (gap_mm - target) / scale);
+  bead_radius_ =
+      radius * std::pow(2.0, std::ceil(4.0 * std::log2(std::max(1.0, pixel / radius))) / 4.0);
+  bead_.set(segments_, bead_radius_);
+}
+
+// in meshes, or as capsules where the context's display lists cannot be meshes'
+void ReplayScene::draw_bead(const mjrContext& context) {
+  if (!bead_.draw(context, *scene_, bead_offset_)) add_capsules(segments_, 0);
+}
+
+// segments from `from` on as capsules, each its colour
+void ReplayScene::add_capsules(const std::vector<BeadSegment>& segments, std::size_t from) {
+  const Eigen::Vector3d& skin_offset = bead_offset_;
+  const double radius = bead_radius_;
+  for (std::size_t i = from; i < segments.size(); ++i) {
+    const auto c = colour(segments[i].colour);
     const float rgba[4] = {c[0], c[1], c[2], 1.0f};
     mjvGeom* g = next_geom();
     if (!g) return;
     mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-    const Eigen::Vector3d pa = deposit[i].point + skin_offset, pb = deposit[j].point + skin_offset;
+    const Eigen::Vector3d pa = segments[i].a + skin_offset, pb = segments[i].b + skin_offset;
     mjv_makeConnector(g, mjGEOM_CAPSULE, radius, pa.x(), pa.y(), pa.z(), pb.x(), pb.y(), pb.z());
     g->category = mjCAT_DECOR;
     g->emission = 0.25f;
@@ -240,10 +306,9 @@ void ReplayScene::draw_legend(const mjrRect& viewport, const mjrContext& context
 
 void ReplayScene::draw_overlay(const mjrRect& viewport, const ReplayState& state,
                                const mjrContext& context, const TextRows& extra) const {
-  const Scenario& s = replay_.world().scenario;
   TextRows rows = {
-      {"scenario", s.name},
-      {"seed", std::to_string(s.seed)},
+      {"scenario", replay_.setup().scenario},
+      {"seed", std::to_string(replay_.setup().seed)},
       {"time", fixed("%.2f s", state.t) + " of " + fixed("%.2f s", replay_.duration())},
       {"progress", fixed("%.1f %% of the path", 100.0 * state.progress)},
       {"tracking", state.extruding ? fixed("%.3f mm", state.tracking_mm) : "- (not printing)"},

@@ -7,6 +7,7 @@ add_library(ppfc_run
   ik.cpp
   world.cpp
   controllers.cpp
+  run_config.cpp
   robot.cpp
   approach_phase.cpp
   print_phase.cpp
@@ -21,5 +22,5 @@ add_library(ppfc_run
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_run
-  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_toolpath ppfc_sim ppfc_metrics ppfc::controller
+  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_toolpath ppfc_sim ppfc_metrics ppfc_folder ppfc::controller
   PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

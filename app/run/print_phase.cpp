@@ -4,16 +4,12 @@
 #include <cmath>
 
 #include "run/controllers.hpp"
+#include "run/run_config.hpp"
+#include "run/world.hpp"
 
 namespace ppfc::app {
 
 namespace {
-
-// control periods beyond the deviation that end the run: more than max_s
-int lost_steps_limit(const Scenario& s) {
-  return 1 + static_cast<int>(
-                 std::floor(s.sim.max_path_deviation_s / (s.controller.dt_ms * 1e-3) + 1e-9));
-}
 
 // arc length reached along the path, 0 to 1
 double completion(const Path& path, const SegmentLocation& loc) {
@@ -44,24 +40,21 @@ Deviation deviation(const PolylineDistance& achievable, const Path& path,
 }  // namespace
 
 PrintPhase::PrintPhase(const World& w, PrintStepHook hook)
-    : PrintPhase(w.model, w.scenario, w.path, w.achievable_tool_path, std::move(hook)) {}
+    : PrintPhase(w.model, w.config, w.path, w.achievable_tool_path, std::move(hook)) {}
 
-PrintPhase::PrintPhase(const RobotModel& model, const Scenario& s, const Path& path,
+PrintPhase::PrintPhase(const RobotModel& model, const RunConfig& c, const Path& path,
                        const Eigen::Matrix3Xd& achievable, PrintStepHook hook)
     : path_(path),
       achievable_(achievable),
-      max_deviation_(s.sim.max_path_deviation_mm * 1e-3),
-      max_gap_deviation_(s.sim.max_gap_deviation_mm * 1e-3),
-      lost_steps_limit_(lost_steps_limit(s)),
-      controller_(path_controller(s, model, path)),
+      limits_(c.print),
+      controller_(path_controller(c.kind, c.ppfc, c.clik, c.layer_height, model, path)),
       input_(model.dof()),
       output_(model.dof()),
       hook_(std::move(hook)) {}
 
 const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                         const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                        const SensorReading& reading, TraceRow& row,
-                                        RunMetrics& m) {
+                                        const SensorReading& reading, TraceRow& row) {
   input_.q = q;
   input_.qd = qd;
   input_.reading = reading;
@@ -70,29 +63,40 @@ const Eigen::VectorXd& PrintPhase::step(const Eigen::Ref<const Eigen::VectorXd>&
   const ControlOutput& r = output_;
   status_ = r.status;
   location_ = r.location;
+  progress_ = std::max(progress_, completion(path_, location_));
   const bool complete = r.status == StepStatus::path_complete;
   row.k_hat = r.location.k;
   row.lambda = r.location.lambda;
   row.extruding = !complete;
   row.solve_us = complete ? 0.0 : r.solve.solve_time_s * 1e6;
+  row.feedback_us = complete ? 0.0 : r.solve.feedback_time_s * 1e6;
   row.status.kind = step_kind(r.status);
-  // a solve cut short by a cap, stalled at a kink or failed is an event
-  if (!complete && r.solve.status != SolveStatus::converged) {
+  row.progress = progress_;
+  // a solve cut short by a cap, stalled at a kink or failed is an event (a
+  // real-time iteration's one step is what the mode asks for)
+  if (!complete && !as_intended(r.solve.status)) {
     row.status.events |= solve_event(r.solve.status);
-    ++m.solves_not_converged;
+    ++solves_not_converged_;
   }
   if (r.command_limited) row.status.events |= kCommandLimited;
   return r.qd_command;
 }
 
-std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p) {
-  progress_ = std::max(progress_, completion(path_, location_));
+std::optional<Outcome> PrintPhase::outcome(const Eigen::Vector3d& p, double true_gap) {
   // a controller that lost the path is stopped, not left to wander
   const Deviation d = deviation(achievable_, path_, p);
-  const bool far = d.across > max_deviation_ || d.along_normal > max_gap_deviation_;
+  const bool far = d.across > limits_.max_deviation || d.along_normal > limits_.max_gap_deviation;
   lost_steps_ = far ? lost_steps_ + 1 : 0;
+  // nor one that drives the nozzle into the skin or holds it off its layer
+  const bool in_skin = !(true_gap >= 0.0);
+  const bool off_band =
+      in_skin || !(std::abs(true_gap - limits_.target_gap) <= limits_.max_gap_error);
+  in_skin_steps_ = in_skin && std::isfinite(true_gap) ? in_skin_steps_ + 1 : 0;
+  off_band_steps_ = off_band ? off_band_steps_ + 1 : 0;
   if (status_ == StepStatus::path_complete) return Outcome::completed;
-  if (lost_steps_ >= lost_steps_limit_) return Outcome::lost_path;
+  if (lost_steps_ >= limits_.lost_steps) return Outcome::lost_path;
+  if (in_skin_steps_ >= limits_.gap_steps) return Outcome::nozzle_in_skin;
+  if (off_band_steps_ >= limits_.gap_steps) return Outcome::gap_lost;
   if (status_ == StepStatus::stopped) return Outcome::controller_stopped;
   return std::nullopt;
 }

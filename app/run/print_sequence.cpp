@@ -2,6 +2,9 @@
 
 #include <numeric>
 
+#include "run/run_config.hpp"
+#include "scenario/units.hpp"
+
 namespace ppfc::app {
 
 PrintSequence::PrintSequence(const World& w, PrintStepHook hook) : w_(w) {
@@ -12,9 +15,10 @@ PrintSequence::PrintSequence(const World& w, PrintStepHook hook) : w_(w) {
   }
   const RegionPlan& r = *w.region;
   const int n = r.pieces();
-  settings_.assign(static_cast<std::size_t>(n), w.scenario);
+  settings_.assign(static_cast<std::size_t>(n), w.config);
   for (int i = 0; i < n; ++i) {
-    settings_[i].path.speed_mm_s = r.speeds[i];
+    settings_[i].ppfc.ocp.gains.pd_dot = from_mm(r.speeds[i]);
+    settings_[i].clik.pd_dot = from_mm(r.speeds[i]);
     achievable_.push_back(w.achievable_tool_path.middleCols(r.first_point[i], r.paths[i].size()));
     lengths_.push_back(r.paths[i].total_length());
   }
@@ -23,27 +27,26 @@ PrintSequence::PrintSequence(const World& w, PrintStepHook hook) : w_(w) {
         std::make_unique<PrintPhase>(w.model, settings_[i], r.paths[i], achievable_[i], hook));
     if (i + 1 < n) {
       travel_.push_back(
-          std::make_unique<TravelPhase>(w.model, w.scenario, r.paths[i], r.paths[i + 1]));
+          std::make_unique<TravelPhase>(w.model, w.config, r.paths[i], r.paths[i + 1]));
     }
   }
 }
 
 const Eigen::VectorXd& PrintSequence::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                           const SensorReading& reading, TraceRow& row,
-                                           RunMetrics& m) {
+                                           const SensorReading& reading, TraceRow& row) {
   if (travelling_) {
     const Eigen::VectorXd& command = travel_[piece_]->step(q, reading, row);
     row.k_hat = w_.region->first_point[piece_ + 1] - 1;  // the link to the next piece
     row.lambda = 0.0;
     return command;
   }
-  const Eigen::VectorXd& command = pieces_[piece_]->step(q, qd, reading, row, m);
+  const Eigen::VectorXd& command = pieces_[piece_]->step(q, qd, reading, row);
   if (w_.region) row.k_hat += w_.region->first_point[piece_];
   return command;
 }
 
-std::optional<Outcome> PrintSequence::outcome(const Eigen::Vector3d& p, double t) {
+std::optional<Outcome> PrintSequence::outcome(const Eigen::Vector3d& p, double true_gap, double t) {
   if (travelling_) {
     if (travel_[piece_]->arrived()) {
       travelling_ = false;
@@ -53,12 +56,18 @@ std::optional<Outcome> PrintSequence::outcome(const Eigen::Vector3d& p, double t
     if (travel_[piece_]->timed_out(t)) return Outcome::approach_failed;
     return std::nullopt;
   }
-  std::optional<Outcome> end = pieces_[piece_]->outcome(p);
+  std::optional<Outcome> end = pieces_[piece_]->outcome(p, true_gap);
   if (end && *end == Outcome::completed && piece_ + 1 < pieces_.size()) {
     travelling_ = true;
     return std::nullopt;
   }
   return end;
+}
+
+int PrintSequence::solves_not_converged() const {
+  int n = 0;
+  for (const auto& piece : pieces_) n += piece->solves_not_converged();
+  return n;
 }
 
 double PrintSequence::progress() const {

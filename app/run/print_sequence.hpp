@@ -28,15 +28,18 @@ class PrintSequence {
   // as PrintPhase::step, for the piece or the travel now under way
   const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
-                              const SensorReading& reading, TraceRow& row, RunMetrics& m);
-  // after step, with the tool at p at time t: the run's outcome if this step ends it
-  std::optional<Outcome> outcome(const Eigen::Vector3d& p, double t);
+                              const SensorReading& reading, TraceRow& row);
+  // after step, with the tool at p, the true gap under the nozzle (as
+  // PrintPhase::outcome) at time t: the run's outcome if this step ends it
+  std::optional<Outcome> outcome(const Eigen::Vector3d& p, double true_gap, double t);
   // the part of the extruding length done, 0 to 1
   double progress() const;
+  // the pieces' solves cut by a cap, stalled or failed
+  int solves_not_converged() const;
 
  private:
   const World& w_;
-  std::vector<Scenario> settings_;  // per piece: its speed
+  std::vector<RunConfig> settings_;  // per piece: its speed
   std::vector<Eigen::Matrix3Xd> achievable_;
   std::vector<std::unique_ptr<PrintPhase>> pieces_;
   std::vector<std::unique_ptr<TravelPhase>> travel_;  // travel_[i]: piece i to i + 1

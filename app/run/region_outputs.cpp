@@ -1,11 +1,8 @@
 #include "run/region_outputs.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 
-#include "common/atomic_write.hpp"
 #include "metrics/print_region.hpp"
 #include "surface/skin.hpp"
 #include "toolpath/region_metrics.hpp"
@@ -147,7 +144,7 @@ std::vector<std::vector<std::vector<Eigen::Matrix3Xd>>> printed_lines(
 // lowered by h_d along the plan's normals onto the true skin, chart frame
 std::vector<Eigen::Matrix3Xd> achievable_beads(const World& w, const Eigen::Isometry3d& to_chart) {
   const RegionPlan& r = *w.region;
-  const double target = w.scenario.layer_height.target_mm * 1e-3;
+  const double target = w.config.layer_height.target;
   std::vector<Eigen::Matrix3Xd> out;
   for (int i = 0; i < r.pieces(); ++i) {
     const int first = r.first_point[i], n = r.paths[i].size();
@@ -196,8 +193,8 @@ void region_metrics(const World& w, const std::vector<TraceRow>& trace,
   const Coverage c = bead_coverage(*r.region, bead_lines(bead, to_chart), chart, kSample);
   m.region_coverage = c.coverage;
   m.overfill_fraction = c.overfill_fraction;
-  const Coverage floor = bead_coverage(*r.region, achievable_beads(w, to_chart), chart,
-                                       w.scenario.extruder.bead_width_mm * 1e-3, kSample);
+  const Coverage floor =
+      bead_coverage(*r.region, achievable_beads(w, to_chart), chart, w.config.bead_width, kSample);
   m.region_coverage_floor = floor.coverage;
   m.overfill_floor = floor.overfill_fraction;
   spacing_metrics(w, chart, bead, to_chart, m);
@@ -206,34 +203,22 @@ void region_metrics(const World& w, const std::vector<TraceRow>& trace,
   m.region_edge_rms_mm = r.exact_region ? r.edge_rms * 1e3 : std::nan("");
 }
 
-void write_region_outputs(const std::string& dir, const World& w) {
+void add_pieces(const World& w, RunSetup& setup) {
   if (!w.region) return;
   const RegionPlan& r = *w.region;
-  const Eigen::Isometry3d frame = skin_pose(w.scenario.skin);
-  std::ostringstream region, pieces;
-  region << "loop,x,y,z\n" << std::setprecision(17);
   if (r.region) {
+    const Eigen::Isometry3d frame = skin_pose(w.scenario.skin);
     const SkinChart chart(*w.truth, frame);
-    const std::vector<Eigen::Matrix3Xd> edge = region_edge_on_skin(*r.region, chart, kEdgeSpacing);
-    for (std::size_t l = 0; l < edge.size(); ++l) {
-      for (Eigen::Index k = 0; k < edge[l].cols(); ++k) {
-        const Eigen::Vector3d p = frame * Eigen::Vector3d(edge[l].col(k));
-        region << l << ',' << p.x() << ',' << p.y() << ',' << p.z() << '\n';
-      }
+    for (const Eigen::Matrix3Xd& loop : region_edge_on_skin(*r.region, chart, kEdgeSpacing)) {
+      setup.region_edge.push_back(frame * loop);
     }
   }
-  pieces << "piece,kind,closed,x,y,z\n" << std::setprecision(17);
   const char* const kinds[] = {"perimeter", "infill", "gcode"};
   for (int i = 0; i < r.pieces(); ++i) {
     const ToolpathPiece& piece = r.toolpath.pieces[i];
-    for (int k = 0; k < r.paths[i].size(); ++k) {
-      const Eigen::Vector3d p = w.intended.points.col(r.first_point[i] + k);
-      pieces << i << ',' << kinds[static_cast<int>(piece.kind)] << ',' << piece.closed << ','
-             << p.x() << ',' << p.y() << ',' << p.z() << '\n';
-    }
+    setup.pieces.push_back(
+        {r.first_point[i], r.paths[i].size(), kinds[static_cast<int>(piece.kind)], piece.closed});
   }
-  if (r.region) write_file_atomically(dir + "/region.csv", region.str());
-  write_file_atomically(dir + "/pieces.csv", pieces.str());
 }
 
 }  // namespace ppfc::app

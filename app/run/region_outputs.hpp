@@ -18,15 +18,12 @@
 // - pieces, travel_mm (the trace's tool path over its travel rows),
 //   print_time_s (first extruding row to last).
 //
-// region.csv: loop,x,y,z, the region's edge on the true skin (loop 0 the
-// outer edge, the others holes), in deposit.csv's frame (the skin's own:
-// the base frame's coordinates while the skin is at rest), metres.
-// pieces.csv: piece,kind,closed,x,y,z, each piece's intended points (as
-// intended_path.csv: on the true skin, deposit.csv's frame).
+// region.csv and pieces.csv (folder/run_folder.hpp) come from add_pieces.
 
 #include <string>
 #include <vector>
 
+#include "folder/run_folder.hpp"
 #include "metrics/metrics.hpp"
 #include "metrics/skin_metrics.hpp"
 #include "metrics/trace.hpp"
@@ -41,7 +38,8 @@ void region_metrics(const World& w, const std::vector<TraceRow>& trace,
 // World::path's link segments (one flag per segment; empty without pieces)
 std::vector<char> link_segments(const World& w);
 
-// region.csv and pieces.csv into dir (nothing without pieces)
-void write_region_outputs(const std::string& dir, const World& w);
+// the region's edge on the true skin and the pieces, into the run's setup
+// (nothing without pieces)
+void add_pieces(const World& w, RunSetup& setup);
 
 }  // namespace ppfc::app

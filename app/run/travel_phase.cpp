@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "run/run_config.hpp"
+
 namespace ppfc::app {
 
 namespace {
@@ -18,28 +20,23 @@ constexpr double kLateralTolerance = 0.02e-3;
 constexpr double kAxisTolerance = 0.1 * M_PI / 180;
 constexpr double kStageTimeout = 10.0;  // s
 
-std::unique_ptr<LayerHeightController> holding(const Scenario& s, double gap) {
-  const LayerHeightSection& lh = s.layer_height;
-  return std::make_unique<LayerHeightController>(
-      LayerHeightGains{gap, lh.gain, lh.max_speed_mm_s * 1e-3});
-}
-
-ApproachGains gains(const Scenario& s) {
-  ApproachGains g;
-  g.dt = s.controller.dt_ms * 1e-3;
-  return g;
+// the layer-height law of the run, holding this gap
+std::unique_ptr<LayerHeightController> holding(const RunConfig& c, double gap) {
+  LayerHeightGains g = c.layer_height;
+  g.target = gap;
+  return std::make_unique<LayerHeightController>(g);
 }
 
 }  // namespace
 
-TravelPhase::TravelPhase(const RobotModel& model, const Scenario& s, const Path& from,
+TravelPhase::TravelPhase(const RobotModel& model, const RunConfig& c, const Path& from,
                          const Path& to)
-    : target_(s.layer_height.target_mm * 1e-3),
-      travel_gap_(target_ + s.path.travel_clearance_mm * 1e-3),
+    : target_(c.layer_height.target),
+      travel_gap_(target_ + c.travel_clearance),
       lift_(model, from.point(from.size() - 1), from.normal(from.size() - 1),
-            holding(s, travel_gap_), gains(s)),
-      move_(model, to.point(0), to.normal(0), holding(s, travel_gap_), gains(s)),
-      lower_(model, to.point(0), to.normal(0), holding(s, target_), gains(s)) {}
+            holding(c, travel_gap_), c.approach),
+      move_(model, to.point(0), to.normal(0), holding(c, travel_gap_), c.approach),
+      lower_(model, to.point(0), to.normal(0), holding(c, target_), c.approach) {}
 
 const Eigen::VectorXd& TravelPhase::step(const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const SensorReading& reading, TraceRow& row) {

@@ -20,14 +20,15 @@
 #include "metrics/trace.hpp"
 #include "ppfc/approach_controller.hpp"
 #include "ppfc/path.hpp"
-#include "scenario/scenario.hpp"
 
 namespace ppfc::app {
+
+struct RunConfig;
 
 class TravelPhase {
  public:
   // from the last point of `from` to the first of `to` (base frame)
-  TravelPhase(const RobotModel& model, const Scenario& s, const Path& from, const Path& to);
+  TravelPhase(const RobotModel& model, const RunConfig& c, const Path& from, const Path& to);
 
   // the command for this control step; fills the row (travel, not extruding)
   const Eigen::VectorXd& step(const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -15,7 +15,9 @@
 #include "ppfc/path.hpp"
 #include "ppfc/robot_model.hpp"
 #include "run/region_plan.hpp"
+#include "run/run_config.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/mujoco_handles.hpp"
 #include "sim/robot_errors.hpp"
 #include "surface/mesh.hpp"
 #include "surface/path_planner.hpp"
@@ -27,14 +29,20 @@ namespace ppfc::app {
 
 struct World {
   Scenario scenario;
+  // every part's settings in SI (run/run_config.hpp)
+  RunConfig config;
   RobotModel model;
   TriangleMesh true_skin;               // robot base frame
+  std::string skin_stl;                 // its binary STL, as the scene and the run folder hold it
   std::unique_ptr<SurfaceQuery> truth;  // what physics and the rangefinder see
   // perceived = calibration_error * true: the registration's error, and the
   // robot's own where the registration absorbs it
   Eigen::Isometry3d calibration_error;
   PlannedPath plan;  // on the perceived skin
-  Path path;         // P_d, N_d for the controller
+  // the perceived skin the plan was made on (the exact one or the scan's,
+  // moved by calibration_error), robot base frame
+  std::unique_ptr<SurfaceQuery> planned_skin;
+  Path path;  // P_d, N_d for the controller
   // what a perfect controller prints: each p_d,k carried along n_d,k onto
   // the true skin and lifted by h_d (metrics.hpp)
   Eigen::Matrix3Xd achievable_tool_path;
@@ -60,6 +68,11 @@ struct World {
   const SurfaceQuery& skin_seen_by_robot() const { return robot_skin ? *robot_skin : *truth; }
   // what validate and run print before the run (a mount that misreads, ...)
   std::vector<std::string> warnings;
+  // the plant's scene (robot::plant_scene), compiled once: each plant is a copy
+  ModelPtr scene;
+  // with series-elastic joints, the same scene rigid and without the skin
+  // (robot::rigid_arm_scene), compiled once; null for rigid joints
+  ModelPtr rigid_arm;
   // a region or G-code printed in pieces (run/region_plan.hpp; path is then
   // its pieces joined); null for today's single pattern
   std::shared_ptr<const RegionPlan> region;

@@ -73,12 +73,12 @@ TEST(ApproachSettle, TheTolerancesAreFourStandardDeviationsOfTheEncodersError) {
   const World w = build_world(load_scenario(kShort));
   const Eigen::Vector3d n = w.path.normal(0);
   // exact encoders: the fixed 20 um and 0.1 deg, exactly
-  const SettleTolerances exact = settle_tolerances(w.model, w.q_start, n, EncoderSection{});
+  const SettleTolerances exact = settle_tolerances(w.model, w.q_start, n, EncoderConfig{});
   EXPECT_EQ(exact.lateral, 0.02e-3);
   EXPECT_EQ(exact.axis, 0.1 * M_PI / 180);
   // the lab's encoders (a 6e-6 rad resolution, 1.7e-6 rad rms): still those
-  EncoderSection lab;
-  lab.resolution_rad = 6e-6;
+  EncoderConfig lab;
+  lab.resolution = 6e-6;
   const SettleTolerances quantised = settle_tolerances(w.model, w.q_start, n, lab);
   EXPECT_EQ(quantised.lateral, exact.lateral);
   EXPECT_EQ(quantised.axis, exact.axis);
@@ -87,8 +87,8 @@ TEST(ApproachSettle, TheTolerancesAreFourStandardDeviationsOfTheEncodersError) {
   // reads (a 2-D Gaussian's exp(-8)); 5e-5 rad turns the axis by less than
   // 0.1 deg / 4, 1e-3 rad by more
   for (const double sigma : {5e-5, 1e-3}) {
-    EncoderSection noisy;
-    noisy.noise_std_rad = sigma;
+    EncoderConfig noisy;
+    noisy.noise_std = sigma;
     const SettleTolerances t = settle_tolerances(w.model, w.q_start, n, noisy);
     const NoiseError mc = monte_carlo(w.model, w.q_start, n, sigma, t);
     EXPECT_NEAR(t.lateral, std::max(exact.lateral, 4 * mc.lateral_rms), 0.02 * t.lateral) << sigma;
@@ -111,12 +111,19 @@ TEST(ApproachSettle, SettlesAndPrintsWithEncoderNoiseUpToFiveTimesTenToTheMinusF
       const std::string what =
           std::string(plus ? "PPFC+" : "paper") + ", noise " + std::to_string(noise) + " rad";
       EXPECT_NE(r.metrics.outcome, Outcome::approach_failed) << what;
-      EXPECT_LT(approach_time(r), 10.0) << what;
+      // within 1.5 times the settle time measured on 2026-12-24 (0.61 s for
+      // PPFC+, 1.45 s for the paper's, at either noise; docs/results/trust.md)
+      EXPECT_LT(approach_time(r), plus ? 0.9 : 2.15) << what;
       // PPFC+ prints the path; the paper's controller, fed the noisy
       // velocity (sqrt(2) sigma / 1 ms), loses it (docs/realism.md)
       if (plus) {
         EXPECT_EQ(r.metrics.outcome, Outcome::completed) << what;
         EXPECT_GT(r.metrics.path_coverage, 0.95) << what;
+        // the noise's tracking, 0.043 mm at 2e-5 rad and 0.102 mm at 5e-5,
+        // within a factor 1.5 either way
+        const double measured = noise < 3e-5 ? 0.043 : 0.102;
+        EXPECT_LT(r.metrics.tracking_rms_mm, 1.48 * measured) << what;
+        EXPECT_GT(r.metrics.tracking_rms_mm, measured / 1.48) << what;
       }
       std::printf("%s: %s after an approach of %.2f s, tracking rms %.4f mm\n", what.c_str(),
                   outcome_text(r.metrics.outcome), approach_time(r), r.metrics.tracking_rms_mm);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +35,16 @@ fs::path copy_baselines(const fs::path& dir) {
   std::string text = test::read_text(kBaselines);
   const std::string base = kRegression.string() + "/";
   text = std::regex_replace(text, std::regex("file: "), "file: " + base);
-  text = std::regex_replace(text, std::regex("overlays: \\["), "overlays: [" + base);
+  // every overlay of a list, each a path relative to the baselines' folder
+  std::string out;
+  const std::regex list("overlays: \\[([^\\]]*)\\]");
+  auto from = text.cbegin();
+  for (std::smatch m; std::regex_search(from, text.cend(), m, list); from = m.suffix().first) {
+    out.append(m.prefix().first, m.prefix().second);
+    out +=
+        "overlays: [" + base + std::regex_replace(m[1].str(), std::regex(", "), ", " + base) + "]";
+  }
+  text = out.append(from, text.cend());
   const fs::path file = dir / "baselines.yaml";
   std::ofstream(file) << text;
   return file;
@@ -68,7 +78,10 @@ std::vector<CheckRow> failed_rows(const CheckResult& r) {
 TEST(RegressionGate, PassesOnMainAndFailsWithATenthOfKd) {
   const CheckResult main_result = run_check(kBaselines);
   EXPECT_TRUE(main_result.passed) << check_table(main_result);
-  EXPECT_GT(main_result.rows.size(), 40u);
+  // a row for each entry's outcome and each of its metrics in the file, none skipped
+  std::size_t rows = 0;
+  for (const BaselineEntry& e : read_baselines(kBaselines)) rows += 1 + e.metrics.size();
+  EXPECT_EQ(main_result.rows.size(), rows);
 
   CheckOptions worse_options;
   worse_options.sets = {"controller.k_d=8000"};
@@ -106,6 +119,23 @@ TEST(RegressionGate, NoShippedToleranceHidesATwentyPercentChange) {
   EXPECT_GT(checked, 100);
 }
 
+// every shipped tolerance is its metric's rule in the registry, max(floor,
+// relative |value|) (scripts/rebaseline.sh writes them so): none loosened or
+// tightened by hand without the registry saying so
+TEST(RegressionGate, EveryShippedToleranceIsItsMetricsRule) {
+  int checked = 0;
+  for (const BaselineEntry& e : read_baselines(kBaselines)) {
+    for (const BaselineMetric& m : e.metrics) {
+      const GateTolerance& rule = metric(m.metric).gate;
+      const double expected = std::max(rule.floor, rule.relative * std::abs(m.value));
+      EXPECT_NEAR(m.tolerance, expected, 1e-15 * std::max(1.0, expected))
+          << e.name << "." << metric(m.metric).name << ": the rule gives " << expected;
+      ++checked;
+    }
+  }
+  RecordProperty("tolerances_checked", checked);
+}
+
 // PPFC+ on the raster, the shortest PPFC+ entry: its baselines file passes,
 // and a baseline of tracking rms or layer-height rms 20 % off fails on
 // exactly that metric
@@ -115,7 +145,7 @@ TEST(RegressionGate, ATwentyPercentChangeOfAPlusMetricFailsOnThatMetric) {
   only.only = {"plus_raster"};
   const CheckResult unedited = run_check(copy_baselines(dir).string(), only);
   EXPECT_TRUE(unedited.passed) << check_table(unedited);
-  EXPECT_EQ(unedited.rows.size(), 21u) << check_table(unedited);  // the outcome and 20 metrics
+  EXPECT_EQ(unedited.rows.size(), 29u) << check_table(unedited);  // the outcome and 28 metrics
   for (const std::string metric : {"tracking_rms_mm", "layer_height_rms_error_mm"}) {
     for (const double factor : {1.2, 0.8}) {
       const fs::path file = copy_baselines(dir);
@@ -128,7 +158,7 @@ TEST(RegressionGate, ATwentyPercentChangeOfAPlusMetricFailsOnThatMetric) {
       // a baseline above what the run measures: the run is better than it says
       EXPECT_EQ(failed[0].verdict, factor > 1 ? "CHANGED (better)" : "WORSE");
       EXPECT_LT(failed[0].tolerance, 0.06 * failed[0].now);  // 5 % of the value, no floor
-      EXPECT_NE(check_table(r).find("REGRESSION: 21 checks, 1 failed"), std::string::npos)
+      EXPECT_NE(check_table(r).find("REGRESSION: 29 checks, 1 failed"), std::string::npos)
           << check_table(r);
     }
   }

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "metrics/metric_facts.hpp"
@@ -25,6 +27,34 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kShort = std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml";
+
+// the unit a metric's name spells (its suffix), or "1" / "count" for a bare
+// ratio or count, which the name cannot tell apart
+std::string unit_of_name(const std::string& name) {
+  const auto ends = [&name](const std::string& suffix) {
+    return name.size() > suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends("_mm_s")) return "mm/s";
+  for (const char* unit : {"mm", "deg", "ms", "us", "s"}) {
+    if (ends(std::string("_") + unit)) return unit;
+  }
+  const std::set<std::string> counts = {"solver_failures",
+                                        "qp_limit_steps",
+                                        "solve_overruns",
+                                        "solves_not_converged",
+                                        "printed_points",
+                                        "icp_iterations",
+                                        "joint_limit_violations",
+                                        "velocity_limit_violations",
+                                        "acceleration_limit_exceedances",
+                                        "command_rate_limited_samples",
+                                        "nozzle_contacts",
+                                        "torque_clipping_steps",
+                                        "sensor_nan_readings",
+                                        "sensor_invalid_readings"};
+  return counts.count(name) ? "count" : "1";
+}
 
 std::set<std::string> registry_names() {
   std::set<std::string> names;
@@ -45,8 +75,7 @@ TEST(MetricRegistry, JsonOfTheCommandHasEveryFieldOfEveryEntry) {
     names.insert(name);
     const MetricFacts& facts = metric(name);
     EXPECT_EQ(m.at("unit").get<std::string>(), facts.unit) << name;
-    EXPECT_NE(std::string("mm deg mm/s ms us s 1 count").find(facts.unit), std::string::npos)
-        << name << ": " << facts.unit;
+    EXPECT_EQ(facts.unit, unit_of_name(name)) << name;
     EXPECT_EQ(m.at("better").get<std::string>(), better_text(facts.better)) << name;
     EXPECT_EQ(m.at("machine_dependent").get<bool>(), facts.machine_dependent) << name;
     EXPECT_EQ(m.at("gate").at("relative").get<double>(), facts.gate.relative) << name;
@@ -74,10 +103,15 @@ TEST(MetricRegistry, EveryNumericKeyOfARealRunIsAnEntryAndEveryEntryIsAKey) {
     if (value.is_number() && key != "seed") numeric.insert(key);
   }
   EXPECT_EQ(numeric, registry_names());
-  // the run printed its path: its tracking error is a number, its completion a part
-  EXPECT_GT(metrics.at("tracking_rms_mm").get<double>(), 0.0);
-  EXPECT_GT(metrics.at("path_completion").get<double>(), 0.5);
-  EXPECT_LE(metrics.at("path_completion").get<double>(), 1.0);
+  // a count is a whole number in the file
+  for (const MetricFacts& m : metric_facts()) {
+    if (m.unit != "count") continue;
+    const double v = metrics.at(m.name).get<double>();
+    EXPECT_EQ(v, std::round(v)) << m.name;
+  }
+  // the run printed its path (measured 0.9965 of it)
+  EXPECT_EQ(metrics.at("outcome").get<std::string>(), "completed");
+  EXPECT_GT(metrics.at("path_completion").get<double>(), 0.99);
 }
 
 TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
@@ -90,7 +124,7 @@ TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
   EXPECT_NE(readme.out.find("| `position_{rms,std,max}_mm` | mm | Table II's measure"),
             std::string::npos)
       << readme.out;
-  EXPECT_NE(readme.out.find("| `layer_height_{rms,max}_error_mm` | mm |"), std::string::npos);
+  EXPECT_NE(readme.out.find("| `layer_height_{rms,p95,max}_error_mm` | mm |"), std::string::npos);
   EXPECT_NE(readme.out.find("| `speed_along_path_{p5,p50,p95,max,min}_mm_s` | mm/s |"),
             std::string::npos);
   EXPECT_NE(readme.out.find("| `backtrack_mm` | mm |"), std::string::npos);
@@ -115,9 +149,15 @@ TEST(MetricRegistry, MarkdownTablesAreMadeOfTheEntries) {
 }
 
 TEST(MetricRegistry, SweepSummaryGivesEachMetricItsLabelAndUnit) {
-  TrialsFile t;
-  t.header = {"trial", "seed", "tracking_rms_mm", "path_completion", "outcome"};
-  t.rows = {{"0", "1", "0.25", "1", "completed"}, {"1", "2", "0.75", "0.5", "lost_path"}};
+  StudyRows t{{"trial", "seed"}, {}};
+  for (const auto& [tracking, completion, outcome] :
+       {std::tuple{0.25, 1.0, Outcome::completed}, std::tuple{0.75, 0.5, Outcome::lost_path}}) {
+    RunMetrics m;
+    m.tracking_rms_mm = tracking;
+    m.path_completion = completion;
+    m.outcome = outcome;
+    t.rows.push_back({{std::to_string(t.rows.size()), "1"}, m, "", "", 0});
+  }
   const json summary = summarize(t);
   EXPECT_EQ(summary.at("failures").get<int>(), 1);
   const json& tracking = summary.at("metrics").at("tracking_rms_mm");
