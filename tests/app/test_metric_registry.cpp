@@ -36,6 +36,7 @@ std::string unit_of_name(const std::string& name) {
            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (ends("_mm_s")) return "mm/s";
+  if (ends("_mm2")) return "mm^2";
   for (const char* unit : {"mm", "deg", "ms", "us", "s"}) {
     if (ends(std::string("_") + unit)) return unit;
   }
@@ -52,7 +53,8 @@ std::string unit_of_name(const std::string& name) {
                                         "nozzle_contacts",
                                         "torque_clipping_steps",
                                         "sensor_nan_readings",
-                                        "sensor_invalid_readings"};
+                                        "sensor_invalid_readings",
+                                        "pieces"};
   return counts.count(name) ? "count" : "1";
 }
 
@@ -98,10 +100,19 @@ TEST(MetricRegistry, EveryNumericKeyOfARealRunIsAnEntryAndEveryEntryIsAKey) {
       test::ppfc_sim(dir, "run '" + kShort + "' --out '" + (dir / "run").string() + "' --quiet");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const json metrics = json::parse(test::read_text(dir / "run" / "metrics.json"));
-  std::set<std::string> numeric;
+  // a metric that does not apply to this print is null: a print of one
+  // pattern has no region (metrics/print_region.hpp)
+  std::set<std::string> numeric, none;
   for (const auto& [key, value] : metrics.items()) {
     if (value.is_number() && key != "seed") numeric.insert(key);
+    if (value.is_null()) none.insert(key);
   }
+  const std::set<std::string> region_only = {
+      "region_coverage", "overfill_fraction",    "region_coverage_floor",
+      "overfill_floor",  "line_spacing_mean_mm", "line_spacing_rms_error_mm",
+      "region_area_mm2", "region_perimeter_mm",  "region_edge_rms_mm"};
+  EXPECT_EQ(none, region_only);
+  numeric.insert(none.begin(), none.end());
   EXPECT_EQ(numeric, registry_names());
   // a count is a whole number in the file
   for (const MetricFacts& m : metric_facts()) {
