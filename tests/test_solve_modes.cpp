@@ -205,15 +205,22 @@ TEST(SolveModes, EachModeTracksTheCurvedPathAsTheConvergedSolveDoes) {
     for (SolveMode mode : {SolveMode::rti, SolveMode::deadline}) {
       const LoopResult r = run_loop(mode, config);
       std::printf(
-          "mode %d, k_d %.0e: plane rms %.5f mm (converged %.5f), angle rms %.4f deg "
-          "(converged %.4f), %d steps (%d)\n",
+          "mode %d, k_d %.0e: plane rms %.7f mm (converged %.7f), angle rms %.6f deg "
+          "(converged %.6f), %d steps (%d)\n",
           static_cast<int>(mode), config.ocp.gains.k_d, 1e3 * r.plane.value(),
           1e3 * converged.plane.value(), r.angle.value() * 180 / M_PI,
           converged.angle.value() * 180 / M_PI, r.steps, converged.steps);
       EXPECT_EQ(r.unusable, 0);
-      EXPECT_LT(r.steps, 2000);
-      EXPECT_NEAR(r.plane.value(), converged.plane.value(), 0.02 * converged.plane.value());
-      EXPECT_NEAR(r.angle.value(), converged.angle.value(), 0.02 * converged.angle.value());
+      // the path's end in as many steps (to 2 %), the same errors: rti, which
+      // the clock does not cut, to 0.4 %, 1.5 times its largest difference
+      // measured (2026-12-25: angle rms 0.008480 deg against 0.008503 at
+      // k_d 8e7, 0.27 %; plane rms 0.048 % and 0.027 %, angle 0.17 % at 8e4);
+      // deadline to 2 %: how many iterations fit its 1 ms depends on the
+      // machine's load (the same build gave 0.0 %, 0.08 % and 0.33 % at 8e4)
+      const double tolerance = mode == SolveMode::rti ? 0.004 : 0.02;
+      EXPECT_NEAR(r.steps, converged.steps, 0.02 * converged.steps);
+      EXPECT_NEAR(r.plane.value(), converged.plane.value(), tolerance * converged.plane.value());
+      EXPECT_NEAR(r.angle.value(), converged.angle.value(), tolerance * converged.angle.value());
     }
   }
 }

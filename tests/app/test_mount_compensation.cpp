@@ -43,9 +43,10 @@ TEST(MountCompensation, AParallelMountBesideTheNozzlePrintsWithThePlannedSurface
         on.true_gap_rms_error_mm, on.true_gap_max_error_mm, on.nozzle_contacts,
         on.sensor_invalid_readings);
     // uncompensated: the nozzle driven into the skin, and the run stopped
-    // for it (measured 2026-12-25: true gap rms 2.404 / 2.457 mm, coverage 0)
+    // for it (measured 2026-12-25: true gap rms 2.404 / 2.457 mm, coverage 0;
+    // seeds 2 and 3: 2.273 / 2.298 and 2.393 / 2.467 mm, each within 1.5 times 1.65)
     EXPECT_EQ(off.outcome, Outcome::nozzle_in_skin) << name;
-    EXPECT_GT(off.true_gap_rms_error_mm, 1.6) << name;
+    EXPECT_GT(off.true_gap_rms_error_mm, 1.65) << name;
     EXPECT_LT(off.path_coverage, 0.05) << name;
     // compensated: printed, out of the skin, within the calibration error's residual
     EXPECT_EQ(on.outcome, Outcome::completed) << name;

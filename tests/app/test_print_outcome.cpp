@@ -106,7 +106,10 @@ TEST(PrintOutcome, APathEndReachedWithLittlePrintedIsNotPrinted) {
       {"rangefinder.offset_mm=[0, 15, 0]", "sim.max_gap_error_mm=100", "sim.max_gap_error_s=100"});
   std::printf("offset 15 mm, no band: %s, completion %.3f, coverage %.3f\n",
               outcome_text(r.metrics.outcome), r.metrics.path_completion, r.metrics.path_coverage);
-  EXPECT_LT(r.metrics.path_coverage, 0.7);
+  // within 1.5 times the coverage measured (2026-12-25, seed 1: 0.269; seeds
+  // 2, 3 and 4 give 0.176, 0.289 and 0.249); the outcome below checks the
+  // threshold itself (sim.min_path_coverage, 0.7)
+  EXPECT_LT(r.metrics.path_coverage, 0.40);
   EXPECT_EQ(r.metrics.outcome, Outcome::not_printed);
   EXPECT_EQ(exit_code(r.metrics), 1);
   // the threshold is the key's: below the coverage the run completes
