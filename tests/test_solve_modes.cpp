@@ -216,7 +216,7 @@ TEST(SolveModes, EachModeTracksTheCurvedPathAsTheConvergedSolveDoes) {
       // measured (2026-12-25: angle rms 0.008480 deg against 0.008503 at
       // k_d 8e7, 0.27 %; plane rms 0.048 % and 0.027 %, angle 0.17 % at 8e4);
       // deadline to 2 %: how many iterations fit its 1 ms depends on the
-      // machine's load (the same build gave 0.0 %, 0.08 % and 0.33 % at 8e4)
+      // machine's load (four runs of one build: 0.0 % to 0.33 % at 8e4)
       const double tolerance = mode == SolveMode::rti ? 0.004 : 0.02;
       EXPECT_NEAR(r.steps, converged.steps, 0.02 * converged.steps);
       EXPECT_NEAR(r.plane.value(), converged.plane.value(), tolerance * converged.plane.value());

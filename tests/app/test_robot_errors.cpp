@@ -200,9 +200,9 @@ TEST(RobotErrors, AJointOffsetMovesTheBeadByTheKinematicsOwnDifference) {
   EXPECT_NEAR(r.metrics.bead_placement_rms_mm, predicted, 0.15 * predicted);
   EXPECT_GT(predicted, 0.15) << "the offset moves the tip by 0.22 mm across the path";
   // the robot's own view: it follows its plan as before (measured: tracking
-  // 0.00384 against 0.00284 mm, angle 0.0077 against 0.0115 deg; each bound
+  // 0.003835 against 0.002840 mm, angle 0.0077 against 0.0115 deg; each bound
   // 1.5 times the difference)
-  EXPECT_NEAR(r.metrics.tracking_rms_mm, none.tracking_rms_mm, 0.0015);
+  EXPECT_NEAR(r.metrics.tracking_rms_mm, none.tracking_rms_mm, 0.00149);
   EXPECT_NEAR(r.metrics.angle_rms_deg, none.angle_rms_deg, 0.0057);
 
   // a registration made with this robot absorbs the offset where the

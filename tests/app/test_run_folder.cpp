@@ -176,10 +176,16 @@ TEST_P(RobotErrors, TrackingRecomputedFromTheFilesIsTheMetric) {
     apart = std::max(apart, (p - tracked[j++]).norm() * 1e3);
   }
   std::printf(
-      "trace.csv's p against achievable_path.csv: rms %.4f mm; p and tracked up to %.4f "
-      "mm apart, tracked and p - (o.n) n up to %.4f mm\n",
+      "trace.csv's p against achievable_path.csv: rms %.4f mm; p and tracked up to %.6f "
+      "mm apart, tracked and p - (o.n) n up to %.6f mm\n",
       rms_of(naive).rms, apart, off_reference);
-  EXPECT_GT(apart, 0.1);
+  // measured 2026-12-25: apart 0.2738 mm (seed 1, either case; seeds 2 and
+  // 3: 0.230 to 1.110 mm), so more than 0.19. The reference's residual,
+  // 0.0033 (absorbed) and 0.0149 mm at seed 1, depends on the drawn errors
+  // (seeds 2 and 3: 0.0101 / 0.0482 and 0.0162 / 0.0213 mm) more than 1.5
+  // times either way: the estimate's 0.04 mm stays (seed 2 not absorbed
+  // exceeds it; docs/results/test-bounds.md)
+  EXPECT_GT(apart, 0.19);
   EXPECT_LT(off_reference, 0.04);
 }
 
@@ -198,7 +204,9 @@ TEST(RobotErrorsNotAbsorbed, TheBeliefIsTheControllersPositionLessThePlantsNozzl
     }
   }
   std::printf("largest belief component: %.4f mm\n", largest * 1e3);
-  EXPECT_GT(largest, 1e-4);  // the errors are on: the robot is not its own model
+  // the errors are on: the robot is not its own model (measured 0.72 mm at
+  // seed 1; 1.41 and 1.14 mm at seeds 2 and 3)
+  EXPECT_GT(largest, 0.5e-3);
 }
 
 TEST_P(RobotErrors, TheFolderReadsBackAsTheRunWroteIt) {
