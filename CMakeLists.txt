@@ -35,8 +35,13 @@ find_package(urdfdom REQUIRED)
 add_library(ppfc_warnings INTERFACE)
 target_compile_options(ppfc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# the libraries are position-independent, so that the Python module (python/) can link them
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(controller)
 add_subdirectory(app)
+unset(CMAKE_POSITION_INDEPENDENT_CODE)
+# the Python module ppfc (python/, docs/python.md), when pybind11-dev is there
+add_subdirectory(python)
 
 if(PPFC_FUZZ)
   add_subdirectory(tests/fuzz)

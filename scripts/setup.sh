@@ -14,6 +14,8 @@ packages=(
   libgtest-dev libgmock-dev
   coinor-libipopt-dev libnlopt-cxx-dev
   python3 python3-matplotlib python3-numpy
+  # the Python module (python/, docs/python.md), its tests, examples and notebook
+  pybind11-dev python3-dev python3-pytest python3-pandas jupyter-nbconvert python3-ipykernel
   clang libclang-rt-14-dev clang-format
   ffmpeg  # render --video and compare --video: the H.264 encoder (libx264), and ffprobe for the tests
   slurmctld slurmd slurm-client munge

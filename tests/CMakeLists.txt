@@ -84,3 +84,8 @@ add_test(NAME metric_registry_names_what_to_build
                  --sim ${CMAKE_BINARY_DIR}/no_such_ppfc-sim)
 set_tests_properties(metric_registry_names_what_to_build PROPERTIES
   PASS_REGULAR_EXPRESSION "no_such_ppfc-sim is not an executable: build it \\(cmake --build build --target ppfc-sim\\)")
+
+# the Python module (python/, docs/python.md): pytest, the examples and the notebook
+if(PPFC_PYTHON_BUILT)
+  add_subdirectory(python)
+endif()

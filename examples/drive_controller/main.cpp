@@ -135,6 +135,9 @@ int main(int argc, char** argv) {
                 kSettle, track, 1e3 * e.track_max, kMaxTrackingRmsMm);
     std::printf("layer height error after %.0f s: rms %.4f mm (bound: < %.3f mm)\n", kSettle, gap,
                 kMaxGapRmsMm);
+    // every digit, for comparing a port of this loop (examples/python/drive_controller.py)
+    std::printf("exact: tracking rms %.17g mm, max %.17g mm, layer height rms %.17g mm, %d steps\n",
+                track, 1e3 * e.track_max, gap, e.steps);
     const bool ok = e.completed && track < kMaxTrackingRmsMm && gap < kMaxGapRmsMm;
     std::printf("%s\n", ok ? "ok" : "FAILED");
     return ok ? 0 : 1;
