@@ -24,7 +24,10 @@ def test_metric_names_are_the_keys_of_metrics_json(cli_short):
     with open(os.path.join(cli_short, "metrics.json")) as f:
         keys = list(json.load(f))
     record = ["outcome", "seed", "scenario", "scenario_hash"]
-    assert list(ppfc.metric_names()) == [k for k in keys if k not in record]
+    # metrics.json's keys are sorted; the registry keeps the list's order
+    names = ppfc.metric_names()
+    assert len(set(names)) == len(names)
+    assert set(names) == {k for k in keys if k not in record}
 
 
 def test_keys_is_ppfc_sim_keys():
