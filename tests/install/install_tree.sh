@@ -29,7 +29,8 @@ for f in bin/ppfc-sim share/ppfc/scenarios/short.yaml share/ppfc/scenes/panda_pr
 done
 # no tests, no benchmarks, no testbed libraries
 [ "$(ls "$prefix/bin")" = ppfc-sim ] || fail "expected only ppfc-sim in bin/, found: $(ls "$prefix/bin")"
-libs="$(cd "$prefix/$libdir" && find . \( -name '*.a' -o -name '*.so*' \) | sort | tr '\n' ' ')"
+libs="$(cd "$prefix/$libdir" && find . -path './python3*' -prune -o \( -name '*.a' -o -name '*.so*' \) \
+  -print | sort | tr '\n' ' ')"
 [ "$libs" = "./libppfc_controller.a " ] || fail "expected only libppfc_controller.a, found: $libs"
 
 # 2. the installed binary, from /, on the installed scenario
@@ -40,6 +41,19 @@ grep -q "^short: completed," "$work/run.txt" ||
   fail "expected 'short: completed,' from the installed run, found: $(cat "$work/run.txt")"
 [ -s "$work/run/metrics.json" ] || fail "expected $work/run/metrics.json, found none"
 sed 's/^/install_tree: run from \/: /' "$work/run.txt"
+# the Python package (python/, built when pybind11-dev is there), found under the prefix by
+# Debian's python3 and giving the installed ppfc-sim's run
+site="$(find "$prefix/lib" -maxdepth 2 -path '*/python3*/*-packages' | head -1)"
+if [ -n "$site" ]; then
+  (cd / && PYTHONPATH="$site" /usr/bin/python3 -c "
+import json, ppfc, sys
+run = ppfc.run('$share/scenarios/short.yaml')
+cli = json.load(open('$work/run/metrics.json'))
+assert ppfc.__file__.startswith('$site'), ppfc.__file__
+assert run.metrics['tracking_rms_mm'] == cli['tracking_rms_mm'], (run.metrics, cli)
+print('install_tree: python from %s: %r' % ('$site', run))") ||
+    fail "the installed Python package failed on the installed short.yaml"
+fi
 # its data folder is the prefix's share/ppfc, PPFC_DATA_DIR before it
 help="$(cd / && env -u PPFC_DATA_DIR "$prefix/bin/ppfc-sim" --help)"
 grep -qxF "Data folder (scenes, assets, scenarios, scripts): $share" <<< "$help" ||
