@@ -1,6 +1,7 @@
 // The control scheme of Fig. 4: projection (c), external controller (d),
-// the layer-height law (22), a kinematic closed loop, and no heap allocation
-// (the CLIK baseline and the approach: test_clik_approach.cpp).
+// the layer-height law (22) and a kinematic closed loop (no heap allocation
+// in any solve mode: test_solve_modes.cpp; the CLIK baseline and the
+// approach: test_clik_approach.cpp).
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,6 @@
 #include <limits>
 #include <optional>
 
-#include "allocation_counter.hpp"
 #include "kinematic_loop.hpp"
 #include "ppfc/approach_controller.hpp"
 #include "ppfc/clik_controller.hpp"
@@ -256,26 +256,29 @@ TEST(ControlScheme, KinematicLoopWithTableOneGains) {
   // Table I's k_qd = 6 penalises the joint velocity that turning the tool over a
   // 40 mm radius needs, so the tool lags in orientation and slows down: the
   // errors land at the level of the paper's Table II (0.266 mm, 0.595 deg)
+  // (measured 2026-12-24: 562 steps, plane 0.240 mm, angle 0.351 deg, gap
+  // 0.0198 mm rms; each bound within 1.5 times its value)
   const LoopErrors e = run_curved_path({});
   EXPECT_EQ(e.solver_failures, 0);
-  EXPECT_LT(e.steps, 2000) << "the path was not completed";
+  EXPECT_LT(e.steps, 843) << "the path was not completed";
   EXPECT_LT(e.steps * 0.01, 1.5 * e.expected_duration);
   EXPECT_LT(e.plane.value(), 0.266e-3);
-  EXPECT_LT(e.angle.value(), 0.595 * M_PI / 180);
+  EXPECT_LT(e.angle.value(), 0.52 * M_PI / 180);
   // the layer height converged from the 2 mm calibration error
-  EXPECT_LT(e.gap.value(), 0.05e-3);
+  EXPECT_LT(e.gap.value(), 0.029e-3);
 }
 
 TEST(ControlScheme, KinematicLoopTracksTightlyWithLessVelocityPenalty) {
   // with k_qd ten times smaller the same loop follows the path closely and at speed
   ControllerConfig config;
   config.ocp.gains.k_qd = 0.6;
+  // (measured: 464 steps, plane 0.0367 mm, angle 0.0378 deg, gap 0.0285 mm rms)
   const LoopErrors e = run_curved_path(config);
   EXPECT_EQ(e.solver_failures, 0);
   EXPECT_NEAR(e.steps * 0.01, e.expected_duration, 0.15 * e.expected_duration);
-  EXPECT_LT(e.plane.value(), 0.1e-3);
-  EXPECT_LT(e.angle.value(), 0.2 * M_PI / 180);
-  EXPECT_LT(e.gap.value(), 0.05e-3);
+  EXPECT_LT(e.plane.value(), 0.055e-3);
+  EXPECT_LT(e.angle.value(), 0.056 * M_PI / 180);
+  EXPECT_LT(e.gap.value(), 0.042e-3);
 }
 
 TEST(ControlScheme, KinematicLoopWithThePlusSwitches) {
@@ -291,10 +294,11 @@ TEST(ControlScheme, KinematicLoopWithThePlusSwitches) {
   std::printf("plus: %d steps (%.2f s expected), plane rms %.4f mm, angle rms %.4f deg\n", e.steps,
               e.expected_duration, 1e3 * e.plane.value(), e.angle.value() * 180 / M_PI);
   EXPECT_EQ(e.solver_failures, 0);
+  // (measured: 450 steps, plane 0.0015 mm, angle 0.0088 deg, gap 0.0287 mm rms)
   EXPECT_NEAR(e.steps * 0.01, e.expected_duration, 0.05 * e.expected_duration);
-  EXPECT_LT(e.plane.value(), 0.02e-3);
-  EXPECT_LT(e.angle.value(), 0.1 * M_PI / 180);
-  EXPECT_LT(e.gap.value(), 0.05e-3);
+  EXPECT_LT(e.plane.value(), 0.0022e-3);
+  EXPECT_LT(e.angle.value(), 0.013 * M_PI / 180);
+  EXPECT_LT(e.gap.value(), 0.043e-3);
 }
 
 // what Algorithm 2 did over the Table I kinematic loop
@@ -364,44 +368,6 @@ TEST(ControlScheme, SegmentsEachStepEndsOnItsOwnSegmentsInFewerIterations) {
   EXPECT_EQ(each.inconsistent, 0);
   EXPECT_EQ(listed.inconsistent, 0);
   EXPECT_LT(each.sqp_iterations, listed.sqp_iterations);
-}
-
-TEST(ControlScheme, NoHeapAllocationDuringAThousandSteps) {
-  if (!test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";
-  const test::CurvedPathCase c = test::curved_path_case(0.04);
-  // the paper's scheme, and PPFC+'s task projection and reference alignment
-  ControllerConfig plus;
-  plus.projection = Projection::task;
-  plus.ocp.alignment = AlignmentNormal::reference;
-  for (const ControllerConfig& config : {ControllerConfig{}, plus}) {
-    auto controller = make_controller(c, config);
-    const double dt = controller->ocp().config().dt;
-    ControlInput in(7);
-    ControlOutput out(7);
-    in.q = c.q_start;
-    long allocations = 0;
-    int steps = 0;
-    for (; steps < 1000; ++steps) {
-      in.reading = {1.0e-3, steps % 7 != 0};
-      long during;
-      {
-        test::AllocationCounter counter;
-        controller->update(in, out);
-        during = counter.count();
-      }
-      allocations += during;
-      ASSERT_EQ(during, 0) << "step " << steps << " allocated";
-      in.qd = out.qd_command;
-      in.q += dt * in.qd;
-    }
-    EXPECT_EQ(steps, 1000);
-    EXPECT_EQ(allocations, 0);
-  }
-  // the counter itself works
-  test::AllocationCounter counter;
-  Eigen::VectorXd* v = new Eigen::VectorXd(100);
-  EXPECT_GE(counter.count(), 1);
-  delete v;
 }
 
 }  // namespace

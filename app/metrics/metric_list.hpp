@@ -68,6 +68,9 @@ inline constexpr const char* kTrueGap =
 inline constexpr const char* kTrueAngle =
     "nozzle axis against the true skin's normal at the intended point";
 inline constexpr const char* kSolve = "OCP solve times (wall clock)";
+inline constexpr const char* kFeedback =
+    "the part of each OCP solve after the measurement (wall clock): rti's feedback phase, all of "
+    "the solve in the other modes";
 inline constexpr const char* kStepParts =
     "wall time of a control step by part (solver, controllers, physics, sensor, recorder, after "
     "the loop); `timing_step_us` is their sum";
@@ -96,6 +99,7 @@ inline constexpr const char* kStepParts =
   X(run,  angle_std_deg,                  double, "deg",   lower,   false, 0.05, 1e-3, "angle std",               metric_text::kAngle) \
   X(run,  angle_max_deg,                  double, "deg",   lower,   false, 0.05, 1e-3, "angle max",               metric_text::kAngle) \
   X(run,  layer_height_rms_error_mm,      double, "mm",    lower,   false, 0.05, 1e-4, "layer height rms error",  metric_text::kLayer) \
+  X(run,  layer_height_p95_error_mm,      double, "mm",    lower,   false, 0.05, 1e-4, "layer height p95 error",  metric_text::kLayer) \
   X(run,  layer_height_max_error_mm,      double, "mm",    lower,   false, 0.05, 1e-4, "layer height max error",  metric_text::kLayer) \
   X(run,  bead_volume_cv,                 double, "1",     lower,   false, 0.05, 1e-4, "bead volume cv",          "std / mean of the bead's volume per mm over 1 mm bins") \
   X(skin, bead_placement_rms_mm,          double, "mm",    lower,   false, 0.05, 1e-4, "bead placement rms",      metric_text::kPlacement) \
@@ -109,9 +113,13 @@ inline constexpr const char* kStepParts =
   X(run,  solve_time_std_ms,              double, "ms",    lower,   true,  0.0,  0.0,  "solve time std",          metric_text::kSolve) \
   X(run,  solve_time_p99_ms,              double, "ms",    lower,   true,  0.0,  0.0,  "solve time p99",          metric_text::kSolve) \
   X(run,  solve_time_max_ms,              double, "ms",    lower,   true,  0.0,  0.0,  "solve time max",          metric_text::kSolve) \
+  X(run,  feedback_time_mean_ms,          double, "ms",    lower,   true,  0.0,  0.0,  "feedback time mean",      metric_text::kFeedback) \
+  X(run,  feedback_time_p99_ms,           double, "ms",    lower,   true,  0.0,  0.0,  "feedback time p99",       metric_text::kFeedback) \
+  X(run,  feedback_time_max_ms,           double, "ms",    lower,   true,  0.0,  0.0,  "feedback time max",       metric_text::kFeedback) \
   X(run,  solver_failures,                int,    "count", lower,   false, 0.0,  0.0,  "solver failures",         "control steps whose solve fell back or stopped") \
   X(run,  solve_overruns,                 int,    "count", lower,   true,  0.0,  0.0,  "solve overruns",          "solves slower than `controller.time_limit_ms` (wall clock)") \
   X(run,  solves_not_converged,           int,    "count", lower,   false, 0.05, 0.0,  "solves not converged",    "solves cut by an iteration or time cap, stalled or failed") \
+  X(run,  qp_limit_steps,                 int,    "count", lower,   false, 0.0,  0.0,  "QP bound fallbacks",      "control steps whose QP hit `controller.realtime_qp_iterations` (rti, deadline) and fell back") \
   X(run,  printed_points,                 int,    "count", neither, false, 0.05, 0.0,  "printed points",          "control steps while extruding") \
   X(run,  icp_iterations,                 int,    "count", neither, false, 0.05, 0.0,  "ICP iterations",          "iterations of the position metrics' registration") \
   X(run,  path_completion,                double, "1",     higher,  false, 0.0,  5e-3, "path completion",         "path coverage up to the farthest point reached: a skipped part never counts") \

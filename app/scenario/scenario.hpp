@@ -2,7 +2,9 @@
 
 // A testbed scenario: everything one closed-loop run depends on, as read
 // from YAML (scenarios/*.yaml). Units are the ones in the key names (mm, deg,
-// ms, Hz); the simulation converts to SI. Defaults are the paper's set-up.
+// ms, Hz); the run model converts them to SI once (run/run_config.hpp).
+// Defaults are the paper's set-up; the geometry's sections are its own
+// parameter types (surface/params.hpp), with their defaults.
 
 #include <array>
 #include <cstdint>
@@ -13,10 +15,9 @@
 #include "ppfc/clik_controller.hpp"
 #include "ppfc/external_controller.hpp"
 #include "ppfc/path_following_controller.hpp"
+#include "surface/params.hpp"
 
 namespace ppfc::app {
-
-using Vec3 = std::array<double, 3>;
 
 // The controller's settings take their defaults from the controller
 // library's own structs (Table I, the solver's caps), converted to the
@@ -39,32 +40,9 @@ struct RobotSection {
   double position_margin_rad = 1e-3;  // inside the joint limits (Franka keeps 1e-3)
 };
 
-enum class SkinSource { generated, mesh };
+using SkinSection = SkinParams;
 
-struct SkinSection {
-  SkinSource source = SkinSource::generated;
-  std::string mesh;  // STL or OBJ (metres unless mesh_scale says otherwise), when source: mesh
-  double mesh_scale = 1.0;
-  // pose of the skin frame in the robot base frame: its z axis is "up", out of the skin
-  Vec3 position_mm = {450.0, 0.0, 150.0};
-  Vec3 orientation_deg = {0.0, 0.0, 0.0};  // roll pitch yaw (x, y, z), applied z y x
-  // generated forearm: an elliptic cylinder along the skin frame's x axis
-  double length_mm = 120.0;
-  // half width and half height: an adult mid-forearm, curved enough that the
-  // normals over the 800 mm^2 raster vary by more than 30 deg (the paper's)
-  double semi_axis_y_mm = 35.0;  // half width
-  double semi_axis_z_mm = 30.0;  // half height
-  int bumps = 6;                 // smooth Gaussian bumps at seeded places
-  double bump_height_mm = 1.5;
-  double bump_width_mm = 8.0;
-  double wound_depth_mm = 1.0;  // a shallow depression at the top centre
-  double wound_radius_mm = 12.0;
-  double resolution_mm = 1.0;  // mesh edge length
-};
-
-struct CalibrationSection {
-  Vec3 translation_mm = {0.3, 0.2, -1.97};  // the paper's ~2 mm, mostly along the normal
-  Vec3 rotation_deg = {0.3, -0.2, 0.1};
+struct CalibrationSection : CalibrationErrorParams {
   // The camera-to-robot registration was made with this robot, over the
   // print: its kinematic errors (robot_error.*, a joint's sag under gravity)
   // where the approach starts are in the registration, and only their change
@@ -72,25 +50,9 @@ struct CalibrationSection {
   bool absorbs_robot_errors = true;
 };
 
-enum class Pattern { raster, spiral, figure_eight };
-
-// the patterns' names in scenarios: the schema reads and writes these, and
-// messages use them (pattern_name in surface/patterns.hpp)
-inline const std::vector<std::pair<std::string, Pattern>>& pattern_names() {
-  static const std::vector<std::pair<std::string, Pattern>> names = {
-      {"raster", Pattern::raster},
-      {"spiral", Pattern::spiral},
-      {"figure_eight", Pattern::figure_eight}};
-  return names;
-}
-
-struct PathSection {
-  Pattern pattern = Pattern::raster;
-  double area_mm2 = 800.0;        // covered area (raster: a square of this area)
-  double line_spacing_mm = 2.0;   // raster lines, spiral turns
-  double point_spacing_mm = 0.5;  // between consecutive path points
+// the pattern, and how it is printed
+struct PathSection : PathPatternParams {
   double speed_mm_s = defaults::kOcp.gains.pd_dot * 1e3;  // pdot_d
-  std::array<double, 2> centre_mm = {0.0, 0.0};           // on the skin, from the skin frame's top
   double approach_clearance_mm = 10.0;  // the tool comes down from this far above point 0
 };
 
@@ -118,6 +80,14 @@ struct ControllerSection {  // Table I
   // with its seed must always give the same metrics. The iteration caps
   // bound the work either way; solves slower than time_limit_ms are counted.
   bool enforce_time_limit = false;
+  // how much of Algorithm 2 a step runs (docs/controllers.md, "Solve modes"):
+  // converged (the paper's), rti (one real-time iteration, prepared before
+  // the measurement) or deadline (iterations until deadline_us); rti and
+  // deadline bound each QP by realtime_qp_iterations. deadline cuts by the
+  // wall clock, so its results depend on the machine.
+  SolveMode solve_mode = defaults::kSolver.mode;
+  double deadline_us = defaults::kSolver.deadline_s * 1e6;
+  int realtime_qp_iterations = defaults::kSolver.realtime_qp_iterations;
   // the choices the paper leaves open (docs/closed-loop.md): what (b)
   // integrates from, and the u_0 of the next OCP
   IntegrationBase integration = defaults::kController.integration;
@@ -142,34 +112,22 @@ struct LayerHeightSection {                                // (22)
   double max_speed_mm_s = defaults::kLayerHeight.max_speed * 1e3;
 };
 
-// The camera's scan the path is planned on (surface/scan.hpp): depth
-// samples of the true skin on a grid, noisy along each camera ray, and the
-// surface the planner rebuilds from them. Off: the path is planned on the
-// exact skin (seen through the calibration error, as always).
-struct ScanSection {
-  bool enabled = false;
-  Vec3 camera_mm = {450.0, 0.0, 550.0};  // the camera's centre, robot base frame
-  double spacing_mm = 1.0;               // sample grid on the skin (skin frame x, y)
-  double noise_std_mm = 0.0;             // along each camera ray
-  double max_incidence_deg = 70.0;       // no samples where the view grazes the skin more
-  double normal_radius_mm = 2.5;         // the planner's plane fits for normals and points
-};
+using ScanSection = ScanParams;
 
-// The patient's forearm moving under the print (surface/skin_motion.hpp): a
-// rigid translation of the skin, in the skin frame, from t = 0 of the run
-struct PatientSection {
-  Vec3 drift_mm_per_min = {0.0, 0.0, 0.0};
-  Vec3 breathing_amplitude_mm = {0.0, 0.0, 0.0};  // a sine of this amplitude per axis
-  double breathing_period_s = 4.0;
-  Vec3 tremor_rms_mm = {0.0, 0.0, 0.0};  // seeded band-limited noise, rms per axis
-  std::array<double, 2> tremor_band_hz = {6.0, 12.0};
-};
+using PatientSection = PatientMotionParams;
+
+// what the print head does with a reading before the controller gets it
+// (run/rangefinder.hpp): none, the mount's geometry only; planned_surface,
+// also the planned skin's height difference between the spot and the
+// nozzle's point, along the beam
+enum class MountCompensation { none, planned_surface };
 
 struct RangefinderSection {
   Vec3 offset_mm = {0.0, 0.0, 0.0};  // sensor site from the nozzle tip, tool frame
   Vec3 direction = {0.0, 0.0, 1.0};  // its beam, tool frame (normalised): [0, 0, 1] parallel
-  double spot_diameter_mm = 0.0;     // the reading averages the range over this spot (0: a ray)
-  double surface_bias_mm = 0.0;      // added to every range (light entering the skin)
+  MountCompensation compensate = MountCompensation::none;
+  double spot_diameter_mm = 0.0;  // the reading averages the range over this spot (0: a ray)
+  double surface_bias_mm = 0.0;   // added to every range (light entering the skin)
   double hold_ms = 0.0;  // a lost sample repeats the last valid reading this long, then invalid
   double noise_std_mm = 0.005;
   double resolution_mm = 0.001;
@@ -241,6 +199,14 @@ struct SimSection {
   // the skin, or into it), judged apart: a gap held off its target by a
   // misreading sensor is the layer-height controller's, not a lost path
   double max_gap_deviation_mm = 10.0;
+  // the print is not a print when the true gap under the nozzle (on the
+  // skin as it is, not as the robot sees it) stays beyond h_d +-
+  // max_gap_error_mm, or below zero (the nozzle in the skin), for longer
+  // than max_gap_error_s (gap_lost, nozzle_in_skin), or when the path's end
+  // is reached with less than min_path_coverage of it printed (not_printed)
+  double max_gap_error_mm = 0.8;
+  double max_gap_error_s = 0.2;
+  double min_path_coverage = 0.7;
   PlantKind plant = PlantKind::mujoco;
   bool friction = true;  // Gaz et al.'s joint friction in the plant
   // the robot's joint velocity interface (sim/joint_controller.hpp): a

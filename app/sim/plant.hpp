@@ -3,8 +3,9 @@
 // The simulated Panda: MuJoCo's rigid-body dynamics of the scene at 1 kHz,
 // driven by joint torques, with Gaz et al.'s joint friction applied through
 // qfrc_applied. Between steps the data holds the state's positions,
-// velocities and bias forces (mj_step1 is done), so the joint controller
-// reads the bias forces of the state it acts on.
+// velocities, mass matrix and bias forces (mj_step1 is done, or on an
+// elastic model the parts of it sim/elastic_step.cpp needs), so the joint
+// controller reads the bias forces of the state it acts on.
 //
 // MuJoCo's sensor stage and the geoms' poses are left out of the physics
 // steps (the dynamics reads neither; plant.cpp): a rangefinder
@@ -12,7 +13,8 @@
 // range() casts the rangefinder's ray on demand instead, once per state, at
 // whatever rate the app samples the sensor: MuJoCo's mj_ray, geom by geom,
 // skipping the static meshes (the skin's tiles) whose bounding box the ray
-// misses, so the same reading at a fraction of the cost.
+// misses, and each mesh's faces the ray passes far from (sim/mesh_rays.hpp),
+// so the same reading at a fraction of the cost.
 //
 // Each axis is a motor hinge, driven by its motor, and when the joint is
 // series-elastic (sim/elastic_joints.hpp) the link hinge after it. q() and
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "sim/friction.hpp"
+#include "sim/mesh_rays.hpp"
 #include "sim/mujoco_handles.hpp"
 
 namespace ppfc::app {
@@ -40,7 +43,15 @@ class Plant {
   // it (the next joint of its body, on its axis and anchor, unlimited and
   // undriven); the site "nozzle" and the rangefinder sensor "range". Throws
   // ppfc::Error otherwise.
-  explicit Plant(ModelPtr model, GazFriction friction = panda_friction());
+  //
+  // rigid_arm, for a series-elastic model: the same scene with rigid joints
+  // and without the skin (the same bodies, sites, rangefinder and robot
+  // errors), whose dynamics at the link angles give the two-hinge model's
+  // mass matrix and bias forces, and its poses, at a rigid arm's cost
+  // (sim/elastic_step.cpp); ignored on a rigid model. Throws ppfc::Error
+  // when its bodies, joints or sites are not the model's.
+  explicit Plant(ModelPtr model, GazFriction friction = panda_friction(),
+                 ModelPtr rigid_arm = nullptr);
 
   // the axes (the motors)
   int dof() const { return dof_; }
@@ -136,8 +147,17 @@ class Plant {
   // false once MuJoCo reported a bad qpos/qvel/qacc (it then resets the data)
   bool healthy() const;
 
+  // the arm's kinematics at the link side, where the plant's poses come
+  // from: the rigid arm given to an elastic model, else the model itself;
+  // and the dofs of the axes in it
+  const mjModel* arm_model() const { return arm_model_ ? arm_model_.get() : model_.get(); }
+  const mjData* arm_data() const { return arm_data_ ? arm_data_.get() : data_.get(); }
+  const std::vector<int>& arm_dofs() const { return arm_model_ ? arm_dofs_ : motor_dof_; }
+
   // for the renderer and tests; change the state through reset() or set_state() only.
-  // After step() the geoms' poses are those of the last reset(), set_state() or range().
+  // After step() the geoms' poses are those of the last reset(), set_state() or range(),
+  // and after set_skin_offset() the skin's tiles are where it put them once range() tested
+  // them (the others where they were).
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   mjData* data() { return data_.get(); }
@@ -160,7 +180,15 @@ class Plant {
   Eigen::VectorXd stiffness_;
   // an elastic model's state per axis, gathered by read_state()
   Eigen::VectorXd q_, qd_, motor_q_, motor_qd_, bias_;
-  Eigen::MatrixXd full_mass_;  // all dofs, from qM
+  Eigen::MatrixXd full_mass_;  // all dofs, from qM or the rigid arm's
+  Eigen::VectorXd full_bias_;  // all dofs, from qfrc_bias or the rigid arm's
+  // the rigid arm (elastic_step.cpp): its model and data at the link side
+  ModelPtr arm_model_;
+  DataPtr arm_data_;
+  std::vector<int> arm_dofs_;
+  Eigen::MatrixXd arm_mass_;
+  void attach_rigid_arm(ModelPtr rigid_arm);
+  void forward_rigid_arm();
   int tool_site_ = -1, rangefinder_site_ = -1, range_adr_ = -1;
   double range_cutoff_ = 0.0;
   double range_limit_ = mjMAXVAL;
@@ -168,27 +196,36 @@ class Plant {
   bool friction_enabled_ = true;
   Eigen::VectorXd tau_f_;  // scratch
   Eigen::MatrixXd mass_;   // from qM after each mj_step1 / mj_forward
-  void update_mass_matrix();
   Eigen::VectorXd q_min_, q_max_, torque_limits_, velocity_limits_, acceleration_limits_,
       jerk_limits_, viscous_damping_;
   double torque_rate_limit_ = 0.0;
   bool range_current_ = false;
   bool geoms_current_ = false;     // geom_xpos/xmat of the state (plant.cpp)
   std::vector<int> moving_geoms_;  // on bodies not welded to the world
-  // the geoms mj_ray would test for the rangefinder, in its order, and the
-  // world bounding boxes of the static meshes among them (plant_rays.cpp)
+  // the geoms mj_ray would test for the rangefinder, and the world bounding
+  // boxes of the static meshes among them (plant_rays.cpp): a hierarchy over
+  // the skin's (which move with set_skin_offset) and one over the others
   struct RayGeom {
     int id = -1;
     bool boxed = false;
     bool on_skin = false;  // moves with set_skin_offset (its box too)
+    int skin = -1;         // then its index in skin_geoms_
     Eigen::AlignedBox3d box;
   };
   std::vector<RayGeom> ray_geoms_;
+  std::vector<int> unboxed_;  // in ray_geoms_
+  std::vector<int> skin_boxed_, still_boxed_;
+  BoxTree skin_boxes_, still_boxes_;  // over them, at the last reset
+  MeshRays mesh_rays_;                // mj_rayMesh's answers from the faces near the ray
   // plant_rays.cpp
   void find_ray_geoms();
   void place_ray_boxes();
   void place_geoms();
+  double ray_hit(int geom, const mjtNum* origin, const mjtNum* direction) const;
   double cast_range(const mjtNum* origin, const mjtNum* direction) const;
+  template <class Visit>
+  void boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double grow,
+                   Visit&& visit) const;
   std::array<double, kSpotRays> cast_spot(const Eigen::Vector3d& centre, double radius,
                                           const std::array<Eigen::Vector3d, kSpotRays>& origins,
                                           const Eigen::Vector3d& direction) const;
@@ -200,6 +237,20 @@ class Plant {
   Eigen::Vector3d reset_offset_ = Eigen::Vector3d::Zero();
   std::vector<int> skin_geoms_;
   Eigen::Matrix3Xd skin_geom_reset_pos_;
+  // the skin's geoms are placed when a ray needs them: each one's stamp is
+  // skin_stamp_ when it is where the current offset puts it
+  unsigned skin_stamp_ = 0;
+  mutable std::vector<unsigned> skin_geom_stamp_;
+  void place_skin_geom(int skin) const;
+  // an elastic model's physics step (elastic_step.cpp): the two-hinge model's
+  // Euler step without MuJoCo's sparse factorisations, while no constraint acts
+  bool implicit_step_ = false;
+  bool mujoco_current_ = true;  // mjData holds all of mj_step1's results
+  Eigen::MatrixXd implicit_;    // M + h D
+  Eigen::VectorXd force_;       // then qacc
+  bool implicit_step_applies() const;
+  bool limit_reached() const;
+  bool step_implicit_elastic();
   // the model's geom count set to 0 for the scope of one physics step
   struct GeomsHidden {
     explicit GeomsHidden(mjModel* m);

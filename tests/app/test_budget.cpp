@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "compare/budget.hpp"
+#include "budget/budget.hpp"
 #include "ppfc/error.hpp"
 #include "scenario/overlay.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -123,7 +123,7 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
   const fs::path dir = fresh_dir("table");
   const fs::path preset = write(dir / "preset.yaml", kPreset);
   const BudgetOptions o = options(dir, preset);
-  const BatchOutcome first = run_budget(o);
+  const StudyOutcome first = run_budget(o);
   EXPECT_EQ(first.runs, 20);  // 1 scenario x 2 controllers x 5 sources x 2 seeds
   EXPECT_EQ(first.skipped, 0);
   EXPECT_EQ(first.failures, 0);
@@ -195,7 +195,8 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
     for (double x : v) sum += x;
     return sum / static_cast<double>(v.size());
   };
-  for (const std::string key : {"tracking_rms_mm", "layer_height_rms_error_mm"}) {
+  for (const std::string key :
+       {"tracking_rms_mm", "layer_height_rms_error_mm", "bead_placement_rms_mm"}) {
     SCOPED_TRACE(key);
     for (const std::string& source : kSources) {
       std::string line = "| short | " + source + " |";
@@ -225,17 +226,10 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
       EXPECT_NE(md.find(line), std::string::npos) << line << "\n" << md;
     }
   }
-  // a metric the runs do not have yet: a line instead of its table (or, once
-  // metrics.json has it, its table)
-  if (std::find(header.begin(), header.end(), "bead_placement_rms_mm") == header.end()) {
-    EXPECT_NE(md.find("`bead_placement_rms_mm` is not in these runs' metrics.json."),
-              std::string::npos)
-        << md;
-  } else {
-    EXPECT_NE(md.find("## bead placement rms (mm)\n\n| scenario | source | paper | plus |"),
-              std::string::npos)
-        << md;
-  }
+  // the third metric's table, under its registry title
+  EXPECT_NE(md.find("## bead placement rms (mm)\n\n| scenario | source | paper | plus |"),
+            std::string::npos)
+      << md;
   for (const std::string c : {"paper", "plus"}) {
     long long contacts = 0, joints = 0, velocities = 0;
     for (const auto& row : rows) {
@@ -259,7 +253,7 @@ TEST(Budget, EverySourceRunsWithItsScenarioAndTheTablesComeFromTheCsv) {
   const std::string csv = read(out / kBudgetCsv);
   BudgetOptions again = o;
   again.resume = true;
-  const BatchOutcome second = run_budget(again);
+  const StudyOutcome second = run_budget(again);
   EXPECT_EQ(second.runs, 0);
   EXPECT_EQ(second.skipped, 20);
   EXPECT_EQ(read(out / kBudgetCsv), csv);

@@ -72,9 +72,11 @@ TEST(MetricNames, AMisspelledObjectiveLimitOrOutcomeOfATuneStopsItsReadingAtTheL
       located_error("tune_limit", tune_body(objective, "  nozle_contacts: {max: 0}\n"), load_tune),
       "8:3: key 'limits.nozle_contacts': expected a numeric metric of metrics.json, did you "
       "mean 'nozzle_contacts'?");
-  EXPECT_EQ(located_error("tune_outcome", tune_body(objective, "  outcome: complete\n"), load_tune),
-            "8:12: key 'limits.outcome': expected an outcome (completed, time_limit, diverged, "
-            "approach_failed, lost_path, controller_stopped), found \"complete\"");
+  EXPECT_EQ(
+      located_error("tune_outcome", tune_body(objective, "  outcome: complete\n"), load_tune),
+      "8:12: key 'limits.outcome': expected an outcome (completed, time_limit, diverged, "
+      "approach_failed, lost_path, controller_stopped, nozzle_in_skin, gap_lost, not_printed), "
+      "found \"complete\"");
 }
 
 TEST(MetricNames, AMisspelledBaselineStopsTheGatesFileAtTheLine) {
