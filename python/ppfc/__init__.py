@@ -12,14 +12,19 @@ plant of your own::
 
     study = ppfc.sweep("scenarios/sweeps/calibration.yaml", trials=8, jobs=2)
     pandas.DataFrame(study.trials)
+    ppfc.compare(["scenarios/nominal.yaml"], ["paper", "plus"], seeds=2).table
+    ppfc.budget(["scenarios/nominal.yaml"], "scenarios/realism/lab.yaml", ["paper"], seeds=1)
 
 Everything calls the C++ that ppfc-sim calls (ppfc._core); the long calls
-release the GIL. Bad input raises ppfc.ScenarioError with the command line's
+release the GIL. A run's tables and a study's table are its folder's CSV files,
+read by the folder's own reader: a column of numbers is float64 (each the
+double the run wrote), any other a str column. Bad input raises ppfc.ScenarioError with the command line's
 message (file:line:column: key '...': expected ..., found ...).
 """
 
 import json as _json
 import os as _os
+import shutil as _shutil
 import tempfile as _tempfile
 
 import numpy as _np
@@ -60,7 +65,7 @@ from ._core import (  # noqa: F401  (the controller library, as in C++)
 )
 
 __all__ = [
-    "run", "load_run", "sweep", "Run", "Sweep", "keys", "metrics", "metric_names", "outcomes",
+    "run", "load_run", "sweep", "compare", "budget", "Run", "Study", "Sweep", "keys", "metrics", "metric_names", "outcomes",
     "data_dir", "Error", "ScenarioError", "Controller", "PathFollowingController",
     "ClikController", "RobotModel", "Path", "forward_kinematics", "ControlInput",
     "ControlOutput", "ControllerConfig", "LayerHeightGains", "ClikGains",
@@ -106,16 +111,19 @@ def _paths(files):
 
 
 class Run:
-    """One closed-loop run: what ppfc-sim run computes and writes.
+    """One closed-loop run: what ppfc-sim run computes and writes, read from its folder.
 
     metrics        dict: every metric by its registry name (ppfc.metric_names()), of its type
     outcome        str: how the run ended (ppfc.outcomes()); completed() says whether it did
     seed, scenario, scenario_hash   the rest of metrics.json
     trace          structured array: trace.csv's rows and columns (SI, base frame)
-    path           structured array: path.csv (x, y, z, nx, ny, nz): P_d and N_d
-    deposit        structured array: deposit.csv (t, x, y, z, gap, volume_per_mm_mm3)
+    printed        structured array: printed.csv, the samples of the robot-view metrics
+    path           structured array: path.csv (x, y, z, nx, ny, nz, tool_x, ...): P_d, N_d
+    deposit        structured array: deposit.csv, the bead where it landed (skin frame)
+    registration   4x4 array: registration.json's transform, desired -> printed
+    dof, target_height, path_speed   run.json's constants (h_d in m, pdot_d in m/s)
     scenario_yaml  str: the resolved scenario (scenario.yaml)
-    folder         str or None: the run folder, when there is one
+    folder         str or None: the run folder, when it was kept
     warnings       list of str: what building the world found worth saying
     """
 
@@ -126,8 +134,13 @@ class Run:
         self.scenario = data["scenario"]
         self.scenario_hash = data["scenario_hash"]
         self.trace = _structured(data["trace"])
+        self.printed = _structured(data["printed"])
         self.path = _structured(data["path"])
         self.deposit = _structured(data["deposit"])
+        self.registration = _np.array(data["registration"])
+        self.dof = data["dof"]
+        self.target_height = data["target_height"]
+        self.path_speed = data["path_speed"]
         self.scenario_yaml = data["scenario_yaml"]
         self.warnings = list(data["warnings"])
         self.folder = folder
@@ -148,63 +161,84 @@ def run(scenario, overlays=None, set=None, seed=None, out=None, quiet=True):
     One closed-loop run, as `ppfc-sim run SCENARIO [--overlay F]... [--set K=V]... --out DIR`:
     the scenario file, each overlay laid over it, then the assignments of set (a dict
     {"path.pattern": "spiral", "calibration.translation_mm": [1, 0, -2]} or a list of
-    "key=value" strings), then seed. out: the run folder to write (None: none). quiet=False
+    "key=value" strings), then seed. out: the run folder to write and keep (None: a temporary
+    one, removed once read). The Run is read from the folder as load_run reads it. quiet=False
     shows ppfc-sim's progress on stderr. The GIL is released while it runs.
     Raises ppfc.ScenarioError on bad input, naming file, line, column and key.
     """
     import warnings
 
-    out_dir = "" if out is None else _os.fspath(out)
-    data = _core._run(_os.fspath(scenario), _paths(overlays), _assignments(set), seed, out_dir,
-                      quiet)
+    if out is None:
+        tmp = _tempfile.mkdtemp(prefix="ppfc_run_")
+        try:
+            data = _core._run(_os.fspath(scenario), _paths(overlays), _assignments(set), seed,
+                              _os.path.join(tmp, "run"), quiet)
+        finally:
+            _shutil.rmtree(tmp, ignore_errors=True)
+        folder = None
+    else:
+        folder = _os.fspath(out)
+        data = _core._run(_os.fspath(scenario), _paths(overlays), _assignments(set), seed, folder,
+                          quiet)
     for w in data["warnings"]:
         warnings.warn("%s: %s" % (scenario, w), stacklevel=2)
-    return Run(data, out_dir or None)
+    return Run(data, folder)
 
 
 def load_run(folder):
     """load_run(folder) -> Run: a finished run folder (ppfc-sim run --out, or run(out=...)),
-    read back through the same typed rows as a run in memory. Raises ppfc.Error naming the
-    file (and line) that is missing or malformed."""
+    read by the folder's one reader, as ppfc-sim render and view read it. Raises ppfc.Error
+    naming the file (and line) that is missing or malformed."""
     folder = _os.fspath(folder)
     return Run(_core._load_run(folder), folder)
 
 
-def _column(cells):
-    """A CSV column's text cells as the narrowest numpy type that holds them all."""
-    for kind in (_np.int64, _np.uint64, _np.float64):
-        try:
-            return _np.array([kind(c) if c != "" else _np.nan for c in cells], dtype=kind)
-        except (ValueError, OverflowError, TypeError):
-            continue
-    return _np.array(cells, dtype=str)
+class Study:
+    """A study of the study engine: what ppfc-sim sweep, compare or budget writes.
 
-
-class Sweep:
-    """A Monte-Carlo study: what ppfc-sim sweep writes.
-
-    trials         structured array: trials.csv (a row per trial: its draws, its metrics)
-    summary        dict: summary.json (per metric: label, unit, mean, std, p5, p50, p95, max)
-    folder         str: the study's folder (trials.csv, summary.json, summary.md, sweep.png)
+    table          structured array: its journal (trials.csv, compare.csv, budget.csv), a row
+                   per run: its labels, then every metric
+    summary_md     str: summary.md as the study wrote it (what the command prints)
+    folder         str: the study's folder (its CSV, summary.md, its pictures, runs/)
     runs, skipped, failures, wall_time_s   what this call ran
     """
 
     def __init__(self, data, folder):
-        table = data["trials"]
-        rows = table["rows"]
-        self.trials = _structured(
-            {name: _column([r[i] for r in rows]) for i, name in enumerate(table["header"])})
+        self.table = _structured(data["table"])
+        self.summary_md = data["summary"]
         self.folder = folder
         self.runs = data["runs"]
         self.skipped = data["skipped"]
         self.failures = data["failures"]
         self.wall_time_s = data["wall_time_s"]
-        summary = _os.path.join(folder, "summary.json")
-        self.summary = _json.load(open(summary)) if _os.path.exists(summary) else {}
 
     def __repr__(self):
-        return "<ppfc.Sweep %s: %d trials (%d run, %d failed), %.1f s>" % (
-            self.folder, len(self.trials), self.runs, self.failures, self.wall_time_s)
+        return "<ppfc.%s %s: %d rows (%d run, %d failed), %.1f s>" % (
+            type(self).__name__, self.folder, len(self.table), self.runs, self.failures,
+            self.wall_time_s)
+
+
+class Sweep(Study):
+    """A Monte-Carlo study (ppfc-sim sweep): a Study whose table is trials.csv.
+
+    trials         the table (a row per trial: its draws, its metrics)
+    summary        dict: summary.json (per metric: label, unit, mean, std, p5, p50, p95, max)
+    """
+
+    def __init__(self, data, folder):
+        super().__init__(data, folder)
+        self.trials = self.table
+        summary = _os.path.join(folder, "summary.json")
+        self.summary = {}
+        if _os.path.exists(summary):
+            with open(summary) as f:
+                self.summary = _json.load(f)
+
+
+def _folder(out, kind):
+    if out is None:
+        return _os.path.join(_tempfile.mkdtemp(prefix="ppfc_%s_" % kind), kind)
+    return _os.fspath(out)
 
 
 def sweep(file, out=None, trials=None, seed=None, jobs=0, shard="0/1", overlays=None, set=None,
@@ -216,10 +250,39 @@ def sweep(file, out=None, trials=None, seed=None, jobs=0, shard="0/1", overlays=
     jobs parallel trials (0: all cores), the GIL released. out None: a new temporary folder
     (Sweep.folder names it). Raises ppfc.ScenarioError on a bad sweep file, naming its line.
     """
-    if out is None:
-        folder = _os.path.join(_tempfile.mkdtemp(prefix="ppfc_sweep_"), "sweep")
-    else:
-        folder = _os.fspath(out)
+    folder = _folder(out, "sweep")
     data = _core._sweep(_os.fspath(file), folder, trials, seed, jobs, shard, _paths(overlays),
                         _assignments(set), resume, restart, keep_runs, quiet)
     return Sweep(data, folder)
+
+
+def compare(scenarios, controllers, seeds=5, out=None, jobs=0, overlays=None, set=None,
+            resume=False, restart=False):
+    """compare(scenarios, controllers, seeds=5, out=None, jobs=0, overlays=[], set={},
+    resume=False, restart=False) -> Study
+
+    Controllers side by side, as `ppfc-sim compare SCENARIO... --controllers C,... --seeds N
+    --out DIR`: every (scenario, controller, seed k = 1..seeds) run on jobs cores (0: all), the
+    GIL released. controllers: "paper", "plus", "clik" or overlay .yaml files. Study.table is
+    compare.csv; the folder also holds compare.md, summary.md, compare.png and runs/.
+    """
+    folder = _folder(out, "compare")
+    data = _core._compare(_paths(scenarios), list(controllers), seeds, folder, jobs, resume,
+                          restart, _paths(overlays), _assignments(set))
+    return Study(data, folder)
+
+
+def budget(scenarios, preset, controllers, seeds, out=None, jobs=0, overlays=None, set=None,
+           resume=False, restart=False):
+    """budget(scenarios, preset, controllers, seeds, out=None, jobs=0, overlays=[], set={},
+    resume=False, restart=False) -> Study
+
+    The error budget of a print, as `ppfc-sim budget SCENARIO... --preset P --controllers C,...
+    --seeds N --out DIR`: one run per error source (none, calibration, each section of the
+    preset, all), controller and seed, on jobs cores (0: all), the GIL released. Study.table is
+    budget.csv; the folder also holds budget.md, summary.md, budget.png and runs/.
+    """
+    folder = _folder(out, "budget")
+    data = _core._budget(_paths(scenarios), _os.fspath(preset), list(controllers), seeds, folder,
+                         jobs, resume, restart, _paths(overlays), _assignments(set))
+    return Study(data, folder)

@@ -1,11 +1,17 @@
 #include "run_tables.hpp"
 
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <sstream>
+#include <fstream>
+#include <iterator>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "folder/csv_file.hpp"
+#include "metrics/metric_list.hpp"
 #include "metrics/outcome.hpp"
 #include "ppfc/error.hpp"
 
@@ -15,38 +21,29 @@ namespace ppfc::python {
 
 namespace {
 
-// a table being filled column by column: numpy arrays of one length
-class Columns {
- public:
-  explicit Columns(py::ssize_t rows) : rows_(rows) {}
-
-  template <typename T, typename F>
-  void add(const std::string& name, F&& value) {
-    py::array_t<T> a(rows_);
-    auto v = a.template mutable_unchecked<1>();
-    for (py::ssize_t i = 0; i < rows_; ++i) v(i) = value(i);
-    out_[name.c_str()] = a;
-    names_.push_back(name);
+// a column of numbers, or nothing when a cell is other text (or the column
+// holds a study's scenario_hash: 16 hex digits, some of them all decimal)
+bool numbers(const app::CsvFile& file, int column, py::array_t<double>& out) {
+  if (file.header()[column] == "scenario_hash") return false;
+  auto v = out.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < file.rows(); ++i) {
+    try {
+      v(static_cast<py::ssize_t>(i)) = file.number(i, column);
+    } catch (const Error&) {
+      return false;
+    }
   }
-  void add_object(const std::string& name, py::object column) {
-    out_[name.c_str()] = column;
-    names_.push_back(name);
-  }
-  const std::vector<std::string>& names() const { return names_; }
-  py::dict dict() const { return out_; }
-
- private:
-  py::ssize_t rows_;
-  py::dict out_;
-  std::vector<std::string> names_;
-};
-
-std::vector<std::string> split_header(const std::string& header) {
-  std::vector<std::string> names;
-  std::stringstream s(header);
-  for (std::string n; std::getline(s, n, ',');) names.push_back(n);
-  return names;
+  return true;
 }
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// the folder's tables a Run holds, by their file's name (NAME.csv)
+constexpr const char* kTables[] = {"trace", "printed", "path", "deposit"};
 
 }  // namespace
 
@@ -58,67 +55,47 @@ py::dict metrics_dict(const app::RunMetrics& m) {
   return d;
 }
 
-py::dict trace_table(const std::vector<app::TraceRow>& rows, int dof) {
-  Columns c(static_cast<py::ssize_t>(rows.size()));
-  const auto& r = rows;
-  c.add<double>("t", [&](py::ssize_t i) { return r[i].t; });
-  for (int j = 0; j < dof; ++j)
-    c.add<double>("q" + std::to_string(j + 1), [&](py::ssize_t i) { return r[i].q(j); });
-  for (int j = 0; j < dof; ++j)
-    c.add<double>("qd" + std::to_string(j + 1), [&](py::ssize_t i) { return r[i].qd(j); });
-  for (int j = 0; j < 3; ++j)
-    c.add<double>(std::string("p") + "xyz"[j], [&](py::ssize_t i) { return r[i].p(j); });
-  for (int j = 0; j < 3; ++j)
-    c.add<double>(std::string("n") + "xyz"[j], [&](py::ssize_t i) { return r[i].n(j); });
-  c.add<std::int64_t>("k_hat", [&](py::ssize_t i) { return r[i].k_hat; });
-  c.add<double>("lambda", [&](py::ssize_t i) { return r[i].lambda; });
-  c.add<double>("h_measured", [&](py::ssize_t i) { return r[i].h_measured; });
-  c.add<double>("h_true", [&](py::ssize_t i) { return r[i].h_true; });
-  c.add<bool>("extruding", [&](py::ssize_t i) { return r[i].extruding; });
-  c.add<double>("solve_us", [&](py::ssize_t i) { return r[i].solve_us; });
-  std::vector<std::string> status;
-  status.reserve(rows.size());
-  for (const app::TraceRow& row : rows) status.push_back(app::status_text(row.status));
-  c.add_object("status", py::module_::import("numpy").attr("array")(status, "U"));
-  // the columns trace.csv's writer names, in its order
-  if (c.names() != split_header(app::trace_header(dof)))
-    throw Error("ppfc._core: the trace's columns differ from trace.csv's header " +
-                app::trace_header(dof));
-  return c.dict();
+py::dict csv_table(const app::CsvFile& csv) {
+  py::dict out;
+  const auto rows = static_cast<py::ssize_t>(csv.rows());
+  for (int c = 0; c < static_cast<int>(csv.header().size()); ++c) {
+    py::array_t<double> column(rows);
+    if (numbers(csv, c, column)) {
+      out[csv.header()[c].c_str()] = column;
+      continue;
+    }
+    std::vector<std::string> cells(csv.rows());
+    for (std::size_t i = 0; i < csv.rows(); ++i) cells[i] = csv.text(i, c);
+    out[csv.header()[c].c_str()] = py::module_::import("numpy").attr("array")(cells, "U");
+  }
+  return out;
 }
 
-py::dict path_table(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals) {
-  Columns c(points.cols());
-  for (int j = 0; j < 3; ++j)
-    c.add<double>(std::string(1, "xyz"[j]), [&](py::ssize_t k) { return points(j, k); });
-  for (int j = 0; j < 3; ++j)
-    c.add<double>(std::string("n") + "xyz"[j], [&](py::ssize_t k) { return normals(j, k); });
-  return c.dict();
-}
-
-py::dict deposit_table(const std::vector<app::DepositPoint>& deposit) {
-  Columns c(static_cast<py::ssize_t>(deposit.size()));
-  const auto& d = deposit;
-  c.add<double>("t", [&](py::ssize_t i) { return d[i].t; });
-  for (int j = 0; j < 3; ++j)
-    c.add<double>(std::string(1, "xyz"[j]), [&](py::ssize_t i) { return d[i].point(j); });
-  c.add<double>("gap", [&](py::ssize_t i) { return d[i].gap; });
-  c.add<double>("volume_per_mm_mm3", [&](py::ssize_t i) { return d[i].volume_per_mm; });
-  return c.dict();
-}
-
-py::dict run_dict(const app::RunMetrics& m, const std::vector<app::TraceRow>& trace, int dof,
-                  const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
-                  const std::vector<app::DepositPoint>& deposit) {
+py::dict folder_dict(const std::filesystem::path& dir) {
+  std::optional<app::RunFolder> folder;
+  std::vector<app::CsvFile> tables;
+  std::string yaml;
+  {
+    // the files read without the GIL; the tables made with it
+    py::gil_scoped_release release;
+    folder = app::load_run(dir);
+    for (const char* table : kTables) tables.emplace_back(dir / (std::string(table) + ".csv"));
+    yaml = read_text(dir / "scenario.yaml");
+  }
+  const app::RunFolder& f = *folder;
+  const app::RunMetrics& m = f.metrics;
   py::dict d;
   d["metrics"] = metrics_dict(m);
   d["outcome"] = std::string(app::outcome_text(m.outcome));
   d["seed"] = m.seed;
   d["scenario"] = m.scenario;
   d["scenario_hash"] = m.scenario_hash;
-  d["trace"] = trace_table(trace, dof);
-  d["path"] = path_table(points, normals);
-  d["deposit"] = deposit_table(deposit);
+  d["dof"] = f.setup.dof;
+  d["target_height"] = f.setup.target_height;
+  d["path_speed"] = f.setup.path_speed;
+  d["registration"] = f.record.registration;
+  for (std::size_t i = 0; i < tables.size(); ++i) d[kTables[i]] = csv_table(tables[i]);
+  d["scenario_yaml"] = yaml;
   return d;
 }
 

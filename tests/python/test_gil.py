@@ -34,10 +34,10 @@ def python_steps_during(call):
     return sum(1 for s in stamps if t0 + 0.2 * (t1 - t0) < s < t1 - 0.2 * (t1 - t0))
 
 
-def test_run_releases_the_gil():
+def test_run_releases_the_gil(tmp_path):
     # the binding itself, so that no Python code of the package runs inside the window
     steps = python_steps_during(
-        lambda: ppfc._core._run(scenario("short.yaml"), [], [], None, "", True))
+        lambda: ppfc._core._run(scenario("short.yaml"), [], [], None, str(tmp_path / "r"), True))
     assert steps > 10, steps
 
 

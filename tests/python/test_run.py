@@ -56,6 +56,8 @@ def assert_table_is_csv(table, file):
     header, rows = read_csv(file)
     assert list(table.dtype.names) == header
     assert len(table) == len(rows)
+    # a column of numbers is float64, one of other text str (trace.csv's status)
+    assert {table[n].dtype.kind for n in header} <= {"f", "U"}
     for j, name in enumerate(header):
         column = table[name]
         if column.dtype.kind == "U":
@@ -98,11 +100,11 @@ def test_a_run_without_a_folder_is_the_run_with_one(tmp_path, cli_short):
     run = ppfc.run(scenario("short.yaml"))
     assert run.folder is None
     loaded = ppfc.load_run(cli_short)
-    for table in ("trace", "path", "deposit"):
+    for table in ("trace", "printed", "path", "deposit"):
         a, b = getattr(run, table), getattr(loaded, table)
         assert a.dtype.names == b.dtype.names
         for name in a.dtype.names:
-            if name == "solve_us":  # the wall clock's
+            if name in ("solve_us", "feedback_us"):  # the wall clock's
                 continue
             if a[name].dtype.kind == "f":
                 assert np.array_equal(a[name], b[name], equal_nan=True), (table, name)
@@ -123,8 +125,18 @@ def test_load_run_reads_a_folder_the_command_line_wrote(cli_short):
     assert_table_is_csv(run.trace, os.path.join(cli_short, "trace.csv"))
     assert_table_is_csv(run.path, os.path.join(cli_short, "path.csv"))
     assert_table_is_csv(run.deposit, os.path.join(cli_short, "deposit.csv"))
+    assert_table_is_csv(run.printed, os.path.join(cli_short, "printed.csv"))
     with open(os.path.join(cli_short, "scenario.yaml")) as f:
         assert run.scenario_yaml == f.read()
+    with open(os.path.join(cli_short, "registration.json")) as f:
+        registration = json.load(f)
+    with open(os.path.join(cli_short, "run.json")) as f:
+        constants = json.load(f)
+    assert np.array_equal(run.registration, np.array(registration["desired_to_printed"]))
+    assert run.registration.shape == (4, 4) and run.registration[3, 3] == 1.0
+    assert (run.dof, run.target_height, run.path_speed) == (
+        constants["dof"], constants["target_height_m"], constants["path_speed_m_s"])
+    assert run.trace.dtype.names[1:8] == tuple("q%d" % j for j in range(1, 8))
 
 
 def test_metrics_are_typed_by_the_metric_list(cli_short):
