@@ -17,6 +17,7 @@
 #include "ppfc/path_following_controller.hpp"
 #include "ppfc/robot_model.hpp"
 #include "run/controllers.hpp"
+#include "run/run_config.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace py = pybind11;
@@ -42,12 +43,14 @@ StepStatus checked_update(Controller& c, const ControlInput& in, ControlOutput& 
 
 // the scenario's controller (controller.kind, PPFC+'s switches from an overlay
 // such as scenarios/tuned/plus.yaml, the layer-height law) for model and path,
-// as ppfc-sim run builds it (run/controllers.hpp)
+// as ppfc-sim run builds it (the run model, run/run_config.hpp, and
+// run/controllers.hpp)
 std::unique_ptr<Controller> from_scenario(const std::string& scenario, const RobotModel& model,
                                           const Path& path,
                                           const std::vector<std::string>& overlays,
                                           const std::vector<std::string>& sets) {
-  return app::path_controller(app::compose_scenario(scenario, overlays, sets), model, path);
+  const app::RunConfig c = app::run_config(app::compose_scenario(scenario, overlays, sets));
+  return app::path_controller(c.kind, c.ppfc, c.clik, c.layer_height, model, path);
 }
 
 void bind_model(py::module_& m) {

@@ -120,8 +120,8 @@ void bind_studies(py::module_& m) {
         py::arg("jobs"), py::arg("shard"), py::arg("overlays"), py::arg("sets"), py::arg("resume"),
         py::arg("restart"), py::arg("keep_runs"), py::arg("quiet"));
   m.def("_compare", &compare, py::arg("scenarios"), py::arg("controllers"), py::arg("seeds"),
-        py::arg("out"), py::arg("jobs"), py::arg("resume"), py::arg("restart"),
-        py::arg("overlays"), py::arg("sets"));
+        py::arg("out"), py::arg("jobs"), py::arg("resume"), py::arg("restart"), py::arg("overlays"),
+        py::arg("sets"));
   m.def("_budget", &budget, py::arg("scenarios"), py::arg("preset"), py::arg("controllers"),
         py::arg("seeds"), py::arg("out"), py::arg("jobs"), py::arg("resume"), py::arg("restart"),
         py::arg("overlays"), py::arg("sets"));

@@ -43,7 +43,7 @@ def test_compare_gives_the_command_lines_runs(tmp_path):
                          out=tmp_path / "py", set=[SMALL])
     assert study.runs == 2 and study.skipped == 0 and len(study.table) == 2
     assert list(study.table["controller"]) == ["paper", "clik"]
-    assert assert_table_is_the_journal(study, os.path.join(cli, "compare.csv")) > 100
+    assert assert_table_is_the_journal(study, os.path.join(cli, "compare.csv")) >= 2 * 40
     assert os.path.isfile(os.path.join(study.folder, "compare.md"))
     assert study.summary_md and "paper" in study.summary_md
     # the same folder again: the study engine's rule, refused without resume
@@ -64,7 +64,7 @@ def test_budget_gives_the_command_lines_runs(tmp_path):
     study = ppfc.budget([scenario("short.yaml")], preset, ["paper"], seeds=1, jobs=2,
                         out=tmp_path / "py", set={"path.area_mm2": 16})
     assert list(study.table["source"]) == ["none", "calibration", "rangefinder", "all"]
-    assert assert_table_is_the_journal(study, os.path.join(cli, "budget.csv")) > 100
+    assert assert_table_is_the_journal(study, os.path.join(cli, "budget.csv")) >= 4 * 40
 
 
 def test_a_bad_controller_is_refused_before_any_run(tmp_path):
