@@ -14,8 +14,12 @@ parameters:
   calibration.translation_mm: {distribution: ball, max: 3.0}
   calibration.rotation_deg: {distribution: ball, max: 2.0}
 # what the sweep reports each trial against (sweep.png draws them; they change
-# no exit code): the print is safe, with no contact and no limit crossed
+# no exit code): the print is safe, with no contact and no limit crossed, and
+# the bead lands within 0.3 mm rms of where it was meant (issue 29's question:
+# examples/python/calibration_limit.py finds the calibration error up to
+# which that holds at p95)
 limits:
+  bead_placement_rms_mm: {max: 0.3}
   nozzle_contacts: {max: 0}
   joint_limit_violations: {max: 0}
   velocity_limit_violations: {max: 0}

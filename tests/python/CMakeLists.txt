@@ -36,9 +36,13 @@ add_test(NAME python_example_drive_controller
 add_test(NAME python_example_calibration_study
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/calibration_study.py
                  --trials 4 --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
+add_test(NAME python_example_calibration_limit
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/calibration_limit.py
+                 --trials 3 --area 16 --min-trials 2 --restart
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_limit)
 add_test(NAME python_notebook
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh ${Python3_EXECUTABLE}
                  ${PROJECT_SOURCE_DIR}/examples/python/testbed.ipynb
                  ${CMAKE_CURRENT_BINARY_DIR}/notebook)
 set_tests_properties(python_example_drive_controller python_example_calibration_study
-                     python_notebook PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900)
+                     python_example_calibration_limit python_notebook PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900)
