@@ -75,8 +75,9 @@ def bootstrap(m, y, limit, min_trials, draws=400, seed=29):
         i = rng.integers(0, len(m), len(m))
         out.append(limit_magnitude(m[i], y[i], limit, min_trials))
     out = np.array(out)
-    finite = np.where(np.isfinite(out), out, np.nanmax(m))
-    return np.nanpercentile(finite, 5), np.nanpercentile(finite, 95)
+    # none of the range held: 0; all of it: its largest magnitude
+    out = np.where(np.isnan(out), 0.0, np.where(np.isinf(out), np.max(m), out))
+    return np.percentile(out, 5), np.percentile(out, 95)
 
 
 def spearman(x, y):
@@ -113,12 +114,13 @@ def analyse(name, study, limit, min_trials):
             "r": p["rotation magnitude (deg)"], "y": y,
             "star": limit_magnitude(m, y, limit, min_trials),
             "band": bootstrap(m, y, limit, min_trials), "ranking": ranking,
+            "first": float(np.sort(m)[min(min_trials, len(m)) - 1]),
             "p95_all": float(np.percentile(y, 95)), "folder": study.folder}
 
 
-def words(star, band, top):
+def words(star, band, top, first):
     if np.isnan(star):
-        return "exceeded already by the smallest errors drawn"
+        return "exceeded already by the smallest errors drawn (up to %.2f mm)" % first
     if np.isinf(star):
         return "holds over the whole range drawn (up to %.2f mm)" % top
     return "holds up to %.2f mm (bootstrap 5-95 %%: %.2f-%.2f mm)" % (star, band[0], band[1])
@@ -138,8 +140,10 @@ def figure_limit(results, limit, png):
         ax.axhline(limit, color="C3", ls="--", lw=1, label="limit %.2f mm" % limit)
         if np.isfinite(r["star"]):
             ax.axvline(r["star"], color="k", ls=":", lw=1, label="holds up to %.2f mm" % r["star"])
-        ax.set_title("%s: %d trials" % (r["name"], r["trials"]))
-        ax.set_xlim(0, 3.0)
+        held = ("holds up to %.2f mm" % r["star"] if np.isfinite(r["star"]) else
+                "holds throughout" if np.isinf(r["star"]) else "exceeded from the start")
+        ax.set_title("%s: %d trials, %s" % (r["name"], r["trials"], held), fontsize=10)
+        ax.set_xlim(0, 1.02 * float(np.max(r["m"])))
         ax.set_ylim(0, 1.05 * top)
         ax.grid(alpha=0.3)
     for ax in axes[1]:
@@ -153,34 +157,42 @@ def figure_limit(results, limit, png):
 
 
 def figure_ranking(results, png):
+    """Each parameter's influence on bead placement: the rank correlation (a monotone
+    effect, with its sign) and the variance share (any effect, an even one too)."""
     names = list(results[0]["ranking"][METRIC])
-    fig, ax = plt.subplots(figsize=(8, 4))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharex=True)
     width = 0.8 / len(results)
+    x = np.arange(len(names))
     for j, r in enumerate(results):
-        rho = [r["ranking"][METRIC][n][0] for n in names]
-        ax.bar(np.arange(len(names)) + j * width, rho, width, label=r["name"])
-    ax.axhline(0, color="k", lw=0.5)
-    ax.set_xticks(np.arange(len(names)) + 0.4 - width / 2)
-    ax.set_xticklabels(names, rotation=30, ha="right", fontsize=8)
-    ax.set_ylim(-1, 1)
-    ax.set_ylabel("rank correlation with bead placement rms")
-    ax.legend(fontsize=8)
+        for k, ax in enumerate(axes):
+            ax.bar(x + j * width, [r["ranking"][METRIC][n][k] for n in names], width,
+                   label=r["name"])
+    axes[0].set_ylim(-1, 1)
+    axes[0].axhline(0, color="k", lw=0.5)
+    axes[0].set_ylabel("rank correlation with bead placement rms")
+    axes[1].set_ylim(0, 1)
+    axes[1].set_ylabel("share of bead placement's variance")
+    for ax in axes:
+        ax.set_xticks(x + 0.4 - width / 2)
+        ax.set_xticklabels(names, rotation=30, ha="right", fontsize=8)
+        ax.grid(axis="y", alpha=0.3)
+    axes[1].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     plt.close(fig)
 
 
-def markdown(results, limit, a):
+def markdown(results, limit, a, sweep):
     lines = ["# How much calibration error can a print afford?", "",
-             "calibration_full.yaml, %d trials each, path.area_mm2 = %g; limit: bead placement "
+             "%s, %d trials each, path.area_mm2 = %g; limit: bead placement "
              "rms <= %.2f mm at p95 (prefixes of at least %d trials)." % (
-                 a.trials, a.area, limit, a.min_trials), "",
+                 sweep, a.trials, a.area, limit, a.min_trials), "",
              "| study | trials | not completed | p95 over all trials (mm) | the limit |",
              "|---|---|---|---|---|"]
     for r in results:
         lines.append("| %s | %d | %d | %.3f | %s |" % (
             r["name"], r["trials"], r["failed"], r["p95_all"],
-            words(r["star"], r["band"], float(np.max(r["m"])))))
+            words(r["star"], r["band"], float(np.max(r["m"])), r["first"])))
     for r in results:
         lines += ["", "## %s: influence on each metric (Spearman rho; variance share)" % r["name"],
                   "", "| parameter | " + " | ".join(RANKED) + " |",
@@ -193,6 +205,7 @@ def markdown(results, limit, a):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sweep", help="the sweep file (default: calibration_full.yaml)")
     parser.add_argument("--trials", type=int, default=80)
     parser.add_argument("--area", type=float, default=100.0, help="path.area_mm2 of each trial")
     parser.add_argument("--jobs", type=int, default=0, help="0: all cores")
@@ -202,7 +215,8 @@ def main():
     parser.add_argument("--restart", action="store_true",
                         help="run every trial again (default: keep the trials already in --out)")
     a = parser.parse_args()
-    sweep_file = os.path.join(ppfc.data_dir(), "scenarios", "sweeps", "calibration_full.yaml")
+    sweep_file = a.sweep or os.path.join(ppfc.data_dir(), "scenarios", "sweeps",
+                                         "calibration_full.yaml")
     results = []
     for name, overlays in studies(ppfc.data_dir()):
         folder = os.path.join(a.out, name.replace(", ", "_").replace("+", "plus"))
@@ -214,7 +228,7 @@ def main():
         results.append(analyse(name, study, a.limit, a.min_trials))
     figure_limit(results, a.limit, os.path.join(a.out, "calibration_limit.png"))
     figure_ranking(results, os.path.join(a.out, "ranking.png"))
-    text = markdown(results, a.limit, a)
+    text = markdown(results, a.limit, a, os.path.basename(sweep_file))
     with open(os.path.join(a.out, "calibration_limit.md"), "w") as f:
         f.write(text)
     print(text)
