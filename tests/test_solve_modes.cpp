@@ -10,6 +10,7 @@
 
 #include "allocation_counter.hpp"
 #include "kinematic_loop.hpp"
+#include "ppfc/iteration_budget.hpp"
 #include "ppfc/path_following_controller.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "random_instances.hpp"
@@ -26,10 +27,22 @@ SolverOptions options(SolveMode mode) {
   return o;
 }
 
+// whether an SQP iteration's line search from `from` took the full step to
+// `to`: from an infeasible point always, else by Armijo's rule there
+bool full_step(const Ocp& ocp, SqpSolver& sqp, const OcpInput& in, const Eigen::VectorXd& from,
+               const Eigen::VectorXd& to) {
+  OcpWorkspace ws(ocp.dof(), ocp.horizon());
+  Eigen::VectorXd g(from.size());
+  const double f0 = ocp.cost_gradient(in, from, ws, g);
+  const double f1 = ocp.cost(in, to, ws);
+  return sqp.constraint_violation(in, from) > 1e-12 ||
+         f1 <= f0 + sqp.options().armijo * g.dot(to - from);
+}
+
 TEST(SolveModes, RtiIsTheSqpsFirstFullStepWhenTheStateWasPredictedExactly) {
   // the feedback's QP is the first SQP iteration's (same segments, gradient,
   // Hessian, bounds): where that iteration's line search takes the full
-  // step, both land on the same mu, bit for bit
+  // step, both land on the same mu
   int compared = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     test::InstanceOptions io;
@@ -50,21 +63,58 @@ TEST(SolveModes, RtiIsTheSqpsFirstFullStepWhenTheStateWasPredictedExactly) {
     Eigen::VectorXd mu_rti = t.mu;
     ASSERT_TRUE(rti.prepare(t.input, mu_rti)) << "seed " << seed;
     const SolveStats& st = rti.feedback(t.input, mu_rti);
+    // a step onto other segments is prepared again (the next test)
+    if (st.sqp_iterations != 1) continue;
     if (st.status == SolveStatus::qp_limit || status != SolveStatus::iteration_limit) continue;
     ASSERT_EQ(st.status, SolveStatus::real_time) << "seed " << seed;
     EXPECT_EQ(rti.problem().k_hat, in.k_hat) << "seed " << seed;
-    // whether the line search's first trial, the full step, passes: from an
-    // infeasible guess always, else by Armijo's rule at RTI's point
-    Eigen::VectorXd g(t.mu.size());
-    const double f0 = t.ocp.cost_gradient(in, t.mu, ws, g);
-    const double f1 = t.ocp.cost(in, mu_rti, ws);
-    const bool full =
-        sqp.constraint_violation(in, t.mu) > 1e-12 || f1 <= f0 + one.armijo * g.dot(mu_rti - t.mu);
-    if (!full) continue;
+    if (!full_step(t.ocp, sqp, in, t.mu, mu_rti)) continue;
     ++compared;
-    EXPECT_TRUE(mu_rti == mu_sqp) << "seed " << seed;
+    // to rounding: the feedback's QP starts from the active set of the same
+    // QP the preparation solved for the predicted x0
+    EXPECT_TRUE(test::near_relative(mu_rti, mu_sqp, 1e-10, 1e-12)) << "seed " << seed;
   }
-  EXPECT_GE(compared, 20);
+  EXPECT_GE(compared, 5);
+}
+
+TEST(SolveModes, RtiPosesTheSegmentsItsFirstStepReachedAgainAsAlgorithm2Does) {
+  // a preparation whose step moves a stage onto another segment is, where
+  // both iterations take full steps, Algorithm 2's: one SQP iteration for
+  // the sequence along mu, then one for the sequence along its result
+  int compared = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    test::InstanceOptions io;
+    io.limits = seed % 3 == 0 ? test::LimitScenario::position : test::LimitScenario::none;
+    io.max_normal_tilt = 0.3;
+    const test::RandomInstance t = test::random_instance(seed, io);
+    OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+    OcpInput first = t.input;
+    t.ocp.update_segments(first, t.mu, ws);
+
+    SolverOptions one = options(SolveMode::converged);
+    one.max_sqp_iterations = 1;
+    SqpSolver sqp(t.ocp, one);
+    Eigen::VectorXd mu_1 = t.mu;
+    if (sqp.solve_fixed_segments(first, mu_1) != SolveStatus::iteration_limit) continue;
+    if (!full_step(t.ocp, sqp, first, t.mu, mu_1)) continue;
+    OcpInput second = first;
+    t.ocp.update_segments(second, mu_1, ws);
+    Eigen::VectorXd mu_2 = mu_1;
+    if (sqp.solve_fixed_segments(second, mu_2) != SolveStatus::iteration_limit) continue;
+
+    SqpSolver rti(t.ocp, options(SolveMode::rti));
+    Eigen::VectorXd mu_rti = t.mu;
+    ASSERT_TRUE(rti.prepare(t.input, mu_rti)) << "seed " << seed;
+    ASSERT_EQ(mu_rti == mu_1, second.k_hat != first.k_hat) << "seed " << seed;
+    const SolveStats& st = rti.feedback(t.input, mu_rti);
+    if (second.k_hat == first.k_hat || st.status != SolveStatus::real_time) continue;
+    EXPECT_EQ(st.sqp_iterations, 2) << "seed " << seed;
+    EXPECT_EQ(rti.problem().k_hat, second.k_hat) << "seed " << seed;
+    if (!full_step(t.ocp, sqp, second, mu_1, mu_rti)) continue;
+    ++compared;
+    EXPECT_TRUE(mu_rti == mu_2) << "seed " << seed;
+  }
+  EXPECT_GE(compared, 5);
 }
 
 TEST(SolveModes, RtiFeedbackMovesTheGradientToTheMeasuredState) {
@@ -161,6 +211,85 @@ TEST(SolveModes, AnExpiredDeadlineReturnsTheFirstFeasibleIterate) {
   }
   EXPECT_GE(kept, 5);
   EXPECT_GE(stepped, 5);
+}
+
+TEST(SolveModes, TheIterationBudgetIsTheSlowestRecentIntervalWithinTheDeadline) {
+  IterationBudget budget;
+  budget.start(0.0, 10.0);
+  EXPECT_TRUE(budget.allows_another(2.0));  // 2 s taken, 2 s more ends at 4 <= 10
+  EXPECT_TRUE(budget.allows_another(3.0));  // 1 s taken: the estimate stays 2
+  EXPECT_DOUBLE_EQ(budget.estimate_s(), 2.0);
+  EXPECT_FALSE(budget.allows_another(9.0));  // 6 s taken: 6 more would end at 15
+  EXPECT_DOUBLE_EQ(budget.estimate_s(), 6.0);
+  // an interval longer than the deadline (a preemption) is not an estimate
+  budget.start(100.0, 10.0);
+  EXPECT_FALSE(budget.allows_another(125.0));
+  EXPECT_DOUBLE_EQ(budget.estimate_s(), 6.0);
+  EXPECT_EQ(budget.samples(), 3);
+  // the 6 s interval leaves the window after kWindow shorter ones
+  for (int i = 0; i < IterationBudget::kWindow; ++i) {
+    budget.start(0.0, 10.0);
+    budget.allows_another(1.0);
+  }
+  EXPECT_DOUBLE_EQ(budget.estimate_s(), 1.0);
+}
+
+// a clock that advances 1 us at every read, plus a jump of jump_s at read
+// number jump_at: the solver's work in units of its own clock reads
+struct FakeClock {
+  static inline double now_s = 0.0, jump_s = 0.0;
+  static inline long reads = 0, jump_at = -1;
+  static double read() {
+    now_s += 1e-6 + (reads++ == jump_at ? jump_s : 0.0);
+    return now_s;
+  }
+};
+
+// the deadline solve of t from its guess, the QP without a warm start, so
+// that every repetition does the same work on the fake clock
+SolveStats deadline_solve(SqpSolver& solver, const test::RandomInstance& t, Eigen::VectorXd& mu) {
+  solver.clear_warm_start();
+  mu = t.mu;
+  return solver.solve(t.input, mu);
+}
+
+TEST(SolveModes, TheDeadlineStopsBeforeAnIterationItCannotFinish) {
+  int cut = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const test::RandomInstance t = test::random_instance(seed);
+    Eigen::VectorXd mu;
+    SolverOptions free_running = options(SolveMode::deadline);
+    free_running.deadline_s = 1.0;
+    SqpSolver full(t.ocp, free_running);
+    full.set_clock(&FakeClock::read);
+    const SolveStats whole = deadline_solve(full, t, mu);
+    if (whole.sqp_iterations < 3) continue;
+    // half the time the whole solve took: after a first solve has learned
+    // the iterations' lengths, a solve ends by its deadline, having
+    // stopped where one more iteration would not have
+    SolverOptions half = free_running;
+    half.deadline_s = 0.5 * whole.solve_time_s;
+    SqpSolver solver(t.ocp, half);
+    solver.set_clock(&FakeClock::read);
+    deadline_solve(solver, t, mu);
+    const SolveStats st = deadline_solve(solver, t, mu);
+    ASSERT_EQ(st.status, SolveStatus::time_limit) << "seed " << seed;
+    // past the deadline by at most the reads that follow the last
+    // checkpoint (the loop's own checks and the solve's end: 3 reads)
+    EXPECT_LE(st.solve_time_s, half.deadline_s + 3e-6) << "seed " << seed;
+    EXPECT_LT(st.sqp_iterations, whole.sqp_iterations) << "seed " << seed;
+    EXPECT_GE(st.sqp_iterations, 1) << "seed " << seed;
+    EXPECT_LE(solver.constraint_violation(t.input, mu), 1e-9) << "seed " << seed;
+    // a preemption of one second during a solve is not learned: the next
+    // solve does the same iterations
+    FakeClock::jump_s = 1.0;
+    FakeClock::jump_at = FakeClock::reads + 5;
+    deadline_solve(solver, t, mu);
+    FakeClock::jump_at = -1;
+    EXPECT_EQ(deadline_solve(solver, t, mu).sqp_iterations, st.sqp_iterations) << "seed " << seed;
+    ++cut;
+  }
+  EXPECT_GE(cut, 5);
 }
 
 struct LoopResult {

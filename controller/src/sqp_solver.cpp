@@ -6,13 +6,9 @@
 
 namespace ppfc {
 
-namespace {
-
-double now_s() {
+double steady_clock_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-}  // namespace
 
 const char* to_string(SolveStatus status) {
   switch (status) {
@@ -61,10 +57,10 @@ SqpSolver::SqpSolver(const Ocp& ocp, SolverOptions options)
   k_posed_.resize(ocp.horizon(), std::max(options_.max_outer_iterations, 1));
 }
 
-bool SqpSolver::out_of_time() const { return now_s() - start_time_s_ > options_.time_limit_s; }
+bool SqpSolver::out_of_time() const { return clock_() - start_time_s_ > options_.time_limit_s; }
 
 bool SqpSolver::past_deadline() const {
-  return options_.mode == SolveMode::deadline && now_s() - start_time_s_ > options_.deadline_s;
+  return options_.mode == SolveMode::deadline && clock_() - start_time_s_ > options_.deadline_s;
 }
 
 int SqpSolver::qp_iteration_cap() const {
@@ -72,14 +68,10 @@ int SqpSolver::qp_iteration_cap() const {
                                                : options_.realtime_qp_iterations;
 }
 
-// deadline mode, between two SQP iterations: the last one's time is the
-// next one's estimate (the first one's runs from the solve's start)
+// deadline mode, between two SQP iterations (IterationBudget: the slowest
+// of the recent iterations is the next one's estimate)
 bool SqpSolver::no_time_for_another() {
-  if (options_.mode != SolveMode::deadline) return false;
-  const double now = now_s();
-  iteration_time_s_ = now - last_check_s_;
-  last_check_s_ = now;
-  return now - start_time_s_ + iteration_time_s_ > options_.deadline_s;
+  return options_.mode == SolveMode::deadline && !budget_.allows_another(clock_());
 }
 
 double SqpSolver::cost_and_gradient(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu,
@@ -132,15 +124,15 @@ double SqpSolver::kkt_residual(const OcpInput& in, const Eigen::Ref<const Eigen:
 }
 
 SolveStatus SqpSolver::solve_fixed_segments(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu) {
-  start_time_s_ = now_s();
+  start_time_s_ = clock_();
   stats_ = SolveStats{};
   cost_at_mu_ = false;
-  last_check_s_ = start_time_s_;
+  budget_.start(start_time_s_, options_.deadline_s);
   prepared_ = false;
   const SolveStatus status = sqp(in, mu, false);
   stats_.status = status;
   if (usable(status)) stats_.cost = ocp_->cost(in, mu, ws_);
-  stats_.solve_time_s = now_s() - start_time_s_;
+  stats_.solve_time_s = clock_() - start_time_s_;
   return status;
 }
 
@@ -281,13 +273,13 @@ bool SqpSolver::segments_changed(const OcpInput& in, const Eigen::Ref<const Eige
 // Algorithm 2 (docs/paper-notes.md: mu_p <- mu* after each inner solve, and a cap
 // on the outer iterations)
 const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::VectorXd> mu) {
-  start_time_s_ = now_s();
+  start_time_s_ = clock_();
   stats_ = SolveStats{};
   problem_ = input;
   OcpInput& in = problem_;
   at_mu_ = false;
   cost_at_mu_ = false;
-  last_check_s_ = start_time_s_;
+  budget_.start(start_time_s_, options_.deadline_s);
   prepared_ = false;
   left_for_segments_ = false;
   posed_count_ = 0;
@@ -330,7 +322,7 @@ const SolveStats& SqpSolver::solve(const OcpInput& input, Eigen::Ref<Eigen::Vect
     stats_.cost = at_mu_ || cost_at_mu_ ? f_at_mu_ : ocp_->cost(in, mu, ws_);
     if (options_.mode == SolveMode::converged) stats_.kkt_residual = kkt_residual(in, mu);
   }
-  stats_.solve_time_s = now_s() - start_time_s_;
+  stats_.solve_time_s = clock_() - start_time_s_;
   stats_.feedback_time_s = stats_.solve_time_s;
   return stats_;
 }

@@ -1,5 +1,8 @@
 #include "solve_modes.hpp"
 
+#include <sys/resource.h>
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -36,6 +39,19 @@ double own_cost(const Ocp& ocp, const OcpInput& input, const Eigen::VectorXd& mu
   return ocp.cost(in, mu, ws);
 }
 
+// the thread's CPU time, us, and its involuntary context switches so far
+struct ThreadClock {
+  double cpu_us = 0.0;
+  long switched = 0;
+};
+ThreadClock thread_clock() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  rusage usage{};
+  getrusage(RUSAGE_THREAD, &usage);
+  return {1e6 * ts.tv_sec + 1e-3 * ts.tv_nsec, usage.ru_nivcsw};
+}
+
 // one pass of one mode over the instances; each mu and stats into the run
 void pass(SqpSolver& solver, const std::vector<Instance>& instances, bool first, ModeRun& run,
           std::vector<Eigen::VectorXd>& mus) {
@@ -45,23 +61,43 @@ void pass(SqpSolver& solver, const std::vector<Instance>& instances, bool first,
     const Instance& inst = instances[i];
     mu = inst.warm_start;
     SolveStats st;
+    const ThreadClock before = thread_clock();
     if (run.mode == SolveMode::rti) {
       solver.prepare(inst.input, mu);
       st = solver.feedback(inst.input, mu);
     } else {
       st = solver.solve(inst.input, mu);
     }
+    const ThreadClock after = thread_clock();
+    run.cpu_us.push_back(after.cpu_us - before.cpu_us);
+    run.preempted.push_back(after.switched > before.switched);
     run.solve_us.push_back(1e6 * st.solve_time_s);
     run.feedback_us.push_back(1e6 * st.feedback_time_s);
     run.fastest_us[i] = std::min(run.fastest_us[i], 1e6 * st.solve_time_s);
     if (!first) continue;
     run.qp_limit += st.status == SolveStatus::qp_limit;
+    run.two_iterations += st.sqp_iterations > 1;
     run.unusable += !usable(st.status);
     mus[i] = usable(st.status) ? mu : inst.warm_start;
   }
 }
 
 }  // namespace
+
+OverBound over_bound(const ModeRun& run, double bound_us) {
+  OverBound out;
+  out.bound_us = bound_us;
+  for (size_t i = 0; i < run.solve_us.size(); ++i) {
+    const bool over = run.solve_us[i] > bound_us, preempted = run.preempted[i];
+    out.preempted += preempted;
+    out.over += over;
+    out.over_preempted += over && preempted;
+    // the CPU time includes the clocks' own reads, a few us
+    out.over_in_cpu += over && run.cpu_us[i] > bound_us;
+    if (!preempted) out.max_not_preempted_us = std::max(out.max_not_preempted_us, run.solve_us[i]);
+  }
+  return out;
+}
 
 std::vector<ModeRun> run_modes(const Ocp& ocp, const std::vector<Instance>& instances,
                                const SolverOptions& options, int repeat) {
@@ -114,6 +150,21 @@ void print_modes(const std::vector<ModeRun>& runs, double deadline_s, int repeat
     }
   }
   std::printf(
+      "solves over a bound: how many, how many of them the kernel preempted (ru_nivcsw), how "
+      "many took that long in thread CPU time; all solves preempted; the slowest not preempted\n");
+  for (const ModeRun& r : runs) {
+    for (double bound_us : {80.0, 200.0}) {
+      const OverBound b = over_bound(r, bound_us);
+      std::printf(
+          "%-10s over %3.0f us: %5d, preempted %5d, in CPU time %5d | preempted %5d of %zu"
+          " | max not preempted %8.1f us\n",
+          mode_name(r.mode), bound_us, b.over, b.over_preempted, b.over_in_cpu, b.preempted,
+          r.solve_us.size(), b.max_not_preempted_us);
+    }
+    std::printf("%-10s solves of two SQP iterations or more (first pass): %d\n", mode_name(r.mode),
+                r.two_iterations);
+  }
+  std::printf(
       "cost above the converged solve's (J with each point's own segments): median, p99, max; and "
       "as a share of the converged solve's gain over the warm start: median, p99\n");
   for (const ModeRun& r : runs) {
@@ -123,6 +174,24 @@ void print_modes(const std::vector<ModeRun>& runs, double deadline_s, int repeat
                 percentile(r.gain_missed, 0.99));
   }
 }
+
+namespace {
+
+nlohmann::json over_bound_json(const ModeRun& r) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double bound_us : {80.0, 200.0}) {
+    const OverBound b = over_bound(r, bound_us);
+    out.push_back({{"bound_us", b.bound_us},
+                   {"over", b.over},
+                   {"over_preempted", b.over_preempted},
+                   {"over_in_cpu_time", b.over_in_cpu},
+                   {"preempted", b.preempted},
+                   {"max_not_preempted_us", b.max_not_preempted_us}});
+  }
+  return out;
+}
+
+}  // namespace
 
 nlohmann::json modes_json(const std::vector<ModeRun>& runs, double deadline_s, int repeat) {
   nlohmann::json out = {{"deadline_us", 1e6 * deadline_s}, {"passes", repeat}};
@@ -139,7 +208,10 @@ nlohmann::json modes_json(const std::vector<ModeRun>& runs, double deadline_s, i
                               {"feedback_us", summary(r.feedback_us)},
                               {"cost_above_converged", summary(r.cost_above)},
                               {"gain_missed", summary(r.gain_missed)},
+                              {"cpu_us", summary(r.cpu_us)},
+                              {"over_bound", over_bound_json(r)},
                               {"qp_limit", r.qp_limit},
+                              {"two_iterations_or_more", r.two_iterations},
                               {"unusable", r.unusable}};
   }
   return out;

@@ -26,11 +26,27 @@ namespace ppfc::bench {
 struct ModeRun {
   SolveMode mode = SolveMode::converged;
   std::vector<double> solve_us, feedback_us;  // every solve of every pass
-  std::vector<double> fastest_us;             // per instance, the fastest pass
-  std::vector<double> cost_above;             // J - J_converged, per instance (first pass)
-  std::vector<double> gain_missed;            // that over J_warm - J_converged
-  int qp_limit = 0, unusable = 0;             // first pass
+  // per solve of every pass: the thread's CPU time across it (the kernel's
+  // clock, read outside the solve's own timing), and whether the kernel
+  // switched the thread out involuntarily during it (getrusage's ru_nivcsw)
+  std::vector<double> cpu_us;
+  std::vector<char> preempted;
+  std::vector<double> fastest_us;   // per instance, the fastest pass
+  std::vector<double> cost_above;   // J - J_converged, per instance (first pass)
+  std::vector<double> gain_missed;  // that over J_warm - J_converged
+  int qp_limit = 0, unusable = 0;   // first pass
+  int two_iterations = 0;           // first pass: solves of more than one SQP iteration
 };
+
+// what the solves over a time bound were: how many, how many of them the
+// kernel preempted, how many took that long in CPU time, and the slowest
+// solve that was not preempted
+struct OverBound {
+  double bound_us = 0.0;
+  int over = 0, over_preempted = 0, over_in_cpu = 0, preempted = 0;
+  double max_not_preempted_us = 0.0;
+};
+OverBound over_bound(const ModeRun& run, double bound_us);
 
 // options: the controller's solver options (their mode is set per run)
 std::vector<ModeRun> run_modes(const Ocp& ocp, const std::vector<Instance>& instances,

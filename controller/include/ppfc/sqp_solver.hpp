@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "ppfc/iteration_budget.hpp"
 #include "ppfc/ocp.hpp"
 #include "ppfc/qp_solver.hpp"
 
@@ -86,6 +87,11 @@ struct SolveStats {
   double preparation_time_s = 0.0, feedback_time_s = 0.0;
 };
 
+// seconds on a monotonic clock: what the solver times its phases, its time
+// cap and its deadline by (steady_clock_s unless a test injects another)
+using Clock = double (*)();
+double steady_clock_s();
+
 // Algorithm 2 around an SQP whose QP subproblems (Gauss-Newton model of (3),
 // the exact linear constraints (14b,c)) are solved by QpSolver. Sized once for
 // one Ocp, which it refers to and which must outlive it (a move keeps that
@@ -118,13 +124,20 @@ class SqpSolver {
   // mu for the predicted x0, u0 and k0 of in (the segment sequence of
   // Algorithm 1 along mu, J's gradient and Gauss-Newton Hessian, factored,
   // and the gradient's derivative by x0); false when there is no such QP
-  // (a non-finite cost or a Hessian that is not positive definite).
-  bool prepare(const OcpInput& predicted, const Eigen::Ref<const Eigen::VectorXd>& mu);
+  // (a non-finite cost or a Hessian that is not positive definite). When
+  // that QP's step, for the predicted x0, moves a stage onto another
+  // segment, mu takes the step and the QP is prepared again there, for the
+  // new segment sequence (Algorithm 2's outer iteration, once; the
+  // feedback's stats count two SQP iterations).
+  bool prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> mu);
   // The feedback, once x0 is measured: that QP with its gradient moved to the
   // measured x0 (first order) and (14b,c)'s bounds for it, its iterations
   // bounded; mu (the prepared point) receives mu + d. Ends the preparation.
   const SolveStats& feedback(const OcpInput& measured, Eigen::Ref<Eigen::VectorXd> mu);
   bool prepared() const { return prepared_; }
+
+  // the clock every later solve, preparation and feedback reads
+  void set_clock(Clock clock) { clock_ = clock; }
 
   const SolveStats& stats() const { return stats_; }
   const SolverOptions& options() const { return options_; }
@@ -155,8 +168,15 @@ class SqpSolver {
   bool out_of_time() const;    // past time_limit_s
   bool past_deadline() const;  // in deadline mode, past deadline_s
   // deadline mode, after an accepted step: whether another SQP iteration, as
-  // long as the last, would end past the deadline (false in the other modes)
+  // long as budget_'s estimate, would end past the deadline (false in the
+  // other modes)
   bool no_time_for_another();
+  // rti's preparation (sqp_realtime.cpp): J's terms and the QP's factor at
+  // mu for staged_'s segments; and whether the prepared QP's step for the
+  // predicted x0 moves a stage onto another segment (then probe_ holds the
+  // new sequence and trial_ the step's end)
+  bool prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu);
+  bool step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& mu);
   // options_.max_qp_iterations, or the bound of the real-time modes
   int qp_iteration_cap() const;
   SolveStatus qp_failure(QpStatus status) const;
@@ -167,6 +187,7 @@ class SqpSolver {
   QpSolver qp_;
   SparseRows constraint_rows_;  // (14b,c)'s matrix, for A mu
   SolveStats stats_;
+  Clock clock_ = &steady_clock_s;
   double start_time_s_ = 0.0;
   // grad_: the gradient at mu; step_: the QP's step d; h_step_: H d;
   // trial_: a point of the line search; analytic_gradient_: the analytic
@@ -192,10 +213,12 @@ class SqpSolver {
   // (for the k_hat it used), so the end of solve() need not evaluate them again
   bool at_mu_ = false;
   double f_at_mu_ = 0.0;
-  // deadline mode: f_at_mu_ holds J at mu (but grad_ is not at mu), and
-  // how long the last SQP iteration took (the next one's estimate)
+  // deadline mode: f_at_mu_ holds J at mu (but grad_ is not at mu); the
+  // estimate of an iteration's time, from the recent solves
   bool cost_at_mu_ = false;
-  double iteration_time_s_ = 0.0, last_check_s_ = 0.0;
+  IterationBudget budget_;
+  // rti: whether the preparation took its QP's step to new segments
+  bool refreshed_ = false;
 };
 
 }  // namespace ppfc
