@@ -12,6 +12,7 @@
 #include "kinematic_loop.hpp"
 #include "ppfc/iteration_budget.hpp"
 #include "ppfc/path_following_controller.hpp"
+#include "ppfc/qp_solver.hpp"
 #include "ppfc/sqp_solver.hpp"
 #include "random_instances.hpp"
 
@@ -77,44 +78,53 @@ TEST(SolveModes, RtiIsTheSqpsFirstFullStepWhenTheStateWasPredictedExactly) {
   EXPECT_GE(compared, 5);
 }
 
-TEST(SolveModes, RtiPosesTheSegmentsItsFirstStepReachedAgainAsAlgorithm2Does) {
-  // a preparation whose step moves a stage onto another segment is, where
-  // both iterations take full steps, Algorithm 2's: one SQP iteration for
-  // the sequence along mu, then one for the sequence along its result
+TEST(SolveModes, RtiPosesTheSegmentsItsFirstStepReachedAgain) {
+  // a preparation whose step d_1 moves a stage onto another segment takes
+  // it, and its feedback solves the second QP there: J's gradient and
+  // Gauss-Newton Hessian at mu + d_1 for the segment sequence along it,
+  // (14b,c) at mu + d_1
   int compared = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     test::InstanceOptions io;
     io.limits = seed % 3 == 0 ? test::LimitScenario::position : test::LimitScenario::none;
     io.max_normal_tilt = 0.3;
     const test::RandomInstance t = test::random_instance(seed, io);
-    OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
+    const Ocp& ocp = t.ocp;
+    const int nv = ocp.num_variables(), nc = ocp.num_constraints();
+    OcpWorkspace ws(ocp.dof(), ocp.horizon());
+    // the first QP, at mu for the segments along it
     OcpInput first = t.input;
-    t.ocp.update_segments(first, t.mu, ws);
-
-    SolverOptions one = options(SolveMode::converged);
-    one.max_sqp_iterations = 1;
-    SqpSolver sqp(t.ocp, one);
-    Eigen::VectorXd mu_1 = t.mu;
-    if (sqp.solve_fixed_segments(first, mu_1) != SolveStatus::iteration_limit) continue;
-    if (!full_step(t.ocp, sqp, first, t.mu, mu_1)) continue;
+    ocp.update_segments(first, t.mu, ws);
+    Eigen::VectorXd g(nv), lower(nc), upper(nc);
+    Eigen::MatrixXd H(nv, nv);
+    ocp.cost_gradient(first, t.mu, ws, g, &H);
+    ocp.constraint_bounds(t.input, lower, upper);
+    const Eigen::MatrixXd& A = ocp.constraint_matrix();
+    QpSolver qp(nv, nc);
+    if (qp.solve(H, g, A, lower - A * t.mu, upper - A * t.mu) != QpStatus::optimal) continue;
+    const Eigen::VectorXd mu_1 = t.mu + qp.x();
     OcpInput second = first;
-    t.ocp.update_segments(second, mu_1, ws);
-    Eigen::VectorXd mu_2 = mu_1;
-    if (sqp.solve_fixed_segments(second, mu_2) != SolveStatus::iteration_limit) continue;
+    ocp.update_segments(second, mu_1, ws);
+    // the second, at mu_1 for the segments along it
+    ocp.cost_gradient(second, mu_1, ws, g, &H);
+    qp.clear_warm_start();
+    if (qp.solve(H, g, A, lower - A * mu_1, upper - A * mu_1) != QpStatus::optimal) continue;
+    const Eigen::VectorXd mu_2 = mu_1 + qp.x();
 
-    SqpSolver rti(t.ocp, options(SolveMode::rti));
+    SqpSolver rti(ocp, options(SolveMode::rti));
     Eigen::VectorXd mu_rti = t.mu;
     ASSERT_TRUE(rti.prepare(t.input, mu_rti)) << "seed " << seed;
-    ASSERT_EQ(mu_rti == mu_1, second.k_hat != first.k_hat) << "seed " << seed;
+    const bool changed = second.k_hat != first.k_hat;
+    EXPECT_TRUE(test::near_relative(mu_rti, changed ? mu_1 : t.mu, 1e-10, 1e-12))
+        << "seed " << seed;
     const SolveStats& st = rti.feedback(t.input, mu_rti);
-    if (second.k_hat == first.k_hat || st.status != SolveStatus::real_time) continue;
+    if (!changed || st.status != SolveStatus::real_time) continue;
+    ++compared;
     EXPECT_EQ(st.sqp_iterations, 2) << "seed " << seed;
     EXPECT_EQ(rti.problem().k_hat, second.k_hat) << "seed " << seed;
-    if (!full_step(t.ocp, sqp, second, mu_1, mu_rti)) continue;
-    ++compared;
-    EXPECT_TRUE(mu_rti == mu_2) << "seed " << seed;
+    EXPECT_TRUE(test::near_relative(mu_rti, mu_2, 1e-9, 1e-11)) << "seed " << seed;
   }
-  EXPECT_GE(compared, 5);
+  EXPECT_GE(compared, 10);
 }
 
 TEST(SolveModes, RtiFeedbackMovesTheGradientToTheMeasuredState) {
