@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace ppfc::app {
@@ -48,7 +49,24 @@ class BoxTree {
   // whether p + t v, 0 <= t <= length, meets box grown by grow (slabs)
   static bool meets(const Eigen::AlignedBox3d& box, const double* p, const double* v,
                     const double* inv, double length, double grow) {
-    double near = 0.0, far = length;
+    double near;
+    return clip(box, p, v, inv, length, grow, near);
+  }
+  // the least t in [0, length] where p + t v is in box grown by grow, or
+  // infinity when the segment misses it
+  static double entry(const Eigen::AlignedBox3d& box, const double* p, const double* v,
+                      const double* inv, double length, double grow) {
+    double near;
+    return clip(box, p, v, inv, length, grow, near) ? near
+                                                    : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  // the slabs: whether the segment meets the grown box, and where it enters
+  static bool clip(const Eigen::AlignedBox3d& box, const double* p, const double* v,
+                   const double* inv, double length, double grow, double& near) {
+    near = 0.0;
+    double far = length;
     for (int a = 0; a < 3; ++a) {
       const double lo = box.min()(a) - grow, hi = box.max()(a) + grow;
       if (v[a] == 0.0) {
@@ -64,7 +82,6 @@ class BoxTree {
     return true;
   }
 
- private:
   struct Node {
     Eigen::AlignedBox3d box;
     int first = 0, count = 0;  // a leaf's items in items_; an inner node: count 0

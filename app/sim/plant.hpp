@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "sim/friction.hpp"
@@ -217,11 +218,13 @@ class Plant {
   std::vector<int> skin_boxed_, still_boxed_;
   BoxTree skin_boxes_, still_boxes_;  // over them, at the last reset
   MeshRays mesh_rays_;                // mj_rayMesh's answers from the faces near the ray
+  // scratch of boxed_geoms: the boxes a ray meets, (entry, index in ray_geoms_)
+  mutable std::vector<std::pair<double, int>> met_boxes_;
   // plant_rays.cpp
   void find_ray_geoms();
   void place_ray_boxes();
   void place_geoms();
-  double ray_hit(int geom, const mjtNum* origin, const mjtNum* direction) const;
+  double ray_hit(int geom, const mjtNum* origin, const mjtNum* direction, double limit) const;
   double cast_range(const mjtNum* origin, const mjtNum* direction) const;
   template <class Visit>
   void boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double grow,

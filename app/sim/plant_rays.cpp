@@ -35,6 +35,7 @@ void Plant::find_ray_geoms() {
     ray_geoms_.push_back(r);
   }
   mesh_rays_ = MeshRays(*m);
+  met_boxes_.reserve(ray_geoms_.size());
 }
 
 // a static mesh never moves from where mj_forward put it: its box in the
@@ -68,8 +69,10 @@ void Plant::place_ray_boxes() {
   still_boxes_ = BoxTree(still);
 }
 
-// visit(geom) for the static meshes whose boxes, grown by grow, the segment
-// p + t v, 0 <= t <= range limit, meets (the skin's where it is now)
+// visit(geom, entry) for the static meshes whose boxes, grown by grow, the
+// segment p + t v, 0 <= t <= range limit, meets (the skin's where it is
+// now), in the order the segment enters them (entry: that t), until visit
+// returns false: no hit in a box lies before the segment enters it
 template <class Visit>
 void Plant::boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double grow,
                         Visit&& visit) const {
@@ -77,15 +80,22 @@ void Plant::boxed_geoms(const Eigen::Vector3d& p, const Eigen::Vector3d& v, doub
   for (int a = 0; a < 3; ++a) inv[a] = v(a) != 0.0 ? 1.0 / v(a) : 0.0;
   // the skin's boxes moved with it since the last reset
   const Eigen::Vector3d p_skin = p - (skin_offset_ - reset_offset_);
-  skin_boxes_.segment(p_skin.data(), v.data(), inv, range_limit_, grow, [&](int i) {
-    const RayGeom& r =
-        ray_geoms_[static_cast<std::size_t>(skin_boxed_[static_cast<std::size_t>(i)])];
-    place_skin_geom(r.skin);
-    visit(r.id);
-  });
-  still_boxes_.segment(p.data(), v.data(), inv, range_limit_, grow, [&](int i) {
-    visit(ray_geoms_[static_cast<std::size_t>(still_boxed_[static_cast<std::size_t>(i)])].id);
-  });
+  met_boxes_.clear();
+  const auto met = [&](const Eigen::Vector3d& from, int ray_geom) {
+    const RayGeom& r = ray_geoms_[static_cast<std::size_t>(ray_geom)];
+    met_boxes_.emplace_back(BoxTree::entry(r.box, from.data(), v.data(), inv, range_limit_, grow),
+                            ray_geom);
+  };
+  skin_boxes_.segment(p_skin.data(), v.data(), inv, range_limit_, grow,
+                      [&](int i) { met(p_skin, skin_boxed_[static_cast<std::size_t>(i)]); });
+  still_boxes_.segment(p.data(), v.data(), inv, range_limit_, grow,
+                       [&](int i) { met(p, still_boxed_[static_cast<std::size_t>(i)]); });
+  std::sort(met_boxes_.begin(), met_boxes_.end());
+  for (const auto& [entry, ray_geom] : met_boxes_) {
+    const RayGeom& r = ray_geoms_[static_cast<std::size_t>(ray_geom)];
+    if (r.on_skin) place_skin_geom(r.skin);
+    if (!visit(r.id, entry)) return;
+  }
 }
 
 double Plant::range() {
@@ -123,33 +133,50 @@ double Plant::spot_range(double diameter) {
 }
 
 // geom g's distance along v from p as mj_ray measures it, by the geom's type
-// (-1: no hit; a mesh's hits beyond the range limit may count as none)
-double Plant::ray_hit(int g, const mjtNum* p, const mjtNum* v) const {
+// (-1: no hit; a mesh's hits beyond limit may count as none)
+double Plant::ray_hit(int g, const mjtNum* p, const mjtNum* v, double limit) const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
-  if (m->geom_type[g] == mjGEOM_MESH) return mesh_rays_.cast(m, d, g, p, v, range_limit_);
+  if (m->geom_type[g] == mjGEOM_MESH) return mesh_rays_.cast(m, d, g, p, v, limit);
   if (m->geom_type[g] == mjGEOM_HFIELD) return mj_rayHfield(m, d, g, p, v);
   return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, p, v,
                      m->geom_type[g]);
 }
 
+namespace {
+
+// the nearest of two hits (-1: none)
+void keep_nearest(double hit, double& distance) {
+  if (hit >= 0 && (hit < distance || distance < 0)) distance = hit;
+}
+
+// how far a ray still needs to look: its hit so far, within the range limit
+double still_to_look(double distance, double range_limit) {
+  return distance >= 0 ? std::min(distance, range_limit) : range_limit;
+}
+
+}  // namespace
+
 // mj_sensorPos's rangefinder: mj_ray from the site along its z axis
 // (engine_sensor.c, engine_ray.c of MuJoCo 2.2), the same per-geom calls,
 // minus the static meshes whose box the ray misses within the range limit
 // (those mj_rayMesh would reject on its own box test, or whose hits would
-// lie beyond the limit); the nearest hit does not depend on their order
+// lie beyond the limit) or enters beyond the nearest hit found (the meshes
+// are tested nearest box first); the nearest hit does not depend on their
+// order
 double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
   double distance = -1;
-  const auto nearest = [&](int geom) {
-    const double hit = ray_hit(geom, p, v);
-    if (hit >= 0 && (hit < distance || distance < 0)) distance = hit;
-  };
   for (int i : unboxed_) {
     const RayGeom& r = ray_geoms_[static_cast<std::size_t>(i)];
     if (r.skin >= 0) place_skin_geom(r.skin);
-    nearest(r.id);
+    keep_nearest(ray_hit(r.id, p, v, range_limit_), distance);
   }
-  boxed_geoms(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(v[0], v[1], v[2]), 0.0, nearest);
+  boxed_geoms(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(v[0], v[1], v[2]), 0.0,
+              [&](int geom, double entry) {
+                if (distance >= 0 && distance < entry) return false;
+                keep_nearest(ray_hit(geom, p, v, still_to_look(distance, range_limit_)), distance);
+                return true;
+              });
   if (distance > range_limit_) return -1;
   // mj_sensorPos's cutoff of a positive sensor
   return range_cutoff_ > 0 ? std::min(range_cutoff_, distance) : distance;
@@ -157,24 +184,31 @@ double Plant::cast_range(const mjtNum* p, const mjtNum* v) const {
 
 // the spot's rays as cast_range casts each, with the static meshes culled
 // once for all: a mesh whose box, grown by the spot's radius, the axis
-// misses is missed by every ray of the spot
+// misses is missed by every ray of the spot, and no ray hits it before the
+// axis enters that grown box
 std::array<double, Plant::kSpotRays> Plant::cast_spot(
     const Eigen::Vector3d& centre, double radius,
     const std::array<Eigen::Vector3d, kSpotRays>& origins, const Eigen::Vector3d& v) const {
   std::array<double, kSpotRays> distance;
   distance.fill(-1.0);
-  const auto nearest = [&](int geom) {
-    for (int i = 0; i < kSpotRays; ++i) {
-      const double hit = ray_hit(geom, origins[i].data(), v.data());
-      if (hit >= 0 && (hit < distance[i] || distance[i] < 0)) distance[i] = hit;
-    }
-  };
   for (int i : unboxed_) {
     const RayGeom& r = ray_geoms_[static_cast<std::size_t>(i)];
     if (r.skin >= 0) place_skin_geom(r.skin);
-    nearest(r.id);
+    for (int k = 0; k < kSpotRays; ++k) {
+      keep_nearest(ray_hit(r.id, origins[k].data(), v.data(), range_limit_), distance[k]);
+    }
   }
-  boxed_geoms(centre, v, radius, nearest);
+  boxed_geoms(centre, v, radius, [&](int geom, double entry) {
+    bool found = true;
+    for (double x : distance) found = found && x >= 0 && x < entry;
+    if (found) return false;
+    for (int k = 0; k < kSpotRays; ++k) {
+      keep_nearest(
+          ray_hit(geom, origins[k].data(), v.data(), still_to_look(distance[k], range_limit_)),
+          distance[k]);
+    }
+    return true;
+  });
   for (double& x : distance) {
     if (x > range_limit_) x = -1;
     if (x >= 0 && range_cutoff_ > 0) x = std::min(range_cutoff_, x);
