@@ -140,5 +140,65 @@ TEST_F(PlantTest, ASpotInABowlIsTheMeanOverItsDisk) {
   EXPECT_NEAR(spot, expected + ring, facets);
 }
 
+// The spot's rays on a moving, tiled skin, with a mount beside the nozzle
+// aimed at the tip's point (the lab's) and a range limit: each ray's range is
+// mj_ray's from its origin, every geom tested (the plant tests the skin's
+// tiles nearest first and stops at the nearest hit), and the spot their mean,
+// to the bit once a reset placed the skin (to rounding while it moves)
+TEST_F(PlantTest, ASpotOnAMovingTiledSkinIsMjRayOfEachRay) {
+  SceneLayout layout;
+  layout.skin_pose = box_pose_below_ready_tool();
+  layout.skin_pose.translation() += 0.065 * layout.skin_pose.linear().col(2);
+  layout.movable_skin = true;
+  layout.rangefinder_offset = Vector3d(0.0, 0.02, -0.05);
+  layout.rangefinder_direction = Vector3d(0.0, -20.0, 50.8).normalized();
+  Plant plant(load_scene(scene_file(), binary_stl(wavy_cap(125)), layout));
+  constexpr double kLimit = 0.09;
+  plant.set_range_limit(kLimit);
+  ModelPtr reference_model(mj_copyModel(nullptr, plant.model()));
+  DataPtr reference = make_data(reference_model.get());
+  const int site = mj_name2id(plant.model(), mjOBJ_SITE, kRangefinderSite);
+  const int body = plant.model()->site_bodyid[site];
+  std::mt19937 rng(17);
+  int hits = 0;
+  for (int k = 0; k < 40; ++k) {
+    VectorXd q = test::panda_ready_pose();
+    for (int j = 0; j < 7; ++j) q(j) += test::uniform(rng, -0.04, 0.04);
+    const Vector3d offset(test::uniform(rng, -2e-3, 2e-3), test::uniform(rng, -2e-3, 2e-3),
+                          test::uniform(rng, -2e-3, 2e-3));
+    // the skin moved since the last reset (its geoms placed by the plant, to
+    // rounding), then placed by the reset itself (where MuJoCo puts them)
+    plant.reset(q);
+    plant.set_skin_offset(offset);
+    const double moved = plant.spot_range(kSpot);
+    plant.reset(q);
+    const double spot = plant.spot_range(kSpot);
+    std::memcpy(reference->qpos, plant.data()->qpos, sizeof(mjtNum) * 7);
+    Eigen::Map<Vector3d>(reference->mocap_pos) = layout.skin_pose.translation() + offset;
+    mj_forward(reference_model.get(), reference.get());
+    const Isometry3d sensor = plant.rangefinder_pose();
+    const Vector3d axis = sensor.linear().col(2);
+    const double radius = kSpot / (2.0 * std::sqrt(2.0));
+    double sum = 0.0;
+    int seen = 0;
+    for (int i = 0; i < Plant::kSpotRays; ++i) {
+      const double angle = 2.0 * M_PI * i / Plant::kSpotRays;
+      const Vector3d origin =
+          sensor * Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+      int geom = -1;
+      const double r = mj_ray(reference_model.get(), reference.get(), origin.data(), axis.data(),
+                              nullptr, 1, body, &geom);
+      if (r < 0 || r > kLimit) continue;
+      sum += r;
+      ++seen;
+    }
+    const double expected = seen > 0 ? sum / seen : -1.0;
+    EXPECT_EQ(spot, expected) << "k " << k;
+    EXPECT_NEAR(moved, expected, 1e-12) << "k " << k;
+    hits += seen == Plant::kSpotRays;
+  }
+  EXPECT_GT(hits, 30);
+}
+
 }  // namespace
 }  // namespace ppfc::app
