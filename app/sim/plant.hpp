@@ -13,7 +13,8 @@
 // range() casts the rangefinder's ray on demand instead, once per state, at
 // whatever rate the app samples the sensor: MuJoCo's mj_ray, geom by geom,
 // skipping the static meshes (the skin's tiles) whose bounding box the ray
-// misses, and each mesh's faces the ray passes far from (sim/mesh_rays.hpp),
+// misses or enters beyond the nearest hit found (they are tested nearest box
+// first), and each mesh's faces the ray passes far from (sim/mesh_rays.hpp),
 // so the same reading at a fraction of the cost.
 //
 // Each axis is a motor hinge, driven by its motor, and when the joint is
