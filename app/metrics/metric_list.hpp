@@ -60,6 +60,9 @@ inline constexpr const char* kRegionCover =
 inline constexpr const char* kRegionFloor =
     "the same for a perfect controller's bead (the achievable tool path): the calibration "
     "error's floor";
+inline constexpr const char* kWoundCover =
+    "the deposited bead against the true wound (the same search on the exact skin), on the "
+    "true skin: what the patient got, the scan's and the calibration's errors included";
 inline constexpr const char* kSpacing = "neighbouring infill lines' spacing along the true skin";
 inline constexpr const char* kRegion = "the print region on the skin the planner saw";
 inline constexpr const char* kTracking =
@@ -152,6 +155,8 @@ inline constexpr const char* kStepParts =
   X(run,  overfill_fraction,              double, "1",     lower,   false, 0.0,  2e-3, "overfill",                metric_text::kRegionCover) \
   X(run,  region_coverage_floor,          double, "1",     higher,  false, 0.0,  2e-3, "region coverage floor",   metric_text::kRegionFloor) \
   X(run,  overfill_floor,                 double, "1",     lower,   false, 0.0,  2e-3, "overfill floor",          metric_text::kRegionFloor) \
+  X(run,  wound_coverage,                 double, "1",     higher,  false, 0.0,  2e-3, "wound coverage",          metric_text::kWoundCover) \
+  X(run,  wound_overfill_fraction,        double, "1",     lower,   false, 0.0,  2e-3, "wound overfill",          metric_text::kWoundCover) \
   X(run,  line_spacing_rms_error_mm,      double, "mm",    lower,   false, 0.05, 1e-3, "line spacing rms error",  metric_text::kSpacing) \
   X(run,  line_spacing_mean_mm,           double, "mm",    neither, false, 0.01, 1e-3, "line spacing mean",       metric_text::kSpacing) \
   X(run,  region_area_mm2,                double, "mm^2",  neither, false, 0.01, 0.1,  "region area",             metric_text::kRegion) \

@@ -14,6 +14,10 @@
 //   controller, the bead of the nominal width along the achievable tool path
 //   carried along its normals onto the true skin (what the calibration error
 //   alone leaves, as position_floor_*);
+// - wound_coverage, wound_overfill_fraction (a wound): the same two
+//   measures against the true wound, the region the same search finds on the
+//   exact skin: what the patient got when the scan or the calibration put
+//   the region elsewhere;
 // - line_spacing_*: neighbouring infill lines' spacing along the true skin,
 //   from their deposit points, against path.line_spacing_mm;
 // - region_area_mm2, region_perimeter_mm: the region on the skin the planner

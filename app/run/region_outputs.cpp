@@ -197,6 +197,13 @@ void region_metrics(const World& w, const std::vector<TraceRow>& trace,
       bead_coverage(*r.region, achievable_beads(w, to_chart), chart, w.config.bead_width, kSample);
   m.region_coverage_floor = floor.coverage;
   m.overfill_floor = floor.overfill_fraction;
+  // a wound: the bead against the true wound, wherever the planner found it
+  if (r.exact_region) {
+    const Coverage wound =
+        bead_coverage(*r.exact_region, bead_lines(bead, to_chart), chart, kSample);
+    m.wound_coverage = wound.coverage;
+    m.wound_overfill_fraction = wound.overfill_fraction;
+  }
   spacing_metrics(w, chart, bead, to_chart, m);
   m.region_area_mm2 = r.measure.area * 1e6;
   m.region_perimeter_mm = r.measure.perimeter * 1e3;

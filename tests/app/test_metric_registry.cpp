@@ -108,9 +108,10 @@ TEST(MetricRegistry, EveryNumericKeyOfARealRunIsAnEntryAndEveryEntryIsAKey) {
     if (value.is_null()) none.insert(key);
   }
   const std::set<std::string> region_only = {
-      "region_coverage", "overfill_fraction",    "region_coverage_floor",
-      "overfill_floor",  "line_spacing_mean_mm", "line_spacing_rms_error_mm",
-      "region_area_mm2", "region_perimeter_mm",  "region_edge_rms_mm"};
+      "region_coverage", "overfill_fraction",      "region_coverage_floor",
+      "overfill_floor",  "line_spacing_mean_mm",   "line_spacing_rms_error_mm",
+      "region_area_mm2", "region_perimeter_mm",    "region_edge_rms_mm",
+      "wound_coverage",  "wound_overfill_fraction"};
   EXPECT_EQ(none, region_only);
   numeric.insert(none.begin(), none.end());
   EXPECT_EQ(numeric, registry_names());
