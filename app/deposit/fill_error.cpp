@@ -51,7 +51,11 @@ FillError fill_error(const DepositedSurface& surface, const std::vector<double>&
 
 LayerOutcome layer_outcome(const DepositedSurface& surface, const std::vector<double>& top_before,
                            const NodeMask& region, double target) {
-  const std::vector<double>& top = surface.top();
+  return layer_outcome(top_before, surface.top(), region, target);
+}
+
+LayerOutcome layer_outcome(const std::vector<double>& top_before, const std::vector<double>& top,
+                           const NodeMask& region, double target) {
   if (top_before.size() != top.size() || region.size() != top.size()) {
     throw Error("layer_outcome: the top before and the region need one value per grid node (" +
                 std::to_string(top.size()) + "), got " + std::to_string(top_before.size()) +

@@ -58,5 +58,8 @@ struct LayerOutcome {
 // Throws ppfc::Error when the sizes do not match the grid; an empty region gives zeros.
 LayerOutcome layer_outcome(const DepositedSurface& surface, const std::vector<double>& top_before,
                            const NodeMask& region, double target);
+// the same from the top after the layer (a later layer laid since)
+LayerOutcome layer_outcome(const std::vector<double>& top_before, const std::vector<double>& top,
+                           const NodeMask& region, double target);
 
 }  // namespace ppfc::app

@@ -268,6 +268,20 @@ std::string region_csv(const std::vector<Eigen::Matrix3Xd>& edge) {
   return out;
 }
 
+std::string layers_csv(const std::vector<LayerRow>& layers) {
+  std::string out =
+      header({"layer", "target_mm", "thickness_mean_mm", "thickness_rms_error_mm", "coverage",
+              "nodes", "tracking_rms_mm", "tracking_max_mm", "start_s", "end_s"});
+  CsvLine line;
+  for (const LayerRow& r : layers) {
+    line.integer(r.layer).number(r.target_mm).number(r.thickness_mean_mm);
+    line.number(r.thickness_rms_error_mm).number(r.coverage).integer(r.nodes);
+    line.number(r.tracking_rms_mm).number(r.tracking_max_mm).number(r.start_s).number(r.end_s);
+    line.append_to(out);
+  }
+  return out;
+}
+
 std::vector<Eigen::Matrix3Xd> read_region(const CsvFile& file) {
   const Columns c(file);
   std::vector<std::vector<Eigen::Vector3d>> loops;

@@ -28,6 +28,7 @@ inline constexpr const char* kScenario = "scenario.yaml";
 inline constexpr const char* kMetrics = "metrics.json";
 inline constexpr const char* kRegion = "region.csv";
 inline constexpr const char* kPieces = "pieces.csv";
+inline constexpr const char* kLayers = "layers.csv";
 }  // namespace run_files
 
 std::vector<std::string> trace_file_columns(int dof);
@@ -50,6 +51,7 @@ IntendedPath read_intended(const CsvFile& file);
 std::string region_csv(const std::vector<Eigen::Matrix3Xd>& edge);
 std::vector<Eigen::Matrix3Xd> read_region(const CsvFile& file);
 std::string pieces_csv(const std::vector<PieceSpan>& pieces, const IntendedPath& intended);
+std::string layers_csv(const std::vector<LayerRow>& layers);
 std::vector<PieceSpan> read_pieces(const CsvFile& file);
 
 nlohmann::json run_json(const RunSetup& setup);

@@ -75,6 +75,10 @@ void RunFolderWriter::write_files(const RunSetup& setup, const std::vector<Depos
   if (!setup.region_edge.empty()) write(run_files::kRegion, region_csv(setup.region_edge));
 }
 
+void RunFolderWriter::write_layers(const std::vector<LayerRow>& layers) {
+  write(run_files::kLayers, layers_csv(layers));
+}
+
 void RunFolderWriter::write_metrics(const RunMetrics& metrics) {
   write(run_files::kMetrics, to_json(metrics).dump(2) + "\n");
 }

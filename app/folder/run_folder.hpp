@@ -30,6 +30,7 @@
 //   region.csv           a print over a region only: its edge on the true
 //                        skin, a loop each (loop 0 the outer edge, the others
 //                        holes), in deposit.csv's frame
+//   layers.csv           a print in layers only: a row per layer (LayerRow)
 //   metrics.json         the metrics, written last: a folder with it is finished
 
 #include <Eigen/Core>
@@ -89,6 +90,18 @@ struct RunSetup {
   std::vector<Eigen::Matrix3Xd> region_edge;
 };
 
+// one layer of a print in layers (layers.csv): its thickness against its
+// target over its region, the part of the region it covered with more than
+// half the target, and how its pieces were tracked
+struct LayerRow {
+  int layer = 0;  // 1 first
+  double target_mm = 0.0, thickness_mean_mm = 0.0, thickness_rms_error_mm = 0.0;
+  double coverage = 0.0;  // 0 to 1
+  int nodes = 0;          // of the deposited surface's grid in the region
+  double tracking_rms_mm = 0.0, tracking_max_mm = 0.0;  // to the layer's achievable path
+  double start_s = 0.0, end_s = 0.0;                    // its first and last extruding row
+};
+
 // what the run did: its rows, its bead, the metrics' samples and transform
 struct RunRecord {
   std::vector<TraceRow> trace;
@@ -125,6 +138,8 @@ class RunFolderWriter {
   void write_files(const RunSetup& setup, const std::vector<DepositPoint>& deposit,
                    const std::vector<PrintedSample>& printed, const Eigen::Matrix4d& registration,
                    const Scenario& scenario);
+  // layers.csv, a print in layers only
+  void write_layers(const std::vector<LayerRow>& layers);
   // metrics.json, last: a folder with it is finished
   void write_metrics(const RunMetrics& metrics);
 

@@ -24,13 +24,26 @@ void spread(std::vector<double>& bins, double bin, double s0, double s1, double 
 
 }  // namespace
 
+double ExtruderFlow::step(double dt, double ds) {
+  const double speed = dt > 0.0 ? ds / dt : 0.0;
+  if (e_.mode == FlowMode::constant_flow) {
+    flow_ = e_.area * e_.path_speed;
+  } else if (!flowing_) {
+    flow_ = e_.area * speed;  // the head starts at the flow of the first speed it measures
+  } else {
+    const double alpha = e_.response > 0.0 ? 1.0 - std::exp(-dt / e_.response) : 1.0;
+    flow_ += alpha * (e_.area * speed - flow_);
+  }
+  flowing_ = true;
+  return flow_;
+}
+
 BeadVolume bead_volume(const std::vector<TraceRow>& trace, const ExtruderSettings& e) {
   BeadVolume out;
   out.per_row.assign(trace.size(), std::nan(""));
   std::vector<double> volume;  // m^3 per bin
   double s = 0.0;              // m of arc length extruded along
-  double flow = 0.0;           // m^3/s
-  bool flowing = false;        // the lag has a state
+  ExtruderFlow head(e);
   std::size_t previous = 0;
   bool in_segment = false;
   for (std::size_t i = 0; i < trace.size(); ++i) {
@@ -47,15 +60,7 @@ BeadVolume bead_volume(const std::vector<TraceRow>& trace, const ExtruderSetting
     const double dt = row.t - trace[previous].t;
     const double ds = (row.p - trace[previous].p).norm();
     const double speed = dt > 0.0 ? ds / dt : 0.0;
-    if (e.mode == FlowMode::constant_flow) {
-      flow = e.area * e.path_speed;
-    } else if (!flowing) {
-      flow = e.area * speed;  // the head starts at the flow of the first speed it measures
-    } else {
-      const double alpha = e.response > 0.0 ? 1.0 - std::exp(-dt / e.response) : 1.0;
-      flow += alpha * (e.area * speed - flow);
-    }
-    flowing = true;
+    const double flow = head.step(dt, ds);
     if (dt > 0.0) spread(volume, e.bin, s, s + ds, flow * dt);
     s += ds;
     out.per_row[i] = flow / std::max(speed, e.min_speed) * 1e6;  // m^2 = 1e6 mm^3/mm

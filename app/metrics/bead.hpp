@@ -32,6 +32,22 @@ struct ExtruderSettings {
   double min_speed = 1e-5;
 };
 
+// The head's flow, interval by interval while it extrudes (m^3/s): the
+// constant flow, or the lag's state following area * the tool's speed (the
+// first interval at the flow of its speed). bead_volume and the run's
+// deposited surface (run/bead_feed.hpp) take their volumes from it.
+class ExtruderFlow {
+ public:
+  explicit ExtruderFlow(const ExtruderSettings& settings) : e_(settings) {}
+  // the flow over an interval of dt (s) in which the tool covered ds (m)
+  double step(double dt, double ds);
+
+ private:
+  ExtruderSettings e_;
+  double flow_ = 0.0;
+  bool flowing_ = false;  // the lag has a state
+};
+
 struct BeadVolume {
   // per trace row, mm^3 per mm: Q / tool speed over the interval that ends at
   // the row (a segment's first row: the interval after it); NaN when not

@@ -55,6 +55,12 @@ inline constexpr const char* kRegistered =
     "Table II's measure: printed tool positions registered (ICP) onto `P_d - h_d N_d`";
 inline constexpr const char* kFloor =
     "the same for a perfect controller's tool path: the calibration error's floor";
+inline constexpr const char* kDeposited =
+    "the bead's volume in the deposited surface, its height field's integral (layers; 0 "
+    "without)";
+inline constexpr const char* kFill =
+    "the final top (skin plus bead) against the intact skin over the wound, along its normal "
+    "(deposit/fill_error.hpp; layers over a wound, 0 without)";
 inline constexpr const char* kRegionCover =
     "the deposited bead against the print region, on the true skin (metrics/print_region.hpp)";
 inline constexpr const char* kRegionFloor =
@@ -159,7 +165,17 @@ inline constexpr const char* kStepParts =
   X(run,  region_edge_rms_mm,             double, "mm",    lower,   false, 0.05, 1e-3, "region edge rms",         "the found region's edge against the edge the same search finds on the exact skin") \
   X(run,  pieces,                         int,    "count", neither, false, 0.0,  0.0,  "pieces",                  "extruding pieces of the print, travel between them") \
   X(run,  travel_mm,                      double, "mm",    lower,   false, 0.05, 0.1,  "travel",                  "the nozzle's path between pieces, the extruder off") \
-  X(run,  print_time_s,                   double, "s",     lower,   false, 0.05, 0.01, "print time",              "from the first extruding step to the last, travel included")
+  X(run,  print_time_s,                   double, "s",     lower,   false, 0.05, 0.01, "print time",              "from the first extruding step to the last, travel included") \
+  X(run,  layers_printed,                 int,    "count", neither, false, 0.0,  0.0,  "layers",                  "layers printed (layers.*; 1 without layers)") \
+  X(run,  deposited_volume_mm3,           double, "mm^3",  neither, false, 0.01, 1e-3, "deposited volume",        metric_text::kDeposited) \
+  X(run,  extruded_volume_mm3,            double, "mm^3",  neither, false, 0.01, 1e-3, "extruded volume",         "the volume the head delivered while printing, in layers (0 without)") \
+  X(run,  spilled_volume_mm3,             double, "mm^3",  lower,   false, 0.05, 1e-3, "spilled volume",          "delivered volume that found no room in the deposited surface (layers)") \
+  X(run,  fill_rms_error_mm,              double, "mm",    lower,   false, 0.05, 1e-4, "fill rms error",          metric_text::kFill) \
+  X(run,  fill_max_error_mm,              double, "mm",    lower,   false, 0.05, 1e-4, "fill max error",          metric_text::kFill) \
+  X(run,  fill_under_fraction,            double, "1",     lower,   false, 0.05, 1e-4, "fill under",              "the wound's area more than 0.1 mm below the intact skin at the end (layers over a wound)") \
+  X(run,  fill_over_fraction,             double, "1",     lower,   false, 0.05, 1e-4, "fill over",               "the wound's area more than 0.1 mm above the intact skin at the end (layers over a wound)") \
+  X(run,  fill_within_fraction,           double, "1",     higher,  false, 0.05, 1e-4, "fill within",             "the wound's area within 0.15 mm of the intact skin at the end (layers over a wound)") \
+  X(run,  fill_volume_ratio,              double, "1",     neither, false, 0.05, 1e-4, "fill volume ratio",       "the bead's volume in the wound over the wound's volume (layers over a wound; 0 without)")
 // clang-format on
 
 // The members of one owner: inside `struct SkinMetrics`,

@@ -12,15 +12,18 @@ add_library(ppfc_run
   approach_phase.cpp
   print_phase.cpp
   region_plan.cpp
+  layer_plan.cpp
   travel_phase.cpp
   print_sequence.cpp
   region_outputs.cpp
   recorder.cpp
+  bead_feed.cpp
+  layer_outputs.cpp
   outputs.cpp
   truth.cpp
   runner.cpp
 )
 target_include_directories(ppfc_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_run
-  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_toolpath ppfc_sim ppfc_metrics ppfc_folder ppfc::controller
+  PUBLIC ppfc_common ppfc_scenario ppfc_surface ppfc_toolpath ppfc_deposit ppfc_sim ppfc_metrics ppfc_folder ppfc::controller
   PRIVATE nlohmann_json::nlohmann_json ppfc_warnings)

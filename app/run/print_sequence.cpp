@@ -70,6 +70,11 @@ int PrintSequence::solves_not_converged() const {
   return n;
 }
 
+int PrintSequence::layer() const {
+  if (!w_.region) return 0;
+  return w_.region->layer_of_piece(static_cast<int>(piece_) + (travelling_ ? 1 : 0));
+}
+
 double PrintSequence::progress() const {
   const double total = std::accumulate(lengths_.begin(), lengths_.end(), 0.0);
   double done = std::accumulate(lengths_.begin(), lengths_.begin() + piece_, 0.0);

@@ -36,6 +36,8 @@ class PrintSequence {
   double progress() const;
   // the pieces' solves cut by a cap, stalled or failed
   int solves_not_converged() const;
+  // the layer printed now (0 first; the travel to a piece: that piece's)
+  int layer() const;
 
  private:
   const World& w_;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ppfc/error.hpp"
+#include "run/layer_plan.hpp"
 #include "toolpath/gcode_place.hpp"
 #include "toolpath/outline_csv.hpp"
 #include "toolpath/wound_finder.hpp"
@@ -131,17 +132,25 @@ RegionPlan plan_region(const Scenario& s, const SurfaceQuery& seen,
     out.notes = gcode_notes(program, out.toolpath);
     out.line_spacing = s.extruder.bead_width_mm * kMm;  // for the area it covers
   } else {
-    out.region = region_on(s, chart);
+    std::optional<FoundWound> wound;
+    if (s.path.region == RegionKind::wound) wound = find_wound(chart, wound_search(s.path));
+    out.region = wound ? wound->region : read_outline_csv(s.path.outline_file);
     if (s.path.region == RegionKind::wound) {
       out.exact_region = region_on(s, SkinChart(exact, exact_frame));
       out.edge_rms = edge_rms_distance(*out.region, *out.exact_region, kEdgeSpacing);
     }
     out.measure = measure_region(*out.region, chart, kEdgeSpacing);
-    InfillPlan infill = plan_infill(*out.region, chart, infill_settings(s));
+    const InfillSettings settings = infill_settings(s);
+    InfillPlan infill = plan_infill(*out.region, chart, settings);
     out.toolpath = std::move(infill.path);
     out.levels = std::move(infill.levels);
     out.line_spacing = s.path.line_spacing_mm * kMm;
     out.notes = short_piece_notes(out.toolpath);
+    if (s.layers.fill == LayerFill::flush) {
+      flush_layers(s, chart, settings, *wound, out);
+    } else {
+      repeat_layers(s, chart, settings, out);
+    }
   }
   if (out.toolpath.pieces.empty()) throw Error(s.source_file + ": the plan has no piece to print");
   place_pieces(s, seen_frame, out);

@@ -44,12 +44,20 @@ struct RegionPlan {
   // what the run says about the plan (pieces merged or dropped, the
   // G-code's machine commands skipped), a line each
   std::vector<std::string> notes;
+  // a print in layers (layers.*): each piece's layer is its
+  // ToolpathPiece::layer (0 first); each World::path point's bead under it
+  // as planned (m along its normal: the layers below it), empty in one layer
+  int layers = 1;
+  std::vector<double> planned_bead;
+  std::vector<PrintRegion> layer_regions;  // skin frame, one per layer (empty in one layer)
 
   int pieces() const { return static_cast<int>(paths.size()); }
   // the piece that World::path's segment k belongs to (a link: the one before it)
   int piece_of_segment(int k) const;
   // segment k of World::path joins two pieces
   bool is_link(int k) const;
+  // the layer piece i prints (0 first)
+  int layer_of_piece(int i) const { return toolpath.pieces[static_cast<std::size_t>(i)].layer; }
 };
 
 // the scenario prints pieces (a region or G-code), not today's pattern

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/random.hpp"
+#include "deposit/skin_and_bead.hpp"
 #include "ppfc/error.hpp"
 #include "run/rangefinder.hpp"
 #include "run/run_config.hpp"
@@ -105,6 +106,7 @@ Eigen::Isometry3d robot_belief(const RobotConfig& robot, const mjModel& scene,
 
 SimulatedRobot::SimulatedRobot(const World& w)
     : truth_(*w.truth),
+      max_range_(w.config.rangefinder.max_range),
       motion_(w.skin_motion),
       spot_diameter_(w.config.rangefinder.spot_diameter),
       plant_(make_plant(w)),
@@ -178,7 +180,27 @@ void SimulatedRobot::count_violations() {
 
 double SimulatedRobot::range() {
   if (motion_.moving()) plant_.set_skin_offset(skin_offset());
+  if (bead_ && !bead_->empty(Top::layer_below)) return range_with_bead();
   return plant_.spot_range(spot_diameter_);
+}
+
+// each of the spot's rays to the nearer of the scene and the bead (the rays
+// taken to the skin's rest place), their mean as Plant::spot_range takes it
+double SimulatedRobot::range_with_bead() {
+  const Plant::SpotRays spot = plant_.spot_rays(spot_diameter_);
+  const Eigen::Vector3d offset = skin_offset();
+  double sum = 0.0;
+  int hits = 0;
+  for (int i = 0; i < spot.count; ++i) {
+    double r = spot.ranges[i];
+    const std::optional<BeadHit> hit = bead_->bead_ray(spot.origins[i] - offset, spot.axis,
+                                                       r >= 0 ? r : max_range_, Top::layer_below);
+    if (hit) r = hit->distance;
+    if (r < 0) continue;
+    sum += r;
+    ++hits;
+  }
+  return hits > 0 ? sum / hits : -1.0;
 }
 
 // the motion's value at the plant's time, kept for the next call at the same time
@@ -226,14 +248,28 @@ void SimulatedRobot::check_contact(double gap) {
   const double moved =
       (tip - clear_tip_).norm() + motion_.speed_bound() * (plant_.time() - clear_time_);
   if (!in_contact_ && moved < clearance_) return;
-  const Eigen::Vector3d at_rest = tip - skin_offset();
-  const SurfaceHit c = truth_.closest(at_rest);
-  const bool touching = c.distance < kNozzleRadius || c.normal.dot(at_rest - c.point) < 0;
+  double clearance = 0.0;
+  const bool touching = touches(tip - skin_offset(), clearance);
   if (touching && !in_contact_) ++counts_.nozzle_contacts;
   in_contact_ = touching;
   clear_tip_ = tip;
   clear_time_ = plant_.time();
-  clearance_ = touching ? 0.0 : c.distance - kNozzleRadius;
+  clearance_ = clearance;
+}
+
+// the tip (the skin's rest place) against the skin, or skin plus bead in
+// layers (deposit/skin_and_bead.hpp); clearance: how far it can move and stay clear
+bool SimulatedRobot::touches(const Eigen::Vector3d& at_rest, double& clearance) const {
+  if (bead_ && !bead_->empty(Top::layer_below)) {
+    const NozzleContact c =
+        nozzle_contact(truth_, *bead_, Top::layer_below, at_rest, kNozzleRadius);
+    clearance = c.clearance;
+    return c.touching;
+  }
+  const SurfaceHit c = truth_.closest(at_rest);
+  const bool touching = c.distance < kNozzleRadius || c.normal.dot(at_rest - c.point) < 0;
+  clearance = touching ? 0.0 : c.distance - kNozzleRadius;
+  return touching;
 }
 
 }  // namespace ppfc::app

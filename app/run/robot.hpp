@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 
+#include "deposit/deposited_surface.hpp"
 #include "ppfc/robot_model.hpp"
 #include "run/encoders.hpp"
 #include "run/rangefinder.hpp"
@@ -100,6 +101,10 @@ class SimulatedRobot {
   double range();
   // how far the skin has moved from its rest place now (base frame, m)
   Eigen::Vector3d skin_offset() const;
+  // In layers, the bead laid so far is part of the world: the rangefinder's
+  // rays and the nozzle's contacts see skin plus its layer_below top (null:
+  // the skin alone, as always). Kept by pointer; it must outlive the robot's use.
+  void see_bead(const DepositedSurface* bead) { bead_ = bead; }
 
   // the next joint velocity command of the controller
   void command(const Eigen::VectorXd& qd);
@@ -117,7 +122,12 @@ class SimulatedRobot {
   void check_contact(double gap);
   Eigen::VectorXd read_side() const;
 
+  double range_with_bead();
+  bool touches(const Eigen::Vector3d& at_rest, double& clearance) const;
+
   const SurfaceQuery& truth_;
+  const DepositedSurface* bead_ = nullptr;
+  double max_range_ = 0.0;
   const SkinMotion& motion_;
   mutable double offset_time_ = -1.0;  // skin_offset()'s last time and value
   mutable Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();

@@ -62,6 +62,16 @@ ExtruderSettings extruder_settings(const Scenario& s) {
   return e;
 }
 
+LayersConfig layers_config(const Scenario& s) {
+  const LayersSection& l = s.layers;
+  LayersConfig c;
+  c.count = l.count;
+  c.fill = l.fill;
+  c.height = from_mm(l.height_mm > 0.0 ? l.height_mm : s.layer_height.target_mm);
+  c.rescan = l.rescan;
+  return c;
+}
+
 }  // namespace
 
 RangefinderConfig rangefinder_config(const RangefinderSection& r) {
@@ -100,6 +110,12 @@ RunConfig run_config(const Scenario& s) {
   c.solve_time_limit = from_ms(s.controller.time_limit_ms);
   c.approach_clearance = from_mm(s.path.approach_clearance_mm);
   c.travel_clearance = from_mm(s.path.travel_clearance_mm);
+  c.layers = layers_config(s);
+  // in layers, layers.height_mm is h_d and the bead's height (extruder.area)
+  if (c.layers.on()) {
+    c.layer_height.target = c.print.target_gap = c.layers.height;
+    c.extruder.area = c.bead_width * c.layers.height;
+  }
   return c;
 }
 

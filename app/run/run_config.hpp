@@ -22,6 +22,17 @@
 
 namespace ppfc::app {
 
+// a print in layers (layers.*; run/print_sequence.hpp, app/deposit)
+struct LayersConfig {
+  int count = 1;
+  LayerFill fill = LayerFill::none;
+  double height = 0.8e-3;  // m: each layer's thickness, h_d over the layer below
+  bool rescan = false;
+  // the bead is part of the world (a deposited surface fed by the nozzle):
+  // more than one layer, or a flush fill
+  bool on() const { return count > 1 || fill == LayerFill::flush; }
+};
+
 struct RunConfig {
   // the controllers: the PPFC (Table I) or the baseline, the layer-height
   // law (22) and the approach
@@ -46,6 +57,7 @@ struct RunConfig {
   // a print in pieces (run/print_sequence.hpp): the nozzle lifts this far
   // over h_d between pieces (m)
   double travel_clearance = 3e-3;
+  LayersConfig layers;
 };
 
 RunConfig run_config(const Scenario& s);

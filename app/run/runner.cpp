@@ -9,8 +9,11 @@
 
 #include "common/progress.hpp"
 #include "common/random.hpp"
+#include "deposit/skin_and_bead.hpp"
 #include "metrics/bead.hpp"
 #include "run/approach_phase.hpp"
+#include "run/bead_feed.hpp"
+#include "run/layer_outputs.hpp"
 #include "run/outputs.hpp"
 #include "run/print_sequence.hpp"
 #include "run/rangefinder.hpp"
@@ -34,13 +37,17 @@ struct RunParts {
         folder(options.out_dir.empty()
                    ? nullptr
                    : std::make_unique<RunFolderWriter>(options.out_dir, robot.plant().dof())),
-        recorder(folder.get(), robot.plant().acceleration_limits(), w.config.control_period) {}
+        recorder(folder.get(), robot.plant().acceleration_limits(), w.config.control_period),
+        bead(w.config.layers.on() ? std::make_unique<BeadFeed>(w) : nullptr) {
+    if (bead) robot.see_bead(&bead->surface());
+  }
   SimulatedRobot robot;
   ApproachPhase approach;
   PrintSequence print;
   RangefinderModel sensor;
   std::unique_ptr<RunFolderWriter> folder;  // null: no files
   StepRecorder recorder;
+  std::unique_ptr<BeadFeed> bead;  // layers: the bead as part of the world; null without
 };
 
 // what the run's parts counted, once the loop is over
@@ -55,6 +62,14 @@ void add_counts(const RunParts& parts, RunMetrics& m) {
   m.solves_not_converged = parts.print.solves_not_converged();
   m.sensor_invalid_readings = parts.sensor.invalid_samples();
   m.sensor_nan_readings = parts.sensor.nan_samples();
+  m.layers_printed = 1;
+  if (const BeadFeed* bead = parts.bead.get()) {
+    m.layers_printed = bead->layer() + 1;
+    m.deposited_volume_mm3 = bead->surface().integrated_volume() * 1e9;
+    m.extruded_volume_mm3 = bead->delivered() * 1e9;
+    m.spilled_volume_mm3 =
+        (bead->surface().spilled_volume() + bead->surface().pending_volume()) * 1e9;
+  }
 }
 
 // the printing rows' tool positions in the achievable path's frame
@@ -196,8 +211,10 @@ HeadRangefinder head_rangefinder(const World& w, SimulatedRobot& robot,
 }
 
 // at a control instant: the true nozzle on the skin as it is now, where the
-// robot believes the skin is, and the gap the controller's kinematics give
-Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin) {
+// robot believes the skin is, and the gap the controller's kinematics give;
+// in layers both gaps to skin plus the layers laid before (bead, else null)
+Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin,
+                   const DepositedSurface* bead) {
   Sight sight;
   sight.skin_offset = robot.skin_offset();
   const Eigen::Isometry3d nozzle_pose = robot.plant().tool_pose();
@@ -206,8 +223,28 @@ Sight look_at_skin(const World& w, SimulatedRobot& robot, const Kinematics& kin)
   // a robot that is not its own model sees the skin moved by its own error
   // at the nozzle (beyond the one the registration absorbed, robot_view)
   if (!robot.exact()) sight.belief = kin.p - w.robot_view * sight.nozzle_position;
-  sight.gap = signed_gap(w.skin_seen_by_robot(), kin.p - sight.skin_offset - sight.belief, kin.n);
+  const Eigen::Vector3d seen_tip = kin.p - sight.skin_offset - sight.belief;
+  if (bead && !bead->empty(Top::layer_below)) {
+    sight.nozzle.gap =
+        skin_and_bead_gap(*w.truth, *bead, Top::layer_below, sight.nozzle.tip, sight.nozzle.axis);
+    sight.gap = skin_and_bead_gap(w.skin_seen_by_robot(), *bead, Top::layer_below, seen_tip, kin.n);
+    return sight;
+  }
+  sight.gap = signed_gap(w.skin_seen_by_robot(), seen_tip, kin.n);
   return sight;
+}
+
+// in layers: the row's bead laid, and a new layer begun where the print has
+// moved on to one (its travel to it included)
+void feed_bead(RunParts& parts, const NozzleTruth& nozzle) {
+  if (!parts.bead) return;
+  parts.bead->step(parts.recorder.trace().back(), nozzle);
+}
+
+void next_layer(RunParts& parts) {
+  if (parts.bead && parts.print.layer() != parts.bead->layer()) {
+    parts.bead->begin_layer(parts.print.layer());
+  }
 }
 
 // a path whose end was reached is completed only when it was printed
@@ -245,6 +282,8 @@ RunResult finish_run(const World& w, RunParts& parts, Outcome outcome,
   trace_metrics(w, parts.recorder.trace(), m, printed);
   bead_metrics(w, parts.recorder, m);
   add_counts(parts, m);
+  std::vector<LayerRow> layers;
+  if (parts.bead) layers = layer_outputs(w, *parts.bead, parts.recorder.trace(), m);
   m.outcome = print_outcome(w.config.print, m);
   m.sim_duration_s = parts.robot.plant().time();
   m.wall_time_s = wall_s;
@@ -253,6 +292,7 @@ RunResult finish_run(const World& w, RunParts& parts, Outcome outcome,
     parts.folder->write_files(run_setup(w), parts.recorder.deposit(), printed, m.registration,
                               w.scenario);
   }
+  if (parts.folder && parts.bead) parts.folder->write_layers(layers);
   clock.lap(clock.post);
   set_timing(clock, parts.recorder, m);
   if (parts.folder) parts.folder->write_metrics(m);
@@ -295,7 +335,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     forward_kinematics(w.model, q, kin);
     sense();
     const SensorReading& reading = parts.sensor.reading();
-    const Sight sight = look_at_skin(w, robot, kin);
+    const Sight sight = look_at_skin(w, robot, kin, parts.bead ? &parts.bead->surface() : nullptr);
     clock.lap(clock.sensor);
     TraceRow row = recorder.start_row(t, q, qd, kin, reading, sight);
     clock.lap(clock.record);
@@ -304,11 +344,13 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
     clock.lap(clock.controller);
     const double gap = row.h_true;
     recorder.record(std::move(row), reading, sight.nozzle);
+    feed_bead(parts, sight.nozzle);
     if (observer) observer(recorder.trace(), recorder.deposit());
     if (const std::optional<Outcome> end = next_phase(parts, reading, t, sight, kin.p, printing)) {
       outcome = *end;
       break;
     }
+    next_layer(parts);
     progress.update(printing ? parts.print.progress() : 0.0);
     clock.lap(clock.record);
     robot.command(command);
@@ -317,6 +359,7 @@ RunResult run_world(const World& w, const RunOptions& options, const RecordObser
   }
   progress.finish();
   recorder.finish();
+  if (parts.bead) parts.bead->finish();
   clock.lap(clock.record);
   return finish_run(w, parts, outcome, wall_start, options, clock);
 }

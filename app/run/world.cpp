@@ -77,10 +77,26 @@ Eigen::VectorXd start_configuration(const Scenario& s, const RunConfig& c, const
   return ik.q;
 }
 
+// the print path on the skin the planner saw (the scan's or the exact one,
+// moved by `seen`), and the start over its first point
+// (a region or G-code: its pieces, run/region_plan.hpp; the wound found on
+// the exact skin, truth, too)
+struct Planned {
+  PlannedPath plan;
+  Path path;
+  Eigen::VectorXd q_start;
+  std::unique_ptr<SurfaceQuery> perceived;
+  std::shared_ptr<const RegionPlan> region;
+};
+
 // the tool path a perfect controller prints through the calibration error:
-// each p_d,k carried along n_d,k onto the true skin, lifted by h_d
+// each p_d,k carried along n_d,k onto the true skin, lifted by h_d (in
+// layers also by the bead planned under it: RegionPlan::planned_bead)
 Eigen::Matrix3Xd achievable_tool_path(const Scenario& s, const RunConfig& c,
-                                      const SurfaceQuery& truth, const Path& path) {
+                                      const SurfaceQuery& truth, const Planned& planned) {
+  const Path& path = planned.path;
+  static const std::vector<double> kNone;
+  const std::vector<double>& planned_bead = planned.region ? planned.region->planned_bead : kNone;
   constexpr double kLookBack = 0.05;  // m: the true skin may lie above the perceived one
   const double target = c.layer_height.target;
   Eigen::Matrix3Xd achievable(3, path.size());
@@ -92,7 +108,11 @@ Eigen::Matrix3Xd achievable_tool_path(const Scenario& s, const RunConfig& c,
                   ": the true skin is not under it along its normal (the calibration error "
                   "moves the path off the skin)");
     }
-    achievable.col(k) = hit->point - target * path.normal(k);
+    if (planned_bead.empty()) {
+      achievable.col(k) = hit->point - target * path.normal(k);
+    } else {
+      achievable.col(k) = hit->point - (target + planned_bead[k]) * path.normal(k);
+    }
   }
   return achievable;
 }
@@ -194,18 +214,6 @@ void check_mount(const Scenario& s, const RunConfig& c, const RobotModel& model,
   }
 }
 
-// the print path on the skin the planner saw (the scan's or the exact one,
-// moved by `seen`), and the start over its first point
-// (a region or G-code: its pieces, run/region_plan.hpp; the wound found on
-// the exact skin, truth, too)
-struct Planned {
-  PlannedPath plan;
-  Path path;
-  Eigen::VectorXd q_start;
-  std::unique_ptr<SurfaceQuery> perceived;
-  std::shared_ptr<const RegionPlan> region;
-};
-
 Planned plan_seen(const Scenario& s, const RunConfig& c, const RobotModel& model,
                   const TriangleMesh& surface, const Eigen::Isometry3d& seen,
                   const Eigen::Isometry3d& skin_frame, const SurfaceQuery& truth) {
@@ -272,7 +280,7 @@ World build_world(const Scenario& s) {
     robot_skin = std::make_unique<SurfaceQuery>(true_skin.transformed(view));
   }
   const SurfaceQuery& seen = robot_skin ? *robot_skin : *truth;
-  Eigen::Matrix3Xd achievable = achievable_tool_path(s, config, seen, planned.path);
+  Eigen::Matrix3Xd achievable = achievable_tool_path(s, config, seen, planned);
   std::vector<std::string> warnings =
       world_warnings(s, config, model, achievable.col(0), planned, seen);
   IntendedPath intended = intended_path(planned.path, error, *truth);

@@ -7,6 +7,32 @@
 
 namespace ppfc::app::detail {
 
+namespace {
+
+// layers print a region's plan: an outline or a wound (flush: the wound)
+void check_layers(const Blame& blame, const Scenario& s) {
+  const LayersSection& l = s.layers;
+  if (l.count == 1 && l.fill == LayerFill::none) return;
+  const std::string region = find_key("path.region")->write(s);
+  if (l.fill == LayerFill::flush && s.path.region != RegionKind::wound) {
+    blame.fail_found(blame.pick({"layers.fill", "path.region"}),
+                     "path.region wound with layers.fill flush (the wound's volume is sliced)",
+                     "path.region " + region);
+  }
+  if (s.path.region == RegionKind::square || s.path.source == PathSource::gcode) {
+    blame.fail_found(
+        blame.pick({"layers.count", "path.region", "path.source"}),
+        "path.region wound or outline with more than one layer (a region's plan "
+        "is printed layer on layer)",
+        "path.region " + region + " and path.source " + find_key("path.source")->write(s));
+  }
+  if (l.rescan) {
+    blame.fail_found("layers.rescan", "false (a rescan between layers is not built yet)", "true");
+  }
+}
+
+}  // namespace
+
 void check_region(const Blame& blame, const Scenario& s) {
   const PathSection& p = s.path;
   if (p.source == PathSource::gcode) {
@@ -32,6 +58,7 @@ void check_region(const Blame& blame, const Scenario& s) {
     }
     require_file(blame, "path.outline_file", p.outline_file, "outline CSV file");
   }
+  check_layers(blame, s);
   if (p.region == RegionKind::square && p.source == PathSource::pattern) return;
   require_order(blame, "path.point_spacing_mm", p.point_spacing_mm, "path.line_spacing_mm",
                 p.line_spacing_mm, true, " (the points of an infill's lines)");

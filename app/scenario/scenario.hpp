@@ -253,6 +253,22 @@ struct SimSection {
 // tool slows down; a speed-proportional head follows the measured tool speed
 enum class ExtruderMode { constant_flow, speed_proportional };
 
+// A print in layers (app/deposit, run/print_sequence.hpp): the region's
+// plan printed layers.count times one on the other (fill: none), or the
+// wound's volume sliced from the intact skin's surface down and each layer
+// printed where the wound is still deeper than half a layer (fill: flush).
+// count 1 and fill none: one layer on the skin, as always. The bead becomes
+// part of the world when layers are on: the rangefinder, the true gap and
+// the nozzle's contacts see skin plus the layers laid before.
+enum class LayerFill { none, flush };
+struct LayersSection {
+  int count = 1;  // fill none: the layers printed; flush: not used (the depth decides)
+  LayerFill fill = LayerFill::none;
+  double height_mm =
+      0.0;  // each layer's thickness and h_d over the layer below (0: layer_height.target_mm)
+  bool rescan = false;  // between layers, scan skin plus bead (false: assume the last as planned)
+};
+
 struct ExtruderSection {
   ExtruderMode mode = ExtruderMode::constant_flow;
   // with layer_height.target_mm, the bead's nominal cross-section
@@ -279,6 +295,7 @@ struct Scenario {
   EncoderSection encoder;
   ElasticitySection elasticity;
   ExtruderSection extruder;
+  LayersSection layers;
 };
 
 }  // namespace ppfc::app

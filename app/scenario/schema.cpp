@@ -332,6 +332,8 @@ std::vector<Key> make_schema() {
   });
   const std::vector<Key> region = region_keys();
   keys.insert(after + 1, region.begin(), region.end());
+  const std::vector<Key> layers = layer_keys();
+  keys.insert(keys.end(), layers.begin(), layers.end());
   return keys;
 }
 

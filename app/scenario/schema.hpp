@@ -39,6 +39,8 @@ struct Key {
 
 // the print region's keys of the path section (schema_region.cpp)
 std::vector<Key> region_keys();
+// the layers section's keys (schema_region.cpp)
+std::vector<Key> layer_keys();
 
 // all keys, in dump order (top-level keys first, then by section)
 const std::vector<Key>& schema();

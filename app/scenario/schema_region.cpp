@@ -48,4 +48,24 @@ std::vector<Key> region_keys() {
   };
 }
 
+std::vector<Key> layer_keys() {
+  using S = Scenario;
+  using LS = LayersSection;
+  return {
+      integer("layers.count", field(&S::layers, &LS::count), IntBound{1, 1000},
+              "fill none: how many times the region's plan is printed, one layer on the other "
+              "(1: one layer, as always); flush: not used (the wound's depth sets the layers)"),
+      choice("layers.fill", field(&S::layers, &LS::fill),
+             {{"none", LayerFill::none}, {"flush", LayerFill::flush}},
+             "none: layers.count layers over the whole region; flush: the wound's volume "
+             "sliced from the intact skin down, each layer where it is deeper than half a layer"),
+      real("layers.height_mm", field(&S::layers, &LS::height_mm), non_negative(), "mm",
+           "each layer's thickness and the gap h_d held over the layer below "
+           "(0: layer_height.target_mm)"),
+      flag("layers.rescan", field(&S::layers, &LS::rescan),
+           "between layers, scan skin plus bead for the next layer's plan (false: the planner "
+           "assumes the last layer as planned)"),
+  };
+}
+
 }  // namespace ppfc::app::detail

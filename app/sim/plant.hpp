@@ -122,6 +122,15 @@ class Plant {
   // do. 0 gives range().
   static constexpr int kSpotRays = 3;
   double spot_range(double diameter);
+  // the rays spot_range averages: their origins (world), the axis and each
+  // one's range (-1: no hit); one ray, the site's, for a diameter of 0
+  struct SpotRays {
+    std::array<Eigen::Vector3d, kSpotRays> origins;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    std::array<double, kSpotRays> ranges{};
+    int count = 0;
+  };
+  SpotRays spot_rays(double diameter);
 
   // The patient's motion (surface/skin_motion.hpp): the skin body, a mocap
   // body (load_scene with SceneLayout::movable_skin), moved by offset (m,

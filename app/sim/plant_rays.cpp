@@ -100,21 +100,36 @@ double Plant::range() {
   return data_->sensordata[range_adr_];
 }
 
-double Plant::spot_range(double diameter) {
-  if (diameter <= 0) return range();
+Plant::SpotRays Plant::spot_rays(double diameter) {
+  SpotRays out;
+  if (diameter <= 0) {
+    out.ranges[0] = range();
+    const Eigen::Isometry3d site = site_pose(rangefinder_site_);
+    out.axis = site.linear().col(2);
+    out.origins[0] = site.translation();
+    out.count = 1;
+    return out;
+  }
   place_geoms();
   const Eigen::Isometry3d site = site_pose(rangefinder_site_);
-  const Eigen::Vector3d axis = site.linear().col(2);
+  out.axis = site.linear().col(2);
   const double radius = diameter / (2.0 * std::sqrt(2.0));
-  std::array<Eigen::Vector3d, kSpotRays> origins;
   for (int i = 0; i < kSpotRays; ++i) {
     const double angle = 2.0 * M_PI * i / kSpotRays;
-    origins[i] = site * Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+    out.origins[i] =
+        site * Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.0);
   }
-  const std::array<double, kSpotRays> ranges = cast_spot(site.translation(), radius, origins, axis);
+  out.count = kSpotRays;
+  out.ranges = cast_spot(site.translation(), radius, out.origins, out.axis);
+  return out;
+}
+
+double Plant::spot_range(double diameter) {
+  if (diameter <= 0) return range();
+  const SpotRays spot = spot_rays(diameter);
   double sum = 0.0;
   int hits = 0;
-  for (double r : ranges) {
+  for (double r : spot.ranges) {
     if (r < 0) continue;
     sum += r;
     ++hits;

@@ -314,6 +314,11 @@ FoundWound find_wound(const SkinChart& chart, const WoundSearch& search) {
   std::sort(loops.begin(), loops.end(),
             [](const Polyline2& a, const Polyline2& b) { return signed_area(a) > signed_area(b); });
   out.region = make_region(loops, "wound search");
+  out.grid = h.grid;
+  out.depth = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < n; ++k) {
+    if (d.extent[k] && h.valid(k)) out.depth(k) = std::max(d.depth(k), 0.0);
+  }
   out.iterations = d.iterations;
   out.nodes = n;
   out.missed = n - static_cast<int>(h.valid.sum());

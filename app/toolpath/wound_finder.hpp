@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include "toolpath/grid_contour.hpp"
 #include "toolpath/region.hpp"
 #include "toolpath/skin_chart.hpp"
 
@@ -41,6 +42,10 @@ struct WoundSearch {
 
 struct FoundWound {
   PrintRegion region;
+  // the searched grid (skin frame xy) and the depth below the fit at its
+  // nodes over the depression (m; 0 outside it and where no skin was found)
+  Grid2 grid;
+  Eigen::VectorXd depth;
   double max_depth = 0.0;  // below the fit, in the region, m
   int iterations = 0;      // of the reweighting
   int nodes = 0;           // grid nodes over the skin

@@ -1,0 +1,96 @@
+// The wound's plan in layers (run/layer_plan.hpp, layers.fill flush) on the
+// generated forearm, against the wound's own shape computed here: the
+// depression is D (1 - r^2 / R^2)^3 (surface/skin.cpp), so layer k of n
+// prints inside the radius r_k where that depth is (n - k + 1/2) h: its
+// region is about as large as a disc of that radius. And layers.fill none: the region's pieces
+// printed count times, each layer lifted one layer height along the normal.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "run/world.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "toolpath/polygons.hpp"
+
+namespace ppfc::app {
+namespace {
+
+const std::string kScenarios = std::string(PPFC_SOURCE_DIR) + "/scenarios/";
+const std::vector<std::string> kNoCalibration = {"calibration.translation_mm=[0, 0, 0]",
+                                                 "calibration.rotation_deg=[0, 0, 0]"};
+
+// the area (m^2) of a region's outer loop less its holes, in the skin frame's plane
+double plane_area(const PrintRegion& r) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < r.loops.size(); ++i) {
+    a += (i == 0 ? 1.0 : -1.0) * std::abs(signed_area(r.loops[i]));
+  }
+  return a;
+}
+
+TEST(LayerPlan, AFlushFillOfTheBowlHasMoreLayersAtItsCentreEachWhereTheWoundIsDeepEnough) {
+  const Scenario s = load_scenario(kScenarios + "wound_fill.yaml", kNoCalibration);
+  const World w = build_world(s);
+  ASSERT_TRUE(w.region);
+  const RegionPlan& r = *w.region;
+  const double h = s.layers.height_mm * 1e-3, depth = s.skin.wound_depth_mm * 1e-3;
+  const double radius = s.skin.wound_radius_mm * 1e-3;
+  // the nearest whole number of layers to the deepest point's depth
+  const int n = static_cast<int>(std::ceil(depth / h - 0.5));
+  ASSERT_EQ(r.layers, n);
+  ASSERT_EQ(static_cast<int>(r.layer_regions.size()), n);
+  for (int k = 1; k <= n; ++k) {
+    const double level = (n - k + 0.5) * h;
+    const double rk = radius * std::sqrt(1.0 - std::cbrt(level / depth));
+    const double expected = M_PI * rk * rk, got = plane_area(r.layer_regions[k - 1]);
+    std::printf("layer %d: region %.2f mm^2, the wound deeper than %.2f mm %.2f mm^2\n", k,
+                got * 1e6, level * 1e3, expected * 1e6);
+    // the finder's fit spans the depression with a thin plate, not the exact
+    // forearm (it lies a little above it: the regions come out a little wide),
+    // sampled every 0.5 mm: the edge within 0.3 mm of the wound's own
+    EXPECT_NEAR(std::sqrt(got / M_PI), rk, 0.3e-3) << "layer " << k;
+    if (k > 1) EXPECT_GT(got, plane_area(r.layer_regions[k - 2])) << "layer " << k;
+  }
+  // every point lifted by the layers planned under it: at most the layers below it
+  ASSERT_EQ(r.planned_bead.size(), static_cast<std::size_t>(w.path.size()));
+  for (int i = 0; i < r.pieces(); ++i) {
+    const int layer = r.layer_of_piece(i);
+    for (int k = r.first_point[i]; k < r.first_point[i] + r.paths[i].size(); ++k) {
+      EXPECT_LE(r.planned_bead[k], layer * h + 1e-9);
+      EXPECT_GE(r.planned_bead[k], -1e-12);
+    }
+  }
+  // the first piece of the last layer lies on the layers below: the centre's bead is n - 1 layers
+  double centre_bead = 0.0;
+  for (double b : r.planned_bead) centre_bead = std::max(centre_bead, b);
+  EXPECT_NEAR(centre_bead, (n - 1) * h, 0.05 * h);
+}
+
+TEST(LayerPlan, FillNoneRepeatsTheRegionsPiecesEachLayerOneHeightHigher) {
+  std::vector<std::string> set = kNoCalibration;
+  set.push_back("layers.count=3");
+  const Scenario one = load_scenario(kScenarios + "outline.yaml", kNoCalibration);
+  const Scenario three = load_scenario(kScenarios + "outline.yaml", set);
+  const World w1 = build_world(one), w3 = build_world(three);
+  const RegionPlan &a = *w1.region, &b = *w3.region;
+  ASSERT_EQ(b.layers, 3);
+  ASSERT_EQ(b.pieces(), 3 * a.pieces());
+  const double h = three.layer_height.target_mm * 1e-3;
+  for (int layer = 0; layer < 3; ++layer) {
+    for (int i = 0; i < a.pieces(); ++i) {
+      const Path& p = a.paths[i];
+      const Path& q = b.paths[layer * a.pieces() + i];
+      ASSERT_EQ(q.size(), p.size());
+      EXPECT_EQ(b.layer_of_piece(layer * a.pieces() + i), layer);
+      for (int k = 0; k < p.size(); ++k) {
+        // the normals point into the skin: a layer up is against them
+        EXPECT_LT((q.point(k) - (p.point(k) - layer * h * p.normal(k))).norm(), 1e-9);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ppfc::app
