@@ -11,16 +11,6 @@ namespace ppfc::app {
 
 namespace {
 
-// the bilinear value of node values at xy on g (0 outside it)
-double bilinear(const Grid2& g, const std::vector<double>& v, const Eigen::Vector2d& xy) {
-  const Eigen::Vector2d u = (xy - g.origin) / g.spacing;
-  const int i = static_cast<int>(std::floor(u.x())), j = static_cast<int>(std::floor(u.y()));
-  if (i < 0 || j < 0 || i + 1 >= g.nx || j + 1 >= g.ny) return 0.0;
-  const double a = u.x() - i, b = u.y() - j;
-  return (1 - a) * (1 - b) * v[g.index(i, j)] + a * (1 - b) * v[g.index(i + 1, j)] +
-         (1 - a) * b * v[g.index(i, j + 1)] + a * b * v[g.index(i + 1, j + 1)];
-}
-
 // the zero contour of f around its largest loop and the holes inside it;
 // none when f is nowhere positive
 std::optional<PrintRegion> region_of(const Grid2& g, const std::vector<double>& f) {
@@ -37,16 +27,6 @@ std::optional<PrintRegion> region_of(const Grid2& g, const std::vector<double>& 
     if (loops[i].cols() >= 3 && inside({loops[0]}, loops[i].col(0))) kept.push_back(loops[i]);
   }
   return make_region(kept, "layers.fill flush");
-}
-
-// the bead planned under every point of a layer's pieces, which
-// RegionPlan::planned_bead records (the points stay on the skin)
-void record_bead(const ToolpathPiece& piece, const Grid2& g, const std::vector<double>& planned,
-                 std::vector<double>& planned_bead) {
-  for (Eigen::Index c = 0; c < piece.points.cols(); ++c) {
-    planned_bead.push_back(planned.empty() ? 0.0
-                                           : bilinear(g, planned, piece.points.col(c).head<2>()));
-  }
 }
 
 }  // namespace
@@ -81,22 +61,26 @@ void repeat_layers(const Scenario& s, const SkinChart& chart, const InfillSettin
 void flush_layers(const Scenario& s, const SkinChart& chart, const InfillSettings& infill,
                   const FoundWound& wound, RegionPlan& out) {
   const std::vector<double> depth(wound.depth.data(), wound.depth.data() + wound.depth.size());
-  const LayerPlan slices = slice_layers(depth, {layer_thickness(s), 0.5});
+  const double height = layer_thickness(s);
+  const LayerPlan slices = slice_layers(depth, {height, 0.5});
   Toolpath path;
   out.planned_bead.clear();
   out.layer_regions.clear();
   int layer = 0;
-  for (int k = 1; k <= slices.count; ++k) {
+  // the widest first: the printed layer j (0 first) is the slicing's
+  // count - j, where the wound is deeper than (j + 1/2) layers
+  for (int k = slices.count; k >= 1; --k) {
     const std::optional<PrintRegion> region = region_of(wound.grid, slices.region_field(k));
     if (!region) continue;
     InfillPlan plan = plan_infill(*region, chart, infill);
-    const std::vector<double> planned = slices.planned_thickness(k - 1);
+    if (layer == 0) out.levels = std::move(plan.levels);  // the first layer's, the widest
     for (ToolpathPiece& piece : plan.path.pieces) {
       piece.layer = layer;
-      record_bead(piece, wound.grid, planned, out.planned_bead);
+      // every layer printed before holds this one's region: j layers under it
+      out.planned_bead.insert(out.planned_bead.end(), static_cast<std::size_t>(piece.points.cols()),
+                              layer * height);
       path.pieces.push_back(std::move(piece));
     }
-    out.levels = std::move(plan.levels);  // the top layer's, the widest
     out.layer_regions.push_back(*region);
     ++layer;
   }

@@ -9,16 +9,18 @@
 // - fill flush: the wound's depth below the wound finder's fit of the
 //   intact skin (FoundWound::depth, on the search's grid) sliced from that
 //   fit downwards (deposit/layers.hpp): a node gets the nearest whole
-//   number of layers to its depth, layer k prints where the wound is deeper
-//   than (count - k + 1/2) layers, so a bowl gets more layers at its centre
-//   than at its edge. Layer k's region is the zero contour of that field
-//   around the part that holds the wound's centre (else the largest), filled
-//   with the scenario's infill on the skin. Its points stay on the skin:
-//   the layers planned under them (LayerPlan::planned_thickness) vary along
-//   a line, by a layer at each lower layer's edge, and lifting the points
-//   by them would put a step into the path the controllers follow, where
-//   the height over the layer below is the layer-height law's (22) from the
-//   rangefinder anyway.
+//   number of layers to its depth. Each layer prints where the wound is
+//   still deeper than half a layer: layer j (0 first) where it is deeper
+//   than (j + 1/2) layers, so the first is the widest and a bowl gets more
+//   layers at its centre than at its edge. (The slicing's own order, the
+//   deepest first, ends in the same fill, but each layer would then cross
+//   the edge of the smaller one under it, a step up one layer high at a gap
+//   of one layer: the nozzle runs into it.) A layer's region is the zero
+//   contour of that field around the part that holds the wound's centre
+//   (else the largest), filled with the scenario's infill on the skin. Its
+//   points stay on the skin: the height over the layer below is the
+//   layer-height law's (22) from the rangefinder; every layer before it
+//   holds its region, so j layers are planned under it.
 //
 // Either way the planner assumes each layer as planned (layers.rescan
 // false): the achievable tool path adds the bead planned under each point

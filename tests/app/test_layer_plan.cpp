@@ -1,7 +1,7 @@
 // The wound's plan in layers (run/layer_plan.hpp, layers.fill flush) on the
 // generated forearm, against the wound's own shape computed here: the
-// depression is D (1 - r^2 / R^2)^3 (surface/skin.cpp), so layer k of n
-// prints inside the radius r_k where that depth is (n - k + 1/2) h: its
+// depression is D (1 - r^2 / R^2)^3 (surface/skin.cpp), so layer k prints
+// inside the radius r_k where that depth is (k - 1/2) h: its
 // region is about as large as a disc of that radius. And layers.fill none: the region's pieces
 // printed count times, each layer lifted one layer height along the normal.
 
@@ -12,6 +12,7 @@
 
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "surface/skin.hpp"
 #include "toolpath/polygons.hpp"
 
 namespace ppfc::app {
@@ -41,8 +42,9 @@ TEST(LayerPlan, AFlushFillOfTheBowlHasMoreLayersAtItsCentreEachWhereTheWoundIsDe
   const int n = static_cast<int>(std::ceil(depth / h - 0.5));
   ASSERT_EQ(r.layers, n);
   ASSERT_EQ(static_cast<int>(r.layer_regions.size()), n);
+  // layer k (1 first) where the wound is still deeper than half a layer: deeper than (k - 1/2) h
   for (int k = 1; k <= n; ++k) {
-    const double level = (n - k + 0.5) * h;
+    const double level = (k - 0.5) * h;
     const double rk = radius * std::sqrt(1.0 - std::cbrt(level / depth));
     const double expected = M_PI * rk * rk, got = plane_area(r.layer_regions[k - 1]);
     std::printf("layer %d: region %.2f mm^2, the wound deeper than %.2f mm %.2f mm^2\n", k,
@@ -51,21 +53,24 @@ TEST(LayerPlan, AFlushFillOfTheBowlHasMoreLayersAtItsCentreEachWhereTheWoundIsDe
     // forearm (it lies a little above it: the regions come out a little wide),
     // sampled every 0.5 mm: the edge within 0.3 mm of the wound's own
     EXPECT_NEAR(std::sqrt(got / M_PI), rk, 0.3e-3) << "layer " << k;
-    if (k > 1) EXPECT_GT(got, plane_area(r.layer_regions[k - 2])) << "layer " << k;
+    if (k > 1) {
+      EXPECT_LT(got, plane_area(r.layer_regions[k - 2])) << "layer " << k;
+    }
   }
-  // every point lifted by the layers planned under it: at most the layers below it
+  // every layer's region lies inside the one before: each point of layer j
+  // (0 first) has j layers planned under it, and lies inside the region below
   ASSERT_EQ(r.planned_bead.size(), static_cast<std::size_t>(w.path.size()));
+  const Eigen::Isometry3d to_skin = skin_pose(s.skin).inverse();
   for (int i = 0; i < r.pieces(); ++i) {
     const int layer = r.layer_of_piece(i);
     for (int k = r.first_point[i]; k < r.first_point[i] + r.paths[i].size(); ++k) {
-      EXPECT_LE(r.planned_bead[k], layer * h + 1e-9);
-      EXPECT_GE(r.planned_bead[k], -1e-12);
+      EXPECT_NEAR(r.planned_bead[k], layer * h, 1e-12);
+      if (layer > 0) {
+        EXPECT_TRUE(r.layer_regions[layer - 1].contains((to_skin * w.path.point(k)).head<2>()))
+            << "layer " << layer << " point " << k;
+      }
     }
   }
-  // the first piece of the last layer lies on the layers below: the centre's bead is n - 1 layers
-  double centre_bead = 0.0;
-  for (double b : r.planned_bead) centre_bead = std::max(centre_bead, b);
-  EXPECT_NEAR(centre_bead, (n - 1) * h, 0.05 * h);
 }
 
 TEST(LayerPlan, FillNoneRepeatsTheRegionsPiecesEachLayerOneHeightHigher) {
