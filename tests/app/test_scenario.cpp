@@ -182,7 +182,7 @@ TEST_F(ScenarioTest, UnknownKeysSuggestTheClosest) {
       src() +
           ":1:1: key 'output_dir': unknown key, expected one of name, seed, robot, skin, "
           "calibration, scan, patient, path, controller, clik, layer_height, rangefinder, sim, "
-          "robot_error, encoder, elasticity, extruder");
+          "robot_error, encoder, elasticity, extruder, layers");
   EXPECT_EQ(error_of("? [a, b]\n: 1\n"),
             src() + ":1:3: expected a key name, found a list of 2 items");
 }
