@@ -4,6 +4,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <sstream>
 #include <vector>
@@ -15,6 +16,15 @@ namespace ppfc::app {
 namespace {
 
 constexpr int kMaxNodes = 1'000'000;
+
+// whole grid steps in a length: ceil and floor that a quotient's rounding
+// (0.02 / 0.001 = 20.000000000000004) does not move by one
+int steps_up(double length, double spacing) {
+  return static_cast<int>(std::ceil(length / spacing - 1e-9));
+}
+int steps_down(double length, double spacing) {
+  return static_cast<int>(std::floor(length / spacing + 1e-9));
+}
 
 void validate(const WoundSearch& s) {
   const auto positive = [](double v, const char* what) {
@@ -39,6 +49,27 @@ void validate(const WoundSearch& s) {
   }
 }
 
+// The median length, in the skin frame's xy plane, of the edges of the
+// faces that face up over the searched square; 0 when there are none. A
+// regular grid of cells cut into two triangles gives its cells' side.
+double facet_size(const SkinChart& chart, const WoundSearch& s) {
+  const TriangleMesh& mesh = chart.surface().mesh();
+  const Eigen::Isometry3d to_skin = chart.frame().inverse();
+  std::vector<double> edges;
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    Eigen::Matrix3d c;
+    for (int j = 0; j < 3; ++j) c.col(j) = to_skin * mesh.vertices.col(mesh.faces(j, f));
+    const Eigen::Vector2d mid = c.topRows<2>().rowwise().mean();
+    if (((mid - s.centre).array().abs() > s.search_radius).any()) continue;
+    if ((c.col(1) - c.col(0)).cross(c.col(2) - c.col(0)).z() <= 0.0) continue;
+    for (int j = 0; j < 3; ++j) edges.push_back((c.col((j + 1) % 3) - c.col(j)).head<2>().norm());
+  }
+  if (edges.empty()) return 0.0;
+  const auto median = edges.begin() + static_cast<std::ptrdiff_t>(edges.size() / 2);
+  std::nth_element(edges.begin(), median, edges.end());
+  return *median;
+}
+
 struct Heights {
   Grid2 grid;
   Eigen::VectorXd z;      // m, 0 where missed
@@ -47,7 +78,7 @@ struct Heights {
 
 Heights sample_heights(const SkinChart& chart, const WoundSearch& s) {
   Heights h;
-  const int half = static_cast<int>(std::ceil(s.search_radius / s.grid_spacing));
+  const int half = steps_up(s.search_radius, s.grid_spacing);
   h.grid.nx = h.grid.ny = 2 * half + 1;
   h.grid.spacing = s.grid_spacing;
   h.grid.origin = s.centre - half * s.grid_spacing * Eigen::Vector2d::Ones();
@@ -188,8 +219,8 @@ std::vector<char> part_of(const Grid2& g, const std::vector<char>& deep) {
 
 // the nodes within radius (m) of a marked node
 std::vector<char> dilated(const Grid2& g, const std::vector<char>& marked, double radius) {
-  const int w = static_cast<int>(std::floor(radius / g.spacing));
-  const double r2 = (radius / g.spacing) * (radius / g.spacing);
+  const int w = steps_down(radius, g.spacing);
+  const double r2 = (radius / g.spacing) * (radius / g.spacing) * (1.0 + 1e-9);
   std::vector<char> out(marked.size(), 0);
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
@@ -267,7 +298,7 @@ void settle(const Heights& h, const WoundSearch& s, const Eigen::SparseMatrix<do
 Depression depression(const Heights& h, const WoundSearch& s) {
   const Grid2& g = h.grid;
   const Eigen::SparseMatrix<double> plate = plate_bending(g);
-  const int band = static_cast<int>(std::ceil(s.rim_margin / g.spacing));
+  const int band = steps_up(s.rim_margin, g.spacing);
   const int half = g.nx / 2;
   Depression d;
   for (int w = std::min(half, 2 * band);; w = std::min(half, w + band)) {
@@ -290,8 +321,12 @@ Depression depression(const Heights& h, const WoundSearch& s) {
 
 }  // namespace
 
-FoundWound find_wound(const SkinChart& chart, const WoundSearch& search) {
-  validate(search);
+FoundWound find_wound(const SkinChart& chart, const WoundSearch& asked) {
+  validate(asked);
+  // the grid never finer than the surface's facets (wound_finder.hpp)
+  WoundSearch search = asked;
+  const double facets = facet_size(chart, asked);
+  search.grid_spacing = std::max(asked.grid_spacing, facets);
   const Heights h = sample_heights(chart, search);
   const Depression d = depression(h, search);
   const int n = static_cast<int>(d.depth.size());
@@ -317,6 +352,8 @@ FoundWound find_wound(const SkinChart& chart, const WoundSearch& search) {
   out.iterations = d.iterations;
   out.nodes = n;
   out.missed = n - static_cast<int>(h.valid.sum());
+  out.facet_size = facets;
+  out.grid_spacing = search.grid_spacing;
   return out;
 }
 

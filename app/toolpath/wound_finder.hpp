@@ -21,6 +21,20 @@
 // largest), its edge the contour at the threshold (grid_contour.hpp),
 // placed between grid nodes by interpolation. Bumps and the skin's own
 // curvature outside the depression are the skin, never a depth.
+//
+// The grid is never finer than the surface's facets: its spacing is the
+// larger of grid_spacing and the median length (in the frame's xy plane) of
+// the edges of the faces over the square. The plate meets the skin with its
+// height, slope and curvature, read by its third differences from the three
+// rows of known nodes at the rim, and carries them across the whole span.
+// On a mesh sampled inside its facets those differences read the facets,
+// not the skin: a mesh of 1 mm cells sampled every 0.5 mm has, along a row,
+// a second difference of zero on a facet and twice the skin's at a kink, and
+// the plate carries that error across the depression (on the generated
+// forearm scanned every 1 mm: the fit's depth at the centre 0.55 mm instead
+// of 1.05, the region 67 mm^2 instead of 156). Nodes one facet apart sit at
+// the same place in every cell of a regular mesh, so the differences span
+// whole cells and read the skin's own curvature.
 
 #include <Eigen/Core>
 
@@ -33,7 +47,7 @@ struct WoundSearch {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // skin frame, m
   double search_radius = 0.02;                       // half the searched square's side, m
   double threshold = 0.3e-3;                         // deeper than this below the fit, m
-  double grid_spacing = 0.5e-3;                      // m
+  double grid_spacing = 0.5e-3;     // m, the finest; never finer than the surface's facets
   double rim_margin = 4e-3;         // the fit spans the depression and this much skin around it, m
   double rim_fraction = 1.0 / 3.0;  // the depression: deeper than this fraction of the threshold
   int max_iterations = 30;
@@ -41,10 +55,12 @@ struct WoundSearch {
 
 struct FoundWound {
   PrintRegion region;
-  double max_depth = 0.0;  // below the fit, in the region, m
-  int iterations = 0;      // of the reweighting
-  int nodes = 0;           // grid nodes over the skin
-  int missed = 0;          // grid nodes with no skin under them (left out of the fit)
+  double max_depth = 0.0;     // below the fit, in the region, m
+  int iterations = 0;         // of the reweighting
+  int nodes = 0;              // grid nodes over the skin
+  int missed = 0;             // grid nodes with no skin under them (left out of the fit)
+  double facet_size = 0.0;    // the surface's facets over the square (median edge), m
+  double grid_spacing = 0.0;  // the grid's, the larger of WoundSearch's and facet_size, m
 };
 
 // Throws ppfc::Error on bad settings, when no part of the skin within the

@@ -18,12 +18,12 @@ namespace {
 
 using ppfc::test::circle_polygon;
 
-double analytic_edge_radius(const SkinSection& skin, double threshold_mm) {
+double analytic_edge_radius(const SkinParams& skin, double threshold_mm) {
   return 1e-3 * skin.wound_radius_mm *
          std::sqrt(1.0 - std::cbrt(threshold_mm / skin.wound_depth_mm));
 }
 
-double forearm_edge_rms(const SkinSection& skin, double threshold_mm, FoundWound* found_out) {
+double forearm_edge_rms(const SkinParams& skin, double threshold_mm, FoundWound* found_out) {
   const SurfaceQuery surface(generate_skin(skin, 1).transformed(skin_pose(skin)));
   const SkinChart chart(surface, skin_pose(skin));
   WoundSearch search;
@@ -36,7 +36,7 @@ double forearm_edge_rms(const SkinSection& skin, double threshold_mm, FoundWound
 }
 
 TEST(WoundFinder, ForearmWithoutBumpsGivesTheAnalyticEdge) {
-  SkinSection skin;
+  SkinParams skin;
   skin.bumps = 0;
   skin.resolution_mm = 0.5;
   for (double threshold : {0.2, 0.3, 0.5}) {
@@ -53,7 +53,7 @@ TEST(WoundFinder, ForearmWithItsBumpsGivesTheAnalyticEdge) {
   // six bumps of 1.5 mm (8 mm wide) around the wound: their tails bend the
   // skin under the wound as the fit from the skin around cannot know, and
   // the edge moves by a part of a millimetre (0.26 mm rms measured)
-  SkinSection skin;
+  SkinParams skin;
   skin.resolution_mm = 0.5;
   FoundWound found;
   const double rms = forearm_edge_rms(skin, 0.3, &found);

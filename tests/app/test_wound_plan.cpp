@@ -18,15 +18,15 @@ namespace ppfc::app {
 namespace {
 
 struct Forearm {
-  SkinSection skin;
+  SkinParams skin;
   SurfaceQuery surface;
   SkinChart chart;
   Forearm()
       : skin(section()),
         surface(generate_skin(skin, 1).transformed(skin_pose(skin))),
         chart(surface, skin_pose(skin)) {}
-  static SkinSection section() {
-    SkinSection s;
+  static SkinParams section() {
+    SkinParams s;
     s.resolution_mm = 0.5;
     return s;
   }
