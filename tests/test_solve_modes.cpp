@@ -351,12 +351,13 @@ TEST(SolveModes, EachModeTracksTheCurvedPathAsTheConvergedSolveDoes) {
           converged.angle.value() * 180 / M_PI, r.steps, converged.steps);
       EXPECT_EQ(r.unusable, 0);
       // the path's end in as many steps (to 2 %), the same errors: rti, which
-      // the clock does not cut, to 0.4 %, 1.5 times its largest difference
-      // measured (2026-12-25: angle rms 0.008480 deg against 0.008503 at
-      // k_d 8e7, 0.27 %; plane rms 0.048 % and 0.027 %, angle 0.17 % at 8e4);
+      // the clock does not cut, to 0.66 %, 1.5 times its largest difference
+      // measured (2026-12-25, rti re-posing the segments its first step
+      // reached: plane rms 0.2390446 mm against 0.2401115 at k_d 8e4, 0.44 %;
+      // angle 0.25 % there, 0.27 % and plane 0.03 % at 8e7);
       // deadline to 2 %: how many iterations fit its 1 ms depends on the
       // machine's load (four runs of one build: 0.0 % to 0.33 % at 8e4)
-      const double tolerance = mode == SolveMode::rti ? 0.004 : 0.02;
+      const double tolerance = mode == SolveMode::rti ? 0.0066 : 0.02;
       EXPECT_NEAR(r.steps, converged.steps, 0.02 * converged.steps);
       EXPECT_NEAR(r.plane.value(), converged.plane.value(), tolerance * converged.plane.value());
       EXPECT_NEAR(r.angle.value(), converged.angle.value(), tolerance * converged.angle.value());

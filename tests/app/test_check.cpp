@@ -172,7 +172,7 @@ TEST(RegressionGate, ABadSetOrOnlyIsRefusedBeforeAnyRun) {
   EXPECT_EQ(test::error_of([&] { run_check(kBaselines, o); }),
             "--set: key 'nonexistent.key': unknown key, expected one of name, seed, robot, skin, "
             "calibration, scan, patient, path, controller, clik, layer_height, rangefinder, sim, "
-            "robot_error, encoder, elasticity, extruder");
+            "robot_error, encoder, elasticity, extruder, layers");
   o.sets = {"controller.kd=1"};
   EXPECT_EQ(test::error_of([&] { run_check(kBaselines, o); }),
             "--set: key 'controller.kd': unknown key, did you mean 'controller.k_d'?");

@@ -37,6 +37,7 @@ std::string unit_of_name(const std::string& name) {
   };
   if (ends("_mm_s")) return "mm/s";
   if (ends("_mm2")) return "mm^2";
+  if (ends("_mm3")) return "mm^3";
   for (const char* unit : {"mm", "deg", "ms", "us", "s"}) {
     if (ends(std::string("_") + unit)) return unit;
   }
@@ -54,7 +55,8 @@ std::string unit_of_name(const std::string& name) {
                                         "torque_clipping_steps",
                                         "sensor_nan_readings",
                                         "sensor_invalid_readings",
-                                        "pieces"};
+                                        "pieces",
+                                        "layers_printed"};
   return counts.count(name) ? "count" : "1";
 }
 

@@ -180,13 +180,13 @@ TEST_P(RobotErrors, TrackingRecomputedFromTheFilesIsTheMetric) {
       "mm apart, tracked and p - (o.n) n up to %.6f mm\n",
       rms_of(naive).rms, apart, off_reference);
   // measured 2026-12-25: apart 0.2738 mm (seed 1, either case; seeds 2 and
-  // 3: 0.230 to 1.110 mm), so more than 0.19. The reference's residual,
-  // 0.0033 (absorbed) and 0.0149 mm at seed 1, depends on the drawn errors
-  // (seeds 2 and 3: 0.0101 / 0.0482 and 0.0162 / 0.0213 mm) more than 1.5
-  // times either way: the estimate's 0.04 mm stays (seed 2 not absorbed
-  // exceeds it; docs/results/test-bounds.md)
+  // 3: 0.230 to 1.110 mm), so more than 0.19. The reference's residual at
+  // this seed: 0.0033 mm absorbed, 0.0149 mm not, each bounded at 1.5 times.
+  // It depends on the drawn errors (seeds 2 and 3: 0.0101 / 0.0482 and
+  // 0.0162 / 0.0213 mm), so the tangent-plane estimate of 0.04 mm above is
+  // not a bound for every draw (docs/results/test-bounds.md)
   EXPECT_GT(apart, 0.19);
-  EXPECT_LT(off_reference, 0.04);
+  EXPECT_LT(off_reference, GetParam() ? 0.0049 : 0.0224);
 }
 
 TEST(RobotErrorsNotAbsorbed, TheBeliefIsTheControllersPositionLessThePlantsNozzle) {
