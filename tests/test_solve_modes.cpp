@@ -40,16 +40,21 @@ bool full_step(const Ocp& ocp, SqpSolver& sqp, const OcpInput& in, const Eigen::
          f1 <= f0 + sqp.options().armijo * g.dot(to - from);
 }
 
+// the rti tests' instances: position limits on every third, normals tilted by up to 0.3
+test::RandomInstance rti_instance(unsigned seed) {
+  test::InstanceOptions io;
+  io.limits = seed % 3 == 0 ? test::LimitScenario::position : test::LimitScenario::none;
+  io.max_normal_tilt = 0.3;
+  return test::random_instance(seed, io);
+}
+
 TEST(SolveModes, RtiIsTheSqpsFirstFullStepWhenTheStateWasPredictedExactly) {
   // the feedback's QP is the first SQP iteration's (same segments, gradient,
   // Hessian, bounds): where that iteration's line search takes the full
   // step, both land on the same mu
   int compared = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
-    test::InstanceOptions io;
-    io.limits = seed % 3 == 0 ? test::LimitScenario::position : test::LimitScenario::none;
-    io.max_normal_tilt = 0.3;
-    const test::RandomInstance t = test::random_instance(seed, io);
+    const test::RandomInstance t = rti_instance(seed);
     OcpWorkspace ws(t.ocp.dof(), t.ocp.horizon());
     OcpInput in = t.input;
     t.ocp.update_segments(in, t.mu, ws);
@@ -85,10 +90,7 @@ TEST(SolveModes, RtiPosesTheSegmentsItsFirstStepReachedAgain) {
   // (14b,c) at mu + d_1
   int compared = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
-    test::InstanceOptions io;
-    io.limits = seed % 3 == 0 ? test::LimitScenario::position : test::LimitScenario::none;
-    io.max_normal_tilt = 0.3;
-    const test::RandomInstance t = test::random_instance(seed, io);
+    const test::RandomInstance t = rti_instance(seed);
     const Ocp& ocp = t.ocp;
     const int nv = ocp.num_variables(), nc = ocp.num_constraints();
     OcpWorkspace ws(ocp.dof(), ocp.horizon());
