@@ -141,7 +141,9 @@ std::vector<std::vector<std::vector<Eigen::Matrix3Xd>>> printed_lines(
 }
 
 // a perfect controller's bead, piece by piece: the achievable tool path
-// lowered by h_d along the plan's normals onto the true skin, chart frame
+// lowered by h_d along the plan's normals, taken from the skin as the robot
+// sees it (World::robot_view; the identity without robot errors) onto the
+// true skin, chart frame
 std::vector<Eigen::Matrix3Xd> achievable_beads(const World& w, const Eigen::Isometry3d& to_chart) {
   const RegionPlan& r = *w.region;
   const double target = w.config.layer_height.target;
@@ -150,7 +152,7 @@ std::vector<Eigen::Matrix3Xd> achievable_beads(const World& w, const Eigen::Isom
     const int first = r.first_point[i], n = r.paths[i].size();
     const Eigen::Matrix3Xd on_skin = w.achievable_tool_path.middleCols(first, n) +
                                      target * w.path.normals().middleCols(first, n);
-    out.push_back(to_chart * on_skin);
+    out.push_back(to_chart * (w.robot_view.inverse() * on_skin));
   }
   return out;
 }
