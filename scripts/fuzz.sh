@@ -21,9 +21,7 @@ runs="${1:-10000}"
 shift || true
 kinds=("$@")
 if [ ${#kinds[@]} -eq 0 ]; then
-  kinds=(scenario sweep tune baselines preset stl obj)
-  # the G-code reader's, once it is in the tree (tests/fuzz/fuzz_gcode.cpp)
-  [ -f "$root/app/toolpath/gcode.hpp" ] && kinds+=(gcode)
+  kinds=(scenario sweep tune baselines preset stl obj gcode)
 fi
 
 # each kind's seed files

@@ -63,7 +63,7 @@ add_test(NAME slurm_cluster
                  ${CMAKE_BINARY_DIR}/slurm_cluster.txt 8 4)
 set_tests_properties(slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
-# an installable testbed and library (issue 19): cmake --install into a fresh prefix, the
+# an installable testbed and library: cmake --install into a fresh prefix, the
 # installed ppfc-sim run from /, and examples/drive_controller built against find_package(ppfc)
 add_test(NAME install_tree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_tree.sh ${CMAKE_COMMAND}

@@ -47,6 +47,20 @@ long whole(const CsvFile& file, std::size_t row, int column) {
   return static_cast<long>(v);
 }
 
+// rows grouped by a column numbering the groups in order from 0 (region.csv's
+// loop, pieces.csv's piece), groups so far before this row: whether the row
+// starts the next group; refused when it is neither the current nor the next
+// (what: the groups' name in the message)
+bool starts_group(const CsvFile& file, std::size_t row, int column, std::size_t groups,
+                  const char* what) {
+  const long g = whole(file, row, column), n = static_cast<long>(groups);
+  if (g < 0 || g > n || g + 1 < n) {
+    throw Error(file.where(row) + ": column '" + file.header()[column] + "': expected the " + what +
+                " in order from 0, found " + file.text(row, column));
+  }
+  return g == n;
+}
+
 Eigen::Matrix3Xd gather(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points[i];
@@ -286,13 +300,7 @@ std::vector<Eigen::Matrix3Xd> read_region(const CsvFile& file) {
   const Columns c(file);
   std::vector<std::vector<Eigen::Vector3d>> loops;
   for (std::size_t i = 0; i < file.rows(); ++i) {
-    const long loop = whole(file, i, c["loop"]);
-    if (loop < 0 || loop > static_cast<long>(loops.size()) ||
-        (loop + 1 < static_cast<long>(loops.size()))) {
-      throw Error(file.where(i) + ": column 'loop': expected the loops in order from 0, found " +
-                  file.text(i, c["loop"]));
-    }
-    if (loop == static_cast<long>(loops.size())) loops.emplace_back();
+    if (starts_group(file, i, c["loop"], loops.size(), "loops")) loops.emplace_back();
     loops.back().push_back(c.vector(i, kXyz));
   }
   std::vector<Eigen::Matrix3Xd> out;
@@ -317,13 +325,7 @@ std::vector<PieceSpan> read_pieces(const CsvFile& file) {
   const Columns c(file);
   std::vector<PieceSpan> out;
   for (std::size_t i = 0; i < file.rows(); ++i) {
-    const long piece = whole(file, i, c["piece"]);
-    if (piece < 0 || piece > static_cast<long>(out.size()) ||
-        piece + 1 < static_cast<long>(out.size())) {
-      throw Error(file.where(i) + ": column 'piece': expected the pieces in order from 0, found " +
-                  file.text(i, c["piece"]));
-    }
-    if (piece == static_cast<long>(out.size())) {
+    if (starts_group(file, i, c["piece"], out.size(), "pieces")) {
       const int first = out.empty() ? 0 : out.back().first + out.back().count;
       out.push_back({first, 0, file.text(i, c["kind"]), whole(file, i, c["closed"]) != 0});
     }

@@ -15,16 +15,15 @@ PrintSequence::PrintSequence(const World& w, PrintStepHook hook) : w_(w) {
   }
   const RegionPlan& r = *w.region;
   const int n = r.pieces();
-  settings_.assign(static_cast<std::size_t>(n), w.config);
   for (int i = 0; i < n; ++i) {
-    settings_[i].ppfc.ocp.gains.pd_dot = from_mm(r.speeds[i]);
-    settings_[i].clik.pd_dot = from_mm(r.speeds[i]);
-    achievable_.push_back(w.achievable_tool_path.middleCols(r.first_point[i], r.paths[i].size()));
+    // the run's settings at the piece's speed (the controllers keep copies)
+    RunConfig piece = w.config;
+    piece.ppfc.ocp.gains.pd_dot = from_mm(r.speeds[i]);
+    piece.clik.pd_dot = from_mm(r.speeds[i]);
+    const Eigen::Matrix3Xd achievable =
+        w.achievable_tool_path.middleCols(r.first_point[i], r.paths[i].size());
+    pieces_.push_back(std::make_unique<PrintPhase>(w.model, piece, r.paths[i], achievable, hook));
     lengths_.push_back(r.paths[i].total_length());
-  }
-  for (int i = 0; i < n; ++i) {
-    pieces_.push_back(
-        std::make_unique<PrintPhase>(w.model, settings_[i], r.paths[i], achievable_[i], hook));
     if (i + 1 < n) {
       travel_.push_back(
           std::make_unique<TravelPhase>(w.model, w.config, r.paths[i], r.paths[i + 1]));

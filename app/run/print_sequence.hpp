@@ -41,8 +41,6 @@ class PrintSequence {
 
  private:
   const World& w_;
-  std::vector<RunConfig> settings_;  // per piece: its speed
-  std::vector<Eigen::Matrix3Xd> achievable_;
   std::vector<std::unique_ptr<PrintPhase>> pieces_;
   std::vector<std::unique_ptr<TravelPhase>> travel_;  // travel_[i]: piece i to i + 1
   std::vector<double> lengths_;

@@ -192,7 +192,8 @@ void region_metrics(const World& w, const std::vector<TraceRow>& trace,
   const Eigen::Isometry3d frame = skin_pose(w.scenario.skin);
   const SkinChart chart(*w.truth, frame);
   const Eigen::Isometry3d to_chart = frame.inverse();
-  const Coverage c = bead_coverage(*r.region, bead_lines(bead, to_chart), chart, kSample);
+  const std::vector<BeadLine> lines = bead_lines(bead, to_chart);
+  const Coverage c = bead_coverage(*r.region, lines, chart, kSample);
   m.region_coverage = c.coverage;
   m.overfill_fraction = c.overfill_fraction;
   const Coverage floor =
@@ -201,8 +202,7 @@ void region_metrics(const World& w, const std::vector<TraceRow>& trace,
   m.overfill_floor = floor.overfill_fraction;
   // a wound: the bead against the true wound, wherever the planner found it
   if (r.exact_region) {
-    const Coverage wound =
-        bead_coverage(*r.exact_region, bead_lines(bead, to_chart), chart, kSample);
+    const Coverage wound = bead_coverage(*r.exact_region, lines, chart, kSample);
     m.wound_coverage = wound.coverage;
     m.wound_overfill_fraction = wound.overfill_fraction;
   }

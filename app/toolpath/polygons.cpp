@@ -125,12 +125,7 @@ Polygons intersection(const Polygons& a, const Polygons& b) {
 }
 
 double intersection_area(const Polygons& area, const Polyline2& polygon) {
-  ClipperLib::Clipper clipper;
-  clipper.AddPath(to_path(polygon), ClipperLib::ptSubject, true);
-  clipper.AddPaths(to_paths(area), ClipperLib::ptClip, true);
-  ClipperLib::Paths out;
-  clipper.Execute(ClipperLib::ctIntersection, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  return polygons_area(from_paths(out));
+  return polygons_area(intersection({polygon}, area));
 }
 
 Polyline2 densified(const Polyline2& line, double max_edge, bool closed) {

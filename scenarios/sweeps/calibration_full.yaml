@@ -1,4 +1,4 @@
-# The scale test of issue 11: 1000 trials of the full nominal scenario (the
+# A scale test: 1000 trials of the full nominal scenario (the
 # paper's 800 mm^2 raster on the forearm, 79 s of printing each), each with a
 # calibration error drawn uniform in direction and length up to 3 mm and
 # 2 deg. On 2 cores: see docs/performance.md for the measured wall time.
@@ -15,8 +15,8 @@ parameters:
   calibration.rotation_deg: {distribution: ball, max: 2.0}
 # what the sweep reports each trial against (sweep.png draws them; they change
 # no exit code): the print is safe, with no contact and no limit crossed, and
-# the bead lands within 0.3 mm rms of where it was meant (issue 29's question:
-# examples/python/calibration_limit.py finds the calibration error up to
+# the bead lands within 0.3 mm rms of where it was meant
+# (examples/python/calibration_limit.py finds the calibration error up to
 # which that holds at p95)
 limits:
   bead_placement_rms_mm: {max: 0.3}

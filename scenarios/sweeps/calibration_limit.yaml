@@ -1,6 +1,6 @@
 # calibration_full.yaml's trials zoomed onto the small translations where the
-# bead placement limit is crossed (issue 29: how much calibration error can a
-# print afford?): the translation up to 1 mm, the rotation still up to 2 deg,
+# bead placement limit is crossed (how much calibration error can a print
+# afford?): the translation up to 1 mm, the rotation still up to 2 deg,
 # over calibration.yaml's shorter raster (100 mm^2). calibration_full.yaml's
 # 80 trials put only 8 below 0.3 mm, where the limit already fails at p95.
 #   PYTHONPATH=build/python python3 examples/python/calibration_limit.py \

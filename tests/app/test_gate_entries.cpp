@@ -1,5 +1,5 @@
 // The shipped gate covers PPFC+ and the CLIK baseline under the lab preset,
-// and on every entry the metrics it did not gate before (issue 27), and a
+// and on every entry the metrics it did not gate before, and a
 // change that only those metrics see fails it.
 
 #include <gtest/gtest.h>

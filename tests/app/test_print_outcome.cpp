@@ -1,4 +1,4 @@
-// `completed` is a printed path (issue 27): a run whose true gap leaves its
+// `completed` is a printed path: a run whose true gap leaves its
 // band around h_d, or whose nozzle stays inside the skin, for longer than
 // sim.max_gap_error_s ends with an outcome that says so, and a run that
 // reaches the path's end with less than sim.min_path_coverage of it printed

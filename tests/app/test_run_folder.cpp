@@ -85,7 +85,7 @@ nlohmann::json read_json(const fs::path& file) {
 // robot's errors where the approach starts (the default; a measured Panda's
 // explicit errors on top), or not: then the robot's view of its nozzle is
 // off by its whole kinematic error, kept within what the print survives (a
-// joint offset of 2 mrad, issue 27's, and smaller drawn errors)
+// joint offset of 2 mrad and smaller drawn errors)
 Scenario errors_scenario(bool absorbed) {
   std::vector<ScenarioLayer> layers;
   if (absorbed)

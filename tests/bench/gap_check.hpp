@@ -1,6 +1,6 @@
 #pragma once
 
-// ppfc-bench's check of a cost gap (issue 11, "the IPOPT gap"): where our
+// ppfc-bench's check of a cost gap ("the IPOPT gap"): where our
 // solution of the inner problem (14) for the fixed segment sequence in.k_hat
 // ends above the best reference, is ours a different local minimum, or did
 // our SQP stop short of one?

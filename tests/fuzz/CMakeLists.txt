@@ -5,7 +5,8 @@ set(fuzz_libraries
   fuzz_sweep ppfc_scenario
   fuzz_tune ppfc_tune
   fuzz_baselines ppfc_check
-  fuzz_preset ppfc_budget)
+  fuzz_preset ppfc_budget
+  fuzz_gcode ppfc_toolpath)
 while(fuzz_libraries)
   list(POP_FRONT fuzz_libraries target library)
   add_executable(${target} ${target}.cpp)
@@ -17,13 +18,8 @@ foreach(format stl obj)
   target_link_libraries(fuzz_${format} PRIVATE ppfc_surface)
   target_compile_definitions(fuzz_${format} PRIVATE PPFC_FUZZ_MESH_SUFFIX=".${format}")
 endforeach()
-set(fuzz_targets fuzz_scenario fuzz_sweep fuzz_tune fuzz_baselines fuzz_preset fuzz_stl fuzz_obj)
-# the G-code reader (issue 25, app/toolpath/gcode.hpp), once it is in the tree
-if(TARGET ppfc_toolpath)
-  add_executable(fuzz_gcode fuzz_gcode.cpp)
-  target_link_libraries(fuzz_gcode PRIVATE ppfc_toolpath)
-  list(APPEND fuzz_targets fuzz_gcode)
-endif()
+set(fuzz_targets fuzz_scenario fuzz_sweep fuzz_tune fuzz_baselines fuzz_preset fuzz_gcode
+                 fuzz_stl fuzz_obj)
 foreach(target ${fuzz_targets})
   target_compile_definitions(${target} PRIVATE PPFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

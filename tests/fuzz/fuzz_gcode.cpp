@@ -1,7 +1,6 @@
 // libFuzzer target for G-code files (toolpath/gcode.hpp): parse_gcode reads a
 // slicer's moves, arcs, modes and layers, or refuses a command that would
-// change the path with its line and column. Built once app/toolpath is in
-// the tree (tests/fuzz/CMakeLists.txt).
+// change the path with its line and column.
 //   scripts/fuzz.sh    (the corpus: scenarios/gcode/)
 
 #include <string>
