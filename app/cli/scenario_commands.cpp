@@ -113,7 +113,7 @@ struct RunCommand {
     if (!view) report(result);
     if (!view_options.screenshot.empty())
       std::printf("saved %s\n", view_options.screenshot.c_str());
-    if (render) print_rendered(render_run(out, {}));
+    if (render) print_rendered(render_stills(out, {}));
     if (!video.file.empty()) {
       VideoOptions o = vo;
       o.quiet = flags.quiet;

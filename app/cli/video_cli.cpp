@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "ppfc/error.hpp"
+#include "report/fill_chart.hpp"
 
 namespace ppfc::app {
 
@@ -38,6 +39,14 @@ void print_rendered(const std::vector<std::string>& files) {
   for (const std::string& f : files) std::printf("rendered %s\n", f.c_str());
 }
 
+std::vector<std::string> render_stills(const std::string& run_dir, const RenderOptions& options) {
+  std::vector<std::string> files = render_run(run_dir, options);
+  if (options.out.empty()) {
+    if (std::string fill = write_fill_picture(run_dir); !fill.empty()) files.push_back(fill);
+  }
+  return files;
+}
+
 CLI::App* RenderCommand::add(CLI::App& app) {
   CLI::App* c = app.add_subcommand("render", "off-screen pictures or a video of a finished run");
   c->add_option("run_dir", run_dir, "a ppfc-sim run folder")->required();
@@ -59,7 +68,7 @@ int RenderCommand::operator()() const {
     RenderOptions o = options;
     if (!video.camera.empty()) o.camera = video.camera;
     if (!video.size.empty()) parse_size(video.size, o.width, o.height);
-    print_rendered(render_run(run_dir, o));
+    print_rendered(render_stills(run_dir, o));
     return 0;
   }
   const VideoOptions o = video.checked();

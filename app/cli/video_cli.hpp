@@ -46,5 +46,8 @@ struct RenderCommand {
 
 // the files written, one line each
 void print_rendered(const std::vector<std::string>& files);
+// render_run's stills, and fill.png of a filled wound (report/fill_chart.hpp)
+// beside them when they go into the run folder
+std::vector<std::string> render_stills(const std::string& run_dir, const RenderOptions& options);
 
 }  // namespace ppfc::app

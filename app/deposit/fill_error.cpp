@@ -2,31 +2,54 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ppfc/error.hpp"
 
 namespace ppfc::app {
 
-FillError fill_error(const DepositedSurface& surface, const std::vector<double>& reference,
-                     const NodeMask& region, const FillTolerances& tol) {
-  const GridGeometry& g = surface.grid();
+namespace {
+
+void require_sizes(const GridGeometry& g, const std::vector<double>& reference,
+                   const NodeMask& region, const char* what) {
   if (reference.size() != g.size() || region.size() != g.size()) {
-    throw Error("fill_error: the reference and the region need one value per grid node (" +
+    throw Error(std::string(what) +
+                ": the reference and the region need one value per grid node (" +
                 std::to_string(g.size()) + "), got " + std::to_string(reference.size()) + " and " +
                 std::to_string(region.size()));
+  }
+}
+
+// the error at node (i, j) along the reference's normal, and the factor
+// 1 / cos(slope) its area is stretched by; NaN where either height is missing
+double node_error(const GridGeometry& g, const std::vector<double>& reference,
+                  const std::vector<double>& top, int i, int j, double& stretch) {
+  const std::size_t k = g.index(i, j);
+  const double sx = node_slope(g, reference, i, j, 1, 0);
+  const double sy = node_slope(g, reference, i, j, 0, 1);
+  stretch = std::sqrt(1.0 + sx * sx + sy * sy);
+  return (top[k] - reference[k]) / stretch;
+}
+
+}  // namespace
+
+FillError fill_error(const GridGeometry& g, const FillHeights& f,
+                     const std::vector<double>& reference, const NodeMask& region,
+                     const FillTolerances& tol) {
+  require_sizes(g, reference, region, "fill_error");
+  if (f.skin.size() != g.size() || f.top.size() != g.size() || f.bead.size() != g.size()) {
+    throw Error("fill_error: the skin, the top and the bead need one value per grid node (" +
+                std::to_string(g.size()) + ")");
   }
   FillError out;
   double squares = 0.0, under = 0.0, over = 0.0, within = 0.0;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t k = g.index(i, j);
-      const double ref = reference[k], top = surface.top()[k];
-      if (!region[k] || !std::isfinite(ref) || !std::isfinite(top)) continue;
-      const double sx = node_slope(g, reference, i, j, 1, 0);
-      const double sy = node_slope(g, reference, i, j, 0, 1);
-      const double stretch = std::sqrt(1.0 + sx * sx + sy * sy);  // 1 / cos(slope)
+      if (!region[k] || !std::isfinite(reference[k]) || !std::isfinite(f.top[k])) continue;
+      double stretch = 1.0;
+      const double e = node_error(g, reference, f.top, i, j, stretch);
       const double area = g.node_area() * stretch;
-      const double e = (top - ref) / stretch;
       out.area += area;
       squares += e * e * area;
       if (std::abs(e) > out.max) {
@@ -36,8 +59,8 @@ FillError fill_error(const DepositedSurface& surface, const std::vector<double>&
       if (e < -tol.band) under += area;
       if (e > tol.band) over += area;
       if (std::abs(e) <= tol.within) within += area;
-      out.deposited_volume += surface.bead()[k] * g.node_area();
-      out.wound_volume += std::max(0.0, ref - surface.skin()[k]) * g.node_area();
+      out.deposited_volume += f.bead[k] * g.node_area();
+      out.wound_volume += std::max(0.0, reference[k] - f.skin[k]) * g.node_area();
     }
   }
   if (out.area <= 0.0) return FillError{};
@@ -46,6 +69,27 @@ FillError fill_error(const DepositedSurface& surface, const std::vector<double>&
   out.over_fraction = over / out.area;
   out.within_fraction = within / out.area;
   out.volume_ratio = out.wound_volume > 0.0 ? out.deposited_volume / out.wound_volume : 0.0;
+  return out;
+}
+
+FillError fill_error(const DepositedSurface& surface, const std::vector<double>& reference,
+                     const NodeMask& region, const FillTolerances& tol) {
+  return fill_error(surface.grid(), {surface.skin(), surface.top(), surface.bead()}, reference,
+                    region, tol);
+}
+
+std::vector<double> fill_error_field(const DepositedSurface& surface,
+                                     const std::vector<double>& reference, const NodeMask& region) {
+  const GridGeometry& g = surface.grid();
+  require_sizes(g, reference, region, "fill_error_field");
+  std::vector<double> out(g.size(), std::nan(""));
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = g.index(i, j);
+      double stretch = 1.0;
+      if (region[k]) out[k] = node_error(g, reference, surface.top(), i, j, stretch);
+    }
+  }
   return out;
 }
 

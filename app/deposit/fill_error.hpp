@@ -38,12 +38,28 @@ struct FillError {
   double wound_volume = 0.0;      // m^3 between skin and reference in the region
 };
 
+// the heights the error is taken of, per node (local z, m; the bead's
+// thickness, m): a deposited surface's, or a top computed for comparison
+struct FillHeights {
+  const std::vector<double>& skin;
+  const std::vector<double>& top;
+  const std::vector<double>& bead;
+};
+
 // reference: its local z at every node (NaN: not measured there); region:
 // the nodes to measure (those without skin or reference are left out).
 // Throws ppfc::Error when the sizes do not match the grid. An empty region
 // gives all zeros.
 FillError fill_error(const DepositedSurface& surface, const std::vector<double>& reference,
                      const NodeMask& region, const FillTolerances& tolerances = {});
+// the same for heights on grid g; throws ppfc::Error when a size does not match it
+FillError fill_error(const GridGeometry& g, const FillHeights& heights,
+                     const std::vector<double>& reference, const NodeMask& region,
+                     const FillTolerances& tolerances = {});
+// the error fill_error measures at each node of the region (m, along the
+// reference's normal), NaN elsewhere and where a height is missing
+std::vector<double> fill_error_field(const DepositedSurface& surface,
+                                     const std::vector<double>& reference, const NodeMask& region);
 
 // What one layer laid over its region (layers.csv): the thickness it added
 // at each node of the region (the top after it less the top before it,

@@ -29,6 +29,8 @@ inline constexpr const char* kMetrics = "metrics.json";
 inline constexpr const char* kRegion = "region.csv";
 inline constexpr const char* kPieces = "pieces.csv";
 inline constexpr const char* kLayers = "layers.csv";
+inline constexpr const char* kFill = "fill.csv";
+inline constexpr const char* kFillSection = "fill_section.csv";
 }  // namespace run_files
 
 std::vector<std::string> trace_file_columns(int dof);
@@ -53,6 +55,13 @@ std::vector<Eigen::Matrix3Xd> read_region(const CsvFile& file);
 std::string pieces_csv(const std::vector<PieceSpan>& pieces, const IntendedPath& intended);
 std::string layers_csv(const std::vector<LayerRow>& layers);
 std::vector<PieceSpan> read_pieces(const CsvFile& file);
+
+// fill.csv and fill_section.csv (fill_files.cpp)
+std::string fill_csv(const FillMap& fill);
+std::string fill_section_csv(const FillSection& section);
+// fill.csv and fill_section.csv read back; throws ppfc::Error naming the
+// file, line and column of a bad cell, or a grid that is not regular
+FillMap read_fill(const CsvFile& nodes, const CsvFile& section);
 
 nlohmann::json run_json(const RunSetup& setup);
 void read_run_json(const nlohmann::json& j, const std::string& file, RunSetup& setup);

@@ -79,6 +79,11 @@ void RunFolderWriter::write_layers(const std::vector<LayerRow>& layers) {
   write(run_files::kLayers, layers_csv(layers));
 }
 
+void RunFolderWriter::write_fill(const FillMap& fill) {
+  write(run_files::kFill, fill_csv(fill));
+  write(run_files::kFillSection, fill_section_csv(fill.section));
+}
+
 void RunFolderWriter::write_metrics(const RunMetrics& metrics) {
   write(run_files::kMetrics, to_json(metrics).dump(2) + "\n");
 }
@@ -90,8 +95,7 @@ void RunFolderWriter::write(const char* name, const std::string& text) const {
 RunFolder load_run(const fs::path& dir) {
   RunFolder f;
   f.dir = dir;
-  const fs::path metrics = required(dir, run_files::kMetrics);
-  f.metrics = metrics_from_json(read_json(metrics), metrics.string());
+  f.metrics = load_metrics(dir);
   read_run_json(read_json(required(dir, run_files::kRun)), required(dir, run_files::kRun).string(),
                 f.setup);
   f.setup.skin_stl = read_bytes(required(dir, run_files::kSkin));
@@ -111,6 +115,7 @@ RunFolder load_run(const fs::path& dir) {
   if (fs::exists(dir / run_files::kRegion)) {
     f.setup.region_edge = read_region(CsvFile(dir / run_files::kRegion));
   }
+  f.fill = load_fill(dir);
   f.record.trace = read_trace(CsvFile(required(dir, run_files::kTrace)), f.setup.dof);
   if (f.record.trace.empty()) throw Error((dir / run_files::kTrace).string() + ": no rows");
   f.record.deposit = read_deposit(CsvFile(required(dir, run_files::kDeposit)));
@@ -118,6 +123,17 @@ RunFolder load_run(const fs::path& dir) {
   f.record.registration = read_registration(read_json(required(dir, run_files::kRegistration)),
                                             required(dir, run_files::kRegistration).string());
   return f;
+}
+
+RunMetrics load_metrics(const fs::path& dir) {
+  const fs::path metrics = required(dir, run_files::kMetrics);
+  return metrics_from_json(read_json(metrics), metrics.string());
+}
+
+std::optional<FillMap> load_fill(const fs::path& dir) {
+  if (!fs::exists(dir / run_files::kFill)) return std::nullopt;
+  return read_fill(CsvFile(dir / run_files::kFill),
+                   CsvFile(required(dir, run_files::kFillSection)));
 }
 
 }  // namespace ppfc::app

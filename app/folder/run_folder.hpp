@@ -31,6 +31,9 @@
 //                        skin, a loop each (loop 0 the outer edge, the others
 //                        holes), in deposit.csv's frame
 //   layers.csv           a print in layers only: a row per layer (LayerRow)
+//   fill.csv             a wound filled in layers on a generated skin: the
+//                        deposited surface's nodes over the wound (FillMap)
+//   fill_section.csv     ... and a section through its centre, every layer's top
 //   metrics.json         the metrics, written last: a folder with it is finished
 
 #include <Eigen/Core>
@@ -39,6 +42,7 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +106,30 @@ struct LayerRow {
   double start_s = 0.0, end_s = 0.0;                    // its first and last extruding row
 };
 
+// A wound filled in layers (layers.fill on a generated skin, whose intact
+// surface is known): the deposited surface's grid (deposit/height_grid.hpp,
+// the skin frame at rest, "local" coordinates) over the wound and a margin
+// around it. Heights are local z, m; NaN where there is none.
+struct FillNode {
+  double x = 0.0, y = 0.0;  // local, m
+  double skin = 0.0, intact = 0.0, top = 0.0;
+  // the top over the intact skin along its normal (the fill_* metrics'
+  // error), m; NaN outside the wound
+  double error = 0.0;
+};
+// the grid's row through the wound's centre, along local x: the skin, the
+// intact skin and the top after each layer
+struct FillSection {
+  double y = 0.0;  // local, m
+  std::vector<double> x, skin, intact;
+  std::vector<std::vector<double>> tops;  // [layer][node], layer 1 first
+};
+struct FillMap {
+  double spacing = 0.0;  // m between the nodes
+  std::vector<FillNode> nodes;
+  FillSection section;
+};
+
 // what the run did: its rows, its bead, the metrics' samples and transform
 struct RunRecord {
   std::vector<TraceRow> trace;
@@ -115,7 +143,8 @@ struct RunFolder {
   std::filesystem::path dir;
   RunSetup setup;
   RunRecord record;
-  RunMetrics metrics;  // metrics.json (metrics_from_json)
+  RunMetrics metrics;           // metrics.json (metrics_from_json)
+  std::optional<FillMap> fill;  // fill.csv and fill_section.csv, when the run wrote them
 };
 
 // trace.csv's header for dof joints
@@ -140,6 +169,8 @@ class RunFolderWriter {
                    const Scenario& scenario);
   // layers.csv, a print in layers only
   void write_layers(const std::vector<LayerRow>& layers);
+  // fill.csv and fill_section.csv, a wound filled in layers only
+  void write_fill(const FillMap& fill);
   // metrics.json, last: a folder with it is finished
   void write_metrics(const RunMetrics& metrics);
 
@@ -156,5 +187,9 @@ class RunFolderWriter {
 // naming the folder and the missing file, or the file, line and column of
 // a bad cell.
 RunFolder load_run(const std::filesystem::path& dir);
+// a finished run folder's metrics.json alone, and its fill (none when the
+// run wrote no fill.csv); the same errors
+RunMetrics load_metrics(const std::filesystem::path& dir);
+std::optional<FillMap> load_fill(const std::filesystem::path& dir);
 
 }  // namespace ppfc::app

@@ -61,6 +61,10 @@ inline constexpr const char* kDeposited =
 inline constexpr const char* kFill =
     "the final top (skin plus bead) against the intact skin over the wound, along its normal "
     "(deposit/fill_error.hpp; layers over a wound, 0 without)";
+inline constexpr const char* kFillFloor =
+    "fill_rms_error_mm and fill_within_fraction for a perfect controller's bead (the achievable "
+    "tool path, the same deposit model): the plan's floor (run/fill_floor.hpp; layers over a "
+    "wound, 0 without)";
 inline constexpr const char* kRegionCover =
     "the deposited bead against the print region, on the true skin (metrics/print_region.hpp)";
 inline constexpr const char* kRegionFloor =
@@ -180,7 +184,9 @@ inline constexpr const char* kStepParts =
   X(run,  fill_under_fraction,            double, "1",     lower,   false, 0.05, 1e-4, "fill under",              "the wound's area more than 0.1 mm below the intact skin at the end (layers over a wound)") \
   X(run,  fill_over_fraction,             double, "1",     lower,   false, 0.05, 1e-4, "fill over",               "the wound's area more than 0.1 mm above the intact skin at the end (layers over a wound)") \
   X(run,  fill_within_fraction,           double, "1",     higher,  false, 0.05, 1e-4, "fill within",             "the wound's area within 0.15 mm of the intact skin at the end (layers over a wound)") \
-  X(run,  fill_volume_ratio,              double, "1",     neither, false, 0.05, 1e-4, "fill volume ratio",       "the bead's volume in the wound over the wound's volume (layers over a wound; 0 without)")
+  X(run,  fill_volume_ratio,              double, "1",     neither, false, 0.05, 1e-4, "fill volume ratio",       "the bead's volume in the wound over the wound's volume (layers over a wound; 0 without)") \
+  X(run,  fill_rms_floor_mm,              double, "mm",    lower,   false, 0.05, 1e-4, "fill rms floor",          metric_text::kFillFloor) \
+  X(run,  fill_within_floor,              double, "1",     higher,  false, 0.05, 1e-4, "fill within floor",       metric_text::kFillFloor)
 // clang-format on
 
 // The members of one owner: inside `struct SkinMetrics`,

@@ -13,6 +13,7 @@ add_library(ppfc_run
   print_phase.cpp
   region_plan.cpp
   layer_plan.cpp
+  fill_floor.cpp
   travel_phase.cpp
   print_sequence.cpp
   region_outputs.cpp

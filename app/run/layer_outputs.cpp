@@ -7,6 +7,7 @@
 #include "common/random.hpp"
 #include "deposit/fill_error.hpp"
 #include "metrics/polyline_distance.hpp"
+#include "run/fill_floor.hpp"
 #include "run/world.hpp"
 #include "surface/skin.hpp"
 #include "surface/surface_query.hpp"
@@ -36,10 +37,71 @@ NodeMask region_mask(const GridGeometry& g, const PrintRegion& region) {
   return mask;
 }
 
-void fill_metrics(const World& w, const DepositedSurface& surface, RunMetrics& m) {
-  if (w.scenario.path.region != RegionKind::wound) return;
+// the nodes of the wound's bounding box and kFillMargin around it: the
+// box's corner nodes (i0, j0) and (i1, j1)
+struct NodeBox {
+  int i0 = 0, j0 = 0, i1 = -1, j1 = -1;
+};
+constexpr double kFillMargin = 1e-3;  // m
+
+NodeBox wound_box(const GridGeometry& g, const NodeMask& wound) {
+  NodeBox b{g.nx, g.ny, -1, -1};
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      if (!wound[g.index(i, j)]) continue;
+      b = {std::min(b.i0, i), std::min(b.j0, j), std::max(b.i1, i), std::max(b.j1, j)};
+    }
+  }
+  const int m = static_cast<int>(std::lround(kFillMargin / g.spacing));
+  return {std::max(0, b.i0 - m), std::max(0, b.j0 - m), std::min(g.nx - 1, b.i1 + m),
+          std::min(g.ny - 1, b.j1 + m)};
+}
+
+// fill.csv's nodes over the box, and the section along the box's row
+// through the wound's centre (its nodes' mean) with the top after each layer
+FillMap fill_map(const BeadFeed& bead, int layers, const std::vector<double>& reference,
+                 const NodeMask& wound) {
+  const DepositedSurface& surface = bead.surface();
+  const GridGeometry& g = surface.grid();
+  const std::vector<double> error = fill_error_field(surface, reference, wound);
+  const NodeBox b = wound_box(g, wound);
+  FillMap f;
+  f.spacing = g.spacing;
+  double centre_j = 0.0;
+  int count = 0;
+  for (int j = b.j0; j <= b.j1; ++j) {
+    for (int i = b.i0; i <= b.i1; ++i) {
+      const std::size_t k = g.index(i, j);
+      const Eigen::Vector2d xy = g.node(i, j);
+      f.nodes.push_back(
+          {xy.x(), xy.y(), surface.skin()[k], reference[k], surface.top()[k], error[k]});
+      if (wound[k]) centre_j += j, ++count;
+    }
+  }
+  if (count == 0) return f;
+  const int j = static_cast<int>(std::lround(centre_j / count));
+  FillSection& s = f.section;
+  s.y = g.node(0, j).y();
+  s.tops.resize(static_cast<std::size_t>(layers));
+  for (int i = b.i0; i <= b.i1; ++i) {
+    const std::size_t k = g.index(i, j);
+    s.x.push_back(g.node(i, j).x());
+    s.skin.push_back(surface.skin()[k]);
+    s.intact.push_back(reference[k]);
+    for (int l = 0; l < layers; ++l) {
+      const std::vector<double>& top = l + 1 < layers ? bead.top_before(l + 1) : surface.top();
+      s.tops[static_cast<std::size_t>(l)].push_back(top[k]);
+    }
+  }
+  return f;
+}
+
+std::optional<FillMap> fill_outputs(const World& w, const BeadFeed& bead, int layers,
+                                    RunMetrics& m) {
+  if (w.scenario.path.region != RegionKind::wound) return std::nullopt;
+  const DepositedSurface& surface = bead.surface();
   const std::vector<double> reference = intact_heights(w, surface);
-  if (reference.empty()) return;
+  if (reference.empty()) return std::nullopt;
   NodeMask wound(surface.grid().size(), 0);
   for (std::size_t k = 0; k < wound.size(); ++k) {
     wound[k] = reference[k] - surface.skin()[k] > kWoundEdge ? 1 : 0;  // NaN: not the wound
@@ -51,6 +113,16 @@ void fill_metrics(const World& w, const DepositedSurface& surface, RunMetrics& m
   m.fill_over_fraction = e.over_fraction;
   m.fill_within_fraction = e.within_fraction;
   m.fill_volume_ratio = e.volume_ratio;
+  if (w.region) {
+    const std::vector<double> top = perfect_fill_top(w, surface);
+    std::vector<double> thickness(top.size());
+    for (std::size_t k = 0; k < top.size(); ++k) thickness[k] = top[k] - surface.skin()[k];
+    const FillError floor =
+        fill_error(surface.grid(), {surface.skin(), top, thickness}, reference, wound);
+    m.fill_rms_floor_mm = floor.rms * 1e3;
+    m.fill_within_floor = floor.within_fraction;
+  }
+  return fill_map(bead, layers, reference, wound);
 }
 
 // each layer's extruding rows against their pieces' achievable paths: rms,
@@ -84,14 +156,17 @@ void layer_tracking(const World& w, const std::vector<TraceRow>& trace,
 
 }  // namespace
 
-std::vector<LayerRow> layer_outputs(const World& w, const BeadFeed& bead,
-                                    const std::vector<TraceRow>& trace, RunMetrics& m) {
+LayerOutputs layer_outputs(const World& w, const BeadFeed& bead, const std::vector<TraceRow>& trace,
+                           RunMetrics& m) {
   const DepositedSurface& surface = bead.surface();
-  fill_metrics(w, surface, m);
-  if (!w.region) return {};
+  LayerOutputs out;
+  const int laid = w.region ? std::min(w.region->layers, bead.layer() + 1) : 1;
+  out.fill = fill_outputs(w, bead, laid, m);
+  if (!w.region) return out;
   const RegionPlan& r = *w.region;
   const double target = w.config.layers.height;
-  std::vector<LayerRow> rows(static_cast<std::size_t>(std::min(r.layers, bead.layer() + 1)));
+  std::vector<LayerRow>& rows = out.rows;
+  rows.resize(static_cast<std::size_t>(laid));
   for (std::size_t l = 0; l < rows.size(); ++l) {
     LayerRow& row = rows[l];
     row.layer = static_cast<int>(l) + 1;
@@ -106,7 +181,7 @@ std::vector<LayerRow> layer_outputs(const World& w, const BeadFeed& bead,
     row.nodes = o.nodes;
   }
   layer_tracking(w, trace, rows);
-  return rows;
+  return out;
 }
 
 }  // namespace ppfc::app

@@ -9,6 +9,7 @@
 // layer_outcome), and how its pieces were tracked (each extruding row's
 // tool position against its piece's achievable path).
 
+#include <optional>
 #include <vector>
 
 #include "folder/run_folder.hpp"
@@ -22,9 +23,14 @@ struct World;
 
 inline constexpr double kWoundEdge = 0.05e-3;  // m: the wound's area starts this deep
 
+struct LayerOutputs {
+  std::vector<LayerRow> rows;   // layers.csv
+  std::optional<FillMap> fill;  // fill.csv and fill_section.csv: a wound on a generated skin
+};
+
 // the fill_* metrics into m (a wound on a generated skin; else left at 0),
-// and the layers' rows
-std::vector<LayerRow> layer_outputs(const World& w, const BeadFeed& bead,
-                                    const std::vector<TraceRow>& trace, RunMetrics& m);
+// the map of the fill's error, and the layers' rows
+LayerOutputs layer_outputs(const World& w, const BeadFeed& bead, const std::vector<TraceRow>& trace,
+                           RunMetrics& m);
 
 }  // namespace ppfc::app

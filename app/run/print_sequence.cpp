@@ -71,7 +71,8 @@ int PrintSequence::solves_not_converged() const {
 
 int PrintSequence::layer() const {
   if (!w_.region) return 0;
-  return w_.region->layer_of_piece(static_cast<int>(piece_) + (travelling_ ? 1 : 0));
+  const bool next = travelling_ && travel_[piece_]->lifted();
+  return w_.region->layer_of_piece(static_cast<int>(piece_) + (next ? 1 : 0));
 }
 
 double PrintSequence::progress() const {

@@ -36,7 +36,10 @@ class PrintSequence {
   double progress() const;
   // the pieces' solves cut by a cap, stalled or failed
   int solves_not_converged() const;
-  // the layer printed now (0 first; the travel to a piece: that piece's)
+  // the layer printed now (0 first). The travel to a piece of the next layer
+  // belongs to it once the nozzle has lifted: until then the nozzle sits on
+  // the bead it has just laid, which is the top of the layer it leaves, not
+  // yet the floor it is to print on.
   int layer() const;
 
  private:

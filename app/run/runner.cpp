@@ -282,7 +282,7 @@ RunResult finish_run(const World& w, RunParts& parts, Outcome outcome,
   trace_metrics(w, parts.recorder.trace(), m, printed);
   bead_metrics(w, parts.recorder, m);
   add_counts(parts, m);
-  std::vector<LayerRow> layers;
+  LayerOutputs layers;
   if (parts.bead) layers = layer_outputs(w, *parts.bead, parts.recorder.trace(), m);
   m.outcome = print_outcome(w.config.print, m);
   m.sim_duration_s = parts.robot.plant().time();
@@ -292,7 +292,8 @@ RunResult finish_run(const World& w, RunParts& parts, Outcome outcome,
     parts.folder->write_files(run_setup(w), parts.recorder.deposit(), printed, m.registration,
                               w.scenario);
   }
-  if (parts.folder && parts.bead) parts.folder->write_layers(layers);
+  if (parts.folder && parts.bead) parts.folder->write_layers(layers.rows);
+  if (parts.folder && layers.fill) parts.folder->write_fill(*layers.fill);
   clock.lap(clock.post);
   set_timing(clock, parts.recorder, m);
   if (parts.folder) parts.folder->write_metrics(m);

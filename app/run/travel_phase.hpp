@@ -35,6 +35,8 @@ class TravelPhase {
                               const SensorReading& reading, TraceRow& row);
   // after step: the nozzle is down on the next piece's start
   bool arrived() const { return stage_ == Stage::arrived; }
+  // after step: the nozzle has lifted off the piece it left
+  bool lifted() const { return stage_ != Stage::lift; }
   // a stage took longer than it can (the run's outcome is then approach_failed)
   bool timed_out(double t) const;
 
