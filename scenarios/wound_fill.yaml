@@ -2,8 +2,8 @@
 # 12 at the top centre) filled flush in layers (layers.fill: flush): the
 # wound's depth below the wound finder's fit of the skin around it, sliced
 # from that fit downwards in layers 0.3 mm thick; each layer prints where the
-# wound is still deeper than half a layer, filled with one perimeter and a
-# zigzag 0.8 mm apart, the nozzle holding 0.3 mm over the layer below. The
+# wound is still deeper than half a layer, filled with loops parallel to its
+# edge 0.8 mm apart, the nozzle holding 0.3 mm over the layer below. The
 # bead is part of the world: the rangefinder, the true gap and the nozzle's
 # contacts see the layers laid before. The planner assumes each layer as
 # planned (layers.rescan false). Everything else is the paper's world
@@ -13,14 +13,19 @@
 # = 0.087 mm if every layer is laid as planned, under the issue's 0.1 mm),
 # and the nozzle (a contact is its tip within 0.2 mm of skin or bead,
 # run/robot.cpp) keeps 0.1 mm clear of the layer below. An estimate, not swept.
+#
+# Loops (path.infill contour), not a perimeter and a zigzag: the zigzag's
+# links run along the perimeter's bead and its ends reach into it, and that
+# volume, with nowhere else to go, widens the edge of every layer. Measured
+# 2026-12-25 with PPFC+ (docs/results/layers.md): a volume ratio of 1.146
+# with contour_zigzag against 0.966 with contour, and 81.8 % against 92.0 %
+# of the wound within +-0.15 mm.
 
 name: wound_fill
 path:
   region: wound
   wound_threshold_mm: 0.3
-  infill: contour_zigzag
-  perimeters: 1
-  infill_angle_deg: 0.0
+  infill: contour
   line_spacing_mm: 0.8  # one bead width (extruder.bead_width_mm)
   point_spacing_mm: 0.2
   travel_clearance_mm: 3.0
