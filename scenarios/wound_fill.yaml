@@ -21,10 +21,27 @@
 # with contour_zigzag against 0.966 with contour, and 81.8 % against 92.0 %
 # of the wound within +-0.15 mm.
 
+#
+# On a camera's scan (scan.enabled, e.g. under scenarios/realism/lab.yaml)
+# the planner rebuilds the skin with a quadric through each sample's
+# neighbours (scan.fit), not a plane: a plane fitted over the lab's 5 mm
+# lies 0.20 mm above the wound's bottom, two thirds of a layer
+# (tests/app/test_scan_wound.cpp); and the wound finder smooths the scan's
+# heights over 1.4 mm on a 1 mm grid: as read, the noise of the lab's
+# camera (0.3 mm) carries the depression to the searched square's edge.
+# Planner's choices, swept on the lab scan's seeds 1-10 (smoothing 0.7, 1.0,
+# 1.4, 2 and 3 mm, grid 0.5 to 2 mm: 1.4 mm on 1 mm found all ten wounds,
+# 0.7 mm five, 2 mm on 0.5 mm none; docs/results/layers.md). The paper's
+# world has no scan: nothing here changes it.
+
 name: wound_fill
+scan:
+  fit: quadric
 path:
   region: wound
   wound_threshold_mm: 0.3
+  wound_grid_mm: 1.0
+  wound_smoothing_mm: 1.4
   infill: contour
   line_spacing_mm: 0.8  # one bead width (extruder.bead_width_mm)
   point_spacing_mm: 0.2

@@ -20,10 +20,15 @@ Eigen::Vector2d centre(const PathSection& p) {
   return {p.centre_mm[0] * kMm, p.centre_mm[1] * kMm};
 }
 
-WoundSearch wound_search(const PathSection& p) {
+// the search on the exact skin; on a scan (scanned), with the scan's grid and smoothing
+WoundSearch wound_search(const PathSection& p, bool scanned = false) {
   WoundSearch w;
   w.centre = centre(p);
   w.threshold = p.wound_threshold_mm * kMm;
+  if (scanned) {
+    w.grid_spacing = p.wound_grid_mm * kMm;
+    w.smoothing = p.wound_smoothing_mm * kMm;
+  }
   return w;
 }
 
@@ -133,7 +138,8 @@ RegionPlan plan_region(const Scenario& s, const SurfaceQuery& seen,
     out.line_spacing = s.extruder.bead_width_mm * kMm;  // for the area it covers
   } else {
     std::optional<FoundWound> wound;
-    if (s.path.region == RegionKind::wound) wound = find_wound(chart, wound_search(s.path));
+    if (s.path.region == RegionKind::wound)
+      wound = find_wound(chart, wound_search(s.path, s.scan.enabled));
     out.region = wound ? wound->region : read_outline_csv(s.path.outline_file);
     if (s.path.region == RegionKind::wound) {
       out.exact_region = region_on(s, SkinChart(exact, exact_frame));

@@ -67,6 +67,11 @@ struct PathSection : PathPatternParams {
   // drawn in the skin frame's x-y (CSV x_mm,y_mm)
   RegionKind region = RegionKind::square;
   double wound_threshold_mm = 0.3;
+  // the wound finder on a scan (scan.enabled) only: its grid's spacing (the
+  // finest; never finer than the scan's facets) and the length its heights
+  // are smoothed over (0: as read); the exact skin's search keeps its own
+  double wound_grid_mm = 0.5;
+  double wound_smoothing_mm = 0.0;
   std::string outline_file;
   // the region's infill, line_spacing_mm apart along the skin, the outermost
   // line half a bead (extruder.bead_width_mm) inside the edge

@@ -97,6 +97,10 @@ std::vector<Key> make_schema() {
            "deg", "no sample where the camera ray meets the skin further from its normal"),
       real("scan.normal_radius_mm", field(&S::scan, &SC::normal_radius_mm), positive(), "mm",
            "radius of the planner's plane fits (normals and smoothed points)"),
+      choice("scan.fit", field(&S::scan, &SC::fit),
+             {{"plane", ScanFit::plane}, {"quadric", ScanFit::quadric}},
+             "each sample moved onto the plane fitted within normal_radius_mm, or onto a "
+             "quadric over that plane (no bias where the skin curves)"),
 
       // the patient's forearm moving under the print (surface/skin_motion.hpp)
       reals("patient.drift_mm_per_min", field(&S::patient, &PA::drift_mm_per_min), any_number(),

@@ -71,6 +71,10 @@ struct PathPatternParams {
 // samples of the true skin on a grid, noisy along each camera ray, and the
 // surface the planner rebuilds from them. Off: the path is planned on the
 // exact skin (seen through the calibration error, as always).
+// how the rebuilt surface places each sample (surface/scan.hpp): onto the
+// plane fitted around it, or onto a quadric over that plane
+enum class ScanFit { plane, quadric };
+
 struct ScanParams {
   bool enabled = false;
   Vec3 camera_mm = {450.0, 0.0, 550.0};  // the camera's centre, robot base frame
@@ -78,6 +82,7 @@ struct ScanParams {
   double noise_std_mm = 0.0;             // along each camera ray
   double max_incidence_deg = 70.0;       // no samples where the view grazes the skin more
   double normal_radius_mm = 2.5;         // the planner's plane fits for normals and points
+  ScanFit fit = ScanFit::plane;          // where a sample goes: onto its plane or its quadric
 };
 
 // The patient's forearm moving under the print (surface/skin_motion.hpp): a

@@ -1,5 +1,6 @@
 #include "surface/scan.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -47,6 +48,12 @@ void validate_scan(const ScanParams& scan) {
     fail("normal_radius_mm",
          "finite and at least spacing_mm " + std::to_string(scan.spacing_mm) +
              " (a plane fit needs a node's four grid neighbours)",
+         scan.normal_radius_mm);
+  }
+  if (scan.fit == ScanFit::quadric && scan.normal_radius_mm < 1.5 * scan.spacing_mm) {
+    fail("normal_radius_mm",
+         "at least 1.5 spacing_mm " + std::to_string(1.5 * scan.spacing_mm) +
+             " with fit: quadric (six coefficients need a node's eight grid neighbours)",
          scan.normal_radius_mm);
   }
 }
@@ -196,27 +203,52 @@ struct NodePlanes {
   Eigen::Matrix3Xd points;   // samples moved onto their planes, m
   Eigen::Matrix3Xd normals;  // unit, towards the camera
   std::vector<char> fitted;
+  std::vector<Eigen::Vector3d> scratch;  // a node's samples, reused
 };
+
+// the height over the plane (centre, e1, e2, normal) at the centre of the
+// least-squares quadric w = a + b u + c v + d u^2 + e u v + f v^2 through
+// the samples: a; none when the samples do not determine it
+std::optional<double> quadric_height(const std::vector<Eigen::Vector3d>& local) {
+  if (local.size() < 6) return std::nullopt;
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const Eigen::Vector3d& p : local) {
+    Eigen::Matrix<double, 6, 1> row;
+    row << 1.0, p.x(), p.y(), p.x() * p.x(), p.x() * p.y(), p.y() * p.y();
+    normal.noalias() += row * row.transpose();
+    rhs += row * p.z();
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(normal);
+  const double scale = normal.diagonal().maxCoeff();
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().cwiseAbs().minCoeff() > 1e-12 * scale)) {
+    return std::nullopt;
+  }
+  return ldlt.solve(rhs)(0);
+}
 
 // the least-squares plane through the samples in the disk around node k (PCA
 // of their scatter, in coordinates relative to the node): its normal, turned
-// towards the camera, and the node moved onto it; false when the samples are
-// fewer than three or on a line
+// towards the camera, and the node moved onto it (fit: quadric, onto the
+// quadric over it, the plane where that is not determined); false when the
+// samples are fewer than three or on a line
 bool fit_plane(const GridSamples& s, const ScanGrid& g, const std::vector<Eigen::Vector2i>& disk,
-               int i, int j, const Eigen::Vector3d& camera, NodePlanes& planes) {
+               int i, int j, const Eigen::Vector3d& camera, ScanFit fit, NodePlanes& planes) {
   const int k = g.index(i, j);
   const Eigen::Vector3d centre = s.points.col(k);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  int n = 0;
+  std::vector<Eigen::Vector3d>& around = planes.scratch;
+  around.clear();
   for (const Eigen::Vector2i& d : disk) {
     const int ii = i + d.x(), jj = j + d.y();
     if (ii < 0 || jj < 0 || ii >= g.nx || jj >= g.ny || !s.seen[g.index(ii, jj)]) continue;
     const Eigen::Vector3d p = s.points.col(g.index(ii, jj)) - centre;
     sum += p;
     outer.noalias() += p * p.transpose();
-    ++n;
+    around.push_back(p);
   }
+  const int n = static_cast<int>(around.size());
   if (n < 3) return false;
   const Eigen::Vector3d mean = sum / n;
   const Eigen::Matrix3d scatter = outer / n - mean * mean.transpose();
@@ -226,11 +258,19 @@ bool fit_plane(const GridSamples& s, const ScanGrid& g, const std::vector<Eigen:
   if (normal.dot(camera - centre) < 0.0) normal = -normal;
   planes.normals.col(k) = normal;
   planes.points.col(k) = centre + mean.dot(normal) * normal;
+  if (fit == ScanFit::quadric) {
+    // the samples in the plane's frame: u, v along it from the node, w out of it
+    const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = normal.cross(e1);
+    for (Eigen::Vector3d& p : around) p = Eigen::Vector3d(p.dot(e1), p.dot(e2), p.dot(normal));
+    if (const std::optional<double> w = quadric_height(around)) {
+      planes.points.col(k) = centre + *w * normal;
+    }
+  }
   return true;
 }
 
 NodePlanes fit_planes(const GridSamples& s, const ScanGrid& g, double radius_mm,
-                      const Eigen::Vector3d& camera) {
+                      const Eigen::Vector3d& camera, ScanFit fit) {
   const std::vector<Eigen::Vector2i> disk = disk_offsets(radius_mm, g.spacing);
   NodePlanes planes;
   planes.points = Eigen::Matrix3Xd::Zero(3, g.count());
@@ -239,7 +279,7 @@ NodePlanes fit_planes(const GridSamples& s, const ScanGrid& g, double radius_mm,
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       if (s.seen[g.index(i, j)])
-        planes.fitted[g.index(i, j)] = fit_plane(s, g, disk, i, j, camera, planes);
+        planes.fitted[g.index(i, j)] = fit_plane(s, g, disk, i, j, camera, fit, planes);
     }
   }
   return planes;
@@ -333,7 +373,7 @@ SkinScan scan_skin(const ScanParams& scan, const SurfaceQuery& truth,
       kMm * Eigen::Vector3d(scan.camera_mm[0], scan.camera_mm[1], scan.camera_mm[2]);
   // the samples, their planes, the mesh over them
   const GridSamples samples = sample_grid(scan, truth, skin_frame, grid, camera, seed);
-  const NodePlanes planes = fit_planes(samples, grid, scan.normal_radius_mm, camera);
+  const NodePlanes planes = fit_planes(samples, grid, scan.normal_radius_mm, camera, scan.fit);
   SkinScan out;
   out.surface = grid_mesh(planes, grid);
   if (out.surface.face_count() == 0) throw no_surface_error(scan, samples, grid.count());

@@ -38,6 +38,10 @@ void validate(const WoundSearch& s) {
   positive(s.threshold, "threshold");
   positive(s.grid_spacing, "grid_spacing");
   positive(s.rim_margin, "rim_margin");
+  if (!std::isfinite(s.smoothing) || s.smoothing < 0.0) {
+    throw Error("wound search: smoothing must be non-negative and finite, got " +
+                std::to_string(s.smoothing));
+  }
   if (!(s.rim_fraction > 0.0 && s.rim_fraction < 1.0)) {
     throw Error("wound search: rim_fraction must be in (0, 1), got " +
                 std::to_string(s.rim_fraction));
@@ -161,6 +165,24 @@ Eigen::VectorXd plate_fill(const Eigen::SparseMatrix<double>& plate, const Heigh
     if (slot[k] >= 0) b(k) = x(slot[k]);
   }
   return b;
+}
+
+// the heights smoothed over `length` (m): the z that minimises
+// sum over the skin's nodes (z - z_sampled)^2 + (length / spacing)^6 times
+// the plate's bending of third order. The bending leaves any polynomial of
+// degree 2 alone, so the skin's own curvature is kept, and damps what
+// changes over fewer than about `length` (a scan's noise); nodes without
+// skin take the smooth continuation and stay left out of the fit.
+Eigen::VectorXd smoothed(const Heights& h, const Eigen::SparseMatrix<double>& plate,
+                         double length) {
+  const double lambda = std::pow(length / h.grid.spacing, 6);
+  Eigen::SparseMatrix<double> a = lambda * plate;
+  for (int k = 0; k < a.rows(); ++k) a.coeffRef(k, k) += h.valid(k);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+  if (solver.info() != Eigen::Success) {
+    throw Error("wound search: the scan's heights do not hold the smoothing");
+  }
+  return solver.solve(h.valid.cwiseProduct(h.z));
 }
 
 // the 4-connected parts of the nodes marked deep, as a part number per node (-1: none)
@@ -327,7 +349,8 @@ FoundWound find_wound(const SkinChart& chart, const WoundSearch& asked) {
   WoundSearch search = asked;
   const double facets = facet_size(chart, asked);
   search.grid_spacing = std::max(asked.grid_spacing, facets);
-  const Heights h = sample_heights(chart, search);
+  Heights h = sample_heights(chart, search);
+  if (search.smoothing > 0.0) h.z = smoothed(h, plate_bending(h.grid), search.smoothing);
   const Depression d = depression(h, search);
   const int n = static_cast<int>(d.depth.size());
   std::vector<char> deep(n, 0);

@@ -22,6 +22,11 @@
 // placed between grid nodes by interpolation. Bumps and the skin's own
 // curvature outside the depression are the skin, never a depth.
 //
+// A scan's noise read by those differences is carried across the span just
+// as well: with WoundSearch::smoothing the heights are first smoothed over
+// that length (the least squares of the heights plus the same third-order
+// bending, which keeps the skin's curvature and damps the noise).
+//
 // The grid is never finer than the surface's facets: its spacing is the
 // larger of grid_spacing and the median length (in the frame's xy plane) of
 // the edges of the faces over the square. The plate meets the skin with its
@@ -52,6 +57,10 @@ struct WoundSearch {
   double rim_margin = 4e-3;         // the fit spans the depression and this much skin around it, m
   double rim_fraction = 1.0 / 3.0;  // the depression: deeper than this fraction of the threshold
   int max_iterations = 30;
+  // m: the sampled heights smoothed over this length before the fit (a
+  // noisy scan's), by the plate's own bending so that the skin's curvature
+  // stays; 0: as sampled
+  double smoothing = 0.0;
 };
 
 struct FoundWound {
