@@ -68,6 +68,15 @@ std::string metric_title(const MetricFacts& metric) {
   return metric.label + " (" + metric.unit + ")";
 }
 
+MetricScale metric_scale(const MetricFacts& m) {
+  using M = MetricId;
+  if (m.unit == "mm/s") return MetricScale::any;
+  // the ratios that are no part of a whole
+  const bool no_part =
+      m.id == M::bead_volume_cv || m.id == M::fill_volume_ratio || m.id == M::realtime_factor;
+  return m.unit == "1" && !no_part ? MetricScale::fraction : MetricScale::non_negative;
+}
+
 bool is_better(Better better, double a, double b) {
   return better == Better::lower ? a < b : better == Better::higher && a > b;
 }

@@ -64,6 +64,13 @@ const char* better_text(Better better);
 // a column title: "tracking rms (mm)"; the label alone for a ratio or a count
 std::string metric_title(const MetricFacts& metric);
 
+// the values a metric takes, which its axes show: a fraction on [0, 1] (a
+// ratio "1" that is a part of a whole), a non-negative amount (an error's
+// rms or max, a count, a length, a time, a ratio that is no part), or any
+// sign (a speed along the path, which goes back when the tool does)
+enum class MetricScale { fraction, non_negative, any };
+MetricScale metric_scale(const MetricFacts& metric);
+
 // a is better than b by the metric's direction (never for Better::neither)
 bool is_better(Better better, double a, double b);
 

@@ -2,7 +2,7 @@
 # typed rows: plain tables and their Markdown (summary.md), and pictures of panels drawn by
 # MuJoCo's 2-D figures off screen (the PNG writer and the OSMesa context of ppfc_image: no
 # closed loop)
-add_library(ppfc_report table.cpp chart.cpp)
+add_library(ppfc_report table.cpp chart.cpp axis.cpp)
 target_include_directories(ppfc_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_report
   PUBLIC ppfc_metrics ppfc_common

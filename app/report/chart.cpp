@@ -9,6 +9,7 @@
 
 #include "ppfc/error.hpp"
 #include "render/image.hpp"
+#include "report/axis.hpp"
 #include "sim/mujoco_handles.hpp"
 
 namespace ppfc::app {
@@ -49,11 +50,15 @@ void fill_figure(mjvFigure& f, const Panel& p, bool lines) {
   mjv_defaultFigure(&f);
   f.flg_extend = 0;
   f.flg_ticklabel[0] = f.flg_ticklabel[1] = 1;
-  f.range[0][0] = static_cast<float>(p.x_range[0]);
-  f.range[0][1] = static_cast<float>(p.x_range[1]);
-  f.range[1][0] = static_cast<float>(p.y_range[0]);
-  f.range[1][1] = static_cast<float>(p.y_range[1]);
-  f.gridsize[0] = f.gridsize[1] = 5;
+  // the ranges out to round ticks, each printed with the decimals its step needs
+  const Axis x = nice_axis(p.x_range[0], p.x_range[1]), y = nice_axis(p.y_range[0], p.y_range[1]);
+  const bool names = !p.categories.empty();
+  f.range[0][0] = static_cast<float>(names ? p.x_range[0] : x.lo);
+  f.range[0][1] = static_cast<float>(names ? p.x_range[1] : x.hi);
+  f.range[1][0] = static_cast<float>(y.lo);
+  f.range[1][1] = static_cast<float>(y.hi);
+  f.gridsize[0] = names ? 5 : x.ticks;
+  f.gridsize[1] = y.ticks;
   f.linewidth = 3;
   f.gridwidth = 1;
   const float grid[3] = {0.82f, 0.82f, 0.82f}, pane[4] = {0.97f, 0.97f, 0.97f, 1};
@@ -63,8 +68,8 @@ void fill_figure(mjvFigure& f, const Panel& p, bool lines) {
   const float legend[4] = {1, 1, 1, 0.85f};
   std::copy(legend, legend + 4, f.legendrgba);
   std::copy(kText.begin(), kText.end(), f.textrgb);
-  copy_text(f.xformat, p.categories.empty() ? "%.3g" : " ");
-  copy_text(f.yformat, "%.3g");
+  copy_text(f.xformat, names ? " " : tick_format(x));
+  copy_text(f.yformat, tick_format(y));
   copy_text(f.title, p.title);
   copy_text(f.xlabel, p.xlabel);
   if (!lines) return;

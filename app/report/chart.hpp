@@ -6,9 +6,10 @@
 // mjr_overlay), on the OSMesa off-screen context of render/image.hpp,
 // written as one PNG.
 //
-// MuJoCo's limits hold for each panel: at most mjMAXLINE (100) lines, the
-// later ones left out, and mjMAXLINEPNT (1000) points a line, a longer one
-// thinned evenly. Its fonts are ASCII.
+// Each axis runs from tick to tick, its step and decimals chosen from its
+// range (report/axis.hpp). MuJoCo's limits hold for each panel: at most
+// mjMAXLINE (100) lines, the later ones left out, and mjMAXLINEPNT (1000)
+// points a line, a longer one thinned evenly. Its fonts are ASCII.
 
 #include <array>
 #include <filesystem>
@@ -45,11 +46,13 @@ struct Category {
 
 struct Panel {
   std::string title, xlabel;
-  std::array<double, 2> x_range{0, 1}, y_range{0, 1};  // fixed
-  std::vector<Bar> bars;                               // drawn under the lines
-  std::vector<Line> lines;                             // over the bars
-  std::vector<Category> categories;                    // when the x axis holds names
-  std::string note;                                    // a line or two of text, top left
+  // the data shown: each axis extends it to round ticks (report/axis.hpp's
+  // nice_axis; an x axis of categories keeps it as it is)
+  std::array<double, 2> x_range{0, 1}, y_range{0, 1};
+  std::vector<Bar> bars;             // drawn under the lines
+  std::vector<Line> lines;           // over the bars
+  std::vector<Category> categories;  // when the x axis holds names
+  std::string note;                  // a line or two of text, top left
 };
 
 struct Chart {

@@ -10,13 +10,6 @@ namespace ppfc::app {
 
 namespace fs = std::filesystem;
 
-std::string stat_text(double v) {
-  if (!std::isfinite(v)) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
-  return text;
-}
-
 std::string mean_spread_text(const SampleStats& s) {
   if (s.count == 0) return "-";
   if (s.count == 1) return stat_text(s.mean);
@@ -25,6 +18,13 @@ std::string mean_spread_text(const SampleStats& s) {
 
 namespace {
 
+std::string number_text(const char* format, double v) {
+  if (!std::isfinite(v)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
 // the width a cell takes in a terminal: its UTF-8 characters
 std::size_t text_width(const std::string& s) {
   return static_cast<std::size_t>(
@@ -32,6 +32,10 @@ std::size_t text_width(const std::string& s) {
 }
 
 }  // namespace
+
+std::string stat_text(double v) { return number_text("%.4g", v); }
+
+std::string short_text(double v) { return number_text("%.3g", v); }
 
 std::string markdown_table(const Table& t) {
   std::vector<std::size_t> width(t.header.size(), 3);

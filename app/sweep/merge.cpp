@@ -235,11 +235,13 @@ void write_merged(const fs::path& dir, const std::vector<std::string>& header, c
   // the rows typed (merge_sweeps checked each cell): what the summary and the report are made of
   const StudyRows trials = study_rows(merged, dir / kTrialsFile);
   write_file_atomically((dir / kTrialsFile).string(), text);
+  const SweepAnalysis analysis = analyse_sweep(trials, limits);
   json summary = summarize(trials);
+  summary["analysis"] = analysis_json(analysis);
   summary["missing"] = {{"shards", m.missing_shards}, {"trials", m.missing_trials}};
   write_file_atomically((dir / kSummaryFile).string(), summary.dump(2) + "\n");
   write_file_atomically((dir / kStudyFile).string(), record.dump(2) + "\n");
-  write_sweep_report(dir, trials, m.study.name, limits);
+  write_sweep_report(dir, trials, m.study.name, limits, analysis);
 }
 
 }  // namespace

@@ -91,14 +91,16 @@ SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& o) {
     progress.emplace("ppfc-sim sweep " + spec.name, static_cast<double>(pending), o.quiet);
   };
   study.on_done = [&](std::size_t, const StudyRow&) { progress->update(++finished); };
-  StudyOutcome done;
+  SweepOutcome done;
   const StudyRows trials = run_study(jobs, study, done);
   progress->finish();
 
   // the end of the study, from every trial's row
-  write_file_atomically((fs::path(o.out_dir) / kSummaryFile).string(),
-                        summarize(trials).dump(2) + "\n");
-  done.summary = write_sweep_report(o.out_dir, trials, spec.name, spec.limits);
+  done.analysis = analyse_sweep(trials, spec.limits);
+  nlohmann::json summary = summarize(trials);
+  summary["analysis"] = analysis_json(done.analysis);
+  write_file_atomically((fs::path(o.out_dir) / kSummaryFile).string(), summary.dump(2) + "\n");
+  done.summary = write_sweep_report(o.out_dir, trials, spec.name, spec.limits, done.analysis);
   return done;
 }
 

@@ -18,6 +18,7 @@
 
 #include "scenario/sweep_spec.hpp"
 #include "study/study.hpp"
+#include "sweep/sweep_analysis.hpp"
 #include "sweep/trials_file.hpp"
 
 namespace ppfc::app {
@@ -36,8 +37,10 @@ struct SweepOptions {
 
 // runs: trials run by this call; skipped: already in trials.csv (resume);
 // failures: trials that did not complete their path, of all; summary:
-// summary.md's text
-using SweepOutcome = StudyOutcome;
+// summary.md's text; analysis: what the trials say (summary.json's "analysis")
+struct SweepOutcome : StudyOutcome {
+  SweepAnalysis analysis;
+};
 
 SweepOutcome run_sweep(SweepSpec spec, const SweepOptions& options);
 

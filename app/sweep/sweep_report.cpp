@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "sweep/sweep_stats.hpp"
 
 namespace ppfc::app {
 
@@ -9,81 +12,156 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kBins = 20;
-
-// the error metrics a sweep's histograms show after its limits'
-const std::vector<MetricId>& metrics_of_interest() {
-  using M = MetricId;
-  static const std::vector<MetricId> m = {M::position_rms_mm,
-                                          M::position_floor_rms_mm,
-                                          M::tracking_rms_mm,
-                                          M::angle_rms_deg,
-                                          M::layer_height_rms_error_mm,
-                                          M::layer_height_max_error_mm,
-                                          M::speed_along_path_max_mm_s,
-                                          M::backtrack_mm,
-                                          M::path_coverage,
-                                          M::bead_placement_rms_mm,
-                                          M::bead_on_target,
-                                          M::true_gap_rms_error_mm};
-  return m;
-}
-
 const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
   const auto it = std::find_if(limits.begin(), limits.end(),
                                [&](const MetricLimit& l) { return l.metric == metric; });
   return it == limits.end() ? nullptr : &*it;
 }
 
-// "max 0.3", "min 0.95", "min 0.1, max 0.3"
-std::string limit_text(const MetricLimit& l) {
-  std::string out;
-  if (l.has_min) out = "min " + stat_text(l.min);
-  if (l.has_max) out += (out.empty() ? "max " : ", max ") + stat_text(l.max);
+std::string signed_number(double v) {
+  if (!std::isfinite(v)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.2f", v);
+  return text;
+}
+
+std::string unit_after(const std::string& unit) {
+  return unit.empty() || unit == "1" || unit == "count" ? "" : " " + unit;
+}
+
+// "bead placement rms <= 0.3 mm", "path coverage >= 0.95", "nozzle contacts <= 0"
+std::string limit_words(const MetricLimit& l) {
+  const MetricFacts& m = metric(l.metric);
+  const std::string unit = unit_after(m.unit);
+  if (l.has_min && l.has_max) {
+    return m.label + " within " + stat_text(l.min) + "-" + stat_text(l.max) + unit;
+  }
+  return m.label + (l.has_max ? " <= " + stat_text(l.max) : " >= " + stat_text(l.min)) + unit;
+}
+
+// the order of a metric's influences: by first-order index, by |rho| without one
+std::vector<const MetricInfluence*> ranked(const SweepAnalysis& a, MetricId id) {
+  std::vector<const MetricInfluence*> out;
+  for (const MetricInfluence& i : a.influence) {
+    if (i.metric == id) out.push_back(&i);
+  }
+  const auto key = [](const MetricInfluence* i) {
+    if (std::isfinite(i->first_order)) return 2.0 + i->first_order;
+    return std::isfinite(i->spearman) ? std::abs(i->spearman) : -1.0;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](auto* p, auto* q) { return key(p) > key(q); });
   return out;
 }
 
-// the limit's bounds, as lines across the histogram from 0 to top
-std::vector<Line> limit_lines(const MetricLimit& l, double top) {
-  std::vector<Line> out;
-  if (l.has_min)
-    out.push_back({"min " + stat_text(l.min), kLimitColour, {{l.min, 0}, {l.min, top}}});
-  if (l.has_max)
-    out.push_back({"max " + stat_text(l.max), kLimitColour, {{l.max, 0}, {l.max, top}}});
-  return out;
+// the trend's window over the completed trials
+int trend_window_of(const StudyRows& trials) {
+  return trend_window(static_cast<std::size_t>(std::count_if(
+      trials.rows.begin(), trials.rows.end(), [](const StudyRow& r) { return r.completed(); })));
 }
 
-Panel histogram_panel(const StudyRows& trials, MetricId id, const MetricLimit* limit,
-                      bool any_limits) {
-  Panel p;
-  p.title = metric_title(metric(id));
-  const std::vector<double> v = metric_values(trials.rows, id);
-  std::vector<double> extent = v;
-  if (limit && limit->has_min) extent.push_back(limit->min);
-  if (limit && limit->has_max) extent.push_back(limit->max);
-  p.x_range = padded_range(extent);
-  int largest = 0;
-  p.bars = histogram_bars(v, p.x_range[0], p.x_range[1], kBins, largest);
-  // whole counts at the quarters
-  p.y_range = {0, 4.0 * std::ceil(largest * 1.15 / 4.0)};
-  p.xlabel = "the value; a bar: its bin's trials (" + std::to_string(v.size()) + " with a value)";
-  if (limit) p.lines = limit_lines(*limit, p.y_range[1]);
-  if (v.empty()) p.note = "no trial has a value";
-  if (!limit)
-    p.note += (p.note.empty() ? "" : "\n") +
-              std::string(any_limits ? "no limit on this metric" : "no limits in the sweep file");
-  return p;
+std::string counts_text(const StudyRows& trials) {
+  return std::to_string(trials.rows.size()) + " trials, " + std::to_string(trials.failures()) +
+         " not completed";
+}
+
+// the paragraphs before the tables
+std::string report_text(const StudyRows& trials, const std::vector<MetricLimit>& limits,
+                        const SweepAnalysis& a) {
+  std::string text = counts_text(trials) + ".";
+  if (!a.reach.empty()) {
+    text +=
+        "\n\nWhat holds (at p95 over the trials nearest each value, a trial that did not "
+        "complete beyond every limit; the interval a bootstrap over the trials):\n";
+    for (const LimitReachOf& r : a.reach) text += "\n- " + reach_sentence(a, r);
+  } else if (limits.empty()) {
+    text += " The sweep file has no limits.";
+  }
+  if (!a.influence.empty()) {
+    text +=
+        "\n\nWhich parameter moves which metric (S: first-order index Var(E[Y|X])/Var(Y) "
+        "over equal-count bins, less the bins' noise; rho: Spearman's rank correlation; "
+        "over the completed trials; a ball's magnitude and its components share their "
+        "variance, so their indices do not add up):\n";
+    for (const MetricId m : a.metrics) text += "\n- " + ranking_sentence(a, m);
+  }
+  if (!a.constant.empty()) {
+    text += "\n\nThe same in every completed trial:";
+    for (std::size_t i = 0; i < a.constant.size(); ++i) {
+      const std::vector<double> v = completed_values(trials, a.constant[i]);
+      const auto it = std::find_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+      text += std::string(i ? ", " : " ") + metric(a.constant[i]).label + " " +
+              (it == v.end() ? "(no value)" : stat_text(*it));
+    }
+    text += ".";
+  }
+  return text;
 }
 
 }  // namespace
 
-std::vector<MetricId> sweep_metrics(const std::vector<MetricLimit>& limits) {
-  std::vector<MetricId> out;
-  for (const MetricLimit& l : limits) out.push_back(l.metric);
-  for (const MetricId m : metrics_of_interest()) {
-    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+std::string reach_sentence(const SweepAnalysis& a, const LimitReachOf& r) {
+  const SweepAxis& ax = a.axes[r.axis];
+  const std::string unit = unit_after(ax.unit);
+  const LimitReach& x = r.reach;
+  const std::string head = limit_words(r.limit);
+  if (!std::isfinite(x.x)) {
+    return head + ": too few trials against " + ax.words + " (" + std::to_string(x.trials) + ")";
   }
-  return out;
+  const std::string window = std::to_string(x.window) + " nearest of " + std::to_string(x.trials) +
+                             " trials a window, " + std::to_string(x.resamples) + " resamples";
+  const std::string interval = short_text(x.low) + "-" + short_text(x.high) + unit;
+  switch (x.held) {
+    case LimitReach::Held::up_to:
+      return head + " holds at p95 up to " + short_text(x.x) + unit + " of " + ax.words +
+             " (95 % interval " + interval + "; " + window + ").";
+    case LimitReach::Held::throughout:
+      return head + " holds at p95 over all of " + ax.words + " drawn (to the last window, at " +
+             short_text(x.last_x) + unit + "; " + window + ").";
+    case LimitReach::Held::not_at_all:
+      return head + " fails at p95 already at the smallest " + ax.words + " drawn (the first " +
+             "window, at " + short_text(x.first_x) + unit + "; 95 % interval of where it " +
+             "holds " + interval + "; " + window + ").";
+  }
+  return head;
+}
+
+std::string ranking_sentence(const SweepAnalysis& a, MetricId id) {
+  std::string out = metric_title(metric(id)) + ": ";
+  const std::vector<const MetricInfluence*> order = ranked(a, id);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const MetricInfluence& i = *order[k];
+    const std::string index =
+        std::isfinite(i.first_order) ? "S " + short_text(i.first_order) + ", " : "";
+    const char* joint = k == 0 ? "" : k == 1 ? ", then " : ", ";
+    out += joint + a.axes[i.axis].words + " (" + index + "rho " + signed_number(i.spearman) + ")";
+  }
+  return out + ".";
+}
+
+Table reach_table(const SweepAnalysis& a) {
+  Table t{{"limit", "parameter", "p95 within", "up to", "95 % interval", "trials", "window"}, {}};
+  for (const LimitReachOf& r : a.reach) {
+    const LimitReach& x = r.reach;
+    const bool none = !std::isfinite(x.x);
+    t.rows.push_back({limit_words(r.limit), a.axes[r.axis].label, none ? "-" : held_text(x.held),
+                      stat_text(x.x), none ? "-" : stat_text(x.low) + " - " + stat_text(x.high),
+                      std::to_string(x.trials), std::to_string(x.window)});
+  }
+  return t;
+}
+
+Table influence_table(const SweepAnalysis& a) {
+  Table t{{"influence on (rho / S)"}, {}};
+  for (const SweepAxis& ax : a.axes) t.header.push_back(ax.label);
+  for (const MetricId m : a.metrics) {
+    std::vector<std::string> row = {metric_title(metric(m))};
+    for (const MetricInfluence& i : a.influence) {
+      if (i.metric == m)
+        row.push_back(signed_number(i.spearman) + " / " + short_text(i.first_order));
+    }
+    t.rows.push_back(row);
+  }
+  return t;
 }
 
 Table sweep_summary_table(const StudyRows& trials, const std::vector<MetricLimit>& limits) {
@@ -104,28 +182,23 @@ Table sweep_summary_table(const StudyRows& trials, const std::vector<MetricLimit
 
 Chart sweep_chart(const StudyRows& trials, const std::vector<MetricLimit>& limits,
                   const std::string& title) {
-  Chart c;
-  c.title = title;
-  c.columns = 3;
-  c.panel_width = 600;
-  c.panel_height = 400;
-  for (const MetricId m : sweep_metrics(limits)) {
-    c.panels.push_back(histogram_panel(trials, m, limit_of(limits, m), !limits.empty()));
-  }
-  return c;
+  return sweep_chart(trials, limits, analyse_sweep(trials, limits), title);
 }
 
 std::string write_sweep_report(const fs::path& dir, const StudyRows& trials,
-                               const std::string& name, const std::vector<MetricLimit>& limits) {
-  const std::string counts = std::to_string(trials.rows.size()) + " trials, " +
-                             std::to_string(trials.failures()) + " not completed";
-  const std::string text = counts +
-                           ". Over the trials with a value: mean, std, percentiles and max; " +
-                           (limits.empty() ? "the sweep file has no limits."
-                                           : "the trials beyond each limit of the sweep file.");
-  const std::string summary = write_summary_md(dir, "ppfc-sim sweep " + name, text,
-                                               markdown_table(sweep_summary_table(trials, limits)));
-  write_chart(sweep_chart(trials, limits, "sweep " + name + ": " + counts), dir / kSweepPng);
+                               const std::string& name, const std::vector<MetricLimit>& limits,
+                               const SweepAnalysis& a) {
+  std::string tables;
+  if (!a.reach.empty()) tables += markdown_table(reach_table(a)) + "\n";
+  if (!a.influence.empty()) tables += markdown_table(influence_table(a)) + "\n";
+  tables += markdown_table(sweep_summary_table(trials, limits));
+  const std::string summary =
+      write_summary_md(dir, "ppfc-sim sweep " + name, report_text(trials, limits, a), tables);
+  const std::string title = "sweep " + name + ": " + counts_text(trials) +
+                            "; a point a trial, the line the running median of the " +
+                            std::to_string(trend_window_of(trials)) +
+                            " nearest, the band their p5-p95";
+  write_chart(sweep_chart(trials, limits, a, title), dir / kSweepPng);
   return summary;
 }
 

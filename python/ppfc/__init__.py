@@ -222,7 +222,10 @@ class Sweep(Study):
     """A Monte-Carlo study (ppfc-sim sweep): a Study whose table is trials.csv.
 
     trials         the table (a row per trial: its draws, its metrics)
-    summary        dict: summary.json (per metric: label, unit, mean, std, p5, p50, p95, max)
+    summary        dict: summary.json (per metric: label, unit, mean, std, p5, p50, p95, max;
+                   "analysis": "parameters", "influence" (Spearman's rho and the first-order
+                   index per metric and parameter) and "limit_reach" (per limit and parameter,
+                   the value up to which p95 holds it, "low" and "high" its 95 % interval))
     """
 
     def __init__(self, data, folder):

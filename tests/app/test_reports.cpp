@@ -69,8 +69,9 @@ Image read_png(const fs::path& file) {
   return out;
 }
 
-// the asked size, and more than a blank page: many pixels off white, several colours
-void expect_picture(const fs::path& file, std::array<int, 2> size) {
+// the asked size, and more than a blank page: many pixels off white (a part `ink` of them),
+// several colours
+void expect_picture(const fs::path& file, std::array<int, 2> size, double ink = 1.0 / 50) {
   ASSERT_TRUE(fs::exists(file)) << file;
   const Image image = read_png(file);
   EXPECT_EQ(image.width, size[0]);
@@ -84,7 +85,7 @@ void expect_picture(const fs::path& file, std::array<int, 2> size) {
       colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
     }
   }
-  EXPECT_GT(inked, std::size_t(image.width) * image.height / 50) << file;
+  EXPECT_GT(inked, ink * image.width * image.height) << file;
   EXPECT_GT(colours.size(), 8u) << file;  // pane, grid, text, bars, lines at least
 }
 
@@ -151,10 +152,10 @@ double population_std(const std::vector<double>& v) {
   return std::sqrt(s / v.size());
 }
 
-// the pixels of the limit colour in column x between the rows of the axis (image rows top-down)
-int limit_pixels_in_column(const Image& image, int x, const PanelAxes& a) {
+// the pixels of the limit colour in image row y (top-down) between the columns of the axis
+int limit_pixels_in_row(const Image& image, int y, const PanelAxes& a) {
   int n = 0;
-  for (int y = image.height - 1 - a.y_pixels[1]; y <= image.height - 1 - a.y_pixels[0]; ++y) {
+  for (int x = a.x_pixels[0]; x <= a.x_pixels[1]; ++x) {
     const unsigned char* p = image.at(x, y);
     n += p[0] > 180 && p[1] < 90 && p[2] < 90;
   }
@@ -196,25 +197,33 @@ TEST(SweepReport, SummaryHoldsTheCsvsNumbersAndTheLimitIsDrawnAtItsValue) {
                                                      [](double x) { return x > 0.2; })));
   EXPECT_EQ(rows[3][8], "-");
 
-  // the picture: its size, and the limit's line in the column its value maps to
-  const Chart chart = sweep_chart(study_rows(trials, trials.file), spec.limits, "probe");
+  // the picture: its size, a panel per metric that varies (one parameter: the
+  // translation's magnitude), and each limit's line in the row its value maps to
+  const StudyRows typed = study_rows(trials, trials.file);
+  const SweepAnalysis analysis = analyse_sweep(typed, spec.limits);
+  ASSERT_EQ(analysis.axes.size(), 4u);  // the magnitude and its 3 components
+  EXPECT_EQ(analysis.axes[0].label, "registration translation error, magnitude (mm)");
+  const Chart chart = sweep_chart(typed, spec.limits, "probe");
+  ASSERT_EQ(chart.panels.size(), analysis.metrics.size());
   const fs::path png = dir / "out" / kSweepPng;
-  expect_picture(png, chart_size(chart));
+  expect_picture(png, chart_size(chart), 1.0 / 100);  // 4 trials: 4 points a panel
   const std::vector<PanelAxes> axes = write_chart(chart, dir / "again.png");
   const Image image = read_png(png);
-  const int x = static_cast<int>(std::floor(axes[0].pixel_x(0.2)));
-  const int height = axes[0].y_pixels[1] - axes[0].y_pixels[0];
-  int best = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    best = std::max(best, limit_pixels_in_column(image, x + dx, axes[0]));
-  EXPECT_GT(best, height * 8 / 10) << "column " << x;
-  EXPECT_LT(limit_pixels_in_column(image, x + 25, axes[0]), height / 10);
-  // path_coverage's minimum in its own panel
-  const int x1 = static_cast<int>(std::floor(axes[1].pixel_x(0.95)));
-  best = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    best = std::max(best, limit_pixels_in_column(image, x1 + dx, axes[1]));
-  EXPECT_GT(best, height * 8 / 10) << "column " << x1;
+  const auto expect_limit_row = [&](MetricId id, double value) {
+    const auto at = std::find(analysis.metrics.begin(), analysis.metrics.end(), id);
+    if (at == analysis.metrics.end()) return;  // the same in every trial: no panel
+    const PanelAxes& a = axes[at - analysis.metrics.begin()];
+    const int y = image.height - 1 - static_cast<int>(std::floor(a.pixel_y(value)));
+    const int width = a.x_pixels[1] - a.x_pixels[0];
+    int best = 0;
+    for (int dy = -1; dy <= 1; ++dy) best = std::max(best, limit_pixels_in_row(image, y + dy, a));
+    EXPECT_GT(best, width * 8 / 10) << metric(id).name << " row " << y;
+    EXPECT_LT(limit_pixels_in_row(image, y + 25, a), width / 10) << metric(id).name;
+  };
+  ASSERT_FALSE(analysis.metrics.empty());
+  EXPECT_EQ(analysis.metrics[0], MetricId::tracking_rms_mm);
+  expect_limit_row(MetricId::tracking_rms_mm, 0.2);
+  expect_limit_row(MetricId::path_coverage, 0.95);
 }
 
 TEST(CompareReport, SummaryHoldsEachGroupsMeanAndStdOfTheCsv) {

@@ -1,0 +1,159 @@
+#include "sweep/sweep_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "report/axis.hpp"
+#include "report/table.hpp"
+#include "sweep/sweep_stats.hpp"
+
+namespace ppfc::app {
+
+namespace {
+
+constexpr int kBins = 20;
+constexpr Rgb kMedianColour = {0.05f, 0.05f, 0.05f};
+constexpr Rgb kReachLineColour = {0.35f, 0.35f, 0.35f};
+
+const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
+  const auto it = std::find_if(limits.begin(), limits.end(),
+                               [&](const MetricLimit& l) { return l.metric == metric; });
+  return it == limits.end() ? nullptr : &*it;
+}
+
+const LimitReachOf* reach_of(const SweepAnalysis& a, MetricId metric, std::size_t axis) {
+  for (const LimitReachOf& r : a.reach) {
+    if (r.limit.metric == metric && r.axis == axis) return &r;
+  }
+  return nullptr;
+}
+
+// the limit's bounds as horizontal lines across the panel
+void add_limit_lines(Panel& p, const MetricLimit& l) {
+  const double x0 = p.x_range[0], x1 = p.x_range[1];
+  if (l.has_min) p.lines.push_back({"", kLimitColour, {{x0, l.min}, {x1, l.min}}});
+  if (l.has_max) p.lines.push_back({"", kLimitColour, {{x0, l.max}, {x1, l.max}}});
+}
+
+// the reach as a vertical line over its shaded interval (drawn first: under the trials)
+void add_reach(Panel& p, const LimitReach& r) {
+  if (r.held != LimitReach::Held::up_to) return;
+  const double y0 = p.y_range[0], y1 = p.y_range[1];
+  p.bars.push_back({r.low, r.high, y0, y1, kReachColour});
+  p.lines.push_back({"", kReachLineColour, {{r.x, y0}, {r.x, y1}}});
+}
+
+// the running p5-p95 band as bars between the windows' middles, the median a line over it
+void add_trend(Panel& p, const std::vector<double>& x, const std::vector<double>& y) {
+  const int window = trend_window(x.size());
+  if (x.size() < 10) return;
+  const RunningQuantiles t =
+      running_quantiles(x, y, {0.05, 0.5, 0.95}, window, std::max(1, window / 5));
+  Line median{"", kMedianColour, {}};
+  for (std::size_t i = 0; i < t.x.size(); ++i) {
+    const double left = i == 0 ? t.x[i] : 0.5 * (t.x[i - 1] + t.x[i]);
+    const double right = i + 1 == t.x.size() ? t.x[i] : 0.5 * (t.x[i] + t.x[i + 1]);
+    if (right > left) p.bars.push_back({left, right, t.q[0][i], t.q[2][i], kBandColour});
+    median.points.push_back({t.x[i], t.q[1][i]});
+  }
+  p.lines.push_back(std::move(median));
+}
+
+// each trial a small square, its size a fraction of the ranges
+void add_points(Panel& p, const std::vector<double>& x, const std::vector<double>& y) {
+  const double dx = 0.005 * (p.x_range[1] - p.x_range[0]);
+  const double dy = 0.0075 * (p.y_range[1] - p.y_range[0]);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    p.bars.push_back({x[i] - dx, x[i] + dx, y[i] - dy, y[i] + dy, kPointColour});
+  }
+}
+
+// ", max 0.3: p95 within up to 0.41 mm"
+std::string reach_title(const LimitReachOf* r, const SweepAxis& axis) {
+  if (!r) return "";
+  const std::string unit = axis.unit.empty() ? "" : " " + axis.unit;
+  switch (r->reach.held) {
+    case LimitReach::Held::up_to:
+      return ": p95 within up to " + short_text(r->reach.x) + unit;
+    case LimitReach::Held::throughout:
+      return ": p95 within throughout";
+    case LimitReach::Held::not_at_all:
+      return ": p95 beyond from the start";
+  }
+  return "";
+}
+
+Panel histogram_panel(const StudyRows& trials, MetricId id, const MetricLimit* limit) {
+  Panel p;
+  p.title = metric_title(metric(id));
+  const std::vector<double> v = metric_values(trials.rows, id);
+  std::vector<double> extent = v;
+  if (limit && limit->has_min) extent.push_back(limit->min);
+  if (limit && limit->has_max) extent.push_back(limit->max);
+  p.x_range = tick_range(metric_range(metric(id), extent));
+  int largest = 0;
+  p.bars = histogram_bars(v, p.x_range[0], p.x_range[1], kBins, largest);
+  p.y_range = tick_range({0, std::max(1.0, 1.15 * largest)});
+  p.xlabel = "the value; a bar: its bin's trials (" + std::to_string(v.size()) + " with a value)";
+  for (const double bound :
+       {limit && limit->has_min ? limit->min : NAN, limit && limit->has_max ? limit->max : NAN}) {
+    if (std::isfinite(bound))
+      p.lines.push_back({"", kLimitColour, {{bound, 0}, {bound, p.y_range[1]}}});
+  }
+  if (v.empty()) p.note = "no trial has a value";
+  return p;
+}
+
+}  // namespace
+
+Panel scatter_panel(const StudyRows& trials, const SweepAnalysis& a, MetricId id, std::size_t axis,
+                    const std::vector<MetricLimit>& limits) {
+  const SweepAxis& ax = a.axes[axis];
+  const MetricLimit* limit = limit_of(limits, id);
+  const LimitReachOf* reach = reach_of(a, id, axis);
+  std::vector<double> x, y;
+  const std::vector<double> values = completed_values(trials, id);
+  for (std::size_t i = 0; i < values.size() && i < ax.values.size(); ++i) {
+    if (!std::isfinite(values[i]) || !std::isfinite(ax.values[i])) continue;
+    x.push_back(ax.values[i]);
+    y.push_back(values[i]);
+  }
+  Panel p;
+  p.title =
+      metric_title(metric(id)) + (limit ? ", " + limit_text(*limit) : "") + reach_title(reach, ax);
+  p.xlabel = ax.label;
+  const bool from_zero = std::all_of(x.begin(), x.end(), [](double v) { return v >= 0; });
+  // the parameter's range drawn, no margin: a sweep's ends are round as a rule
+  const MetricScale x_scale = from_zero ? MetricScale::non_negative : MetricScale::any;
+  p.x_range = tick_range(value_range(x_scale, x, 0));
+  std::vector<double> extent = y;
+  if (limit && limit->has_min) extent.push_back(limit->min);
+  if (limit && limit->has_max) extent.push_back(limit->max);
+  p.y_range = tick_range(metric_range(metric(id), extent));
+  if (reach) add_reach(p, reach->reach);
+  add_trend(p, x, y);
+  add_points(p, x, y);
+  if (limit) add_limit_lines(p, *limit);
+  if (x.empty()) p.note = "no completed trial has a value";
+  return p;
+}
+
+Chart sweep_chart(const StudyRows& trials, const std::vector<MetricLimit>& limits,
+                  const SweepAnalysis& a, const std::string& title) {
+  Chart c;
+  c.title = title;
+  c.panel_width = 640;
+  c.panel_height = 420;
+  std::vector<std::size_t> drawn;
+  for (std::size_t k = 0; k < a.axes.size(); ++k) {
+    if (a.axes[k].component < 0) drawn.push_back(k);
+  }
+  c.columns = drawn.size() >= 2 ? static_cast<int>(drawn.size()) : 3;
+  for (const MetricId m : a.metrics) {
+    for (const std::size_t k : drawn) c.panels.push_back(scatter_panel(trials, a, m, k, limits));
+    if (drawn.empty()) c.panels.push_back(histogram_panel(trials, m, limit_of(limits, m)));
+  }
+  return c;
+}
+
+}  // namespace ppfc::app
