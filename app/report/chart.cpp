@@ -221,7 +221,7 @@ std::vector<PanelAxes> write_chart(const Chart& c, const fs::path& png) {
     const int top = h - (c.title.empty() ? 0 : kTitleHeight) - row * c.panel_height;
     const mjrRect viewport{col * c.panel_width, top - c.panel_height, c.panel_width,
                            c.panel_height};
-    axes.push_back(draw_panel(c.panels[i], viewport, *con));
+    axes.push_back(c.panels[i].blank ? PanelAxes{} : draw_panel(c.panels[i], viewport, *con));
   }
   std::vector<unsigned char> rgb(static_cast<std::size_t>(w) * h * 3);
   mjr_readPixels(rgb.data(), nullptr, {0, 0, w, h}, con.get());

@@ -53,6 +53,7 @@ struct Panel {
   std::vector<Line> lines;           // over the bars
   std::vector<Category> categories;  // when the x axis holds names
   std::string note;                  // a line or two of text, top left
+  bool blank = false;                // a cell of the grid left white
 };
 
 struct Chart {

@@ -52,6 +52,9 @@ LimitReach reach_of(const std::vector<double>& x, const std::vector<double>& y,
   const Excess c = excess_curve(x, y, l, window);
   r.first_x = c.x.front();
   r.last_x = c.x.back();
+  r.first_value = l.has_max && l.has_min ? kNaN
+                  : l.has_max            ? l.max + c.e.front()
+                                         : l.min - c.e.front();
   if (c.e.front() > 0) {
     r.held = LimitReach::Held::not_at_all;
     r.x = r.first_x;
@@ -83,7 +86,7 @@ LimitReach limit_reach(const std::vector<double>& x_in, const std::vector<double
   if (x.size() < 10) {
     LimitReach none;
     none.trials = static_cast<int>(x.size());
-    none.x = none.low = none.high = none.first_x = none.last_x = kNaN;
+    none.x = none.low = none.high = none.first_x = none.last_x = none.first_value = kNaN;
     return none;
   }
   const int window = o.window > 0 ? std::min<int>(o.window, x.size()) : trend_window(x.size());

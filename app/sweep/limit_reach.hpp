@@ -40,6 +40,8 @@ struct LimitReach {
   double x = 0;
   double low = 0, high = 0;        // the bootstrap's 95 % interval of x
   double first_x = 0, last_x = 0;  // the middle x of the first and of the last window
+  // the first window's p95 for a {max} limit, its p5 for a {min} one (NaN for both bounds)
+  double first_value = 0;
   int trials = 0, window = 0, resamples = 0;
 };
 

@@ -237,6 +237,7 @@ json analysis_json(const SweepAnalysis& a) {
                      {"low", number(r.reach.low)},
                      {"high", number(r.reach.high)},
                      {"first_window", number(r.reach.first_x)},
+                     {"first_window_value", number(r.reach.first_value)},
                      {"last_window", number(r.reach.last_x)},
                      {"trials", r.reach.trials},
                      {"window", r.reach.window},

@@ -43,20 +43,49 @@ void add_reach(Panel& p, const LimitReach& r) {
   p.lines.push_back({"", kReachLineColour, {{r.x, y0}, {r.x, y1}}});
 }
 
-// the running p5-p95 band as bars between the windows' middles, the median a line over it
-void add_trend(Panel& p, const std::vector<double>& x, const std::vector<double>& y) {
+// the running p5-p95 band as bars between the windows' middles, the median a line over it,
+// and (p95) the 95th percentile a line of its own
+void add_trend(Panel& p, const std::vector<double>& x, const std::vector<double>& y, bool p95) {
   const int window = trend_window(x.size());
   if (x.size() < 10) return;
   const RunningQuantiles t =
-      running_quantiles(x, y, {0.05, 0.5, 0.95}, window, std::max(1, window / 5));
-  Line median{"", kMedianColour, {}};
+      running_quantiles(x, y, {0.05, 0.5, 0.95}, window, std::max(1, window / 20));
+  Line median{"", kMedianColour, {}}, upper{"", series_colour(1), {}};
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     const double left = i == 0 ? t.x[i] : 0.5 * (t.x[i - 1] + t.x[i]);
     const double right = i + 1 == t.x.size() ? t.x[i] : 0.5 * (t.x[i] + t.x[i + 1]);
     if (right > left) p.bars.push_back({left, right, t.q[0][i], t.q[2][i], kBandColour});
     median.points.push_back({t.x[i], t.q[1][i]});
+    upper.points.push_back({t.x[i], t.q[2][i]});
   }
   p.lines.push_back(std::move(median));
+  if (p95) p.lines.push_back(std::move(upper));
+}
+
+// the lines' points outside the x range left out (a zoomed panel)
+void clip_lines(Panel& p) {
+  for (Line& line : p.lines) {
+    std::vector<std::array<double, 2>> kept;
+    for (const auto& q : line.points) {
+      if (q[0] >= p.x_range[0] && q[0] <= p.x_range[1]) kept.push_back(q);
+    }
+    line.points = std::move(kept);
+  }
+}
+
+// the completed trials' (parameter, metric) where both have a value
+struct Pairs {
+  std::vector<double> x, y;
+};
+Pairs pairs_of(const StudyRows& trials, const SweepAxis& ax, MetricId id, double x_max) {
+  Pairs out;
+  const std::vector<double> values = completed_values(trials, id);
+  for (std::size_t i = 0; i < values.size() && i < ax.values.size(); ++i) {
+    if (!std::isfinite(values[i]) || !std::isfinite(ax.values[i]) || ax.values[i] > x_max) continue;
+    out.x.push_back(ax.values[i]);
+    out.y.push_back(values[i]);
+  }
+  return out;
 }
 
 // each trial a small square, its size a fraction of the ranges
@@ -66,6 +95,14 @@ void add_points(Panel& p, const std::vector<double>& x, const std::vector<double
   for (std::size_t i = 0; i < x.size(); ++i) {
     p.bars.push_back({x[i] - dx, x[i] + dx, y[i] - dy, y[i] + dy, kPointColour});
   }
+}
+
+// "bead placement rms (mm): p95 <= 0.3 up to 0.286 (0.202-0.325)"
+std::string zoom_title(const LimitReachOf& r) {
+  const MetricLimit& l = r.limit;
+  const std::string bound = l.has_max ? "p95 <= " + stat_text(l.max) : "p5 >= " + stat_text(l.min);
+  return metric_title(metric(l.metric)) + ": " + bound + " up to " + short_text(r.reach.x) + " (" +
+         short_text(r.reach.low) + "-" + short_text(r.reach.high) + ")";
 }
 
 // ", max 0.3: p95 within up to 0.41 mm"
@@ -107,34 +144,33 @@ Panel histogram_panel(const StudyRows& trials, MetricId id, const MetricLimit* l
 }  // namespace
 
 Panel scatter_panel(const StudyRows& trials, const SweepAnalysis& a, MetricId id, std::size_t axis,
-                    const std::vector<MetricLimit>& limits) {
+                    const std::vector<MetricLimit>& limits, double x_max) {
   const SweepAxis& ax = a.axes[axis];
   const MetricLimit* limit = limit_of(limits, id);
   const LimitReachOf* reach = reach_of(a, id, axis);
-  std::vector<double> x, y;
-  const std::vector<double> values = completed_values(trials, id);
-  for (std::size_t i = 0; i < values.size() && i < ax.values.size(); ++i) {
-    if (!std::isfinite(values[i]) || !std::isfinite(ax.values[i])) continue;
-    x.push_back(ax.values[i]);
-    y.push_back(values[i]);
-  }
+  const bool zoom = std::isfinite(x_max);
+  const Pairs all = pairs_of(trials, ax, id, INFINITY), shown = pairs_of(trials, ax, id, x_max);
   Panel p;
-  p.title =
-      metric_title(metric(id)) + (limit ? ", " + limit_text(*limit) : "") + reach_title(reach, ax);
+  p.title = zoom ? zoom_title(*reach)
+                 : metric_title(metric(id)) + (limit ? ", " + limit_text(*limit) : "") +
+                       reach_title(reach, ax);
   p.xlabel = ax.label;
-  const bool from_zero = std::all_of(x.begin(), x.end(), [](double v) { return v >= 0; });
+  const bool from_zero = std::all_of(all.x.begin(), all.x.end(), [](double v) { return v >= 0; });
   // the parameter's range drawn, no margin: a sweep's ends are round as a rule
   const MetricScale x_scale = from_zero ? MetricScale::non_negative : MetricScale::any;
-  p.x_range = tick_range(value_range(x_scale, x, 0));
-  std::vector<double> extent = y;
+  std::vector<double> x_extent = shown.x;
+  if (zoom) x_extent.push_back(x_max);
+  p.x_range = tick_range(value_range(x_scale, x_extent, 0));
+  std::vector<double> extent = shown.y;
   if (limit && limit->has_min) extent.push_back(limit->min);
   if (limit && limit->has_max) extent.push_back(limit->max);
   p.y_range = tick_range(metric_range(metric(id), extent));
   if (reach) add_reach(p, reach->reach);
-  add_trend(p, x, y);
-  add_points(p, x, y);
+  add_trend(p, all.x, all.y, zoom);
+  add_points(p, shown.x, shown.y);
   if (limit) add_limit_lines(p, *limit);
-  if (x.empty()) p.note = "no completed trial has a value";
+  if (zoom) clip_lines(p);
+  if (shown.x.empty()) p.note = "no completed trial has a value";
   return p;
 }
 
@@ -149,6 +185,20 @@ Chart sweep_chart(const StudyRows& trials, const std::vector<MetricLimit>& limit
     if (a.axes[k].component < 0) drawn.push_back(k);
   }
   c.columns = drawn.size() >= 2 ? static_cast<int>(drawn.size()) : 3;
+  // first each limit's crossing, zoomed onto it
+  std::size_t zoomed = 0;
+  for (const LimitReachOf& r : a.reach) {
+    if (r.reach.held != LimitReach::Held::up_to) continue;
+    const double x_max = std::max(3 * r.reach.x, 2.5 * r.reach.high);
+    c.panels.push_back(scatter_panel(trials, a, r.limit.metric, r.axis, limits, x_max));
+    ++zoomed;
+  }
+  // the row of the zoomed panels filled, so that each metric's row starts a row
+  while (zoomed % c.columns != 0) {
+    c.panels.push_back(Panel{});
+    c.panels.back().blank = true;
+    ++zoomed;
+  }
   for (const MetricId m : a.metrics) {
     for (const std::size_t k : drawn) c.panels.push_back(scatter_panel(trials, a, m, k, limits));
     if (drawn.empty()) c.panels.push_back(histogram_panel(trials, m, limit_of(limits, m)));

@@ -12,6 +12,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// the parameters a ranking names; the others it sums up
+constexpr std::size_t kRanked = 3;
+
 const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
   const auto it = std::find_if(limits.begin(), limits.end(),
                                [&](const MetricLimit& l) { return l.metric == metric; });
@@ -64,6 +67,28 @@ std::string counts_text(const StudyRows& trials) {
          " not completed";
 }
 
+// a sentence per limit and parameter; one for the limits that hold throughout every parameter
+std::string reach_sentences(const SweepAnalysis& a) {
+  std::string text, everywhere;
+  int held = 0;
+  for (const LimitReachOf& r : a.reach) {
+    const auto same = [&](const LimitReachOf& o) { return o.limit.metric == r.limit.metric; };
+    const bool throughout = std::all_of(a.reach.begin(), a.reach.end(), [&](const auto& o) {
+      return !same(o) || o.reach.held == LimitReach::Held::throughout;
+    });
+    if (!throughout) {
+      text += "\n- " + reach_sentence(a, r);
+    } else if (&*std::find_if(a.reach.begin(), a.reach.end(), same) == &r) {
+      everywhere += (held++ ? ", " : "") + limit_words(r.limit);
+    }
+  }
+  if (held) {
+    text += "\n- " + everywhere + (held > 1 ? " hold" : " holds") +
+            " at p95 over the whole range of every parameter drawn.";
+  }
+  return text;
+}
+
 // the paragraphs before the tables
 std::string report_text(const StudyRows& trials, const std::vector<MetricLimit>& limits,
                         const SweepAnalysis& a) {
@@ -72,7 +97,7 @@ std::string report_text(const StudyRows& trials, const std::vector<MetricLimit>&
     text +=
         "\n\nWhat holds (at p95 over the trials nearest each value, a trial that did not "
         "complete beyond every limit; the interval a bootstrap over the trials):\n";
-    for (const LimitReachOf& r : a.reach) text += "\n- " + reach_sentence(a, r);
+    text += reach_sentences(a);
   } else if (limits.empty()) {
     text += " The sweep file has no limits.";
   }
@@ -118,9 +143,10 @@ std::string reach_sentence(const SweepAnalysis& a, const LimitReachOf& r) {
       return head + " holds at p95 over all of " + ax.words + " drawn (to the last window, at " +
              short_text(x.last_x) + unit + "; " + window + ").";
     case LimitReach::Held::not_at_all:
-      return head + " fails at p95 already at the smallest " + ax.words + " drawn (the first " +
-             "window, at " + short_text(x.first_x) + unit + "; 95 % interval of where it " +
-             "holds " + interval + "; " + window + ").";
+      return head + " fails at p95 already at the smallest " + ax.words + " drawn (its first " +
+             "window, centred at " + short_text(x.first_x) + unit + ", reads " +
+             short_text(x.first_value) + unit_after(metric(r.limit.metric).unit) + "; " + window +
+             ").";
   }
   return head;
 }
@@ -128,12 +154,23 @@ std::string reach_sentence(const SweepAnalysis& a, const LimitReachOf& r) {
 std::string ranking_sentence(const SweepAnalysis& a, MetricId id) {
   std::string out = metric_title(metric(id)) + ": ";
   const std::vector<const MetricInfluence*> order = ranked(a, id);
-  for (std::size_t k = 0; k < order.size(); ++k) {
+  // the first three by name, the others in a clause
+  const std::size_t named = std::min<std::size_t>(order.size(), kRanked);
+  for (std::size_t k = 0; k < named; ++k) {
     const MetricInfluence& i = *order[k];
     const std::string index =
         std::isfinite(i.first_order) ? "S " + short_text(i.first_order) + ", " : "";
     const char* joint = k == 0 ? "" : k == 1 ? ", then " : ", ";
     out += joint + a.axes[i.axis].words + " (" + index + "rho " + signed_number(i.spearman) + ")";
+  }
+  if (order.size() > named) {
+    double s = 0, rho = 0;
+    for (std::size_t k = named; k < order.size(); ++k) {
+      s = std::max(s, std::isfinite(order[k]->first_order) ? order[k]->first_order : 0.0);
+      rho = std::max(rho, std::isfinite(order[k]->spearman) ? std::abs(order[k]->spearman) : 0.0);
+    }
+    out += "; the other " + std::to_string(order.size() - named) + " at S <= " + short_text(s) +
+           ", |rho| <= " + short_text(rho);
   }
   return out + ".";
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -148,6 +149,10 @@ TEST(LimitReach, HoldsThroughoutOrNotAtAllAndCountsATrialWithoutAValueBeyond) {
   const LimitReach none = limit_reach(c.x, c.y, at_most(0.01));
   EXPECT_EQ(none.held, LimitReach::Held::not_at_all);
   EXPECT_DOUBLE_EQ(none.x, none.first_x);
+  // the first window (the 60 trials of the smallest x) reads their p95: rank 0.95 * 59
+  std::vector<double> first(c.y.begin(), c.y.begin() + 60);
+  std::sort(first.begin(), first.end());
+  EXPECT_NEAR(none.first_value, first[56] + 0.05 * (first[57] - first[56]), 1e-12);
   // one trial in ten without a value (not completed): beyond the limit in every window
   std::vector<double> failing = c.y;
   for (std::size_t i = 0; i < failing.size(); i += 10) failing[i] = kNaN;
