@@ -10,6 +10,8 @@ namespace {
 
 // how far a value may sit past a tick and still count as on it, in steps
 constexpr double kSlack = 1e-9;
+// a relative difference below which two values are one
+constexpr double kRounding = 1e-9;
 
 // the decimals a step of mantissa m (1, 2, 2.5, 5) times 10^exponent needs
 int decimals_of(double mantissa, int exponent) {
@@ -64,16 +66,22 @@ std::array<double, 2> value_range(MetricScale scale, const std::vector<double>& 
   }
   if (v.empty()) return {0, 1};
   const auto [lo_it, hi_it] = std::minmax_element(v.begin(), v.end());
-  double lo = *lo_it, hi = *hi_it;
-  const double margin = hi > lo ? part * (hi - lo) : std::max(0.05 * std::abs(hi), 0.5);
-  if (scale == MetricScale::fraction && lo >= 0 && hi <= 1 && hi - lo >= 0.25) return {0, 1};
-  lo -= margin;
-  hi += margin;
-  if (scale != MetricScale::any && *lo_it >= 0) {
+  const double first = *lo_it, last = *hi_it;
+  // a fraction a rounding off [0, 1] (a coverage of 1 + 3e-14) is still one
+  const bool part_of_one =
+      scale == MetricScale::fraction && first >= -kRounding && last <= 1 + kRounding;
+  if (part_of_one && last - first >= 0.25) return {0, 1};
+  // one value (to rounding): a width round it
+  const bool one = last - first <= kRounding * std::max(1.0, std::abs(last));
+  const double margin = !one          ? part * (last - first)
+                        : part_of_one ? 0.05
+                                      : std::max(0.05 * std::abs(last), last == 0 ? 0.5 : 0.0);
+  double lo = first - margin, hi = last + margin;
+  if (scale != MetricScale::any && first >= 0) {
     lo = std::max(lo, 0.0);
-    if (*lo_it <= *hi_it / 3) lo = 0;
+    if (first <= last / 3) lo = 0;
   }
-  if (scale == MetricScale::fraction && *lo_it >= 0 && *hi_it <= 1) {
+  if (part_of_one) {
     lo = std::max(lo, 0.0);
     hi = std::min(hi, 1.0);
   }

@@ -117,7 +117,8 @@ void draw_bars(const Panel& p, const PanelAxes& a) {
     const int bottom = static_cast<int>(std::lround(clip_y(std::min(b.y0, b.y1))));
     const int top = static_cast<int>(std::lround(clip_y(std::max(b.y0, b.y1))));
     if (right <= left || top <= bottom) continue;
-    mjr_rectangle({left, bottom, right - left, top - bottom}, b.rgb[0], b.rgb[1], b.rgb[2], 1);
+    mjr_rectangle({left, bottom, right - left, top - bottom}, b.rgb[0], b.rgb[1], b.rgb[2],
+                  b.alpha);
   }
 }
 

@@ -36,6 +36,7 @@ struct Line {
 struct Bar {
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   Rgb rgb = kBarColour;
+  float alpha = 1;  // below 1: blended over what is drawn before it
 };
 
 // a name under the x axis at x, in place of the axis' numbers

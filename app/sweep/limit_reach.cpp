@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 
 #include "sweep/sweep_stats.hpp"
@@ -14,33 +15,54 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kLevel = 0.95;
+// the fewest trials that can tell 5 % beyond from none: a held range needs so many
+constexpr double kFewest = 1 / (1 - kLevel) - 1e-9;
 
-// how far each window is beyond the limit (<= 0: it holds), at its middle x
-struct Excess {
-  std::vector<double> x, e;
+// a trial beyond the limit (no value counts as beyond)
+bool beyond(const MetricLimit& l, double v) { return std::isnan(v) || breaks(l, v); }
+
+// the isotonic (non-decreasing) fit of trial-is-beyond against x by pooling
+// adjacent violators: blocks of trials in x order, each at its share beyond
+struct Block {
+  double beyond = 0, count = 0, x_first = 0, x_last = 0;
+  double share() const { return beyond / count; }
 };
+std::vector<Block> isotonic_blocks(const std::vector<double>& x, const std::vector<bool>& z,
+                                   const std::vector<std::size_t>& order) {
+  std::vector<Block> blocks;
+  for (const std::size_t i : order) {
+    const bool tie = !blocks.empty() && x[i] == blocks.back().x_last;
+    if (tie) {
+      blocks.back().beyond += z[i];
+      blocks.back().count += 1;
+    } else {
+      blocks.push_back({double(z[i]), 1, x[i], x[i]});
+    }
+    // pool while the fit would fall
+    while (blocks.size() > 1 && blocks[blocks.size() - 2].share() > blocks.back().share()) {
+      const Block last = blocks.back();
+      blocks.pop_back();
+      blocks.back().beyond += last.beyond;
+      blocks.back().count += last.count;
+      blocks.back().x_last = last.x_last;
+    }
+  }
+  return blocks;
+}
 
-Excess excess_curve(const std::vector<double>& x, const std::vector<double>& y,
-                    const MetricLimit& l, int window) {
-  const int stride = std::max(1, window / 20);
-  Excess out;
-  const auto side = [&](double beyond, double q) {
-    std::vector<double> v(y);
-    for (double& value : v) value = std::isnan(value) ? beyond : value;
-    return running_quantiles(x, v, {q}, window, stride);
-  };
-  if (l.has_max) {
-    const RunningQuantiles hi = side(kInf, kLevel);
-    out.x = hi.x;
-    for (double q : hi.q[0]) out.e.push_back(q - l.max);
-  }
-  if (l.has_min) {
-    const RunningQuantiles lo = side(-kInf, 1 - kLevel);
-    out.x = lo.x;
-    out.e.resize(lo.x.size(), -kInf);
-    for (std::size_t i = 0; i < lo.x.size(); ++i) out.e[i] = std::max(out.e[i], l.min - lo.q[0][i]);
-  }
-  return out;
+// the trials of the blocks [first, end)
+double held_trials(std::vector<Block>::const_iterator first,
+                   std::vector<Block>::const_iterator end) {
+  double n = 0;
+  for (; first != end; ++first) n += first->count;
+  return n;
+}
+
+// the quantile a limit is read at over some trials: p95 for {max}, p5 for {min}
+double limit_quantile(const MetricLimit& l, std::vector<double> y) {
+  if (l.has_max && l.has_min) return kNaN;
+  for (double& v : y) v = std::isnan(v) ? (l.has_max ? kInf : -kInf) : v;
+  return quantile(std::move(y), l.has_max ? kLevel : 1 - kLevel);
 }
 
 // the reach of one set of trials, without its interval
@@ -49,27 +71,32 @@ LimitReach reach_of(const std::vector<double>& x, const std::vector<double>& y,
   LimitReach r;
   r.trials = static_cast<int>(x.size());
   r.window = window;
-  const Excess c = excess_curve(x, y, l, window);
-  r.first_x = c.x.front();
-  r.last_x = c.x.back();
-  r.first_value = l.has_max && l.has_min ? kNaN
-                  : l.has_max            ? l.max + c.e.front()
-                                         : l.min - c.e.front();
-  if (c.e.front() > 0) {
+  std::vector<std::size_t> order(x.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return x[a] < x[b]; });
+  std::vector<bool> z(x.size());
+  std::vector<double> first;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    z[order[k]] = beyond(l, y[order[k]]);
+    if (k < static_cast<std::size_t>(window)) first.push_back(y[order[k]]);
+  }
+  r.first_x = x[order[first.size() - 1]];
+  r.last_x = x[order.back()];
+  r.first_value = limit_quantile(l, first);
+  const std::vector<Block> blocks = isotonic_blocks(x, z, order);
+  const auto over = std::find_if(blocks.begin(), blocks.end(),
+                                 [](const Block& b) { return b.share() > 1 - kLevel; });
+  if (over == blocks.end()) {
+    r.held = LimitReach::Held::throughout;
+    r.x = r.last_x;
+  } else if (held_trials(blocks.begin(), over) < kFewest) {
     r.held = LimitReach::Held::not_at_all;
-    r.x = r.first_x;
-    return r;
-  }
-  for (std::size_t i = 1; i < c.e.size(); ++i) {
-    if (c.e[i] <= 0) continue;
+    r.x = blocks.front().x_first;
+  } else {
+    // between the last trial the fit holds and the first it does not
     r.held = LimitReach::Held::up_to;
-    // linear between the last window within (e <= 0) and the first beyond
-    const double f = std::isfinite(c.e[i]) ? -c.e[i - 1] / (c.e[i] - c.e[i - 1]) : 0.0;
-    r.x = c.x[i - 1] + f * (c.x[i] - c.x[i - 1]);
-    return r;
+    r.x = 0.5 * ((over - 1)->x_last + over->x_first);
   }
-  r.held = LimitReach::Held::throughout;
-  r.x = r.last_x;
   return r;
 }
 

@@ -2,23 +2,26 @@
 
 // How far a swept parameter may go before a limit fails: the largest value
 // x* (a ball's magnitude, a scalar's value) up to which the trials stay
-// within the limit at p95. The trials sorted by x, a window of the `window`
-// nearest (sweep/sweep_stats.hpp's running quantiles) holds a {max: M} limit
-// when its 95th percentile is at most M, a {min: m} limit when its 5th is at
-// least m; x* is where the windows' curve first leaves the limit, linear
-// between the last window that holds and the first that does not. A trial
-// without a value (not completed, not run) is beyond the limit.
+// within the limit at p95, that is, up to which at most 5 % of the trials at
+// that value break it. The share of trials beyond the limit against x is fit
+// non-decreasing (isotonic regression: adjacent violators pooled, trials of
+// one x kept together); x* lies midway between the last trial where the fit
+// is at most 5 % and the first where it is above, if at least 20 trials
+// (the fewest that can tell 5 % from none) lie below it; with fewer, the
+// limit fails from the start. A trial without a value
+// (not completed, not run) is beyond the limit.
 //
 // The reading is conditional, at x: what the trials near x do, whatever the
-// other parameters drew, not the trials up to x. A window spans about
-// window / n of the range drawn, and a rising metric's window is led by its
-// upper end, so x* errs early by up to half a window.
+// other parameters drew, not the trials up to x. It assumes that a larger x
+// does no better, as an error's magnitude; where that is not so, the fit
+// pools the trials into one share and reads the limit as held or failed
+// throughout.
 //
 // Its uncertainty: the 2.5th and 97.5th percentiles of x* over `resamples`
 // bootstrap resamples of the trials (drawn with replacement by a generator
 // seeded with `seed`: the same trials give the same interval). A resample
-// that holds throughout counts its last window's x, one that fails from
-// its first window that window's x.
+// that holds throughout counts its largest x, one that fails from the start
+// its smallest.
 
 #include <cstdint>
 #include <vector>
@@ -28,7 +31,7 @@
 namespace ppfc::app {
 
 struct ReachOptions {
-  int window = 0;  // 0: trend_window(n)
+  int window = 0;  // the first window's trials (first_value); 0: trend_window(n)
   int resamples = 200;
   std::uint64_t seed = 29;
 };
@@ -36,12 +39,13 @@ struct ReachOptions {
 struct LimitReach {
   enum class Held { up_to, throughout, not_at_all };
   Held held = Held::not_at_all;
-  // up_to: x*; throughout: the last window's x; not_at_all: the first window's x
+  // up_to: x*; throughout: the largest x; not_at_all: the smallest x
   double x = 0;
-  double low = 0, high = 0;        // the bootstrap's 95 % interval of x
-  double first_x = 0, last_x = 0;  // the middle x of the first and of the last window
-  // the first window's p95 for a {max} limit, its p5 for a {min} one (NaN for both bounds)
-  double first_value = 0;
+  double low = 0, high = 0;  // the bootstrap's 95 % interval of x
+  // the first window (the `window` trials of the smallest x): its largest x,
+  // and its p95 for a {max} limit, its p5 for a {min} one (NaN for both bounds)
+  double first_x = 0, first_value = 0;
+  double last_x = 0;  // the largest x
   int trials = 0, window = 0, resamples = 0;
 };
 

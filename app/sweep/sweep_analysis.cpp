@@ -114,6 +114,17 @@ void pairs_of(const std::vector<double>& x, const std::vector<double>& y, std::v
   }
 }
 
+// the finite values differ by more than rounding (a coverage of 1 - 2e-14 and 1 + 3e-14 is one)
+bool spread_beyond_rounding(const std::vector<double>& y) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double v : y) {
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return hi - lo > 1e-9 * std::max(1.0, std::abs(hi));
+}
+
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 }  // namespace
@@ -164,12 +175,9 @@ SweepAnalysis analyse_sweep(const StudyRows& trials, const std::vector<MetricLim
   a.axes = sweep_axes(trials);
   for (const MetricId id : sweep_metrics(limits)) {
     const std::vector<double> y = completed_values(trials, id);
-    std::set<double> seen;
-    for (double v : y) {
-      if (std::isfinite(v)) seen.insert(v);
-    }
-    (seen.size() > 1 ? a.metrics : a.constant).push_back(id);
-    if (seen.size() <= 1) continue;
+    const bool varies = spread_beyond_rounding(y);
+    (varies ? a.metrics : a.constant).push_back(id);
+    if (!varies) continue;
     for (std::size_t k = 0; k < a.axes.size(); ++k) {
       std::vector<double> xs, ys;
       pairs_of(a.axes[k].values, y, xs, ys);

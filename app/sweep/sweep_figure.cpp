@@ -35,31 +35,28 @@ void add_limit_lines(Panel& p, const MetricLimit& l) {
   if (l.has_max) p.lines.push_back({"", kLimitColour, {{x0, l.max}, {x1, l.max}}});
 }
 
-// the reach as a vertical line over its shaded interval (drawn first: under the trials)
+// the reach as a vertical line over its interval, shaded over the band and under the trials
 void add_reach(Panel& p, const LimitReach& r) {
   if (r.held != LimitReach::Held::up_to) return;
   const double y0 = p.y_range[0], y1 = p.y_range[1];
-  p.bars.push_back({r.low, r.high, y0, y1, kReachColour});
+  p.bars.push_back({r.low, r.high, y0, y1, kReachColour, 0.5f});
   p.lines.push_back({"", kReachLineColour, {{r.x, y0}, {r.x, y1}}});
 }
 
-// the running p5-p95 band as bars between the windows' middles, the median a line over it,
-// and (p95) the 95th percentile a line of its own
-void add_trend(Panel& p, const std::vector<double>& x, const std::vector<double>& y, bool p95) {
+// the running p5-p95 band as bars between the windows' middles, the median a line over it
+void add_trend(Panel& p, const std::vector<double>& x, const std::vector<double>& y) {
   const int window = trend_window(x.size());
   if (x.size() < 10) return;
   const RunningQuantiles t =
       running_quantiles(x, y, {0.05, 0.5, 0.95}, window, std::max(1, window / 20));
-  Line median{"", kMedianColour, {}}, upper{"", series_colour(1), {}};
+  Line median{"", kMedianColour, {}};
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     const double left = i == 0 ? t.x[i] : 0.5 * (t.x[i - 1] + t.x[i]);
     const double right = i + 1 == t.x.size() ? t.x[i] : 0.5 * (t.x[i] + t.x[i + 1]);
     if (right > left) p.bars.push_back({left, right, t.q[0][i], t.q[2][i], kBandColour});
     median.points.push_back({t.x[i], t.q[1][i]});
-    upper.points.push_back({t.x[i], t.q[2][i]});
   }
   p.lines.push_back(std::move(median));
-  if (p95) p.lines.push_back(std::move(upper));
 }
 
 // the lines' points outside the x range left out (a zoomed panel)
@@ -165,8 +162,8 @@ Panel scatter_panel(const StudyRows& trials, const SweepAnalysis& a, MetricId id
   if (limit && limit->has_min) extent.push_back(limit->min);
   if (limit && limit->has_max) extent.push_back(limit->max);
   p.y_range = tick_range(metric_range(metric(id), extent));
+  add_trend(p, all.x, all.y);
   if (reach) add_reach(p, reach->reach);
-  add_trend(p, all.x, all.y, zoom);
   add_points(p, shown.x, shown.y);
   if (limit) add_limit_lines(p, *limit);
   if (zoom) clip_lines(p);

@@ -95,8 +95,9 @@ std::string report_text(const StudyRows& trials, const std::vector<MetricLimit>&
   std::string text = counts_text(trials) + ".";
   if (!a.reach.empty()) {
     text +=
-        "\n\nWhat holds (at p95 over the trials nearest each value, a trial that did not "
-        "complete beyond every limit; the interval a bootstrap over the trials):\n";
+        "\n\nWhat holds at p95 (at most 5 % of the trials at a value beyond the limit, that "
+        "share fit non-decreasing in the value; a trial that did not complete beyond every "
+        "limit; the interval a bootstrap over the trials):\n";
     text += reach_sentences(a);
   } else if (limits.empty()) {
     text += " The sweep file has no limits.";
@@ -132,21 +133,21 @@ std::string reach_sentence(const SweepAnalysis& a, const LimitReachOf& r) {
   if (!std::isfinite(x.x)) {
     return head + ": too few trials against " + ax.words + " (" + std::to_string(x.trials) + ")";
   }
-  const std::string window = std::to_string(x.window) + " nearest of " + std::to_string(x.trials) +
-                             " trials a window, " + std::to_string(x.resamples) + " resamples";
+  const std::string trials =
+      std::to_string(x.trials) + " trials, " + std::to_string(x.resamples) + " resamples";
   const std::string interval = short_text(x.low) + "-" + short_text(x.high) + unit;
   switch (x.held) {
     case LimitReach::Held::up_to:
       return head + " holds at p95 up to " + short_text(x.x) + unit + " of " + ax.words +
-             " (95 % interval " + interval + "; " + window + ").";
+             " (95 % interval " + interval + "; " + trials + ").";
     case LimitReach::Held::throughout:
-      return head + " holds at p95 over all of " + ax.words + " drawn (to the last window, at " +
-             short_text(x.last_x) + unit + "; " + window + ").";
+      return head + " holds at p95 over all of " + ax.words + " drawn (up to " +
+             short_text(x.last_x) + unit + "; " + trials + ").";
     case LimitReach::Held::not_at_all:
-      return head + " fails at p95 already at the smallest " + ax.words + " drawn (its first " +
-             "window, centred at " + short_text(x.first_x) + unit + ", reads " +
-             short_text(x.first_value) + unit_after(metric(r.limit.metric).unit) + "; " + window +
-             ").";
+      return head + " fails at p95 already at the smallest " + ax.words + " drawn (the " +
+             std::to_string(x.window) + " smallest, up to " + short_text(x.first_x) + unit +
+             ", read " + short_text(x.first_value) + unit_after(metric(r.limit.metric).unit) +
+             "; " + trials + ").";
   }
   return head;
 }

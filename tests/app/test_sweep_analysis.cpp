@@ -92,19 +92,31 @@ TEST(SweepStats, QuantileIsLinearBetweenRanksAndReachesIntoInfinity) {
 }
 
 // trials x uniform on [0, 3], y = x r with r spread evenly over 20 levels
-// independent of x: the p95 of y at x is x q, q the 0.95 quantile of the
-// levels (0.925 + 0.05 * 0.05), so y <= 1 holds at p95 up to x = 1 / q
+// independent of x (the limits that hold throughout or fail from the start)
 struct Crossing {
   std::vector<double> x, y;
-  double at = 0;
 };
-Crossing known_crossing(int n) {
+Crossing spread_trials(int n) {
   Crossing c;
   for (int i = 0; i < n; ++i) {
     c.x.push_back(3.0 * (i + 0.5) / n);
     c.y.push_back(c.x.back() * (((i * 7) % 20) + 0.5) / 20);
   }
-  c.at = 1.0 / (0.925 + 0.05 * 0.05);
+  return c;
+}
+
+// trials x uniform on [0, 3], trial i beyond y <= 1 (y = 2, else y = x / 6)
+// when frac(i phi) < share(x): frac(i phi), phi the golden ratio's
+// conjugate, spreads evenly over [0, 1) whatever run of i, so that the share
+// of trials beyond near x is share(x)
+template <class Share>
+Crossing beyond_by_share(int n, Share share) {
+  Crossing c;
+  for (int i = 0; i < n; ++i) {
+    const double x = 3.0 * (i + 0.5) / n, u = std::fmod(i * 0.6180339887498949, 1.0);
+    c.x.push_back(x);
+    c.y.push_back(u < share(x) ? 2.0 : x / 6);
+  }
   return c;
 }
 
@@ -116,17 +128,16 @@ MetricLimit at_most(double v) {
   return l;
 }
 
-TEST(LimitReach, FindsTheKnownCrossingOfTheP95WithinItsInterval) {
-  const Crossing c = known_crossing(2000);
+TEST(LimitReach, FindsAStepFromNoneTo30PercentBeyond) {
+  // none beyond up to x = 1.2, 30 % beyond past it: the limit holds at p95 up to 1.2
+  const Crossing c = beyond_by_share(2000, [](double x) { return x > 1.2 ? 0.3 : 0.0; });
   const LimitReach r = limit_reach(c.x, c.y, at_most(1.0));
   ASSERT_EQ(r.held, LimitReach::Held::up_to);
-  EXPECT_EQ(r.window, 100);
   EXPECT_EQ(r.trials, 2000);
-  // a window spans 0.15 of x: its p95 leads the middle's by at most half of it
-  EXPECT_NEAR(r.x, c.at, 0.04) << "known " << c.at;
-  EXPECT_LE(r.low, r.x);
-  EXPECT_GE(r.high, r.x);
-  EXPECT_LT(r.high - r.low, 0.2);
+  EXPECT_NEAR(r.x, 1.2, 0.01);  // trials 0.0015 apart, 3 in 10 beyond
+  EXPECT_LE(r.low, 1.2);
+  EXPECT_GE(r.high, 1.2 - 0.01);
+  EXPECT_LT(r.high - r.low, 0.1);
   // the same trials, the same interval
   const LimitReach again = limit_reach(c.x, c.y, at_most(1.0));
   EXPECT_EQ(again.low, r.low);
@@ -137,18 +148,29 @@ TEST(LimitReach, FindsTheKnownCrossingOfTheP95WithinItsInterval) {
   MetricLimit at_least;
   at_least.has_min = true;
   at_least.min = -1.0;
-  EXPECT_NEAR(limit_reach(c.x, minus, at_least).x, r.x, 1e-12);
+  EXPECT_EQ(limit_reach(c.x, minus, at_least).x, r.x);
+}
+
+TEST(LimitReach, FindsWhereARisingShareBeyondPasses5Percent) {
+  // the share beyond x / 10: 5 % at x = 0.5
+  const Crossing c = beyond_by_share(3000, [](double x) { return x / 10; });
+  const LimitReach r = limit_reach(c.x, c.y, at_most(1.0));
+  ASSERT_EQ(r.held, LimitReach::Held::up_to);
+  EXPECT_NEAR(r.x, 0.5, 0.1);
+  EXPECT_LE(r.low, 0.5);
+  EXPECT_GE(r.high, 0.5);
 }
 
 TEST(LimitReach, HoldsThroughoutOrNotAtAllAndCountsATrialWithoutAValueBeyond) {
-  const Crossing c = known_crossing(600);
+  const Crossing c = spread_trials(600);
   const LimitReach all = limit_reach(c.x, c.y, at_most(10.0));
   EXPECT_EQ(all.held, LimitReach::Held::throughout);
   EXPECT_DOUBLE_EQ(all.x, all.last_x);
   EXPECT_GT(all.last_x, 2.8);
-  const LimitReach none = limit_reach(c.x, c.y, at_most(0.01));
+  const LimitReach none = limit_reach(c.x, c.y, at_most(0.0));
   EXPECT_EQ(none.held, LimitReach::Held::not_at_all);
-  EXPECT_DOUBLE_EQ(none.x, none.first_x);
+  EXPECT_DOUBLE_EQ(none.x, c.x.front());  // beyond from the smallest trial
+  EXPECT_DOUBLE_EQ(none.first_x, c.x[59]);
   // the first window (the 60 trials of the smallest x) reads their p95: rank 0.95 * 59
   std::vector<double> first(c.y.begin(), c.y.begin() + 60);
   std::sort(first.begin(), first.end());
@@ -218,6 +240,11 @@ TEST(Axis, AMetricsRangeFollowsWhatItMeans) {
   EXPECT_LE(narrow[1], 1.0);
   EXPECT_GT(narrow[0], 0.98);
   EXPECT_LE(tick_range(narrow)[1], 1.0);
+  // a fraction at 1 to rounding (PPFC+'s coverage): within [0, 1], never above
+  const std::array<double, 2> full = metric_range(coverage, {1 - 2.5e-14, 1 + 3e-14});
+  EXPECT_EQ(full[1], 1.0);
+  EXPECT_NEAR(full[0], 0.95, 1e-9);
+  EXPECT_EQ(tick_range(full)[1], 1.0);
   // any sign: a margin both ways
   EXPECT_LT(metric_range(speed, {-1, 7})[0], -1);
 }
