@@ -18,13 +18,6 @@ std::string mean_spread_text(const SampleStats& s) {
 
 namespace {
 
-std::string number_text(const char* format, double v) {
-  if (!std::isfinite(v)) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
 // the width a cell takes in a terminal: its UTF-8 characters
 std::size_t text_width(const std::string& s) {
   return static_cast<std::size_t>(
@@ -32,6 +25,13 @@ std::size_t text_width(const std::string& s) {
 }
 
 }  // namespace
+
+std::string number_text(const char* format, double v) {
+  if (!std::isfinite(v)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
 
 std::string stat_text(double v) { return number_text("%.4g", v); }
 

@@ -29,6 +29,9 @@ inline std::string metric_label(const std::string& name) {
 // a number as the summaries print it ("%.4g"; "-" when not finite)
 std::string stat_text(double v);
 
+// a number in a printf format ("%+.2f"); "-" when not finite
+std::string number_text(const char* format, double v);
+
 // a number as sentences print it ("%.3g"; "-" when not finite)
 std::string short_text(double v);
 

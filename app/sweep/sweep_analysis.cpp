@@ -196,6 +196,12 @@ SweepAnalysis analyse_sweep(const StudyRows& trials, const std::vector<MetricLim
   return a;
 }
 
+const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
+  const auto it = std::find_if(limits.begin(), limits.end(),
+                               [&](const MetricLimit& l) { return l.metric == metric; });
+  return it == limits.end() ? nullptr : &*it;
+}
+
 std::string limit_text(const MetricLimit& l) {
   std::string out;
   if (l.has_min) out = "min " + stat_text(l.min);
@@ -237,19 +243,20 @@ json analysis_json(const SweepAnalysis& a) {
     json limit = json::object();
     if (r.limit.has_min) limit["min"] = r.limit.min;
     if (r.limit.has_max) limit["max"] = r.limit.max;
-    reach.push_back({{"metric", metric(r.limit.metric).name},
-                     {"limit", limit},
-                     {"parameter", a.axes[r.axis].name},
-                     {"held", held_text(r.reach.held)},
-                     {"value", number(r.reach.x)},
-                     {"low", number(r.reach.low)},
-                     {"high", number(r.reach.high)},
-                     {"first_window", number(r.reach.first_x)},
-                     {"first_window_value", number(r.reach.first_value)},
-                     {"last_window", number(r.reach.last_x)},
-                     {"trials", r.reach.trials},
-                     {"window", r.reach.window},
-                     {"resamples", r.reach.resamples}});
+    reach.push_back(
+        {{"metric", metric(r.limit.metric).name},
+         {"limit", limit},
+         {"parameter", a.axes[r.axis].name},
+         {"held", std::isfinite(r.reach.x) ? held_text(r.reach.held) : "too few trials"},
+         {"value", number(r.reach.x)},
+         {"low", number(r.reach.low)},
+         {"high", number(r.reach.high)},
+         {"first_window_end", number(r.reach.first_x)},
+         {"first_window_value", number(r.reach.first_value)},
+         {"largest", number(r.reach.last_x)},
+         {"trials", r.reach.trials},
+         {"window", r.reach.window},
+         {"resamples", r.reach.resamples}});
   }
   return {{"parameters", axes}, {"influence", influence}, {"limit_reach", reach}};
 }

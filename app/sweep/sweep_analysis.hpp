@@ -80,6 +80,9 @@ SweepAnalysis analyse_sweep(const StudyRows& trials, const std::vector<MetricLim
 // summary.json's "analysis": parameters, influence, reach (NaN as null)
 nlohmann::json analysis_json(const SweepAnalysis& analysis);
 
+// the limit on metric, nullptr when there is none
+const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric);
+
 // "max 0.3", "min 0.95", "min 0.1, max 0.3"
 std::string limit_text(const MetricLimit& limit);
 

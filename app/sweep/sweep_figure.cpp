@@ -15,12 +15,6 @@ constexpr int kBins = 20;
 constexpr Rgb kMedianColour = {0.05f, 0.05f, 0.05f};
 constexpr Rgb kReachLineColour = {0.35f, 0.35f, 0.35f};
 
-const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
-  const auto it = std::find_if(limits.begin(), limits.end(),
-                               [&](const MetricLimit& l) { return l.metric == metric; });
-  return it == limits.end() ? nullptr : &*it;
-}
-
 const LimitReachOf* reach_of(const SweepAnalysis& a, MetricId metric, std::size_t axis) {
   for (const LimitReachOf& r : a.reach) {
     if (r.limit.metric == metric && r.axis == axis) return &r;

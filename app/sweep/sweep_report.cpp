@@ -15,19 +15,6 @@ namespace {
 // the parameters a ranking names; the others it sums up
 constexpr std::size_t kRanked = 3;
 
-const MetricLimit* limit_of(const std::vector<MetricLimit>& limits, MetricId metric) {
-  const auto it = std::find_if(limits.begin(), limits.end(),
-                               [&](const MetricLimit& l) { return l.metric == metric; });
-  return it == limits.end() ? nullptr : &*it;
-}
-
-std::string signed_number(double v) {
-  if (!std::isfinite(v)) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, "%+.2f", v);
-  return text;
-}
-
 std::string unit_after(const std::string& unit) {
   return unit.empty() || unit == "1" || unit == "count" ? "" : " " + unit;
 }
@@ -162,7 +149,8 @@ std::string ranking_sentence(const SweepAnalysis& a, MetricId id) {
     const std::string index =
         std::isfinite(i.first_order) ? "S " + short_text(i.first_order) + ", " : "";
     const char* joint = k == 0 ? "" : k == 1 ? ", then " : ", ";
-    out += joint + a.axes[i.axis].words + " (" + index + "rho " + signed_number(i.spearman) + ")";
+    out += joint + a.axes[i.axis].words + " (" + index + "rho " + number_text("%+.2f", i.spearman) +
+           ")";
   }
   if (order.size() > named) {
     double s = 0, rho = 0;
@@ -195,7 +183,7 @@ Table influence_table(const SweepAnalysis& a) {
     std::vector<std::string> row = {metric_title(metric(m))};
     for (const MetricInfluence& i : a.influence) {
       if (i.metric == m)
-        row.push_back(signed_number(i.spearman) + " / " + short_text(i.first_order));
+        row.push_back(number_text("%+.2f", i.spearman) + " / " + short_text(i.first_order));
     }
     t.rows.push_back(row);
   }
