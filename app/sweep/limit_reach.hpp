@@ -8,14 +8,14 @@
 // one x kept together); x* lies midway between the last trial where the fit
 // is at most 5 % and the first where it is above, if at least 20 trials
 // (the fewest that can tell 5 % from none) lie below it; with fewer, the
-// limit fails from the start. A trial without a value
-// (not completed, not run) is beyond the limit.
+// limit fails from the start. A trial without a value (not completed, not
+// run) is beyond the limit.
 //
 // The reading is conditional, at x: what the trials near x do, whatever the
 // other parameters drew, not the trials up to x. It assumes that a larger x
-// does no better, as an error's magnitude; where that is not so, the fit
-// pools the trials into one share and reads the limit as held or failed
-// throughout.
+// does no better, as an error's magnitude; where the share falls with x, the
+// fit pools those trials into one share, so the reading stops at the first
+// rise past 5 % whatever follows.
 //
 // Its uncertainty: the 2.5th and 97.5th percentiles of x* over `resamples`
 // bootstrap resamples of the trials (drawn with replacement by a generator

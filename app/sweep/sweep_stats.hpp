@@ -14,7 +14,7 @@
 //   (B - 1) / n;
 // - running quantiles: the quantiles of Y over a window of the `window`
 //   trials nearest in X (by rank), at each window's middle trial: the trend
-//   a scatter draws and the curve a limit is read from (sweep/limit_reach.hpp).
+//   a scatter draws (a limit is read otherwise: sweep/limit_reach.hpp).
 
 #include <vector>
 
