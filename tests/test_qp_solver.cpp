@@ -308,6 +308,45 @@ TEST(QpSolver, ReusedRowsAndFactorGiveTheSameSolution) {
   EXPECT_GT(active, 50);  // the rows' norms matter only where a row becomes active
 }
 
+// a real-time iteration's pattern: the factor prepared ahead, with L^{-T}
+// (eager) or without it (lazy: the first QP that makes a row active forms
+// it and keeps it for the next QPs on that factor); both the same x and
+// multipliers, bit for bit, as a solver that computes everything again
+TEST(QpSolver, PreparedFactorsWithAndWithoutTheInverseGiveTheSameSolution) {
+  int active = 0;
+  for (std::uint64_t seed = 4100; seed < 4110; ++seed) {
+    Rng rng(seed);
+    Qp base;
+    do {
+      base = constructed_qp(rng, RowKind::application, 0.3);
+    } while (base.A.cols() != 56);
+    QpSolver fresh(56, 112), eager(56, 112), lazy(56, 112);
+    for (int factor = 0; factor < 3; ++factor) {
+      Qp qp = perturbed(base, rng, 1e-3);
+      ASSERT_TRUE(eager.prepare(qp.H, qp.A, true));
+      ASSERT_TRUE(lazy.prepare(qp.H, qp.A, false));
+      for (int step = 0; step < 3; ++step) {
+        const Qp next = perturbed(base, rng, 1e-3);
+        qp.g = next.g;
+        qp.lower = next.lower;
+        qp.upper = next.upper;
+        ASSERT_EQ(solve(fresh, qp), QpStatus::optimal) << seed;
+        for (QpSolver* s : {&eager, &lazy}) {
+          ASSERT_EQ(
+              s->solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, 500, ppfc::QpReuse::factor_and_rows),
+              QpStatus::optimal);
+          for (int i = 0; i < 56; ++i) ASSERT_EQ(s->x()(i), fresh.x()(i)) << seed;
+          for (int i = 0; i < 112; ++i) {
+            ASSERT_EQ(s->multipliers()(i), fresh.multipliers()(i)) << seed;
+          }
+        }
+        active += lazy.active_count() > 0;
+      }
+    }
+  }
+  EXPECT_GT(active, 45);  // of 90 QPs: most need L^{-T}
+}
+
 // the counter sees allocations at all, so a zero below means something
 TEST(QpSolver, AllocationCounterSeesMallocAndNew) {
   if (!ppfc::test::kAllocationCounting) GTEST_SKIP() << "AddressSanitizer owns malloc here";

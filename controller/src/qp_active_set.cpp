@@ -54,6 +54,10 @@ void QpSolver::step_directions(const MatrixRef& A, int row, int side) {
       J_ = J0_;  // the active-set updates rotate J_: start again from L^{-T}
     } else {
       inverse_transposed_factor();
+      if (keep_inverse_) {  // a prepared factor's: for the next QP on it
+        J0_ = J_;
+        prepared_ = true;
+      }
     }
     factor_ready_ = true;
   }

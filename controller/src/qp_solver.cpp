@@ -173,6 +173,7 @@ bool QpSolver::factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse) 
   if (reuse != QpReuse::factor_and_rows || !factored_) {
     factored_ = false;
     prepared_ = false;
+    keep_inverse_ = false;
     L_ = H;
     if (!detail::cholesky_in_place(L_)) return false;
     factored_ = true;
@@ -181,11 +182,14 @@ bool QpSolver::factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse) 
   return true;
 }
 
-bool QpSolver::prepare(const MatrixRef& H, const MatrixRef& A) {
+bool QpSolver::prepare(const MatrixRef& H, const MatrixRef& A, bool with_inverse) {
   if (!factorise(H, A, QpReuse::rows)) return false;
-  inverse_transposed_factor();
-  J0_ = J_;
-  prepared_ = true;
+  keep_inverse_ = true;
+  if (with_inverse) {
+    inverse_transposed_factor();
+    J0_ = J_;
+    prepared_ = true;
+  }
   return true;
 }
 

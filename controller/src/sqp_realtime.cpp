@@ -32,9 +32,9 @@
 
 namespace ppfc {
 
-bool SqpSolver::prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu) {
+bool SqpSolver::prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, bool with_inverse) {
   f_at_mu_ = ocp_->cost_gradient(staged_, mu, ws_, grad_, &hessian_, &state_hessian_);
-  return std::isfinite(f_at_mu_) && qp_.prepare(hessian_, ocp_->constraint_matrix());
+  return std::isfinite(f_at_mu_) && qp_.prepare(hessian_, ocp_->constraint_matrix(), with_inverse);
 }
 
 bool SqpSolver::step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& mu) {
@@ -54,7 +54,7 @@ bool SqpSolver::prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> m
   staged_ = predicted;
   // Algorithm 1 along mu's predicted tool positions, then the QP's terms there
   ocp_->update_segments(staged_, mu, ws_);
-  prepared_ = prepare_qp(mu);
+  prepared_ = prepare_qp(mu, false);
   // the second iteration, when the first one's step changes the segments
   refreshed_ = prepared_ && step_changes_segments(mu);
   if (refreshed_) {
@@ -62,12 +62,12 @@ bool SqpSolver::prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> m
     k_posed_.col(0) = staged_.k_hat;
     mu = trial_;
     staged_.k_hat = probe_.k_hat;
-    prepared_ = prepare_qp(mu);
+    prepared_ = prepare_qp(mu, qp_.active_count() > 0);
     if (!prepared_) {  // no QP at the step's end: the first one's, prepared again
       mu = mu_prev_;
       staged_.k_hat = k_posed_.col(0);
       refreshed_ = false;
-      prepared_ = prepare_qp(mu);
+      prepared_ = prepare_qp(mu, false);
     }
   }
   preparation_time_s_ = clock_() - start;

@@ -61,17 +61,20 @@ class QpSolver {
   // the next solve() starts without the previous active set
   void clear_warm_start();
 
-  // H's factor, and what an active-set step needs of it, formed ahead of a
-  // solve() with QpReuse::factor_and_rows for the same H and A (the
-  // preparation of a real-time iteration); false when H is not positive
-  // definite
+  // H's factor, formed ahead of the solve()s with QpReuse::factor_and_rows
+  // for the same H and A (the preparation of a real-time iteration); false
+  // when H is not positive definite. What an active-set step needs of the
+  // factor, L^{-T} (about a third of a preparation's work when formed), is
+  // formed here when with_inverse, else by the first of those solve()s that
+  // makes a constraint active, and kept for the others
   bool prepare(const Eigen::Ref<const Eigen::MatrixXd>& H,
-               const Eigen::Ref<const Eigen::MatrixXd>& A);
+               const Eigen::Ref<const Eigen::MatrixXd>& A, bool with_inverse = true);
 
  private:
   bool factor_ready_ = false;  // J = L^{-T} formed for this solve
   bool factored_ = false;      // L holds a solve's H
   bool prepared_ = false;      // J0_ = L^{-T} for the L held (prepare())
+  bool keep_inverse_ = false;  // L is prepare()'s: J0_ keeps L^{-T} once formed
   bool rows_ready_ = false;    // row_norm_ and sparse_ hold a solve's A
   int n_, m_;
   Eigen::VectorXd x_, y_;

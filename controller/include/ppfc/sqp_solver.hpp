@@ -175,7 +175,8 @@ class SqpSolver {
   // mu for staged_'s segments; and whether the prepared QP's step for the
   // predicted x0 moves a stage onto another segment (then probe_ holds the
   // new sequence and trial_ the step's end)
-  bool prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu);
+  // (with_inverse: the factor's inverse too, QpSolver::prepare)
+  bool prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, bool with_inverse);
   bool step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& mu);
   // options_.max_qp_iterations, or the bound of the real-time modes
   int qp_iteration_cap() const;
