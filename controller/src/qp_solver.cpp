@@ -219,8 +219,12 @@ QpStatus QpSolver::add_violated(const MatrixRef& H, const VectorRef& g, const Ma
       continue;
     }
     const AddOutcome result = add_constraint(A, row, side, max_iterations);
-    // a skip leaves the active constraints exact, so it cannot repeat for long
-    if (result == AddOutcome::skipped && ++skipped <= m_) continue;
+    // a skip leaves the active constraints exact, so it cannot repeat for
+    // long; it costs what an iteration costs, so it counts against the bound
+    if (result == AddOutcome::skipped && ++skipped <= m_ &&
+        iterations_ + skipped < max_iterations) {
+      continue;
+    }
     if (result != AddOutcome::added) {
       write_multipliers();
       return result == AddOutcome::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;

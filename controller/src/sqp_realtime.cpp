@@ -51,6 +51,7 @@ bool SqpSolver::step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& m
 
 bool SqpSolver::prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> mu) {
   const double start = clock_();
+  stats_.qp_iterations = 0;  // the preparation's QP, counted in the feedback's stats
   staged_ = predicted;
   // Algorithm 1 along mu's predicted tool positions, then the QP's terms there
   ocp_->update_segments(staged_, mu, ws_);
@@ -70,6 +71,7 @@ bool SqpSolver::prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> m
       prepared_ = prepare_qp(mu, false);
     }
   }
+  preparation_qp_iterations_ = stats_.qp_iterations;
   preparation_time_s_ = clock_() - start;
   return prepared_;
 }
@@ -78,6 +80,7 @@ const SolveStats& SqpSolver::feedback(const OcpInput& measured, Eigen::Ref<Eigen
   const double start = clock_();
   stats_ = SolveStats{};
   stats_.status = SolveStatus::failed;
+  stats_.qp_iterations = preparation_qp_iterations_;
   if (prepared_) {
     prepared_ = false;
     // the gradient at the measured x0, to first order

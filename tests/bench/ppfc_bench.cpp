@@ -542,6 +542,10 @@ int main(int argc, char** argv) {
   int repeat = 3;
   double gap_threshold = 1e-6;
   app.add_option("--json", json_file, "write the summary as JSON");
+  std::string solves_file;
+  app.add_option("--solves", solves_file,
+                 "--modes: write every solve of every pass as CSV (mode, pass, instance, times, "
+                 "preempted, status, iterations)");
   app.add_option("--dump", dump_file, "write the instances, one JSON object per line");
   app.add_flag("--dump-only", dump_only, "stop after writing --dump, solve nothing");
   app.add_flag("--prototype", prototype,
@@ -677,6 +681,7 @@ int main(int argc, char** argv) {
       std::printf("%zu instances from %s, h_p = %d, n = %d, one core\n", instances.size(),
                   set.source.c_str(), ocp.horizon(), ocp.dof());
       bench::print_modes(runs, options.deadline_s, repeat);
+      if (!solves_file.empty()) bench::write_solves_csv(solves_file, runs, ids);
       if (!json_file.empty()) {
         std::ofstream(json_file) << bench::modes_json(runs, options.deadline_s, repeat).dump(2)
                                  << "\n";

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace ppfc::bench {
 
@@ -71,6 +72,9 @@ void pass(SqpSolver& solver, const std::vector<Instance>& instances, bool first,
     const ThreadClock after = thread_clock();
     run.cpu_us.push_back(after.cpu_us - before.cpu_us);
     run.preempted.push_back(after.switched > before.switched);
+    run.status.push_back(st.status);
+    run.sqp_iterations.push_back(st.sqp_iterations);
+    run.qp_iterations.push_back(st.qp_iterations);
     run.solve_us.push_back(1e6 * st.solve_time_s);
     run.feedback_us.push_back(1e6 * st.feedback_time_s);
     run.fastest_us[i] = std::min(run.fastest_us[i], 1e6 * st.solve_time_s);
@@ -173,6 +177,24 @@ void print_modes(const std::vector<ModeRun>& runs, double deadline_s, int repeat
                 percentile(r.cost_above, 1.0), percentile(r.gain_missed, 0.5),
                 percentile(r.gain_missed, 0.99));
   }
+}
+
+void write_solves_csv(const std::string& file, const std::vector<ModeRun>& runs,
+                      const std::vector<size_t>& ids) {
+  std::FILE* out = std::fopen(file.c_str(), "w");
+  if (!out) throw std::runtime_error("--solves: cannot write " + file);
+  std::fprintf(out,
+               "mode,pass,instance,solve_us,feedback_us,cpu_us,preempted,status,sqp_iterations,"
+               "qp_iterations\n");
+  for (const ModeRun& r : runs) {
+    for (size_t s = 0; s < r.solve_us.size(); ++s) {
+      const size_t pass = s / ids.size(), i = s % ids.size();
+      std::fprintf(out, "%s,%zu,%zu,%.3f,%.3f,%.3f,%d,%s,%d,%d\n", mode_name(r.mode), pass + 1,
+                   ids[i], r.solve_us[s], r.feedback_us[s], r.cpu_us[s], r.preempted[s] ? 1 : 0,
+                   to_string(r.status[s]), r.sqp_iterations[s], r.qp_iterations[s]);
+    }
+  }
+  std::fclose(out);
 }
 
 namespace {

@@ -31,6 +31,9 @@ struct ModeRun {
   // switched the thread out involuntarily during it (getrusage's ru_nivcsw)
   std::vector<double> cpu_us;
   std::vector<char> preempted;
+  // per solve of every pass: its status, SQP and QP iterations (all of its QPs')
+  std::vector<SolveStatus> status;
+  std::vector<int> sqp_iterations, qp_iterations;
   std::vector<double> fastest_us;   // per instance, the fastest pass
   std::vector<double> cost_above;   // J - J_converged, per instance (first pass)
   std::vector<double> gain_missed;  // that over J_warm - J_converged
@@ -53,6 +56,10 @@ std::vector<ModeRun> run_modes(const Ocp& ocp, const std::vector<Instance>& inst
                                const SolverOptions& options, int repeat);
 
 void print_modes(const std::vector<ModeRun>& runs, double deadline_s, int repeat);
+// every solve of every run as CSV: mode, pass, instance (its number in the
+// recorded run, ids), the times, preempted, status and iterations
+void write_solves_csv(const std::string& file, const std::vector<ModeRun>& runs,
+                      const std::vector<size_t>& ids);
 nlohmann::json modes_json(const std::vector<ModeRun>& runs, double deadline_s, int repeat);
 
 }  // namespace ppfc::bench

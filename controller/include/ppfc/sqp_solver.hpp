@@ -75,7 +75,7 @@ struct SolveStats {
   SolveStatus status = SolveStatus::converged;
   int outer_iterations = 0;
   int sqp_iterations = 0;
-  int qp_iterations = 0;
+  int qp_iterations = 0;  // of every QP of the solve (rti: the preparation's too)
   double cost = 0.0;
   // ||grad J(mu) - A^T y||_inf at the returned mu, with the last QP's
   // multipliers y, together with the largest constraint violation and
@@ -202,9 +202,10 @@ class SqpSolver {
   Eigen::VectorXd state_shift_;
   bool prepared_ = false;
   double preparation_time_s_ = 0.0;
-  OcpInput problem_;  // solve()'s input and the segment sequence it is at
-  OcpInput staged_;   // rti: the input prepare() prepared for
-  OcpInput probe_;    // the segment sequence of an SQP iterate, when segment_exit
+  int preparation_qp_iterations_ = 0;  // the feedback's stats count them too
+  OcpInput problem_;                   // solve()'s input and the segment sequence it is at
+  OcpInput staged_;                    // rti: the input prepare() prepared for
+  OcpInput probe_;                     // the segment sequence of an SQP iterate, when segment_exit
   // the segment sequences this solve's outer iterations posed, one per
   // column, the last one's last
   Eigen::MatrixXi k_posed_;
