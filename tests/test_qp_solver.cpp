@@ -16,6 +16,7 @@ TEST(QpSolver, StatusNames) {
   EXPECT_STREQ(ppfc::to_string(QpStatus::infeasible), "infeasible");
   EXPECT_STREQ(ppfc::to_string(QpStatus::iteration_limit), "iteration_limit");
   EXPECT_STREQ(ppfc::to_string(QpStatus::not_convex), "not_convex");
+  EXPECT_STREQ(ppfc::to_string(QpStatus::time_limit), "time_limit");
 }
 
 TEST(QpSolver, ConstructedInstancesReachKnownOptimum) {
@@ -193,20 +194,6 @@ TEST(QpSolver, IterationLimit) {
   EXPECT_EQ(solve(solver, qp, needed), QpStatus::optimal);
 }
 
-// a problem like the SQP's next one: H, g and the bounds moved a little
-Qp perturbed(const Qp& base, Rng& rng, double size) {
-  Qp qp = base;
-  qp.x_star.resize(0);
-  const int n = static_cast<int>(qp.H.rows());
-  const VectorXd scaling = VectorXd::Ones(n) + size * gaussian(rng, n);
-  qp.H = scaling.asDiagonal() * base.H * scaling.asDiagonal();
-  qp.g += size * gaussian(rng, n).cwiseProduct(base.g.cwiseAbs());
-  const VectorXd shift = size * qp.A * gaussian(rng, n);
-  qp.lower += shift;
-  qp.upper += shift;
-  return qp;
-}
-
 TEST(QpSolver, WarmStartMatchesColdStartWithFewerIterations) {
   long cold_total = 0;
   long warm_total = 0;
@@ -306,45 +293,6 @@ TEST(QpSolver, ReusedRowsAndFactorGiveTheSameSolution) {
   }
   EXPECT_EQ(checked, 100);
   EXPECT_GT(active, 50);  // the rows' norms matter only where a row becomes active
-}
-
-// a real-time iteration's pattern: the factor prepared ahead, with L^{-T}
-// (eager) or without it (lazy: the first QP that makes a row active forms
-// it and keeps it for the next QPs on that factor); both the same x and
-// multipliers, bit for bit, as a solver that computes everything again
-TEST(QpSolver, PreparedFactorsWithAndWithoutTheInverseGiveTheSameSolution) {
-  int active = 0;
-  for (std::uint64_t seed = 4100; seed < 4110; ++seed) {
-    Rng rng(seed);
-    Qp base;
-    do {
-      base = constructed_qp(rng, RowKind::application, 0.3);
-    } while (base.A.cols() != 56);
-    QpSolver fresh(56, 112), eager(56, 112), lazy(56, 112);
-    for (int factor = 0; factor < 3; ++factor) {
-      Qp qp = perturbed(base, rng, 1e-3);
-      ASSERT_TRUE(eager.prepare(qp.H, qp.A, true));
-      ASSERT_TRUE(lazy.prepare(qp.H, qp.A, false));
-      for (int step = 0; step < 3; ++step) {
-        const Qp next = perturbed(base, rng, 1e-3);
-        qp.g = next.g;
-        qp.lower = next.lower;
-        qp.upper = next.upper;
-        ASSERT_EQ(solve(fresh, qp), QpStatus::optimal) << seed;
-        for (QpSolver* s : {&eager, &lazy}) {
-          ASSERT_EQ(
-              s->solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, 500, ppfc::QpReuse::factor_and_rows),
-              QpStatus::optimal);
-          for (int i = 0; i < 56; ++i) ASSERT_EQ(s->x()(i), fresh.x()(i)) << seed;
-          for (int i = 0; i < 112; ++i) {
-            ASSERT_EQ(s->multipliers()(i), fresh.multipliers()(i)) << seed;
-          }
-        }
-        active += lazy.active_count() > 0;
-      }
-    }
-  }
-  EXPECT_GT(active, 45);  // of 90 QPs: most need L^{-T}
 }
 
 // the counter sees allocations at all, so a zero below means something

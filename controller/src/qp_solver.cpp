@@ -101,6 +101,8 @@ const char* to_string(QpStatus status) {
       return "iteration_limit";
     case QpStatus::not_convex:
       return "not_convex";
+    case QpStatus::time_limit:
+      return "time_limit";
   }
   return "unknown";
 }
@@ -227,7 +229,8 @@ QpStatus QpSolver::add_violated(const MatrixRef& H, const VectorRef& g, const Ma
     }
     if (result != AddOutcome::added) {
       write_multipliers();
-      return result == AddOutcome::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;
+      if (result == AddOutcome::infeasible) return QpStatus::infeasible;
+      return result == AddOutcome::time_limit ? QpStatus::time_limit : QpStatus::iteration_limit;
     }
   }
 
@@ -316,6 +319,7 @@ QpSolver::AddOutcome QpSolver::add_constraint(const MatrixRef& A, int row, int s
   double u_new = 0.0;
   for (bool first = true;; first = false) {
     if (iterations_ >= max_iterations) return AddOutcome::iteration_limit;
+    if (clock_ && clock_() > end_s_) return AddOutcome::time_limit;
     step_directions(A, row, side);
 
     // dual step length: the first active multiplier to reach zero (entries of

@@ -167,7 +167,9 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
     // the deadline keeps a feasible mu: the step from an infeasible one is taken
     if (out_of_time() || (feasible && past_deadline())) return SolveStatus::time_limit;
     ++stats_.sqp_iterations;
-    const QpStatus qp_status = step_qp(mu, reuse);
+    // the deadline cuts the QP too, rather than let it run past the deadline
+    // by its active-set iterations: mu (feasible) is then the answer
+    const QpStatus qp_status = step_qp(mu, reuse, feasible && options_.mode == SolveMode::deadline);
     if (qp_status != QpStatus::optimal) return qp_failure(qp_status);
     if (step_negligible(f) && feasible) return SolveStatus::converged;
 
@@ -213,12 +215,15 @@ SolveStatus SqpSolver::sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, b
 
 // the QP for the step d into step_: min 0.5 d^T H d + g^T d  s.t.
 // lower - A mu <= A d <= upper - A mu
-QpStatus SqpSolver::step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse) {
+QpStatus SqpSolver::step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse,
+                            bool by_deadline) {
   constraint_rows_.multiply(mu, constraint_values_);
   shifted_lower_ = lower_ - constraint_values_;
   shifted_upper_ = upper_ - constraint_values_;
+  if (by_deadline) qp_.set_time_limit(clock_, start_time_s_ + options_.deadline_s);
   const QpStatus status = qp_.solve(hessian_, grad_, ocp_->constraint_matrix(), shifted_lower_,
                                     shifted_upper_, qp_iteration_cap(), reuse);
+  qp_.set_time_limit(nullptr, 0.0);
   stats_.qp_iterations += qp_.iterations();
   if (status == QpStatus::optimal) step_ = qp_.x();
   return status;
@@ -226,6 +231,7 @@ QpStatus SqpSolver::step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse
 
 SolveStatus SqpSolver::qp_failure(QpStatus status) const {
   if (status == QpStatus::infeasible) return SolveStatus::infeasible;
+  if (status == QpStatus::time_limit) return SolveStatus::time_limit;  // from a feasible mu
   if (status == QpStatus::iteration_limit && options_.mode != SolveMode::converged) {
     return SolveStatus::qp_limit;
   }

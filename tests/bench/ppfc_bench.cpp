@@ -75,6 +75,18 @@ InstanceSet record_scenario(const std::string& file, const std::vector<std::stri
   return set;
 }
 
+// the same OCP with the robot's joint velocity limits times scale
+std::unique_ptr<Ocp> with_velocity_scale(const Ocp& ocp, const bench::RobotSource& robot,
+                                         double scale) {
+  LimitOverrides limits;
+  limits.q_min = ocp.model().q_min();
+  limits.q_max = ocp.model().q_max();
+  limits.qd_max = scale * ocp.model().qd_max();
+  RobotModel model =
+      RobotModel::from_urdf_file(robot.urdf, robot.base_link, robot.tool_link, limits);
+  return std::make_unique<Ocp>(std::move(model), ocp.path(), ocp.config());
+}
+
 InstanceSet record_closed_loop() {
   // a closed loop along a curved path through a 2 mm calibration error
   const test::CurvedPathCase c = test::calibrated_curved_path_case();
@@ -543,6 +555,11 @@ int main(int argc, char** argv) {
   double gap_threshold = 1e-6;
   app.add_option("--json", json_file, "write the summary as JSON");
   std::string solves_file;
+  double velocity_scale = 1.0;
+  app.add_option("--velocity-limit-scale", velocity_scale,
+                 "solve the instances with the robot's joint velocity limits times this (< 1: "
+                 "QPs with active rows, for the bounded QP's work)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--solves", solves_file,
                  "--modes: write every solve of every pass as CSV (mode, pass, instance, times, "
                  "preempted, status, iterations)");
@@ -634,6 +651,7 @@ int main(int argc, char** argv) {
     } else {
       set = record_scenario(scenario, sets, recording.emplace());
     }
+    if (velocity_scale != 1.0) set.ocp = with_velocity_scale(*set.ocp, set.robot, velocity_scale);
     // ids: each instance's number in the recorded run
     std::vector<size_t> ids = set.recorded_index;
     if (ids.empty()) {

@@ -232,6 +232,20 @@ inline void add_infeasible_row(Rng& rng, Qp& qp) {
   qp.upper[m] = kInf;
 }
 
+// a problem like the SQP's next one: H, g and the bounds moved a little
+inline Qp perturbed(const Qp& base, Rng& rng, double size) {
+  Qp qp = base;
+  qp.x_star.resize(0);
+  const int n = static_cast<int>(qp.H.rows());
+  const VectorXd scaling = VectorXd::Ones(n) + size * gaussian(rng, n);
+  qp.H = scaling.asDiagonal() * base.H * scaling.asDiagonal();
+  qp.g += size * gaussian(rng, n).cwiseProduct(base.g.cwiseAbs());
+  const VectorXd shift = size * qp.A * gaussian(rng, n);
+  qp.lower += shift;
+  qp.upper += shift;
+  return qp;
+}
+
 inline QpStatus solve(QpSolver& solver, const Qp& qp, int max_iterations = 500) {
   return solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, max_iterations);
 }

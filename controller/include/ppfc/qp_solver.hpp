@@ -4,7 +4,13 @@
 
 namespace ppfc {
 
-enum class QpStatus { optimal, infeasible, iteration_limit, not_convex };
+// time_limit: stopped before an active-set iteration that would have started
+// past the time limit (set_time_limit); x is not a solution
+enum class QpStatus { optimal, infeasible, iteration_limit, not_convex, time_limit };
+
+// seconds on a monotonic clock (SqpSolver's steady_clock_s unless a test
+// injects another)
+using Clock = double (*)();
 // What the caller guarantees is the same as in the previous solve():
 // rows: A (its row norms and nonzeros are kept); factor_and_rows: H and A
 // (the Cholesky factor too)
@@ -61,6 +67,14 @@ class QpSolver {
   // the next solve() starts without the previous active set
   void clear_warm_start();
 
+  // the next solve()s end as QpStatus::time_limit rather than start an
+  // active-set iteration after end_s on clock (a null clock: no limit, the
+  // default). A QP whose unconstrained minimum is feasible is never cut.
+  void set_time_limit(Clock clock, double end_s) {
+    clock_ = clock;
+    end_s_ = end_s;
+  }
+
   // H's factor, formed ahead of the solve()s with QpReuse::factor_and_rows
   // for the same H and A (the preparation of a real-time iteration); false
   // when H is not positive definite. What an active-set step needs of the
@@ -81,7 +95,9 @@ class QpSolver {
   int iterations_ = 0;
   int active_count_ = 0;
   // implementation workspace follows
-  enum class AddOutcome { added, skipped, infeasible, iteration_limit };
+  enum class AddOutcome { added, skipped, infeasible, iteration_limit, time_limit };
+  Clock clock_ = nullptr;
+  double end_s_ = 0.0;
   using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
   using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 

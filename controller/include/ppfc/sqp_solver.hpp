@@ -87,9 +87,9 @@ struct SolveStats {
   double preparation_time_s = 0.0, feedback_time_s = 0.0;
 };
 
-// seconds on a monotonic clock: what the solver times its phases, its time
-// cap and its deadline by (steady_clock_s unless a test injects another)
-using Clock = double (*)();
+// seconds on a monotonic clock (Clock, qp_solver.hpp): what the solver
+// times its phases, its time cap and its deadline by, unless a test injects
+// another clock
 double steady_clock_s();
 
 // Algorithm 2 around an SQP whose QP subproblems (Gauss-Newton model of (3),
@@ -154,7 +154,9 @@ class SqpSolver {
   // left_for_segments_) when an accepted step changes the segment sequence
   SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit);
   // the pieces of one SQP iteration (sqp_solver.cpp)
-  QpStatus step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse);
+  // (by_deadline: the QP stops at the deadline, QpSolver::set_time_limit)
+  QpStatus step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse,
+                   bool by_deadline = false);
   bool step_negligible(double f);
   bool line_search(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu, double f,
                    bool feasible, double& alpha, double& f_trial);
