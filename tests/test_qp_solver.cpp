@@ -200,10 +200,7 @@ TEST(QpSolver, WarmStartMatchesColdStartWithFewerIterations) {
   int solves = 0;
   for (std::uint64_t seed = 3000; seed < 3010; ++seed) {
     Rng rng(seed);
-    Qp base;
-    do {
-      base = constructed_qp(rng, RowKind::application, 0.3);
-    } while (base.A.cols() != 56);
+    const Qp base = constructed_qp_of_size(rng, RowKind::application, 0.3, 56);
     QpSolver cold(56, 112);
     QpSolver warm(56, 112);
     for (int step = 0; step < 30; ++step) {
@@ -257,10 +254,7 @@ TEST(QpSolver, ReusedRowsAndFactorGiveTheSameSolution) {
   int checked = 0, active = 0;
   for (std::uint64_t seed = 4000; seed < 4005; ++seed) {
     Rng rng(seed);
-    Qp base;
-    do {
-      base = constructed_qp(rng, RowKind::application, 0.3);
-    } while (base.A.cols() != 56);
+    const Qp base = constructed_qp_of_size(rng, RowKind::application, 0.3, 56);
     QpSolver fresh(56, 112), reusing(56, 112);
     Qp qp = perturbed(base, rng, 1e-3);
     for (int step = 0; step < 20; ++step) {
@@ -314,10 +308,7 @@ TEST(QpSolver, AllocationCounterSeesMallocAndNew) {
 
 TEST(QpSolver, SolveDoesNotAllocate) {
   Rng rng(4000);
-  Qp base;
-  do {
-    base = constructed_qp(rng, RowKind::mixed, 0.4);
-  } while (base.A.cols() != 56);
+  const Qp base = constructed_qp_of_size(rng, RowKind::mixed, 0.4, 56);
   std::vector<Qp> problems;
   for (int i = 0; i < 100; ++i) problems.push_back(perturbed(base, rng, 1e-2));
   problems[50].lower[3] = problems[50].upper[3] + 1.0;  // infeasible

@@ -41,10 +41,7 @@ TEST(SolverBounds, PreparedFactorsWithAndWithoutTheInverseGiveTheSameSolution) {
   int active = 0;
   for (std::uint64_t seed = 4100; seed < 4110; ++seed) {
     Rng rng(seed);
-    Qp base;
-    do {
-      base = constructed_qp(rng, RowKind::application, 0.3);
-    } while (base.A.cols() != 56);
+    const Qp base = constructed_qp_of_size(rng, RowKind::application, 0.3, 56);
     QpSolver fresh(56, 112), eager(56, 112), lazy(56, 112);
     for (int factor = 0; factor < 3; ++factor) {
       Qp qp = perturbed(base, rng, 1e-3);

@@ -174,6 +174,16 @@ inline Qp constructed_qp(Rng& rng, RowKind kind, double fraction) {
 
 // random unconstrained minimum and bounds around a random point (so
 // feasible), optimum unknown
+// constructed_qp drawn again until it has n variables (the application's
+// 56: 7 joints, 8 stages)
+inline Qp constructed_qp_of_size(Rng& rng, RowKind kind, double fraction, int n) {
+  Qp qp;
+  do {
+    qp = constructed_qp(rng, kind, fraction);
+  } while (qp.A.cols() != n);
+  return qp;
+}
+
 inline Qp plain_qp(Rng& rng, RowKind kind) {
   Qp qp;
   int n = 0;
