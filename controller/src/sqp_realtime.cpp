@@ -8,10 +8,15 @@
 // that gradient at the predicted x0 together with the Gauss-Newton model's
 // derivative of it by x0 (Ocp::cost_gradient's state_hessian), and the
 // feedback moves it to the measured x0 along that derivative: the QP acados
-// builds with x0 among its variables, condensed. The Hessian, its Cholesky
-// factor and the factor's inverse are the preparation's, so the feedback is
-// a matrix-vector product, the bounds and the QP's active-set iterations,
-// at most options().realtime_qp_iterations of them.
+// builds with x0 among its variables, condensed. The Hessian and its
+// Cholesky factor are the preparation's, so the feedback is a matrix-vector
+// product, the bounds and the QP's active-set iterations, at most
+// options().realtime_qp_iterations of them. The factor's inverse, which
+// those iterations start from, costs a third of a preparation and is needed
+// only by a QP with an active row (none on the nominal, spiral and figure
+// eight runs): the preparation's own QP forms it when it needs it, and the
+// feedback's reuses it; the second iteration's factor gets it ahead when
+// the first QP had active rows, since the feedback's QP then likely has too.
 //
 // The segment sequence. J is posed for a fixed K_hat (Algorithm 1 along the
 // warm start), and a step that carries a stage past its segment's end is
