@@ -16,6 +16,7 @@ TEST(QpSolver, StatusNames) {
   EXPECT_STREQ(ppfc::to_string(QpStatus::infeasible), "infeasible");
   EXPECT_STREQ(ppfc::to_string(QpStatus::iteration_limit), "iteration_limit");
   EXPECT_STREQ(ppfc::to_string(QpStatus::not_convex), "not_convex");
+  EXPECT_STREQ(ppfc::to_string(QpStatus::time_limit), "time_limit");
 }
 
 TEST(QpSolver, ConstructedInstancesReachKnownOptimum) {
@@ -193,30 +194,13 @@ TEST(QpSolver, IterationLimit) {
   EXPECT_EQ(solve(solver, qp, needed), QpStatus::optimal);
 }
 
-// a problem like the SQP's next one: H, g and the bounds moved a little
-Qp perturbed(const Qp& base, Rng& rng, double size) {
-  Qp qp = base;
-  qp.x_star.resize(0);
-  const int n = static_cast<int>(qp.H.rows());
-  const VectorXd scaling = VectorXd::Ones(n) + size * gaussian(rng, n);
-  qp.H = scaling.asDiagonal() * base.H * scaling.asDiagonal();
-  qp.g += size * gaussian(rng, n).cwiseProduct(base.g.cwiseAbs());
-  const VectorXd shift = size * qp.A * gaussian(rng, n);
-  qp.lower += shift;
-  qp.upper += shift;
-  return qp;
-}
-
 TEST(QpSolver, WarmStartMatchesColdStartWithFewerIterations) {
   long cold_total = 0;
   long warm_total = 0;
   int solves = 0;
   for (std::uint64_t seed = 3000; seed < 3010; ++seed) {
     Rng rng(seed);
-    Qp base;
-    do {
-      base = constructed_qp(rng, RowKind::application, 0.3);
-    } while (base.A.cols() != 56);
+    const Qp base = constructed_qp_of_size(rng, RowKind::application, 0.3, 56);
     QpSolver cold(56, 112);
     QpSolver warm(56, 112);
     for (int step = 0; step < 30; ++step) {
@@ -270,10 +254,7 @@ TEST(QpSolver, ReusedRowsAndFactorGiveTheSameSolution) {
   int checked = 0, active = 0;
   for (std::uint64_t seed = 4000; seed < 4005; ++seed) {
     Rng rng(seed);
-    Qp base;
-    do {
-      base = constructed_qp(rng, RowKind::application, 0.3);
-    } while (base.A.cols() != 56);
+    const Qp base = constructed_qp_of_size(rng, RowKind::application, 0.3, 56);
     QpSolver fresh(56, 112), reusing(56, 112);
     Qp qp = perturbed(base, rng, 1e-3);
     for (int step = 0; step < 20; ++step) {
@@ -327,10 +308,7 @@ TEST(QpSolver, AllocationCounterSeesMallocAndNew) {
 
 TEST(QpSolver, SolveDoesNotAllocate) {
   Rng rng(4000);
-  Qp base;
-  do {
-    base = constructed_qp(rng, RowKind::mixed, 0.4);
-  } while (base.A.cols() != 56);
+  const Qp base = constructed_qp_of_size(rng, RowKind::mixed, 0.4, 56);
   std::vector<Qp> problems;
   for (int i = 0; i < 100; ++i) problems.push_back(perturbed(base, rng, 1e-2));
   problems[50].lower[3] = problems[50].upper[3] + 1.0;  // infeasible

@@ -101,6 +101,8 @@ const char* to_string(QpStatus status) {
       return "iteration_limit";
     case QpStatus::not_convex:
       return "not_convex";
+    case QpStatus::time_limit:
+      return "time_limit";
   }
   return "unknown";
 }
@@ -173,6 +175,7 @@ bool QpSolver::factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse) 
   if (reuse != QpReuse::factor_and_rows || !factored_) {
     factored_ = false;
     prepared_ = false;
+    keep_inverse_ = false;
     L_ = H;
     if (!detail::cholesky_in_place(L_)) return false;
     factored_ = true;
@@ -181,11 +184,14 @@ bool QpSolver::factorise(const MatrixRef& H, const MatrixRef& A, QpReuse reuse) 
   return true;
 }
 
-bool QpSolver::prepare(const MatrixRef& H, const MatrixRef& A) {
+bool QpSolver::prepare(const MatrixRef& H, const MatrixRef& A, bool with_inverse) {
   if (!factorise(H, A, QpReuse::rows)) return false;
-  inverse_transposed_factor();
-  J0_ = J_;
-  prepared_ = true;
+  keep_inverse_ = true;
+  if (with_inverse) {
+    inverse_transposed_factor();
+    J0_ = J_;
+    prepared_ = true;
+  }
   return true;
 }
 
@@ -215,11 +221,16 @@ QpStatus QpSolver::add_violated(const MatrixRef& H, const VectorRef& g, const Ma
       continue;
     }
     const AddOutcome result = add_constraint(A, row, side, max_iterations);
-    // a skip leaves the active constraints exact, so it cannot repeat for long
-    if (result == AddOutcome::skipped && ++skipped <= m_) continue;
+    // a skip leaves the active constraints exact, so it cannot repeat for
+    // long; it costs what an iteration costs, so it counts against the bound
+    if (result == AddOutcome::skipped && ++skipped <= m_ &&
+        iterations_ + skipped < max_iterations) {
+      continue;
+    }
     if (result != AddOutcome::added) {
       write_multipliers();
-      return result == AddOutcome::infeasible ? QpStatus::infeasible : QpStatus::iteration_limit;
+      if (result == AddOutcome::infeasible) return QpStatus::infeasible;
+      return result == AddOutcome::time_limit ? QpStatus::time_limit : QpStatus::iteration_limit;
     }
   }
 
@@ -308,6 +319,7 @@ QpSolver::AddOutcome QpSolver::add_constraint(const MatrixRef& A, int row, int s
   double u_new = 0.0;
   for (bool first = true;; first = false) {
     if (iterations_ >= max_iterations) return AddOutcome::iteration_limit;
+    if (clock_ && clock_() > end_s_) return AddOutcome::time_limit;
     step_directions(A, row, side);
 
     // dual step length: the first active multiplier to reach zero (entries of

@@ -8,10 +8,15 @@
 // that gradient at the predicted x0 together with the Gauss-Newton model's
 // derivative of it by x0 (Ocp::cost_gradient's state_hessian), and the
 // feedback moves it to the measured x0 along that derivative: the QP acados
-// builds with x0 among its variables, condensed. The Hessian, its Cholesky
-// factor and the factor's inverse are the preparation's, so the feedback is
-// a matrix-vector product, the bounds and the QP's active-set iterations,
-// at most options().realtime_qp_iterations of them.
+// builds with x0 among its variables, condensed. The Hessian and its
+// Cholesky factor are the preparation's, so the feedback is a matrix-vector
+// product, the bounds and the QP's active-set iterations, at most
+// options().realtime_qp_iterations of them. The factor's inverse, which
+// those iterations start from, costs a third of a preparation and is needed
+// only by a QP with an active row (none on the nominal, spiral and figure
+// eight runs): the preparation's own QP forms it when it needs it, and the
+// feedback's reuses it; the second iteration's factor gets it ahead when
+// the first QP had active rows, since the feedback's QP then likely has too.
 //
 // The segment sequence. J is posed for a fixed K_hat (Algorithm 1 along the
 // warm start), and a step that carries a stage past its segment's end is
@@ -32,9 +37,9 @@
 
 namespace ppfc {
 
-bool SqpSolver::prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu) {
+bool SqpSolver::prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, bool with_inverse) {
   f_at_mu_ = ocp_->cost_gradient(staged_, mu, ws_, grad_, &hessian_, &state_hessian_);
-  return std::isfinite(f_at_mu_) && qp_.prepare(hessian_, ocp_->constraint_matrix());
+  return std::isfinite(f_at_mu_) && qp_.prepare(hessian_, ocp_->constraint_matrix(), with_inverse);
 }
 
 bool SqpSolver::step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& mu) {
@@ -51,10 +56,11 @@ bool SqpSolver::step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& m
 
 bool SqpSolver::prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> mu) {
   const double start = clock_();
+  stats_.qp_iterations = 0;  // the preparation's QP, counted in the feedback's stats
   staged_ = predicted;
   // Algorithm 1 along mu's predicted tool positions, then the QP's terms there
   ocp_->update_segments(staged_, mu, ws_);
-  prepared_ = prepare_qp(mu);
+  prepared_ = prepare_qp(mu, false);
   // the second iteration, when the first one's step changes the segments
   refreshed_ = prepared_ && step_changes_segments(mu);
   if (refreshed_) {
@@ -62,14 +68,15 @@ bool SqpSolver::prepare(const OcpInput& predicted, Eigen::Ref<Eigen::VectorXd> m
     k_posed_.col(0) = staged_.k_hat;
     mu = trial_;
     staged_.k_hat = probe_.k_hat;
-    prepared_ = prepare_qp(mu);
+    prepared_ = prepare_qp(mu, qp_.active_count() > 0);
     if (!prepared_) {  // no QP at the step's end: the first one's, prepared again
       mu = mu_prev_;
       staged_.k_hat = k_posed_.col(0);
       refreshed_ = false;
-      prepared_ = prepare_qp(mu);
+      prepared_ = prepare_qp(mu, false);
     }
   }
+  preparation_qp_iterations_ = stats_.qp_iterations;
   preparation_time_s_ = clock_() - start;
   return prepared_;
 }
@@ -78,6 +85,7 @@ const SolveStats& SqpSolver::feedback(const OcpInput& measured, Eigen::Ref<Eigen
   const double start = clock_();
   stats_ = SolveStats{};
   stats_.status = SolveStatus::failed;
+  stats_.qp_iterations = preparation_qp_iterations_;
   if (prepared_) {
     prepared_ = false;
     // the gradient at the measured x0, to first order

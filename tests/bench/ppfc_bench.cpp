@@ -75,6 +75,18 @@ InstanceSet record_scenario(const std::string& file, const std::vector<std::stri
   return set;
 }
 
+// the same OCP with the robot's joint velocity limits times scale
+std::unique_ptr<Ocp> with_velocity_scale(const Ocp& ocp, const bench::RobotSource& robot,
+                                         double scale) {
+  LimitOverrides limits;
+  limits.q_min = ocp.model().q_min();
+  limits.q_max = ocp.model().q_max();
+  limits.qd_max = scale * ocp.model().qd_max();
+  RobotModel model =
+      RobotModel::from_urdf_file(robot.urdf, robot.base_link, robot.tool_link, limits);
+  return std::make_unique<Ocp>(std::move(model), ocp.path(), ocp.config());
+}
+
 InstanceSet record_closed_loop() {
   // a closed loop along a curved path through a 2 mm calibration error
   const test::CurvedPathCase c = test::calibrated_curved_path_case();
@@ -542,6 +554,15 @@ int main(int argc, char** argv) {
   int repeat = 3;
   double gap_threshold = 1e-6;
   app.add_option("--json", json_file, "write the summary as JSON");
+  std::string solves_file;
+  double velocity_scale = 1.0;
+  app.add_option("--velocity-limit-scale", velocity_scale,
+                 "solve the instances with the robot's joint velocity limits times this (< 1: "
+                 "QPs with active rows, for the bounded QP's work)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--solves", solves_file,
+                 "--modes: write every solve of every pass as CSV (mode, pass, instance, times, "
+                 "preempted, status, iterations)");
   app.add_option("--dump", dump_file, "write the instances, one JSON object per line");
   app.add_flag("--dump-only", dump_only, "stop after writing --dump, solve nothing");
   app.add_flag("--prototype", prototype,
@@ -630,6 +651,7 @@ int main(int argc, char** argv) {
     } else {
       set = record_scenario(scenario, sets, recording.emplace());
     }
+    if (velocity_scale != 1.0) set.ocp = with_velocity_scale(*set.ocp, set.robot, velocity_scale);
     // ids: each instance's number in the recorded run
     std::vector<size_t> ids = set.recorded_index;
     if (ids.empty()) {
@@ -677,6 +699,7 @@ int main(int argc, char** argv) {
       std::printf("%zu instances from %s, h_p = %d, n = %d, one core\n", instances.size(),
                   set.source.c_str(), ocp.horizon(), ocp.dof());
       bench::print_modes(runs, options.deadline_s, repeat);
+      if (!solves_file.empty()) bench::write_solves_csv(solves_file, runs, ids);
       if (!json_file.empty()) {
         std::ofstream(json_file) << bench::modes_json(runs, options.deadline_s, repeat).dump(2)
                                  << "\n";

@@ -174,6 +174,16 @@ inline Qp constructed_qp(Rng& rng, RowKind kind, double fraction) {
 
 // random unconstrained minimum and bounds around a random point (so
 // feasible), optimum unknown
+// constructed_qp drawn again until it has n variables (the application's
+// 56: 7 joints, 8 stages)
+inline Qp constructed_qp_of_size(Rng& rng, RowKind kind, double fraction, int n) {
+  Qp qp;
+  do {
+    qp = constructed_qp(rng, kind, fraction);
+  } while (qp.A.cols() != n);
+  return qp;
+}
+
 inline Qp plain_qp(Rng& rng, RowKind kind) {
   Qp qp;
   int n = 0;
@@ -230,6 +240,20 @@ inline void add_infeasible_row(Rng& rng, Qp& qp) {
   if (qp.A.row(m).norm() == 0.0) qp.A.row(m) = gaussian(rng, n).transpose();
   qp.lower[m] = -sum + 1e-3 * qp.A.row(m).norm();
   qp.upper[m] = kInf;
+}
+
+// a problem like the SQP's next one: H, g and the bounds moved a little
+inline Qp perturbed(const Qp& base, Rng& rng, double size) {
+  Qp qp = base;
+  qp.x_star.resize(0);
+  const int n = static_cast<int>(qp.H.rows());
+  const VectorXd scaling = VectorXd::Ones(n) + size * gaussian(rng, n);
+  qp.H = scaling.asDiagonal() * base.H * scaling.asDiagonal();
+  qp.g += size * gaussian(rng, n).cwiseProduct(base.g.cwiseAbs());
+  const VectorXd shift = size * qp.A * gaussian(rng, n);
+  qp.lower += shift;
+  qp.upper += shift;
+  return qp;
 }
 
 inline QpStatus solve(QpSolver& solver, const Qp& qp, int max_iterations = 500) {

@@ -75,7 +75,7 @@ struct SolveStats {
   SolveStatus status = SolveStatus::converged;
   int outer_iterations = 0;
   int sqp_iterations = 0;
-  int qp_iterations = 0;
+  int qp_iterations = 0;  // of every QP of the solve (rti: the preparation's too)
   double cost = 0.0;
   // ||grad J(mu) - A^T y||_inf at the returned mu, with the last QP's
   // multipliers y, together with the largest constraint violation and
@@ -87,9 +87,9 @@ struct SolveStats {
   double preparation_time_s = 0.0, feedback_time_s = 0.0;
 };
 
-// seconds on a monotonic clock: what the solver times its phases, its time
-// cap and its deadline by (steady_clock_s unless a test injects another)
-using Clock = double (*)();
+// seconds on a monotonic clock (Clock, qp_solver.hpp): what the solver
+// times its phases, its time cap and its deadline by, unless a test injects
+// another clock
 double steady_clock_s();
 
 // Algorithm 2 around an SQP whose QP subproblems (Gauss-Newton model of (3),
@@ -154,7 +154,9 @@ class SqpSolver {
   // left_for_segments_) when an accepted step changes the segment sequence
   SolveStatus sqp(const OcpInput& in, Eigen::Ref<Eigen::VectorXd> mu, bool segment_exit);
   // the pieces of one SQP iteration (sqp_solver.cpp)
-  QpStatus step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse);
+  // (by_deadline: the QP stops at the deadline, QpSolver::set_time_limit)
+  QpStatus step_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, QpReuse reuse,
+                   bool by_deadline = false);
   bool step_negligible(double f);
   bool line_search(const OcpInput& in, const Eigen::Ref<const Eigen::VectorXd>& mu, double f,
                    bool feasible, double& alpha, double& f_trial);
@@ -175,7 +177,8 @@ class SqpSolver {
   // mu for staged_'s segments; and whether the prepared QP's step for the
   // predicted x0 moves a stage onto another segment (then probe_ holds the
   // new sequence and trial_ the step's end)
-  bool prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu);
+  // (with_inverse: the factor's inverse too, QpSolver::prepare)
+  bool prepare_qp(const Eigen::Ref<const Eigen::VectorXd>& mu, bool with_inverse);
   bool step_changes_segments(const Eigen::Ref<const Eigen::VectorXd>& mu);
   // options_.max_qp_iterations, or the bound of the real-time modes
   int qp_iteration_cap() const;
@@ -201,9 +204,10 @@ class SqpSolver {
   Eigen::VectorXd state_shift_;
   bool prepared_ = false;
   double preparation_time_s_ = 0.0;
-  OcpInput problem_;  // solve()'s input and the segment sequence it is at
-  OcpInput staged_;   // rti: the input prepare() prepared for
-  OcpInput probe_;    // the segment sequence of an SQP iterate, when segment_exit
+  int preparation_qp_iterations_ = 0;  // the feedback's stats count them too
+  OcpInput problem_;                   // solve()'s input and the segment sequence it is at
+  OcpInput staged_;                    // rti: the input prepare() prepared for
+  OcpInput probe_;                     // the segment sequence of an SQP iterate, when segment_exit
   // the segment sequences this solve's outer iterations posed, one per
   // column, the last one's last
   Eigen::MatrixXi k_posed_;
