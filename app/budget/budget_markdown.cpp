@@ -18,6 +18,24 @@ bool any_row_ran(const StudyRows& rows) {
 
 std::string signed_text(double v) { return (v >= 0 ? "+" : "") + number_text(v); }
 
+// a wound filled in layers: how flush it ended, after the tables asked for
+std::vector<BudgetMetric> with_fill(const StudyRows& rows, std::vector<BudgetMetric> metrics) {
+  const bool filled = std::any_of(rows.rows.begin(), rows.rows.end(), [](const StudyRow& r) {
+    return r.metrics && r.metrics->fill_volume_ratio > 0.0;
+  });
+  if (!filled) return metrics;
+  using M = MetricId;
+  for (const BudgetMetric m : {BudgetMetric{M::fill_rms_error_mm},
+                               {M::fill_within_fraction},
+                               {M::fill_under_fraction},
+                               {M::fill_over_fraction},
+                               {M::fill_volume_ratio, false, false},
+                               {M::fill_rms_floor_mm}}) {
+    metrics.push_back(m);
+  }
+  return metrics;
+}
+
 // below an attributed table: the dominant source, and the sources' increments
 // (how much worse than none each source's mean is) against all's
 void attribution(std::ostringstream& md, const RunGroups& g, const BudgetMetric& metric) {
@@ -63,7 +81,8 @@ void attribution(std::ostringstream& md, const RunGroups& g, const BudgetMetric&
 void metric_table(std::ostringstream& md, const StudyRows& rows, const RunGroups& g,
                   const BudgetMetric& metric) {
   const MetricFacts& facts = app::metric(metric.id);
-  md << "## " << metric_title(facts) << (metric.attributed ? "" : ", the robot's view") << "\n\n";
+  const bool robot = !metric.attributed && metric.robot_view;
+  md << "## " << metric_title(facts) << (robot ? ", the robot's view" : "") << "\n\n";
   if (!any_row_ran(rows)) {
     md << "`" << facts.name << "` is not in these runs' metrics.json.\n\n";
     return;
@@ -113,7 +132,7 @@ std::string budget_markdown(const StudyRows& rows, const std::vector<BudgetMetri
      << "Each cell: the mean over the seeds, and the worst seed in brackets (the largest; the "
      << "smallest where higher is better). A source's increment: its mean minus none's (none's "
      << "minus its own where higher is better; `ppfc-sim metrics` says which).\n\n";
-  for (const BudgetMetric& metric : metrics) metric_table(md, rows, g, metric);
+  for (const BudgetMetric& metric : with_fill(rows, metrics)) metric_table(md, rows, g, metric);
 
   md << "## Runs\n\n";
   for (const std::string& c : g.controllers) {

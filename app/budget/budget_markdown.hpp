@@ -17,6 +17,9 @@ struct BudgetMetric {
   // sources' increments add up to all's (the skin-frame truth metrics); the
   // others are the robot's view, for contrast
   bool attributed = true;
+  // a truth metric with no better direction (a volume ratio): not
+  // attributed, and not the robot's view either
+  bool robot_view = true;
 };
 
 // the skin-frame truth metrics (attributed), then, for contrast, the robot's
@@ -31,6 +34,9 @@ const std::vector<BudgetMetric>& budget_metrics();
 // root-sum-square of those increments beside all's; then per controller the
 // runs completed and the totals of nozzle contacts and limit violations.
 // Without a row that ran, a metric gets a line saying so instead of its table.
+// A wound filled in layers (fill_volume_ratio above 0 in a row) gets the
+// fill's tables after them: fill rms, within, under and over, the volume
+// ratio (not attributed) and the perfect controller's floor.
 std::string budget_markdown(const StudyRows& rows, const std::vector<BudgetMetric>& metrics,
                             const std::string& preset);
 
