@@ -57,6 +57,7 @@ double centre_error(const ScannedForearm& f) {
 TEST(ScanWound, AQuadricKeepsTheWoundsDepthWhereAPlaneFlattensIt) {
   const std::vector<std::string> free = {"scan.noise_std_mm=0"};
   std::vector<std::string> plane = free, quadric = free;
+  plane.push_back("scan.fit=plane");
   quadric.push_back("scan.fit=quadric");
   const double by_plane = centre_error(scanned(1, plane));
   const double by_quadric = centre_error(scanned(1, quadric));

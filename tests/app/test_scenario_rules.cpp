@@ -188,8 +188,9 @@ TEST_F(ScenarioTest, OverrideErrors) {
   EXPECT_EQ(error_of("seed: 1\n", {"path={pattern: spiral, colour: red}"}),
             "--set: key 'path.colour': unknown key, expected one of pattern, area_mm2, "
             "line_spacing_mm, point_spacing_mm, speed_mm_s, centre_mm, approach_clearance_mm, "
-            "region, wound_threshold_mm, outline_file, infill, perimeters, infill_angle_deg, "
-            "source, gcode_file, gcode_origin_mm, gcode_feed_rate, travel_clearance_mm, "
+            "region, wound_threshold_mm, wound_grid_mm, wound_smoothing_mm, outline_file, infill, "
+            "perimeters, infill_angle_deg, source, gcode_file, gcode_origin_mm, gcode_feed_rate, "
+            "travel_clearance_mm, "
             "min_piece_length_mm");
   // a cross-field error caused by --set names --set
   EXPECT_EQ(error_of("path:\n  point_spacing_mm: 0.5\n", {"path.line_spacing_mm=0.4"}),
