@@ -11,6 +11,7 @@
 #include "run/world.hpp"
 #include "surface/skin.hpp"
 #include "surface/surface_query.hpp"
+#include "toolpath/polygons.hpp"
 
 namespace ppfc::app {
 
@@ -31,8 +32,9 @@ std::vector<double> intact_heights(const World& w, const DepositedSurface& surfa
 // true skin's at rest, the calibration error being what moves the print)
 NodeMask region_mask(const GridGeometry& g, const PrintRegion& region) {
   NodeMask mask(g.size(), 0);
+  const AreaTest within(region.loops);
   for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) mask[g.index(i, j)] = region.contains(g.node(i, j)) ? 1 : 0;
+    for (int i = 0; i < g.nx; ++i) mask[g.index(i, j)] = within.contains(g.node(i, j)) ? 1 : 0;
   }
   return mask;
 }

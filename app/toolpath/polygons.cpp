@@ -97,16 +97,44 @@ std::vector<Polyline2> clip_lines(const std::vector<Polyline2>& lines, const Pol
   return out;
 }
 
-bool inside(const Polygons& area, const Eigen::Vector2d& p) {
-  const ClipperLib::IntPoint q(std::llround(kScale * p.x()), std::llround(kScale * p.y()));
+namespace {
+
+ClipperLib::IntPoint clipper_point(const Eigen::Vector2d& p) {
+  return {std::llround(kScale * p.x()), std::llround(kScale * p.y())};
+}
+
+// the winding test of q over loops already converted, each with its orientation
+bool winding_inside(const ClipperLib::Paths& paths, const std::vector<char>& positive,
+                    const ClipperLib::IntPoint& q) {
   int winding = 0;
-  for (const Polyline2& loop : area) {
-    const ClipperLib::Path path = to_path(loop);
-    const int where = ClipperLib::PointInPolygon(q, path);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const int where = ClipperLib::PointInPolygon(q, paths[i]);
     if (where < 0) return true;  // on the boundary
-    if (where > 0) winding += ClipperLib::Orientation(path) ? 1 : -1;
+    if (where > 0) winding += positive[i] ? 1 : -1;
   }
   return winding != 0;
+}
+
+}  // namespace
+
+bool inside(const Polygons& area, const Eigen::Vector2d& p) { return AreaTest(area).contains(p); }
+
+struct AreaTest::Loops {
+  ClipperLib::Paths paths;
+  std::vector<char> positive;
+};
+
+AreaTest::AreaTest(const Polygons& area) : loops_(std::make_unique<Loops>()) {
+  for (const Polyline2& loop : area) {
+    loops_->paths.push_back(to_path(loop));
+    loops_->positive.push_back(ClipperLib::Orientation(loops_->paths.back()) ? 1 : 0);
+  }
+}
+
+AreaTest::~AreaTest() = default;
+
+bool AreaTest::contains(const Eigen::Vector2d& p) const {
+  return winding_inside(loops_->paths, loops_->positive, clipper_point(p));
 }
 
 double polygons_area(const Polygons& area) {

@@ -7,6 +7,7 @@
 // clockwise.
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 namespace ppfc::app {
@@ -31,6 +32,19 @@ Polygons offset_planar(const Polygons& area, double delta, double tolerance);
 std::vector<Polyline2> clip_lines(const std::vector<Polyline2>& lines, const Polygons& area);
 // inside the area (winding not zero); points on the boundary count as inside
 bool inside(const Polygons& area, const Eigen::Vector2d& p);
+// the same test for many points of one area: its loops converted once
+class AreaTest {
+ public:
+  explicit AreaTest(const Polygons& area);
+  ~AreaTest();
+  AreaTest(const AreaTest&) = delete;
+  AreaTest& operator=(const AreaTest&) = delete;
+  bool contains(const Eigen::Vector2d& p) const;
+
+ private:
+  struct Loops;
+  std::unique_ptr<Loops> loops_;
+};
 // the area's total (outer loops minus holes), m^2
 double polygons_area(const Polygons& area);
 // the area inside both (winding not zero in each), as outer loops and holes

@@ -98,8 +98,9 @@ constexpr double kTrueOffset = 0.9;
 bool true_offset(const Polyline2& loop, const Polygons& area,
                  const std::vector<PolylineDistance>& edges, double distance,
                  const SkinChart& chart) {
+  const AreaTest within(area);
   for (Eigen::Index i = 0; i < loop.cols(); ++i) {
-    if (!inside(area, loop.col(i))) return false;
+    if (!within.contains(loop.col(i))) return false;
     const std::optional<ChartPoint> p = chart.at(loop.col(i));
     if (!p) return false;
     for (const PolylineDistance& e : edges) {
