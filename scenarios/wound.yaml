@@ -6,11 +6,22 @@
 # the skin, in pieces with travel between them. Everything else is the
 # paper's world (nominal.yaml's defaults: Table I, h_d 0.8 mm, the 2 mm
 # calibration error, 6 mm/s). `ppfc-sim keys` lists the path.* keys.
+#
+# On a camera's scan (scan.enabled, e.g. under scenarios/realism/lab.yaml):
+# a quadric through each sample's neighbours, and the finder's heights
+# smoothed over 1.4 mm on a 1 mm grid, as in wound_fill.yaml (why, there).
+# Under the lab preset, seeds 3 and 7: no wound found as read; found with
+# these, 0.74 and 0.37 mm rms from the exact skin's edge. No scan in the
+# paper's world: nothing here changes it.
 
 name: wound
+scan:
+  fit: quadric
 path:
   region: wound
   wound_threshold_mm: 0.3
+  wound_grid_mm: 1.0
+  wound_smoothing_mm: 1.4
   infill: contour_zigzag
   perimeters: 1
   infill_angle_deg: 0.0
