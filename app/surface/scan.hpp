@@ -22,7 +22,12 @@
 // the camera; the sample is moved onto its plane (a degree-1 moving
 // least-squares projection). This smooths positions and normals alike, and
 // biases the points inward by about r^2 / (4 R) on a surface curved with
-// radius R both ways (r^2 / (8 R) across a cylinder). The grid's cells whose
+// radius R both ways (r^2 / (8 R) across a cylinder). With scan.fit quadric
+// the sample goes instead onto the least-squares quadric over that plane
+// through the same neighbours (w = a + b u + c v + d u^2 + e u v + f v^2 in
+// the plane's frame, the node at its centre; the plane where six
+// coefficients are not determined): no bias where the skin is a quadric on
+// the fit's scale, a noise about twice the plane's. The grid's cells whose
 // four corners have planes become two triangles each.
 //
 // Sources: the depth error of stereo or structured light grows as
