@@ -27,7 +27,7 @@
 // through the same neighbours (w = a + b u + c v + d u^2 + e u v + f v^2 in
 // the plane's frame, the node at its centre; the plane where six
 // coefficients are not determined): no bias where the skin is a quadric on
-// the fit's scale, a noise about twice the plane's. The grid's cells whose
+// the fit's scale, at the cost of more noise. The grid's cells whose
 // four corners have planes become two triangles each.
 //
 // Sources: the depth error of stereo or structured light grows as
