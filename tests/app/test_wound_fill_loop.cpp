@@ -53,8 +53,8 @@ const WoundFillRun& wound_fill_run() {
   return run;
 }
 
-TEST(WoundFillLoop, FillsTheWoundWithoutContactAndKeepsItsVolume) {
-  const WoundFillRun& r = wound_fill_run();
+// the run fills the wound without contact and keeps its volume
+void check_fill_and_volume(const WoundFillRun& r) {
   const RunMetrics& m = r.result.metrics;
   ASSERT_EQ(m.outcome, Outcome::completed);
   std::printf(
@@ -82,8 +82,8 @@ Eigen::Vector2d calibration_shift(const World& w) {
   return (frame.linear().transpose() * (w.calibration_error * centre - centre)).head<2>();
 }
 
-TEST(WoundFillLoop, ThePrintReachesTheFloorTheCalibrationErrorsShiftSets) {
-  const WoundFillRun& r = wound_fill_run();
+// the print reaches the floor the calibration error's shift sets
+void check_floor(const WoundFillRun& r) {
   const RunMetrics& m = r.result.metrics;
   const SkinParams& skin = r.scenario.skin;
   const double h = r.scenario.layers.height_mm, band = 0.15;
@@ -126,8 +126,8 @@ TEST(WoundFillLoop, ThePrintReachesTheFloorTheCalibrationErrorsShiftSets) {
   EXPECT_NEAR(std::sqrt(printed / nodes), m.fill_rms_error_mm, 0.02 * m.fill_rms_error_mm);
 }
 
-TEST(WoundFillLoop, TheSectionHoldsEveryLayersTopAndEndsAtTheFillsTop) {
-  const WoundFillRun& r = wound_fill_run();
+// the section holds every layer's top and ends at the fill's top
+void check_section(const WoundFillRun& r) {
   const std::optional<FillMap> fill = load_fill(r.dir);
   ASSERT_TRUE(fill);
   const FillSection& s = fill->section;
@@ -146,6 +146,23 @@ TEST(WoundFillLoop, TheSectionHoldsEveryLayersTopAndEndsAtTheFillsTop) {
     if (std::abs(s.x[i]) < std::abs(s.x[centre])) centre = i;
   }
   EXPECT_NEAR((s.tops[2][centre] - s.skin[centre]) * 1e3, 0.9, 0.05);
+}
+
+// one closed-loop run (49 s under ASan), three checks of it
+TEST(WoundFillLoop, FillsTheWoundAtTheFloorTheCalibrationErrorsShiftSets) {
+  const WoundFillRun& r = wound_fill_run();
+  {
+    SCOPED_TRACE("the fill and its volume");
+    check_fill_and_volume(r);
+  }
+  {
+    SCOPED_TRACE("the floor");
+    check_floor(r);
+  }
+  {
+    SCOPED_TRACE("the section");
+    check_section(r);
+  }
 }
 
 }  // namespace
