@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "folder/run_files.hpp"
 #include "ppfc/error.hpp"
@@ -16,13 +17,6 @@ constexpr double kMm = 1e3;
 
 std::string layer_column(std::size_t layer) { return "layer_" + std::to_string(layer + 1) + "_mm"; }
 
-std::string header_line(const std::vector<std::string>& columns) {
-  CsvLine line;
-  std::string out;
-  line.texts(columns).append_to(out);
-  return out;
-}
-
 // the layer columns of fill_section.csv, in order: layer_1_mm, layer_2_mm, ...
 std::size_t layer_columns(const CsvFile& file) {
   std::size_t n = 0;
@@ -33,7 +27,7 @@ std::size_t layer_columns(const CsvFile& file) {
 }  // namespace
 
 std::string fill_csv(const FillMap& fill) {
-  std::string out = header_line({"x_mm", "y_mm", "skin_mm", "intact_mm", "top_mm", "error_mm"});
+  std::string out = header({"x_mm", "y_mm", "skin_mm", "intact_mm", "top_mm", "error_mm"});
   CsvLine line;
   for (const FillNode& n : fill.nodes) {
     line.number(n.x * kMm).number(n.y * kMm).number(n.skin * kMm).number(n.intact * kMm);
@@ -46,7 +40,7 @@ std::string fill_csv(const FillMap& fill) {
 std::string fill_section_csv(const FillSection& s) {
   std::vector<std::string> columns = {"x_mm", "y_mm", "skin_mm", "intact_mm"};
   for (std::size_t l = 0; l < s.tops.size(); ++l) columns.push_back(layer_column(l));
-  std::string out = header_line(columns);
+  std::string out = header(columns);
   CsvLine line;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     line.number(s.x[i] * kMm).number(s.y * kMm).number(s.skin[i] * kMm).number(s.intact[i] * kMm);
@@ -76,6 +70,8 @@ FillMap read_fill(const CsvFile& nodes, const CsvFile& section) {
   const std::size_t layers = layer_columns(section);
   const int sx = section.column("x_mm"), sy = section.column("y_mm");
   const int ss = section.column("skin_mm"), si = section.column("intact_mm");
+  std::vector<int> tops(layers);
+  for (std::size_t l = 0; l < layers; ++l) tops[l] = section.column(layer_column(l));
   FillSection& s = f.section;
   s.tops.resize(layers);
   for (std::size_t r = 0; r < section.rows(); ++r) {
@@ -84,7 +80,7 @@ FillMap read_fill(const CsvFile& nodes, const CsvFile& section) {
     s.skin.push_back(section.number(r, ss) / kMm);
     s.intact.push_back(section.number(r, si) / kMm);
     for (std::size_t l = 0; l < layers; ++l) {
-      s.tops[l].push_back(section.number(r, section.column(layer_column(l))) / kMm);
+      s.tops[l].push_back(section.number(r, tops[l]) / kMm);
     }
   }
   return f;

@@ -30,13 +30,6 @@ void put(CsvLine& line, const Eigen::Vector3d& v) {
   line.number(v.x()).number(v.y()).number(v.z());
 }
 
-std::string header(const std::vector<std::string>& columns) {
-  CsvLine line;
-  std::string out;
-  line.texts(columns).append_to(out);
-  return out;
-}
-
 // a whole number from a cell (k_hat, row), refused when it is not one
 long whole(const CsvFile& file, std::size_t row, int column) {
   const double v = file.number(row, column);
@@ -71,6 +64,13 @@ const std::array<const char*, 3> kXyz = {"x", "y", "z"};
 const std::array<const char*, 3> kNormal = {"nx", "ny", "nz"};
 
 }  // namespace
+
+std::string header(const std::vector<std::string>& columns) {
+  CsvLine line;
+  std::string out;
+  line.texts(columns).append_to(out);
+  return out;
+}
 
 std::vector<std::string> trace_file_columns(int dof) {
   std::vector<std::string> c = {"t"};

@@ -33,6 +33,9 @@ inline constexpr const char* kFill = "fill.csv";
 inline constexpr const char* kFillSection = "fill_section.csv";
 }  // namespace run_files
 
+// a file's header line
+std::string header(const std::vector<std::string>& columns);
+
 std::vector<std::string> trace_file_columns(int dof);
 void write_trace_row(const TraceRow& row, CsvLine& line);
 std::vector<TraceRow> read_trace(const CsvFile& file, int dof);

@@ -39,6 +39,12 @@ NodeMask region_mask(const GridGeometry& g, const PrintRegion& region) {
   return mask;
 }
 
+// the top after layer l (0 first) of the `laid` layers: the top the next
+// one began on, the final top after the last
+const std::vector<double>& top_after(const BeadFeed& bead, std::size_t l, std::size_t laid) {
+  return l + 1 < laid ? bead.top_before(static_cast<int>(l) + 1) : bead.surface().top();
+}
+
 // the nodes of the wound's bounding box and kFillMargin around it: the
 // box's corner nodes (i0, j0) and (i1, j1)
 struct NodeBox {
@@ -91,8 +97,8 @@ FillMap fill_map(const BeadFeed& bead, int layers, const std::vector<double>& re
     s.skin.push_back(surface.skin()[k]);
     s.intact.push_back(reference[k]);
     for (int l = 0; l < layers; ++l) {
-      const std::vector<double>& top = l + 1 < layers ? bead.top_before(l + 1) : surface.top();
-      s.tops[static_cast<std::size_t>(l)].push_back(top[k]);
+      s.tops[static_cast<std::size_t>(l)].push_back(
+          top_after(bead, static_cast<std::size_t>(l), static_cast<std::size_t>(layers))[k]);
     }
   }
   return f;
@@ -173,8 +179,7 @@ LayerOutputs layer_outputs(const World& w, const BeadFeed& bead, const std::vect
     LayerRow& row = rows[l];
     row.layer = static_cast<int>(l) + 1;
     row.target_mm = target * 1e3;
-    const std::vector<double>& after =
-        l + 1 < rows.size() ? bead.top_before(static_cast<int>(l) + 1) : surface.top();
+    const std::vector<double>& after = top_after(bead, l, rows.size());
     const NodeMask mask = region_mask(surface.grid(), r.layer_regions[l]);
     const LayerOutcome o = layer_outcome(bead.top_before(static_cast<int>(l)), after, mask, target);
     row.thickness_mean_mm = o.thickness_mean * 1e3;

@@ -317,9 +317,9 @@ void settle(const Heights& h, const WoundSearch& s, const Eigen::SparseMatrix<do
 // A window inside the depression sees no depth (the plate continues its
 // walls), one cut by a bump or by the depression gives a part that reaches
 // its border: the first window whose part stays inside it is the answer.
-Depression depression(const Heights& h, const WoundSearch& s) {
+Depression depression(const Heights& h, const WoundSearch& s,
+                      const Eigen::SparseMatrix<double>& plate) {
   const Grid2& g = h.grid;
-  const Eigen::SparseMatrix<double> plate = plate_bending(g);
   const int band = steps_up(s.rim_margin, g.spacing);
   const int half = g.nx / 2;
   Depression d;
@@ -350,8 +350,9 @@ FoundWound find_wound(const SkinChart& chart, const WoundSearch& asked) {
   const double facets = facet_size(chart, asked);
   search.grid_spacing = std::max(asked.grid_spacing, facets);
   Heights h = sample_heights(chart, search);
-  if (search.smoothing > 0.0) h.z = smoothed(h, plate_bending(h.grid), search.smoothing);
-  const Depression d = depression(h, search);
+  const Eigen::SparseMatrix<double> plate = plate_bending(h.grid);
+  if (search.smoothing > 0.0) h.z = smoothed(h, plate, search.smoothing);
+  const Depression d = depression(h, search, plate);
   const int n = static_cast<int>(d.depth.size());
   std::vector<char> deep(n, 0);
   for (int k = 0; k < n; ++k) deep[k] = d.extent[k] && d.depth(k) > search.threshold;
