@@ -116,9 +116,11 @@ TEST(SolverBounds, TheDeadlineCutsTheFirstQpAndKeepsTheFeasibleGuess) {
     SolverOptions o;
     o.time_limit_s = std::numeric_limits<double>::infinity();
     o.mode = SolveMode::deadline;
-    // the first QP alone: one SQP iteration of one outer iteration
+    // the first QP alone: one SQP iteration of one outer iteration, with no
+    // deadline (it reads the real clock, which a sanitizer build slows)
     SolverOptions first = o;
     first.max_sqp_iterations = first.max_outer_iterations = 1;
+    first.deadline_s = std::numeric_limits<double>::infinity();
     SqpSolver whole(t.ocp, first);
     // the guess: the random one moved into (14b,c)
     Eigen::VectorXd guess = t.mu;
