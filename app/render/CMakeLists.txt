@@ -8,8 +8,8 @@ find_package(PNG REQUIRED)
 add_library(ppfc_image image.cpp)
 target_include_directories(ppfc_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_image PUBLIC PkgConfig::OSMESA PRIVATE PNG::PNG ppfc::controller ppfc_warnings)
-add_library(ppfc_render replay.cpp replay_scene.cpp bead_mesh.cpp view_fit.cpp offscreen.cpp render.cpp
-  encoder.cpp video.cpp)
+add_library(ppfc_render replay.cpp replay_scene.cpp shadow_fit.cpp bead_mesh.cpp view_fit.cpp
+  offscreen.cpp render.cpp encoder.cpp video.cpp)
 target_include_directories(ppfc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ppfc_render
   PUBLIC ppfc_image ppfc_folder ppfc_sim

@@ -18,7 +18,7 @@ constexpr int kMaxPathLines = 6000;
 constexpr int kMaxEdgeLines = 1000;  // the print region's edge
 // the print head's geoms that hide the print (scenes/panda_printhead.xml)
 // and how opaque every view draws them
-constexpr const char* kHeadGeoms[] = {"barrel", "cone"};
+constexpr const char* kHeadGeoms[] = {"barrel", "cone", "sensor_housing"};
 constexpr float kHeadOpacity = 0.3f;
 // faces of the skin's one mesh (MuJoCo 2.2 loads STL files of up to 200000)
 constexpr int kRenderSkinFaces = 150000;
@@ -102,8 +102,8 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double extent = std::max((hi - lo).norm(), 0.01);
   const Eigen::Vector3d head = replay.trace().back().p;
-  // every view sees through the print head, whose 40 mm barrel would hide
-  // a print smaller than it (in the wide view its nozzle hides a short one)
+  // every view sees through the print head, whose 40 mm barrel and 16 mm
+  // sensor housing would hide a print smaller than them
   if (name == "closeup") {
     return {
         camera_at(centre, std::max(0.1, 1.7 * extent), azimuth_away_from_head(centre, head), -55),
@@ -167,6 +167,7 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
     model_->vis.quality.numstacks = 6;
   }
   data_ = make_data(model_.get());
+  shadow_fit_.emplace(model_.get());
   scene_ = make_default_scene();
   mjv_makeScene(model_.get(), scene_.get(),
                 model_->ngeom + kMaxBeads + kMaxPathLines + kMaxEdgeLines + 200);
@@ -193,6 +194,7 @@ void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &c, mjCAT_ALL, scene_.get());
   scene_->flags[mjRND_SHADOW] = closeup ? 0 : 1;
   if (see_through_head) see_through(*scene_, head_geoms_, kHeadOpacity);
+  shadow_scale_ = shadow_fit_->fit(data_.get(), *scene_, static_cast<double>(width_) / height_);
   // the path's line only where it is finer than the print (its 3 pixels
   // would cover the bead of a view whose pixels are larger than 0.5 mm)
   const double pixel = pixel_size(*scene_, print_centre_ + state.skin_offset, height_);
@@ -259,7 +261,8 @@ void ReplayScene::add_beads(std::size_t count, const Eigen::Vector3d& skin_offse
 }
 
 // in meshes, or as capsules where the context's display lists cannot be meshes'
-void ReplayScene::draw_bead(const mjrContext& context) {
+void ReplayScene::draw_bead(mjrContext& context) {
+  context.shadowScale = shadow_scale_;
   if (!bead_.draw(context, *scene_, bead_offset_)) add_capsules(segments_, 0);
 }
 

@@ -12,12 +12,14 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "render/bead_mesh.hpp"
 #include "render/replay.hpp"
+#include "render/shadow_fit.hpp"
 #include "sim/mujoco_handles.hpp"
 
 namespace ppfc::app {
@@ -60,8 +62,9 @@ class ReplayScene {
   void update(const ReplayState& state, const mjvCamera& camera, bool closeup,
               bool see_through_head = false);
   // then the bead, in context (made from model(), current on this thread):
-  // its meshes that changed remade there, and added to the scene
-  void draw_bead(const mjrContext& context);
+  // its meshes that changed remade there, and added to the scene; and the
+  // context's shadow map fitted to the view (render/shadow_fit.hpp)
+  void draw_bead(mjrContext& context);
 
   // after mjr_render into viewport: the colour bar and its ticks on the right
   void draw_legend(const mjrRect& viewport, const mjrContext& context) const;
@@ -89,6 +92,8 @@ class ReplayScene {
   double bead_radius_ = 0.0;
   int width_, height_;
   DataPtr data_;
+  std::optional<ShadowFit> shadow_fit_;
+  float shadow_scale_ = 0.0f;  // of the last update(), for draw_bead()
   ScenePtr scene_;
   mjvOption option_{};
   int skin_body_ = -1, skin_mocap_ = -1;

@@ -2,9 +2,9 @@
 
 // What a view of the print shows (docs/results/video.md has the pictures):
 //
-// - the print head's barrel and cone see-through, where the 40 mm barrel
-//   would hide a print smaller than it (the needle and the sensor's housing,
-//   which holds the rangefinder's site, stay opaque);
+// - the print head's barrel, cone and sensor housing see-through, where the
+//   40 mm barrel and the 16 mm housing beside the nozzle would hide a print
+//   smaller than them (the needle stays opaque);
 // - the bead at least about two pixels wide, where its 1.2 mm would be less
 //   than a pixel (the wide view).
 
