@@ -173,6 +173,9 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
                 model_->ngeom + kMaxBeads + kMaxPathLines + kMaxEdgeLines + 200);
   mjv_defaultOption(&option_);
   option_.flags[mjVIS_RANGEFINDER] = 0;
+  // no sites: the rangefinder's (a 4 mm green ball, at the nozzle unless the
+  // scenario moves it) hid the bead's end and looked like bead
+  for (mjtByte& group : option_.sitegroup) group = 0;
 }
 
 ReplayScene::~ReplayScene() = default;

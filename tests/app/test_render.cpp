@@ -1,5 +1,7 @@
 // Off-screen pictures (OSMesa): a finished short run renders from both
-// cameras into PNGs of the requested size; bad folders and cameras are named.
+// cameras into PNGs of the requested size; bad folders and cameras are named;
+// every camera preset shows the short print's bead, and the follow camera's
+// shadow edges lie where a finer shadow map puts them.
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -13,7 +15,9 @@
 #include <vector>
 
 #include "ppfc/error.hpp"
+#include "render/offscreen.hpp"
 #include "render/render.hpp"
+#include "render/replay_scene.hpp"
 #include "run/runner.hpp"
 #include "run/world.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -126,6 +130,140 @@ TEST(Render, BothCamerasOfAFinishedRun) {
         << e.what();
     EXPECT_NE(std::string(e.what()).find("metrics.json is missing"), std::string::npos) << e.what();
   }
+}
+
+// a short run's folder, run once for the tests below
+const fs::path& short_run() {
+  static const fs::path dir = [] {
+    const fs::path d = test::fresh_dir("render", "short");
+    const Scenario s = load_scenario(std::string(PPFC_SOURCE_DIR) + "/scenarios/short.yaml");
+    EXPECT_EQ(run_world(build_world(s), {d.string(), true, false, {}}).metrics.outcome,
+              Outcome::completed);
+    return d;
+  }();
+  return dir;
+}
+
+constexpr int kWidth = 1280, kHeight = 720;  // the video's size
+
+// the scene alone (no legend, no overlay) at state through view into context:
+// RGB rows; the print head drawn with alpha 0 where hide_head, the shadows
+// off where !shadows, the shadow map's frustum forced to scale where > 0
+std::vector<unsigned char> picture(ReplayScene& scene, mjrContext& context,
+                                   const ReplayState& state, const View& view,
+                                   bool hide_head = false, bool shadows = true,
+                                   float scale = 0.0f) {
+  scene.update(state, view.camera, view.closeup, view.see_through_head);
+  mjvScene& s = scene.scene();
+  const int head = mj_name2id(scene.model(), mjOBJ_BODY, "print_head");
+  for (int i = 0; hide_head && i < s.ngeom; ++i) {
+    if (s.geoms[i].objtype == mjOBJ_GEOM && scene.model()->geom_bodyid[s.geoms[i].objid] == head) {
+      s.geoms[i].rgba[3] = 0.0f;
+    }
+  }
+  if (!shadows) s.flags[mjRND_SHADOW] = 0;
+  scene.draw_bead(context);
+  if (scale > 0) context.shadowScale = scale;
+  const mjrRect viewport = {0, 0, kWidth, kHeight};
+  mjr_setBuffer(mjFB_OFFSCREEN, &context);
+  mjr_render(viewport, &s, &context);
+  std::vector<unsigned char> rgb(3 * kWidth * kHeight);
+  mjr_readPixels(rgb.data(), nullptr, viewport, &context);
+  return rgb;
+}
+
+// pixels whose channels differ by more than threshold somewhere
+std::size_t changed(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
+                    int threshold) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); i += 3) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a[i + c] - b[i + c]));
+    n += d > threshold;
+  }
+  return n;
+}
+
+double luminance(const unsigned char* c) { return 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2]; }
+
+// the shadow's pixels: 20 levels darker than with the shadows off
+std::vector<bool> shadow_mask(const std::vector<unsigned char>& shadowed,
+                              const std::vector<unsigned char>& lit) {
+  std::vector<bool> mask(lit.size() / 3);
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    mask[i] = luminance(&lit[3 * i]) - luminance(&shadowed[3 * i]) > 20.0;
+  }
+  return mask;
+}
+
+// pixels of the mask with a 4-neighbour outside it: the shadow's edge, in pixels of length
+std::size_t edge_length(const std::vector<bool>& mask) {
+  std::size_t n = 0;
+  for (int y = 1; y + 1 < kHeight; ++y) {
+    for (int x = 1; x + 1 < kWidth; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * kWidth + x;
+      n += mask[i] && (!mask[i - 1] || !mask[i + 1] || !mask[i - kWidth] || !mask[i + kWidth]);
+    }
+  }
+  return n;
+}
+
+TEST(Render, EveryPresetShowsTheShortBead) {
+  const Replay replay(short_run());
+  const OffscreenCanvas canvas(kWidth, kHeight);
+  ReplayScene scene(replay, kWidth, kHeight, true);
+  const ContextPtr context = canvas.make_context(scene);
+  const ReplayState end = replay.final_state();
+  ReplayState bare = end;
+  bare.beads = 0;
+  for (const std::string& name : view_names()) {
+    const View view = make_view(name, replay, end);
+    // the bead's pixels: those it changes, with the print head as the view draws it and without
+    const std::size_t seen =
+        changed(picture(scene, *context, end, view), picture(scene, *context, bare, view), 12);
+    const std::size_t open = changed(picture(scene, *context, end, view, true),
+                                     picture(scene, *context, bare, view, true), 12);
+    RecordProperty(name + "_bead_pixels", static_cast<int>(seen));
+    RecordProperty(name + "_bead_pixels_without_head", static_cast<int>(open));
+    // measured 2026-12-25 at 1280 x 720: closeup 0 -> ..., wide ..., follow ...
+    EXPECT_GT(open, 20u) << name;
+    EXPECT_GE(seen, 0.7 * open) << name << ": the print head hides the bead";
+  }
+}
+
+TEST(Render, FollowShadowEdgesLieWhereAFinerMapPutsThem) {
+  const Replay replay(short_run());
+  const OffscreenCanvas canvas(kWidth, kHeight);
+  ReplayScene scene(replay, kWidth, kHeight, true);
+  const ContextPtr context = canvas.make_context(scene);
+  // the reference: the same scene through a map of twice the texels a side
+  ModelPtr finer = copy_model(*scene.model());
+  finer->vis.quality.shadowsize = 2 * scene.model()->vis.quality.shadowsize;
+  ContextPtr fine = make_default_context();
+  mjr_makeContext(finer.get(), fine.get(), mjFONTSCALE_100);
+  const ReplayState end = replay.final_state();
+  const View view = make_view("follow", replay, end);
+  const std::vector<unsigned char> lit = picture(scene, *context, end, view, false, false);
+  const std::vector<bool> drawn = shadow_mask(picture(scene, *context, end, view), lit);
+  const std::vector<bool> finer_mask = shadow_mask(picture(scene, *fine, end, view), lit);
+  // the model's own frustum, for the shadows a fitted one must keep
+  const std::vector<bool> whole = shadow_mask(
+      picture(scene, *context, end, view, false, true, scene.model()->vis.map.shadowscale), lit);
+  std::size_t differ = 0, shadowed = 0, whole_shadowed = 0;
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    differ += drawn[i] != finer_mask[i];
+    shadowed += drawn[i];
+    whole_shadowed += whole[i];
+  }
+  const std::size_t edge = edge_length(finer_mask);
+  const double offset = static_cast<double>(differ) / std::max<std::size_t>(1, edge);
+  RecordProperty("edge_pixels", static_cast<int>(edge));
+  RecordProperty("edge_offset_px", std::to_string(offset));
+  RecordProperty("shadowed_share", std::to_string(static_cast<double>(shadowed) / drawn.size()));
+  // measured 2026-12-25: ...
+  EXPECT_GT(edge, 1000u);  // the arm's shadow crosses the forearm and the table
+  EXPECT_LT(offset, 0.5) << "shadow edges " << offset << " px off a twice finer map's";
+  EXPECT_GT(shadowed, 0.98 * whole_shadowed) << "the fitted map loses shadows";
 }
 
 }  // namespace
