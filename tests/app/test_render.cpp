@@ -196,16 +196,29 @@ std::vector<bool> shadow_mask(const std::vector<unsigned char>& shadowed,
   return mask;
 }
 
-// pixels of the mask with a 4-neighbour outside it: the shadow's edge, in pixels of length
-std::size_t edge_length(const std::vector<bool>& mask) {
-  std::size_t n = 0;
-  for (int y = 1; y + 1 < kHeight; ++y) {
-    for (int x = 1; x + 1 < kWidth; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * kWidth + x;
-      n += mask[i] && (!mask[i - 1] || !mask[i + 1] || !mask[i - kWidth] || !mask[i + kWidth]);
+// the 99th percentile, over the pixels where two shadow masks differ, of the thinner of
+// the horizontal and the vertical run of such pixels through each: the size of the
+// steps by which one shadow's edge leaves the other's (pixels)
+double step_size(const std::vector<bool>& a, const std::vector<bool>& b) {
+  const auto differs = [&](int x, int y) {
+    const std::size_t i = static_cast<std::size_t>(y) * kWidth + x;
+    return x >= 0 && y >= 0 && x < kWidth && y < kHeight && a[i] != b[i];
+  };
+  std::vector<int> thickness;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      if (!differs(x, y)) continue;
+      int h = 1, v = 1;
+      while (differs(x - h, y)) ++h;  // a run's length from its far end
+      for (int k = 1; differs(x + k, y); ++k) ++h;
+      while (differs(x, y - v)) ++v;
+      for (int k = 1; differs(x, y + k); ++k) ++v;
+      thickness.push_back(std::min(h, v));
     }
   }
-  return n;
+  if (thickness.empty()) return 0.0;
+  std::sort(thickness.begin(), thickness.end());
+  return thickness[thickness.size() * 99 / 100];
 }
 
 TEST(Render, EveryPresetShowsTheShortBead) {
@@ -225,7 +238,8 @@ TEST(Render, EveryPresetShowsTheShortBead) {
                                      picture(scene, *context, bare, view, true), 12);
     RecordProperty(name + "_bead_pixels", static_cast<int>(seen));
     RecordProperty(name + "_bead_pixels_without_head", static_cast<int>(open));
-    // measured 2026-12-25 at 1280 x 720: closeup 0 -> ..., wide ..., follow ...
+    // measured 2026-12-25 at 1280 x 720, seen / without the head: closeup 981 / 1226, wide
+    // 23 / 25, follow 703 / 735 (the sensor housing opaque: 12 / 1133, 5 / 24, 34 / 663)
     EXPECT_GT(open, 20u) << name;
     EXPECT_GE(seen, 0.7 * open) << name << ": the print head hides the bead";
   }
@@ -255,14 +269,14 @@ TEST(Render, FollowShadowEdgesLieWhereAFinerMapPutsThem) {
     shadowed += drawn[i];
     whole_shadowed += whole[i];
   }
-  const std::size_t edge = edge_length(finer_mask);
-  const double offset = static_cast<double>(differ) / std::max<std::size_t>(1, edge);
-  RecordProperty("edge_pixels", static_cast<int>(edge));
-  RecordProperty("edge_offset_px", std::to_string(offset));
+  const double steps = step_size(drawn, finer_mask);
+  RecordProperty("differing_pixels", static_cast<int>(differ));
+  RecordProperty("step_px", std::to_string(steps));
   RecordProperty("shadowed_share", std::to_string(static_cast<double>(shadowed) / drawn.size()));
-  // measured 2026-12-25: ...
-  EXPECT_GT(edge, 1000u);  // the arm's shadow crosses the forearm and the table
-  EXPECT_LT(offset, 0.5) << "shadow edges " << offset << " px off a twice finer map's";
+  // measured 2026-12-25 at the short run's end: steps of 2 px (63 pixels differ; the
+  // model's frustum, shadowScale 0.6: 4 px, 152), the shadow over 36 % of the picture
+  EXPECT_GT(shadowed, 0.2 * drawn.size());  // the arm's shadow over the forearm and the table
+  EXPECT_LT(steps, 3.0) << "shadow edges leave a twice finer map's by steps of " << steps << " px";
   EXPECT_GT(shadowed, 0.98 * whole_shadowed) << "the fitted map loses shadows";
 }
 
