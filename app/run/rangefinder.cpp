@@ -22,6 +22,15 @@ bool inside(const SurfaceQuery& skin, const Eigen::Vector3d& point) {
   return c.normal.dot(point - c.point) < 0;
 }
 
+bool SkinSide::inside(const Eigen::Vector3d& point) {
+  if ((point - last_).norm() < clearance_) return inside_;
+  const SurfaceHit c = skin_.closest(point);
+  inside_ = c.normal.dot(point - c.point) < 0;
+  last_ = point;
+  clearance_ = c.distance;
+  return inside_;
+}
+
 PlannedSurfaceCompensation::PlannedSurfaceCompensation(const RangefinderConfig& config,
                                                        const RobotModel& model,
                                                        const SurfaceQuery& planned)

@@ -44,6 +44,24 @@ RangefinderConfig rangefinder_config(const RangefinderSection& section);
 // whether point (the skin's rest frame) lies inside the skin
 bool inside(const SurfaceQuery& skin, const Eigen::Vector3d& point);
 
+// inside() of a point that moves, asked again and again (a sensor's window
+// at each sample). The distance to the skin is 1-Lipschitz in the point, so
+// a point that moved less than its last query's distance from the skin is on
+// the same side of it (to change sides it would have crossed the skin): the
+// last answer, without a query. A window 50 mm above the skin queries about
+// once per 50 mm it moves instead of at every sample.
+class SkinSide {
+ public:
+  explicit SkinSide(const SurfaceQuery& skin) : skin_(skin) {}
+  bool inside(const Eigen::Vector3d& point);
+
+ private:
+  const SurfaceQuery& skin_;
+  Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
+  double clearance_ = 0.0;  // from last_ to the skin; 0: none yet
+  bool inside_ = false;
+};
+
 // The head's compensation of a mount beside the nozzle
 // (rangefinder.compensate: planned_surface). The mount's gap o_z + r d_z
 // (RangefinderModel) holds on a skin flat and square to the nozzle; the head

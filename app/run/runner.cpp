@@ -177,22 +177,21 @@ void set_timing(const StepClock& c, const StepRecorder& recorder, RunMetrics& m)
 // would read the skin's far side); each corrected by the head at the pose
 // the robot reads then (rangefinder.compensate)
 struct HeadRangefinder {
-  const SurfaceQuery& truth;
   SimulatedRobot& robot;
   const RangefinderTiming timing;
   RangefinderModel& sensor;
   const Eigen::Vector3d site;  // the sensor's place, tool frame (m)
   std::shared_ptr<PlannedSurfaceCompensation> compensation;
+  SkinSide side;  // of the sensor's site, on the true skin
 
-  void operator()() const {
+  void operator()() {
     const double now = robot.plant().time();
     if (!sensor.sample_due(now, timing.tolerance)) {
       sensor.observe(now, -1.0, timing.tolerance);
       return;
     }
     double range = robot.range();
-    if (!site.isZero(0.0) &&
-        inside(truth, robot.plant().tool_pose() * site - robot.skin_offset())) {
+    if (!site.isZero(0.0) && side.inside(robot.plant().tool_pose() * site - robot.skin_offset())) {
       range = -1.0;
     }
     const double correction = compensation ? compensation->correction(robot.measured_q()) : 0.0;
@@ -207,7 +206,7 @@ HeadRangefinder head_rangefinder(const World& w, SimulatedRobot& robot,
   if (r.compensate == MountCompensation::planned_surface) {
     compensation = std::make_shared<PlannedSurfaceCompensation>(r, w.model, *w.planned_skin);
   }
-  return {*w.truth, robot, timing, sensor, r.offset, std::move(compensation)};
+  return {robot, timing, sensor, r.offset, std::move(compensation), SkinSide(*w.truth)};
 }
 
 // at a control instant: the true nozzle on the skin as it is now, where the

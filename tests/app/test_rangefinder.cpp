@@ -131,6 +131,31 @@ TEST(RangefinderCompensation, AParallelMountBesideTheNozzleReadsTheGapOnACurvedS
   EXPECT_FALSE(compensated.reading().valid);
 }
 
+// A sensor's window that dives from 50 mm above the forearm into it and out
+// again, seven times, at 0.07 mm a sample (a window's pace against the skin
+// in the lab preset): at each sample SkinSide answers as the ellipse does,
+// away from its 1 um chords, and as a query of its own does everywhere
+TEST(SkinSide, AWindowDivingInAndOutOfTheForearmIsOnTheEllipsesSide) {
+  const SurfaceQuery truth(generate_skin(plain_forearm(), 1));
+  SkinSide side(truth);
+  int changes = 0;
+  bool before = false;
+  for (int k = 0; k < 20000; ++k) {
+    const double s = k * 0.07e-3;  // along the window's path
+    const double y = 20e-3 * std::sin(s / 0.13), x = 10e-3 * std::sin(s / 0.31);
+    const double z = height(y) + 26e-3 * std::cos(s / 0.03) + 24e-3;  // 50 mm above to 2 mm below
+    const Eigen::Vector3d p(x, y, z);
+    const bool in = side.inside(p);
+    EXPECT_EQ(in, inside(truth, p)) << "sample " << k;
+    if (std::abs(z - height(y)) > 2e-6) {
+      EXPECT_EQ(in, z < height(y)) << "sample " << k;
+    }
+    if (k > 0 && in != before) ++changes;
+    before = in;
+  }
+  EXPECT_EQ(changes, 14);  // in and out, seven times
+}
+
 TEST(RangefinderCompensation, ACalibrationErrorLeavesTheDifferenceOfTheTwoSkinsHeightDifferences) {
   // planned on the true skin moved by the nominal error's translation
   // (0.3 mm across the arm, 1.97 mm up: the nozzle is then inside the
