@@ -108,8 +108,9 @@ struct RunCommand {
     print_plan(w);
     const RunOptions options{out, flags.quiet, false, {}};
     const auto report = [&](const RunResult& r) { print_run(s.name, r.metrics, out); };
-    const RunResult result =
-        view ? run_viewed(w, options, view_options, report) : run_world(w, options);
+    ViewOptions window = view_options;
+    window.draft = video.options.draft;  // --draft: the video's and the window's frames
+    const RunResult result = view ? run_viewed(w, options, window, report) : run_world(w, options);
     if (!view) report(result);
     if (!view_options.screenshot.empty())
       std::printf("saved %s\n", view_options.screenshot.c_str());

@@ -25,6 +25,9 @@ void VideoCli::add_options(CLI::App* c, const std::string& camera_help,
   c->add_option("--size", size, size_help);
   c->add_option("--fps", options.fps, "video frames per second")->capture_default_str();
   c->add_option("--speed", options.speed, "sim seconds per video second")->capture_default_str();
+  c->add_flag("--draft", options.draft,
+              "frames without anti-aliasing, shadows or the floor's reflection: about a third of "
+              "the time, a preview");
 }
 
 VideoOptions VideoCli::checked() const {

@@ -20,6 +20,9 @@ void add_window_options(CLI::App* c, ViewOptions& o, const std::string& at_help)
   c->add_option("--screenshot", o.screenshot,
                 "draw one moment (--at) in the window, save it, close");
   c->add_option("--at", o.at, at_help)->check(CLI::NonNegativeNumber);
+  c->add_option("--close-after", o.close_after,
+                "s: close the window after this much wall time (it prints its frame rate)")
+      ->check(CLI::PositiveNumber);
 }
 
 CLI::App* ViewCommand::add(CLI::App& app) {
@@ -33,6 +36,9 @@ CLI::App* ViewCommand::add(CLI::App& app) {
       ->check(CLI::Range(Playback::kSlowest, Playback::kFastest));
   add_window_options(c, options,
                      "s: where the replay starts (default 0), the screenshot's (default: the end)");
+  c->add_flag("--draft", options.draft,
+              "frames without anti-aliasing, shadows or the floor's reflection: about a third of "
+              "the time");
   return c;
 }
 

@@ -124,8 +124,8 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
   throw Error("render: unknown camera '" + name + "', expected closeup, wide or follow");
 }
 
-ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video)
-    : replay_(replay), width_(width), height_(height) {
+ReplayScene::ReplayScene(const Replay& replay, int width, int height, Quality quality)
+    : replay_(replay), width_(width), height_(height), quality_(quality) {
   // the run's scene: its MJCF and the skin's mesh, the rangefinder where the
   // run put it; the skin in one mesh (tiles keep rays cheap, not pictures)
   const RunSetup& setup = replay.setup();
@@ -159,9 +159,9 @@ ReplayScene::ReplayScene(const Replay& replay, int width, int height, bool video
   }
   model_->vis.global.offwidth = width;
   model_->vis.global.offheight = height;
-  model_->vis.quality.offsamples = 8;  // anti-aliasing
+  model_->vis.quality.offsamples = quality == Quality::draft ? 0 : 8;  // anti-aliasing
   model_->vis.quality.shadowsize = 4096;
-  if (video) {
+  if (quality != Quality::still) {
     // coarser spheres and cylinders (the arm's)
     model_->vis.quality.numslices = 12;
     model_->vis.quality.numstacks = 6;
@@ -191,7 +191,9 @@ void ReplayScene::update(const ReplayState& state, const mjvCamera& camera, bool
   // the close-up shows the skin, the print head and the bead, not the arm
   option_.geomgroup[1] = closeup ? 0 : 1;
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &c, mjCAT_ALL, scene_.get());
-  scene_->flags[mjRND_SHADOW] = closeup ? 0 : 1;
+  const bool draft = quality_ == Quality::draft;
+  scene_->flags[mjRND_SHADOW] = closeup || draft ? 0 : 1;
+  scene_->flags[mjRND_REFLECTION] = draft ? 0 : 1;
   if (see_through_head) see_through(*scene_, head_geoms_, kHeadOpacity);
   // the path's line only where it is finer than the print (its 3 pixels
   // would cover the bead of a view whose pixels are larger than 0.5 mm)

@@ -43,12 +43,20 @@ View make_view(const std::string& name, const Replay& replay, const ReplayState&
 // lines of text drawn as two columns (titles, values) at a corner
 using TextRows = std::vector<std::pair<std::string, std::string>>;
 
+// How a picture is drawn. A still has the finest spheres and cylinders; a
+// video's frames (and a window's) coarser ones, the same look. A draft is a
+// video's frame without what costs most on a CPU rasteriser: the
+// anti-aliasing (8 samples a pixel), the shadows (a pass from the light and
+// one more pass of the scene) and the floor's reflection (a pass of the
+// mirrored scene); the same scene, bead and overlay, in about a third of the
+// time (docs/results/speed.md).
+enum class Quality { still, video, draft };
+
 class ReplayScene {
  public:
   // the scene of replay for pictures width x height (the offscreen buffers'
-  // size); for frames drawn one after another (a video, a window), coarser
-  // primitives
-  ReplayScene(const Replay& replay, int width, int height, bool video = false);
+  // size), drawn at quality
+  ReplayScene(const Replay& replay, int width, int height, Quality quality = Quality::still);
   ~ReplayScene();
   ReplayScene(const ReplayScene&) = delete;
   ReplayScene& operator=(const ReplayScene&) = delete;
@@ -88,6 +96,7 @@ class ReplayScene {
   Eigen::Vector3d bead_offset_ = Eigen::Vector3d::Zero();
   double bead_radius_ = 0.0;
   int width_, height_;
+  Quality quality_;
   DataPtr data_;
   ScenePtr scene_;
   mjvOption option_{};

@@ -143,7 +143,8 @@ void draw_frames(const Video& v, const VideoOptions& o, int worker, int workers,
   std::vector<std::unique_ptr<ReplayScene>> scenes;
   std::vector<ContextPtr> contexts;
   for (const auto& run : v.runs) {
-    scenes.push_back(std::make_unique<ReplayScene>(run->replay, o.width, o.height, true));
+    scenes.push_back(std::make_unique<ReplayScene>(run->replay, o.width, o.height,
+                                                   o.draft ? Quality::draft : Quality::video));
     contexts.push_back(canvas.make_context(*scenes.back()));
   }
   Picture tile;

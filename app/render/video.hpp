@@ -31,6 +31,7 @@ struct VideoOptions {
   double speed = kDefaultVideoSpeed;
   bool quiet = false;  // no progress bar on stderr
   int threads = 0;     // frames drawn at once, each on a thread of its own (0: a core each)
+  bool draft = false;  // frames at Quality::draft (replay_scene.hpp), else Quality::video
 };
 
 // N above

@@ -46,12 +46,12 @@ const TextRows& view_help() {
 }
 
 ReplayWindow::ReplayWindow(const Replay& replay, const std::string& camera,
-                           const std::optional<Look>& look, int width, int height)
+                           const std::optional<Look>& look, int width, int height, bool draft)
     : replay_(replay),
       look_(look),
       preset_(preset_index(camera)),
-      window_(width, height, title(replay)),
-      scene_(replay, width, height, true),
+      window_(width, height, title(replay), draft ? 0 : 4),
+      scene_(replay, width, height, draft ? Quality::draft : Quality::video),
       context_(make_default_context()) {
   mjr_makeContext(scene_.model(), context_.get(), window_.font_scale());
   mjr_setBuffer(mjFB_WINDOW, context_.get());
@@ -93,6 +93,7 @@ void ReplayWindow::use_preset(const ReplayState& state) {
 }
 
 void ReplayWindow::draw(const ReplayState& state, const TextRows& extra) {
+  if (frames_++ == 0) first_frame_ = Window::now();
   if (!camera_set_) use_preset(state);
   // follow keeps the nozzle at the centre, the mouse turning and zooming around it
   if (view_names()[preset_] == "follow") {
@@ -116,6 +117,14 @@ std::string ReplayWindow::camera_text() const {
   std::snprintf(look, sizeof look, " --look %.0f,%.0f,%.3f", camera_.azimuth, camera_.elevation,
                 camera_.distance);
   return view_names()[preset_] + look;
+}
+
+std::string ReplayWindow::frame_rate() const {
+  const double seconds = frames_ > 0 ? Window::now() - first_frame_ : 0.0;
+  char text[96];
+  std::snprintf(text, sizeof text, "%ld frames in %.1f s, %.1f a second", frames_, seconds,
+                seconds > 0 ? static_cast<double>(frames_) / seconds : 0.0);
+  return text;
 }
 
 void ReplayWindow::save(const std::filesystem::path& file) const {

@@ -26,10 +26,10 @@ class ReplayWindow {
  public:
   // a window of width x height for replay (which outlives it), starting with
   // the camera preset `camera` (view_names()), seen from look if given (the
-  // preset still says where it looks at); throws ppfc::Error for an unknown
-  // preset or a machine without a display
+  // preset still says where it looks at), at Quality::draft or ::video;
+  // throws ppfc::Error for an unknown preset or a machine without a display
   ReplayWindow(const Replay& replay, const std::string& camera, const std::optional<Look>& look,
-               int width, int height);
+               int width, int height, bool draft = false);
 
   Window& window() { return window_; }
 
@@ -40,6 +40,8 @@ class ReplayWindow {
   void draw(const ReplayState& state, const TextRows& extra);
   // the frame drawn, as a PNG
   void save(const std::filesystem::path& file) const;
+  // how many frames draw() drew, and how fast: "N frames in T s, F a second"
+  std::string frame_rate() const;
 
  private:
   void use_preset(const ReplayState& state);
@@ -53,6 +55,8 @@ class ReplayWindow {
   ContextPtr context_;
   mjvCamera camera_{};
   bool closeup_ = false, see_through_ = false, camera_set_ = false, help_ = false;
+  long frames_ = 0;
+  double first_frame_ = 0.0;  // wall time, s
 };
 
 // the keys' help (F1)

@@ -20,6 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kFrame = 1.0 / 60;  // s: the shortest time between two frames
+// s: the same while a run goes, so that the window leaves the run its core
+// and most of a second one (docs/results/speed.md)
+constexpr double kLiveFrame = 1.0 / 20;
 
 std::optional<PlayKey> play_key(int key) {
   switch (key) {
@@ -102,11 +105,23 @@ void watch(ReplayWindow& window, Replay& live, LiveFeed& feed, const ViewOptions
     window.draw(live.at(live.duration()),
                 {{"live", "printing (the window shows the latest step)"}});
     window.window().swap();
-    window.window().wait(kFrame - (Window::now() - start));
+    window.window().wait(kLiveFrame - (Window::now() - start));
   }
   // a run that failed (no outcome) has nothing to replay
   if (window.window().closing() || live.trace().empty() || batch.outcome.empty()) return;
   play(window, live, Playback(live.duration(), 1.0), {{"run", "finished: " + batch.outcome}});
+}
+
+// the window for replay as o asks, closing after o.close_after if given
+std::unique_ptr<ReplayWindow> open_window(const Replay& replay, const ViewOptions& o) {
+  auto window =
+      std::make_unique<ReplayWindow>(replay, o.camera, o.look, o.width, o.height, o.draft);
+  if (o.close_after) window->window().close_at(Window::now() + *o.close_after);
+  return window;
+}
+
+void print_frame_rate(const ReplayWindow& window) {
+  std::printf("window: %s\n", window.frame_rate().c_str());
 }
 
 }  // namespace
@@ -118,19 +133,21 @@ void view_run(const std::string& run_dir, const ViewOptions& o) {
     throw Error("view: --at " + seconds(at) + " is after the end of the run in " + run_dir + " (" +
                 seconds(replay.duration()) + ")");
   }
-  ReplayWindow window(replay, o.camera, o.look, o.width, o.height);
+  const std::unique_ptr<ReplayWindow> window = open_window(replay, o);
   Playback playback(at, o.speed);
-  if (o.screenshot.empty()) return play(window, replay, playback, {});
+  if (o.screenshot.empty()) {
+    play(*window, replay, playback, {});
+    return print_frame_rate(*window);
+  }
   playback.press(PlayKey::pause, replay.trace());
-  shoot(window, replay.at(at), {{"replay", playback.text()}}, o.screenshot);
+  shoot(*window, replay.at(at), {{"replay", playback.text()}}, o.screenshot);
 }
 
 RunResult run_viewed(const World& world, RunOptions options, const ViewOptions& view,
                      const std::function<void(const RunResult&)>& finished) {
   Replay live(run_setup(world), tracking_of(world));
   LiveFeed feed;
-  auto window =
-      std::make_unique<ReplayWindow>(live, view.camera, view.look, view.width, view.height);
+  std::unique_ptr<ReplayWindow> window = open_window(live, view);
   // the run hands its steps over without waiting, and the rest at its end
   options.keep_trace = true;
   const RecordObserver offer = [&feed](const std::vector<TraceRow>& trace,
@@ -157,6 +174,7 @@ RunResult run_viewed(const World& world, RunOptions options, const ViewOptions& 
     run.join();
     throw;
   }
+  if (view.screenshot.empty()) print_frame_rate(*window);
   window.reset();
   feed.close();
   run.join();

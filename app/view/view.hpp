@@ -26,6 +26,8 @@ struct ViewOptions {
   // s: where the replay starts (default 0) or the screenshot's moment
   // (default: the run's end)
   std::optional<double> at;
+  bool draft = false;                 // frames at Quality::draft (render/replay_scene.hpp)
+  std::optional<double> close_after;  // s of wall time, then the window closes
 };
 
 // Replays run_dir (a ppfc-sim run folder) until the window is closed, or

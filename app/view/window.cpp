@@ -40,11 +40,11 @@ bool shift_down(GLFWwindow* w) {
 
 void GlfwWindowDeleter::operator()(GLFWwindow* window) const { glfwDestroyWindow(window); }
 
-Window::Window(int width, int height, const std::string& title) {
+Window::Window(int width, int height, const std::string& title, int samples) {
   glfwSetErrorCallback(keep_glfw_error);
   if (!glfwInit()) no_window("glfwInit failed");
-  // multisampling as simulate asks for it; a display without it gets none
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // multisampling as simulate asks for it (4); a display without it gets none
+  glfwWindowHint(GLFW_SAMPLES, samples);
   window_.reset(glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr));
   if (!window_) {
     glfwWindowHint(GLFW_SAMPLES, 0);
@@ -90,7 +90,7 @@ int Window::font_scale() const {
 
 void Window::swap() { glfwSwapBuffers(window_.get()); }
 void Window::wait(double seconds) { glfwWaitEventsTimeout(seconds > 0 ? seconds : 0.0); }
-bool Window::closing() const { return glfwWindowShouldClose(window_.get()); }
+bool Window::closing() const { return glfwWindowShouldClose(window_.get()) || now() > close_at_; }
 void Window::close() { glfwSetWindowShouldClose(window_.get(), GLFW_TRUE); }
 double Window::now() { return glfwGetTime(); }
 

@@ -10,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,7 +28,8 @@ class Window {
  public:
   // width x height screen pixels titled title. Throws ppfc::Error saying what
   // to do instead on a machine without a display (no DISPLAY, GLFW failing).
-  Window(int width, int height, const std::string& title);
+  // samples: multisampling asked of the display (none where it has none)
+  Window(int width, int height, const std::string& title, int samples = 4);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
@@ -44,8 +46,10 @@ class Window {
   void swap();
   // handles events for at most seconds
   void wait(double seconds);
+  // closed, or past the wall time close_at() set
   bool closing() const;
   void close();
+  void close_at(double wall_time) { close_at_ = wall_time; }
   // the keys pressed (or repeated) since the last call, GLFW key codes
   std::vector<int> take_keys();
   // the wall clock, s
@@ -66,6 +70,7 @@ class Window {
   std::vector<int> keys_;
   bool left_ = false, middle_ = false, right_ = false;
   double last_x_ = 0, last_y_ = 0;
+  double close_at_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace ppfc::app

@@ -2,7 +2,8 @@
 // ffprobe reads back H.264 of the size asked for with the frame count that
 // the run's duration, --fps and --speed give; a frame from the middle shows
 // more bead than one from the first second; runs side by side tile the
-// picture and last as long as the longest; bad options are named.
+// picture and last as long as the longest; a draft differs from the full
+// frame by the shadows it leaves out; bad options are named.
 
 #include <gtest/gtest.h>
 
@@ -131,6 +132,33 @@ TEST(Video, OfARunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
   const int mid = bead_pixels(frame_at(video, middle, dir), 480, 360);
   EXPECT_GT(mid, 200) << "middle " << middle << " s";
   EXPECT_GT(mid, 4 * early + 100) << "first second " << early << ", middle " << mid;
+
+  // --draft: the same frames of the same scene without the shadows, the
+  // floor's reflection and the anti-aliasing. Its bead is there (thinner:
+  // no partly covered pixels), and where it is far from the full frame it
+  // is lighter: the shadows it does not draw (480x360: bead 306 of 446
+  // pixels, 54086 pixels more than 48 levels off, 54053 of them lighter)
+  o.draft = true;
+  const fs::path draft = dir / "draft.mp4";
+  EXPECT_EQ(render_video((dir / "run").string(), draft.string(), o), expected);
+  EXPECT_EQ(probe(draft).at("nb_read_frames"), std::to_string(expected));
+  const std::vector<unsigned char> full_mid = frame_at(video, middle, dir);
+  const std::vector<unsigned char> draft_mid = frame_at(draft, middle, dir);
+  ASSERT_EQ(draft_mid.size(), full_mid.size());
+  const int draft_bead = bead_pixels(draft_mid, 480, 360);
+  EXPECT_GT(draft_bead, mid / 2) << "full " << mid << ", draft " << draft_bead;
+  int far_off = 0, lighter = 0;
+  for (std::size_t i = 0; i + 2 < full_mid.size(); i += 3) {
+    int most = 0, sum = 0;
+    for (std::size_t c = i; c < i + 3; ++c) {
+      most = std::max(most, std::abs(draft_mid[c] - full_mid[c]));
+      sum += draft_mid[c] - full_mid[c];
+    }
+    far_off += most > 48;
+    lighter += most > 48 && sum > 0;
+  }
+  EXPECT_GT(far_off, 1000);  // the shadows are gone
+  EXPECT_GE(lighter, 0.99 * far_off) << far_off << " pixels off, " << lighter << " lighter";
 }
 
 TEST(Video, SideBySideTilesTheRunsAndLastsAsLongAsTheLongest) {

@@ -37,15 +37,17 @@ const std::string kLook = "--look 135,-20,0.35";
 
 struct Outcome {
   int exit_code = -1;
-  std::string err;
+  std::string out, err;
 };
 
-// a shell command line, its stderr kept in dir
+// a shell command line, its stdout and stderr kept in dir
 Outcome shell(const fs::path& dir, const std::string& command) {
-  const fs::path err = dir / "stderr.txt";
-  const int status = std::system((command + " > /dev/null 2> '" + err.string() + "'").c_str());
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const int status =
+      std::system((command + " > '" + out.string() + "' 2> '" + err.string() + "'").c_str());
   Outcome o;
   if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
+  o.out = test::read_text(out);
   o.err = test::read_text(err);
   return o;
 }
@@ -126,6 +128,21 @@ TEST(View, ScreenshotAtTheMiddleShowsTheArmAndTheBead) {
   // the arm's base stands in the picture (a few percent of it) in both
   EXPECT_GT(at_start.arm, 10000);
   EXPECT_GT(at_middle.arm, 10000);
+  // --draft: the window's frames without shadows or anti-aliasing, the bead
+  // as much in view; --close-after closes a replay, printing its frame rate
+  const Outcome draft = on_display(
+      dir, view + quoted(dir / "draft.png") + " --at " + std::to_string(middle) + " --draft");
+  ASSERT_EQ(draft.exit_code, 0) << draft.err;
+  EXPECT_GT(count_pixels(dir / "draft.png").bead, 150);
+  const Outcome timed =
+      on_display(dir, "view " + quoted(dir / "run") + " --draft --close-after 1.5");
+  ASSERT_EQ(timed.exit_code, 0) << timed.err;
+  long frames = 0;
+  double seconds = 0;
+  ASSERT_EQ(std::sscanf(timed.out.c_str(), "window: %ld frames in %lf s", &frames, &seconds), 2)
+      << timed.out;
+  EXPECT_GT(frames, 1);
+  EXPECT_NEAR(seconds, 1.5, 1.0);
   // a moment after the run's end is refused before any window opens
   const Outcome late = shell(dir, ppfc_sim(view + quoted(dir / "late.png") + " --at 1000"));
   EXPECT_EQ(late.exit_code, 2);

@@ -39,3 +39,7 @@ target_compile_definitions(ppfc-bench-interface PRIVATE PPFC_SOURCE_DIR="${PROJE
 # the deposited surface: a step's deposit and the queries of skin plus bead
 add_executable(ppfc-bench-deposit bench_deposit.cpp)
 target_link_libraries(ppfc-bench-deposit PRIVATE ppfc_deposit ppfc_warnings)
+
+# the machine's time taken from a fixed piece of work (the deadline mode's bound is read against it)
+add_executable(ppfc-jitter machine_jitter.cpp)
+target_link_libraries(ppfc-jitter PRIVATE Eigen3::Eigen CLI11::CLI11 ppfc_warnings)
