@@ -68,6 +68,10 @@ CLI::App* RenderCommand::add(CLI::App& app) {
 
 int RenderCommand::operator()() const {
   if (video.file.empty()) {
+    if (video.options.draft) {
+      throw Error(
+          "--draft: drafts are a video's frames (--video FILE.mp4); stills are drawn in full");
+    }
     RenderOptions o = options;
     if (!video.camera.empty()) o.camera = video.camera;
     if (!video.size.empty()) parse_size(video.size, o.width, o.height);

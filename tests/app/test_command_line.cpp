@@ -112,6 +112,11 @@ TEST(CommandLine, VideoRefusesBadOptionsAndAMissingEncoderWithExit2) {
     EXPECT_EQ(o.exit_code, 2) << option << " " << value << ": " << o.err;
     EXPECT_NE(o.err.find(option), std::string::npos) << o.err;
   }
+  // --draft without a video: drafts are a video's
+  const Outcome stills = ppfc_sim(dir, "render '" + (dir / "run").string() + "' --draft");
+  EXPECT_EQ(stills.exit_code, 2) << stills.err;
+  EXPECT_NE(stills.err.find("--draft: drafts are a video's frames"), std::string::npos)
+      << stills.err;
   // no ffmpeg on PATH: said, exit 2, nothing written
   const Outcome none = ppfc_sim(dir, render, "PATH=/nonexistent");
   EXPECT_EQ(none.exit_code, 2) << none.err;
