@@ -25,6 +25,9 @@ void VideoCli::add_options(CLI::App* c, const std::string& camera_help,
   c->add_option("--size", size, size_help);
   c->add_option("--fps", options.fps, "video frames per second")->capture_default_str();
   c->add_option("--speed", options.speed, "sim seconds per video second")->capture_default_str();
+  c->add_flag("--draft", options.draft,
+              "frames without anti-aliasing, shadows or the floor's reflection: about a third of "
+              "the time, a preview");
 }
 
 VideoOptions VideoCli::checked() const {
@@ -65,6 +68,10 @@ CLI::App* RenderCommand::add(CLI::App& app) {
 
 int RenderCommand::operator()() const {
   if (video.file.empty()) {
+    if (video.options.draft) {
+      throw Error(
+          "--draft: drafts are a video's frames (--video FILE.mp4); stills are drawn in full");
+    }
     RenderOptions o = options;
     if (!video.camera.empty()) o.camera = video.camera;
     if (!video.size.empty()) parse_size(video.size, o.width, o.height);
