@@ -224,7 +224,7 @@ double step_size(const std::vector<bool>& a, const std::vector<bool>& b) {
 TEST(Render, EveryPresetShowsTheShortBead) {
   const Replay replay(short_run());
   const OffscreenCanvas canvas(kWidth, kHeight);
-  ReplayScene scene(replay, kWidth, kHeight, true);
+  ReplayScene scene(replay, kWidth, kHeight, Quality::video);
   const ContextPtr context = canvas.make_context(scene);
   const ReplayState end = replay.final_state();
   ReplayState bare = end;
@@ -248,7 +248,7 @@ TEST(Render, EveryPresetShowsTheShortBead) {
 TEST(Render, FollowShadowEdgesLieWhereAFinerMapPutsThem) {
   const Replay replay(short_run());
   const OffscreenCanvas canvas(kWidth, kHeight);
-  ReplayScene scene(replay, kWidth, kHeight, true);
+  ReplayScene scene(replay, kWidth, kHeight, Quality::video);
   const ContextPtr context = canvas.make_context(scene);
   // the reference: the same scene through a map of twice the texels a side
   ModelPtr finer = copy_model(*scene.model());
