@@ -103,9 +103,10 @@ TEST(Render, BothCamerasOfAFinishedRun) {
     ASSERT_TRUE(fs::exists(f)) << f;
     EXPECT_EQ(png_size(f), std::make_pair(640u, 480u)) << f;
     // a picture, not a blank frame: a shaded scene beyond the overlay, the
-    // arm's white links in the wide view (measured 2026-12-24 at 640 x 480:
-    // 610 / 2134 colours, the most common 8 / 25 %, luminance spread 69 / 76,
-    // white 19 / 5.1 %; a blank frame has one colour and no spread)
+    // arm's white links in the wide view (measured 2026-12-25 at 640 x 480:
+    // 3513 / 2301 colours, the most common 4.3 / 25 %, luminance spread 41 / 76
+    // (69 in the close-up while the sensor housing was an opaque dark box),
+    // white 17 / 5.1 %; a blank frame has one colour and no spread)
     const Scene p = scene_of(f);
     const bool wide = std::string(name) == "render_wide.png";
     RecordProperty(std::string(name) + "_colours", static_cast<int>(p.colours));
@@ -114,7 +115,7 @@ TEST(Render, BothCamerasOfAFinishedRun) {
     RecordProperty(std::string(name) + "_white", std::to_string(p.white));
     EXPECT_GT(p.colours, wide ? 1400u : 400u) << f;
     EXPECT_LT(p.most_common, 0.4) << f;
-    EXPECT_GT(p.luminance_std, 45.0) << f;
+    EXPECT_GT(p.luminance_std, wide ? 45.0 : 30.0) << f;
     EXPECT_GT(p.white, wide ? 0.034 : 0.12) << f;
   }
 
