@@ -51,7 +51,7 @@ using TextRows = std::vector<std::pair<std::string, std::string>>;
 // anti-aliasing (8 samples a pixel), the shadows (a pass from the light and
 // one more pass of the scene) and the floor's reflection (a pass of the
 // mirrored scene); the same scene, bead and overlay, in about a third of the
-// time (docs/results/speed.md).
+// time, its skin lit more brightly (docs/results/speed.md).
 enum class Quality { still, video, draft };
 
 class ReplayScene {

@@ -2,8 +2,8 @@
 // ffprobe reads back H.264 of the size asked for with the frame count that
 // the run's duration, --fps and --speed give; a frame from the middle shows
 // more bead than one from the first second; runs side by side tile the
-// picture and last as long as the longest; a draft differs from the full
-// frame by the shadows it leaves out; bad options are named.
+// picture and last as long as the longest; a draft is lighter than the full
+// frame where they differ (no shadows); bad options are named.
 
 #include <gtest/gtest.h>
 
@@ -136,7 +136,8 @@ TEST(Video, OfARunIsH264WithTheFramesAndSizeAskedAndTheBeadGrows) {
   // --draft: the same frames of the same scene without the shadows, the
   // floor's reflection and the anti-aliasing. Its bead is there (thinner:
   // no partly covered pixels), and where it is far from the full frame it
-  // is lighter: the shadows it does not draw (480x360: bead 306 of 446
+  // is lighter: no shadows, and the shadow-casting light drawn in the
+  // scene's own pass, which lights the skin more (480x360: bead 306 of 446
   // pixels, 54086 pixels more than 48 levels off, 54053 of them lighter)
   o.draft = true;
   const fs::path draft = dir / "draft.mp4";
