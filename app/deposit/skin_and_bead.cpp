@@ -48,7 +48,7 @@ std::optional<SurfaceCrossing> skin_and_bead_ray(const SurfaceQuery& skin,
 NozzleContact nozzle_contact(const SurfaceQuery& skin, const DepositedSurface& bead, Top top,
                              const Eigen::Vector3d& tip, double radius) {
   const SurfaceHit c = skin.closest(tip);
-  bool touching = c.distance < radius || c.normal.dot(tip - c.point) < 0;
+  bool touching = c.distance < radius || behind(c, tip);
   double distance = c.distance;
   if (!touching && !bead.empty(top)) {
     if (bead.below_bead_top(tip, top)) {

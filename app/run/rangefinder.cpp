@@ -19,13 +19,13 @@ double RangefinderModel::gap_of_range(double range) const {
 
 bool inside(const SurfaceQuery& skin, const Eigen::Vector3d& point) {
   const SurfaceHit c = skin.closest(point);
-  return c.normal.dot(point - c.point) < 0;
+  return behind(c, point);
 }
 
 bool SkinSide::inside(const Eigen::Vector3d& point) {
   if ((point - last_).norm() < clearance_) return inside_;
   const SurfaceHit c = skin_.closest(point);
-  inside_ = c.normal.dot(point - c.point) < 0;
+  inside_ = behind(c, point);
   last_ = point;
   clearance_ = c.distance;
   return inside_;

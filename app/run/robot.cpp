@@ -267,7 +267,7 @@ bool SimulatedRobot::touches(const Eigen::Vector3d& at_rest, double& clearance) 
     return c.touching;
   }
   const SurfaceHit c = truth_.closest(at_rest);
-  const bool touching = c.distance < kNozzleRadius || c.normal.dot(at_rest - c.point) < 0;
+  const bool touching = c.distance < kNozzleRadius || behind(c, at_rest);
   clearance = touching ? 0.0 : c.distance - kNozzleRadius;
   return touching;
 }

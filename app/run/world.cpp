@@ -171,7 +171,7 @@ void check_mount(const Scenario& s, const RunConfig& c, const RobotModel& model,
   const std::string where = "with the nozzle at layer_height.target_mm over the first path point";
   const Eigen::Vector3d sensor = approach_end + kin.R * offset;
   const SurfaceHit near = truth.closest(sensor);
-  if (near.normal.dot(sensor - near.point) < 0) {
+  if (behind(near, sensor)) {
     fail(s, keys + "the sensor sits " + mm(near.distance) + " inside the skin " + where +
                 " (offset z runs along the nozzle towards the skin: a sensor above the tip has "
                 "a negative z)");

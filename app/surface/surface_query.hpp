@@ -27,6 +27,12 @@ struct SurfaceHit {
   int face = -1;
 };
 
+// whether p lies behind the surface, c being p's closest point on it
+// (SurfaceQuery::closest): on the far side of c's outward normal
+inline bool behind(const SurfaceHit& c, const Eigen::Vector3d& p) {
+  return c.normal.dot(p - c.point) < 0;
+}
+
 class SurfaceQuery {
  public:
   // validates the mesh (ppfc::Error) and builds the hierarchy
